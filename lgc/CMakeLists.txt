@@ -58,10 +58,11 @@ target_link_libraries(lgcb_lgc_orbit PUBLIC lgcb::lgc_fixed PRIVATE lgcb_warning
 add_library(lgcb_lgc_node STATIC
   lgc_component.cpp
   downlink/downlink_list.cpp
-  programs/servicer.cpp)
+  programs/servicer.cpp
+  programs/ascent_program.cpp)
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)
 target_include_directories(lgcb_lgc_node PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::config lgcb::bus lgcb::lcmtypes
+target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::config lgcb::bus lgcb::lcmtypes
   lgcb::sim PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_node ----
 
@@ -96,3 +97,9 @@ target_include_directories(lgcb_lgc_rendezvous PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lgcb_lgc_rendezvous PUBLIC cxx_std_20)
 target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_fixed PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_rendezvous ----
+
+# ---- lgcb_lgc_rendezvous midcourse: SVC / fixed-time decision, 180 deg band, Lambert Delta-V-hat,
+# final correction at 25 nm, R-446 7.2.4.1, 7.5 (issue 6, midcourse) ----
+target_sources(lgcb_lgc_rendezvous PRIVATE rendezvous/midcourse.cpp)
+target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_orbit)
+# ---- end lgcb_lgc_rendezvous midcourse ----

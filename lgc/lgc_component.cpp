@@ -31,6 +31,21 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       list_.add_vector(reg, "VCSM", downlink::kFpsPerMPerCs, "fps");
       list_.add(reg, {"TCSM", "TCSM", 0, true, downlink::kSPerCs, "s"});
     }
+    if (p == "p12" && servicer_ && !ascent_) {
+      ascent_ = programs::make_ascent_program(computer_, *servicer_, cfg_);
+      ascent_->start();
+      write_sp(computer_.erasable(), *modreg_, 12.0);
+      const ErasableRegistry& reg = computer_.registry();
+      list_.add(reg, {"TGO", "TGO", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"TCUTOFF", "TCUTOFF", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"RDOTD", "RDOTD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+      list_.add(reg, {"VTHETAD", "VTHETAD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+      list_.add(reg, {"VEEST", "VEEST", 0, true, downlink::kFpsPerMPerCs, "fps"});
+      list_.add_vector(reg, "UNFC", 1.0, "-");
+      for (int i = 0; i < 3; ++i)
+        list_.add(reg, {std::string("CDUD.") + "xyz"[i], "CDUD", i, false, downlink::kDegPerRev, "deg"});
+      list_.add(reg, {"ASCFLAG", "ASCFLAG", 0, false, 1.0, "-"});
+    }
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});
   msg_.n_values = static_cast<std::int32_t>(list_.entries().size());

@@ -21,6 +21,7 @@
 #include "lgc/exec/computer.hpp"
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/lgc_config.hpp"
+#include "lgc/programs/ascent_program.hpp"
 #include "lgc/programs/servicer.hpp"
 #include "sim/bus.hpp"
 #include "sim/lockstep.hpp"
@@ -41,6 +42,8 @@ class LgcComponent final : public sim::Component {
   // SERVICER, if started (else null).
   const programs::Servicer* servicer() const { return servicer_.get(); }
   programs::Servicer* servicer() { return servicer_.get(); }  // e.g. to install the guidance
+  // P12, if started (else null).
+  const programs::AscentProgram* ascent() const { return ascent_.get(); }
   downlink::List& downlink_list() { return list_; }
   double duty_max() const { return duty_max_; }
   const std::string& downlink_channel() const { return ch_downlink_; }
@@ -54,6 +57,7 @@ class LgcComponent final : public sim::Component {
   io::BusAdapter adapter_;
   sim::Latest<lgcb::frame_clock_t> clock_;
   std::unique_ptr<programs::Servicer> servicer_;
+  std::unique_ptr<programs::AscentProgram> ascent_;
   const ErasableVar* modreg_ = nullptr;
   downlink::List list_;
   std::string ch_downlink_;

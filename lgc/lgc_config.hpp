@@ -9,6 +9,7 @@
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/io/bus_adapter.hpp"
+#include "lgc/programs/ascent_config.hpp"
 
 namespace lgc {
 
@@ -107,24 +108,34 @@ inline io::BusAdapterConfig navigating_bus() {
 
 struct LgcConfig {
   bool enabled = true;
-  std::vector<std::string> programs{"servicer"};  // started at power-up, in order
+  std::vector<std::string> programs{"servicer"};  // started at power-up, in order: servicer, p12
   ComputerConfig computer;
   io::BusAdapterConfig bus = navigating_bus();
   LgcMoonConstants moon;
   PrelaunchLoad load;
   ServicerConfig servicer;
+  programs::AscentConfig ascent;  // P12's targets (used when programs has p12)
   DownlinkConfig downlink;
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer [-]");
-    for (const auto& p : programs) a.check(p == "servicer", "unknown program '" + p + "' (known: servicer)");
+    a.field("programs", programs, "programs started at power-up: servicer, p12 [-]");
+    bool has_servicer = false, has_p12 = false;
+    for (const auto& p : programs) {
+      a.check(p == "servicer" || p == "p12", "unknown program '" + p + "' (known: servicer, p12)");
+      has_servicer = has_servicer || p == "servicer";
+      has_p12 = has_p12 || p == "p12";
+    }
+    a.check(!has_p12 || has_servicer, "p12 runs as SERVICER's guidance: list servicer too");
     a.child("computer", computer);
     a.child("bus", bus);
     a.child("moon", moon);
     a.child("load", load);
     a.child("servicer", servicer);
+    a.child("ascent", ascent);
+    a.check(!has_p12 || (bus.publish_effectors && bus.ascent_stage),
+            "p12 commands the ascent engine: set bus.publish_effectors and bus.ascent_stage");
     a.child("downlink", downlink);
   }
 };

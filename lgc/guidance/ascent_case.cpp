@@ -11,18 +11,26 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFt = 0.3048;
 constexpr double kNm = 1852.0;
+
+// The Moon-fixed frame equals MCI at t = 0: the site is where the Moon's rotation will carry it
+// to the case's longitude at the nominal ignition.
+double site_longitude_at_t0(const AscentCaseSpec& s) {
+  return std::remainder(s.site_longitude_deg - s.moon_rotation_radps * s.ignition_s / kDeg, 360.0);
+}
 }  // namespace
 
 AscentCase make_ascent_case(const AscentCaseSpec& s) {
   if (!(s.phi_ff_deg > s.theta0_deg && s.phi_ff_deg < 360.0))
     throw std::invalid_argument("phi_ff_deg: must lie in (theta0_deg, 360)");
   if (!(s.i0_deg >= 0.0 && s.i0_deg < 90.0)) throw std::invalid_argument("i0_deg: must be in [0, 90)");
+  if (!(s.ignition_s >= 0.0)) throw std::invalid_argument("ignition_s: must not be negative");
   AscentCase c;
   const double r_csm = s.moon_radius_m + s.csm_altitude_nm * kNm;
   c.csm_rate_radps = std::sqrt(s.mu_m3ps2 / (r_csm * r_csm * r_csm));
   c.r_burnout_m = s.moon_radius_m + s.burnout_altitude_ft * kFt;
   c.t_ff_s = (s.phi_ff_deg - s.theta0_deg) * kDeg / c.csm_rate_radps;
   c.tof_s = s.powered_time_s + c.t_ff_s;
+  c.t_arrival_s = s.ignition_s + c.tof_s;
 
   if (s.convention == I0Convention::injection_offset) {
     // CSM plane = MCI x-y; site at latitude I0; R'_LEM at the same latitude, powered range further
@@ -44,11 +52,11 @@ AscentCase make_ascent_case(const AscentCaseSpec& s) {
     c.csm.altitude_nm = s.csm_altitude_nm;
     c.csm.inclination_deg = 0.0;
     c.csm.node_deg = 0.0;
-    c.csm.phase_deg = std::remainder(lon_aim / kDeg - c.csm_rate_radps * c.tof_s / kDeg, 360.0);
+    c.csm.phase_deg = std::remainder(lon_aim / kDeg - c.csm_rate_radps * c.t_arrival_s / kDeg, 360.0);
     const double vc = std::sqrt(s.mu_m3ps2 / r_csm);
     c.v_csm_aim_mci_mps = {-vc * std::sin(lon_aim), vc * std::cos(lon_aim), 0.0};
     c.site.latitude_deg = s.i0_deg;
-    c.site.longitude_deg = s.site_longitude_deg;
+    c.site.longitude_deg = site_longitude_at_t0(s);
     c.site.altitude_ft = 0.0;
     c.site.heading_deg = 90.0;
     return c;
@@ -74,14 +82,14 @@ AscentCase make_ascent_case(const AscentCaseSpec& s) {
   c.csm.altitude_nm = s.csm_altitude_nm;
   c.csm.inclination_deg = c.wedge_deg;
   c.csm.node_deg = std::remainder(phi_deg, 360.0);
-  c.csm.phase_deg = std::remainder(-c.csm_rate_radps * c.tof_s / kDeg, 360.0);
+  c.csm.phase_deg = std::remainder(-c.csm_rate_radps * c.t_arrival_s / kDeg, 360.0);
   const double vc = std::sqrt(s.mu_m3ps2 / r_csm);
   const double w = c.wedge_deg * kDeg;
   // Velocity at the node: along Rz(node) Rx(w) (0, 1, 0).
   c.v_csm_aim_mci_mps = {-vc * std::cos(w) * std::sin(phi), vc * std::cos(w) * std::cos(phi), vc * std::sin(w)};
 
   c.site.latitude_deg = 0.0;
-  c.site.longitude_deg = s.site_longitude_deg;
+  c.site.longitude_deg = site_longitude_at_t0(s);
   c.site.altitude_ft = 0.0;
   c.site.heading_deg = 90.0;
   return c;

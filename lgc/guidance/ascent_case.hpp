@@ -44,12 +44,18 @@ struct AscentCaseSpec {
   I0Convention convention = I0Convention::wedge;
   double moon_radius_m = 1741.6e3;  // profile r446
   double mu_m3ps2 = 4.904e12;
+  // Sim time of the nominal ignition. The geometry above is the one at that time: the site is
+  // placed earlier in the Moon's rotation and the CSM earlier on its orbit, so that a run can
+  // stand on the surface (SERVICER on the surface, the prelaunch programs) before lift-off.
+  double ignition_s = 0.0;
+  double moon_rotation_radps = 2.6616995e-6;  // profile r446 (sim/moon.hpp)
 };
 
 struct AscentCase {
   sim::SurfaceSite site;  // for sim.lem.site (equator, heading east)
   sim::OrbitInit csm;     // for sim.csm.orbit
   double tof_s = 0.0;     // time of arrival at the aim point, from the nominal ignition
+  double t_arrival_s = 0.0;  // the same in sim time (ignition_s + tof_s)
   double t_ff_s = 0.0;    // nominal free-fall time
   double wedge_deg = 0.0;
   double csm_rate_radps = 0.0;

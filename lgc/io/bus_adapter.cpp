@@ -20,7 +20,7 @@ constexpr Counter kPipaOrder[3] = {Counter::kPipaX, Counter::kPipaY, Counter::kP
 
 BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
     : bus_(b), computer_(c), cfg_(std::move(cfg)), name_(cfg_.vehicle + "_LGC"), clock_(b, "FRAME_CLOCK"),
-      cdu_(b, cfg_.vehicle + "_CDU"), imu_(b, cfg_.vehicle + "_IMU") {
+      cdu_(b, cfg_.vehicle + "_CDU"), imu_(b, cfg_.vehicle + "_IMU"), actuation_(b, cfg_.vehicle + "_CDU_ACTUATION") {
 #ifdef LGCB_HAVE_RR_DATA
   bus_.subscribe<lgcb::rr_data_t>(cfg_.vehicle + "_RR_DATA", [this](const lgcb::rr_data_t& m) {
     Channels& ch = computer_.channels();
@@ -90,8 +90,15 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   e.descent_engine_on = on && !cfg_.ascent_stage;
   e.descent_throttle = cfg_.descent_throttle;
   e.rcs_jets = static_cast<std::int32_t>(ch.read(05) & 0377) | static_cast<std::int32_t>((ch.read(06) & 0377) << 8);
-  e.attitude_cmd_valid = false;
-  e.q_cmd_body_to_mci[0] = 1.0;
+  // The attitude loop is outside the LGC here: the truth slews to the attitude the CDU drive
+  // commands (cdu_actuation_t), at the vehicle's rate limit.
+  const lgcb::cdu_actuation_t& act = actuation_.msg();
+  e.attitude_cmd_valid = actuation_.has(0) && act.attitude_cmd_valid;
+  if (e.attitude_cmd_valid) {
+    for (int i = 0; i < 4; ++i) e.q_cmd_body_to_mci[i] = act.q_cmd_body_to_mci[i];
+  } else {
+    e.q_cmd_body_to_mci[0] = 1.0;
+  }
   bus_.publish(cfg_.vehicle + "_EFFECTORS", e);
 }
 

@@ -10,7 +10,10 @@
 //        FRAME_CLOCK    frame_clock_t  the frame to run
 //   out  <V>_CDU_DRIVE  cdu_drive_t    drive-counter pulses sent this frame, channel 12 enables
 //        <V>_EFFECTORS  effector_cmd_t engine on/off (channel 11) and RCS jets (channels 5, 6),
-//                                      only if publish_effectors (else a sequencer owns them)
+//                                      only if publish_effectors (else a sequencer owns them),
+//                                      with the attitude command of the latest
+//                                      <V>_CDU_ACTUATION (the CDU error-counter drive: the
+//                                      attitude at which the gimbals read the commanded angles)
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.
@@ -18,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include <lgcb/cdu_actuation_t.hpp>
 #include <lgcb/cdu_pulses_t.hpp>
 #include <lgcb/frame_clock_t.hpp>
 #include <lgcb/imu_pulses_t.hpp>
@@ -65,6 +69,7 @@ class BusAdapter : public sim::Component {
   sim::Latest<lgcb::frame_clock_t> clock_;
   sim::Latest<lgcb::cdu_pulses_t> cdu_;
   sim::Latest<lgcb::imu_pulses_t> imu_;
+  sim::Latest<lgcb::cdu_actuation_t> actuation_;
   std::int64_t cdu_applied_ = -1;
   std::int64_t imu_applied_ = -1;
 };

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "lgc/io/counters.hpp"
+#include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/servicer_cycle.hpp"
 
 namespace lgc::programs {
@@ -17,40 +18,10 @@ constexpr int kServicerPriority = 20;  // Luminary (field notes)
 constexpr int kGroupReadaccs = 1;
 constexpr int kGroupServicer = 2;
 
-// Interpreter loads and stores (VLOAD/STOVL/STORE, DLOAD): not in lgc/fixed's table, which
-// costs arithmetic only. Estimates: the interpreter's dispatch plus a DCA/DXCH per DP word.
-constexpr mct_t kDpMoveMct = fx::cost_basis::kDispatch + fx::cost_basis::kThree;
-constexpr mct_t kVecMoveMct = fx::cost_basis::kDispatch + 3 * fx::cost_basis::kThree;
 // READACCS body: read and zero three PIPAs, copy three CDUs, the time, PHASCHNG and the calls
 // (their own costs are charged by the Context): about 40 basic instructions at 2 MCT.
 constexpr mct_t kReadaccsMct = 40 * fx::cost_basis::kTwo;
 
-template <int B, class D>
-fx::Q<B, D> ld(const Erasable& e, const ErasableVar& v, int i = 0) {
-  mct::charge(kDpMoveMct);
-  const DpWords w = e.get_dp(v.dp(i));
-  return {fx::DP{fx::SP::from_bits(w.high), fx::SP::from_bits(w.low)}};
-}
-template <int B, class D>
-void st(Erasable& e, const ErasableVar& v, fx::Q<B, D> q, int i = 0) {
-  mct::charge(kDpMoveMct);
-  e.set_dp(v.dp(i), DpWords{q.x.hi.bits, q.x.lo.bits});
-}
-template <int B, class D>
-fx::Vec3<fx::Q<B, D>> ldv(const Erasable& e, const ErasableVar& v) {
-  mct::charge(kVecMoveMct);
-  fx::Vec3<fx::Q<B, D>> r;
-  for (int i = 0; i < 3; ++i) {
-    const DpWords w = e.get_dp(v.dp(i));
-    r[i] = {fx::DP{fx::SP::from_bits(w.high), fx::SP::from_bits(w.low)}};
-  }
-  return r;
-}
-template <int B, class D>
-void stv(Erasable& e, const ErasableVar& v, const fx::Vec3<fx::Q<B, D>>& q) {
-  mct::charge(kVecMoveMct);
-  for (int i = 0; i < 3; ++i) e.set_dp(v.dp(i), DpWords{q[i].x.hi.bits, q[i].x.lo.bits});
-}
 // Pre-launch load (no meter installed: the ground's work, not the LGC's).
 void put(Erasable& e, const ErasableVar& v, double value, int i = 0) { write_dp(e, v, value, i); }
 

@@ -1,5 +1,7 @@
 #include "tools/lgc-bench/run.hpp"
 
+#include <algorithm>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -119,6 +121,21 @@ std::vector<std::unique_ptr<sim::Component>> make_hardware(bus::Bus& b, const Sc
 }
 
 // The LEM's computer, with its pre-launch load filled from the scenario when asked.
+// The ascent is judged when the LGC flies P12 (summary.json `lem_ascent`).
+AscentJudge ascent_judge(const Scenario& sc) {
+  AscentJudge j;
+  const auto& p = sc.lem.lgc.programs;
+  j.enabled = sc.lem.lgc.enabled && std::find(p.begin(), p.end(), "p12") != p.end();
+  if (!j.enabled) return j;
+  const auto& a = sc.lem.lgc.ascent;
+  if (a.targeting == "intercept" && sc.sim.csm.enabled) {
+    j.t_arrival_s = a.t_arrival_s;
+    j.r_aim_mci_m = a.r_aim_mci_m;
+  }
+  j.n_plane = a.n_plane;
+  return j;
+}
+
 std::unique_ptr<lgc::LgcComponent> make_lgc(bus::Bus& b, const Scenario& sc) {
   lgc::LgcConfig cfg = sc.lem.lgc;
   cfg.bus.vehicle = "LEM";
@@ -135,7 +152,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   const bool multi_process = sc.bus.transport == "udpm";
 
   RunResult result;
-  SummaryRecorder summary(b, sim::moon_profile(sc.sim.profile), sc.sim.lem.enabled, sc.sim.csm.enabled);
+  SummaryRecorder summary(b, sim::moon_profile(sc.sim.profile), sc.sim.lem.enabled, sc.sim.csm.enabled, ascent_judge(sc));
   std::unique_ptr<BusLogger> logger;
   if (out.enabled() && sc.log.enabled) logger = std::make_unique<BusLogger>(b, out.partial("run.lcmlog"), sc.log, sc.frame_ns());
 

@@ -18,6 +18,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
   for (const auto& s : sets) cfg::apply_set(root, file_name, s);
   Scenario sc;
   cfg::load(root, file_name, sc);
+  try {
+    apply_ascent_case(sc.ascent_case, sc.sim, sc.lem.lgc);
+  } catch (const std::invalid_argument& e) {
+    throw cfg::Error(file_name, "ascent_case", e.what());
+  }
   // Cross-field checks that need the lunar profile (an orbit below the surface, ...).
   try {
     sim::validate(sc.sim, "sim");

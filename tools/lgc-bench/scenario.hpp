@@ -12,6 +12,7 @@
 #include "sim/time.hpp"
 #include "sim/moon.hpp"
 #include "sim/sim_config.hpp"
+#include "tools/lgc-bench/ascent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 
 namespace bench {
@@ -99,6 +100,7 @@ struct Scenario {
   LemAvionics lem;
   CsmAvionics csm;
   std::vector<SequenceStep> sequence;
+  AscentCaseSection ascent_case;  // applied after reading (ascent_case_section.hpp)
 
   template <class A>
   void visit(A& a) {
@@ -114,6 +116,7 @@ struct Scenario {
     a.check(realtime >= 0.0, "must not be negative");
     a.child("bus", bus);
     a.child("log", log);
+    a.child("ascent_case", ascent_case);
     a.child("sim", sim);
     a.child("lem", lem);
     a.check_struct(!lem.rr.enabled || sim.csm.enabled, "lem.rr tracks the CSM: the scenario has no CSM");

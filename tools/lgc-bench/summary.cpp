@@ -10,15 +10,19 @@ namespace bench {
 using sim::units::kg_to_lb;
 using sim::units::m_to_ft;
 
-SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm)
-    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm) {
+SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent)
+    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm), ascent_(ascent, moon_) {
   b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(lem_, m);
+    ascent_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
     p.t_ns = m.t_ns;
     p.r_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
   });
-  b.subscribe<lgcb::truth_state_t>("CSM_TRUTH", [this](const lgcb::truth_state_t& m) { on_truth(csm_, m); });
+  b.subscribe<lgcb::truth_state_t>("CSM_TRUTH", [this](const lgcb::truth_state_t& m) {
+    on_truth(csm_, m);
+    ascent_.on_csm(m);
+  });
   b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { on_downlink(m); });
 }
 
@@ -38,6 +42,7 @@ void SummaryRecorder::on_truth(Track& t, const lgcb::truth_state_t& m) {
 void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
   for (int i = 0; i < m.n_new_alarms; ++i) alarms_.emplace_back(m.new_alarm_codes[static_cast<std::size_t>(i)], m.new_alarm_t_ns[static_cast<std::size_t>(i)]);
   downlink_ = m;
+  ascent_.on_downlink(m);
 }
 
 nlohmann::ordered_json SummaryRecorder::state_json(const lgcb::truth_state_t& m) const {
@@ -67,6 +72,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
     vehicles[name]["final"] = state_json(*t->last);
   }
   j["vehicles"] = vehicles;
+  if (ascent_.enabled()) j["lem_ascent"] = ascent_.json();
   if (downlink_) {
     // What the LEM's computer said about itself on its downlink: the LGC's view, not truth.
     const auto& d = *downlink_;

@@ -15,6 +15,7 @@
 #include "sim/bus.hpp"
 #include "sim/lockstep.hpp"
 #include "sim/moon.hpp"
+#include "tools/lgc-bench/ascent_report.hpp"
 
 namespace bench {
 
@@ -22,7 +23,7 @@ namespace bench {
 // so in a multi-process run the main node does not finish before the last truth is in.
 class SummaryRecorder final : public sim::Component {
  public:
-  SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm);
+  SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent = {});
   std::string_view name() const override { return "summary"; }
   bool ready(std::int64_t frame) const override;
   void step(std::int64_t) override {}
@@ -50,6 +51,7 @@ class SummaryRecorder final : public sim::Component {
   static constexpr std::size_t kPast = 512;
   std::array<Past, kPast> lem_past_{};
   bool impact_ = false;
+  AscentReport ascent_;
   // The LGC as its downlink reported it: the last list, and every alarm seen.
   std::optional<lgcb::lgc_downlink_t> downlink_;
   std::vector<std::pair<std::int32_t, std::int64_t>> alarms_;

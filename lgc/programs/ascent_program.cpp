@@ -1,0 +1,344 @@
+#include "lgc/programs/ascent_program.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "lgc/erasable/layout.hpp"
+#include "lgc/guidance/ascent_intercept.hpp"
+#include "lgc/guidance/ascent_targets.hpp"
+#include "lgc/io/channel_bits.hpp"
+#include "lgc/io/counters.hpp"
+#include "lgc/programs/calcga.hpp"
+#include "lgc/programs/erasable_access.hpp"
+
+namespace lgc::programs {
+namespace {
+
+namespace lg = lgc::guidance;
+namespace dim = fx::dim;
+
+constexpr double kFt = 0.3048;
+constexpr double kNominalPoweredTimeS = 421.0;  // R-446 Fig. 6.8: the first burnout-time guess
+constexpr int kFlagIgnition = 1, kFlagSteering = 2, kFlagCutoff = 4, kFlagEngineOff = 8;
+// The steering and cutoff bookkeeping around the E guidance (flag tests, CDU differences, the
+// Waitlist call's own cost is charged by the Context): about 60 basic instructions.
+constexpr mct_t kBookkeepingMct = 60 * fx::cost_basis::kTwo;
+
+lg::AscentMode mode_of(const std::string& m) {
+  if (m == "free_altitude") return lg::AscentMode::free_altitude;
+  if (m == "burnout_attitude") return lg::AscentMode::burnout_attitude;
+  return lg::AscentMode::radius_control;
+}
+
+// Erasable of P12 (see the header).
+struct AscentErasable {
+  const ErasableVar *tignom, *tarrive, *raim, *unplane, *rdesired, *rdotd, *vthetad, *tgo, *tcutoff, *unfc, *veest,
+      *cdud, *cduc, *unitxold, *ascflag;
+  // SERVICER's, read here.
+  const ErasableVar *piptime, *rn, *vn, *delv, *unitx, *surfflag, *tliftoff, *mum, *refsmmat;
+
+  explicit AscentErasable(ErasableRegistry& reg) {
+    tignom = &reg.allocate("TIGNOM", 2, 28, "cs");
+    tarrive = &reg.allocate("TARRIVE", 2, 28, "cs");
+    raim = &reg.allocate("RAIM", 6, 24, "m");
+    unplane = &reg.allocate("UNPLANE", 6, 1, "");
+    rdesired = &reg.allocate("RDESIRED", 2, 24, "m");
+    rdotd = &reg.allocate("RDOTD", 2, 7, "m/cs");
+    vthetad = &reg.allocate("VTHETAD", 2, 7, "m/cs");
+    tgo = &reg.allocate("TGO", 2, 17, "cs");
+    tcutoff = &reg.allocate("TCUTOFF", 2, 28, "cs");
+    unfc = &reg.allocate("UNFC", 6, 1, "");
+    veest = &reg.allocate("VEEST", 2, 6, "m/cs");
+    cdud = &reg.allocate("CDUD", 3, -1, "rev");
+    cduc = &reg.allocate("CDUC", 3, -1, "rev");
+    unitxold = &reg.allocate("UNITXOLD", 6, 1, "");
+    ascflag = &reg.allocate("ASCFLAG", 1, 14, "");
+    const auto need = [&](const char* n) {
+      const ErasableVar* v = reg.find(n);
+      if (v == nullptr) throw std::logic_error(std::string("P12 needs SERVICER's ") + n);
+      return v;
+    };
+    piptime = need("PIPTIME");
+    rn = need("RN");
+    vn = need("VN");
+    delv = need("DELV");
+    unitx = need("UNITX");
+    surfflag = need("SURFFLAG");
+    tliftoff = need("TLIFTOFF");
+    mum = need("MUM");
+    refsmmat = need("REFSMMAT");
+  }
+};
+
+int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
+
+// A gimbal angle (fraction of a revolution) as CDU counts, 2^15 per revolution.
+template <class A>
+std::int32_t counts_of(typename A::template Q<0, dim::Rev> a) {
+  if constexpr (A::kFlight) {
+    const std::int32_t lsb = a.lsbs();  // 2^-28 rev
+    return static_cast<std::int32_t>((lsb + (lsb >= 0 ? 4096 : -4096)) / 8192);
+  } else {
+    return static_cast<std::int32_t>(std::lround(a * 32768.0));
+  }
+}
+// The short way round between two CDU readings.
+std::int32_t wrap_counts(std::int32_t d) {
+  d %= 32768;
+  if (d > 16384) d -= 32768;
+  if (d < -16384) d += 32768;
+  return d;
+}
+
+template <class A>
+class P12 final : public AscentProgram {
+ public:
+  using G = lg::EGuidance<A>;
+  template <int B, class D = dim::None>
+  using Q = typename A::template Q<B, D>;
+  template <int B, class D = dim::None>
+  using V = typename A::template V<B, D>;
+
+  P12(Computer& c, Servicer& s, const LgcConfig& cfg)
+      : c_(c), servicer_(s), cfg_(cfg.ascent), liftoff_s_(cfg.servicer.liftoff_s), x_(c.registry()),
+        core_{make_core(cfg)}, pending_{core_} {
+    load(cfg);
+    pending_ = core_;
+  }
+
+  void start() override {
+    // R-446 6.3: the engine is lit at the ignition time the program was given.
+    c_.schedule_task_at(sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) {
+      mct::charge(10 * fx::cost_basis::kTwo);
+      ctx.set_channel(io::chan::kEngineOff, false);
+      ctx.set_channel(io::chan::kEngineOn, true);
+      Erasable& e = ctx.erasable();
+      e.write(x_.ascflag->address, sp_raw(flags(e, *x_.ascflag) | kFlagIgnition));
+    });
+    servicer_.set_guidance([this](Context& ctx, int step) { return step == 0 ? targeting(ctx) : guidance(ctx); });
+  }
+
+  AscentReadout readout() const override {
+    const Erasable& e = c_.erasable();
+    AscentReadout r;
+    const int f = flags(e, *x_.ascflag);
+    r.ignited = f & kFlagIgnition;
+    r.steering = f & kFlagSteering;
+    r.cutoff_scheduled = f & kFlagCutoff;
+    r.engine_off = f & kFlagEngineOff;
+    r.t_go_s = read_dp(e, *x_.tgo) / 100.0;
+    r.t_cutoff_s = read_dp(e, *x_.tcutoff) / 100.0;
+    r.ve_mps = read_dp(e, *x_.veest) * 100.0;
+    r.rdot_d_mps = read_dp(e, *x_.rdotd) * 100.0;
+    r.vtheta_d_mps = read_dp(e, *x_.vthetad) * 100.0;
+    r.cycles = core_.cycles;
+    r.lambert_failures = core_.lambert_failures;
+    return r;
+  }
+
+ private:
+  // The program's working state beyond erasable (the E guidance's filter and loop state, the
+  // intercept targeting's burnout prediction), at the guidance's scales.
+  struct Core {
+    G guid;
+    lg::AscentIntercept<A> intercept;
+    typename G::Targets tg;
+    Q<28, dim::Cs> last_piptime{};
+    int cycles = 0;
+    int lambert_failures = 0;
+  };
+
+  Core make_core(const LgcConfig& cfg) const {
+    lg::EGuidanceParams p;
+    p.mu_m3ps2 = cfg.moon.mu_m3ps2;
+    p.ve_nominal_mps = cfg_.ve_nominal_mps;
+    p.freeze_s = cfg_.freeze_s;
+    p.cutoff_s = cfg_.cutoff_s;
+    const auto& a = cfg_.r_aim_mci_m;
+    const double tof_cs = std::round((cfg_.t_arrival_s - cfg_.t_ignition_nominal_s) * 100.0);
+    return Core{G(p),
+                lg::AscentIntercept<A>(A::template v<24, dim::M>(a[0], a[1], a[2]),
+                                       A::template q<19, dim::Cs>(tof_cs), lgc::orbit::mu_m3ps2<A>(cfg.moon.mu_m3ps2)),
+                {}, {}, 0, 0};
+  }
+
+  // The pre-launch load (the ground's work: no cycles charged).
+  void load(const LgcConfig& cfg) {
+    if (liftoff_s_ < 0) throw std::invalid_argument("lgc.servicer.liftoff_s: P12 needs the ignition time");
+    if (cfg_.targeting == "intercept" && !(cfg_.t_arrival_s > cfg_.t_ignition_nominal_s + 60.0 &&
+                                           cfg_.t_arrival_s < cfg_.t_ignition_nominal_s + 5200.0))
+      throw std::invalid_argument("lgc.ascent.t_arrival_s: intercept needs a time of arrival 60..5200 s after "
+                                  "t_ignition_nominal_s (write it, or enable ascent_case)");
+    if (liftoff_s_ < cfg.servicer.start_s)
+      throw std::invalid_argument("lgc.servicer.liftoff_s: must not precede lgc.servicer.start_s");
+    Erasable& e = c_.erasable();
+    write_dp(e, *x_.tignom, std::round(cfg_.t_ignition_nominal_s * 100.0));
+    write_dp(e, *x_.tarrive, std::round(cfg_.t_arrival_s * 100.0));
+    for (int i = 0; i < 3; ++i) {
+      write_dp(e, *x_.raim, cfg_.r_aim_mci_m[i], i);
+      write_dp(e, *x_.unplane, cfg_.n_plane[i], i);
+    }
+    write_dp(e, *x_.rdesired, cfg_.r_burnout_m);
+    write_dp(e, *x_.tcutoff, -1.0);
+    write_sp(e, *x_.ascflag, 0.0);
+    // The targets for this flight (R-446 Fig. 6.2); intercept replaces rdot_d, vtheta_d each cycle.
+    typename G::Targets& tg = core_.tg;
+    tg.mode = mode_of(cfg_.mode);
+    tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
+    tg.n_plane = A::template v<1>(cfg_.n_plane[0], cfg_.n_plane[1], cfg_.n_plane[2]);
+    tg.sin_alpha_d = A::template q<1>(cfg_.sin_alpha_d);
+    tg.rdot_d = A::template q<7, dim::MPerCs>(cfg_.rdot_d_fps * kFt / 100.0);
+    tg.vtheta_d = A::template q<7, dim::MPerCs>(cfg_.vtheta_d_fps * kFt / 100.0);
+    if (cfg_.targeting == "parking_orbit" || cfg_.targeting == "emergency") {
+      const double over = cfg_.targeting == "emergency" ? cfg_.overspeed_fps * kFt / 100.0 : 0.0;
+      tg = lg::circular_insertion_targets<A>(tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(cfg.moon.mu_m3ps2 * 1e-4),
+                                            tg.n_plane, A::template q<7, dim::MPerCs>(over));
+    }
+    // Before the first cycle the present position and the nominal burnout time stand in for the
+    // burnout prediction (R-446 6.2.5: "the starting value is not critical").
+    if (cfg_.targeting == "intercept") {
+      const double t_bo_cs = std::round((liftoff_s_ - cfg_.t_ignition_nominal_s + kNominalPoweredTimeS) * 100.0);
+      const std::array<double, 3>& r0 = cfg.load.site_fixed_m;
+      core_.intercept.predict(A::template v<24, dim::M>(r0[0], r0[1], r0[2]), A::template q<19, dim::Cs>(t_bo_cs));
+    }
+  }
+
+  bool flying(const Erasable& e) const {
+    const int f = flags(e, *x_.ascflag);
+    return (f & kFlagIgnition) && !(f & kFlagEngineOff) && sp_value(e.read(x_.surfflag->address)) == 0;
+  }
+
+  Q<19, dim::Cs> guidance_clock(const Erasable& e) const {
+    return fx::rescale<19>(get<A, 28, dim::Cs>(e, *x_.piptime) - get<A, 28, dim::Cs>(e, *x_.tignom));
+  }
+
+  // Step 0: R-446 Eqs. 6.70-6.71, the targets for this cycle from Lambert.
+  Step targeting(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    if (!flying(e)) return Step::done();
+    pending_ = core_;
+    if (cfg_.targeting == "intercept") {
+      if (pending_.intercept.update(guidance_clock(e), pending_.tg) != lgc::orbit::Status::ok)
+        ++pending_.lambert_failures;
+    }
+    put<A>(e, *x_.rdotd, pending_.tg.rdot_d);
+    put<A>(e, *x_.vthetad, pending_.tg.vtheta_d);
+    ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
+    return Step::next(1);
+  }
+
+  // Step 1: the E guidance cycle (R-446 6.2.2-6.2.6), the attitude command and the cutoff.
+  Step guidance(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    pending_ = core_;
+    Core& k = pending_;
+    mct::charge(kBookkeepingMct);
+    const auto piptime = get<A, 28, dim::Cs>(e, *x_.piptime);
+    typename G::Nav nav;
+    nav.t = guidance_clock(e);
+    nav.r = getv<A, 24, dim::M>(e, *x_.rn);
+    nav.v = getv<A, 7, dim::MPerCs>(e, *x_.vn);
+    nav.dt = fx::rescale<17>(piptime - k.last_piptime);
+    // The PIPA counts of the last reading (1 pulse = 1 cm/s = 1e-4 m/cs), stable member ->
+    // reference axes (REFSMMAT transposed).
+    typename A::template M<1> refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
+    V<1, dim::MPerCs> dv_sm;
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t n = sp_value(e.read(static_cast<addr::address_t>(x_.delv->address + i)));
+      if constexpr (A::kFlight) {
+        dv_sm[i] = fx::rescale<1>(fx::Q<14>::from_lsb(static_cast<std::int64_t>(n) << 14) *
+                                  A::template q<-13, dim::MPerCs>(1e-4));
+      } else {
+        dv_sm[i] = n * 1e-4;
+      }
+    }
+    nav.dv = fx::rescale<1>(fx::vxm(dv_sm, refsmmat));
+    // A cycle in which the thrust axis turned (the pitch-over) reads the chord of the turn: keep
+    // it out of the 1/a_T filter (docs/lgc-ascent.md), as the first, partly unpowered, cycle.
+    const auto ux = getv<A, 1>(e, *x_.unitx);
+    const auto ux_old = getv<A, 1>(e, *x_.unitxold);
+    const auto cos_turn = fx::rescale<1>(fx::dot(ux, ux_old));
+    nav.thrusting_whole_cycle = k.cycles > 0 && cos_turn > A::template q<1>(std::cos(1.0 * 3.14159265358979 / 180.0));
+    const typename G::Output o = k.guid.step(nav, k.tg);
+    k.last_piptime = piptime;
+    ++k.cycles;
+    const bool have_guidance = o.t_go > Q<17, dim::Cs>{};  // the filter has measured the thrust
+    if (have_guidance) k.intercept.predict(o.r_bo, nav.t + fx::rescale<19>(o.t_go));
+    putv<A>(e, *x_.unitxold, ux);
+    put<A>(e, *x_.tgo, o.t_go);
+    put<A>(e, *x_.veest, o.v_e);
+
+    int f = flags(e, *x_.ascflag);
+    // R-446 6.3: steer once the vertical rise is over and the filter has measured the thrust.
+    const auto since_liftoff = piptime - get<A, 28, dim::Cs>(e, *x_.tliftoff);
+    const bool rise_over = since_liftoff >= A::template q<28, dim::Cs>(cfg_.vertical_rise_s * 100.0);
+    if (rise_over && have_guidance) {
+      putv<A>(e, *x_.unfc, o.u_thrust);
+      const GimbalCommand<A> g = calcga<A>(o.u_thrust, k.tg.n_plane, refsmmat);
+      const std::int32_t want[3] = {counts_of<A>(g.outer), counts_of<A>(g.inner), counts_of<A>(g.middle)};
+      if (!(f & kFlagSteering)) {
+        // Enabling the error counters makes the CDUs' present readings the commanded angles.
+        ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
+        for (int i = 0; i < 3; ++i)
+          e.write(static_cast<addr::address_t>(x_.cduc->address + i),
+                  e.read(static_cast<addr::address_t>(addr::kCduX + i)));
+        f |= kFlagSteering;
+      }
+      for (int i = 0; i < 3; ++i) {
+        const auto cduc = static_cast<addr::address_t>(x_.cduc->address + i);
+        drive_[i] = wrap_counts(want[i] - io::cdu_count(e.read(cduc)));
+        e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(want[i] > 16383 ? want[i] - 32768 : want[i]));
+        e.write(cduc, e.read(static_cast<addr::address_t>(x_.cdud->address + i)));
+      }
+      // The counts go into CDUXCMD..CDUZCMD when the step completes (read-modify-write of a
+      // counter the drive is emptying, as under INHINT).
+      ctx.at_completion([this](sim::time_ns) {
+        Erasable& m = c_.erasable();
+        for (int i = 0; i < 3; ++i) {
+          const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
+          m.write(a, sp_raw(sp_value(m.read(a)) + drive_[i]));
+        }
+      });
+      ctx.set_channel(io::chan::kDriveCduX, true);
+      ctx.set_channel(io::chan::kDriveCduY, true);
+      ctx.set_channel(io::chan::kDriveCduZ, true);
+    }
+    if (o.cutoff_due && !(f & kFlagCutoff)) {
+      // The Waitlist cuts the engine at the exact T_go (to its centisecond).
+      const auto t_cut = get<A, 28, dim::Cs>(e, *x_.tignom) + fx::rescale<28>(o.t_cutoff);
+      put<A>(e, *x_.tcutoff, t_cut);
+      const double t_cut_cs = A::value(t_cut);
+      ctx.waitlist_at(static_cast<sim::time_ns>(std::llround(t_cut_cs * 1e7)), "ENGINOFF", [this](Context& c2) {
+        mct::charge(10 * fx::cost_basis::kTwo);
+        c2.set_channel(io::chan::kEngineOn, false);
+        c2.set_channel(io::chan::kEngineOff, true);
+        Erasable& m = c2.erasable();
+        m.write(x_.ascflag->address, sp_raw(flags(m, *x_.ascflag) | kFlagEngineOff));
+      });
+      f |= kFlagCutoff;
+    }
+    e.write(x_.ascflag->address, sp_raw(f));
+    ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
+    return Step::done();
+  }
+
+  Computer& c_;
+  Servicer& servicer_;
+  AscentConfig cfg_;
+  double liftoff_s_;
+  AscentErasable x_;
+  Core core_;
+  Core pending_;
+  std::int32_t drive_[3] = {0, 0, 0};
+};
+
+}  // namespace
+
+std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
+  if (cfg.ascent.arithmetic == "reference") return std::make_unique<P12<fx::RefArith>>(c, servicer, cfg);
+  return std::make_unique<P12<fx::FlightArith>>(c, servicer, cfg);
+}
+
+}  // namespace lgc::programs

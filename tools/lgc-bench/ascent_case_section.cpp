@@ -1,0 +1,43 @@
+#include "tools/lgc-bench/ascent_case_section.hpp"
+
+#include "sim/moon.hpp"
+
+namespace bench {
+
+void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc) {
+  if (!c.enabled) return;
+  namespace lg = lgc::guidance;
+  const sim::MoonProfile moon = sim::moon_profile(sim.profile);
+  lg::AscentCaseSpec spec;
+  spec.phi_ff_deg = c.phi_ff_deg;
+  spec.i0_deg = c.i0_deg;
+  spec.theta0_deg = c.theta0_deg;
+  spec.burnout_altitude_ft = c.burnout_altitude_ft;
+  spec.powered_range_deg = c.powered_range_deg;
+  spec.powered_time_s = c.powered_time_s;
+  spec.csm_altitude_nm = c.csm_altitude_nm;
+  spec.convention = c.i0_convention == "site_offset"        ? lg::I0Convention::site_offset
+                    : c.i0_convention == "injection_offset" ? lg::I0Convention::injection_offset
+                                                            : lg::I0Convention::wedge;
+  spec.moon_radius_m = moon.radius_m;
+  spec.mu_m3ps2 = moon.mu_m3ps2;
+  spec.moon_rotation_radps = moon.rotation_rate_radps;
+  spec.ignition_s = c.ignition_s;
+  const lg::AscentCase k = lg::make_ascent_case(spec);
+
+  sim.lem.enabled = true;
+  sim.lem.initial = "on_surface";
+  sim.lem.site = k.site;
+  sim.csm.enabled = true;
+  sim.csm.initial = "orbit";
+  sim.csm.orbit = k.csm;
+
+  lgc.ascent.t_ignition_nominal_s = c.ignition_s;
+  lgc.ascent.t_arrival_s = k.t_arrival_s;
+  lgc.ascent.r_aim_mci_m = k.r_aim_mci_m;
+  lgc.ascent.n_plane = k.n_plane;
+  lgc.ascent.r_burnout_m = k.r_burnout_m;
+  lgc.servicer.liftoff_s = c.ignition_s + c.launch_delay_s;
+}
+
+}  // namespace bench
