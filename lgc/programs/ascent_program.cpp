@@ -281,16 +281,19 @@ class P12 final : public AscentProgram {
       if (!(f & kFlagSteering)) {
         // Enabling the error counters makes the CDUs' present readings the commanded angles.
         ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
+        // CDUC, CDUD are kept as SP ones-complement numbers (like CDUTEMP); the counters
+        // themselves count in two's complement.
         for (int i = 0; i < 3; ++i)
           e.write(static_cast<addr::address_t>(x_.cduc->address + i),
-                  e.read(static_cast<addr::address_t>(addr::kCduX + i)));
+                  sp_raw(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)))));
         f |= kFlagSteering;
       }
       for (int i = 0; i < 3; ++i) {
         const auto cduc = static_cast<addr::address_t>(x_.cduc->address + i);
-        drive_[i] = wrap_counts(want[i] - io::cdu_count(e.read(cduc)));
-        e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(want[i] > 16383 ? want[i] - 32768 : want[i]));
-        e.write(cduc, e.read(static_cast<addr::address_t>(x_.cdud->address + i)));
+        const std::int32_t w = want[i] > 16383 ? want[i] - 32768 : want[i];
+        drive_[i] = wrap_counts(w - sp_value(e.read(cduc)));
+        e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(w));
+        e.write(cduc, sp_raw(w));
       }
       // The counts go into CDUXCMD..CDUZCMD when the step completes (read-modify-write of a
       // counter the drive is emptying, as under INHINT).

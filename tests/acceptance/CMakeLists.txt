@@ -25,3 +25,37 @@ foreach(src ${LGCB_ACCEPT_AIMPOINT_TESTS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
 # ---- end prelaunch aim point ----
+
+# ---- powered ascent flown by the LGC on the bench (P12 on lgcb::runner) ----
+file(GLOB LGCB_ACCEPT_LGC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_lgc_*.cpp)
+foreach(src ${LGCB_ACCEPT_LGC_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::sim lgcb_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end powered ascent flown by the LGC ----
+
+# ---- terminal rendezvous (R-446 7.2.4.2, 7.6, Figs. 7.43-7.46; lgcb::lgc_rendezvous on lgcb::sim) ----
+file(GLOB LGCB_ACCEPT_RNDZ_TERM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_rndz_term_*.cpp)
+foreach(src ${LGCB_ACCEPT_RNDZ_TERM_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::lgc_guidance lgcb::sim lgcb_warnings
+    GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end terminal rendezvous ----
+
+# ---- midcourse rendezvous (R-446 7.2.4.1, 7.4-7.5, Figs. 7.22, 7.30, 7.32, 7.40;
+# lgcb::lgc_rendezvous with its midcourse logic, case files through lgcb::config) ----
+file(GLOB LGCB_ACCEPT_RNDZ_MID_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_rndz_mid_*.cpp)
+foreach(src ${LGCB_ACCEPT_RNDZ_MID_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::config lgcb_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end midcourse rendezvous ----

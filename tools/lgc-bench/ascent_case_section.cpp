@@ -1,10 +1,14 @@
 #include "tools/lgc-bench/ascent_case_section.hpp"
 
+#include <Eigen/Geometry>
+#include <numbers>
+
 #include "sim/moon.hpp"
 
 namespace bench {
 
-void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc) {
+void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc,
+                       std::array<double, 4>& imu_q_sm_to_mci) {
   if (!c.enabled) return;
   namespace lg = lgc::guidance;
   const sim::MoonProfile moon = sim::moon_profile(sim.profile);
@@ -38,6 +42,19 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   lgc.ascent.n_plane = k.n_plane;
   lgc.ascent.r_burnout_m = k.r_burnout_m;
   lgc.servicer.liftoff_s = c.ignition_s + c.launch_delay_s;
+
+  // The lift-off REFSMMAT: the site's vertical at the nominal ignition (where the case puts it).
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const double lat = k.site.latitude_deg * kDeg, lon = spec.site_longitude_deg * kDeg;
+  const Eigen::Vector3d x(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+  const Eigen::Vector3d n(k.n_plane[0], k.n_plane[1], k.n_plane[2]);
+  const Eigen::Vector3d z = n.cross(x).normalized();
+  Eigen::Matrix3d c_sm_to_mci;
+  c_sm_to_mci.col(0) = x;
+  c_sm_to_mci.col(1) = z.cross(x);
+  c_sm_to_mci.col(2) = z;
+  const Eigen::Quaterniond q(c_sm_to_mci);
+  imu_q_sm_to_mci = {q.w(), q.x(), q.y(), q.z()};
 }
 
 }  // namespace bench

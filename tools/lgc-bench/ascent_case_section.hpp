@@ -5,9 +5,13 @@
 // the file is read (its values win over the same keys written in the file):
 //   sim.lem: on the surface at the case's site;  sim.csm: the case's circular orbit;
 //   lem.lgc.ascent: t_ignition_nominal_s, t_arrival_s, r_aim_mci_m, n_plane, r_burnout_m;
-//   lem.lgc.servicer.liftoff_s = ignition_s + launch_delay_s (R-446 Fig. 6.13's delay).
+//   lem.lgc.servicer.liftoff_s = ignition_s + launch_delay_s (R-446 Fig. 6.13's delay);
+//   lem.imu.initial_q_sm_to_mci: the lift-off REFSMMAT, stable-member X up through the site at
+//   the nominal ignition and Z downrange in the target plane, so the pitch-over turns the body
+//   about SM Y (the inner gimbal) and the middle gimbal stays near zero, far from gimbal lock.
 // That is the ground's knowledge before lift-off, exactly: a scenario that wants the LGC's load
 // wrong writes lem.lgc.ascent itself and leaves this section off.
+#include <array>
 #include <string>
 
 #include "lgc/guidance/ascent_case.hpp"
@@ -57,6 +61,7 @@ struct AscentCaseSection {
 
 // Applies an enabled section to the sim and LGC configuration (see the header comment).
 // Throws std::invalid_argument when the case has no geometry (make_ascent_case's reasons).
-void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc);
+void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc,
+                       std::array<double, 4>& imu_q_sm_to_mci);
 
 }  // namespace bench

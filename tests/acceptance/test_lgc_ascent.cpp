@@ -1,0 +1,90 @@
+// R-446 Figs. 6.8-6.13 flown end to end on the bench: the emulated LGC's SERVICER navigates from
+// the IMU model's PIPA pulses and the CDU model's angles, P12 steers through the CDU error
+// counters and cuts the ascent engine off from its Waitlist, and the truth simulation says where
+// the LEM went (summary.json lem_ascent). Truth: R-446's figures, with the tolerances
+// (burn +/-3 s, velocity +/-10 fps, flight-path angle +/-0.15 deg, perilune +/-3000 ft,
+// Delta V2 +/-15 fps); the differences are printed for the notes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tests/acceptance/test_ascent_support.hpp"
+#include "tools/lgc-bench/run.hpp"
+#include "tools/lgc-bench/scenario.hpp"
+
+namespace {
+
+nlohmann::ordered_json fly(const std::string& file, std::vector<std::string> sets = {}) {
+  bench::Scenario sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file, sets);
+  bench::RunOptions opt;  // no output directory: the summary comes back in memory
+  const bench::RunResult r = bench::run_scenario(sc, opt);
+  return r.summary;
+}
+
+struct Expect {
+  double burn_s, v1_fps, gamma_deg, h_per_ft, dv2_fps;
+  bool before;
+};
+
+void check(const char* name, const nlohmann::ordered_json& s, const Expect& x, bool dv2_known_disagreement = false) {
+  const auto& a = s["lem_ascent"];
+  ASSERT_TRUE(a["cut_off"].get<bool>()) << name << ": the engine was never cut off";
+  const double burn = a["burn_s"], v1 = a["injection_velocity_fps"], g = a["injection_flight_path_deg"],
+               hp = a["perilune_altitude_ft"], dv2 = a["delta_v2_fps"], miss = a["miss_at_arrival_ft"];
+  std::printf("%s (LGC): burn %.2f s (%+.2f), V1 %.2f fps (%+.2f), gamma %+.3f deg (%+.3f), H_per %.0f ft (%+.0f), "
+              "perilune %s, dV2 %.1f fps (%+.1f), miss at arrival %.0f ft, duty during burn mean %.1f%% max %.1f%%\n",
+              name, burn, burn - x.burn_s, v1, v1 - x.v1_fps, g, g - x.gamma_deg, hp, hp - x.h_per_ft,
+              a["perilune_before_aim_point"].get<bool>() ? "before" : "after", dv2, dv2 - x.dv2_fps, miss,
+              100 * a["lgc_duty_mean_during_burn"].get<double>(), 100 * a["lgc_duty_max_during_burn"].get<double>());
+  EXPECT_NEAR(burn, x.burn_s, 3.0);
+  EXPECT_NEAR(v1, x.v1_fps, 10.0);
+  EXPECT_NEAR(g, x.gamma_deg, 0.15);
+  EXPECT_EQ(a["perilune_before_aim_point"].get<bool>(), x.before);
+  EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
+  if (dv2_known_disagreement) {
+    LGCB_KNOWN_DISAGREEMENT(hp, x.h_per_ft, 3000.0,
+                            "powered range 9.86 deg vs R-446's 9.99 deg from the p1/p2 steering profile, docs/lgc-ascent.md");
+    LGCB_KNOWN_DISAGREEMENT(dv2, x.dv2_fps, 15.0,
+                            "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
+  } else {
+    EXPECT_NEAR(hp, x.h_per_ft, 3000.0);
+    EXPECT_NEAR(dv2, x.dv2_fps, 15.0);
+  }
+}
+
+TEST(LgcAscent, Fig6_8) {
+  check("Fig. 6.8", fly("fig6_8.yaml"), {421.0, 5576.0, 0.26, 59433.0, 140.0, false}, true);
+}
+
+TEST(LgcAscent, Fig6_10) {
+  check("Fig. 6.10", fly("fig6_10.yaml"), {421.0, 5580.0, -0.18, 59540.0, 148.0, true}, false);
+}
+
+// The same ascent with P12 in the double instance of the same source (SERVICER stays fixed point).
+// Two things differ: the arithmetic, and time: the double instance costs no cycles, so its
+// attitude commands and its cutoff take effect when the PIPA reading is taken, while the flight
+// instance's come a guidance step later (about 1.1 s at 56% duty). The arithmetic alone, on the
+// same inputs with no latency, is tests/acceptance/test_ascent_fig6_8.cpp (0.008 fps, 1.5 ft).
+// Bounds here: the cutoff is on the same centisecond grid (0.2 fps per cs), and a second of
+// steering latency at the 0.2 deg/s pitch rate of the late ascent shifts the flight-path angle
+// by hundredths of a degree.
+TEST(LgcAscent, FixedPointAgainstDouble) {
+  const auto f = fly("fig6_8.yaml")["lem_ascent"];
+  const auto d = fly("fig6_8.yaml", {"lem.lgc.ascent.arithmetic=reference"})["lem_ascent"];
+  const double dv = f["injection_velocity_fps"].get<double>() - d["injection_velocity_fps"].get<double>();
+  const double dg = f["injection_flight_path_deg"].get<double>() - d["injection_flight_path_deg"].get<double>();
+  const double dh = f["injection_altitude_ft"].get<double>() - d["injection_altitude_ft"].get<double>();
+  const double dt = f["burn_s"].get<double>() - d["burn_s"].get<double>();
+  const double dm = f["miss_at_arrival_ft"].get<double>() - d["miss_at_arrival_ft"].get<double>();
+  std::printf("fixed - double: V1 %+.4f fps, gamma %+.5f deg, altitude %+.2f ft, burn %+.2f s, miss at arrival %+.0f ft\n",
+              dv, dg, dh, dt, dm);
+  // A centisecond of burn at cutoff is 0.2 fps: the cutoff's quantum bounds what can agree.
+  EXPECT_LT(std::abs(dv), 0.25);
+  EXPECT_LT(std::abs(dg), 0.03);
+  EXPECT_LT(std::abs(dh), 30.0);
+}
+
+}  // namespace
