@@ -3,6 +3,9 @@
 // at a chosen result scale, the overflow test, and sign tests. Each works on a flight quantity
 // (lgc::fixed::Q, charging MCTs as the interpreter op it stands for) and on double (the reference
 // instance, free).
+#include <cmath>
+#include <cstdint>
+
 #include "lgc/fixed/arith.hpp"
 #include "lgc/fixed/ovfind.hpp"
 
@@ -67,6 +70,15 @@ inline bool overflowed() {
   }
 }
 
+// The nearest integer to x (rounded half away from zero), for a count held at B10 (|x| < 1024):
+// SRR to the scale whose LSB is 1 (B28), then SL back, exact for an integer below 2^10.
+template <int B, class D>
+inline fx::Q<B, D> round_to_integer(fx::Q<B, D> x) {
+  static_assert(B < 28, "round_to_integer: a scale with a fractional part");
+  return fx::rescale<B>(fx::rescale<28>(x));
+}
+inline double round_to_integer(double x) { return std::round(x); }
+
 template <class T>
 inline bool negative(T x) {
   return x < T{};
@@ -81,15 +93,18 @@ inline T absval(T x) {
 // once at scale Bout, which may be finer than the products' own scales (a DMP, DMP, DAD, DMP, DAD
 // chain with the TP kept, each product aligned by a left shift before the one final round;
 // OVFIND if the sum no longer fits). Keeping the bits a DP product would drop is what holds the
-// time-of-flight sums and Lambert's y to the resolution of their results.
+// time-of-flight sums and Lambert's y to the resolution of their results. A shift of up to 16
+// serves a difference of large terms whose result is small (Kepler's t/T - k P, terms at B12-B14
+// rounded at B4): the TP holds 42 bits, so the terms' bits down to 2^-42 at their own scale are
+// all kept (|product| < 2^42 units, shifted < 2^58: no int64 overflow for three terms).
 template <int Bout, int B1, class D1, int B2, class D2, int B3, class D3, int B4, class D4,
           int B5, class D5, int B6, class D6>
 inline fx::Q<Bout, fx::dim_mul<D1, D2>> tp_sum3(fx::Q<B1, D1> a1, fx::Q<B2, D2> b1,
                                                  fx::Q<B3, D3> a2, fx::Q<B4, D4> b2,
                                                  fx::Q<B5, D5> a3, fx::Q<B6, D6> b3) {
   constexpr int s1 = B1 + B2 - Bout, s2 = B3 + B4 - Bout, s3 = B5 + B6 - Bout;
-  static_assert(s1 >= 0 && s2 >= 0 && s3 >= 0 && s1 <= 6 && s2 <= 6 && s3 <= 6,
-                "tp_sum3: each product's scale must be Bout .. Bout + 6");
+  static_assert(s1 >= 0 && s2 >= 0 && s3 >= 0 && s1 <= 16 && s2 <= 16 && s3 <= 16,
+                "tp_sum3: each product's scale must be Bout .. Bout + 16");
   lgc::mct::charge(3 * fx::cost(fx::Op::DMP) + 2 * fx::cost(fx::Op::DAD) + fx::cost(fx::Op::SL));
   // Units of 2^-42 at scale Bout (|products| < 2^56, shifted by <= 6: no int64 overflow).
   const std::int64_t tp = fx::detail::tp_product(a1.x, b1.x) * (std::int64_t{1} << s1) +

@@ -53,9 +53,11 @@ Universal<A> universal(typename A::template Q<3> chi, typename A::template Q<2> 
   return {c.c0, chi * c.c1, chi2 * c.c2, chi2 * chi_c3, chi2, chi_c3};
 }
 
-// One propagation with |t| < 2^20 cs (the normalised time's B4 scale); kepler() chains these.
+// One propagation. Any time for an ellipse with P < 16 T (whole periods removed); otherwise
+// |t| < 2^20 cs, and a longer time returns out_of_range with *too_long set (kepler() chains).
 template <class A>
-KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_in, Mu<A> mu) {
+KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_in, Mu<A> mu,
+                            bool* too_long = nullptr) {
   namespace fx = lgc::fixed;
   using dim::None;
   KeplerResult<A> out;
@@ -63,7 +65,6 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
   const WorkUnits<A> u = work_units<A>(mu);
   const auto r0v = fx::rescale<3>(detail::times_pow2<-kLog2L, None>(r0_in));  // r^0, B3
   const auto v0v = detail::vdiv<2>(v0_in, u.v_unit);                           // v^0, B2
-  auto tau = fx::rescale<20>(t_in) * u.inv_t_unit;                              // B4
   const auto r0 = fx::abval(r0v);                                               // B3
   if (!(A::template q<3>(0.0) < r0)) return out;  // bad_input
   const auto sigma = fx::rescale<1>(fx::dot(r0v, v0v));                         // B5 -> B1
@@ -74,25 +75,54 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
     return out;
   }
 
-  // Ellipse: remove whole periods (mean motion n^ = alpha^(3/2)). The root then lies in
-  // 0 <= chi < 2 pi/sqrt(alpha) (or the mirror interval for tau < 0).
+  // Normalised time tau = t/T at B4 (|tau| < 16, 21,900 s for the Moon). tau12, the same at B12,
+  // holds any interface time (|t| < 2^28 cs < 2^12 T for every mu in B30) and serves only to
+  // count periods.
+  using Tau = typename A::template Q<4>;
+  const auto tau12 = t_in * u.inv_t_unit;  // B12
+  Tau tau{};
+  bool have_tau = false;
+
+  // Ellipse: remove whole periods (mean motion n^ = alpha^(3/2)), so that |mean anomaly| <= pi:
+  // the same state, z = dE^2 stays near or below pi^2 where the flight Stumpff functions need at
+  // most two quadruplings and are most precise, and a time of flight of any length (the whole
+  // B28 interface range, 31 days) is one call. The count k = round(tau/P^) is an integer; the
+  // remainder t/T - k P^ is formed in TP from the exact products t (1/T) and k P^ and rounded
+  // once at B4, so the only error the reduction adds is k times the error of P^ (measured in
+  // test_orbit_long: about 1e-8 of P per period). The root then lies in 0 <= chi < 2 pi/sqrt(alpha)
+  // (or the mirror interval for tau < 0).
   using X = typename A::template Q<3>;
   const bool ellipse = A::template q<2>(0.0) < alpha;
   const X chi_cap = A::template q<3>(A::kFlight ? 7.99 : 8.0);  // flight: |chi| < 8 (B3)
   X chi_max = chi_cap;
   X chi{};
+  typename A::template Q<1> sqrt_alpha{};
   if (ellipse) {
-    const auto sqrt_alpha = fx::sqrt(alpha);     // B1
-    const auto n15 = alpha * sqrt_alpha;         // B3
-    const auto mean_anomaly = detail::absval(tau) * n15;  // B7
-    // Reduce to |mean anomaly| <= pi: the same state, and z = dE^2 stays near or below pi^2,
-    // where the flight Stumpff functions need at most two quadruplings and are most precise.
-    if (A::template q<7>(3.141592653589793) < mean_anomaly) {
+    sqrt_alpha = fx::sqrt(alpha);                             // B1
+    const auto n15 = alpha * sqrt_alpha;                      // B3
+    const auto mean_anomaly = detail::absval(tau12) * n15;    // B15
+    if (A::template q<15>(3.141592653589793) < mean_anomaly) {
+      // P^ = 2 pi / n^ at B4; it does not fit when P >= 16 T (a > 1.82 L), then no reduction.
       const auto period = detail::div<4>(A::template q<7>(6.283185307179586), n15);  // B4
-      const auto half = period * A::template q<0>(0.5);
-      for (int i = 0; i < 16 && half < tau; ++i) tau = tau - period;
-      for (int i = 0; i < 16 && tau < -half; ++i) tau = tau + period;
+      if (!detail::overflowed<A>()) {
+        const auto k = detail::round_to_integer(detail::div<10>(tau12, period));  // B10
+        tau = detail::tp_sum3<4>(t_in, u.inv_t_unit, -k, period, Tau{},
+                                 typename A::template Q<0>{});
+        have_tau = true;
+      }
     }
+  }
+  if (!have_tau) {
+    // Unreduced: the time must fit B20 cs (|t| < 2^20 cs, 10,486 s); kepler() chains longer ones.
+    if (!(detail::absval(t_in) < A::template q<28, dim::Cs>(fx::pow2(20)))) {
+      if (too_long != nullptr) *too_long = true;
+      out.status = Status::out_of_range;
+      return out;
+    }
+    tau = fx::rescale<20>(t_in) * u.inv_t_unit;  // B4
+  }
+
+  if (ellipse) {
     // 2 pi / sqrt(alpha) at B3, if it fits (a < 1.62 L in flight); otherwise the scale's cap.
     if (A::template q<1>(6.283185307179586 / 7.99) < sqrt_alpha || !A::kFlight)
       chi_max = detail::div<3>(A::template q<3>(6.283185307179586), sqrt_alpha);
@@ -183,14 +213,17 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
 
 }  // namespace detail
 
-// r0 B27 m, v0 B7 m/cs, t B28 cs (either sign), mu B30 m^3/cs^2. A time of 2^20 cs (2.9 h) or
-// more is flown as a chain of steps of at most 2^20 - 1 cs (at most 256 steps for the whole B28
-// range); `iterations` then counts all the Newton steps.
+// r0 B27 m, v0 B7 m/cs, t B28 cs (either sign), mu B30 m^3/cs^2. An ellipse with P < 16 T
+// (21,900 s for the Moon) takes any time in one step (whole periods removed). Otherwise a time
+// of 2^20 cs (2.9 h) or more is flown as a chain of steps of at most 2^20 - 1 cs (at most 256
+// steps for the whole B28 range); `iterations` then counts all the Newton steps.
 template <class A>
 KeplerResult<A> kepler(const Pos<A>& r0, const Vel<A>& v0, Time<A> t, Mu<A> mu) {
   namespace fx = lgc::fixed;
+  bool too_long = false;
+  const KeplerResult<A> one = detail::kepler_step<A>(r0, v0, t, mu, &too_long);
+  if (!too_long) return one;
   const Time<A> max_step = A::template q<28, dim::Cs>(fx::pow2(20) - 1.0);
-  if (detail::absval(t) < max_step) return detail::kepler_step<A>(r0, v0, t, mu);
   KeplerResult<A> out;
   out.r = r0;
   out.v = v0;

@@ -74,20 +74,31 @@ struct LambertEval {
   enum Kind { value, too_small, too_large } kind = too_large;
   typename A::template Q<4> tau{};  // tau(z), B4
   typename A::template Q<4> y{};    // y(z), B4
+  typename A::template Q<2> sqrt_y{};  // sqrt(y), B2 (from y at B0 when y < 1)
   typename A::template Q<2> k{};    // c1/sqrt(c2), B2
   typename A::template Q<0> c2{};   // c2(z), B0
 };
 
+// The iteration variable is w = z/4 (B4, -1 <= w < pi^2), and the functions of z are formed from
+// the Stumpff functions of w by the quadruple-argument identities (stumpff.hpp):
+//   c1(z)/sqrt(c2(z)) = sqrt(2) c0(w),  sqrt(c2(z)) = c1(w)/sqrt(2),
+//   c3(z) = (c2(w) + c0(w) c3(w))/4.
+// Near a full revolution (z -> 4 pi^2) c2(z) falls to 1e-4 and below, where its B0 LSB (2^-28)
+// is a relative error of 1e-5 and more; sqrt(c2(z)) = c1(w)/sqrt(2) keeps the relative precision
+// of c1(w) at B1 instead. (Formed from c2(z) directly, the flight velocity of a 357 deg long-way
+// transfer was 60 m/s from the reference's; see docs/lgc-orbit.md.)
 template <class A>
-LambertEval<A> lambert_eval(typename A::template Q<6> z, typename A::template Q<3> r1,
+LambertEval<A> lambert_eval(typename A::template Q<4> w, typename A::template Q<3> r1,
                             typename A::template Q<3> r2, typename A::template Q<4> a) {
   namespace fx = lgc::fixed;
+  using None = fx::dim::None;
   LambertEval<A> e;
   overflowed<A>();
-  const Stumpff<A> c = stumpff<A>(z);
-  if (!(A::template q<0>(0.0) < c.c2)) return e;  // z at or past 4 pi^2: tau -> infinity
-  e.c2 = c.c2;
-  e.k = div<2>(c.c1, fx::sqrt(c.c2));             // c1/sqrt(c2) = sqrt(2) cos(sqrt(z)/2)
+  const Stumpff<A> c = stumpff<A, 4>(w);
+  const auto sqrt_c2 = c.c1 * A::template q<0>(0.7071067811865476);  // sqrt(c2(z)), B1
+  if (!(A::template q<1>(0.0) < sqrt_c2)) return e;  // z at or past 4 pi^2: tau -> infinity
+  e.c2 = fx::rescale<0>(sqrt_c2 * sqrt_c2);  // c2(z) = c1(w)^2 / 2, B0 (for the conic)
+  e.k = fx::rescale<2>(c.c0 * A::template q<1>(1.4142135623730951));  // sqrt(2) c0(w), B2
   // y = (r1 + r2) - A c1/sqrt(c2) in TP, rounded at B4: for short arcs the two terms nearly
   // cancel and y (whose square root sets tau and the velocities) needs every bit.
   e.y = tp_sum3<4>(r1 + r2, A::template q<3>(1.0), -a, e.k, typename A::template Q<3>{},
@@ -96,10 +107,22 @@ LambertEval<A> lambert_eval(typename A::template Q<6> z, typename A::template Q<
     e.kind = LambertEval<A>::too_small;
     return e;
   }
-  const auto chi2 = div<6>(e.y, c.c2);  // B6
-  const auto chi = fx::sqrt(chi2);      // B3
+  // A short arc's y is small (about 1e-3 at 4 deg), where the B4 LSB (2^-24) is a relative error
+  // of 1e-4 that sqrt(y) carries into every velocity (0.05 m/s on 100 s arcs): below 1 the same
+  // TP sum is rounded at B0 instead, 16 times finer.
+  if (e.y < A::template q<4>(1.0)) {
+    const auto y0 = tp_sum3<0>(r1 + r2, A::template q<3>(1.0), -a, e.k,
+                               typename A::template Q<3>{}, typename A::template Q<3>{});
+    e.sqrt_y = fx::rescale<2>(fx::sqrt(y0));
+  } else {
+    e.sqrt_y = fx::sqrt(e.y);
+  }
+  const auto sqrt_y = e.sqrt_y;                           // B2
+  const auto chi = div<3>(sqrt_y, sqrt_c2);               // sqrt(y / c2(z)), B3
+  const auto chi2 = chi * chi;                            // B6
+  const auto c3 = times_pow2<-2, None>(c.c2 + c.c0 * c.c3);  // c3(z), B-2
   // tau = chi^2 (chi c3) + A sqrt(y), the products summed in TP and rounded once at B4.
-  e.tau = tp_sum3<4>(chi2, chi * c.c3, a, fx::sqrt(e.y), typename A::template Q<6>{},
+  e.tau = tp_sum3<4>(chi2, chi * c3, a, sqrt_y, typename A::template Q<6>{},
                      typename A::template Q<1>{});
   e.kind = overflowed<A>() ? LambertEval<A>::too_large : LambertEval<A>::value;
   return e;
@@ -189,15 +212,18 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
   auto a = fx::rescale<4>(sqrt_half_r1r2 * fx::abval(u1 + u2));
   if (long_way) a = -a;
 
-  // Bracketing iteration on z (Illinois regula falsi; bisection until both ends have a value).
-  using Z = typename A::template Q<6>;
+  // Bracketing iteration on w = z/4 (Illinois regula falsi; bisection until both ends have a
+  // value).
+  using Z = typename A::template Q<4>;
   using T4 = typename A::template Q<4>;
   const T4 target = tau;
   const T4 tol = A::template q<4>(A::kFlight ? fx::pow2(-22) : 1e-12);  // flight: 4 LSB
-  Z zl = A::template q<6>(-4.0);
-  Z zh = A::template q<6>(39.47841760435743);  // 4 pi^2: one revolution
+  Z zl = A::template q<4>(-1.0);               // z = -4: the flight Stumpff range
+  Z zh = A::template q<4>(9.869604401089358);  // pi^2, z = 4 pi^2: one revolution
   bool lv = false, hv = false;  // ends with a value
   T4 fl{}, fh{};                // tau - target at the ends (Illinois-weighted)
+  T4 dl{}, dh{};                // tau - target at the ends as evaluated
+  Eval el, eh;                  // the evaluations at the ends
   int last = 0;                 // which end moved last: -1 low, +1 high
   Eval e;
   Z z{};
@@ -208,7 +234,9 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
       const auto frac = detail::div<0>(-fl, fh - fl);  // in (0, 1), B0
       z = zl + (zh - zl) * frac;
     } else {
-      z = (zl + zh) * A::template q<0>(0.5);
+      // Midpoint as zl + (zh - zl)/2: zl + zh reaches 64 (B6 wraps) once zl > 24.5, i.e. on
+      // long-way transfers beyond about 300 deg, and the wrapped midpoint sent z back below zl.
+      z = zl + (zh - zl) * A::template q<0>(0.5);
     }
     e = detail::lambert_eval<A>(z, r1, r2, a);
     if (e.kind == Eval::value) {
@@ -218,11 +246,11 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
         break;
       }
       if (detail::negative(d)) {
-        zl = z, fl = d, lv = true;
+        zl = z, fl = d, dl = d, el = e, lv = true;
         if (last == -1 && hv) fh = fh * A::template q<0>(0.5);
         last = -1;
       } else {
-        zh = z, fh = d, hv = true;
+        zh = z, fh = d, dh = d, eh = e, hv = true;
         if (last == 1 && lv) fl = fl * A::template q<0>(0.5);
         last = 1;
       }
@@ -231,11 +259,24 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
     } else {
       zh = z, hv = false, last = 1;
     }
-    if (zh - zl < A::template q<6>(A::kFlight ? fx::pow2(-20) : 1e-14)) {
-      // The bracket has closed: with values at both ends, the root is found to the arithmetic's
-      // resolution even if the time tolerance was not met; otherwise tau_target lies outside
-      // the range the scales (or the single-revolution interval) can reach.
-      converged = lv && hv && e.kind == Eval::value;
+    if (zh - zl < A::template q<4>(A::kFlight ? fx::pow2(-22) : 2.5e-15)) {  // z: 2^-20
+      // The bracket has closed: with values at both ends, the root lies between two neighbouring
+      // values of w; otherwise tau_target lies outside the range the scales (or the
+      // single-revolution interval) can reach. On short arcs (w near 0) and near a full
+      // revolution tau(w) is so steep that one LSB of w (2^-24) moves tau by tens of its LSBs,
+      // and neither end meets the time tolerance (the end last evaluated was up to 3 ms off on
+      // 100 s, 4 deg arcs: 0.05 m/s). The solution is then interpolated between the two ends,
+      // linearly in tau: w, y, sqrt(y), c1/sqrt(c2) and c2.
+      converged = lv && hv;
+      if (converged) {
+        const auto frac = detail::div<0>(-dl, dh - dl);  // in (0, 1), B0
+        z = zl + (zh - zl) * frac;
+        e = el;
+        e.y = el.y + (eh.y - el.y) * frac;
+        e.sqrt_y = el.sqrt_y + (eh.sqrt_y - el.sqrt_y) * frac;
+        e.k = el.k + (eh.k - el.k) * frac;
+        e.c2 = el.c2 + (eh.c2 - el.c2) * frac;
+      }
       break;
     }
   }
@@ -247,7 +288,7 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
 
   // Velocities in radial/transverse form (finite at 180 deg).
   detail::overflowed<A>();
-  const auto sqrt_y = fx::sqrt(e.y);  // B2
+  const auto sqrt_y = e.sqrt_y;  // B2
   // sqrt(p) = sqrt(r1 r2 (1 - cos theta) / y) = sqrt(r1 r2 / 2) |u1 - u2| / sqrt(y): the chord
   // form again, since 1 - cos theta from a DOT loses its precision on short arcs.
   const auto chord = fx::abval(fx::rescale<2>(u1) - fx::rescale<2>(u2));  // B2: reaches 2
@@ -258,8 +299,8 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
   const auto vt2 = detail::div<2>(sqrt_p, r2);
   const auto v1 = fx::rescale<2>(vr1 * u1 + fx::rescale<3>(vt1 * fx::cross(nt, u1)));  // B2
   const auto v2 = fx::rescale<2>(vr2 * u2 + fx::rescale<3>(vt2 * fx::cross(nt, u2)));
-  // Conic: alpha = L/a = z c2 / y; p = sqrt(p)^2; e^2 = 1 - p alpha; r_p = p / (1 + e).
-  const auto alpha = detail::div<2>(z * e.c2, e.y);                                   // B2
+  // Conic: alpha = L/a = z c2 / y (z = 4 w); p = sqrt(p)^2; e^2 = 1 - p alpha; r_p = p / (1 + e).
+  const auto alpha = detail::div<2>(detail::times_pow2<2, None>(z * e.c2), e.y);        // B2
   const auto p = sqrt_p * sqrt_p;                                                     // B4
   auto e2 = fx::rescale<2>(A::template q<6>(1.0) - p * alpha);                        // B2
   if (detail::negative(e2)) e2 = A::template q<2>(0.0);  // a circle, to rounding

@@ -13,6 +13,8 @@
 // each of which follows from the double-angle formulas for cos/sin (cosh/sinh).
 //
 // Scales: z B6 (|z| < 64), c0 B2, c1 B1, c2 B0, c3 B-2; valid for -4 <= z < 64 (cosh 2 < 4).
+// The argument may also come at B4 (|z| < 16, at most two reductions): Lambert iterates on
+// w = z/4 at B4 (lambert.hpp) and forms c(z) from c(w).
 #include "lgc/orbit/detail.hpp"
 
 namespace lgc::orbit {
@@ -25,21 +27,24 @@ struct Stumpff {
   typename A::template Q<-2> c3;
 };
 
-template <class A>
-Stumpff<A> stumpff(typename A::template Q<6> z) {
+template <class A, int Bz = 6>
+Stumpff<A> stumpff(typename A::template Q<Bz> z) {
   namespace fx = lgc::fixed;
   using None = lgc::fixed::dim::None;
+  static_assert(Bz == 4 || Bz == 6, "stumpff: z at B6 (or B4)");
   // Reduction count: the smallest k with |z| < 4^k.
   const auto mag = detail::absval(z);
   int k = 0;
-  if (!(mag < A::template q<6>(1.0))) k = 1;
-  if (!(mag < A::template q<6>(4.0))) k = 2;
-  if (!(mag < A::template q<6>(16.0))) k = 3;
+  if (!(mag < A::template q<Bz>(1.0))) k = 1;
+  if (!(mag < A::template q<Bz>(4.0))) k = 2;
+  if constexpr (Bz == 6) {
+    if (!(mag < A::template q<6>(16.0))) k = 3;
+  }
   if constexpr (!A::kFlight) {
     while (k < 16 && !(mag < fx::pow2(2 * k))) ++k;  // the reference has no upper limit on |z|
   }
-  // zr = z / 4^k at B0: z's fraction shifted left by 6 - 2k (exact).
-  const auto zr = detail::shift_left(detail::times_pow2<-6, None>(z), 6 - 2 * k);
+  // zr = z / 4^k at B0: z's fraction shifted left by Bz - 2k (exact).
+  const auto zr = detail::shift_left(detail::times_pow2<-Bz, None>(z), Bz - 2 * k);
 
   // Horner sums of c2 and c3 at zr: coefficients (-1)^n / (2n + 2)! and (-1)^n / (2n + 3)!.
   constexpr double f[] = {1.0,         1.0,          2.0,           6.0,
