@@ -103,3 +103,9 @@ target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_fixed PRIVATE lgcb_wa
 target_sources(lgcb_lgc_rendezvous PRIVATE rendezvous/midcourse.cpp)
 target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_orbit)
 # ---- end lgcb_lgc_rendezvous midcourse ----
+
+# ---- lgcb_lgc_rendezvous terminal: terminal rendezvous phase, R-Rdot criteria, shifting aim
+# point, engine choice, explicit thrust guidance, R-446 7.2.4.2, 7.6 (issue 6, terminal) ----
+target_sources(lgcb_lgc_rendezvous PRIVATE rendezvous/terminal.cpp)
+target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_orbit)
+# ---- end lgcb_lgc_rendezvous terminal ----

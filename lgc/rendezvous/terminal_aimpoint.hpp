@@ -1,0 +1,71 @@
+#pragma once
+// The terminal-phase velocity correction computation (R-446 7.2.4.2, Figs. 7.14 and 7.15): at a
+// thrust point the criterion's desired range rate Rdot_d sets a new time to go and aim point,
+//   T_GO = R / |Rdot_d|,  T'_A = TIME + T_GO,  R_CM(T'_A) = the CM integrated ahead by T_GO,
+// and, as in the midcourse correction (Fig. 7.12), Lambert from R-hat_LEM to R_CM(T'_A) in T_GO
+// gives the velocity V_C required for an intercept at T'_A; Delta-V-hat = V_C - V-hat_LEM.
+// "Besides taking out the required Rdot, [it] also makes appropriate corrections normal to the
+// line of sight to maintain the vehicles on a collision course" (7.2.4.2).
+//
+// Written once over the arithmetic policy on lgc/orbit's interface types (position B27 m,
+// velocity B7 m/cs, time B28 cs, mu B30 m^3/cs^2) and instantiated for FlightArith and RefArith
+// (terminal.cpp). T_GO is formed from the estimated range as R-446 says ("R (PRESENT RANGE)").
+#include "lgc/orbit/orbit.hpp"
+
+namespace lgc::rendezvous::terminal {
+
+namespace lo = lgc::orbit;
+
+template <class A>
+using Speed = typename A::template Q<7, lgc::fixed::dim::MPerCs>;  // B7 m/cs
+
+template <class A>
+struct AimPoint {
+  lo::Status status = lo::Status::bad_input;
+  lo::Time<A> t_go{};     // T_GO = R / |Rdot_d| (Fig. 7.14)
+  lo::Pos<A> r_aim{};     // R_CM(T'_A) (Fig. 7.14: "integrate CM position ahead by T_GO")
+  lo::Vel<A> v_cm_aim{};  // the CM's velocity there
+  lo::Vel<A> v_c{};       // V_C, the Lambert velocity at R-hat_LEM (Fig. 7.15)
+  lo::Vel<A> dv{};        // Delta-V-hat = V_C - V-hat_LEM (Fig. 7.15)
+};
+
+// rdot_d: the desired range rate (negative, closing).
+template <class A>
+AimPoint<A> terminal_aim_point(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem, const lo::Pos<A>& r_cm,
+                               const lo::Vel<A>& v_cm, Speed<A> rdot_d, lo::Mu<A> mu) {
+  namespace fx = lgc::fixed;
+  AimPoint<A> out;
+  if (!(rdot_d < Speed<A>{})) return out;  // bad_input: Rdot_d must close
+  const auto range = fx::abval(r_cm - r_lem);  // B27 m
+  out.t_go = lo::detail::div<28>(range, -rdot_d);
+  const auto k = lo::kepler<A>(r_cm, v_cm, out.t_go, mu);
+  if (k.status != lo::Status::ok) {
+    out.status = k.status;
+    return out;
+  }
+  out.r_aim = k.r;
+  out.v_cm_aim = k.v;
+  // Terminal arcs cover a few tens of degrees of the orbit: the short way.
+  const auto l = lo::lambert<A>(r_lem, out.r_aim, out.t_go, mu, lo::LambertOptions<A>{});
+  out.status = l.status;
+  if (l.status != lo::Status::ok) return out;
+  out.v_c = l.v1;
+  out.dv = l.v1 - v_lem;
+  return out;
+}
+
+// Lambert's V_C from r1 to r2 in t (the burn guidance's burnout targeting, 7.6.1 item 2).
+template <class A>
+lo::LambertResult<A> intercept_velocity(const lo::Pos<A>& r1, const lo::Pos<A>& r2, lo::Time<A> t, lo::Mu<A> mu) {
+  return lo::lambert<A>(r1, r2, t, mu, lo::LambertOptions<A>{});
+}
+
+extern template AimPoint<lgc::fixed::FlightArith> terminal_aim_point<lgc::fixed::FlightArith>(
+    const lo::Pos<lgc::fixed::FlightArith>&, const lo::Vel<lgc::fixed::FlightArith>&,
+    const lo::Pos<lgc::fixed::FlightArith>&, const lo::Vel<lgc::fixed::FlightArith>&,
+    Speed<lgc::fixed::FlightArith>, lo::Mu<lgc::fixed::FlightArith>);
+extern template AimPoint<lgc::fixed::RefArith> terminal_aim_point<lgc::fixed::RefArith>(
+    const lo::Pos<lgc::fixed::RefArith>&, const lo::Vel<lgc::fixed::RefArith>&, const lo::Pos<lgc::fixed::RefArith>&,
+    const lo::Vel<lgc::fixed::RefArith>&, Speed<lgc::fixed::RefArith>, lo::Mu<lgc::fixed::RefArith>);
+
+}  // namespace lgc::rendezvous::terminal
