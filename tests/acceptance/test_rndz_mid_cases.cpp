@@ -38,8 +38,8 @@ struct R446Case {
 
 constexpr const char* kCase3 =
     "case 3 (15 mr bias not estimated): the result depends on the bias signs relative to the "
-    "geometry, which R-446 does not give; over the four sign readings our medians span 46-119 fps "
-    "and 1160-3780 ft (R-446 90.4 fps, 3720 ft; test Case3BiasSignReadings), and without bias "
+    "geometry, which R-446 does not give; over the four sign readings our medians span 59-118 fps "
+    "and 1300-3730 ft (R-446 90.4 fps, 3720 ft; test Case3BiasSignReadings), and without bias "
     "states E shrinks faster, so SVC fires at 420, ~1300 and ~1950 s: four corrections with the "
     "final one";
 constexpr const char* kCase6 =
@@ -164,6 +164,21 @@ TEST(RndzMidRelations, Case3BiasSignReadings) {
   EXPECT_LE(90.4, dv_hi);
   EXPECT_GE(3720.0, m_lo);
   EXPECT_LE(3720.0, m_hi);
+}
+
+// Fig. 7.33 (case 12's errors): "the reference trajectory for the ascent and rendezvous phase does
+// not intersect the CM, but has a point of closest approach of 6.5 nm due to the CM ephemeris
+// uncertainties" (and the mu error, "in a minor manner"): the nominal LEM against the actual CSM,
+// within 10% as the other uncorrected misses.
+TEST(RndzMidRelations, Fig7_33ReferenceTrajectoryMiss) {
+  const RunResult& r = ensemble("fig7_32_case12", {"injection_errors.scale=0.0"}).runs.front();
+  std::printf("Fig. 7.33: reference trajectory against the actual CSM: closest approach %.2f nm (R-446 6.5)\n",
+              r.uncorrected_miss_nm);
+  LGCB_KNOWN_DISAGREEMENT(r.uncorrected_miss_nm, 6.5, 0.65,
+                          "not traced: with the LEM's injection errors added the same CSM error reading gives "
+                          "15.7 and 16.1 nm against R-446's 16.1 and 16.4 (cases 11, 12), and the other Z "
+                          "reading 8.3-8.7 nm; the distance at T_A is 9.2-9.6 nm");
+  EXPECT_NEAR(r.uncorrected_miss_nm, 6.5, 0.65);
 }
 
 // Case 9: perfect corrections give "negligible Delta-V improvement" (28.3 against 27 fps).

@@ -127,3 +127,30 @@ TEST(RndzMidFig7_40Conclusions, FixedTimeAgainstSvc) {
 }
 
 }  // namespace
+
+namespace {
+
+// The 180 deg band on item 3 (phi 214 deg), R-446 7.5.2: without it the first SVC correction comes
+// inside the band and needs more ("midcourse velocity corrections ... will require larger values
+// of Delta-V within this band"); holding SVC off delays it (Fig. 7.40's dagger); the projection of
+// R-hat into the original plane allows the early correction, and "the small error implicit in this
+// solution is more than compensated for by the savings in Delta-V".
+TEST(RndzMidFig7_40Band, Item3DelayResonanceAndProjection) {
+  const Ensemble& held = ensemble(3, kSvc);
+  const Ensemble& none = ensemble(3, {"midcourse.band_deg=0.0"});
+  const Ensemble& proj = ensemble(3, {"midcourse.band_policy=project"});
+  int held_runs = 0;
+  for (const auto& r : held.runs) held_runs += r.held_in_band > 0;
+  std::printf("item 3 SVC: held in the band in %d of %zu runs; first correction: held %.0f s %.1f fps, no band %.0f s "
+              "%.1f fps, projected %.0f s %.1f fps; totals %.1f / %.1f / %.1f fps\n",
+              held_runs, held.runs.size(), held.median_time_s(0), held.rms_dv_fps(0), none.median_time_s(0),
+              none.rms_dv_fps(0), proj.median_time_s(0), proj.rms_dv_fps(0), held.sum_rms_dv_fps(), none.sum_rms_dv_fps(),
+              proj.sum_rms_dv_fps());
+  EXPECT_EQ(held_runs, static_cast<int>(held.runs.size()));
+  EXPECT_LT(none.median_time_s(0), held.median_time_s(0));
+  EXPECT_GT(none.rms_dv_fps(0), held.rms_dv_fps(0));
+  EXPECT_LT(proj.median_time_s(0), held.median_time_s(0));
+  EXPECT_LT(proj.sum_rms_dv_fps(), held.sum_rms_dv_fps());
+}
+
+}  // namespace
