@@ -84,17 +84,13 @@ class TerminalProgram {
       thrusts_[n_thrust_ - 1].t_cutoff_s = t_cutoff_;
       if (switching_) {
         // Fig. 7.45 cases 2 and 3: the second engine completes the correction "to the desired
-        // -100 fps level" (B to D, E to F). The aim point is redefined for it from the present
-        // range with the same Rdot_d (Fig. 7.14; 7.2.4.2: "T_GO is redefined at subsequent
-        // velocity correction points"), so that it ends at -100 fps however long the first
-        // engine and the reorientation took.
+        // -100 fps level" (B to D, E to F). Its aim point is redefined from the range it starts
+        // at, with the same Rdot_d (Fig. 7.14; 7.2.4.2: "T_GO is redefined at subsequent velocity
+        // correction points"), so that it ends at -100 fps however long the first engine and the
+        // reorientation took.
+        // While it turns, the attitude follows the correction to the present aim point; the aim
+        // point itself is redefined at its ignition.
         switching_ = false;
-        const auto ap = aim_point(in, call_.rdot_d_mps);
-        if (ap.status == lo::Status::ok) {
-          target_ = {ap.r_aim_m, in.t_s + ap.t_go_s};
-          if (n_aim_ < kMaxRecords) aims_[n_aim_++] = {in.t_s, target_.t_arrive_s, target_.r_aim_m};
-          dv_call_ = fx::abval(ap.dv_mps);
-        }
         begin_orienting(plan_.second, in, true);
       } else {
         if (current_final_) final_done_ = true;
@@ -154,8 +150,19 @@ class TerminalProgram {
       out.thrust_dir = dir;
       const double err_deg = std::acos(std::clamp(fx::dot(axis, dir), -1.0, 1.0)) * 180.0 / 3.141592653589793;
       if (err_deg <= cfg_.burn.ignition_attitude_deg) {
-        // Ignition.
-        burn_.start(target_, th, mass_kg_, in.t_s, dv, dv + in.v_lem_mps);
+        // Ignition. A continuation's aim point is redefined now, after the reorientation, from the
+        // range it starts at (see the engine switch above).
+        V3 dv_ign = dv;
+        if (orient_continuation_) {
+          const auto ap = aim_point(in, call_.rdot_d_mps);
+          if (ap.status == lo::Status::ok) {
+            target_ = {ap.r_aim_m, in.t_s + ap.t_go_s};
+            if (n_aim_ < kMaxRecords) aims_[n_aim_++] = {in.t_s, target_.t_arrive_s, target_.r_aim_m};
+            dv_call_ = fx::abval(ap.dv_mps);
+            dv_ign = ap.dv_mps;
+          }
+        }
+        burn_.start(target_, th, mass_kg_, in.t_s, dv_ign, dv_ign + in.v_lem_mps);
         mode_ = Mode::thrusting;
         if (n_thrust_ < kMaxRecords) {
           ThrustPeriod& p = thrusts_[n_thrust_++];
