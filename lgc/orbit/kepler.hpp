@@ -11,9 +11,11 @@
 // solved for chi by Newton's method inside a bracket (at most kKeplerMaxIter steps; the time sums
 // formed in TP), then the f and g series
 //   f = 1 - U2/r^0,  g = tau - U3,  fdot = -U1/(r^0 r^),  gdot = 1 - U2/r^.
-// A time longer than a period of an ellipse is first reduced by whole periods
-// P = 2 pi / alpha^(3/2) into (-P/2, P/2], so many revolutions are supported; a time beyond the
-// normalised scale (2^20 cs) is flown in a chain of steps.
+// A time longer than half a period of an ellipse is first reduced by whole periods
+// P = 2 pi / alpha^(3/2) into (-P/2, P/2] (the count an integer, the remainder formed in TP), so
+// any number of revolutions is one call; a time beyond the normalised scale (16 T) on an orbit
+// whose period does not fit it (a hyperbola, or an ellipse with a > 1.82 L) is flown in a chain
+// of steps.
 #include "lgc/orbit/status.hpp"
 #include "lgc/orbit/stumpff.hpp"
 #include "lgc/orbit/units.hpp"
@@ -54,7 +56,7 @@ Universal<A> universal(typename A::template Q<3> chi, typename A::template Q<2> 
 }
 
 // One propagation. Any time for an ellipse with P < 16 T (whole periods removed); otherwise
-// |t| < 2^20 cs, and a longer time returns out_of_range with *too_long set (kepler() chains).
+// |t| < 16 T, and a longer time returns out_of_range with *too_long set (kepler() chains).
 template <class A>
 KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_in, Mu<A> mu,
                             bool* too_long = nullptr) {
@@ -113,13 +115,15 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
     }
   }
   if (!have_tau) {
-    // Unreduced: the time must fit B20 cs (|t| < 2^20 cs, 10,486 s); kepler() chains longer ones.
-    if (!(detail::absval(t_in) < A::template q<28, dim::Cs>(fx::pow2(20)))) {
+    // Unreduced: tau must fit B4 (|t| < 16 T, 21,900 s for the Moon), the exact product t (1/T)
+    // rounded once; kepler() chains longer times.
+    tau = detail::tp_sum3<4>(t_in, u.inv_t_unit, Tau{}, typename A::template Q<0>{}, Tau{},
+                             typename A::template Q<0>{});
+    if (detail::overflowed<A>()) {
       if (too_long != nullptr) *too_long = true;
       out.status = Status::out_of_range;
       return out;
     }
-    tau = fx::rescale<20>(t_in) * u.inv_t_unit;  // B4
   }
 
   if (ellipse) {
@@ -215,8 +219,9 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
 
 // r0 B27 m, v0 B7 m/cs, t B28 cs (either sign), mu B30 m^3/cs^2. An ellipse with P < 16 T
 // (21,900 s for the Moon) takes any time in one step (whole periods removed). Otherwise a time
-// of 2^20 cs (2.9 h) or more is flown as a chain of steps of at most 2^20 - 1 cs (at most 256
-// steps for the whole B28 range); `iterations` then counts all the Newton steps.
+// of 16 T or more is flown as a chain of steps of 2^20 - 1 cs (2.9 h; at most 260 steps, the
+// whole B28 range); `iterations` then counts all the Newton steps. Each chained step carries the
+// previous step's velocity error, which drifts along track (test_orbit_long).
 template <class A>
 KeplerResult<A> kepler(const Pos<A>& r0, const Vel<A>& v0, Time<A> t, Mu<A> mu) {
   namespace fx = lgc::fixed;

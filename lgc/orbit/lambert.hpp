@@ -146,7 +146,11 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
   const WorkUnits<A> u = work_units<A>(mu);
   auto r1v = fx::rescale<3>(detail::times_pow2<-kLog2L, None>(r1_in));  // B3
   auto r2v = fx::rescale<3>(detail::times_pow2<-kLog2L, None>(r2_in));
-  const auto tau = fx::rescale<20>(t_in) * u.inv_t_unit;  // B4
+  // tau = t/T at B4 (t < 16 T, 21,900 s for the Moon: every single-revolution transfer of the
+  // lunar envelope), the exact product rounded once; a longer time sets OVFIND (out_of_range).
+  using T4 = typename A::template Q<4>;
+  const T4 tau = detail::tp_sum3<4>(t_in, u.inv_t_unit, T4{}, typename A::template Q<0>{}, T4{},
+                                    typename A::template Q<0>{});
   if (detail::overflowed<A>()) {
     out.status = Status::out_of_range;
     return out;
@@ -215,7 +219,6 @@ LambertResult<A> lambert(const Pos<A>& r1_in, const Pos<A>& r2_in, Time<A> t_in,
   // Bracketing iteration on w = z/4 (Illinois regula falsi; bisection until both ends have a
   // value).
   using Z = typename A::template Q<4>;
-  using T4 = typename A::template Q<4>;
   const T4 target = tau;
   const T4 tol = A::template q<4>(A::kFlight ? fx::pow2(-22) : 1e-12);  // flight: 4 LSB
   Z zl = A::template q<4>(-1.0);               // z = -4: the flight Stumpff range

@@ -133,33 +133,7 @@ TEST(OrbitKepler, FlightAgainstReferenceSweep) {
   EXPECT_LT(worst_v, 0.005);
 }
 
-// Times of 2^20 cs (2.9 h) and more are chained in steps of 2^20 - 1 cs: 8 h and -30 h of a
-// lunar orbit against the analytic circle. Reference: 1e-4 m. Flight: each step's budget, 2 m, plus
-// the along-track drift 3 dv (t - t_i) of each step's velocity error (dv: the 1.57 mm/s worst of
-// FlightAgainstReferenceSweep, taken as 2 mm/s) over the time that remains after it.
-template <class A>
-void long_time(double r_tol_step, double dv_step) {
-  const double mu = 4.904e12, rad = 1.85e6;
-  const double n = std::sqrt(mu / (rad * rad * rad)), vc = std::sqrt(mu / rad);
-  const double max_step = (1048576.0 - 1.0) / 100.0;
-  for (double t : {28800.0, -108000.0}) {
-    const auto k = lo::kepler<A>(lo::pos_m<A>(rad, 0, 0), lo::vel_mps<A>(0, vc, 0),
-                                 lo::time_s<A>(t), lo::mu_m3ps2<A>(mu));
-    ASSERT_EQ(k.status, lo::Status::ok) << t;
-    double budget = 0.0;
-    for (double done = 0.0; done < std::fabs(t); done += max_step) {
-      const double step = std::min(max_step, std::fabs(t) - done);
-      budget += r_tol_step + 3.0 * dv_step * (std::fabs(t) - done - step);
-    }
-    const double th = n * t;
-    const double dr = dist(metres<A>(k.r), {rad * std::cos(th), rad * std::sin(th), 0});
-    std::printf("%s Kepler %.0f s chained: %.3f m from the analytic circle (budget %.1f m)\n",
-                A::kFlight ? "flight" : "reference", t, dr, budget);
-    EXPECT_LT(dr, budget) << t;
-  }
-}
-TEST(OrbitKepler, ReferenceLongTimeChained) { long_time<R>(1e-4, 1e-9); }
-TEST(OrbitKepler, FlightLongTimeChained) { long_time<F>(2.0, 0.002); }
+// Times beyond 2^20 cs (whole periods removed, or chained): test_orbit_long.cpp.
 
 }  // namespace
 
