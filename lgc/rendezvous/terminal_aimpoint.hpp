@@ -36,8 +36,18 @@ AimPoint<A> terminal_aim_point(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem,
   namespace fx = lgc::fixed;
   AimPoint<A> out;
   if (!(rdot_d < Speed<A>{})) return out;  // bad_input: Rdot_d must close
-  const auto range = fx::abval(r_cm - r_lem);  // B27 m
-  out.t_go = lo::detail::div<28>(range, -rdot_d);
+  // T_GO = R / |Rdot_d| with the range at B16 m (terminal ranges, below 35 nm) and the rate at
+  // B-1 m/cs (below 164 fps), so that the dividend keeps its bits: at the interface scales (B27 m
+  // over B7 m/cs) the quotient would carry only the 0.5 m position LSB, 0.1 % of T_GO at 0.25 nm.
+  // The quotient at B17 cs (T_GO < 1310 s), then to the interface's B28.
+  lo::detail::overflowed<A>();
+  const auto range = fx::abval(fx::rescale<16>(r_cm - r_lem));
+  const auto t17 = lo::detail::div<17>(range, fx::rescale<-1>(-rdot_d));
+  if (lo::detail::overflowed<A>()) {
+    out.status = lo::Status::out_of_range;
+    return out;
+  }
+  out.t_go = fx::rescale<28>(t17);
   const auto k = lo::kepler<A>(r_cm, v_cm, out.t_go, mu);
   if (k.status != lo::Status::ok) {
     out.status = k.status;

@@ -16,8 +16,9 @@
 //   time to go                       T_go = tau (1 - exp(-|V_g| / v_e)),  V_g = V_D - V - g (t_BO - t)
 //                                    (Eq. 6.40 / 6.46 with the speed to be gained in place of
 //                                     h_D - h_0 over r_D; tau = v_e / a_T, Eq. 6.39 / B.9)
-//   burnout position                 r_BO = r + V T_go + (g + a_T u) T_go^2 / 2   (Eq. 6.69's form)
-// with g taken at the middle of the remaining burn. c1 and T_go are not recomputed in the last
+//   burnout position                 r_BO = r + V T_go + g T_go^2 / 2 + u d(T_go)   (Eq. 6.69's form,
+//                                    d the double integral of a_T(t) = a_T / (1 - t/tau), Eq. B.10)
+// with the gravity of the thrusting path (at a third of it for r_BO, at the middle for V_g). c1 and T_go are not recomputed in the last
 // seconds (6.2.2); T_go counts down and the cutoff is scheduled at t + T_go when it falls inside
 // the coming cycle.
 //
@@ -103,9 +104,16 @@ class TerminalBurn {
     } else {
       if (cycles_ < cfg_.lambert_cycles) {
         // 6.2.5-6.2.6: Lambert from the predicted burnout point to the aim point in
-        // T_ff = T'_A - t_BO gives the burnout velocity V_D at t_BO = t + T_go.
-        const double t = t_go_;
-        const V3 r_bo = r_m + v_mps * t + (gravity_mps2(r_m, mu_) + u_ * a_t) * (0.5 * t * t);
+        // T_ff = T'_A - t_BO gives the burnout velocity V_D at t_BO = t + T_go, T_go the last
+        // cycle's less the time since (a stale T_go would put r_BO where the thrust has not taken
+        // the LEM: a_T dt^2 / 2, 15 m for the ascent engine over a 2 s cycle).
+        const double t = std::max(t_go_ - elapsed, 0.0);
+        // Eq. 6.69's form with the thrust's double integral for a rising a_T (Eq. B.10),
+        // v_e [(tau - T) ln(1 - T/tau) + T], and gravity at a third of the way (exact for a
+        // linearly turning g): over a 30-60 s RCS burn g turns by 1-2 deg, which is 10-20 m here.
+        const double d_thrust = t > 0.0 ? th_.v_e_mps * ((tau - t) * std::log(1.0 - t / tau) + t) : 0.0;
+        const V3 r_third = r_m + v_mps * (t / 3.0) + (gravity_mps2(r_m, mu_) + u_ * a_t) * (t * t / 18.0);
+        const V3 r_bo = r_m + v_mps * t + gravity_mps2(r_third, mu_) * (0.5 * t * t) + u_ * d_thrust;
         const double t_ff = target_.t_arrive_s - (t_s + t);
         using R = fx::RefArith;
         const auto l = intercept_velocity<R>(r_bo, target_.r_aim_m, lo::time_s<R>(t_ff),
@@ -122,8 +130,13 @@ class TerminalBurn {
       // difference matters. (Letting t_BO follow T_go with V_D held makes |V_g| depend on T_go
       // through g T_go; with the RCS's a_T (0.4 m/s^2) below lunar g (1.4 m/s^2) that loop has a
       // gain above one and the steering oscillates.)
+      // Gravity at the middle of the rest of the burn, on the thrusting path: the thrust moves the
+      // LEM a_T T^2 / 2 off the coasting one (0.8 km in a 60 s RCS burn), and the gravity gradient
+      // over that distance, integrated over the burn and the coast after it, would miss the aim
+      // point by tens of metres.
       const double t_left = t_bo_ - t_s;
-      const V3 g = gravity_mps2(r_m + v_mps * (0.5 * t_left), mu_);  // mid-burn gravity
+      const V3 r_mid = r_m + v_mps * (0.5 * t_left) + (gravity_mps2(r_m, mu_) + u_ * a_t) * (0.125 * t_left * t_left);
+      const V3 g = gravity_mps2(r_mid, mu_);
       const V3 v_g = v_d_ - v_mps - g * t_left;
       t_go_ = tau * (1.0 - std::exp(-fx::abval(v_g) / th_.v_e_mps));  // Eq. 6.40's form
       u_ = fx::unit(v_g);  // c1 - g = V_g / T_go (Eqs. 6.63, 6.68)
