@@ -47,6 +47,7 @@ struct EGuidanceParams {
   double freeze_s = 10.0;         // c1, c2 and T_go no longer recomputed below this T_go (6.2.2)
   double cutoff_s = 4.0;          // T_go below this: schedule the cutoff at t + T_go (field notes)
   int first_passes = 4;           // passes through the T_go loop on the first cycle (Fig. 6.6)
+  int slope_min_samples = 10;     // 1/a_T samples before the filter's slope (-1/v_e) is estimated
 };
 
 template <class A>
@@ -108,6 +109,7 @@ class EGuidance {
     mu_ = A::template q<30, gdim::M3PerCs2>(p.mu_m3ps2 * 1e-4);  // m^3/cs^2
     const double ve_mpcs = p.ve_nominal_mps / 100.0;
     beta_ = A::template q<-4, gdim::CsPerM>(-1.0 / ve_mpcs);
+    beta_prior_ = beta_;
     freeze_ = A::template q<17, dim::Cs>(p.freeze_s * 100.0);
     cutoff_ = A::template q<17, dim::Cs>(p.cutoff_s * 100.0);
   }
@@ -280,9 +282,14 @@ class EGuidance {
     }
     if (n_samples_ == 0) return;
     // The estimate now (half a cycle after the last mid-point).
-    const auto y_now = y_est_ + mul<12>(beta_, fx::rescale<17>(mul<17>(nav.dt, A::template q<0>(0.5))));
+    // App. B's slope from a few samples 2 s apart is one PIPA pulse (1 cm/s of ~6.5 m/s) away from
+    // +/-70% wrong: with IMU errors a run read v_e = 4300 m/s and T_go = 0.5 s on its second cycle
+    // and cut the engine off. Until the line spans slope_min_samples the prior slope is used (the
+    // least-squares line is still kept, so it is exact once used).
+    const auto beta = n_samples_ < p_.slope_min_samples ? beta_prior_ : beta_;
+    const auto y_now = y_est_ + mul<12>(beta, fx::rescale<17>(mul<17>(nav.dt, A::template q<0>(0.5))));
     a_t_ = div<-10>(A::template q<1>(1.0), y_now);
-    const auto neg_beta = -beta_;
+    const auto neg_beta = -beta;
     v_e_ = div<6>(A::template q<1>(1.0), neg_beta);
     tau_ = mul<17>(v_e_, y_now);
     have_filter_ = true;
@@ -429,6 +436,7 @@ class EGuidance {
   bool have_filter_ = false;
   Q<12, gdim::Cs2PerM> y_est_{};
   Q<-4, gdim::CsPerM> beta_{};
+  Q<-4, gdim::CsPerM> beta_prior_{};  // -1 / v_e nominal (App. B prior)
   Q<-10, gdim::MPerCs2> a_t_{};
   Q<6, dim::MPerCs> v_e_{};
   Time tau_{};

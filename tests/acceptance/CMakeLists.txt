@@ -33,7 +33,11 @@ foreach(src ${LGCB_ACCEPT_LGC_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::sim lgcb_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+  if(name MATCHES "montecarlo")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "acceptance;slow" TIMEOUT 900)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+  endif()
 endforeach()
 # ---- end powered ascent flown by the LGC ----
 

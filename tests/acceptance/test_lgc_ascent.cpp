@@ -88,3 +88,44 @@ TEST(LgcAscent, FixedPointAgainstDouble) {
 }
 
 }  // namespace
+
+namespace {
+
+// R-446 Fig. 6.13: launch delays with the time of arrival held (Eqs. 6.70-6.71), flown by the LGC.
+struct DelayRow {
+  double delay_s, v1_fps, alpha1_deg, dv2_fps, h_per_ft;
+  bool before;
+};
+constexpr DelayRow kDelayRows[] = {
+    {0, 5576, 0.26, 140, 59400, false},  {20, 5579, -0.07, 155, 59800, true}, {40, 5584, -0.40, 176, 56200, true},
+    {60, 5588, -0.74, 200, 48100, true}, {80, 5593, -1.08, 227, 36200, true}, {100, 5598, -1.42, 255, 21200, true},
+};
+
+class LgcAscentFig6_13 : public ::testing::TestWithParam<DelayRow> {};
+
+TEST_P(LgcAscentFig6_13, LaunchDelayRow) {
+  const DelayRow row = GetParam();
+  const auto s = fly("fig6_8.yaml", {"ascent_case.launch_delay_s=" + std::to_string(row.delay_s)});
+  const auto& a = s["lem_ascent"];
+  ASSERT_TRUE(a["cut_off"].get<bool>());
+  const double v1 = a["injection_velocity_fps"], g = a["injection_flight_path_deg"], dv2 = a["delta_v2_fps"],
+               hp = a["perilune_altitude_ft"];
+  const bool before = a["perilune_before_aim_point"];
+  std::printf("Fig. 6.13 (LGC) delay %3.0f s: V1 %.1f (%+.1f) fps, alpha1 %+.2f (%+.2f) deg, dV2 %.1f (%+.1f) fps, "
+              "H_per %.0f (%+.0f) ft, perilune %s (R-446 %s), miss at arrival %.0f ft\n",
+              row.delay_s, v1, v1 - row.v1_fps, g, g - row.alpha1_deg, dv2, dv2 - row.dv2_fps, hp, hp - row.h_per_ft,
+              before ? "before" : "after", row.before ? "before" : "after", a["miss_at_arrival_ft"].get<double>());
+  EXPECT_NEAR(v1, row.v1_fps, 10.0);
+  EXPECT_NEAR(g, row.alpha1_deg, 0.15);
+  EXPECT_EQ(before, row.before);
+  LGCB_KNOWN_DISAGREEMENT(dv2, row.dv2_fps, 15.0,
+                          "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
+  LGCB_KNOWN_DISAGREEMENT(hp, row.h_per_ft, 3000.0,
+                          "powered range 9.86 deg vs R-446's 9.99 deg from the p1/p2 steering profile, docs/lgc-ascent.md");
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, LgcAscentFig6_13, ::testing::ValuesIn(kDelayRows), [](const auto& info) {
+  return "delay_" + std::to_string(static_cast<int>(info.param.delay_s)) + "s";
+});
+
+}  // namespace

@@ -34,6 +34,10 @@ void AscentReport::on_lem(const lgcb::truth_state_t& m) {
     injection_ = m;  // the first truth after the engine went off
   }
   previous_ = m;
+  TruthAt& p = past_[static_cast<std::size_t>(m.frame) % kPast];
+  p.t_ns = m.t_ns;
+  p.r = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
+  p.v = {m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2]};
   if (judge_.t_arrival_s > 0 && !lem_arrival_ && m.t_ns >= sim::from_seconds(judge_.t_arrival_s)) lem_arrival_ = m;
 }
 
@@ -43,10 +47,38 @@ void AscentReport::on_csm(const lgcb::truth_state_t& m) {
 }
 
 void AscentReport::on_downlink(const lgcb::lgc_downlink_t& d) {
-  if (!judge_.enabled || !ignition_ || injection_) return;
+  if (!judge_.enabled || !ignition_) return;
+  if (injection_ && !nav_error_) navigation_error(d);
+  if (injection_) return;
   duty_sum_ += d.duty_average;
   duty_max_ = std::max(duty_max_, d.duty_average);
   ++duty_n_;
+}
+
+void AscentReport::navigation_error(const lgcb::lgc_downlink_t& d) {
+  // Downlink values by name (the list is fixed at setup; the names travel with each message).
+  double piptime_s = -1, rn[3] = {0, 0, 0}, vn[3] = {0, 0, 0};
+  int found = 0;
+  for (int i = 0; i < d.n_values; ++i) {
+    const std::string& n = d.names[static_cast<std::size_t>(i)];
+    const double x = d.values[static_cast<std::size_t>(i)];
+    if (n == "PIPTIME") piptime_s = x, ++found;
+    for (int k = 0; k < 3; ++k) {
+      if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * 0.3048, ++found;
+      if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * 0.3048, ++found;
+    }
+  }
+  if (found < 7 || piptime_s * 1e9 <= static_cast<double>(injection_->t_ns)) return;  // a reading after cutoff
+  const std::int64_t t_nav = sim::from_seconds(piptime_s);
+  for (const TruthAt& p : past_) {
+    if (p.t_ns != t_nav) continue;
+    const Vector3d r(p.r[0], p.r[1], p.r[2]), v(p.v[0], p.v[1], p.v[2]);
+    const Vector3d n(judge_.n_plane[0], judge_.n_plane[1], judge_.n_plane[2]);
+    const Vector3d up = r.normalized(), track = n, range = n.cross(up).normalized();
+    const Vector3d dr = Vector3d(rn[0], rn[1], rn[2]) - r, dv = Vector3d(vn[0], vn[1], vn[2]) - v;
+    nav_error_ = std::array<double, 6>{dr.dot(range), dr.dot(up), dr.dot(track), dv.dot(range), dv.dot(up), dv.dot(track)};
+    return;
+  }
 }
 
 nlohmann::ordered_json AscentReport::json() const {
@@ -89,6 +121,12 @@ nlohmann::ordered_json AscentReport::json() const {
     double transfer = std::acos(std::clamp(r.normalized().dot(aim.normalized()), -1.0, 1.0)) / kDeg;
     if (r.cross(aim).dot(n) < 0) transfer = 360 - transfer;
     j["perilune_before_aim_point"] = (360.0 - f) < transfer;
+  }
+  if (nav_error_) {
+    const auto& e = *nav_error_;
+    j["nav_error_at_injection"] = {{"range_ft", m_to_ft(e[0])},      {"altitude_ft", m_to_ft(e[1])},
+                                   {"track_ft", m_to_ft(e[2])},      {"range_rate_fps", m_to_ft(e[3])},
+                                   {"altitude_rate_fps", m_to_ft(e[4])}, {"track_rate_fps", m_to_ft(e[5])}};
   }
   if (lem_arrival_ && csm_arrival_) {
     j["arrival_t_s"] = sim::to_seconds(lem_arrival_->t_ns);

@@ -4,6 +4,7 @@
 // arrival the relative velocity to the CSM (Delta V2) and the miss. Alongside, the LGC's duty
 // cycle during the burn from its own downlink (running average, lgc.computer.duty_average_s).
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -31,12 +32,22 @@ class AscentReport {
   nlohmann::ordered_json json() const;
 
  private:
+  void navigation_error(const lgcb::lgc_downlink_t& d);
   AscentJudge judge_;
   sim::MoonProfile moon_;
   std::optional<lgcb::truth_state_t> previous_, ignition_, last_on_, injection_, lem_arrival_, csm_arrival_;
   double mass_ignition_kg_ = 0;
   double duty_sum_ = 0, duty_max_ = 0;
   int duty_n_ = 0;
+  // The LGC's navigated injection state against the truth at the same time (PIPTIME of the first
+  // downlink after cutoff): R-446 Fig. 6.18's injection errors, in range, altitude and track.
+  struct TruthAt {
+    std::int64_t t_ns = -1;
+    std::array<double, 3> r{}, v{};
+  };
+  static constexpr std::size_t kPast = 512;
+  std::array<TruthAt, kPast> past_{};
+  std::optional<std::array<double, 6>> nav_error_;  // range, altitude, track [m], then [m/s]
 };
 
 }  // namespace bench
