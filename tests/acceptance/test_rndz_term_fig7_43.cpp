@@ -64,6 +64,9 @@ TEST(RndzTermFig743, FixedScheduleDeltaV) {
   EXPECT_NEAR(r.t_500ft_s - r.start.t_arrival_s, 459.0, 20.0);
   EXPECT_NEAR(r.csm_travel_deg, 22.4, 1.0);
   EXPECT_NEAR(r.rdot_500ft_fps, -5.0, 1.0);  // 7.6.1: -5 +/- 1 fps at 500 ft
+  // "a total time from ascent injection to initiation of docking of 57 minutes" (t = 0 at
+  // injection here), printed to the minute.
+  EXPECT_NEAR(r.t_500ft_s / 60.0, 57.0, 0.5);
 }
 
 // R-446's "aim point was shifted a total of 22.4 degrees" read literally, as the angle from

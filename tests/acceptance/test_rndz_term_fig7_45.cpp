@@ -67,6 +67,11 @@ TEST(RndzTermFig745, Case1AscentEngine) {
   EXPECT_NEAR(c[0].dv_sensed_mps / kFt, 219.0, 3.0);                 // "the 219 fps maneuver"
   EXPECT_NEAR(coast_after(r, 0), 194.0, 5.0);                        // C to G
   EXPECT_NEAR(r.rdot_500ft_fps, -5.0, 1.0);
+  // "The total time from injection to initiation of docking for the ascent trajectory of Fig. 7.28,
+  // and the Case 1 terminal phase profile of Fig. 7.45 was 51.4 minutes." 20 s, as the phase in
+  // test_rndz_term_fig7_43 (our t_FF is built, not R-446's).
+  std::printf("injection to 500 ft %.2f min\n", r.t_500ft_s / 60.0);
+  EXPECT_NEAR(r.t_500ft_s, 51.4 * 60.0, 20.0);
 }
 
 // R-446's 8.9 s is not the rocket equation for its own 4480 lb, 3500 lbf, Isp 306 s and 219 fps,
