@@ -91,7 +91,7 @@ KeplerResult<A> kepler_step(const Pos<A>& r0_in, const Vel<A>& v0_in, Time<A> t_
   // B28 interface range, 31 days) is one call. The count k = round(tau/P^) is an integer; the
   // remainder t/T - k P^ is formed in TP from the exact products t (1/T) and k P^ and rounded
   // once at B4, so the only error the reduction adds is k times the error of P^ (measured in
-  // test_orbit_long: about 1e-8 of P per period). The root then lies in 0 <= chi < 2 pi/sqrt(alpha)
+  // test_orbit_long: about 7e-8 of P per period). The root then lies in 0 <= chi < 2 pi/sqrt(alpha)
   // (or the mirror interval for tau < 0).
   using X = typename A::template Q<3>;
   const bool ellipse = A::template q<2>(0.0) < alpha;
