@@ -6,6 +6,10 @@
 #include <lgcb/rr_data_t.hpp>
 #define LGCB_HAVE_RR_DATA 1
 #endif
+#if __has_include(<lgcb/rr_cmd_t.hpp>)
+#include <lgcb/rr_cmd_t.hpp>
+#define LGCB_HAVE_RR_CMD 1
+#endif
 #if __has_include(<lgcb/lr_data_t.hpp>)
 #include <lgcb/lr_data_t.hpp>
 #define LGCB_HAVE_LR_DATA 1
@@ -80,6 +84,7 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   d.rr_error_counts[0] = computer_.take_drive_pulses(Counter::kOptXCmd);
   d.rr_error_counts[1] = computer_.take_drive_pulses(Counter::kOptYCmd);
   bus_.publish(cfg_.vehicle + "_CDU_DRIVE", d);
+  if (cfg_.publish_rr_cmd) publish_rr_cmd(clock);
 
   if (!cfg_.publish_effectors) return;
   lgcb::effector_cmd_t e{};
@@ -100,6 +105,37 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
     e.q_cmd_body_to_mci[0] = 1.0;
   }
   bus_.publish(cfg_.vehicle + "_EFFECTORS", e);
+}
+
+void BusAdapter::publish_rr_cmd([[maybe_unused]] const lgcb::frame_clock_t& clock) {
+#ifdef LGCB_HAVE_RR_CMD
+  const Channels& ch = computer_.channels();
+  const lgcb::cdu_actuation_t& act = actuation_.msg();
+  if (actuation_.has(0) && act.rr_designate_valid) {
+    rr_shaft_cmd_rad_ = act.rr_shaft_cmd_rad;
+    rr_trunnion_cmd_rad_ = act.rr_trunnion_cmd_rad;
+  }
+  // A read starts on the activity bit's rising edge (the program raises it, RADARUPT's handler
+  // drops it), for the RR quantity the select bits name.
+  const bool activity = ch.test(chan::kRadarActivity);
+  const int select = ch.read(chan::kChan13) & chan::kRadarSelectMask;
+  if (activity && !rr_activity_ && (select == chan::kRadarSelectRrRange || select == chan::kRadarSelectRrRangeRate)) {
+    ++rr_read_seq_;
+    rr_read_quantity_ = static_cast<std::int8_t>(select == chan::kRadarSelectRrRange ? 1 : 2);
+  }
+  rr_activity_ = activity;
+  const bool track = ch.test(chan::kRrAutotrackEnable), designate = ch.test(chan::kEnableRrErrorCounters);
+  lgcb::rr_cmd_t c{};
+  c.t_ns = clock.t_ns;
+  c.mode = static_cast<std::int8_t>(track ? (designate ? 3 : 2) : (designate ? 1 : 0));
+  c.antenna_mode = 1;
+  c.shaft_cmd_rad = rr_shaft_cmd_rad_;
+  c.trunnion_cmd_rad = rr_trunnion_cmd_rad_;
+  c.range_scale = 0;
+  c.read_quantity = rr_read_quantity_;
+  c.read_seq = rr_read_seq_;
+  bus_.publish(cfg_.vehicle + "_RR_CMD", c);
+#endif
 }
 
 }  // namespace lgc::io

@@ -14,6 +14,19 @@
 //                                      with the attitude command of the latest
 //                                      <V>_CDU_ACTUATION (the CDU error-counter drive: the
 //                                      attitude at which the gimbals read the commanded angles)
+//        <V>_RR_CMD     rr_cmd_t       only if publish_rr_cmd (else nothing commands the RR), from
+//                                      the LGC's own outputs each frame:
+//                                        mode: channel 12 RR autotrack enable and RR error
+//                                        counters enabled -> 3 search about the designation;
+//                                        autotrack alone -> 2 auto-track; error counters alone
+//                                        -> 1 designate; neither -> 0 off. Antenna mode 1.
+//                                        designation: the latest <V>_CDU_ACTUATION rr_designate
+//                                        (the CDU drive of OPTX/OPTY), held when not valid.
+//                                        read: each rising edge of channel 13 radar activity with
+//                                        an RR select code (chan::kRadarSelectRrRange /
+//                                        kRadarSelectRrRangeRate) starts one reading: a new
+//                                        read_seq. Its rr_data_t answer comes back on
+//                                        <V>_RR_DATA as RNRAD + RADARUPT (above).
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.
@@ -39,6 +52,7 @@ struct BusAdapterConfig {
   bool publish_effectors = false;   // the LGC commands engines and jets on <V>_EFFECTORS
   bool ascent_stage = false;        // which LEM engine channel 11's engine-on bit fires
   double descent_throttle = 1.0;    // fraction of full thrust while the descent engine is on
+  bool publish_rr_cmd = false;      // the LGC commands the rendezvous radar on <V>_RR_CMD
 
   template <class A>
   void visit(A& a) {
@@ -49,6 +63,7 @@ struct BusAdapterConfig {
     a.field("ascent_stage", ascent_stage, "engine-on fires the ascent engine (else descent)");
     a.field("descent_throttle", descent_throttle, "descent throttle while on [fraction of full]");
     a.check(descent_throttle >= 0.1 && descent_throttle <= 1.0, "must be within 0.1..1.0");
+    a.field("publish_rr_cmd", publish_rr_cmd, "the LGC publishes the RR command (mode, designation, reads)");
   }
 };
 
@@ -61,6 +76,7 @@ class BusAdapter : public sim::Component {
 
  private:
   void publish_outputs(const lgcb::frame_clock_t& clock);
+  void publish_rr_cmd(const lgcb::frame_clock_t& clock);
 
   bus::Bus& bus_;
   Computer& computer_;
@@ -72,6 +88,11 @@ class BusAdapter : public sim::Component {
   sim::Latest<lgcb::cdu_actuation_t> actuation_;
   std::int64_t cdu_applied_ = -1;
   std::int64_t imu_applied_ = -1;
+  // RR command state: the designation last valid, the read request counter and its quantity.
+  double rr_shaft_cmd_rad_ = 0.0, rr_trunnion_cmd_rad_ = 0.0;
+  bool rr_activity_ = false;
+  std::int32_t rr_read_seq_ = 0;
+  std::int8_t rr_read_quantity_ = 0;
 };
 
 }  // namespace lgc::io

@@ -56,6 +56,10 @@ inline constexpr ChannelBit kIssTurnOnDelayComplete{012, 15};
 // Channel 13: radar word selection (bits 1-3 pick RR range / RR range rate / LR altitude / LR
 // velocity X,Y,Z), radar activity (start the read; RADARUPT follows), TIME6 enable.
 inline constexpr std::uint16_t kRadarSelectMask = 07;
+// The RR select codes: our choice, equal to rr_cmd_t.read_quantity's codes (the flown LM's
+// select codes are not in our sources).
+inline constexpr int kRadarSelectRrRange = 1;
+inline constexpr int kRadarSelectRrRangeRate = 2;
 inline constexpr ChannelBit kRadarActivity{013, 4};
 inline constexpr ChannelBit kTestAlarms{013, 10};
 inline constexpr ChannelBit kEnableStandby{013, 11};

@@ -4,6 +4,7 @@
 
 #include <lgcb/cdu_drive_t.hpp>
 #include <lgcb/effector_cmd_t.hpp>
+#include <lgcb/rr_cmd_t.hpp>
 #include <lgcb/rr_data_t.hpp>
 
 #include "exec_support.hpp"
@@ -85,6 +86,87 @@ TEST(ExecBusAdapter, RadarWordGoesToRnradWithRadaruptAndChannel33) {
   EXPECT_TRUE(s.c.channels().test(io::chan::kRrDataGood));
   EXPECT_TRUE(s.c.channels().test(io::chan::kRrRangeLowScale));
   EXPECT_EQ(s.c.duty().last_frame().stolen, 4 + 15);  // timers + the word's shift-in
+}
+
+// publish_rr_cmd: the RR command each frame from channels 12 and 13 and the CDU's RR designation
+// only (docs in lgc/io/bus_adapter.hpp).
+TEST(ExecBusAdapter, RrCommandFromChannelsAndTheCduDesignation) {
+  bus::Bus b{"memq://"};
+  Computer c{test::hand_config()};
+  io::BusAdapterConfig cfg;
+  cfg.publish_rr_cmd = true;
+  io::BusAdapter adapter{b, c, cfg};
+  std::vector<lgcb::rr_cmd_t> cmds;
+  b.subscribe<lgcb::rr_cmd_t>("LEM_RR_CMD", [&](const lgcb::rr_cmd_t& m) { cmds.push_back(m); });
+  const auto frame = [&](std::int64_t k, bool designate_valid) {
+    lgcb::frame_clock_t clk{};
+    clk.t_ns = k * kFrame;
+    clk.frame = k;
+    clk.frame_ns = static_cast<std::int32_t>(kFrame);
+    b.publish("FRAME_CLOCK", clk);
+    lgcb::cdu_pulses_t p{};
+    p.t_ns = clk.t_ns;
+    p.frame = k;
+    b.publish("LEM_CDU", p);
+    lgcb::cdu_actuation_t a{};
+    a.t_ns = clk.t_ns;
+    a.frame = k;
+    a.rr_designate_valid = designate_valid;
+    a.rr_shaft_cmd_rad = designate_valid ? 0.1 : 9.0;
+    a.rr_trunnion_cmd_rad = designate_valid ? -0.2 : 9.0;
+    b.publish("LEM_CDU_ACTUATION", a);
+    b.deliver();
+    adapter.step(k);
+    b.deliver();
+  };
+  const auto set12 = [&](io::ChannelBit bit, bool on) { c.channels().write_masked(012, bit.mask(), on ? bit.mask() : 0, 0); };
+  const auto set13 = [&](int select, bool activity) {
+    c.channels().write_masked(013, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),
+                       static_cast<std::uint16_t>(select | (activity ? io::chan::kRadarActivity.mask() : 0)), 0);
+  };
+  frame(0, false);
+  ASSERT_EQ(cmds.size(), 1u);
+  EXPECT_EQ(cmds[0].mode, 0);
+  EXPECT_EQ(cmds[0].read_seq, 0);
+  EXPECT_EQ(cmds[0].antenna_mode, 1);
+  set12(io::chan::kEnableRrErrorCounters, true);
+  frame(1, true);
+  EXPECT_EQ(cmds[1].mode, 1);  // designate
+  EXPECT_DOUBLE_EQ(cmds[1].shaft_cmd_rad, 0.1);
+  EXPECT_DOUBLE_EQ(cmds[1].trunnion_cmd_rad, -0.2);
+  set12(io::chan::kRrAutotrackEnable, true);
+  frame(2, true);
+  EXPECT_EQ(cmds[2].mode, 3);  // search about the designation
+  set12(io::chan::kEnableRrErrorCounters, false);
+  frame(3, false);
+  EXPECT_EQ(cmds[3].mode, 2);                       // auto-track
+  EXPECT_DOUBLE_EQ(cmds[3].shaft_cmd_rad, 0.1);     // designation held while not valid
+  set13(io::chan::kRadarSelectRrRangeRate, true);
+  frame(4, false);
+  frame(5, false);  // the bit still up: the same reading
+  EXPECT_EQ(cmds[4].read_seq, 1);
+  EXPECT_EQ(cmds[4].read_quantity, 2);
+  EXPECT_EQ(cmds[5].read_seq, 1);
+  set13(io::chan::kRadarSelectRrRange, false);
+  frame(6, false);
+  set13(io::chan::kRadarSelectRrRange, true);
+  frame(7, false);
+  EXPECT_EQ(cmds[7].read_seq, 2);
+  EXPECT_EQ(cmds[7].read_quantity, 1);
+  set13(0, false);
+  frame(8, false);
+  set13(4, true);  // an LR select: no RR reading
+  frame(9, false);
+  EXPECT_EQ(cmds[9].read_seq, 2);
+}
+
+TEST(ExecBusAdapter, NoRrCommandUnlessAsked) {
+  Bench s;
+  int n = 0;
+  s.b.subscribe<lgcb::rr_cmd_t>("LEM_RR_CMD", [&](const lgcb::rr_cmd_t&) { ++n; });
+  s.frame(0, 0, 0);
+  s.frame(1, 0, 0);
+  EXPECT_EQ(n, 0);
 }
 
 }  // namespace
