@@ -7,7 +7,8 @@
 //
 // Normalised (units.hpp): with A = +-sqrt(r1 r2 (1 + cos theta)) (+ below 180 deg, - above),
 //   y(z) = r1 + r2 - A c1/sqrt(c2),   chi = sqrt(y/c2),   tau(z) = chi^3 c3 + A sqrt(y),
-// solve tau(z) = tau_target for -4 <= z < 4 pi^2 (single revolution: tau increases with z).
+// solve tau(z) = tau_target for -4 <= z < 4 pi^2 (single revolution: tau increases with z), in
+// the variable w = z/4 with the functions of z formed from those of w (lambert_eval).
 // The velocities come in radial/transverse form, which stays finite at 180 deg (where the usual
 // v1 = (r2 - f r1)/g is 0/0):
 //   v_r1 = (A/r1 - c1/sqrt(c2))/sqrt(y),  v_r2 = (c1/sqrt(c2) - A/r2)/sqrt(y),
