@@ -61,7 +61,7 @@ struct AscentErasable {
     piptime = need("PIPTIME");
     rn = need("RN");
     vn = need("VN");
-    delv = need("DELV");
+    delv = need("DELVNAV");
     unitx = need("UNITX");
     surfflag = need("SURFFLAG");
     tliftoff = need("TLIFTOFF");
@@ -239,8 +239,10 @@ class P12 final : public AscentProgram {
     nav.r = getv<A, 24, dim::M>(e, *x_.rn);
     nav.v = getv<A, 7, dim::MPerCs>(e, *x_.vn);
     nav.dt = fx::rescale<17>(piptime - k.last_piptime);
-    // The PIPA counts of the last reading (1 pulse = 1 cm/s = 1e-4 m/cs), stable member ->
-    // reference axes (REFSMMAT transposed).
+    // The PIPA counts the navigation just used (1 pulse = 1 cm/s = 1e-4 m/cs), stable member ->
+    // reference axes (REFSMMAT transposed). Not DELV: under a heavy load READACCS can have taken
+    // the next reading before this step runs (seen at a 47% RR CDU flood: the filter read a
+    // mismatched cycle and cut the engine off at 32 s).
     typename A::template M<1> refsmmat;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);

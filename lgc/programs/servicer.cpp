@@ -49,6 +49,7 @@ Servicer::Servicer(Computer& c, const LgcConfig& cfg)
   gdt2_ = &reg.allocate("GDT/2", 6, 7, "m/cs");
   piptime1_ = &reg.allocate("PIPTIME1", 2, 28, "cs");
   delv_ = &reg.allocate("DELV", 3, 14, "cm/s");
+  delvnav_ = &reg.allocate("DELVNAV", 3, 14, "cm/s");
   cdutemp_ = &reg.allocate("CDUTEMP", 3, -1, "rev");
   unitx_ = &reg.allocate("UNITX", 6, 1, "");
   delvsurf_ = &reg.allocate("DELVSURF", 6, 7, "m/cs");
@@ -192,7 +193,10 @@ Step Servicer::navigation(Context& ctx) {
   in.s.gdt2 = ldv<7, dim::MPerCs>(e, *gdt2_);
   in.t0 = ld<28, dim::Cs>(e, *piptime_);
   in.t1 = ld<28, dim::Cs>(e, *piptime1_);
-  for (int i = 0; i < 3; ++i) in.counts[i] = sp_value(e.read(static_cast<addr::address_t>(delv_->address + i)));
+  for (int i = 0; i < 3; ++i) {
+    in.counts[i] = sp_value(e.read(static_cast<addr::address_t>(delv_->address + i)));
+    e.write(static_cast<addr::address_t>(delvnav_->address + i), sp_raw(in.counts[i]));
+  }
   mct::charge(9 * kDpMoveMct);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {

@@ -10,6 +10,9 @@
 //   GDT/2      DP x3  B7 m/cs          g dt / 2 at RN
 //   PIPTIME1   DP     B28 cs           time of the last PIPA reading
 //   DELV       SP x3  B14 cm/s         PIPA counts of the last reading (1 pulse = 1 cm/s), SM axes
+//   DELVNAV    SP x3  B14 cm/s         the counts the last navigation used (DELV at its start): the
+//                                      guidance reads these, since READACCS may overwrite DELV
+//                                      before a late guidance step runs
 //   CDUTEMP    SP x3  B-1 rev          CDUX, CDUY, CDUZ at PIPTIME1 (2^15 counts per rev)
 //   UNITX      DP x3  B1               body +X (thrust axis) at PIPTIME1, reference axes
 //   DELVSURF   DP x3  B7 m/cs          last surface reading (support force x dt), reference axes
@@ -96,7 +99,7 @@ class Servicer {
   int cycles_ = 0;
   GuidanceFn guidance_;
   // Erasable variables (registry references stay valid).
-  const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
+  const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;
 };
 
