@@ -17,6 +17,7 @@
 #include "lgc/guidance/e_guidance.hpp"
 #include "lgc/mct.hpp"
 #include "sim/truth_sim.hpp"
+#include "tests/acceptance/test_known_disagreement.hpp"
 
 namespace ascent_test {
 
@@ -345,13 +346,4 @@ inline void print(const char* name, const FlightResult& r) {
 
 }  // namespace ascent_test
 
-// A check against R-446 that fails for a reason traced and written up (docs/lgc-ascent.md,
-// "Known disagreements"): the test is reported SKIPPED with the measured difference, never passed.
-// The tolerance is R-446's, unchanged; within it the check simply passes.
-#define LGCB_KNOWN_DISAGREEMENT(actual, expected, tolerance, why)                                         \
-  do {                                                                                                  \
-    const double lgcb_diff_ = (actual) - (expected);                                                    \
-    if (std::abs(lgcb_diff_) > (tolerance))                                                             \
-      GTEST_SKIP() << "KNOWN R-446 DISAGREEMENT: " #actual " differs from R-446 by " << lgcb_diff_       \
-                   << " (tolerance " << (tolerance) << "): " << (why);                                   \
-  } while (0)
+// LGCB_KNOWN_DISAGREEMENT: tests/acceptance/test_known_disagreement.hpp.

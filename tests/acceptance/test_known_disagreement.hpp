@@ -1,7 +1,5 @@
 #pragma once
-// LGCB_KNOWN_DISAGREEMENT as tests/acceptance/test_ascent_support.hpp defines it (identical text,
-// so either header may come first), for acceptance tests that do not link the ascent's closed
-// loop: a check against R-446 that fails for a reason traced and written up in the docs is
+// LGCB_KNOWN_DISAGREEMENT, for every acceptance test: a check against R-446 that fails for a reason traced and written up in the docs is
 // reported SKIPPED with the measured difference, never passed. The tolerance is the check's own,
 // unchanged; within it the check simply passes.
 #include <cmath>

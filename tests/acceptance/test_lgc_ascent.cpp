@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/acceptance/test_ascent_support.hpp"
+#include "tests/acceptance/test_known_disagreement.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
