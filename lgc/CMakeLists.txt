@@ -59,10 +59,11 @@ add_library(lgcb_lgc_node STATIC
   lgc_component.cpp
   downlink/downlink_list.cpp
   programs/servicer.cpp
-  programs/ascent_program.cpp)
+  programs/ascent_program.cpp
+  programs/rendezvous_program.cpp)
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)
 target_include_directories(lgcb_lgc_node PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::config lgcb::bus lgcb::lcmtypes
+target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::lgc_rendezvous lgcb::config lgcb::bus lgcb::lcmtypes
   lgcb::sim PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_node ----
 
@@ -88,6 +89,12 @@ target_link_libraries(lgcb_lgc_targeting PUBLIC lgcb::lgc_orbit lgcb::lgc_fixed 
 add_library(lgcb_aimpoint_scenario STATIC ${PROJECT_SOURCE_DIR}/tools/lgc-calc/aimpoint_scenario.cpp)
 target_link_libraries(lgcb_aimpoint_scenario PUBLIC lgcb::lgc_targeting lgcb::config lgcb::sim PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_targeting ----
+
+# ---- lgcb_lgc_node aim point program: the prelaunch aim point search as a program in the LGC
+# (lgc/programs/aimpoint_program, R-446 5.4; issue 5, item 3) ----
+target_sources(lgcb_lgc_node PRIVATE programs/aimpoint_program.cpp)
+target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_targeting)
+# ---- end lgcb_lgc_node aim point program ----
 
 # ---- lgcb_lgc_rendezvous: rendezvous navigation (9-state with radar biases, E/W forms, X
 # matrix) and the statistical velocity-correction logic, R-446 7.2.2-7.2.4.1 (issue 6, item 2-3) ----

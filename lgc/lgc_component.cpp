@@ -46,6 +46,25 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
         list_.add(reg, {std::string("CDUD.") + "xyz"[i], "CDUD", i, false, downlink::kDegPerRev, "deg"});
       list_.add(reg, {"ASCFLAG", "ASCFLAG", 0, false, 1.0, "-"});
     }
+    if (p == "aimpoint" && servicer_ && !aimpoint_) {
+      aimpoint_ = std::make_unique<programs::AimpointProgram>(computer_, cfg_);
+      aimpoint_->start();
+      programs::add_aimpoint_downlink(list_, computer_.registry());
+    }
+    if (p == "p20" && servicer_ && !rendezvous_) {
+      rendezvous_ = programs::make_rendezvous_program(computer_, *servicer_, cfg_);
+      rendezvous_->start();
+      if (!ascent_) write_sp(computer_.erasable(), *modreg_, 20.0);
+      const ErasableRegistry& reg = computer_.registry();
+      list_.add(reg, {"MARKCNT", "MARKCNT", 0, false, 1.0, "-"});
+      list_.add(reg, {"MARKMISS", "MARKMISS", 0, false, 1.0, "-"});
+      list_.add(reg, {"TMARK", "TMARK", 0, true, downlink::kSPerCs, "s"});
+      list_.add_vector(reg, "RNMARK", downlink::kFtPerM, "ft");
+      list_.add_vector(reg, "VNMARK", downlink::kFpsPerMPerCs, "fps");
+      list_.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
+      list_.add(reg, {"SIGVEL", "SIGVEL", 0, true, downlink::kFpsPerMPerCs, "fps"});
+      list_.add(reg, {"RRFLAG", "RRFLAG", 0, false, 1.0, "-"});
+    }
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});
   msg_.n_values = static_cast<std::int32_t>(list_.entries().size());

@@ -21,7 +21,9 @@
 #include "lgc/exec/computer.hpp"
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/lgc_config.hpp"
+#include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
+#include "lgc/programs/rendezvous_program.hpp"
 #include "lgc/programs/servicer.hpp"
 #include "sim/bus.hpp"
 #include "sim/lockstep.hpp"
@@ -44,6 +46,10 @@ class LgcComponent final : public sim::Component {
   programs::Servicer* servicer() { return servicer_.get(); }  // e.g. to install the guidance
   // P12, if started (else null).
   const programs::AscentProgram* ascent() const { return ascent_.get(); }
+  // The prelaunch aim point program, if started (else null).
+  const programs::AimpointProgram* aimpoint() const { return aimpoint_.get(); }
+  // P20, if started (else null).
+  const programs::RendezvousProgram* rendezvous() const { return rendezvous_.get(); }
   downlink::List& downlink_list() { return list_; }
   double duty_max() const { return duty_max_; }
   const std::string& downlink_channel() const { return ch_downlink_; }
@@ -58,6 +64,8 @@ class LgcComponent final : public sim::Component {
   sim::Latest<lgcb::frame_clock_t> clock_;
   std::unique_ptr<programs::Servicer> servicer_;
   std::unique_ptr<programs::AscentProgram> ascent_;
+  std::unique_ptr<programs::AimpointProgram> aimpoint_;
+  std::unique_ptr<programs::RendezvousProgram> rendezvous_;
   const ErasableVar* modreg_ = nullptr;
   downlink::List list_;
   std::string ch_downlink_;

@@ -3,13 +3,16 @@
 // the programs started at power-up, SERVICER's period and constants, and the pre-launch erasable
 // load. The load is the LGC's own estimate, typed into the scenario as the ground would have
 // uplinked it: the LGC never reads the truth at run time, so a scenario can make it wrong.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/io/bus_adapter.hpp"
+#include "lgc/programs/aimpoint_program_config.hpp"
 #include "lgc/programs/ascent_config.hpp"
+#include "lgc/programs/rendezvous_config.hpp"
 
 namespace lgc {
 
@@ -115,19 +118,24 @@ struct LgcConfig {
   PrelaunchLoad load;
   ServicerConfig servicer;
   programs::AscentConfig ascent;  // P12's targets (used when programs has p12)
+  programs::RendezvousConfig rendezvous;  // P20's marks and statistics (used when programs has p20)
   DownlinkConfig downlink;
+  programs::AimpointProgramConfig aimpoint;  // the prelaunch aim point search (programs has aimpoint)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12 [-]");
-    bool has_servicer = false, has_p12 = false;
+    a.field("programs", programs, "programs started at power-up: servicer, p12, p20 [-]");
+    bool has_servicer = false, has_p12 = false, has_p20 = false;
     for (const auto& p : programs) {
-      a.check(p == "servicer" || p == "p12", "unknown program '" + p + "' (known: servicer, p12)");
+      a.check(p == "servicer" || p == "p12" || p == "p20" || p == "aimpoint",
+              "unknown program '" + p + "' (known: servicer, p12, p20, aimpoint)");
       has_servicer = has_servicer || p == "servicer";
       has_p12 = has_p12 || p == "p12";
+      has_p20 = has_p20 || p == "p20";
     }
     a.check(!has_p12 || has_servicer, "p12 runs as SERVICER's guidance: list servicer too");
+    a.check(!has_p20 || has_servicer, "p20 updates SERVICER's state vector: list servicer too");
     a.child("computer", computer);
     a.child("bus", bus);
     a.child("moon", moon);
@@ -136,7 +144,15 @@ struct LgcConfig {
     a.child("ascent", ascent);
     a.check(!has_p12 || (bus.publish_effectors && bus.ascent_stage),
             "p12 commands the ascent engine: set bus.publish_effectors and bus.ascent_stage");
+    a.child("rendezvous", rendezvous);
+    a.check(!has_p20 || (bus.publish_effectors && bus.publish_rr_cmd),
+            "p20 points the LEM and the RR: set bus.publish_effectors and bus.publish_rr_cmd");
     a.child("downlink", downlink);
+    // The aim point program reads SERVICER's pre-launch load (RCSM, VCSM, TCSM, RLS, MUM).
+    for (auto it = programs.begin(); it != programs.end(); ++it)
+      if (*it == "aimpoint")
+        a.check(std::find(programs.begin(), it, "servicer") != it, "aimpoint reads SERVICER's load: list servicer before it");
+    a.child("aimpoint", aimpoint);
   }
 };
 

@@ -6,7 +6,8 @@
 #include <lgcb/rr_data_t.hpp>
 #define LGCB_HAVE_RR_DATA 1
 #endif
-#if __has_include(<lgcb/rr_cmd_t.hpp>)
+#if __has_include(<lgcb/rr_cmd_t.hpp>) && __has_include(<lgcb/rr_antenna_t.hpp>)
+#include <lgcb/rr_antenna_t.hpp>
 #include <lgcb/rr_cmd_t.hpp>
 #define LGCB_HAVE_RR_CMD 1
 #endif
@@ -32,6 +33,14 @@ BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
     ch.set_input(chan::kRrRangeLowScale, !m.range_scale_high);
     computer_.radar_word(static_cast<std::uint16_t>(m.word));
   });
+#endif
+#ifdef LGCB_HAVE_RR_CMD
+  // The RR data-good discrete is continuous (channel 33), not only a property of a reading: the
+  // radar's per-frame antenna message carries it (its truth fields are not read).
+  if (cfg_.publish_rr_cmd)
+    bus_.subscribe<lgcb::rr_antenna_t>(cfg_.vehicle + "_RR_ANTENNA", [this](const lgcb::rr_antenna_t& m) {
+      computer_.channels().set_input(chan::kRrDataGood, m.data_good);
+    });
 #endif
 #ifdef LGCB_HAVE_LR_DATA
   bus_.subscribe<lgcb::lr_data_t>(cfg_.vehicle + "_LR_DATA", [this](const lgcb::lr_data_t& m) {

@@ -27,6 +27,8 @@
 //                                        kRadarSelectRrRangeRate) starts one reading: a new
 //                                        read_seq. Its rr_data_t answer comes back on
 //                                        <V>_RR_DATA as RNRAD + RADARUPT (above).
+//        <V>_RR_ANTENNA rr_antenna_t   only if publish_rr_cmd: its data_good discrete -> channel 33
+//                                      RR data good every frame (nothing else of it is read)
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.

@@ -52,6 +52,9 @@ class ScaledNavigator {
 
   const NavState<Ref>& state() const { return s_; }
   const WsMat<A>& root_scaled() const { return w_; }
+  // Replaces the estimate (the reference trajectory) and keeps W: for a program whose LEM state
+  // is navigated elsewhere between marks (P20 on SERVICER's state vector).
+  void set_state(const NavState<Ref>& s) { s_ = s; }
 
   // E = D W_s W_s^T D, in double.
   M9<Ref> covariance() const {

@@ -1,0 +1,69 @@
+#pragma once
+// P20, rendezvous navigation with the rendezvous radar (R-446 Vol. II 7.2.2-7.2.3, 7.4), flown in
+// the emulated LGC. Started at power-up, or (with P12) when P12's engine-off flag is seen. Every
+// mark interval a Waitlist task starts the mark job (priority 26), which
+//   step 0  advances the CSM ephemeris (RCSM, VCSM, TCSM) to SERVICER's PIPTIME with lgc/orbit's
+//           Kepler, points the LEM (CALCGA: body +Z along the line of sight projected into the
+//           LEM's orbit plane, +Y along minus the orbit normal, +X up) through the IMU CDU error
+//           counters, designates the RR along the line of sight through the OPTX/OPTY error
+//           counters, and, until the RR reports data good (channel 33), keeps it searching
+//           (channel 12 autotrack + RR error counters); once data good it tracks (error counters
+//           off) and requests a range-rate reading (channel 13 select + radar activity);
+//   RADARUPT stores RNRAD and the OPTX, OPTY, CDUX, CDUY, CDUZ counters and the time (the mark);
+//   step 1  waits for the mark (up to 1 s);
+//   step 2  incorporates the range rate and the two RR angles one at a time in the rendezvous
+//           navigator (lgc/rendezvous ScaledNavigator), the angles taken to R-446's beta, theta on
+//           measurement axes i along the estimated line of sight, j toward the CSM orbit normal,
+//           k = i x j, through the IMU gimbals and REFSMMAT. The state change is left for
+//           SERVICER: its guidance step adds it to RN, VN (and RLEM, VLEM) in the same job as
+//           Average-G, so no SERVICER cycle overwrites it.
+//
+// Erasable (besides SERVICER's):
+//   name       words  scale        what
+//   RRFLAG     SP     B14          1 started, 2 IMU error counters ours, 4 RR error counters ours,
+//                                  8 reading requested, 16 reading in, 32 update for SERVICER
+//   MARKCNT    SP     B14          mark cycles incorporated
+//   MARKMISS   SP     B14          mark cycles without a reading (no lock / no answer)
+//   TRADAR     DP     B28 cs       time of the last reading (RADARUPT)
+//   RDOTWORD   SP     B14          RNRAD of that reading (range-rate counts)
+//   MARKCDU    SP x5  B-1 rev      OPTX (shaft), OPTY (trunnion), CDUX, CDUY, CDUZ at the reading
+//   DELRN      DP x3  B24 m        position change of the last mark cycle, at TMARK
+//   DELVN      DP x3  B7 m/cs      velocity change
+//   TMARK      DP     B28 cs       time of DELRN, DELVN (the mark's time)
+//   RNMARK     DP x3  B24 m        the LEM estimate after the last mark cycle, at TMARK
+//   VNMARK     DP x3  B7 m/cs
+//   SIGPOS     DP     B24 m        the filter's position sigma sqrt(trace E_rr) after the marks
+//   SIGVEL     DP     B7 m/cs      velocity sigma sqrt(trace E_vv)
+//   RNDCDUC    SP x3  B-1 rev      the angles the IMU CDU error counters have been driven to
+//   RNDRRC     SP x2  B-1 rev      the angles the RR CDU error counters have been driven to
+// The covariance (W, 9x9) and the bias estimates are the navigator's, held in the program object
+// and committed at the completion of the step that changed them (like P12's Core).
+#include <memory>
+
+#include "lgc/exec/computer.hpp"
+#include "lgc/lgc_config.hpp"
+#include "lgc/programs/servicer.hpp"
+
+namespace lgc::programs {
+
+// What P20 did, decoded (tests and reports).
+struct RendezvousReadout {
+  int marks = 0, misses = 0;
+  double t_mark_s = -1;
+  double sigma_pos_m = 0, sigma_vel_mps = 0;
+  double bias_rdot_mps = 0, bias_beta_rev = 0, bias_theta_rev = 0;
+  double last_residual[3] = {0, 0, 0};  // range rate [m/s], beta, theta [rev]
+};
+
+class RendezvousProgram {
+ public:
+  virtual ~RendezvousProgram() = default;
+  // Schedules the start (now, or when P12's ASCFLAG engine-off bit is seen). Call after
+  // servicer.start() and after P12's start().
+  virtual void start() = 0;
+  virtual RendezvousReadout readout() const = 0;
+};
+
+std::unique_ptr<RendezvousProgram> make_rendezvous_program(Computer& c, Servicer& servicer, const LgcConfig& cfg);
+
+}  // namespace lgc::programs
