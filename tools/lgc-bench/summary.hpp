@@ -16,6 +16,7 @@
 #include "sim/lockstep.hpp"
 #include "sim/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
+#include "tools/lgc-bench/rendezvous_report.hpp"
 
 namespace bench {
 
@@ -52,6 +53,7 @@ class SummaryRecorder final : public sim::Component {
   std::array<Past, kPast> lem_past_{};
   bool impact_ = false;
   AscentReport ascent_;
+  RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   // The LGC as its downlink reported it: the last list, and every alarm seen.
   std::optional<lgcb::lgc_downlink_t> downlink_;
   std::vector<std::pair<std::int32_t, std::int64_t>> alarms_;

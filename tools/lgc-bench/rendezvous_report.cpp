@@ -1,0 +1,68 @@
+#include "tools/lgc-bench/rendezvous_report.hpp"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "sim/time.hpp"
+#include "sim/units.hpp"
+
+namespace bench {
+
+using sim::units::m_to_ft;
+
+void RendezvousReport::on_lem(const lgcb::truth_state_t& m) {
+  TruthAt& p = past_[static_cast<std::size_t>(m.frame) % kPast];
+  p.t_ns = m.t_ns;
+  for (int i = 0; i < 3; ++i) {
+    p.r[static_cast<std::size_t>(i)] = m.r_mci_m[i];
+    p.v[static_cast<std::size_t>(i)] = m.v_mci_mps[i];
+  }
+}
+
+void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
+  std::map<std::string, double> v;
+  for (int i = 0; i < d.n_values; ++i) v[d.names[static_cast<std::size_t>(i)]] = d.values[static_cast<std::size_t>(i)];
+  if (!v.count("MARKCNT")) return;
+  seen_ = true;
+  misses_ = static_cast<int>(v["MARKMISS"]);
+  const int n = static_cast<int>(v["MARKCNT"]);
+  if (n == marks_) return;
+  marks_ = n;
+  const std::int64_t t_ns = sim::from_seconds(v["TMARK"]);
+  for (const TruthAt& p : past_) {
+    if (p.t_ns != t_ns) continue;
+    double er = 0, ev = 0;
+    for (int i = 0; i < 3; ++i) {
+      const std::string c(1, "xyz"[i]);
+      const double dr = v["RNMARK." + c] - m_to_ft(p.r[static_cast<std::size_t>(i)]);
+      const double dv = v["VNMARK." + c] - m_to_ft(p.v[static_cast<std::size_t>(i)]);
+      er += dr * dr;
+      ev += dv * dv;
+    }
+    history_.push_back({sim::to_seconds(t_ns), std::sqrt(er), std::sqrt(ev), v["SIGPOS"], v["SIGVEL"]});
+  }
+}
+
+nlohmann::ordered_json RendezvousReport::json() const {
+  nlohmann::ordered_json j;
+  j["marks_taken"] = marks_;
+  j["mark_cycles_missed"] = misses_;
+  j["marks_judged"] = history_.size();
+  if (!history_.empty()) {
+    const Mark& m = history_.back();
+    j["last_mark_t_s"] = m.t_s;
+    j["position_error_ft"] = m.position_error_ft;
+    j["velocity_error_fps"] = m.velocity_error_fps;
+    j["sigma_position_ft"] = m.sigma_position_ft;
+    j["sigma_velocity_fps"] = m.sigma_velocity_fps;
+  }
+  nlohmann::ordered_json h = nlohmann::ordered_json::array();
+  for (const Mark& m : history_)
+    h.push_back({m.t_s, m.position_error_ft, m.velocity_error_fps, m.sigma_position_ft, m.sigma_velocity_fps});
+  j["history_columns"] = {"t_s", "position_error_ft", "velocity_error_fps", "sigma_position_ft", "sigma_velocity_fps"};
+  j["history"] = h;
+  return j;
+}
+
+}  // namespace bench

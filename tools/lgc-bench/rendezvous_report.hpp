@@ -1,0 +1,41 @@
+#pragma once
+// P20's rendezvous navigation judged against the truth, for summary.json's `lem_rendezvous`:
+// at each mark cycle the LGC's estimate after the marks (RNMARK, VNMARK at TMARK, from its
+// downlink) against the LEM's truth at TMARK, beside the filter's own sigmas (SIGPOS, SIGVEL:
+// sqrt of the position and velocity traces of its covariance). Present when the downlink carries
+// MARKCNT (the LGC flies P20).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lgcb/lgc_downlink_t.hpp"
+#include "lgcb/truth_state_t.hpp"
+
+namespace bench {
+
+class RendezvousReport {
+ public:
+  void on_lem(const lgcb::truth_state_t& m);
+  void on_downlink(const lgcb::lgc_downlink_t& d);
+  bool enabled() const { return seen_; }
+  nlohmann::ordered_json json() const;
+
+  struct Mark {
+    double t_s, position_error_ft, velocity_error_fps, sigma_position_ft, sigma_velocity_fps;
+  };
+
+ private:
+  struct TruthAt {
+    std::int64_t t_ns = -1;
+    std::array<double, 3> r{}, v{};
+  };
+  static constexpr std::size_t kPast = 1024;
+  std::array<TruthAt, kPast> past_{};
+  bool seen_ = false;
+  int marks_ = 0, misses_ = 0;
+  std::vector<Mark> history_;
+};
+
+}  // namespace bench
