@@ -148,11 +148,12 @@ struct LgcConfig {
     a.check(!has_p20 || (bus.publish_effectors && bus.publish_rr_cmd),
             "p20 points the LEM and the RR: set bus.publish_effectors and bus.publish_rr_cmd");
     a.child("downlink", downlink);
+    a.child("aimpoint", aimpoint);
     // The aim point program reads SERVICER's pre-launch load (RCSM, VCSM, TCSM, RLS, MUM).
     for (auto it = programs.begin(); it != programs.end(); ++it)
       if (*it == "aimpoint")
-        a.check(std::find(programs.begin(), it, "servicer") != it, "aimpoint reads SERVICER's load: list servicer before it");
-    a.child("aimpoint", aimpoint);
+        a.check(std::find(programs.begin(), it, "servicer") != it,
+                "the aim point program reads SERVICER's load: list servicer before aimpoint in programs");
   }
 };
 
