@@ -63,3 +63,10 @@ foreach(src ${LGCB_ACCEPT_RNDZ_MID_TESTS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
 # ---- end midcourse rendezvous ----
+
+# ---- aim point program in the LGC (test_lgc_aimpoint: the bench run beside lgc-calc's path,
+# lgcb_aimpoint_scenario; issue 5, item 3) ----
+if(TARGET test_lgc_aimpoint)
+  target_link_libraries(test_lgc_aimpoint PRIVATE lgcb_aimpoint_scenario)
+endif()
+# ---- end aim point program in the LGC ----
