@@ -78,6 +78,12 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
 }
 
 void LgcComponent::step(std::int64_t frame) {
+  // A scheduled GOJAM takes effect at the start of the frame that contains its time.
+  if (next_gojam_ < cfg_.gojam_at_s.size() &&
+      clock_.msg().t_ns + clock_.msg().frame_ns > sim::from_seconds(cfg_.gojam_at_s[next_gojam_])) {
+    computer_.hardware_restart();
+    ++next_gojam_;
+  }
   adapter_.step(frame);  // pulses in, run the frame, CDU drive and effectors out
   const lgcb::frame_clock_t& clock = clock_.msg();
   // The running average starts at the first frame, whose CDU steals bring the counters up to

@@ -72,6 +72,7 @@ class LgcComponent final : public sim::Component {
   sim::time_ns downlink_period_ns_;
   double duty_max_ = 0;
   std::size_t alarms_sent_ = 0;
+  std::size_t next_gojam_ = 0;  // index into cfg_.gojam_at_s
   lgcb::lgc_downlink_t msg_{};
 };
 

@@ -120,6 +120,9 @@ struct LgcConfig {
   programs::AscentConfig ascent;  // P12's targets (used when programs has p12)
   programs::RendezvousConfig rendezvous;  // P20's marks and statistics (used when programs has p20)
   DownlinkConfig downlink;
+  // Restart testing: a GOJAM (hardware restart, as a power transient or a parity fail would
+  // cause) at each of these sim times; the programs' restart groups must carry them through.
+  std::vector<double> gojam_at_s;
   programs::AimpointProgramConfig aimpoint;  // the prelaunch aim point search (programs has aimpoint)
 
   template <class A>
@@ -148,6 +151,11 @@ struct LgcConfig {
     a.check(!has_p20 || (bus.publish_effectors && bus.publish_rr_cmd),
             "p20 points the LEM and the RR: set bus.publish_effectors and bus.publish_rr_cmd");
     a.child("downlink", downlink);
+    a.field("gojam_at_s", gojam_at_s, "GOJAM (hardware restart) at these sim times, ascending [s]");
+    bool ascending = true;
+    for (std::size_t i = 0; i < gojam_at_s.size(); ++i)
+      ascending = ascending && gojam_at_s[i] >= 0.0 && (i == 0 || gojam_at_s[i] > gojam_at_s[i - 1]);
+    a.check(ascending, "must be non-negative and ascending");
     a.child("aimpoint", aimpoint);
     // The aim point program reads SERVICER's pre-launch load (RCSM, VCSM, TCSM, RLS, MUM).
     for (auto it = programs.begin(); it != programs.end(); ++it)

@@ -1,5 +1,6 @@
 #include "lgc/programs/ascent_program.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,8 @@ namespace dim = fx::dim;
 
 constexpr double kFt = 0.3048;
 constexpr double kNominalPoweredTimeS = 421.0;  // R-446 Fig. 6.8: the first burnout-time guess
+constexpr int kGroupAscent = 3;       // SERVICER has 1 and 2, the aim point program 4
+constexpr int kRestartPriority = 30;  // re-establish the burn before anything else runs
 constexpr int kFlagIgnition = 1, kFlagSteering = 2, kFlagCutoff = 4, kFlagEngineOff = 8;
 // The steering and cutoff bookkeeping around the E guidance (flag tests, CDU differences, the
 // Waitlist call's own cost is charged by the Context): about 60 basic instructions.
@@ -108,14 +111,56 @@ class P12 final : public AscentProgram {
 
   void start() override {
     // R-446 6.3: the engine is lit at the ignition time the program was given.
-    c_.schedule_task_at(sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) {
-      mct::charge(10 * fx::cost_basis::kTwo);
+    c_.schedule_task_at(sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) { ignite(ctx); });
+    // Restart group 3: a restart clears the Waitlist (and a GOJAM channels 11-14), so P12
+    // re-establishes its ignition, its burn and its cutoff from ASCFLAG, TLIFTOFF and TCUTOFF.
+    c_.restart_table().define_job(kGroupAscent, 1,
+                                  JobSpec{"P12RSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
+    c_.phase_change(kGroupAscent, 1);
+    servicer_.set_guidance([this](Context& ctx, int step) { return step == 0 ? targeting(ctx) : guidance(ctx); });
+  }
+
+  void ignite(Context& ctx) {
+    mct::charge(10 * fx::cost_basis::kTwo);
+    ctx.set_channel(io::chan::kEngineOff, false);
+    ctx.set_channel(io::chan::kEngineOn, true);
+    Erasable& e = ctx.erasable();
+    e.write(x_.ascflag->address, sp_raw(flags(e, *x_.ascflag) | kFlagIgnition));
+  }
+
+  void cut_off(Context& ctx) {
+    mct::charge(10 * fx::cost_basis::kTwo);
+    ctx.set_channel(io::chan::kEngineOn, false);
+    ctx.set_channel(io::chan::kEngineOff, true);
+    Erasable& e = ctx.erasable();
+    e.write(x_.ascflag->address, sp_raw(flags(e, *x_.ascflag) | kFlagEngineOff));
+    ctx.phase_change(kGroupAscent, 0);  // the burn is over: nothing left to re-establish
+  }
+
+  // The restart job of group 3.
+  Step restart(Context& ctx) {
+    mct::charge(kBookkeepingMct);
+    Erasable& e = ctx.erasable();
+    int f = flags(e, *x_.ascflag);
+    const auto at = [&](const ErasableVar& v) {
+      return std::max(ctx.time(), static_cast<sim::time_ns>(std::llround(read_dp(e, v) * 1e7)));
+    };
+    if (!(f & kFlagIgnition)) {
+      ctx.waitlist_at(at(*x_.tliftoff), "IGNITION", [this](Context& c2) { ignite(c2); });
+    } else if (!(f & kFlagEngineOff)) {
+      // A GOJAM turned the engine off with channel 11: the burn goes on.
       ctx.set_channel(io::chan::kEngineOff, false);
       ctx.set_channel(io::chan::kEngineOn, true);
-      Erasable& e = ctx.erasable();
-      e.write(x_.ascflag->address, sp_raw(flags(e, *x_.ascflag) | kFlagIgnition));
-    });
-    servicer_.set_guidance([this](Context& ctx, int step) { return step == 0 ? targeting(ctx) : guidance(ctx); });
+      if (f & kFlagCutoff) ctx.waitlist_at(at(*x_.tcutoff), "ENGINOFF", [this](Context& c2) { cut_off(c2); });
+    }
+    if (!ctx.channels().test(io::chan::kEnableImuErrorCounters) && (f & kFlagSteering)) {
+      // The error counters were disabled (GOJAM): the CDUs will take their readings as the
+      // commanded angles again, so the next guidance cycle starts the attitude drive afresh.
+      for (int i = 0; i < 3; ++i) e.write(static_cast<addr::address_t>(addr::kCduXCmd + i), kPlusZero);
+      f &= ~kFlagSteering;
+      e.write(x_.ascflag->address, sp_raw(f));
+    }
+    return Step::done();
   }
 
   AscentReadout readout() const override {
@@ -315,13 +360,8 @@ class P12 final : public AscentProgram {
       const auto t_cut = get<A, 28, dim::Cs>(e, *x_.tignom) + fx::rescale<28>(o.t_cutoff);
       put<A>(e, *x_.tcutoff, t_cut);
       const double t_cut_cs = A::value(t_cut);
-      ctx.waitlist_at(static_cast<sim::time_ns>(std::llround(t_cut_cs * 1e7)), "ENGINOFF", [this](Context& c2) {
-        mct::charge(10 * fx::cost_basis::kTwo);
-        c2.set_channel(io::chan::kEngineOn, false);
-        c2.set_channel(io::chan::kEngineOff, true);
-        Erasable& m = c2.erasable();
-        m.write(x_.ascflag->address, sp_raw(flags(m, *x_.ascflag) | kFlagEngineOff));
-      });
+      ctx.waitlist_at(static_cast<sim::time_ns>(std::llround(t_cut_cs * 1e7)), "ENGINOFF",
+                      [this](Context& c2) { cut_off(c2); });
       f |= kFlagCutoff;
     }
     e.write(x_.ascflag->address, sp_raw(f));

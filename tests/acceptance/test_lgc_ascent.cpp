@@ -129,3 +129,29 @@ INSTANTIATE_TEST_SUITE_P(Rows, LgcAscentFig6_13, ::testing::ValuesIn(kDelayRows)
 });
 
 }  // namespace
+
+namespace {
+
+// GOJAMs before ignition, in mid-burn and between the cutoff's scheduling (T_go < 4 s, about
+// 437.7 s) and the cutoff itself: P12's restart group re-lights the engine, re-schedules the
+// cutoff and restarts the attitude drive. Truth: the same ascent without restarts; a GOJAM turns
+// the engine off for the frame it happens in and the attitude drive for up to a guidance cycle,
+// which the guidance absorbs: the injection stays within R-446's tolerances of the clean run.
+TEST(LgcAscent, HardwareRestartsDuringTheAscent) {
+  const auto clean = fly("fig6_8.yaml", {"duration_s=460"});
+  const auto hit = fly("fig6_8.yaml", {"duration_s=460", "lem.lgc.gojam_at_s=[10.0, 200.0, 440.0]"});
+  const auto& a = clean["lem_ascent"];
+  const auto& b = hit["lem_ascent"];
+  ASSERT_TRUE(b["cut_off"].get<bool>());
+  const double dv = b["injection_velocity_fps"].get<double>() - a["injection_velocity_fps"].get<double>();
+  const double dg = b["injection_flight_path_deg"].get<double>() - a["injection_flight_path_deg"].get<double>();
+  const double db = b["burn_s"].get<double>() - a["burn_s"].get<double>();
+  std::printf("three GOJAMs - clean: V1 %+.3f fps, gamma %+.4f deg, burn %+.2f s; restarts %d hardware\n", dv, dg, db,
+              hit["lem_lgc"]["restarts_hardware"].get<int>());
+  EXPECT_EQ(hit["lem_lgc"]["restarts_hardware"].get<int>(), 3);
+  EXPECT_NEAR(dv, 0.0, 10.0);
+  EXPECT_NEAR(dg, 0.0, 0.15);
+  EXPECT_NEAR(db, 0.0, 3.0);
+}
+
+}  // namespace
