@@ -64,6 +64,17 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       list_.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
       list_.add(reg, {"SIGVEL", "SIGVEL", 0, true, downlink::kFpsPerMPerCs, "fps"});
       list_.add(reg, {"RRFLAG", "RRFLAG", 0, false, 1.0, "-"});
+      // ---- p20mc: midcourse corrections (docs/lgc-rendezvous.md, "P20 in the LGC") ----
+      list_.add(reg, {"MCFLAG", "MCFLAG", 0, false, 1.0, "-"});
+      list_.add(reg, {"MCCNT", "MCCNT", 0, false, 1.0, "-"});
+      list_.add(reg, {"MCSKIP", "MCSKIP", 0, false, 1.0, "-"});
+      list_.add(reg, {"MCKIND", "MCKIND", 0, false, 1.0, "-"});
+      list_.add(reg, {"MCTIME", "MCTIME", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"MCTDEC", "MCTDEC", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"MCRATIO", "MCRATIO", 0, true, 1.0, "-"});
+      list_.add_vector(reg, "DVCMD", downlink::kFpsPerMPerCs, "fps");
+      list_.add_vector(reg, "DVMEAS", downlink::kFpsPerMPerCs, "fps");
+      // ---- end p20mc ----
     }
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});

@@ -5,7 +5,79 @@
 #include <array>
 #include <string>
 
+#include "lgc/rendezvous/midcourse.hpp"
+
 namespace lgc::programs {
+
+// The midcourse target (scenario key `lem.lgc.rendezvous.midcourse.target`, R-446 7.2.4.1,
+// Fig. 7.12): the aim point R_CM(T_A) and the arrival time T_A, and the ORIGINAL reference
+// trajectory for C* (Fig. 7.13): the nominal injection state (R_LEM)_0, (V_LEM)_0 at t_injection_s.
+// Times are the LGC's (sim seconds); the midcourse logic counts from t_injection_s.
+struct MidcourseTargetConfig {
+  double t_injection_s = 0.0;                  // epoch of the reference state (t = 0 of the logic)
+  std::array<double, 3> r_ref0_mci_m{0, 0, 0};  // (R_LEM)_0, nominal injection position
+  std::array<double, 3> v_ref0_mci_mps{0, 0, 0};  // (V_LEM)_0
+  double t_arrival_s = 0.0;                    // T_A (LGC time)
+  // csm_ephemeris: R_CM(T_A) from the LGC's CSM state (RCSM, VCSM at TCSM) by its Kepler at P20's
+  // start; given: r_aim_mci_m as loaded.
+  std::string aim_point = "csm_ephemeris";
+  std::array<double, 3> r_aim_mci_m{0, 0, 0};
+
+  template <class A>
+  void visit(A& a) {
+    a.field("t_injection_s", t_injection_s, "epoch of the original reference state [s]");
+    a.field("r_ref0_mci_m", r_ref0_mci_m, "(R_LEM)_0: nominal injection position, MCI [m]");
+    a.field("v_ref0_mci_mps", v_ref0_mci_mps, "(V_LEM)_0: nominal injection velocity, MCI [m/s]");
+    a.field("t_arrival_s", t_arrival_s, "T_A, the arrival time at the aim point [s]");
+    a.check(t_arrival_s >= t_injection_s, "must not be before t_injection_s");
+    a.field("aim_point", aim_point, "csm_ephemeris (R_CM(T_A) from the CSM state) | given [-]");
+    a.check(aim_point == "csm_ephemeris" || aim_point == "given", "must be csm_ephemeris or given");
+    a.field("r_aim_mci_m", r_aim_mci_m, "R_CM(T_A) when aim_point is given, MCI [m]");
+  }
+};
+
+// Midcourse corrections flown by P20 (R-446 7.2.4.1, 7.4): the decision (lgc/rendezvous/midcourse.hpp)
+// after every mark cycle, the RCS burn along Delta-V-hat (docs/lgc-rendezvous.md, "P20 in the LGC").
+struct MidcourseExecConfig {
+  bool enabled = false;
+  rendezvous::MidcourseConfig logic;  // SVC ratio 0.3, the 180 +/- 20 deg band, final at 25 nm
+  MidcourseTargetConfig target;
+  // The translation jets, effector bit i = jet i (sim/rcs.hpp): jets 4q+0 thrust +X ("the four
+  // -X axis RCS jets", R-446 7.6: their exhaust is along -X), channel 5 bits 0, 4 and 6 bits 0, 4.
+  int rcs_jets = 0x1111;
+  double settle_mr = 1.0;           // CDU readings within this of the commanded angles: settled
+  double settle_timeout_s = 60.0;   // give the correction up if not settled by then
+  double repoint_mr = 3.0;          // re-orient when Delta-V-hat recomputed at ignition turned more
+  double accel_guess_fps2 = 2.0;    // first cutoff estimate before the PIPAs measured the burn
+  // Fig. 7.27's 10 mr: the commanded thrust axis turned off Delta-V-hat by two independent
+  // normal angles of this sigma (a bench stand-in for the attitude deadband / jet misalignment;
+  // 0: the attitude path's own error only).
+  double pointing_error_mr = 0.0;
+  int pointing_seed = 1;
+  // Cycles charged for the decision's double parts (the shadow navigator's Phi and X, C* by RK4,
+  // Lambert in double): an estimate.
+  int double_parts_mct = 20000;
+
+  template <class A>
+  void visit(A& a) {
+    a.field("enabled", enabled, "fly midcourse corrections [-]");
+    a.child("logic", logic);
+    a.child("target", target);
+    a.field("rcs_jets", rcs_jets, "translation jets fired, effector bit mask (sim/rcs.hpp) [-]");
+    a.check(rcs_jets > 0 && rcs_jets <= 0xFFFF, "must name at least one of the 16 jets");
+    a.field("settle_mr", settle_mr, "CDU settle threshold [mr]");
+    a.check(settle_mr > 0.0, "must be positive");
+    a.field("settle_timeout_s", settle_timeout_s, "attitude settle timeout [s]");
+    a.field("repoint_mr", repoint_mr, "re-orient when Delta-V-hat turned more than this at ignition [mr]");
+    a.field("accel_guess_fps2", accel_guess_fps2, "first cutoff estimate of the RCS acceleration [fps^2]");
+    a.check(accel_guess_fps2 > 0.0, "must be positive");
+    a.field("pointing_error_mr", pointing_error_mr, "added thrust-pointing error sigma per axis [mr] (Fig. 7.27: 10)");
+    a.check(pointing_error_mr >= 0.0, "must not be negative");
+    a.field("pointing_seed", pointing_seed, "seed of the pointing-error draws [-]");
+    a.field("double_parts_mct", double_parts_mct, "cycles charged per decision for the double parts [MCT]");
+    a.check(double_parts_mct >= 0, "must not be negative");
+  }
+};
 
 struct RendezvousConfig {
   // flight: ScaledNavigator<FlightArith> (the covariance square root W in the LGC's DP, CSM Kepler
@@ -29,6 +101,7 @@ struct RendezvousConfig {
   // Cycles charged for the parts still in double (the reference trajectory and Phi by RK4, the
   // b-vectors, the frame): an estimate, about 0.12 s of the LGC per mark cycle.
   int double_parts_mct = 10000;
+  MidcourseExecConfig midcourse;
 
   template <class A>
   void visit(A& a) {
@@ -52,6 +125,7 @@ struct RendezvousConfig {
     a.field("e_lem0_velocity_fps2", e_lem0_velocity_fps2, "(E_LEM)_0 velocity variances [fps^2]");
     a.field("double_parts_mct", double_parts_mct, "cycles charged per mark cycle for the double parts [MCT]");
     a.check(double_parts_mct >= 0, "must not be negative");
+    a.child("midcourse", midcourse);
   }
 };
 

@@ -12,7 +12,9 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/rendezvous/navigator.hpp"
+#include "lgc/rendezvous/midcourse.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
+#include "sim/random.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -35,11 +37,19 @@ constexpr int kReadWaitCs = 10, kReadTimeoutCs = 100;
 constexpr mct_t kBookkeepingMct = 80 * fx::cost_basis::kTwo;
 constexpr mct_t kRadaruptMct = 30 * fx::cost_basis::kTwo;
 constexpr mct_t kApplyMct = 6 * kDpMoveMct + 12 * fx::cost_basis::kTwo;
+// MCFLAG (midcourse corrections): orienting, burning, cut off (waiting for the PIPA tail), the
+// final (25 nm) correction scheduled, the midcourse phase over.
+constexpr int kMcOrient = 1, kMcBurn = 2, kMcCut = 4, kMcFinalDue = 8, kMcDone = 16;
+constexpr int kMcBusy = kMcOrient | kMcBurn | kMcCut;
+constexpr int kSettleCheckCs = 50;
+constexpr int kMaxRepoints = 3;
 
 struct RendezvousErasable {
   const ErasableVar *rrflag, *markcnt, *markmiss, *tradar, *rdotword, *markcdu, *delrn, *delvn, *tmark, *rnmark,
       *vnmark, *sigpos, *sigvel, *cduc, *rrc;
   const ErasableVar *piptime, *rn, *vn, *rlem, *vlem, *tlem, *rcsm, *vcsm, *tcsm, *refsmmat;
+  // Midcourse corrections (allocated always; used with lem.lgc.rendezvous.midcourse.enabled).
+  const ErasableVar *mcflag, *mccnt, *mcskip, *mckind, *mctime, *mctdec, *tdec, *tign, *tcut, *dvcmd, *dvmeas, *mcratio, *delvnav;
   const ErasableVar *ascflag = nullptr, *p12_cduc = nullptr;  // P12's, if it flies
 
   explicit RendezvousErasable(ErasableRegistry& reg) {
@@ -58,6 +68,18 @@ struct RendezvousErasable {
     sigvel = &reg.allocate("SIGVEL", 2, 7, "m/cs");
     cduc = &reg.allocate("RNDCDUC", 3, -1, "rev");
     rrc = &reg.allocate("RNDRRC", 2, -1, "rev");
+    mcflag = &reg.allocate("MCFLAG", 1, 14, "");
+    mccnt = &reg.allocate("MCCNT", 1, 14, "");
+    mcskip = &reg.allocate("MCSKIP", 1, 14, "");
+    mckind = &reg.allocate("MCKIND", 1, 14, "");
+    mctime = &reg.allocate("MCTIME", 2, 28, "cs");
+    mctdec = &reg.allocate("MCTDEC", 2, 28, "cs");
+    tdec = &reg.allocate("TDECMC", 2, 28, "cs");
+    tign = &reg.allocate("TIGNMC", 2, 28, "cs");
+    tcut = &reg.allocate("TCUTMC", 2, 28, "cs");
+    dvcmd = &reg.allocate("DVCMD", 6, 7, "m/cs");
+    dvmeas = &reg.allocate("DVMEAS", 6, 7, "m/cs");
+    mcratio = &reg.allocate("MCRATIO", 2, 7, "");
     const auto need = [&](const char* n) {
       const ErasableVar* v = reg.find(n);
       if (v == nullptr) throw std::logic_error(std::string("P20 needs SERVICER's ") + n);
@@ -73,6 +95,7 @@ struct RendezvousErasable {
     vcsm = need("VCSM");
     tcsm = need("TCSM");
     refsmmat = need("REFSMMAT");
+    delvnav = need("DELVNAV");
     ascflag = reg.find("ASCFLAG");
     p12_cduc = reg.find("CDUC");
   }
@@ -114,7 +137,7 @@ class P20 final : public RendezvousProgram {
   using Nav = rv::ScaledNavigator<A>;
 
   P20(Computer& c, Servicer& s, const LgcConfig& cfg)
-      : c_(c), servicer_(s), cfg_(cfg.rendezvous), mu_(cfg.moon.mu_m3ps2), start_s_(cfg.servicer.start_s),
+      : c_(c), servicer_(s), cfg_(cfg.rendezvous), mcfg_(cfg.rendezvous.midcourse), period_cs_(cfg.servicer.period_cs), mu_(cfg.moon.mu_m3ps2), start_s_(cfg.servicer.start_s),
         x_(c.registry()) {
     Erasable& e = c_.erasable();
     set_flags(e, *x_.rrflag, 0);
@@ -122,6 +145,12 @@ class P20 final : public RendezvousProgram {
     write_sp(e, *x_.markmiss, 0.0);
     write_dp(e, *x_.tmark, -1.0);
     write_dp(e, *x_.tradar, -1.0);
+    set_flags(e, *x_.mcflag, 0);
+    write_sp(e, *x_.mccnt, 0.0);
+    write_sp(e, *x_.mcskip, 0.0);
+    write_sp(e, *x_.mckind, 0.0);
+    write_dp(e, *x_.mctime, -1.0);
+    write_dp(e, *x_.mcratio, 0.0);
   }
 
   void start() override {
@@ -178,6 +207,7 @@ class P20 final : public RendezvousProgram {
     core_.t_nav_cs = read_dp(e, *x_.piptime);
     core_.nav.emplace(mu_, rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, initial_covariance(r, v));
     pending_ = core_;
+    if (mcfg_.enabled) begin_midcourse(e, r, v);
     servicer_.set_guidance([this](Context& c2, int) { return apply_update(c2); });
     ctx.waitlist(static_cast<int>(std::lround(cfg_.first_mark_s * 100.0)), "P20MARK", [this](Context& c2) { mark_task(c2); });
   }
@@ -210,7 +240,13 @@ class P20 final : public RendezvousProgram {
   void mark_task(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
     cycle_start_ns_ = ctx.time();
-    ctx.novac("P20", cfg_.priority, [this](Context& c2) { return mark_job(c2); });
+    Erasable& e = ctx.erasable();
+    if (flags(e, *x_.mcflag) & kMcBusy) {
+      // A correction holds the attitude: no marks this cycle (7.2.4.1: marks resume after it).
+      write_sp(e, *x_.mcskip, read_sp(e, *x_.mcskip) + 1);
+    } else {
+      ctx.novac("P20", cfg_.priority, [this](Context& c2) { return mark_job(c2); });
+    }
     ctx.waitlist(static_cast<int>(std::lround(cfg_.mark_interval_s * 100.0)), "P20MARK", [this](Context& c2) { mark_task(c2); });
   }
 
@@ -249,6 +285,11 @@ class P20 final : public RendezvousProgram {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
     if (ctx.step() == 0 && !retrying_) waited_cs_ = 0;
+    if (flags(e, *x_.mcflag) & kMcBusy) {  // a correction took the attitude during the search
+      retrying_ = false;
+      write_sp(e, *x_.mcskip, read_sp(e, *x_.mcskip) + 1);
+      return Step::done();
+    }
     int f = flags(e, *x_.rrflag);
     const double t_cs = read_dp(e, *x_.piptime);
     const V3 rl = read_v(e, *x_.rn), vl = read_v(e, *x_.vn, 100.0);
@@ -385,6 +426,7 @@ class P20 final : public RendezvousProgram {
     s.r_lem_m = to_vec(rl);
     s.v_lem_mps = to_vec(vl);
     nav.set_state(s);
+    const rv::NavState<Ref> s_before = s;
     // Measurement axes: i along the estimated line of sight, j toward the CSM orbit normal, k = i x j.
     const V3 i_ax = (rc - rl).normalized();
     const V3 n_csm = rc.cross(vc).normalized();
@@ -411,6 +453,26 @@ class P20 final : public RendezvousProgram {
     k.residual[0] = nav.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0).residual;
     k.residual[1] = nav.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1).residual;
     k.residual[2] = nav.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2).residual;
+    if (mc_.logic && !(flags(e, *x_.mcflag) & (kMcBusy | kMcFinalDue | kMcDone))) {
+      // The midcourse decision (R-446 Fig. 7.12) on E_LEM and X from the shadow navigator, fed
+      // the same marks from the same state, then given the flight navigator's estimate.
+      mct::charge(mcfg_.double_parts_mct);
+      rv::Navigator<Ref>& sh = *mc_.nav;
+      if (t_mark_cs > mc_.t_nav_cs) sh.extrapolate((t_mark_cs - mc_.t_nav_cs) / 100.0);
+      mc_.t_nav_cs = t_mark_cs;
+      sh.set_state(s_before);
+      sh.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);
+      sh.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1);
+      sh.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2);
+      sh.set_state(nav.state());
+      const auto d = mc_.logic->after_marks(t_mark_cs / 100.0 - mcfg_.target.t_injection_s, sh);
+      write_dp(e, *x_.mcratio, std::min(d.svc.ratio, 100.0));
+      if (d.apply) {
+        start_correction(ctx, d.kind, from_vec(d.dv_mps));
+      } else {
+        check_final_range(ctx, t_mark_cs, nav.state(), cm);
+      }
+    }
     const V3 r1 = from_vec(nav.state().r_lem_m), v1 = from_vec(nav.state().v_lem_mps);
     write_v(e, *x_.delrn, r1 - rl);
     write_v(e, *x_.delvn, v1 - vl, 0.01);
@@ -431,6 +493,7 @@ class P20 final : public RendezvousProgram {
   Step apply_update(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(10 * fx::cost_basis::kTwo);
+    if (flags(e, *x_.mcflag) & (kMcBurn | kMcCut)) burn_cycle(ctx);
     const int f = flags(e, *x_.rrflag);
     if (!(f & kUpdate)) return Step::done();
     mct::charge(kApplyMct);
@@ -446,9 +509,321 @@ class P20 final : public RendezvousProgram {
     return Step::done();
   }
 
+  // ---- midcourse corrections (R-446 7.2.4.1, Fig. 7.12) ----------------------------------------
+  // The decision runs on a shadow Navigator<RefArith> (W in double, X in double): it extrapolates
+  // E and X between mark times, takes the same marks from the same state as the flight
+  // navigator, and is then given the flight navigator's estimate, so that Lambert starts from the
+  // LGC's own R-hat, V-hat. Its E_LEM differs from the flight W only by the fixed-point error.
+  struct Midcourse {
+    std::optional<rv::Navigator<Ref>> nav;
+    double t_nav_cs = 0;
+    std::optional<rv::ReferenceTrajectory<Ref>> ref;
+    std::optional<rv::MidcourseLogic<Ref>> logic;
+    V3 r_aim{0, 0, 0};
+    V3 dv_mps{0, 0, 0};  // Delta-V-hat of the correction in progress (reference axes)
+    V3 u_thrust{0, 0, 0};  // the commanded thrust axis (with the pointing error)
+    rv::CorrectionKind kind = rv::CorrectionKind::none;
+    double err1_rad = 0, err2_rad = 0;  // this correction's pointing-error draws
+    int repoints = 0;
+    double settle_waited_s = 0;
+    std::int32_t last_worst = -100;
+    double accel_mps2 = 0;  // the RCS acceleration as last measured
+    bool burning_whole_cycle = false;
+    int cut_seq = 0;
+    double t_cut_sched_cs = -1;
+  };
+
+  void begin_midcourse(Erasable& e, const V3& r, const V3& v) {
+    const MidcourseTargetConfig& tc = mcfg_.target;
+    if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
+    mc_.r_aim = tc.aim_point == "given" ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
+                                        : csm_at(e, tc.t_arrival_s * 100.0).first;
+    const rv::MidcourseTarget<Ref> tg{to_vec(V3(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2])),
+                                      to_vec(V3(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2])),
+                                      tc.t_arrival_s - tc.t_injection_s, to_vec(mc_.r_aim), mu_};
+    mc_.ref.emplace(tg);
+    mc_.logic.emplace(mcfg_.logic, *mc_.ref);
+    const rv::M9<Ref> e9 = initial_covariance(r, v);
+    rv::M6<Ref> e6;
+    rv::M3<Ref> eb;
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) e6(a, b) = e9(a, b);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) eb(a, b) = e9(6 + a, 6 + b);
+    mc_.nav.emplace(typename rv::Navigator<Ref>::Config{mu_, rv::CovForm::W, 10.0},
+                    rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, e6, eb);
+    mc_.t_nav_cs = read_dp(e, *x_.piptime);
+    rng_.emplace(static_cast<std::uint64_t>(mcfg_.pointing_seed), "p20.pointing");
+  }
+
+  // The last midcourse correction when the estimated range reaches the final range (25 nm)
+  // before the next mark cycle: a Waitlist task at the crossing (Fig. 7.22: at the crossing, not
+  // at a mark time).
+  void check_final_range(Context& ctx, double t_cs, const rv::NavState<Ref>& s, const rv::CsmState<Ref>& cm) {
+    const double dtc = mc_.logic->final_range_crossing_s(cfg_.mark_interval_s, s, cm);
+    if (!(dtc > 0)) return;
+    Erasable& e = ctx.erasable();
+    set_flags(e, *x_.mcflag, flags(e, *x_.mcflag) | kMcFinalDue);
+    const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround((t_cs + dtc * 100.0) * 1e7)));
+    ctx.waitlist_at(t_ns, "P20FINAL", [this](Context& c2) {
+      mct::charge(10 * fx::cost_basis::kTwo);
+      c2.novac("P20FINAL", cfg_.priority, [this](Context& c3) { return final_job(c3); });
+    });
+  }
+
+  // The LGC's LEM state now: SERVICER's (RN, VN at PIPTIME) on a conic to t_cs.
+  std::pair<V3, V3> lem_at(const Erasable& e, double t_cs) const {
+    return kepler_si(read_v(e, *x_.rn), read_v(e, *x_.vn, 100.0), (t_cs - read_dp(e, *x_.piptime)) / 100.0);
+  }
+
+  Step final_job(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct + mcfg_.double_parts_mct);
+    const double t_cs = static_cast<double>(ctx.time3_tick());
+    const auto [rl, vl] = lem_at(e, t_cs);
+    rv::Navigator<Ref>& sh = *mc_.nav;
+    if (t_cs > mc_.t_nav_cs) sh.extrapolate((t_cs - mc_.t_nav_cs) / 100.0);
+    mc_.t_nav_cs = t_cs;
+    rv::NavState<Ref> s = sh.state();
+    s.r_lem_m = to_vec(rl);
+    s.v_lem_mps = to_vec(vl);
+    sh.set_state(s);
+    const auto d = mc_.logic->final_correction(t_cs / 100.0 - mcfg_.target.t_injection_s, sh);
+    int f = (flags(e, *x_.mcflag) & ~kMcFinalDue) | kMcDone;
+    set_flags(e, *x_.mcflag, f);
+    if (d.apply) start_correction(ctx, d.kind, from_vec(d.dv_mps));
+    return Step::done();
+  }
+
+  void start_correction(Context& ctx, rv::CorrectionKind kind, const V3& dv_mps) {
+    Erasable& e = ctx.erasable();
+    set_flags(e, *x_.mcflag, flags(e, *x_.mcflag) | kMcOrient);
+    mc_.kind = kind;
+    mc_.dv_mps = dv_mps;
+    mc_.repoints = 0;
+    mc_.err1_rad = mc_.err2_rad = 0;
+    if (mcfg_.pointing_error_mr > 0) {
+      mc_.err1_rad = mcfg_.pointing_error_mr * 1e-3 * rng_->normal();
+      mc_.err2_rad = mcfg_.pointing_error_mr * 1e-3 * rng_->normal();
+    }
+    write_v(e, *x_.dvcmd, dv_mps, 0.01);
+    write_dp(e, *x_.tdec, static_cast<double>(ctx.time3_tick()));
+    ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });
+  }
+
+  Step correction_job(Context& ctx) {
+    switch (ctx.step()) {
+      case 0: return orient(ctx);
+      case 1: return settle(ctx);
+      default: return ignite(ctx);
+    }
+  }
+
+  // Step 0: body +X along Delta-V-hat (turned by the pointing-error draws), +Y along minus the
+  // LEM's orbit normal, through CALCGA and the IMU CDU error counters (as P12 steers).
+  Step orient(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct);
+    const V3 rl = read_v(e, *x_.rn), vl = read_v(e, *x_.vn, 100.0);
+    const V3 n = rl.cross(vl).normalized();
+    const V3 u = mc_.dv_mps.normalized();
+    const V3 e1 = u.cross(n).normalized(), e2 = u.cross(e1);
+    mc_.u_thrust = (u + e1 * mc_.err1_rad + e2 * mc_.err2_rad).normalized();
+    typename A::template M<1> refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
+    const V3& x = mc_.u_thrust;
+    const GimbalCommand<A> g = calcga<A>(A::template v<1>(x[0], x[1], x[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
+    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
+    take_imu_counters(ctx);
+    for (int i = 0; i < 3; ++i)
+      drive_mc_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    ctx.at_completion([this](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      for (int i = 0; i < 3; ++i) {
+        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
+        m.write(a, sp_raw(sp_value(m.read(a)) + drive_mc_[i]));
+      }
+    });
+    ctx.set_channel(io::chan::kDriveCduX, true);
+    ctx.set_channel(io::chan::kDriveCduY, true);
+    ctx.set_channel(io::chan::kDriveCduZ, true);
+    mc_.settle_waited_s = 0;
+    mc_.last_worst = -100;
+    return Step::delay(1, kSettleCheckCs);
+  }
+
+  // Step 1: settled when every CDU reads within settle_mr of the angle it was driven to.
+  Step settle(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(10 * fx::cost_basis::kTwo);
+    const double thr_counts = mcfg_.settle_mr * 1e-3 / kTwoPi * kCountsPerRev;
+    std::int32_t worst = 0;
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t d = wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))) -
+                                         sp_value(e.read(at(*x_.cduc, i))));
+      worst = std::max(worst, std::abs(d));
+    }
+    const bool still = std::abs(worst - mc_.last_worst) <= 1;
+    mc_.last_worst = worst;
+    if (worst <= thr_counts || (still && worst <= 5 * thr_counts)) return Step::next(2);
+    mc_.settle_waited_s += kSettleCheckCs / 100.0;
+    if (mc_.settle_waited_s < mcfg_.settle_timeout_s) return Step::delay(1, kSettleCheckCs);
+    set_flags(e, *x_.mcflag, flags(e, *x_.mcflag) & ~kMcOrient);  // not settled: given up
+    return Step::done();
+  }
+
+  // Step 2: Delta-V-hat again from the state now (Lambert to R_CM(T_A) in T_A - now, Fig. 7.12),
+  // re-orient if it turned, else fire the +X jets; the cutoff is a Waitlist task.
+  Step ignite(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct + mcfg_.double_parts_mct / 4);
+    const double t_cs = static_cast<double>(ctx.time3_tick());
+    const auto [rl, vl] = lem_at(e, t_cs);
+    const double t_go = mcfg_.target.t_arrival_s - t_cs / 100.0;
+    if (t_go > 1.0) {
+      const auto& tg = mc_.ref->target();
+      const V3 h = from_vec(tg.r_ref0_m).cross(from_vec(tg.v_ref0_mps)).normalized();
+      const auto lc = rv::lambert_correction<Ref>(
+          lo::pos_m<Ref>(rl[0], rl[1], rl[2]), lo::vel_mps<Ref>(vl[0], vl[1], vl[2]),
+          lo::pos_m<Ref>(mc_.r_aim[0], mc_.r_aim[1], mc_.r_aim[2]), lo::time_s<Ref>(t_go), lo::mu_m3ps2<Ref>(mu_),
+          Ref::template v<1>(h[0], h[1], h[2]), mcfg_.logic.project_in_band(),
+          Ref::template q<0, fx::dim::Rev>(mcfg_.logic.band_deg / 360.0));
+      if (lc.status == lo::Status::ok) {
+        const V3 dv(lc.dv[0] * 100.0, lc.dv[1] * 100.0, lc.dv[2] * 100.0);
+        const double turn = std::acos(std::clamp(dv.normalized().dot(mc_.dv_mps.normalized()), -1.0, 1.0));
+        mc_.dv_mps = dv;
+        write_v(e, *x_.dvcmd, dv, 0.01);
+        if (turn > mcfg_.repoint_mr * 1e-3 && mc_.repoints < kMaxRepoints) {
+          ++mc_.repoints;
+          return Step::next(0);
+        }
+      }
+    }
+    int f = flags(e, *x_.mcflag);
+    f = (f & ~kMcOrient) | kMcBurn;
+    set_flags(e, *x_.mcflag, f);
+    write_dp(e, *x_.tign, t_cs);
+    write_v(e, *x_.dvmeas, V3::Zero());
+    set_jets(ctx, true);
+    // A burn shorter than a SERVICER period is cut off on the nominal acceleration; longer ones
+    // when SERVICER has measured it (one Waitlist task at a time: stale ones pile up otherwise).
+    mc_.t_cut_sched_cs = -1;
+    mc_.burning_whole_cycle = false;
+    if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFt;
+    const double t_guess = t_cs + mc_.dv_mps.norm() / mc_.accel_mps2 * 100.0;
+    if (t_guess < t_cs + period_cs_) schedule_cutoff(ctx, t_guess);
+    return Step::done();
+  }
+
+  void set_jets(Context& ctx, bool on) {
+    const auto m = static_cast<std::uint16_t>(mcfg_.rcs_jets);
+    ctx.write_channel_masked(05, 0377, on ? static_cast<std::uint16_t>(m & 0377) : 0);
+    ctx.write_channel_masked(06, 0377, on ? static_cast<std::uint16_t>((m >> 8) & 0377) : 0);
+  }
+
+  void schedule_cutoff(Context& ctx, double t_cut_cs) {
+    const int seq = ++mc_.cut_seq;
+    mc_.t_cut_sched_cs = t_cut_cs;
+    const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(t_cut_cs * 1e7)));
+    ctx.waitlist_at(t_ns, "P20JETOFF", [this, seq](Context& c2) {
+      mct::charge(10 * fx::cost_basis::kTwo);
+      if (seq == mc_.cut_seq) cut_off(c2);
+    });
+  }
+
+  void cut_off(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    const int f = flags(e, *x_.mcflag);
+    if (!(f & kMcBurn)) return;
+    set_jets(ctx, false);
+    ++mc_.cut_seq;  // any later cutoff task is stale
+    write_dp(e, *x_.tcut, static_cast<double>(ctx.time3_tick()));
+    set_flags(e, *x_.mcflag, (f & ~kMcBurn) | kMcCut);
+  }
+
+  // In SERVICER's guidance step, while a correction burns: DELVNAV (the counts this navigation
+  // used, SM axes) into DVMEAS (reference axes); the cutoff re-timed from the measured
+  // acceleration; after the cutoff's reading, the correction is complete.
+  void burn_cycle(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kApplyMct);
+    Eigen::Matrix3d refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    const V3 dv_sm(read_sp(e, *x_.delvnav, 0) * 1e-4, read_sp(e, *x_.delvnav, 1) * 1e-4, read_sp(e, *x_.delvnav, 2) * 1e-4);
+    const V3 meas = read_v(e, *x_.dvmeas) + refsmmat.transpose() * dv_sm;  // m/cs
+    write_v(e, *x_.dvmeas, meas);
+    const int f = flags(e, *x_.mcflag);
+    const double piptime = read_dp(e, *x_.piptime);
+    if (f & kMcBurn) {
+      // The acceleration from a whole period of thrust (the first, partial, period reads the
+      // jets' start late by the frame and PIPA lags: 0.2-0.3 s here); until then the estimate
+      // of the last burn, or the configured one.
+      if (mc_.burning_whole_cycle) mc_.accel_mps2 = dv_sm.norm() * 100.0 / (period_cs_ / 100.0);
+      mc_.burning_whole_cycle = true;
+      {
+        const double accel = mc_.accel_mps2 * 1e-4;  // m/cs per cs
+        const double t_cut = piptime + (mc_.dv_mps.norm() / 100.0 - meas.norm()) / accel;
+        // Re-timed only inside the last period before the cutoff (the next reading would be late).
+        if (t_cut <= static_cast<double>(ctx.time3_tick()) + 1.0)
+          cut_off(ctx);
+        else if (t_cut < piptime + period_cs_ + 50.0 && std::fabs(t_cut - mc_.t_cut_sched_cs) >= 1.0)
+          schedule_cutoff(ctx, t_cut);
+      }
+      return;
+    }
+    // Cut off: the reading after the cutoff (plus a frame for the jets and the PIPAs) holds the tail.
+    if (piptime < read_dp(e, *x_.tcut) + 5.0) return;
+    finish_correction(ctx, meas * 100.0, piptime);
+  }
+
+  // The correction the IMU measured into the decision's navigator (X, Fig. 7.11; the state is
+  // SERVICER's, which integrated the same counts) with C* at the ignition time.
+  void finish_correction(Context& ctx, const V3& dv_meas_mps, double piptime_cs) {
+    Erasable& e = ctx.erasable();
+    mct::charge(mcfg_.double_parts_mct);
+    const double t_ign = read_dp(e, *x_.tign);
+    rv::Navigator<Ref>& sh = *mc_.nav;
+    if (t_ign > mc_.t_nav_cs) sh.extrapolate((t_ign - mc_.t_nav_cs) / 100.0);
+    mc_.t_nav_cs = t_ign;
+    sh.apply_velocity_correction(to_vec(dv_meas_mps), mc_.ref->c_star_at(t_ign / 100.0 - mcfg_.target.t_injection_s));
+    write_sp(e, *x_.mccnt, read_sp(e, *x_.mccnt) + 1);
+    write_sp(e, *x_.mckind, static_cast<double>(static_cast<int>(mc_.kind)));
+    write_dp(e, *x_.mctime, t_ign);
+    write_dp(e, *x_.mctdec, read_dp(e, *x_.tdec));
+    const int f = flags(e, *x_.mcflag) & ~kMcBusy;
+    set_flags(e, *x_.mcflag, f);
+    if (!(f & (kMcDone | kMcFinalDue))) {
+      const auto [rl, vl] = lem_at(e, piptime_cs);
+      const auto [rc, vc] = csm_at(e, piptime_cs);
+      rv::NavState<Ref> s = sh.state();
+      s.r_lem_m = to_vec(rl);
+      s.v_lem_mps = to_vec(vl);
+      check_final_range(ctx, piptime_cs, s, rv::CsmState<Ref>{to_vec(rc), to_vec(vc)});
+    }
+  }
+
+  // The IMU error counters: P20's from here on (their commanded angles from the CDUs now).
+  void take_imu_counters(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    int f = flags(e, *x_.rrflag);
+    if (f & kImuOurs) return;
+    ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
+    for (int i = 0; i < 3; ++i)
+      e.write(at(*x_.cduc, i), sp_raw(wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))))));
+    set_flags(e, *x_.rrflag, f | kImuOurs);
+  }
+
+  Midcourse mc_;
+  std::optional<sim::Rng> rng_;
+  std::int32_t drive_mc_[3] = {0, 0, 0};
+
   Computer& c_;
   Servicer& servicer_;
   RendezvousConfig cfg_;
+  MidcourseExecConfig mcfg_;
+  double period_cs_;
   double mu_;
   double start_s_;
   RendezvousErasable x_;

@@ -38,6 +38,10 @@ class Navigator {
   const M9<A>& root() const { return root_; }  // W form only
   M9<A> covariance() const { return cfg_.form == CovForm::E ? e_ : fx::e_from_w(root_); }
   M6<A> e_lem() const { return upper6<A>(covariance()); }
+  // Replaces the estimate and keeps E (or W) and X: for P20 in the LGC, whose LEM state is
+  // SERVICER's and whose marks a fixed-point navigator incorporates; this instance runs beside it
+  // for the midcourse decision's E_LEM and X (docs/lgc-rendezvous.md, "P20 in the LGC").
+  void set_state(const NavState<A>& s) { s_ = s; }
 
   // Reference trajectory, Phi, E' and X' to the next mark time (Figs. 7.7, 7.9, 7.11).
   M6<A> extrapolate(Scalar<A> dt_s) {

@@ -1,5 +1,6 @@
 #include "tools/lgc-bench/rendezvous_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -26,6 +27,22 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
   if (!v.count("MARKCNT")) return;
   seen_ = true;
   misses_ = static_cast<int>(v["MARKMISS"]);
+  if (v.count("MCCNT")) {
+    midcourse_ = true;
+    marks_skipped_ = static_cast<int>(v["MCSKIP"]);
+    const int nc = static_cast<int>(v["MCCNT"]);
+    if (nc != corrections_seen_) {
+      corrections_seen_ = nc;
+      double c2 = 0, m2 = 0, cm = 0;
+      for (const char* c : {"x", "y", "z"}) {
+        const double a = v[std::string("DVCMD.") + c], b = v[std::string("DVMEAS.") + c];
+        c2 += a * a, m2 += b * b, cm += a * b;
+      }
+      const double cosang = c2 > 0 && m2 > 0 ? std::clamp(cm / std::sqrt(c2 * m2), -1.0, 1.0) : 1.0;
+      corrections_.push_back({v["MCTDEC"], v["MCTIME"], static_cast<int>(v["MCKIND"]), std::sqrt(c2), std::sqrt(m2),
+                              std::acos(cosang) * 1e3});
+    }
+  }
   const int n = static_cast<int>(v["MARKCNT"]);
   if (n == marks_) return;
   marks_ = n;
@@ -62,6 +79,19 @@ nlohmann::ordered_json RendezvousReport::json() const {
     h.push_back({m.t_s, m.position_error_ft, m.velocity_error_fps, m.sigma_position_ft, m.sigma_velocity_fps});
   j["history_columns"] = {"t_s", "position_error_ft", "velocity_error_fps", "sigma_position_ft", "sigma_velocity_fps"};
   j["history"] = h;
+  if (midcourse_) {
+    nlohmann::ordered_json c = nlohmann::ordered_json::array();
+    double total = 0;
+    for (const Correction& k : corrections_) {
+      c.push_back({k.t_decision_s, k.t_s, k.kind == 3 ? "final_range" : k.kind == 2 ? "scheduled" : "svc", k.dv_cmd_fps, k.dv_meas_fps,
+                   k.pointing_mr});
+      total += k.dv_meas_fps;
+    }
+    j["midcourse_marks_skipped"] = marks_skipped_;
+    j["corrections_columns"] = {"t_decision_s", "t_ignition_s", "kind", "dv_commanded_fps", "dv_measured_fps", "pointing_mr"};
+    j["corrections"] = c;
+    j["midcourse_total_dv_fps"] = total;
+  }
   return j;
 }
 

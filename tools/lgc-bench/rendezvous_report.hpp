@@ -3,7 +3,10 @@
 // at each mark cycle the LGC's estimate after the marks (RNMARK, VNMARK at TMARK, from its
 // downlink) against the LEM's truth at TMARK, beside the filter's own sigmas (SIGPOS, SIGVEL:
 // sqrt of the position and velocity traces of its covariance). Present when the downlink carries
-// MARKCNT (the LGC flies P20).
+// MARKCNT (the LGC flies P20). With midcourse corrections (MCCNT on the downlink), each
+// correction as the LGC recorded it: the ignition time, what called for it (svc / final_range),
+// Delta-V-hat as last computed before ignition (DVCMD) and the change the PIPAs measured (DVMEAS),
+// and the angle between the two (the pointing error the attitude path left, plus any added).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -25,6 +28,11 @@ class RendezvousReport {
   struct Mark {
     double t_s, position_error_ft, velocity_error_fps, sigma_position_ft, sigma_velocity_fps;
   };
+  struct Correction {
+    double t_decision_s, t_s;  // the decision (mark cycle or 25 nm crossing), the ignition
+    int kind;  // lgc::rendezvous::CorrectionKind: 1 svc, 2 scheduled, 3 final_range
+    double dv_cmd_fps, dv_meas_fps, pointing_mr;
+  };
 
  private:
   struct TruthAt {
@@ -36,6 +44,9 @@ class RendezvousReport {
   bool seen_ = false;
   int marks_ = 0, misses_ = 0;
   std::vector<Mark> history_;
+  int corrections_seen_ = 0, marks_skipped_ = 0;
+  bool midcourse_ = false;
+  std::vector<Correction> corrections_;
 };
 
 }  // namespace bench
