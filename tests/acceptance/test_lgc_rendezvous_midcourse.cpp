@@ -92,8 +92,7 @@ TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
   EXPECT_EQ(mc.rcs_jets, 0x1111);  // jets 0, 4, 8, 12: thrust +X (sim/rcs.hpp)
 }
 
-TEST(LgcRendezvousMidcourse, Case1OnTheBench) {
-  const nlohmann::ordered_json s = fly();
+void check_case1(const char* name, const nlohmann::ordered_json& s) {
   const auto& r = s["lem_rendezvous"];
   const auto& cs = r["corrections"];
   const Ensemble& h = harness();
@@ -105,7 +104,7 @@ TEST(LgcRendezvousMidcourse, Case1OnTheBench) {
   const double miss_ft = ca.miss_m / kFt;
 
   const auto dv = h.total_dv_fps(), miss = h.final_miss_ft();
-  std::printf("R-446 Fig. 7.30 case 1 on the bench (P20 in the LGC, flight arithmetic):\n");
+  std::printf("R-446 Fig. 7.30 case 1 on the bench (%s):\n", name);
   std::printf("  correction  decision_s  ignition_s  kind         commanded_fps  measured_fps  pointing_mr   harness t_s, rms fps\n");
   double total = 0;
   for (std::size_t k = 0; k < cs.size(); ++k) {
@@ -145,6 +144,14 @@ TEST(LgcRendezvousMidcourse, Case1OnTheBench) {
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
   EXPECT_EQ(s["lem_lgc"]["restarts_software"].get<int>(), 0);
   EXPECT_EQ(s["lem_lgc"]["restarts_hardware"].get<int>(), 0);
+}
+
+TEST(LgcRendezvousMidcourse, Case1OnTheBench) { check_case1("P20 in the LGC, flight arithmetic", fly()); }
+
+// The same with the navigator's W in double (ScaledNavigator<RefArith>): the mark times, and so
+// the RR noise, differ by the time of lock; the same bands apply.
+TEST(LgcRendezvousMidcourse, Case1OnTheBenchReference) {
+  check_case1("P20 in the LGC, reference arithmetic", fly({"lem.lgc.rendezvous.arithmetic=reference"}));
 }
 
 // Without the added 10 mr: what the attitude path itself leaves (CALCGA in fixed point, the CDU
