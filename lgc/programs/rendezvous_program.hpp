@@ -36,8 +36,28 @@
 //   SIGVEL     DP     B7 m/cs      velocity sigma sqrt(trace E_vv)
 //   RNDCDUC    SP x3  B-1 rev      the angles the IMU CDU error counters have been driven to
 //   RNDRRC     SP x2  B-1 rev      the angles the RR CDU error counters have been driven to
+//   MCFLAG     SP     B14          midcourse: 1 orienting, 2 burning, 4 cut off, 8 final (25 nm)
+//                                  correction scheduled, 16 midcourse phase over
+//   MCCNT      SP     B14          corrections completed
+//   MCSKIP     SP     B14          mark cycles skipped while a correction held the attitude
+//   MCKIND     SP     B14          the last one's kind (lgc::rendezvous::CorrectionKind: 1 svc, 3 final)
+//   MCTDEC     DP     B28 cs       its decision time; TDECMC the one in progress
+//   MCTIME     DP     B28 cs       its ignition; TIGNMC, TCUTMC the one in progress
+//   DVCMD      DP x3  B7 m/cs      Delta-V-hat (re-solved at ignition), reference axes
+//   DVMEAS     DP x3  B7 m/cs      the PIPA-measured change (DELVNAV through REFSMMAT^T)
+//   MCRATIO    DP     B7           the last sqrt(DELU / DELV)
 // The covariance (W, 9x9) and the bias estimates are the navigator's, held in the program object
 // and committed at the completion of the step that changed them (like P12's Core).
+//
+// Midcourse corrections (lem.lgc.rendezvous.midcourse, R-446 7.2.4.1, Fig. 7.12): after step 2's
+// marks a shadow Navigator<RefArith> (E and X in double) takes the same marks and the flight
+// estimate, and lgc/rendezvous MidcourseLogic decides (SVC, the 180 deg band); otherwise the
+// 25 nm crossing before the next cycle gets a Waitlist task (P20FINAL). A correction (job P20MC)
+// points body +X along Delta-V-hat by CALCGA, waits for the CDUs to settle, re-solves Delta-V-hat
+// by Lambert, fires the +X jets (channels 5/6) and is cut off by a Waitlist task timed in
+// SERVICER's guidance step from the PIPA-measured acceleration; the measured change goes into X
+// with C* (apply_velocity_correction). Mark cycles during a correction are skipped. The shadow
+// and the logic are held in the program object without restart protection.
 #include <memory>
 
 #include "lgc/exec/computer.hpp"
