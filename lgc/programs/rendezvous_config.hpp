@@ -13,7 +13,12 @@ namespace lgc::programs {
 // Fig. 7.12): the aim point R_CM(T_A) and the arrival time T_A, and the ORIGINAL reference
 // trajectory for C* (Fig. 7.13): the nominal injection state (R_LEM)_0, (V_LEM)_0 at t_injection_s.
 // Times are the LGC's (sim seconds); the midcourse logic counts from t_injection_s.
+// reference: given takes t_injection_s, r_ref0, v_ref0 as loaded. at_start takes them from the
+// LGC's own navigated state (SERVICER's RN, VN at PIPTIME) when P20 starts: after P12 flew the
+// ascent (the whole chain, docs/lgc-rendezvous.md) the actual injection is known only on board,
+// and P20 starts at the first 2 s cycle after the cutoff, so that state is the injection state.
 struct MidcourseTargetConfig {
+  std::string reference = "given";             // given | at_start
   double t_injection_s = 0.0;                  // epoch of the reference state (t = 0 of the logic)
   std::array<double, 3> r_ref0_mci_m{0, 0, 0};  // (R_LEM)_0, nominal injection position
   std::array<double, 3> v_ref0_mci_mps{0, 0, 0};  // (V_LEM)_0
@@ -25,6 +30,8 @@ struct MidcourseTargetConfig {
 
   template <class A>
   void visit(A& a) {
+    a.field("reference", reference, "given (t_injection_s, r_ref0, v_ref0 as loaded) | at_start (the LGC's state when P20 starts) [-]");
+    a.check(reference == "given" || reference == "at_start", "must be given or at_start");
     a.field("t_injection_s", t_injection_s, "epoch of the original reference state [s]");
     a.field("r_ref0_mci_m", r_ref0_mci_m, "(R_LEM)_0: nominal injection position, MCI [m]");
     a.field("v_ref0_mci_mps", v_ref0_mci_mps, "(V_LEM)_0: nominal injection velocity, MCI [m/s]");

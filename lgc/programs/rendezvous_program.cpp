@@ -534,7 +534,14 @@ class P20 final : public RendezvousProgram {
   };
 
   void begin_midcourse(Erasable& e, const V3& r, const V3& v) {
-    const MidcourseTargetConfig& tc = mcfg_.target;
+    MidcourseTargetConfig& tc = mcfg_.target;
+    if (tc.reference == "at_start") {
+      // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
+      // navigated: SERVICER's state at P20's start (the first cycle after P12's cutoff).
+      tc.t_injection_s = read_dp(e, *x_.piptime) / 100.0;
+      tc.r_ref0_mci_m = {r[0], r[1], r[2]};
+      tc.v_ref0_mci_mps = {v[0], v[1], v[2]};
+    }
     if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
     mc_.r_aim = tc.aim_point == "given" ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
                                         : csm_at(e, tc.t_arrival_s * 100.0).first;

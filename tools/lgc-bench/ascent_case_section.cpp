@@ -1,6 +1,7 @@
 #include "tools/lgc-bench/ascent_case_section.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <numbers>
 
 #include "sim/moon.hpp"
@@ -42,6 +43,10 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   lgc.ascent.n_plane = k.n_plane;
   lgc.ascent.r_burnout_m = k.r_burnout_m;
   lgc.servicer.liftoff_s = c.ignition_s + c.launch_delay_s;
+  // The whole chain (P12 then P20): P20's midcourse aims at the same arrival as P12, R_CM(T_A)
+  // from the CSM ephemeris (R-446 7.2.4.1: the midcourse corrections keep P12's intercept).
+  if (std::find(lgc.programs.begin(), lgc.programs.end(), "p20") != lgc.programs.end())
+    lgc.rendezvous.midcourse.target.t_arrival_s = k.t_arrival_s;
 
   // The lift-off REFSMMAT: the site's vertical at the nominal ignition (where the case puts it).
   constexpr double kDeg = std::numbers::pi / 180.0;

@@ -6,6 +6,7 @@
 //   sim.lem: on the surface at the case's site;  sim.csm: the case's circular orbit;
 //   lem.lgc.ascent: t_ignition_nominal_s, t_arrival_s, r_aim_mci_m, n_plane, r_burnout_m;
 //   lem.lgc.servicer.liftoff_s = ignition_s + launch_delay_s (R-446 Fig. 6.13's delay);
+//   lem.lgc.rendezvous.midcourse.target.t_arrival_s = P12's t_arrival_s when programs has p20;
 //   lem.imu.initial_q_sm_to_mci: the lift-off REFSMMAT, stable-member X up through the site at
 //   the nominal ignition and Z downrange in the target plane, so the pitch-over turns the body
 //   about SM Y (the inner gimbal) and the middle gimbal stays near zero, far from gimbal lock.
