@@ -111,6 +111,13 @@ std::int32_t wrap_counts(std::int32_t d) {
   if (d < -kCountsPerRev / 2) d += kCountsPerRev;
   return d;
 }
+// RNDCDUC / RNDRRC hold the angles driven to in the CDU counters' own 15-bit two's-complement
+// form, where 180 deg (-16384) exists. As SP ones'-complement words (+/-16383) a command at
+// 180 deg was clamped by one count, and each cycle's difference then drove one more count: the
+// outer gimbal crept 8-13 counts (2.5 mr) from its command over the mark cycles of case 1.
+void put_cdu(Erasable& e, addr::address_t a, std::int32_t counts) { e.write(a, static_cast<word_t>(counts & 077777)); }
+std::int32_t get_cdu(const Erasable& e, addr::address_t a) { return io::cdu_count(e.read(a)); }
+
 double counts_rad(std::int32_t c) { return wrap_counts(c) * kTwoPi / kCountsPerRev; }
 std::int32_t rad_counts(double a) { return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCountsPerRev))); }
 
@@ -275,8 +282,8 @@ class P20 final : public RendezvousProgram {
 
   // Adds `want` (counts) to the CDU error counter at cmd_addr, tracking what was sent in `sent`.
   static std::int32_t drive_to(Erasable& e, addr::address_t sent, std::int32_t want) {
-    const std::int32_t d = wrap_counts(want - sp_value(e.read(sent)));
-    e.write(sent, sp_raw(want > kCountsPerRev / 2 - 1 ? want - kCountsPerRev : want));
+    const std::int32_t d = wrap_counts(want - get_cdu(e, sent));
+    put_cdu(e, sent, want);
     return d;
   }
 
@@ -311,7 +318,7 @@ class P20 final : public RendezvousProgram {
             x_.p12_cduc != nullptr && ctx.channels().test(io::chan::kEnableImuErrorCounters)
                 ? sp_value(e.read(at(*x_.p12_cduc, i)))
                 : io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)));
-        e.write(at(*x_.cduc, i), sp_raw(wrap_counts(now)));
+        put_cdu(e, at(*x_.cduc, i), now);
       }
       f |= kImuOurs;
     }
@@ -329,8 +336,8 @@ class P20 final : public RendezvousProgram {
       // 10 deg/s covers 20 deg); the next look hands it to the tracker.
       ctx.set_channel(io::chan::kEnableRrErrorCounters, true);
       ctx.set_channel(io::chan::kRrAutotrackEnable, false);
-      e.write(at(*x_.rrc, 0), sp_raw(wrap_counts(io::cdu_count(e.read(addr::kOptX)))));
-      e.write(at(*x_.rrc, 1), sp_raw(wrap_counts(io::cdu_count(e.read(addr::kOptY)))));
+      put_cdu(e, at(*x_.rrc, 0), io::cdu_count(e.read(addr::kOptX)));
+      put_cdu(e, at(*x_.rrc, 1), io::cdu_count(e.read(addr::kOptY)));
       f |= kRrOurs;
       drive_rr_[0] = drive_to(e, at(*x_.rrc, 0), rad_counts(shaft));
       drive_rr_[1] = drive_to(e, at(*x_.rrc, 1), rad_counts(trunnion));
@@ -668,7 +675,7 @@ class P20 final : public RendezvousProgram {
     std::int32_t worst = 0;
     for (int i = 0; i < 3; ++i) {
       const std::int32_t d = wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))) -
-                                         sp_value(e.read(at(*x_.cduc, i))));
+                                         get_cdu(e, at(*x_.cduc, i)));
       worst = std::max(worst, std::abs(d));
     }
     const bool still = std::abs(worst - mc_.last_worst) <= 1;
@@ -707,6 +714,16 @@ class P20 final : public RendezvousProgram {
         }
       }
     }
+    // The jets go on in a Waitlist task: a task runs at its tick, where this step's own length
+    // (its double parts) would put the real start after the time a short burn is timed from.
+    ctx.waitlist(1, "P20JETON", [this](Context& c2) { jets_on(c2); });
+    return Step::done();
+  }
+
+  void jets_on(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(20 * fx::cost_basis::kTwo);
+    const double t_cs = static_cast<double>(ctx.time3_tick());
     int f = flags(e, *x_.mcflag);
     f = (f & ~kMcOrient) | kMcBurn;
     set_flags(e, *x_.mcflag, f);
@@ -720,7 +737,6 @@ class P20 final : public RendezvousProgram {
     if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFt;
     const double t_guess = t_cs + mc_.dv_mps.norm() / mc_.accel_mps2 * 100.0;
     if (t_guess < t_cs + period_cs_) schedule_cutoff(ctx, t_guess);
-    return Step::done();
   }
 
   void set_jets(Context& ctx, bool on) {
@@ -818,7 +834,7 @@ class P20 final : public RendezvousProgram {
     if (f & kImuOurs) return;
     ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
     for (int i = 0; i < 3; ++i)
-      e.write(at(*x_.cduc, i), sp_raw(wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))))));
+      put_cdu(e, at(*x_.cduc, i), io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))));
     set_flags(e, *x_.rrflag, f | kImuOurs);
   }
 
