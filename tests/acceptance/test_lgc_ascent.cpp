@@ -155,3 +155,32 @@ TEST(LgcAscent, HardwareRestartsDuringTheAscent) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same program's other targets (R-446 6.2.1): a parking orbit (circular at the burnout
+// radius) and the emergency launch (the burnout point made the perilune by an overspeed).
+// Truth: the conic, analytically. A 0.1 fps burnout error moves the far apsis by about 200 ft;
+// the bounds allow five times that.
+TEST(LgcAscent, ParkingOrbitAndEmergencyLaunchTargets) {
+  const double r_bo_m = 1741.6e3 + 60000 * 0.3048, mu = 4.904e12;
+  const double v_circ_fps = std::sqrt(mu / r_bo_m) / 0.3048;
+  const auto p = fly("fig6_8.yaml", {"duration_s=460", "lem.lgc.ascent.targeting=parking_orbit"})["lem_ascent"];
+  const auto e = fly("fig6_8.yaml", {"duration_s=460", "lem.lgc.ascent.targeting=emergency",
+                                     "lem.lgc.ascent.overspeed_fps=30"})["lem_ascent"];
+  std::printf("parking orbit: %.0f x %.0f ft, V1 %.2f fps (circular %.2f), gamma %+.4f deg; emergency: perilune %.0f ft, "
+              "apolune %.0f ft, V1 - circular %+.2f fps (overspeed 30)\n",
+              p["perilune_altitude_ft"].get<double>(), p["apolune_altitude_ft"].get<double>(),
+              p["injection_velocity_fps"].get<double>(), v_circ_fps, p["injection_flight_path_deg"].get<double>(),
+              e["perilune_altitude_ft"].get<double>(), e["apolune_altitude_ft"].get<double>(),
+              e["injection_velocity_fps"].get<double>() - v_circ_fps);
+  ASSERT_TRUE(p["cut_off"].get<bool>() && e["cut_off"].get<bool>());
+  EXPECT_NEAR(p["perilune_altitude_ft"].get<double>(), 60000.0, 1000.0);
+  EXPECT_NEAR(p["apolune_altitude_ft"].get<double>(), 60000.0, 1000.0);
+  EXPECT_NEAR(p["injection_velocity_fps"].get<double>(), v_circ_fps, 1.0);
+  EXPECT_NEAR(e["perilune_altitude_ft"].get<double>(), 60000.0, 1000.0);
+  EXPECT_NEAR(e["injection_velocity_fps"].get<double>() - v_circ_fps, 30.0, 1.0);
+  EXPECT_NEAR(e["injection_flight_path_deg"].get<double>(), 0.0, 0.05);
+}
+
+}  // namespace
