@@ -14,7 +14,7 @@
 //    off, the mark after the slew and the lock), RR marks every 60 s with none missed (each needs
 //    RR lock: channel 33 data good);
 //  - corrections: at least the final one at the 25 nm crossing (R-446 7.2.4.1 always makes it),
-//    each measured within 0.1 fps of commanded (the Waitlist cutoff's 1 cs x 1.2 fps^2 plus the
+//    each measured within 0.1 fps of commanded (the Waitlist cutoff's 1 cs x 2.3 fps^2 plus the
 //    PIPAs' 1 cm/s per axis, as in test_lgc_rendezvous_midcourse);
 //  - the miss: the truth states at the end flown on by the harness's own two-body RK4
 //    (test_rndz_mid_support.hpp) to the closest approach. Bound: what the final correction can
