@@ -12,6 +12,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "tools/lgc-bench/montecarlo.hpp"
@@ -19,7 +21,9 @@
 namespace {
 
 TEST(LgcAscentMonteCarlo, Fig6_18InjectionErrors) {
-  const std::string out = (std::filesystem::temp_directory_path() / "lgcb_fig6_18_mc").string();
+  // A directory of this process's own: two builds' suites may run this test at once.
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("lgcb_fig6_18_mc_" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(out);
   bench::MonteCarloOptions opt;
   opt.scenario_path = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/fig6_18.yaml";

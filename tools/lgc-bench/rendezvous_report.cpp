@@ -22,6 +22,9 @@ void RendezvousReport::on_lem(const lgcb::truth_state_t& m) {
 }
 
 void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
+  // Without P20 on the list nothing here applies: look before building the name map, so that a
+  // run without P20 allocates nothing per downlink (tests/tools/test_runner_no_alloc.cpp).
+  if (std::none_of(d.names.begin(), d.names.end(), [](const std::string& n) { return n == "MARKCNT"; })) return;
   std::map<std::string, double> v;
   for (int i = 0; i < d.n_values; ++i) v[d.names[static_cast<std::size_t>(i)]] = d.values[static_cast<std::size_t>(i)];
   if (!v.count("MARKCNT")) return;
