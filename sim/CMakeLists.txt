@@ -31,6 +31,10 @@ target_link_libraries(lgcb_sim
   PUBLIC lgcb::time lgcb::lcmtypes Eigen3::Eigen SUNDIALS::cvode
   PRIVATE lgcb_warnings)
 add_library(lgcb::sim ALIAS lgcb_sim)
+# ---- speed: ARKODE ERK for thrusting flight (sim/erk_integrator.hpp, docs/sim.md) ----
+target_sources(lgcb_sim PRIVATE erk_integrator.cpp)
+target_link_libraries(lgcb_sim PUBLIC SUNDIALS::arkode)
+# ---- end speed ----
 
 # The truth on the bus (sim/truth_component.hpp): the frame master component over lgcb::sim.
 add_library(lgcb_truth_component STATIC truth_component.cpp)

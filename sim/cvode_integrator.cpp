@@ -50,6 +50,7 @@ void CvodeIntegrator::reset(double t0_s, const StateVector& y0, double stop_s, b
   double* y = N_VGetArrayPointer(y_);
   for (int i = 0; i < kStateSize; ++i) y[i] = y0[i];
   y_now_ = y0;
+  ++resets_;
   if (!initialised_) {
     check(CVodeInit(mem_, rhs_cb, t0_s, y_), "CVodeInit");
     check(CVodeSVtolerances(mem_, rtol_, atol_), "CVodeSVtolerances");
@@ -61,6 +62,9 @@ void CvodeIntegrator::reset(double t0_s, const StateVector& y0, double stop_s, b
     check(CVodeSetMaxNumSteps(mem_, 1000000), "CVodeSetMaxNumSteps");
     initialised_ = true;
   } else {
+    long n = 0;
+    CVodeGetNumSteps(mem_, &n);
+    steps_before_ += n;
     check(CVodeReInit(mem_, t0_s, y_), "CVodeReInit");
   }
   if (roots != roots_on_) {
@@ -97,8 +101,8 @@ int CvodeIntegrator::root_index() const {
 
 long CvodeIntegrator::steps() const {
   long n = 0;
-  CVodeGetNumSteps(mem_, &n);
-  return n;
+  if (initialised_) CVodeGetNumSteps(mem_, &n);
+  return steps_before_ + n;
 }
 
 }  // namespace sim

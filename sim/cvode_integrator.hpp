@@ -49,7 +49,10 @@ class CvodeIntegrator {
   // After Status::root: which root function crossed (0 or 1).
   int root_index() const;
   const StateVector& state() const { return y_now_; }
+  // Internal steps since construction (CVodeReInit zeroes CVODE's own counter).
   long steps() const;
+  // reset() calls so far (each one restarts CVODE at order 1; for benchmarks).
+  long resets() const { return resets_; }
 
  private:
   static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user);
@@ -65,6 +68,8 @@ class CvodeIntegrator {
   bool initialised_ = false;
   bool roots_on_ = false;
   double rtol_;
+  long resets_ = 0;
+  long steps_before_ = 0;  // steps of the segments before the current one
   StateVector y_now_{};
 };
 

@@ -64,6 +64,15 @@ struct IntegratorConfig {
   double atol_velocity_mps = 1e-9;
   double atol_dv_sensed_mps = 1e-11;
   double atol_mass_kg = 1e-6;
+  // Thrusting flight: "auto" (ARKODE's one-step Verner 6(5) for short segments, CVODE Adams for
+  // long ones; docs/sim.md "Cost of a burn"), "adams" (CVODE throughout, restarting at order 1
+  // at every segment) or "erk" (Verner throughout). Same tolerances either way; "adams" and
+  // "erk" are kept to compare (tools/bench/bench_sim_ascent).
+  std::string burn_method = "auto";
+  // While thrusting and holding, carry a new target that is a step of under 1 us of slew
+  // (~1.7e-7 rad at 10 deg/s) in closed form instead of restarting (sim/vehicle_truth.cpp,
+  // "small attitude steps"); not with burn_method adams. false: restart for every one.
+  bool defer_small_steps = true;
   template <class A> void visit(A& a) {
     a.field("rtol", rtol, "CVODE relative tolerance [-]");
     a.check(rtol > 0.0 && rtol < 1e-3, "must be in (0, 1e-3)");
@@ -76,6 +85,11 @@ struct IntegratorConfig {
     a.check(atol_dv_sensed_mps > 0.0, "must be positive");
     a.field("atol_mass_kg", atol_mass_kg, "absolute tolerance on mass [kg]");
     a.check(atol_mass_kg > 0.0, "must be positive");
+    a.field("burn_method", burn_method, "integrator while thrusting: auto, adams or erk [-]");
+    a.check(burn_method == "auto" || burn_method == "adams" || burn_method == "erk",
+            "must be auto, adams or erk");
+    a.field("defer_small_steps", defer_small_steps,
+            "carry sub-microsecond attitude steps while thrusting in closed form [-]");
   }
 };
 

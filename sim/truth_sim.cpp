@@ -54,4 +54,6 @@ void TruthSim::fill_truth(Vehicle vehicle, lgcb::truth_state_t& out) const {
 
 long TruthSim::integrator_steps(Vehicle vehicle) const { return get(vehicle).steps(); }
 
+long TruthSim::integrator_resets(Vehicle vehicle) const { return get(vehicle).resets(); }
+
 }  // namespace sim

@@ -38,6 +38,8 @@ class TruthSim {
   const MoonProfile& moon() const { return moon_; }
   // Internal CVODE steps taken so far by a vehicle's integrator (for benchmarks).
   long integrator_steps(Vehicle vehicle) const;
+  // Integrator restarts so far (CVodeInit/CVodeReInit: each begins again at order 1).
+  long integrator_resets(Vehicle vehicle) const;
 
  private:
   VehicleTruth& get(Vehicle vehicle) const;

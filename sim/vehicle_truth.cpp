@@ -19,12 +19,21 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Event times computed in closed form are compared with this slack (far below 1 ns).
 constexpr double kTimeSlack_s = 1e-9;
+// Relative slack on a time that is the same instant up to rounding (CVODE refuses a step below
+// 2 ulp of t).
+constexpr double kRoundSlack = 16.0 * std::numeric_limits<double>::epsilon();
 // Lift-off: the exact impact test is armed this far above the site; below it, an impact is a
 // sink this deep (sim/vehicle_truth.cpp, root_functions).
 constexpr double kArmHeight_m = 1.0;
 constexpr double kHopSink_m = 0.1;
 // With no event ahead, CVODE's stop time is put this far out (it then never binds).
 constexpr double kFarStop_s = 1e12;
+// A thrusting segment expected shorter than this runs on the one-step integrator: about where
+// an Adams restart (~10 steps) costs as much as the Verner's dearer frames (bench_sim_ascent).
+constexpr double kShortSegment_s = 0.05;
+// Small attitude steps are carried in closed form for at most this long before a restart folds
+// them into the integrated state (bounds the neglected gravity-gradient term).
+constexpr double kDeferMax_s = 1.0;
 
 Quaterniond from_wxyz(const double* q) { return Quaterniond(q[0], q[1], q[2], q[3]); }
 
@@ -48,7 +57,12 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
       cutoff_sigma_mps_(0.0),
       rng_(scenario_seed,
            which == Vehicle::lem ? "sim.lem.thrust_termination" : "sim.csm.thrust_termination"),
-      integrator_(config.integrator, *this) {
+      integrator_(config.integrator, *this),
+      burn_integrator_(config.integrator, *this),
+      burn_method_(config.integrator.burn_method == "adams" ? BurnMethod::adams
+                   : config.integrator.burn_method == "erk" ? BurnMethod::erk
+                                                             : BurnMethod::automatic),
+      defer_small_steps_(config.integrator.defer_small_steps) {
   StateVector y{};
   auto engine = [](const EngineConfig& e, int tank) {
     EngineModel m;
@@ -167,7 +181,7 @@ StateVector VehicleTruth::surface_state(double t_s, Quaterniond* q_mci) const {
 StateVector VehicleTruth::state_now() const {
   switch (phase_) {
     case Phase::surface: return surface_state(now_s_);
-    case Phase::flight: return integrator_.state();
+    case Phase::flight: return with_deferred(integrator_state());
     case Phase::impacted: break;
   }
   return frozen_;
@@ -177,7 +191,71 @@ Quaterniond VehicleTruth::attitude(double t_s) const {
   if (phase_ == Phase::surface)
     return Quaterniond(Eigen::AngleAxisd(moon_.rotation_rate_radps * t_s, Vector3d::UnitZ())) *
            q_fixed_;
-  return slew_.at(t_s);
+  return q_deferred_ * slew_.at(t_s);
+}
+
+// ---- small attitude steps while thrusting ------------------------------------------------
+//
+// Under the IMU errors of R-446 Fig. 6.17 the LGC re-commands the attitude by ~1e-8 rad on
+// almost every frame (gyro drift seen through the platform). Each is a step of the thrust
+// direction (a slew under 1 us is a step, sim/attitude.cpp), and restarting the integrator for
+// each costs more than the rest of the bench. A step by the small rotation dtheta (MCI) at t_k
+// changes the thrust acceleration by dtheta x f / m(t) (first order), which integrates in closed
+// form with m(t) linear: dv(t) = c [ln m_k - ln m(t)], dr(t) = c [(t - t_k) ln m_k - Lambda(t) +
+// Lambda(t_k)], c = dtheta x f / mdot, Lambda = integral of ln m dt = -(m ln m - m) / mdot.
+// So the integrator goes on with the old direction, the state adds these terms, and the next
+// restart folds them in. What this leaves out: dtheta^2 (1e-14 relative) and the gravity
+// gradient acting on dr (~ 2 mu/r^3 * dv * T^2 / 6, with T <= kDeferMax_s: ~1e-13 m/s);
+// tests/sim/test_attitude.cpp holds it against the exact restart.
+
+bool VehicleTruth::defer_small_step(const Quaterniond& q_now, const Quaterniond& q_cmd) {
+  if (!defer_small_steps_ || burn_method_ == BurnMethod::adams || phase_ != Phase::flight || !thrusting_ ||
+      slew_.turning(now_s_) || !attitude_cmd_valid_)
+    return false;
+  // Only what would be a step anyway (Slew::toward), and only for kDeferMax_s.
+  Quaterniond dq = q_cmd.normalized() * q_now.conjugate();  // MCI-frame rotation
+  if (dq.w() < 0.0) dq.coeffs() = -dq.coeffs();
+  const Vector3d dtheta = 2.0 * dq.vec();
+  if (dtheta.norm() >= rate_limit_radps_ * Slew::kStep_s) return false;
+  if (defer_active_ && now_s_ - t_defer0_s_ > kDeferMax_s) return false;
+  const StateVector y = integrator_state();
+  const double m = y[6];
+  if (!(mdot_kgps_ > 0.0) || !(m > 0.0)) return false;
+  if (!defer_active_) {
+    defer_active_ = true;
+    t_defer0_s_ = now_s_;
+    defer_s1_.setZero();
+    defer_s2_.setZero();
+    defer_s3_.setZero();
+    defer_s4_.setZero();
+  }
+  const Vector3d f_mci = slew_.at(now_s_) * force_body_n_;  // the integrator's direction
+  const Vector3d c = dtheta.cross(f_mci) / mdot_kgps_;
+  const double ln_m = std::log(m);
+  const double lambda = -(m * ln_m - m) / mdot_kgps_;
+  defer_s1_ += c;
+  defer_s2_ += c * ln_m;
+  defer_s3_ += c * ((now_s_ - t_defer0_s_) * ln_m);
+  defer_s4_ += c * lambda;
+  q_deferred_ = (Quaterniond(dq.w(), dq.x(), dq.y(), dq.z()) * q_deferred_).normalized();
+  return true;
+}
+
+StateVector VehicleTruth::integrator_state() const {
+  return on_erk_ ? burn_integrator_.state() : integrator_.state();
+}
+
+StateVector VehicleTruth::with_deferred(StateVector y) const {
+  if (!defer_active_) return y;
+  const double m = y[6];
+  const double ln_m = std::log(m);
+  const double lambda = -(m * ln_m - m) / mdot_kgps_;
+  const Vector3d dv = defer_s2_ - defer_s1_ * ln_m;
+  const Vector3d dr = (now_s_ - t_defer0_s_) * defer_s2_ - defer_s3_ - defer_s1_ * lambda + defer_s4_;
+  set_vec(y, 0, vec(y, 0) + dr);
+  set_vec(y, 3, vec(y, 3) + dv);
+  set_vec(y, 7, vec(y, 7) + dv);
+  return y;
 }
 
 // ---- dynamics ----------------------------------------------------------------------------
@@ -255,6 +333,14 @@ double VehicleTruth::perilune_radius_m(const StateVector& y) const {
 }
 
 void VehicleTruth::begin_segment(const StateVector& y) {
+  // y is state_now(), deferred small steps included: the new segment starts from the true
+  // attitude (a hold, as steps are only deferred while holding, unless apply() began a slew).
+  if (defer_active_) {
+    if (q_deferred_.coeffs() != Quaterniond::Identity().coeffs())
+      slew_ = Slew::hold(attitude(now_s_), now_s_);
+    defer_active_ = false;
+  }
+  q_deferred_ = Quaterniond::Identity();
   t_seg_s_ = now_s_;
   force_body_n_.setZero();
   tank_rate_.fill(0.0);
@@ -297,14 +383,29 @@ void VehicleTruth::begin_segment(const StateVector& y) {
   if (phase_ == Phase::surface) {
     next_event_s_ = std::min(next_event_s_, liftoff_time_s());
   } else if (phase_ == Phase::flight) {
-    // The end of a slew is a kink in the thrust direction: stop on it.
+    // The end of a slew is a kink in the thrust direction: stop on it. One ending within the
+    // slack is over (a stop time a few ulps ahead cannot be stepped to).
+    if (slew_.turning(now_s_) && slew_.end_s() <= now_s_ + kTimeSlack_s)
+      slew_ = Slew::hold(slew_.target(), now_s_);
     if (thrusting_ && slew_.turning(now_s_)) next_event_s_ = std::min(next_event_s_, slew_.end_s());
     // Gravity is an exact point mass, so a coast follows a conic: if its perilune clears the
     // surface (with the arming margin), no impact can occur in this segment.
     const bool roots =
         thrusting_ || !impact_armed_ || perilune_radius_m(y) <= impact_radius_m_ + kArmHeight_m;
-    integrator_.reset(now_s_, y, std::isfinite(next_event_s_) ? next_event_s_ : now_s_ + kFarStop_s,
-                      roots);
+    const double stop_s = std::isfinite(next_event_s_) ? next_event_s_ : now_s_ + kFarStop_s;
+    // Every attitude command and slew end starts a segment. Adams climbs back from order 1 at
+    // each restart (tens of us), then interpolates frames for next to nothing; the one-step
+    // Verner restarts for free but pays ~2 us a frame for its Hermite output and root check.
+    // So a segment expected shorter than kShortSegment_s (its stop is near, or the targets
+    // come that fast) goes to Verner, the rest to Adams (docs/sim.md, "Cost of a burn").
+    const bool short_segment = stop_s - now_s_ < kShortSegment_s ||
+                               target_interval_s_ < kShortSegment_s;
+    on_erk_ = thrusting_ && (burn_method_ == BurnMethod::erk ||
+                             (burn_method_ == BurnMethod::automatic && short_segment));
+    if (on_erk_)
+      burn_integrator_.reset(now_s_, y, stop_s);
+    else
+      integrator_.reset(now_s_, y, stop_s, roots);
   }
 }
 
@@ -432,9 +533,14 @@ void VehicleTruth::apply(const lgcb::effector_cmd_t& cmd, AdvanceResult& events)
   const bool valid = cmd.attitude_cmd_valid && q_cmd.norm() > 0.5;
   const bool new_target =
       valid && (!attitude_cmd_valid_ || q_cmd.coeffs() != q_cmd_.coeffs());
-  if (new_target || (!valid && attitude_cmd_valid_)) {
+  if (new_target && !changed && defer_small_step(q_now, q_cmd)) {
+    q_cmd_ = q_cmd;  // the truth is there (attitude()); the integrator catches up later
+  } else if (new_target || (!valid && attitude_cmd_valid_)) {
     attitude_cmd_valid_ = valid;
     if (valid) q_cmd_ = q_cmd;
+    target_interval_s_ = now_s_ - t_last_target_s_;
+    t_last_target_s_ = now_s_;
+    q_deferred_ = Quaterniond::Identity();  // q_now includes it; the new slew starts there
     if (phase_ == Phase::flight)
       slew_ = valid ? Slew::toward(q_now, q_cmd_, rate_limit_radps_, now_s_)
                     : Slew::hold(q_now, now_s_);
@@ -465,6 +571,12 @@ void VehicleTruth::advance_to(time_ns t_end, AdvanceResult& events) {
 void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
   if (t_end <= now_ns_) return;
   const double t_end_s = to_seconds(t_end);
+  // Small steps carried in closed form are folded in after kDeferMax_s even if no command
+  // comes (the neglected gravity gradient grows as T^3).
+  if (defer_active_ && phase_ == Phase::flight && now_s_ - t_defer0_s_ >= kDeferMax_s) {
+    settle_tanks(now_s_);
+    begin_segment(state_now());
+  }
   for (;;) {
     if (phase_ == Phase::impacted) break;
     if (phase_ == Phase::surface) {
@@ -475,11 +587,15 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
       continue;
     }
     double t_reached = 0.0;
-    const CvodeIntegrator::Status status = integrator_.advance(t_end_s, t_reached);
+    const CvodeIntegrator::Status status = on_erk_ ? burn_integrator_.advance(t_end_s, t_reached)
+                                                   : integrator_.advance(t_end_s, t_reached);
     if (status == CvodeIntegrator::Status::reached) break;
     now_s_ = t_reached;
     now_ns_ = std::clamp(from_seconds(t_reached), now_ns_, t_end);
-    if (status == CvodeIntegrator::Status::root && integrator_.root_index() == 0) {
+    const int root = status == CvodeIntegrator::Status::root
+                         ? (on_erk_ ? burn_integrator_.root_index() : integrator_.root_index())
+                         : -1;
+    if (root == 0) {
       // Clear of the surface after lift-off: restart with the exact impact test armed.
       impact_armed_ = true;
       settle_tanks(now_s_);
@@ -489,8 +605,10 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
     }
     if (status == CvodeIntegrator::Status::root) {
       // Reached the surface in flight: the run ends here, cleanly, at the exact crossing.
-      frozen_ = integrator_.state();
-      slew_ = Slew::hold(slew_.at(now_s_), now_s_);
+      frozen_ = state_now();
+      slew_ = Slew::hold(attitude(now_s_), now_s_);
+      q_deferred_ = Quaterniond::Identity();
+      defer_active_ = false;
       phase_ = Phase::impacted;
       engine_on_.fill(false);
       rcs_on_ = 0;
@@ -500,7 +618,9 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
       break;
     }
     handle_internal_events(events);
-    if (now_s_ >= t_end_s) break;
+    // A stop time that rounding put within a few ulps before the frame end is the frame end:
+    // CVODE cannot integrate that far (flag -27, tout too close to t0).
+    if (now_s_ >= t_end_s - kRoundSlack * std::max(1.0, std::abs(t_end_s))) break;
   }
   now_ns_ = t_end;
   now_s_ = t_end_s;
@@ -511,7 +631,7 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
 void VehicleTruth::fill(lgcb::truth_state_t& out) const {
   Quaterniond q;
   const StateVector y = phase_ == Phase::surface ? surface_state(now_s_, &q) : state_now();
-  if (phase_ != Phase::surface) q = slew_.at(now_s_);
+  if (phase_ != Phase::surface) q = attitude(now_s_);
   out.t_ns = now_ns_;
   for (int i = 0; i < 3; ++i) {
     out.r_mci_m[i] = y[static_cast<std::size_t>(i)];

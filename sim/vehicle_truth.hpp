@@ -7,6 +7,7 @@
 // tank depletion and lift-off times are known in closed form and set as CVODE stop times.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include <Eigen/Geometry>
@@ -15,6 +16,7 @@
 #include "lgcb/truth_state_t.hpp"
 #include "sim/attitude.hpp"
 #include "sim/cvode_integrator.hpp"
+#include "sim/erk_integrator.hpp"
 #include "sim/events.hpp"
 #include "sim/moon.hpp"
 #include "sim/random.hpp"
@@ -32,7 +34,8 @@ class VehicleTruth final : public OdeSystem {
   void command(const lgcb::effector_cmd_t& cmd, AdvanceResult& events);
   void advance_to(time_ns t_end, AdvanceResult& events);
   void fill(lgcb::truth_state_t& out) const;
-  long steps() const { return integrator_.steps(); }
+  long steps() const { return integrator_.steps() + burn_integrator_.steps(); }
+  long resets() const { return integrator_.resets() + burn_integrator_.resets(); }
 
   void rhs(double t_s, const double* y, double* ydot) const override;
   void root_functions(double t_s, const double* y, double* g) const override;
@@ -66,6 +69,11 @@ class VehicleTruth final : public OdeSystem {
   StateVector surface_state(double t_s, Eigen::Quaterniond* q_mci = nullptr) const;
   bool same_as_commanded(const lgcb::effector_cmd_t& cmd) const;
   Eigen::Quaterniond attitude(double t_s) const;
+  // A new target that is a step of under ~1e-7 rad while thrusting and holding: carried in
+  // closed form without a restart (vehicle_truth.cpp, "small attitude steps"). False: restart.
+  bool defer_small_step(const Eigen::Quaterniond& q_now, const Eigen::Quaterniond& q_cmd);
+  StateVector integrator_state() const;
+  StateVector with_deferred(StateVector y) const;
   double liftoff_time_s() const;
   double perilune_radius_m(const StateVector& y) const;
   Event event(EventKind kind, Engine engine, double value = 0.0) const;
@@ -117,7 +125,23 @@ class VehicleTruth final : public OdeSystem {
 
   time_ns now_ns_ = 0;
   double now_s_ = 0.0;
-  CvodeIntegrator integrator_;
+  CvodeIntegrator integrator_;      // coast (and every burn with integrator.burn_method adams)
+  ErkIntegrator burn_integrator_;   // short thrusting segments (integrator.burn_method)
+  enum class BurnMethod : std::int8_t { automatic, adams, erk };
+  BurnMethod burn_method_ = BurnMethod::automatic;
+  bool on_erk_ = false;             // the current segment runs on burn_integrator_
+  // Interval between the last two new attitude targets: short means the commands come every
+  // frame or so (the LGC re-commanding under IMU drift), so the next segment will be short too.
+  double t_last_target_s_ = -std::numeric_limits<double>::infinity();
+  double target_interval_s_ = std::numeric_limits<double>::infinity();
+  // Deferred small attitude steps since t_defer0_s_: the rotation they add (MCI, left factor of
+  // slew_) and the sums of c_k, c_k ln m_k, c_k (t_k - t0) ln m_k, c_k Lambda(m_k).
+  bool defer_small_steps_ = true;
+  bool defer_active_ = false;
+  double t_defer0_s_ = 0.0;
+  Eigen::Quaterniond q_deferred_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d defer_s1_ = Eigen::Vector3d::Zero(), defer_s2_ = Eigen::Vector3d::Zero(),
+                  defer_s3_ = Eigen::Vector3d::Zero(), defer_s4_ = Eigen::Vector3d::Zero();
   StateVector frozen_{};  // impact state
   std::array<Pending, kMaxPending> pending_{};
   int n_pending_ = 0;

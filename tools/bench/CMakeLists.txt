@@ -28,3 +28,9 @@ target_link_libraries(bench_radar PRIVATE lgcb::radar lgcb_terrain_gen lgcb_warn
 add_executable(bench_lgc_node bench_lgc_node.cpp)
 target_link_libraries(bench_lgc_node PRIVATE lgcb::lgc_node lgcb_warnings)
 # ---- end bench_lgc_node ----
+
+# ---- bench_sim_ascent: truth cost of the Fig. 6.8 / 6.18 powered ascent, before and after (docs/sim.md) ----
+add_executable(bench_sim_ascent bench_sim_ascent.cpp)
+target_link_libraries(bench_sim_ascent PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_sim_ascent PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_sim_ascent ----
