@@ -10,6 +10,7 @@
 #include "lgc/io/channel_bits.hpp"
 #include "lgc/io/counters.hpp"
 #include "lgc/programs/calcga.hpp"
+#include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 
 namespace lgc::programs {
@@ -85,14 +86,6 @@ std::int32_t counts_of(typename A::template Q<0, dim::Rev> a) {
     return static_cast<std::int32_t>(std::lround(a * 32768.0));
   }
 }
-// The short way round between two CDU readings.
-std::int32_t wrap_counts(std::int32_t d) {
-  d %= 32768;
-  if (d > 16384) d -= 32768;
-  if (d < -16384) d += 32768;
-  return d;
-}
-
 template <class A>
 class P12 final : public AscentProgram {
  public:
@@ -328,19 +321,19 @@ class P12 final : public AscentProgram {
       if (!(f & kFlagSteering)) {
         // Enabling the error counters makes the CDUs' present readings the commanded angles.
         ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
-        // CDUC, CDUD are kept as SP ones-complement numbers (like CDUTEMP); the counters
-        // themselves count in two's complement.
+        // CDUC holds the driven-to angles in the counters' own form (cdu_angles.hpp).
         for (int i = 0; i < 3; ++i)
-          e.write(static_cast<addr::address_t>(x_.cduc->address + i),
-                  sp_raw(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)))));
+          put_cdu(e, static_cast<addr::address_t>(x_.cduc->address + i),
+                  get_cdu(e, static_cast<addr::address_t>(addr::kCduX + i)));
         f |= kFlagSteering;
       }
       for (int i = 0; i < 3; ++i) {
         const auto cduc = static_cast<addr::address_t>(x_.cduc->address + i);
-        const std::int32_t w = want[i] > 16383 ? want[i] - 32768 : want[i];
-        drive_[i] = wrap_counts(w - sp_value(e.read(cduc)));
+        const std::int32_t w = wrap_counts(want[i]);
+        drive_[i] = wrap_counts(w - get_cdu(e, cduc));
+        put_cdu(e, cduc, w);
+        // CDUD is the display copy (SP, for the downlink), within a count of 180 deg.
         e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(w));
-        e.write(cduc, sp_raw(w));
       }
       // The counts go into CDUXCMD..CDUZCMD when the step completes (read-modify-write of a
       // counter the drive is emptying, as under INHINT).

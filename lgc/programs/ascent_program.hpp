@@ -19,7 +19,8 @@
 //   UNFC       DP x3  B1           commanded thrust direction, reference axes
 //   VEEST      DP     B6 m/cs      exhaust velocity estimate (App. B)
 //   CDUD       SP x3  B-1 rev      desired gimbal angles (outer, inner, middle), CDU counts
-//   CDUC       SP x3  B-1 rev      the angles the CDU error counters have been driven to
+//   CDUC       x3     2^15/rev     the angles the CDU error counters have been driven to, in the
+//                                   counters' 15-bit two's-complement form (cdu_angles.hpp)
 //   UNITXOLD   DP x3  B1           body X at the previous reading (pitch-over detection)
 //   ASCFLAG    SP     B14          1 ignition, 2 steering, 4 cutoff scheduled, 8 engine off
 // The E guidance's own filter and loop state (the 1/a_T line, c1, c2, the burnout prediction)

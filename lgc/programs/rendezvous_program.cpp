@@ -10,6 +10,7 @@
 #include "lgc/io/counters.hpp"
 #include "lgc/orbit/kepler.hpp"
 #include "lgc/programs/calcga.hpp"
+#include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
@@ -28,7 +29,7 @@ constexpr double kFt = 0.3048;
 constexpr double kTwoPi = 6.28318530717958647692;
 // Luminary's RDOTBIAS and RDOTCONV: word = 17000 - rdot / 0.6278 fps (docs/sensors-radar.md).
 constexpr double kRdotBiasCounts = 17000.0, kRdotConvFps = 0.6278;
-constexpr int kCountsPerRev = 32768;  // CDU counters: 2^15 per revolution
+constexpr int kCountsPerRev = kCduCountsPerRev;
 constexpr int kStarted = 1, kImuOurs = 2, kRrOurs = 4, kReadRequested = 8, kReadIn = 16, kUpdate = 32;
 constexpr int kAscEngineOff = 8;  // P12's ASCFLAG bit
 constexpr int kRetryCs = 200;     // search: re-point and look again every 2 s
@@ -104,19 +105,6 @@ struct RendezvousErasable {
 int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
 void set_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
 addr::address_t at(const ErasableVar& v, int i) { return static_cast<addr::address_t>(v.address + i); }
-
-std::int32_t wrap_counts(std::int32_t d) {
-  d %= kCountsPerRev;
-  if (d > kCountsPerRev / 2) d -= kCountsPerRev;
-  if (d < -kCountsPerRev / 2) d += kCountsPerRev;
-  return d;
-}
-// RNDCDUC / RNDRRC hold the angles driven to in the CDU counters' own 15-bit two's-complement
-// form, where 180 deg (-16384) exists. As SP ones'-complement words (+/-16383) a command at
-// 180 deg was clamped by one count, and each cycle's difference then drove one more count: the
-// outer gimbal crept 8-13 counts (2.5 mr) from its command over the mark cycles of case 1.
-void put_cdu(Erasable& e, addr::address_t a, std::int32_t counts) { e.write(a, static_cast<word_t>(counts & 077777)); }
-std::int32_t get_cdu(const Erasable& e, addr::address_t a) { return io::cdu_count(e.read(a)); }
 
 double counts_rad(std::int32_t c) { return wrap_counts(c) * kTwoPi / kCountsPerRev; }
 std::int32_t rad_counts(double a) { return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCountsPerRev))); }
@@ -316,7 +304,7 @@ class P20 final : public RendezvousProgram {
       for (int i = 0; i < 3; ++i) {
         const std::int32_t now =
             x_.p12_cduc != nullptr && ctx.channels().test(io::chan::kEnableImuErrorCounters)
-                ? sp_value(e.read(at(*x_.p12_cduc, i)))
+                ? get_cdu(e, at(*x_.p12_cduc, i))
                 : io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)));
         put_cdu(e, at(*x_.cduc, i), now);
       }
