@@ -75,6 +75,17 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       list_.add_vector(reg, "DVCMD", downlink::kFpsPerMPerCs, "fps");
       list_.add_vector(reg, "DVMEAS", downlink::kFpsPerMPerCs, "fps");
       // ---- end p20mc ----
+      // ---- p20 terminal phase (lgc/programs/terminal_phase.hpp) ----
+      if (reg.find("TRMFLAG") != nullptr) {
+        list_.add(reg, {"TRMFLAG", "TRMFLAG", 0, false, 1.0, "-"});
+        list_.add(reg, {"TRMCNT", "TRMCNT", 0, false, 1.0, "-"});
+        list_.add(reg, {"TRMKIND", "TRMKIND", 0, false, 1.0, "-"});
+        list_.add(reg, {"TRMTSTRT", "TRMTSTRT", 0, true, downlink::kSPerCs, "s"});
+        list_.add(reg, {"TRMTIG", "TRMTIG", 0, true, downlink::kSPerCs, "s"});
+        list_.add(reg, {"TRMTCUT", "TRMTCUT", 0, true, downlink::kSPerCs, "s"});
+        list_.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
+        list_.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / 0.45359237, "lb"});
+      }
     }
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});

@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 
+#include "lgc/programs/terminal_phase_config.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 
 namespace lgc::programs {
@@ -109,6 +110,7 @@ struct RendezvousConfig {
   // b-vectors, the frame): an estimate, about 0.12 s of the LGC per mark cycle.
   int double_parts_mct = 10000;
   MidcourseExecConfig midcourse;
+  TerminalExecConfig terminal;
 
   template <class A>
   void visit(A& a) {
@@ -133,6 +135,7 @@ struct RendezvousConfig {
     a.field("double_parts_mct", double_parts_mct, "cycles charged per mark cycle for the double parts [MCT]");
     a.check(double_parts_mct >= 0, "must not be negative");
     a.child("midcourse", midcourse);
+    a.child("terminal", terminal);
   }
 };
 

@@ -12,9 +12,11 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/terminal_phase.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
+#include "lgc/rendezvous/terminal_nav.hpp"
 #include "sim/random.hpp"
 
 namespace lgc::programs {
@@ -31,6 +33,15 @@ constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kRdotBiasCounts = 17000.0, kRdotConvFps = 0.6278;
 constexpr int kCountsPerRev = kCduCountsPerRev;
 constexpr int kStarted = 1, kImuOurs = 2, kRrOurs = 4, kReadRequested = 8, kReadIn = 16, kUpdate = 32;
+// The terminal phase's range marks (R-446 7.2.4.2): a range reading requested, and its scale.
+constexpr int kRangeMark = 64, kRangeHighScale = 128;
+// RR range words (docs/sensors-radar.md): 9.38 ft per bit on the low scale, 8x on the high.
+constexpr double kRangeLowFtPerBit = 9.38, kRangeHighFtPerBit = 75.04;
+constexpr double kNm = 1852.0;
+constexpr double kLbf = 0.45359237 * 9.80665;
+constexpr double kLbm = 0.45359237;
+// The LEM at 5 nm when nothing better is known (R-446 7.6.2: 4480 lb).
+constexpr double kDefaultTerminalMassLb = 4480.0;
 constexpr int kAscEngineOff = 8;  // P12's ASCFLAG bit
 constexpr int kRetryCs = 200;     // search: re-point and look again every 2 s
 constexpr int kReadWaitCs = 10, kReadTimeoutCs = 100;
@@ -134,6 +145,7 @@ class P20 final : public RendezvousProgram {
   P20(Computer& c, Servicer& s, const LgcConfig& cfg)
       : c_(c), servicer_(s), cfg_(cfg.rendezvous), mcfg_(cfg.rendezvous.midcourse), period_cs_(cfg.servicer.period_cs), mu_(cfg.moon.mu_m3ps2), start_s_(cfg.servicer.start_s),
         x_(c.registry()) {
+    if (cfg_.terminal.enabled) term_.emplace(cfg_.terminal, mu_, c.registry());
     Erasable& e = c_.erasable();
     set_flags(e, *x_.rrflag, 0);
     write_sp(e, *x_.markcnt, 0.0);
@@ -181,6 +193,8 @@ class P20 final : public RendezvousProgram {
     std::optional<Nav> nav;
     double t_nav_cs = 0;  // time of the navigator's state and W
     double residual[3] = {0, 0, 0};
+    // The terminal phase's navigation changes (bias freeze, E inflation, range marks).
+    std::optional<rv::terminal::TerminalNav> tnav;
   };
 
   void wait_engine_off(Context& ctx) {
@@ -201,6 +215,7 @@ class P20 final : public RendezvousProgram {
     const V3 r = read_v(e, *x_.rn), v = read_v(e, *x_.vn, 100.0);
     core_.t_nav_cs = read_dp(e, *x_.piptime);
     core_.nav.emplace(mu_, rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, initial_covariance(r, v));
+    if (term_) core_.tnav.emplace(cfg_.terminal.program.nav);
     pending_ = core_;
     if (mcfg_.enabled) begin_midcourse(e, r, v);
     servicer_.set_guidance([this](Context& c2, int) { return apply_update(c2); });
@@ -236,7 +251,7 @@ class P20 final : public RendezvousProgram {
     mct::charge(10 * fx::cost_basis::kTwo);
     cycle_start_ns_ = ctx.time();
     Erasable& e = ctx.erasable();
-    if (flags(e, *x_.mcflag) & kMcBusy) {
+    if ((flags(e, *x_.mcflag) & kMcBusy) || terminal_holds_attitude(e)) {
       // A correction holds the attitude: no marks this cycle (7.2.4.1: marks resume after it).
       write_sp(e, *x_.mcskip, read_sp(e, *x_.mcskip) + 1);
     } else {
@@ -299,7 +314,13 @@ class P20 final : public RendezvousProgram {
     const GimbalCommand<A> g =
         calcga<A>(A::template v<1>(xb[0], xb[1], xb[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
     const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
-    if (!(f & kImuOurs)) {
+    // In the terminal phase its guidance owns the attitude (the braking attitude between thrust
+    // periods keeps body +Z, the radar's face, on the CSM): the RR is designated through the
+    // attitude the CDUs read.
+    const bool terminal = term_ && term_->started();
+    if (terminal) {
+      for (int i = 0; i < 3; ++i) drive_imu_[i] = 0;
+    } else if (!(f & kImuOurs)) {
       ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
       for (int i = 0; i < 3; ++i) {
         const std::int32_t now =
@@ -310,12 +331,14 @@ class P20 final : public RendezvousProgram {
       }
       f |= kImuOurs;
     }
-    for (int i = 0; i < 3; ++i)
-      drive_imu_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    if (!terminal)
+      for (int i = 0; i < 3; ++i)
+        drive_imu_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
     // The RR designation along the line of sight through the commanded attitude: nav base = body
     // on the LM; boresight (sin S cos T, -sin T, cos S cos T) (docs/sensors-radar.md), mode 1.
     const V3 yb = -n, zb = xb.cross(yb);
-    const V3 l = V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized();
+    const V3 l = terminal ? V3((body_to_ref(e).transpose() * los).normalized())
+                          : V3(V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized());
     const double shaft = std::atan2(l[0], l[2]), trunnion = std::asin(-l[1]);
     const bool good = ctx.channels().test(io::chan::kRrDataGood);
     drive_rr_[0] = drive_rr_[1] = 0;
@@ -339,9 +362,13 @@ class P20 final : public RendezvousProgram {
       if (f & kRrOurs) ctx.set_channel(io::chan::kEnableRrErrorCounters, false);  // track
       f &= ~kRrOurs;
       ctx.set_channel(io::chan::kRrAutotrackEnable, true);
+      // Range replaces range rate in the terminal phase (R-446 7.2.4.2).
+      const bool range = core_.tnav && core_.tnav->terminal();
       ctx.write_channel_masked(io::chan::kChan13, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),
-                               static_cast<std::uint16_t>(io::chan::kRadarSelectRrRangeRate | io::chan::kRadarActivity.mask()));
-      f = (f | kReadRequested) & ~kReadIn;
+                               static_cast<std::uint16_t>((range ? io::chan::kRadarSelectRrRange : io::chan::kRadarSelectRrRangeRate) |
+                                                          io::chan::kRadarActivity.mask()));
+      f = (f | kReadRequested) & ~(kReadIn | kRangeMark);
+      if (range) f |= kRangeMark;
     }
     set_flags(e, *x_.rrflag, f);
     ctx.at_completion([this](sim::time_ns) {
@@ -388,6 +415,7 @@ class P20 final : public RendezvousProgram {
       for (int i = 0; i < 5; ++i) e.write(at(*x_.markcdu, i), sp_raw(wrap_counts(io::cdu_count(e.read(src[i])))));
       write_dp(e, *x_.tradar, static_cast<double>(ctx.time3_tick()));
       f |= kReadIn;
+      f = ctx.channels().test(io::chan::kRrRangeLowScale) ? (f & ~kRangeHighScale) : (f | kRangeHighScale);
     }
     set_flags(e, *x_.rrflag, f);
   }
@@ -422,6 +450,12 @@ class P20 final : public RendezvousProgram {
     s.v_lem_mps = to_vec(vl);
     nav.set_state(s);
     const rv::NavState<Ref> s_before = s;
+    if (k.tnav) {
+      // The terminal phase's navigation changes at their ranges (7.2.4.2), and from the first of
+      // them the W's block scaling (scaled_navigator.hpp), which the short ranges need.
+      k.tnav->update(nav, (rc - rl).norm());
+      if ((k.tnav->inflated() || k.tnav->terminal()) && !nav.block_scaling()) nav.set_block_scaling(true);
+    }
     // Measurement axes: i along the estimated line of sight, j toward the CSM orbit normal, k = i x j.
     const V3 i_ax = (rc - rl).normalized();
     const V3 n_csm = rc.cross(vc).normalized();
@@ -445,7 +479,14 @@ class P20 final : public RendezvousProgram {
     const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * rdot_mps, cfg_.range_rate_floor_fps * kFt);
     const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
     const rv::CsmState<Ref> cm{to_vec(rc), to_vec(vc)};
-    k.residual[0] = nav.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0).residual;
+    const int rf = flags(e, *x_.rrflag);
+    if (rf & kRangeMark) {
+      const double range_m = word * ((rf & kRangeHighScale) ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFt;
+      const double sd_range = std::hypot(cfg_.terminal.range_pct / 100.0 * range_m, cfg_.terminal.range_floor_ft * kFt);
+      k.residual[0] = nav.mark(rv::Meas::Range, range_m, sd_range * sd_range, cm, frame, -1).residual;
+    } else {
+      k.residual[0] = nav.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0).residual;
+    }
     k.residual[1] = nav.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1).residual;
     k.residual[2] = nav.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2).residual;
     if (mc_.logic && !(flags(e, *x_.mcflag) & (kMcBusy | kMcFinalDue | kMcDone))) {
@@ -456,7 +497,7 @@ class P20 final : public RendezvousProgram {
       if (t_mark_cs > mc_.t_nav_cs) sh.extrapolate((t_mark_cs - mc_.t_nav_cs) / 100.0);
       mc_.t_nav_cs = t_mark_cs;
       sh.set_state(s_before);
-      sh.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);
+      sh.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);  // the midcourse phase: no range marks
       sh.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1);
       sh.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2);
       sh.set_state(nav.state());
@@ -490,7 +531,13 @@ class P20 final : public RendezvousProgram {
     mct::charge(10 * fx::cost_basis::kTwo);
     if (flags(e, *x_.mcflag) & (kMcBurn | kMcCut)) burn_cycle(ctx);
     const int f = flags(e, *x_.rrflag);
-    if (!(f & kUpdate)) return Step::done();
+    if (f & kUpdate) apply_mark_update(ctx, f);
+    if (term_) terminal_cycle(ctx);
+    return Step::done();
+  }
+
+  void apply_mark_update(Context& ctx, int f) {
+    Erasable& e = ctx.erasable();
     mct::charge(kApplyMct);
     const double dt_cs = read_dp(e, *x_.piptime) - read_dp(e, *x_.tmark);
     const V3 dv = read_v(e, *x_.delvn);  // m/cs
@@ -501,7 +548,6 @@ class P20 final : public RendezvousProgram {
     write_v(e, *x_.rlem, r);
     write_v(e, *x_.vlem, v);
     set_flags(e, *x_.rrflag, f & ~kUpdate);
-    return Step::done();
   }
 
   // ---- midcourse corrections (R-446 7.2.4.1, Fig. 7.12) ----------------------------------------
@@ -523,6 +569,7 @@ class P20 final : public RendezvousProgram {
     double settle_waited_s = 0;
     std::int32_t last_worst = -100;
     double accel_mps2 = 0;  // the RCS acceleration as last measured
+    bool accel_measured = false;  // ... from a whole SERVICER period of thrust
     bool burning_whole_cycle = false;
     int cut_seq = 0;
     double t_cut_sched_cs = -1;
@@ -771,7 +818,10 @@ class P20 final : public RendezvousProgram {
       // The acceleration from a whole period of thrust (the first, partial, period reads the
       // jets' start late by the frame and PIPA lags: 0.2-0.3 s here); until then the estimate
       // of the last burn, or the configured one.
-      if (mc_.burning_whole_cycle) mc_.accel_mps2 = dv_sm.norm() * 100.0 / (period_cs_ / 100.0);
+      if (mc_.burning_whole_cycle) {
+        mc_.accel_mps2 = dv_sm.norm() * 100.0 / (period_cs_ / 100.0);
+        mc_.accel_measured = true;
+      }
       mc_.burning_whole_cycle = true;
       {
         const double accel = mc_.accel_mps2 * 1e-4;  // m/cs per cs
@@ -825,6 +875,124 @@ class P20 final : public RendezvousProgram {
       put_cdu(e, at(*x_.cduc, i), io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))));
     set_flags(e, *x_.rrflag, f | kImuOurs);
   }
+
+  // ---- the terminal phase (R-446 7.2.4.2, 7.6; terminal_phase.hpp) -------------------------------
+  bool terminal_holds_attitude(const Erasable& e) const {
+    if (!term_ || !term_->started()) return false;
+    const int f = static_cast<int>(read_sp(e, c_.registry().at("TRMFLAG")));
+    return (f & (TerminalPhase::kOrienting | TerminalPhase::kThrusting)) != 0;
+  }
+
+  // Body axes in reference coordinates (columns): the CDUs through REFSMMAT^T.
+  Eigen::Matrix3d body_to_ref(const Erasable& e) const {
+    Eigen::Matrix3d refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    const auto cdu = [&](int i) { return counts_rad(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)))); };
+    return refsmmat.transpose() * body_to_sm(cdu(0), cdu(1), cdu(2));
+  }
+
+  // The LEM mass at 5 nm: configured, or from the midcourse burns' measured acceleration with the
+  // jets' rated thrust (m = n F / a), or R-446's 4480 lb.
+  double terminal_mass_kg() const {
+    const TerminalExecConfig& tc = cfg_.terminal;
+    if (tc.mass_lb > 0) return tc.mass_lb * kLbm;
+    if (mc_.accel_measured && mc_.accel_mps2 > 0) {
+      int n = 0;
+      for (int m = mcfg_.rcs_jets; m != 0; m &= m - 1) ++n;
+      return n * tc.program.engines.rcs_jet_thrust_lbf * kLbf / mc_.accel_mps2;
+    }
+    return kDefaultTerminalMassLb * kLbm;
+  }
+
+  // In SERVICER's guidance step, every cycle: the start of the phase when the midcourse phase is
+  // over and the estimated range is inside the start range; then the terminal program's cycle on
+  // the LGC's words, and its commands to the IMU CDUs, the jets and the ascent engine.
+  void terminal_cycle(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(10 * fx::cost_basis::kTwo);
+    const double t_cs = read_dp(e, *x_.piptime);
+    const V3 rl = read_v(e, *x_.rn), vl = read_v(e, *x_.vn, 100.0);
+    const auto [rc, vc] = csm_at(e, t_cs);
+    if (!term_->started()) {
+      const int mf = flags(e, *x_.mcflag);
+      const bool midcourse_over = !mcfg_.enabled || ((mf & kMcDone) && !(mf & kMcBusy));
+      if (!midcourse_over || (rc - rl).norm() > cfg_.terminal.program.nav.start_range_nm * kNm) return;
+      take_imu_counters(ctx);
+      term_->begin(e, t_cs, terminal_mass_kg());
+    }
+    mct::charge(cfg_.terminal.double_parts_mct);
+    Eigen::Matrix3d refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    TerminalCycleIn in;
+    in.t_cs = t_cs;
+    in.r_lem_m = rl;
+    in.v_lem_mps = vl;
+    in.r_cm_m = rc;
+    in.v_cm_mps = vc;
+    const V3 dv_sm(read_sp(e, *x_.delvnav, 0) * 1e-4, read_sp(e, *x_.delvnav, 1) * 1e-4, read_sp(e, *x_.delvnav, 2) * 1e-4);
+    in.dv_mps = refsmmat.transpose() * dv_sm * 100.0;
+    in.body_to_ref = body_to_ref(e);
+    const TerminalCycleOut out = term_->cycle(e, in);
+    if (out.point) point_body(ctx, out.body_x_ref, out.normal_ref);
+    if (out.ignite) {
+      set_jet_mask(ctx, out.jets);
+      if (out.ascent_engine) {
+        ctx.set_channel(io::chan::kEngineOff, false);
+        ctx.set_channel(io::chan::kEngineOn, true);
+      }
+    }
+    if (out.cutoff) {
+      const int seq = ++term_cut_seq_;
+      const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(out.t_cutoff_cs * 1e7)));
+      ctx.waitlist_at(t_ns, "P20TCUT", [this, seq](Context& c2) {
+        mct::charge(10 * fx::cost_basis::kTwo);
+        if (seq == term_cut_seq_) all_thrust_off(c2);
+      });
+    }
+  }
+
+  void set_jet_mask(Context& ctx, int m) {
+    ctx.write_channel_masked(05, 0377, static_cast<std::uint16_t>(m & 0377));
+    ctx.write_channel_masked(06, 0377, static_cast<std::uint16_t>((m >> 8) & 0377));
+  }
+  void all_thrust_off(Context& ctx) {
+    set_jet_mask(ctx, 0);
+    if (ctx.channels().test(io::chan::kEngineOn)) {
+      ctx.set_channel(io::chan::kEngineOn, false);
+      ctx.set_channel(io::chan::kEngineOff, true);
+    }
+  }
+
+  // CALCGA for body +X along x_ref, +Y along minus the part of normal_ref across it, through the
+  // IMU CDU error counters (as P12 steers).
+  void point_body(Context& ctx, const V3& x_ref, const V3& normal_ref) {
+    Erasable& e = ctx.erasable();
+    typename A::template M<1> refsmmat;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
+    const V3 x = x_ref.normalized(), n = normal_ref.normalized();
+    const GimbalCommand<A> g = calcga<A>(A::template v<1>(x[0], x[1], x[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
+    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
+    take_imu_counters(ctx);
+    for (int i = 0; i < 3; ++i)
+      drive_trm_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    ctx.at_completion([this](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      for (int i = 0; i < 3; ++i) {
+        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
+        m.write(a, sp_raw(sp_value(m.read(a)) + drive_trm_[i]));
+      }
+    });
+    ctx.set_channel(io::chan::kDriveCduX, true);
+    ctx.set_channel(io::chan::kDriveCduY, true);
+    ctx.set_channel(io::chan::kDriveCduZ, true);
+  }
+
+  std::optional<TerminalPhase> term_;
+  std::int32_t drive_trm_[3] = {0, 0, 0};
+  int term_cut_seq_ = 0;
 
   Midcourse mc_;
   std::optional<sim::Rng> rng_;

@@ -6,6 +6,7 @@
 // measurement.hpp and transition.hpp): this measures the fixed-point error of the covariance and
 // gain arithmetic, the part the flown LGC kept as W for precision's sake. A fixed-point state,
 // Phi and geometry are not built yet (docs/lgc-rendezvous.md).
+#include <algorithm>
 #include <cmath>
 
 #include "lgc/rendezvous/filter.hpp"
@@ -52,6 +53,8 @@ class ScaledNavigator {
 
   const NavState<Ref>& state() const { return s_; }
   const WsMat<A>& root_scaled() const { return w_; }
+  const ScaledNavScales& scales() const { return sc_; }
+  bool biases_frozen() const { return frozen_; }
   // Replaces the estimate (the reference trajectory) and keeps W: for a program whose LEM state
   // is navigated elsewhere between marks (P20 on SERVICER's state vector).
   void set_state(const NavState<Ref>& s) { s_ = s; }
@@ -79,14 +82,58 @@ class ScaledNavigator {
     extrapolate_w_scaled<A>(w_, ps);
   }
 
+  // ---- the terminal phase (R-446 7.2.4.2) ----------------------------------------------------
+  // The bias estimates are fixed: the bias rows of W are cleared, which makes E_bb and E_xb zero
+  // and leaves E_xx = W_x W_x^T as it was, so later marks move neither the biases nor their part
+  // of E (the W-form equivalent of Navigator::freeze_biases, exact in fixed point).
+  void freeze_biases() {
+    for (int a = kBias; a < 9; ++a)
+      for (int c = 0; c < 9; ++c) w_(a, c) = A::template q<0>(0.0);
+    frozen_ = true;
+  }
+
+  // E_LEM inflated, position x pos_factor^2, velocity x vel_factor^2, cross terms x their product:
+  // W's position and velocity rows times the factors. Each factor is split into a power of two
+  // (the group's scale, exact) and a fraction in (1/2, 1] multiplied in, so no element overflows.
+  void inflate(double pos_factor, double vel_factor) {
+    scale_rows(kPos, pos_factor);
+    scale_rows(kVel, vel_factor);
+    normalize_scales();
+  }
+
+  // Block scaling for the terminal phase, where the standard deviations shrink by two orders of
+  // magnitude between 5 nm and 500 ft while the angle marks' b-vectors grow as 1/R: each state
+  // group's scale is moved by powers of two so that its largest W_s element lies in [1/16, 1/4),
+  // and every mark's measurement scale is chosen from its own b-vector (the interpreter's NORM
+  // before a division), so that |b_s| lies in [1/4, 1/2). Both are exact shifts of scale.
+  // Without it (the midcourse phase) the fixed scales of ScaledNavScales hold, which fail below
+  // about 42 km for the angles and let the noise variance of a short-range mark underflow.
+  void set_block_scaling(bool on) {
+    block_scaling_ = on;
+    if (on) normalize_scales();
+  }
+  bool block_scaling() const { return block_scaling_; }
+
   MarkResult<Ref> mark(Meas type, double q, double alpha2, const CsmState<Ref>& cm, const MeasFrame<Ref>& frame,
                        int bias_slot) {
-    const MeasGeometry<Ref> g = geometry<Ref>(type, s_, cm, frame, bias_slot);
-    const double sq = sc_.meas(type);
+    MeasGeometry<Ref> g = geometry<Ref>(type, s_, cm, frame, bias_slot);
+    // Frozen biases (7.2.4.2): the residual keeps the fixed bias estimate; b's bias part is
+    // dropped from the update.
+    const double fixed_bias = detail::bias_part<Ref>(g.b, s_);
+    if (frozen_)
+      for (int c = 0; c < 3; ++c) g.b(kBias + c, 0) = 0.0;
+    double sq = sc_.meas(type);
+    if (block_scaling_) {
+      double bmax = 0;
+      for (int a = 0; a < 9; ++a) bmax = std::max(bmax, std::fabs(g.b(a, 0) * sc_.state(a)));
+      int e2 = 0;
+      std::frexp(bmax, &e2);  // bmax = f 2^e2, f in [1/2, 1)
+      if (bmax > 0) sq = std::ldexp(1.0, e2 + 1);
+    }
     WsVec<A> bs;
     for (int a = 0; a < 9; ++a) bs(a, 0) = A::template q<0>(g.b(a, 0) * sc_.state(a) / sq);
     MarkResult<Ref> m;
-    m.residual = q - g.q_hat - detail::bias_part<Ref>(g.b, s_);
+    m.residual = q - g.q_hat - fixed_bias;
     const auto sm = incorporate_w_scaled<A>(w_, bs, A::template q<0>(alpha2 / (sq * sq)),
                                             A::template q<0>(m.residual / sq));
     m.s = A::value(sm.s) * sq * sq;
@@ -96,14 +143,58 @@ class ScaledNavigator {
       s_.v_lem_mps[c] += A::value(sm.dx(kVel + c, 0)) * sc_.state(kVel + c);
       s_.bias[c] += A::value(sm.dx(kBias + c, 0)) * sc_.state(kBias + c);
     }
+    if (block_scaling_) normalize_scales();
     return m;
   }
 
  private:
+  static double& group_scale(ScaledNavScales& sc, int first, int i) {
+    return first == kPos ? sc.pos_m : first == kVel ? sc.vel_mps : sc.bias[i];
+  }
+
+  // Rows [first, first+3) times `factor` >= 1: the scale takes the power of two 2^k >= factor,
+  // the rows the fraction factor / 2^k.
+  void scale_rows(int first, double factor) {
+    int k = 0;
+    while (std::ldexp(1.0, k) < factor) ++k;
+    const auto frac = A::template q<0>(factor / std::ldexp(1.0, k) * 0.5);  // in (1/4, 1/2]
+    for (int a = first; a < first + 3; ++a)
+      for (int c = 0; c < 9; ++c) w_(a, c) = detail::shift_left(fx::rescale<0>(w_(a, c) * frac), 1);
+    group_scale(sc_, first, 0) *= std::ldexp(1.0, k);
+  }
+
+  // The largest element of each group's rows into [1/16, 1/4) by shifting the rows and the
+  // group's scale together (position, velocity; each bias slot has its own scale).
+  void normalize_scales() {
+    const auto half = A::template q<0>(0.5);
+    auto group = [&](int first, int n, double& scale) {
+      double m = 0;
+      for (int a = first; a < first + n; ++a)
+        for (int c = 0; c < 9; ++c) m = std::max(m, std::fabs(A::value(w_(a, c))));
+      if (!(m > 0)) return;
+      while (m >= 0.25) {
+        for (int a = first; a < first + n; ++a)
+          for (int c = 0; c < 9; ++c) w_(a, c) = fx::rescale<0>(w_(a, c) * half);
+        scale *= 2.0;
+        m *= 0.5;
+      }
+      while (m < 1.0 / 16) {
+        for (int a = first; a < first + n; ++a)
+          for (int c = 0; c < 9; ++c) w_(a, c) = detail::shift_left(w_(a, c), 1);
+        scale *= 0.5;
+        m *= 2.0;
+      }
+    };
+    group(kPos, 3, sc_.pos_m);
+    group(kVel, 3, sc_.vel_mps);
+    for (int i = 0; i < 3; ++i) group(kBias + i, 1, sc_.bias[i]);
+  }
+
   double mu_;
   ScaledNavScales sc_;
   NavState<Ref> s_;
   WsMat<A> w_{};
+  bool frozen_ = false, block_scaling_ = false;
 };
 
 }  // namespace lgc::rendezvous

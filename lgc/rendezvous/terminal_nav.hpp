@@ -21,8 +21,10 @@ class TerminalNav {
 
   // Applies whichever change the range has reached. Returns true when the terminal phase (bias
   // freeze, range marks) starts at this call.
-  template <class A>
-  bool update(Navigator<A>& nav, double range_m) {
+  // N: Navigator<A> (the harness) or ScaledNavigator<A> (P20 in the LGC): both have inflate and
+  // freeze_biases.
+  template <class N>
+  bool update(N& nav, double range_m) {
     if (!inflated_ && range_m <= c_.inflate_range_nm * kNm) {
       nav.inflate(c_.inflate_pos_factor, c_.inflate_vel_factor);
       inflated_ = true;

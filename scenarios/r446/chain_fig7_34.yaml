@@ -22,7 +22,7 @@
 name: r446_chain_fig7_34
 description: "The whole chain in the LGC: P12 ascent of R-446 Fig. 7.34, then P20 navigation and midcourse corrections to 25 nm"
 seed: 1
-duration_s: 2520.0   # the final (25 nm) correction is at about 2440 s
+duration_s: 3900.0   # 500 ft is reached at about 3860 s (injection at 442 s + 57 min)
 ascent_case: {enabled: true, phi_ff_deg: 153.5, i0_deg: 0.960, theta0_deg: 8.5, ignition_s: 20.0}
 log: {periodic_every_n_frames: 100}
 sim:
@@ -53,3 +53,10 @@ lem:
         accel_guess_fps2: 2.3   # 4 x 100 lbf on the 5676 lb left after the ascent (P12 burned 4824 lb)
         pointing_error_mr: 10.0 # Fig. 7.27
         pointing_seed: 1
+      terminal:
+        enabled: true           # from 5 nm to 500 ft at -5 fps (R-446 7.2.4.2, 7.6, Fig. 7.43)
+        program:
+          criteria: {kind: fixed_schedule, schedule_range_nm: [5.0, 1.5, 0.25], schedule_rdot_fps: [-100.0, -20.0, -5.0]}
+          burn: {steering: delta_v}   # Delta-V-hat as the IMU measures it (the mode Fig. 7.43's numbers follow)
+          nav: {start_range_nm: 5.0, inflate_range_nm: 5.0}
+        mass_lb: 0              # from the midcourse burns' measured acceleration

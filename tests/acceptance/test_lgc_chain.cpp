@@ -1,5 +1,6 @@
-// The whole chain on the bench (issue 6; scenarios/r446/chain_fig7_34.yaml): one run from lift-off
-// to the final midcourse correction at 25 nm, flown entirely by the emulated LGC. P12 flies the
+// The whole chain on the bench (issue 6; scenarios/r446/chain_fig7_34.yaml), its first part: one
+// run from lift-off to just after the final midcourse correction at 25 nm (2520 s, the terminal
+// phase off), flown entirely by the emulated LGC. P12 flies the
 // powered ascent of R-446 Fig. 7.34 (the Fig. 6.8 ascent, phi_FF 153.5 deg, theta_0 8.5 deg; the
 // wedge 0.960 deg that gives Fig. 7.43's -143 fps at 5 nm), P20 starts at the first cycle after
 // the cutoff, tracks the CSM with the RR and flies the midcourse corrections (SVC, final at 25 nm)
@@ -63,7 +64,9 @@ struct Flown {
 const Flown& flown() {
   static const Flown f = [] {
     Flown x;
-    bench::Scenario sc = bench::load_scenario(kScenario, {});
+    // The midcourse part alone: the scenario's own run goes on through the terminal phase to
+    // 500 ft (tests/acceptance/test_lgc_chain_dock.cpp).
+    bench::Scenario sc = bench::load_scenario(kScenario, {"duration_s=2520", "lem.lgc.rendezvous.terminal.enabled=false"});
     x.t_arrival_s = sc.lem.lgc.ascent.t_arrival_s;
     const bench::RunResult r = bench::run_scenario(sc, bench::RunOptions{});
     x.summary = r.summary;

@@ -16,6 +16,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     on_truth(lem_, m);
     ascent_.on_lem(m);
     rendezvous_.on_lem(m);
+    terminal_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
     p.t_ns = m.t_ns;
     p.r_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
@@ -23,6 +24,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
   b.subscribe<lgcb::truth_state_t>("CSM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(csm_, m);
     ascent_.on_csm(m);
+    terminal_.on_csm(m);
   });
   b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { on_downlink(m); });
 }
@@ -45,6 +47,7 @@ void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
   downlink_ = m;
   ascent_.on_downlink(m);
   rendezvous_.on_downlink(m);
+  terminal_.on_downlink(m);
 }
 
 nlohmann::ordered_json SummaryRecorder::state_json(const lgcb::truth_state_t& m) const {
@@ -75,7 +78,10 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   }
   j["vehicles"] = vehicles;
   if (ascent_.enabled()) j["lem_ascent"] = ascent_.json();
-  if (rendezvous_.enabled()) j["lem_rendezvous"] = rendezvous_.json();
+  if (rendezvous_.enabled()) {
+    j["lem_rendezvous"] = rendezvous_.json();
+    if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();
+  }
   if (downlink_) {
     // What the LEM's computer said about itself on its downlink: the LGC's view, not truth.
     const auto& d = *downlink_;

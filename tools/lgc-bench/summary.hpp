@@ -17,6 +17,7 @@
 #include "sim/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
+#include "tools/lgc-bench/terminal_report.hpp"
 
 namespace bench {
 
@@ -54,6 +55,7 @@ class SummaryRecorder final : public sim::Component {
   bool impact_ = false;
   AscentReport ascent_;
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
+  TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
   // The LGC as its downlink reported it: the last list, and every alarm seen.
   std::optional<lgcb::lgc_downlink_t> downlink_;
   std::vector<std::pair<std::int32_t, std::int64_t>> alarms_;

@@ -1,0 +1,48 @@
+#pragma once
+// Configuration of P20's terminal rendezvous phase in the LGC (lem.lgc.rendezvous.terminal; R-446
+// 7.2.4.2, 7.6; docs/lgc-rendezvous.md "The terminal phase in the LGC"). The guidance logic's own
+// settings (criterion, engines, thrust guidance, navigation changes) are
+// lgc::rendezvous::terminal::TerminalConfig; this adds how the LGC flies it.
+#include "lgc/rendezvous/terminal_config.hpp"
+
+namespace lgc::programs {
+
+struct TerminalExecConfig {
+  bool enabled = false;
+  rendezvous::terminal::TerminalConfig program;
+  // The LEM mass at the start of the phase as the LGC believes it [lb]. 0: from the midcourse
+  // corrections' PIPA-measured acceleration and the jets' rated thrust (m = n F / a), which needs
+  // at least one correction that burned a whole SERVICER period.
+  double mass_lb = 0.0;
+  // Effector bit masks (sim/rcs.hpp: jet 4q+3 of quads 0 and 1 thrusts -Z, jets 4q+0 thrust +X):
+  // R-446's "two +Z axis jets" (exhaust along +Z, thrust -Z) and "four -X axis jets".
+  int jets_2z = 0x0088;
+  int jets_4x = 0x1111;
+  // Range marks replace range rate (7.2.4.2): sigma 0.33 % (the radar preset's; Fig. 7.27 gives
+  // none for range) RSS the low-scale word's quantization, 9.38 ft / sqrt(12).
+  double range_pct = 0.33;
+  double range_floor_ft = 2.7;
+  // Cycles charged per 2 s guidance cycle for the terminal program's double parts (aim point,
+  // Lambert, the explicit steering): an estimate.
+  int double_parts_mct = 8000;
+
+  template <class A>
+  void visit(A& a) {
+    a.field("enabled", enabled, "fly the terminal phase after the midcourse phase [-]");
+    a.child("program", program);
+    a.field("mass_lb", mass_lb, "LEM mass at the start of the phase [lb]; 0 = from the measured RCS acceleration");
+    a.check(mass_lb >= 0.0, "must not be negative");
+    a.field("jets_2z", jets_2z, "the two +Z axis jets (thrust -Z), effector bit mask [-]");
+    a.check(jets_2z > 0 && jets_2z <= 0xFFFF, "must name at least one of the 16 jets");
+    a.field("jets_4x", jets_4x, "the four -X axis jets (thrust +X), effector bit mask [-]");
+    a.check(jets_4x > 0 && jets_4x <= 0xFFFF, "must name at least one of the 16 jets");
+    a.field("range_pct", range_pct, "range mark sigma, proportional part [%]");
+    a.check(range_pct >= 0.0, "must not be negative");
+    a.field("range_floor_ft", range_floor_ft, "range mark sigma floor, RSS [ft]");
+    a.check(range_floor_ft > 0.0, "must be positive (a mark needs a noise variance)");
+    a.field("double_parts_mct", double_parts_mct, "cycles charged per guidance cycle for the double parts [MCT]");
+    a.check(double_parts_mct >= 0, "must not be negative");
+  }
+};
+
+}  // namespace lgc::programs

@@ -1,0 +1,128 @@
+// The whole chain on the bench to the docking range (issue 6; scenarios/r446/chain_fig7_34.yaml as
+// written): one run from lift-off to 500 ft, flown entirely by the emulated LGC. P12 flies the
+// powered ascent of R-446 Fig. 7.34, P20 the rendezvous navigation and the midcourse corrections
+// to 25 nm (both judged by test_lgc_chain.cpp on the same scenario stopped at 2520 s), then, once
+// the midcourse phase is over and its estimated range is inside 5 nm, P20's terminal phase
+// (lgc/programs/terminal_phase.hpp): the fixed R-Rdot schedule (5 nm -> -100, 1.5 nm -> -20,
+// 0.25 nm -> -5 fps), each thrust period by Delta-V-hat with the two +Z axis jets, the biases
+// frozen, E inflated and range marks replacing range rate.
+//
+// Truths (R-446 7.6.1-7.6.2 and Fig. 7.43, the Fig. 7.34 trajectory):
+//  - "three thrusting maneuvers", all within the RCS capability (the closing rate at 5 nm is
+//    about 143 fps, below 200 fps): the +Z axis jets;
+//  - "slightly over 11 minutes" from 5 nm to 500 ft at R-446's 4480 lb. This chain carries
+//    5652 lb at 5 nm (below), so the second method is the double terminal harness
+//    (test_rndz_term_support.hpp, perfect navigation; it gives 659.9 s at 4480 lb, 11.0 min, in
+//    test_rndz_term_fig7_43) flown at the chain's own mass from the same Fig. 7.34 trajectory:
+//    the phase duration within 10 s (two guidance cycles for the thrust points, plus what the
+//    chain's navigation error of a few hundred feet moves them at 20-100 fps) and each thrust
+//    period's Delta-V within 3 fps;
+//  - the phase ends at 500 ft at -5 +/- 1 fps (7.6.1), judged on the truth's range rate at its
+//    500 ft crossing;
+//  - "a total time from ascent injection to initiation of docking of 57 minutes": the truth's
+//    500 ft crossing less P12's cutoff, within 1 minute (R-446 gives whole minutes);
+//  - the phase starts on the LGC's estimated range: within two guidance cycles (4 s, 570 ft at
+//    143 fps) plus 3 sigma of the filter's position at its last mark of the truth's 5 nm crossing;
+//  - no alarm, no restart.
+// R-446 flew Fig. 7.43 at 4480 lb; this chain carries 5676 lb after the ascent (P12 burned
+// 4824 lb of the 10,500 lb stage), so its thrust periods are about 27 % longer at the same
+// Delta-V, the second one (80 fps) 14 s longer, which brings the 0.25 nm point and so the end of
+// the phase about 40 s earlier. Printed (not asserted): the thrust periods, the total Delta-V from lift-off, the
+// LGC's duty over the terminal phase and the whole run, and the bench's speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "tests/acceptance/test_rndz_term_support.hpp"
+#include "tools/lgc-bench/run.hpp"
+#include "tools/lgc-bench/scenario.hpp"
+
+namespace {
+
+constexpr double kFt = 0.3048;
+const std::string kScenario = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml";
+
+struct Flown {
+  nlohmann::ordered_json summary;
+  double sim_s = 0, wall_s = 0;
+};
+
+const Flown& flown() {
+  static const Flown f = [] {
+    Flown x;
+    bench::Scenario sc = bench::load_scenario(kScenario, {});
+    const bench::RunResult r = bench::run_scenario(sc, bench::RunOptions{});
+    x.summary = r.summary;
+    x.sim_s = r.stats.sim_s;
+    x.wall_s = r.stats.wall_s;
+    return x;
+  }();
+  return f;
+}
+
+TEST(LgcChainDock, LiftOffTo500ft) {
+  const Flown& f = flown();
+  const auto& s = f.summary;
+  ASSERT_TRUE(s.contains("lem_rendezvous") && s["lem_rendezvous"].contains("terminal")) << "no terminal phase on the downlink";
+  const auto& a = s["lem_ascent"];
+  const auto& r = s["lem_rendezvous"];
+  const auto& t = r["terminal"];
+  const auto& lgc = s["lem_lgc"];
+  const double t_cut = a["cutoff_t_s"];
+  ASSERT_TRUE(t["started"].get<bool>()) << "the terminal phase never started";
+
+  double midcourse = 0;
+  for (const auto& c : r["corrections"]) midcourse += c[4].get<double>();
+  std::printf("chain to docking range (R-446 Fig. 7.34 ascent, wedge 0.960 deg):\n");
+  std::printf("  P12 cutoff %.2f s, V1 %.2f fps; %zu midcourse corrections, %.2f fps\n", t_cut,
+              a["injection_velocity_fps"].get<double>(), r["corrections"].size(), midcourse);
+  std::printf("  terminal phase from %.1f s (truth 5 nm at %.1f s, %.1f fps), mass %.0f lb (the LGC's)\n",
+              t["t_start_s"].get<double>(), t["truth_t_5nm_s"].get<double>(),
+              t["truth_range_rate_at_5nm_fps"].get<double>(), t["mass_at_start_lb"].get<double>());
+  const auto& p = t["thrust_periods"];
+  for (std::size_t k = 0; k < p.size(); ++k)
+    std::printf("    %zu  %-7s ignition %.1f s  cutoff %.1f s  (%.1f s)  %.2f fps\n", k + 1,
+                p[k][2].get<std::string>().c_str(), p[k][0].get<double>(), p[k][1].get<double>(),
+                p[k][1].get<double>() - p[k][0].get<double>(), p[k][3].get<double>());
+  const double phase_s = t["truth_5nm_to_500ft_s"];
+  const double t500 = t["truth_t_500ft_s"];
+  std::printf("  truth: 5 nm -> 500 ft %.1f s (%.2f min; R-446 'slightly over 11 min'), range rate at 500 ft %.2f fps "
+              "(-5 +/- 1), injection -> 500 ft %.2f min (57)\n",
+              phase_s, phase_s / 60, t["truth_range_rate_at_500ft_fps"].get<double>(), (t500 - t_cut) / 60);
+  std::printf("  phase end (LGC) at %.1f s: truth range %.0f ft, range rate %.2f fps; closest approach %.0f ft at %.1f s\n",
+              t["t_end_s"].get<double>(), t["truth_range_at_end_ft"].get<double>(),
+              t["truth_range_rate_at_end_fps"].get<double>(), t["truth_closest_ft"].get<double>(),
+              t["truth_t_closest_s"].get<double>());
+  std::printf("  Delta-V: terminal %.2f fps, midcourse %.2f fps; LGC duty over the run mean %.1f%% max %.1f%%; "
+              "bench %.0f s in %.2f s wall, %.0fx real time\n",
+              t["total_dv_fps"].get<double>(), midcourse, 100 * lgc["duty_mean"].get<double>(),
+              100 * lgc["duty_max"].get<double>(), f.sim_s, f.wall_s, f.wall_s > 0 ? f.sim_s / f.wall_s : 0.0);
+
+  ASSERT_TRUE(t["ended"].get<bool>()) << "the phase never reached the docking range";
+  ASSERT_EQ(p.size(), 3u);  // "the three thrusting maneuvers"
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k][2].get<std::string>(), "rcs_2z") << k;
+  const double sig_ft = r["sigma_position_ft"].get<double>();
+  EXPECT_NEAR(t["t_start_s"].get<double>(), t["truth_t_5nm_s"].get<double>(), 4.0 + 3.0 * sig_ft / 143.0);
+  // The second method: the double harness at the chain's mass.
+  term_test::RunSetup su;
+  su.kase = term_test::kFig743;
+  su.weight_lb = t["mass_at_start_lb"].get<double>();
+  su.cfg.burn.steering = "delta_v";
+  const term_test::RunResult h = term_test::run(su);
+  term_test::print(h, "the double harness at the chain's mass, perfect navigation");
+  EXPECT_NEAR(phase_s, h.duration_s(), 10.0);
+  ASSERT_EQ(h.periods.size(), p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    EXPECT_NEAR(p[k][3].get<double>(), h.periods[k].dv_sensed_mps / kFt, 3.0) << k;
+    EXPECT_NEAR(p[k][0].get<double>() - t["truth_t_5nm_s"].get<double>(), h.periods[k].t_ignition_s - h.t_5nm_s, 10.0) << k;
+  }
+  EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
+  EXPECT_NEAR((t500 - t_cut) / 60.0, 57.0, 1.0);
+  EXPECT_EQ(lgc["alarms"].size(), 0u);
+  EXPECT_EQ(lgc["restarts_software"].get<int>(), 0);
+  EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 0);
+}
+
+}  // namespace

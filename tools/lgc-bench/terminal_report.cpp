@@ -1,0 +1,130 @@
+#include "tools/lgc-bench/terminal_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/time.hpp"
+#include "sim/units.hpp"
+
+namespace bench {
+
+using sim::units::m_to_ft;
+
+namespace {
+constexpr double kStartRangeM = 5.0 * 1852.0;  // R-446 7.6.1: the phase starts at 5 nm
+constexpr double kDockRangeM = 500.0 * 0.3048;  // ... and ends at 500 ft
+
+void copy(const lgcb::truth_state_t& m, double r[3], double v[3]) {
+  for (int i = 0; i < 3; ++i) {
+    r[i] = m.r_mci_m[i];
+    v[i] = m.v_mci_mps[i];
+  }
+}
+
+// The first downlink value of that name, or `fallback`.
+double value(const lgcb::lgc_downlink_t& d, const char* name, double fallback = 0) {
+  for (int i = 0; i < d.n_values; ++i)
+    if (d.names[static_cast<std::size_t>(i)] == name) return d.values[static_cast<std::size_t>(i)];
+  return fallback;
+}
+}  // namespace
+
+void TerminalReport::on_lem(const lgcb::truth_state_t& m) {
+  lem_.t_ns = m.t_ns;
+  copy(m, lem_.r, lem_.v);
+  if (csm_.t_ns == lem_.t_ns) on_pair();
+}
+
+void TerminalReport::on_csm(const lgcb::truth_state_t& m) {
+  csm_.t_ns = m.t_ns;
+  copy(m, csm_.r, csm_.v);
+  if (csm_.t_ns == lem_.t_ns) on_pair();
+}
+
+void TerminalReport::on_pair() {
+  double d[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    d[i] = csm_.r[i] - lem_.r[i];
+    w[i] = csm_.v[i] - lem_.v[i];
+  }
+  const double range = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double rdot = (d[0] * w[0] + d[1] * w[1] + d[2] * w[2]) / range;
+  const double t = sim::to_seconds(lem_.t_ns);
+  range_now_ft_ = m_to_ft(range);
+  rdot_now_fps_ = m_to_ft(rdot);
+  if (range_prev_m_ > 0) {
+    // Crossings inward, interpolated inside the frame.
+    auto crossing = [&](double level, double& t_x, double& rdot_x) {
+      if (t_x >= 0 || !(range_prev_m_ > level && range <= level)) return;
+      const double f = (range_prev_m_ - level) / (range_prev_m_ - range);
+      t_x = t_prev_s_ + f * (t - t_prev_s_);
+      rdot_x = m_to_ft(rdot_prev_mps_ + f * (rdot - rdot_prev_mps_));
+    };
+    crossing(kStartRangeM, t_start_range_s_, rdot_start_range_fps_);
+    crossing(kDockRangeM, t_dock_range_s_, rdot_dock_range_fps_);
+  }
+  if (t_start_range_s_ >= 0 && (closest_ft_ < 0 || m_to_ft(range) < closest_ft_)) {
+    closest_ft_ = m_to_ft(range);
+    t_closest_s_ = t;
+  }
+  range_prev_m_ = range;
+  rdot_prev_mps_ = rdot;
+  t_prev_s_ = t;
+}
+
+void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
+  if (std::none_of(d.names.begin(), d.names.end(), [](const std::string& n) { return n == "TRMFLAG"; })) return;
+  seen_ = true;
+  const int flag = static_cast<int>(value(d, "TRMFLAG"));
+  if (!(flag & 1)) return;  // not started
+  if (t_phase_start_s_ < 0) {
+    t_phase_start_s_ = value(d, "TRMTSTRT");
+    mass_start_lb_ = value(d, "TRMMASS");
+  }
+  const int n = static_cast<int>(value(d, "TRMCNT"));
+  while (static_cast<int>(periods_.size()) < n) periods_.push_back({value(d, "TRMTIG"), -1, 0, 0});
+  if (n > 0) {
+    ThrustPeriod& p = periods_.back();
+    p.t_cutoff_s = value(d, "TRMTCUT", -1);
+    p.dv_fps = value(d, "TRMDV");
+    p.thruster = static_cast<int>(value(d, "TRMKIND"));
+  }
+  if ((flag & 8) && !ended_) {
+    ended_ = true;
+    t_end_s_ = sim::to_seconds(d.t_ns);
+    range_end_ft_ = range_now_ft_;
+    rdot_end_fps_ = rdot_now_fps_;
+  }
+}
+
+nlohmann::ordered_json TerminalReport::json() const {
+  nlohmann::ordered_json j;
+  j["started"] = t_phase_start_s_ >= 0;
+  j["t_start_s"] = t_phase_start_s_;
+  j["mass_at_start_lb"] = mass_start_lb_;
+  j["ended"] = ended_;
+  j["t_end_s"] = t_end_s_;
+  j["truth_range_at_end_ft"] = range_end_ft_;
+  j["truth_range_rate_at_end_fps"] = rdot_end_fps_;
+  j["truth_t_5nm_s"] = t_start_range_s_;
+  j["truth_range_rate_at_5nm_fps"] = rdot_start_range_fps_;
+  j["truth_t_500ft_s"] = t_dock_range_s_;
+  j["truth_range_rate_at_500ft_fps"] = rdot_dock_range_fps_;
+  j["truth_5nm_to_500ft_s"] = t_start_range_s_ >= 0 && t_dock_range_s_ >= 0 ? t_dock_range_s_ - t_start_range_s_ : -1.0;
+  j["truth_closest_ft"] = closest_ft_;
+  j["truth_t_closest_s"] = t_closest_s_;
+  static const char* kNames[] = {"none", "rcs_2z", "rcs_4x", "ascent"};
+  nlohmann::ordered_json p = nlohmann::ordered_json::array();
+  double total = 0;
+  for (const ThrustPeriod& t : periods_) {
+    p.push_back({t.t_ignition_s, t.t_cutoff_s, kNames[std::clamp(t.thruster, 0, 3)], t.dv_fps});
+    total += t.dv_fps;
+  }
+  j["thrust_periods_columns"] = {"t_ignition_s", "t_cutoff_s", "thruster", "dv_sensed_fps"};
+  j["thrust_periods"] = p;
+  j["total_dv_fps"] = total;
+  return j;
+}
+
+}  // namespace bench
