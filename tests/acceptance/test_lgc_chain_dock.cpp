@@ -83,9 +83,10 @@ TEST(LgcChainDock, LiftOffTo500ft) {
               t["truth_range_rate_at_5nm_fps"].get<double>(), t["mass_at_start_lb"].get<double>());
   const auto& p = t["thrust_periods"];
   for (std::size_t k = 0; k < p.size(); ++k)
-    std::printf("    %zu  %-7s ignition %.1f s  cutoff %.1f s  (%.1f s)  %.2f fps\n", k + 1,
-                p[k][2].get<std::string>().c_str(), p[k][0].get<double>(), p[k][1].get<double>(),
-                p[k][1].get<double>() - p[k][0].get<double>(), p[k][3].get<double>());
+    std::printf("    %zu  %-7s ignition %.1f s (5 nm + %.1f s)  burn %.1f s  %.2f fps; truth %.0f ft %.1f -> %.1f fps\n",
+                k + 1, p[k][2].get<std::string>().c_str(), p[k][0].get<double>(),
+                p[k][0].get<double>() - t["truth_t_5nm_s"].get<double>(), p[k][1].get<double>() - p[k][0].get<double>(),
+                p[k][3].get<double>(), p[k][4].get<double>(), p[k][5].get<double>(), p[k][7].get<double>());
   const double phase_s = t["truth_5nm_to_500ft_s"];
   const double t500 = t["truth_t_500ft_s"];
   std::printf("  truth: 5 nm -> 500 ft %.1f s (%.2f min; R-446 'slightly over 11 min'), range rate at 500 ft %.2f fps "

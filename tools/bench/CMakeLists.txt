@@ -34,3 +34,9 @@ add_executable(bench_sim_ascent bench_sim_ascent.cpp)
 target_link_libraries(bench_sim_ascent PRIVATE lgcb::runner lgcb_warnings)
 target_compile_definitions(bench_sim_ascent PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_sim_ascent ----
+
+# ---- bench_chain: the whole chain, lift-off to 500 ft, against 2000x real time (issue 6, Speed) ----
+add_executable(bench_chain bench_chain.cpp)
+target_link_libraries(bench_chain PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_chain PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_chain ----

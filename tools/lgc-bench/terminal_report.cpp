@@ -53,6 +53,7 @@ void TerminalReport::on_pair() {
   const double t = sim::to_seconds(lem_.t_ns);
   range_now_ft_ = m_to_ft(range);
   rdot_now_fps_ = m_to_ft(rdot);
+  past_[n_past_++ % kPast] = {t, range_now_ft_, rdot_now_fps_};
   if (range_prev_m_ > 0) {
     // Crossings inward, interpolated inside the frame.
     auto crossing = [&](double level, double& t_x, double& rdot_x) {
@@ -73,6 +74,13 @@ void TerminalReport::on_pair() {
   t_prev_s_ = t;
 }
 
+const TerminalReport::RangeAt* TerminalReport::truth_at(double t_s) const {
+  const RangeAt* best = nullptr;
+  for (const RangeAt& p : past_)
+    if (p.t_s >= 0 && (best == nullptr || std::fabs(p.t_s - t_s) < std::fabs(best->t_s - t_s))) best = &p;
+  return best != nullptr && std::fabs(best->t_s - t_s) < 0.02 ? best : nullptr;
+}
+
 void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
   if (std::none_of(d.names.begin(), d.names.end(), [](const std::string& n) { return n == "TRMFLAG"; })) return;
   seen_ = true;
@@ -83,12 +91,23 @@ void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     mass_start_lb_ = value(d, "TRMMASS");
   }
   const int n = static_cast<int>(value(d, "TRMCNT"));
-  while (static_cast<int>(periods_.size()) < n) periods_.push_back({value(d, "TRMTIG"), -1, 0, 0});
+  while (static_cast<int>(periods_.size()) < n) {
+    ThrustPeriod p;
+    p.t_ignition_s = value(d, "TRMTIG");
+    if (const RangeAt* a = truth_at(p.t_ignition_s)) p.range_ignition_ft = a->range_ft, p.rdot_ignition_fps = a->rdot_fps;
+    periods_.push_back(p);
+  }
   if (n > 0) {
     ThrustPeriod& p = periods_.back();
     p.t_cutoff_s = value(d, "TRMTCUT", -1);
     p.dv_fps = value(d, "TRMDV");
     p.thruster = static_cast<int>(value(d, "TRMKIND"));
+    if (p.t_cutoff_s > 0 && !p.cutoff_judged)
+      if (const RangeAt* a = truth_at(p.t_cutoff_s)) {
+        p.range_cutoff_ft = a->range_ft;
+        p.rdot_cutoff_fps = a->rdot_fps;
+        p.cutoff_judged = true;
+      }
   }
   if ((flag & 8) && !ended_) {
     ended_ = true;
@@ -118,10 +137,12 @@ nlohmann::ordered_json TerminalReport::json() const {
   nlohmann::ordered_json p = nlohmann::ordered_json::array();
   double total = 0;
   for (const ThrustPeriod& t : periods_) {
-    p.push_back({t.t_ignition_s, t.t_cutoff_s, kNames[std::clamp(t.thruster, 0, 3)], t.dv_fps});
+    p.push_back({t.t_ignition_s, t.t_cutoff_s, kNames[std::clamp(t.thruster, 0, 3)], t.dv_fps, t.range_ignition_ft,
+                 t.rdot_ignition_fps, t.range_cutoff_ft, t.rdot_cutoff_fps});
     total += t.dv_fps;
   }
-  j["thrust_periods_columns"] = {"t_ignition_s", "t_cutoff_s", "thruster", "dv_sensed_fps"};
+  j["thrust_periods_columns"] = {"t_ignition_s", "t_cutoff_s", "thruster", "dv_sensed_fps", "truth_range_at_ignition_ft",
+                                 "truth_range_rate_at_ignition_fps", "truth_range_at_cutoff_ft", "truth_range_rate_at_cutoff_fps"};
   j["thrust_periods"] = p;
   j["total_dv_fps"] = total;
   return j;

@@ -5,6 +5,7 @@
 // recorded it (TRMCNT, TRMTIG, TRMTCUT, TRMDV, TRMKIND on the downlink), the end of the phase
 // (TRMFLAG's ended bit) with the truth's range and range rate at it, and the closest approach
 // seen. Present when the downlink carries TRMFLAG.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,9 @@ class TerminalReport {
   struct ThrustPeriod {
     double t_ignition_s = 0, t_cutoff_s = -1, dv_fps = 0;
     int thruster = 0;  // 1 rcs_2z, 2 rcs_4x, 3 ascent (terminal_engine.hpp)
+    // The truth's range and range rate at the ignition and the cutoff.
+    double range_ignition_ft = 0, rdot_ignition_fps = 0, range_cutoff_ft = 0, rdot_cutoff_fps = 0;
+    bool cutoff_judged = false;
   };
 
  private:
@@ -34,6 +38,14 @@ class TerminalReport {
     double r[3]{}, v[3]{};
   };
   void on_pair();  // both vehicles' truth at the same time
+  struct RangeAt {
+    double t_s = -1, range_ft = 0, rdot_fps = 0;
+  };
+  // The truth's range and range rate at t (the last 10 s are kept, every frame).
+  const RangeAt* truth_at(double t_s) const;
+  static constexpr std::size_t kPast = 1024;
+  std::array<RangeAt, kPast> past_{};
+  std::size_t n_past_ = 0;
 
   Truth lem_, csm_;
   double range_prev_m_ = -1, rdot_prev_mps_ = 0, t_prev_s_ = 0;
