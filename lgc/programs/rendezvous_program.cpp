@@ -54,6 +54,11 @@ constexpr mct_t kApplyMct = 6 * kDpMoveMct + 12 * fx::cost_basis::kTwo;
 constexpr int kMcOrient = 1, kMcBurn = 2, kMcCut = 4, kMcFinalDue = 8, kMcDone = 16;
 constexpr int kMcBusy = kMcOrient | kMcBurn | kMcCut;
 constexpr int kSettleCheckCs = 50;
+// Restart group 5 (SERVICER has 1 and 2, P12 3, the aim point program 4): a restart clears the
+// Executive and the Waitlist and a GOJAM resets channels 11-14, so P20 re-establishes its mark
+// cycle, a correction in progress, its cutoffs and the counters it drives.
+constexpr int kGroupRendezvous = 5;
+constexpr int kRestartPriority = 30;
 constexpr int kMaxRepoints = 3;
 
 struct RendezvousErasable {
@@ -162,6 +167,9 @@ class P20 final : public RendezvousProgram {
 
   void start() override {
     c_.set_interrupt_handler(Interrupt::kRadarRupt, [this](Context& ctx) { radarupt(ctx); });
+    c_.restart_table().define_job(kGroupRendezvous, 1,
+                                  JobSpec{"P20RSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
+    c_.phase_change(kGroupRendezvous, 1);
     if (x_.ascflag != nullptr) {
       // After P12: the first SERVICER cycle that finds the engine off starts P20.
       c_.schedule_task_at(sim::from_seconds(start_s_ + 2.0), "P20WAIT", [this](Context& ctx) { wait_engine_off(ctx); });
@@ -219,7 +227,60 @@ class P20 final : public RendezvousProgram {
     pending_ = core_;
     if (mcfg_.enabled) begin_midcourse(e, r, v);
     servicer_.set_guidance([this](Context& c2, int) { return apply_update(c2); });
+    next_mark_ns_ = ctx.time() + sim::from_seconds(cfg_.first_mark_s);
     ctx.waitlist(static_cast<int>(std::lround(cfg_.first_mark_s * 100.0)), "P20MARK", [this](Context& c2) { mark_task(c2); });
+  }
+
+  // The restart job of group 5 (see kGroupRendezvous).
+  Step restart(Context& ctx) {
+    mct::charge(kBookkeepingMct);
+    Erasable& e = ctx.erasable();
+    int f = flags(e, *x_.rrflag);
+    if (!(f & kStarted)) {
+      if (x_.ascflag != nullptr)
+        ctx.waitlist(200, "P20WAIT", [this](Context& c2) { wait_engine_off(c2); });
+      else
+        ctx.waitlist(1, "P20START", [this](Context& c2) { begin(c2); });
+      return Step::done();
+    }
+    // Channels 12-14 were reset: the error counters are off and the drives stopped, so their
+    // commands are dropped and the next look takes the counters again from the CDUs' readings;
+    // a radar reading in flight is lost. A state change waiting for SERVICER (kUpdate) is whole
+    // in erasable and stays.
+    f &= ~(kImuOurs | kRrOurs | kReadRequested | kReadIn | kRangeMark);
+    set_flags(e, *x_.rrflag, f);
+    for (int i = 0; i < 3; ++i) e.write(static_cast<addr::address_t>(addr::kCduXCmd + i), kPlusZero);
+    e.write(addr::kOptXCmd, kPlusZero);
+    e.write(addr::kOptYCmd, kPlusZero);
+    retrying_ = false;
+    ctx.waitlist_at(std::max(ctx.time() + sim::from_seconds(0.01), next_mark_ns_), "P20MARK",
+                    [this](Context& c2) { mark_task(c2); });
+    // A midcourse correction in progress.
+    const int mf = flags(e, *x_.mcflag);
+    if (mf & kMcOrient) {
+      ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });  // orient again
+    } else if (mf & kMcBurn) {
+      // Channels 5/6 are not reset: the jets burn on; only the cutoff task is lost.
+      const double t_cut = mc_.t_cut_sched_cs;
+      mc_.t_cut_sched_cs = -1;
+      ++mc_.cut_seq;
+      if (t_cut > 0) schedule_cutoff(ctx, t_cut);
+    }
+    if ((mf & kMcFinalDue) && final_pending_)
+      ctx.waitlist_at(std::max(ctx.time() + sim::from_seconds(0.01), final_t_ns_), "P20FINAL", [this](Context& c2) { final_task(c2); });
+    // The terminal phase: a thrust period's engine and cutoff (its attitude is driven again by
+    // the next guidance cycle).
+    if (term_ && term_->started() && term_cut_pending_) {
+      if (term_ascent_on_) {
+        ctx.set_channel(io::chan::kEngineOff, false);
+        ctx.set_channel(io::chan::kEngineOn, true);
+      }
+      schedule_terminal_cutoff(ctx, term_cut_t_cs_);
+    } else if (term_ && term_->started() && term_ascent_on_) {
+      ctx.set_channel(io::chan::kEngineOff, false);
+      ctx.set_channel(io::chan::kEngineOn, true);
+    }
+    return Step::done();
   }
 
   rv::M9<Ref> initial_covariance(const V3& r, const V3& v) const {
@@ -257,6 +318,7 @@ class P20 final : public RendezvousProgram {
     } else {
       ctx.novac("P20", cfg_.priority, [this](Context& c2) { return mark_job(c2); });
     }
+    next_mark_ns_ = ctx.time() + sim::from_seconds(cfg_.mark_interval_s);
     ctx.waitlist(static_cast<int>(std::lround(cfg_.mark_interval_s * 100.0)), "P20MARK", [this](Context& c2) { mark_task(c2); });
   }
 
@@ -614,10 +676,14 @@ class P20 final : public RendezvousProgram {
     Erasable& e = ctx.erasable();
     set_flags(e, *x_.mcflag, flags(e, *x_.mcflag) | kMcFinalDue);
     const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround((t_cs + dtc * 100.0) * 1e7)));
-    ctx.waitlist_at(t_ns, "P20FINAL", [this](Context& c2) {
-      mct::charge(10 * fx::cost_basis::kTwo);
-      c2.novac("P20FINAL", cfg_.priority, [this](Context& c3) { return final_job(c3); });
-    });
+    final_t_ns_ = t_ns;
+    final_pending_ = true;
+    ctx.waitlist_at(t_ns, "P20FINAL", [this](Context& c2) { final_task(c2); });
+  }
+
+  void final_task(Context& ctx) {
+    mct::charge(10 * fx::cost_basis::kTwo);
+    ctx.novac("P20FINAL", cfg_.priority, [this](Context& c3) { return final_job(c3); });
   }
 
   // The LGC's LEM state now: SERVICER's (RN, VN at PIPTIME) on a conic to t_cs.
@@ -638,6 +704,7 @@ class P20 final : public RendezvousProgram {
     s.v_lem_mps = to_vec(vl);
     sh.set_state(s);
     const auto d = mc_.logic->final_correction(t_cs / 100.0 - mcfg_.target.t_injection_s, sh);
+    final_pending_ = false;
     int f = (flags(e, *x_.mcflag) & ~kMcFinalDue) | kMcDone;
     set_flags(e, *x_.mcflag, f);
     if (d.apply) start_correction(ctx, d.kind, from_vec(d.dv_mps));
@@ -938,19 +1005,24 @@ class P20 final : public RendezvousProgram {
     if (out.point) point_body(ctx, out.body_x_ref, out.normal_ref);
     if (out.ignite) {
       set_jet_mask(ctx, out.jets);
+      term_ascent_on_ = out.ascent_engine;
       if (out.ascent_engine) {
         ctx.set_channel(io::chan::kEngineOff, false);
         ctx.set_channel(io::chan::kEngineOn, true);
       }
     }
-    if (out.cutoff) {
-      const int seq = ++term_cut_seq_;
-      const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(out.t_cutoff_cs * 1e7)));
-      ctx.waitlist_at(t_ns, "P20TCUT", [this, seq](Context& c2) {
-        mct::charge(10 * fx::cost_basis::kTwo);
-        if (seq == term_cut_seq_) all_thrust_off(c2);
-      });
-    }
+    if (out.cutoff) schedule_terminal_cutoff(ctx, out.t_cutoff_cs);
+  }
+
+  void schedule_terminal_cutoff(Context& ctx, double t_cs) {
+    const int seq = ++term_cut_seq_;
+    term_cut_t_cs_ = t_cs;
+    term_cut_pending_ = true;
+    const auto t_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(t_cs * 1e7)));
+    ctx.waitlist_at(t_ns, "P20TCUT", [this, seq](Context& c2) {
+      mct::charge(10 * fx::cost_basis::kTwo);
+      if (seq == term_cut_seq_) all_thrust_off(c2);
+    });
   }
 
   void set_jet_mask(Context& ctx, int m) {
@@ -958,6 +1030,8 @@ class P20 final : public RendezvousProgram {
     ctx.write_channel_masked(06, 0377, static_cast<std::uint16_t>((m >> 8) & 0377));
   }
   void all_thrust_off(Context& ctx) {
+    term_cut_pending_ = false;
+    term_ascent_on_ = false;
     set_jet_mask(ctx, 0);
     if (ctx.channels().test(io::chan::kEngineOn)) {
       ctx.set_channel(io::chan::kEngineOn, false);
@@ -993,6 +1067,12 @@ class P20 final : public RendezvousProgram {
   std::optional<TerminalPhase> term_;
   std::int32_t drive_trm_[3] = {0, 0, 0};
   int term_cut_seq_ = 0;
+  // What the restart job re-establishes (kept here, like the midcourse logic's state): the next
+  // mark cycle, the final correction's task, a terminal thrust period's cutoff and engine.
+  sim::time_ns next_mark_ns_ = 0, final_t_ns_ = 0;
+  bool final_pending_ = false;
+  double term_cut_t_cs_ = 0;
+  bool term_cut_pending_ = false, term_ascent_on_ = false;
 
   Midcourse mc_;
   std::optional<sim::Rng> rng_;

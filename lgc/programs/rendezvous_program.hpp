@@ -57,7 +57,15 @@
 // by Lambert, fires the +X jets (channels 5/6) and is cut off by a Waitlist task timed in
 // SERVICER's guidance step from the PIPA-measured acceleration; the measured change goes into X
 // with C* (apply_velocity_correction). Mark cycles during a correction are skipped. The shadow
-// and the logic are held in the program object without restart protection.
+// and the logic are held in the program object.
+//
+// Terminal phase (lem.lgc.rendezvous.terminal, R-446 7.2.4.2, 7.6; terminal_phase.hpp): after the
+// midcourse phase, inside 5 nm, SERVICER's guidance step runs the terminal program every cycle
+// and P20 flies its attitude, jets, ascent engine and cutoffs; the mark job freezes the biases,
+// inflates W and takes range instead of range rate.
+//
+// Restart group 5: the restart job re-establishes the mark cycle, the counters P20 drives, a
+// correction in progress and any cutoff (docs/lgc-rendezvous.md, "Restarts").
 #include <memory>
 
 #include "lgc/exec/computer.hpp"

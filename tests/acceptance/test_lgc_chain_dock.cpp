@@ -62,6 +62,47 @@ const Flown& flown() {
   return f;
 }
 
+// Each thrust period against the schedule (R-446 7.2.4.2: 5 nm -> -100, 1.5 nm -> -20,
+// 0.25 nm -> -5 fps): the truth's range rate at its cutoff within 3 sigma of the LGC's own
+// velocity estimate at the last mark before the phase (the Delta-V-hat mode applies the
+// estimate's error) plus 0.5 fps (cutoff timing and PIPA quantization). And the second method,
+// the double terminal harness at the chain's mass from a perfect collision course with perfect
+// navigation (run once): the ignitions and the phase duration within 10 s (two guidance cycles
+// for the thrust points, plus what a navigation error of a few hundred feet moves them at
+// 20-100 fps). The Delta-V of each period is not compared with the harness's: the chain arrives
+// at 5 nm with its midcourse miss (about 800 ft), which the first period also takes out.
+const term_test::RunResult& harness_at(double mass_lb) {
+  static const term_test::RunResult h = [mass_lb] {
+    term_test::RunSetup su;
+    su.kase = term_test::kFig743;
+    su.weight_lb = mass_lb;
+    su.cfg.burn.steering = "delta_v";
+    const term_test::RunResult r = term_test::run(su);
+    term_test::print(r, "the double harness at the chain's mass, perfect navigation");
+    return r;
+  }();
+  return h;
+}
+
+void expect_like_the_harness(const nlohmann::ordered_json& s) {
+  const auto& r = s["lem_rendezvous"];
+  const auto& t = r["terminal"];
+  const auto& p = t["thrust_periods"];
+  const term_test::RunResult& h = harness_at(t["mass_at_start_lb"].get<double>());
+  double sigma_v_fps = 0;
+  for (const auto& m : r["history"])
+    if (m[0].get<double>() <= t["t_start_s"].get<double>()) sigma_v_fps = m[4].get<double>();
+  const double rdot_tol = 3.0 * sigma_v_fps + 0.5;
+  std::printf("  range rate at each cutoff within %.2f fps of the schedule's (3 x %.2f + 0.5)\n", rdot_tol, sigma_v_fps);
+  EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s(), 10.0);
+  ASSERT_EQ(h.periods.size(), p.size());
+  const double schedule_fps[3] = {-100.0, -20.0, -5.0};
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (k < 3) EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], rdot_tol) << k;
+    EXPECT_NEAR(p[k][0].get<double>() - t["truth_t_5nm_s"].get<double>(), h.periods[k].t_ignition_s - h.t_5nm_s, 10.0) << k;
+  }
+}
+
 TEST(LgcChainDock, LiftOffTo500ft) {
   const Flown& f = flown();
   const auto& s = f.summary;
@@ -106,24 +147,75 @@ TEST(LgcChainDock, LiftOffTo500ft) {
   for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k][2].get<std::string>(), "rcs_2z") << k;
   const double sig_ft = r["sigma_position_ft"].get<double>();
   EXPECT_NEAR(t["t_start_s"].get<double>(), t["truth_t_5nm_s"].get<double>(), 4.0 + 3.0 * sig_ft / 143.0);
-  // The second method: the double harness at the chain's mass.
-  term_test::RunSetup su;
-  su.kase = term_test::kFig743;
-  su.weight_lb = t["mass_at_start_lb"].get<double>();
-  su.cfg.burn.steering = "delta_v";
-  const term_test::RunResult h = term_test::run(su);
-  term_test::print(h, "the double harness at the chain's mass, perfect navigation");
-  EXPECT_NEAR(phase_s, h.duration_s(), 10.0);
-  ASSERT_EQ(h.periods.size(), p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    EXPECT_NEAR(p[k][3].get<double>(), h.periods[k].dv_sensed_mps / kFt, 3.0) << k;
-    EXPECT_NEAR(p[k][0].get<double>() - t["truth_t_5nm_s"].get<double>(), h.periods[k].t_ignition_s - h.t_5nm_s, 10.0) << k;
-  }
+  expect_like_the_harness(s);
   EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
   EXPECT_NEAR((t500 - t_cut) / 60.0, 57.0, 1.0);
   EXPECT_EQ(lgc["alarms"].size(), 0u);
   EXPECT_EQ(lgc["restarts_software"].get<int>(), 0);
   EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// Restart protection (P20's restart group 5, rendezvous_program.cpp): the same chain with six
+// GOJAMs, each where a restart loses something P20 must re-establish (the Waitlist and the
+// Executive are cleared, channels 11-14 reset): during P12's burn before P20 starts (its
+// engine-off poll), in a short midcourse burn whose cutoff task was already set, in a mark cycle
+// (the mark job and the radar reading), while the second correction orients (the correction job),
+// in the last 2 s of the second terminal thrust period (its cutoff task already set) and just
+// before the third's ignition. The run must come out as the run without restarts does against the double harness and
+// R-446's end conditions; each restart may delay what it interrupted by a few seconds.
+TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1062.0, 1575.85, 2005.0, 3477.8, 3649.0]"});
+  const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
+  const auto& s = rr.summary;
+  const auto& base = flown().summary;
+  const auto& lgc = s["lem_lgc"];
+  ASSERT_TRUE(s["lem_rendezvous"].contains("terminal"));
+  const auto& t = s["lem_rendezvous"]["terminal"];
+  const auto& bt = base["lem_rendezvous"]["terminal"];
+  const auto& c = s["lem_rendezvous"]["corrections"];
+  const auto& bc = base["lem_rendezvous"]["corrections"];
+  std::printf("with 6 GOJAMs: %d hardware restarts; %zu corrections (base %zu); marks %d (base %d), missed %d\n",
+              lgc["restarts_hardware"].get<int>(), c.size(), bc.size(), s["lem_rendezvous"]["marks_taken"].get<int>(),
+              base["lem_rendezvous"]["marks_taken"].get<int>(), s["lem_rendezvous"]["mark_cycles_missed"].get<int>());
+  for (std::size_t k = 0; k < c.size() && k < bc.size(); ++k)
+    std::printf("  correction %zu: ignition %.1f s (base %.1f), %.2f fps (base %.2f)\n", k + 1, c[k][1].get<double>(),
+                bc[k][1].get<double>(), c[k][4].get<double>(), bc[k][4].get<double>());
+  const auto& p = t["thrust_periods"];
+  for (std::size_t k = 0; k < p.size(); ++k)
+    std::printf("  thrust period %zu: ignition %.1f s, cutoff %.1f s, %.2f fps\n", k + 1, p[k][0].get<double>(),
+                p[k][1].get<double>(), p[k][3].get<double>());
+  std::printf("  5 nm -> 500 ft %.1f s (base %.1f), range rate at 500 ft %.2f fps (base %.2f)\n",
+              t["truth_5nm_to_500ft_s"].get<double>(), bt["truth_5nm_to_500ft_s"].get<double>(),
+              t["truth_range_rate_at_500ft_fps"].get<double>(), bt["truth_range_rate_at_500ft_fps"].get<double>());
+
+  EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 6);
+  // The restarts fell where the header says (this run's own timeline, which is the base run's up
+  // to the first GOJAM and deterministic after): in the first correction's burn, while the second
+  // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
+  // and the cutoff, and just before the third period's ignition.
+  EXPECT_LT(c[0][1].get<double>(), 1062.0);
+  EXPECT_LT(c[1][0].get<double>(), 2005.0);
+  EXPECT_GT(c[1][1].get<double>(), 2005.0);
+  ASSERT_GE(t["thrust_periods"].size(), 3u);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3477.8, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3477.8);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3649.0);
+  // The restarts move the mark times and so the radar's noise draws: the corrections answer a
+  // different navigation error (their sizes are not comparable one to one with the base run's),
+  // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.
+  ASSERT_EQ(c.size(), bc.size());
+  for (std::size_t k = 0; k < c.size(); ++k) EXPECT_NEAR(c[k][4].get<double>(), c[k][3].get<double>(), 0.1) << k;
+  // No mark cycle lost beyond one per restart.
+  EXPECT_GE(s["lem_rendezvous"]["marks_taken"].get<int>(), base["lem_rendezvous"]["marks_taken"].get<int>() - 6);
+  ASSERT_TRUE(t["ended"].get<bool>());
+  ASSERT_EQ(p.size(), 3u);
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GT(p[k][1].get<double>(), p[k][0].get<double>()) << k;  // cut off
+  expect_like_the_harness(s);
+  EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
 }
 
 }  // namespace
