@@ -25,14 +25,18 @@ struct ScaledNavScales {
   double pos_m = 8192.0;
   double vel_mps = 32.0;
   double bias[3] = {32.0, 1.0 / 64, 1.0 / 64};
+  double range_m = 16384.0;
+  double range_rate_mps = 64.0;
+  double angle_rev = 1.0 / 32;
+  double angle_rate_revps = 1.0 / 512;
   double meas(Meas t) const {
     switch (t) {
-      case Meas::Range: return 16384.0;
-      case Meas::RangeRate: return 64.0;
+      case Meas::Range: return range_m;
+      case Meas::RangeRate: return range_rate_mps;
       case Meas::Beta:
-      case Meas::Theta: return 1.0 / 32;
+      case Meas::Theta: return angle_rev;
       case Meas::BetaRate:
-      case Meas::ThetaRate: return 1.0 / 512;
+      case Meas::ThetaRate: return angle_rate_revps;
     }
     return 1.0;
   }
