@@ -64,6 +64,16 @@ foreach(src ${LGCB_ACCEPT_RNDZ_MID_TESTS})
 endforeach()
 # ---- end midcourse rendezvous ----
 
+# ---- surface tracking (R-446 5.3.2, Table 5.2; lgcb::lgc_rendezvous's SurfaceNavigator) ----
+file(GLOB LGCB_ACCEPT_SURFACE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_*.cpp)
+foreach(src ${LGCB_ACCEPT_SURFACE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::sim lgcb_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end surface tracking ----
+
 # ---- aim point program in the LGC (test_lgc_aimpoint: the bench run beside lgc-calc's path,
 # lgcb_aimpoint_scenario; issue 5, item 3) ----
 if(TARGET test_lgc_aimpoint)
