@@ -18,7 +18,7 @@
 //    "RSS = 31,800 fps": feet (its RSS is 31,834 ft; a 31,780 fps velocity error is impossible).
 //    Initial CSM velocity 0.8 / 27.9 / 1.4 fps (RSS 27.96). CSM axes X downrange, Y radial,
 //    Z out of plane, the same as the site's: the along-track position error is the radial
-//    velocity error over the orbital rate (27.9 fps / n = 32,000 ft), which a propagated orbit
+//    velocity error over the orbital rate (27.9 fps / n = 32,700 ft), which a propagated orbit
 //    error gives. Taken as uncorrelated (the table gives sigmas only).
 //  - Radar: angle 1 mr, range rate and range 0.33% or 2.0% of the measured value (1 sigma).
 #include <Eigen/Dense>
@@ -172,6 +172,16 @@ inline Vector3d site_sigma_m(const Reading& rd) {
   return (rd.site_x_cross ? Vector3d(1420, 1500, 3060) : Vector3d(3060, 1500, 1420)) * (kFt * rd.error_scale);
 }
 
+// The navigators' initial covariance: the 6x6 CSM block of an N x N (E_LEM 6x6, or the scaled
+// navigator's 9x9 with zero bias rows).
+template <int N>
+lgc::fixed::Mat<double, N, N> nav_matrix(const M6d& c) {
+  lgc::fixed::Mat<double, N, N> m;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) m(a, b) = c(a, b);
+  return m;
+}
+
 // One scalar mark of a sighting: the navigator's type, its sd (in the navigator's unit: m, m/s,
 // rev) from the true measurement value.
 struct Mark {
@@ -242,14 +252,7 @@ namespace surf_test {
 
 // ---- the test's own sensitivities (central differences of the truth radar) -----------------
 inline double radar_value(rv::Meas t, const rndz_truth::S6& site, const rndz_truth::S6& csm, const rndz_truth::Axes& ax) {
-  const rndz_truth::Radar m = rndz_truth::radar(site, csm, ax);
-  switch (t) {
-    case rv::Meas::Range: return m.range_m;
-    case rv::Meas::RangeRate: return m.range_rate_mps;
-    case rv::Meas::Beta: return m.beta_rad / rndz_truth::kRadPerRev;
-    case rv::Meas::Theta: return m.theta_rad / rndz_truth::kRadPerRev;
-    default: return 0;
-  }
+  return rndz_truth::value_of(rndz_truth::radar(site, csm, ax), t);
 }
 // dq/d(CSM state) (6) and dq/d(site offset, Moon-fixed local downrange/up/cross) (3).
 struct Sens {
@@ -291,11 +294,9 @@ inline CovResult covariance_run(const TableCase& c, const Reading& rd, rv::CovFo
   const Schedule sch = schedule(g, c);
   const rndz_truth::S6 x0 = g.csm(0);
   const M6d c0 = csm_cov0(g, 0, rd);
-  rv::M6<R> e0;
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) e0(a, b) = c0(a, b);
   using SN = rv::SurfaceNavigator<rv::Navigator<R>, R>;
-  SN nav(rv::Navigator<R>::Config{kMu, form, 10.0}, SN::initial_state({vec(&x0[0]), vec(&x0[3])}), e0, rv::M3<R>{});
+  SN nav(rv::Navigator<R>::Config{kMu, form, 10.0}, SN::initial_state({vec(&x0[0]), vec(&x0[3])}), nav_matrix<6>(c0),
+         rv::M3<R>{});
   M9d cc = M9d::Zero();
   cc.topLeftCorner<6, 6>() = c0;
   if (rd.with_site) cc.bottomRightCorner<3, 3>() = site_sigma_m(rd).cwiseAbs2().asDiagonal();
@@ -373,9 +374,7 @@ inline McResult monte_carlo(const TableCase& c, const Reading& rd, int draws, st
   const M6d c0 = csm_cov0(g, 0, rd);
   const Eigen::LLT<M6d> l0(c0);
   const Vector3d ss = rd.with_site ? site_sigma_m(rd) : Vector3d::Zero();
-  rv::M6<R> e0;
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) e0(a, b) = c0(a, b);
+  const rv::M6<R> e0 = nav_matrix<6>(c0);
   sim::Rng rng(seed, "table5_2/case" + std::to_string(c.number));
   const rndz_truth::S6 nominal = g.csm(0);
   const M6d i1 = cov.c1.inverse(), i2 = cov.c2.inverse();
@@ -443,12 +442,8 @@ std::pair<M6d, M6d> scaled_run(const TableCase& c, const Reading& rd, const rv::
   const Geometry g;
   const Schedule sch = schedule(g, c);
   const rndz_truth::S6 x0 = g.csm(0);
-  const M6d c0 = csm_cov0(g, 0, rd);
-  rv::M9<Ref> e0;
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) e0(a, b) = c0(a, b);
   using SN = rv::SurfaceNavigator<rv::ScaledNavigator<A>, Ref>;
-  SN nav(kMu, SN::initial_state({vec(&x0[0]), vec(&x0[3])}), e0, sc);
+  SN nav(kMu, SN::initial_state({vec(&x0[0]), vec(&x0[3])}), nav_matrix<9>(csm_cov0(g, 0, rd)), sc);
   double t = 0;
   // In steps of at most 60 s (a navigation cycle): P_s is held in B1, and Phi's position-by-
   // velocity block (dt s) scaled by S_vel / S_pos leaves it over a long coast.

@@ -12,18 +12,7 @@ using rndz_truth::S6;
 
 namespace {
 
-double truth_q(rv::Meas t, const S6& lem, const S6& csm) {
-  const auto m = rndz_truth::radar(lem, csm);
-  switch (t) {
-    case rv::Meas::Range: return m.range_m;
-    case rv::Meas::RangeRate: return m.range_rate_mps;
-    case rv::Meas::Beta: return m.beta_rad / rndz_truth::kRadPerRev;
-    case rv::Meas::Theta: return m.theta_rad / rndz_truth::kRadPerRev;
-    case rv::Meas::BetaRate: return m.beta_rate_radps / rndz_truth::kRadPerRev;
-    case rv::Meas::ThetaRate: return m.theta_rate_radps / rndz_truth::kRadPerRev;
-  }
-  return 0;
-}
+double truth_q(rv::Meas t, const S6& lem, const S6& csm) { return rndz_truth::value_of(rndz_truth::radar(lem, csm), t); }
 
 rv::NavState<R> nav(const S6& s) {
   rv::NavState<R> n;

@@ -16,16 +16,7 @@ using rndz_truth::S6;
 namespace {
 
 double truth_q(rv::Meas t, const S6& lem, const S6& csm, const rndz_truth::Axes& ax) {
-  const auto m = rndz_truth::radar(lem, csm, ax);
-  switch (t) {
-    case rv::Meas::Range: return m.range_m;
-    case rv::Meas::RangeRate: return m.range_rate_mps;
-    case rv::Meas::Beta: return m.beta_rad / rndz_truth::kRadPerRev;
-    case rv::Meas::Theta: return m.theta_rad / rndz_truth::kRadPerRev;
-    case rv::Meas::BetaRate: return m.beta_rate_radps / rndz_truth::kRadPerRev;
-    case rv::Meas::ThetaRate: return m.theta_rate_radps / rndz_truth::kRadPerRev;
-  }
-  return 0;
+  return rndz_truth::value_of(rndz_truth::radar(lem, csm, ax), t);
 }
 
 rv::Vec<R> v3(const double* p) { return {{p[0], p[1], p[2]}}; }

@@ -69,6 +69,22 @@ inline Radar radar(const S6& lem, const S6& csm, const Axes& axes = kIdentityAxe
 
 inline constexpr double kRadPerRev = 2 * std::numbers::pi;
 
+// One radar quantity in the navigation's units (m, m/s, angles and rates in revolutions). Kind is
+// the navigation's measurement enum (lgc::rendezvous::Meas), a template parameter so that this
+// header stays free of lgc/rendezvous.
+template <class Kind>
+double value_of(const Radar& m, Kind t) {
+  switch (t) {
+    case Kind::Range: return m.range_m;
+    case Kind::RangeRate: return m.range_rate_mps;
+    case Kind::Beta: return m.beta_rad / kRadPerRev;
+    case Kind::Theta: return m.theta_rad / kRadPerRev;
+    case Kind::BetaRate: return m.beta_rate_radps / kRadPerRev;
+    case Kind::ThetaRate: return m.theta_rate_radps / kRadPerRev;
+  }
+  return 0;
+}
+
 // Box-Muller standard normal (CONVENTIONS.md: no std::normal_distribution).
 class Normal {
  public:
