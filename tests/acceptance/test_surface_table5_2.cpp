@@ -167,7 +167,9 @@ TEST(SurfaceTable52, MonteCarloAtTheTableErrors) {
       const McCheck c = mc_check(k < 2 ? r.c1 : r.c2, k < 2 ? m.s1 : m.s2, k % 2);
       std::printf("x1 case %d %-13s %s: ensemble/recursion %.3f (sampling sd %.3f)\n", n,
                   k < 2 ? "end of sector" : "overhead", k % 2 ? "vel" : "pos", c.ratio, c.rel_sd);
-      if (k % 2 == 0 || n >= 3) EXPECT_NEAR(c.ratio, 1.0, 4 * c.rel_sd) << "case " << n << " check " << k;
+      if (k % 2 == 0 || n >= 3) {
+        EXPECT_NEAR(c.ratio, 1.0, 4 * c.rel_sd) << "case " << n << " check " << k;
+      }
     }
     std::printf("x1 case %d mean NEES at the end of the first sector %.2f (6 states)\n", n, m.nees1);
   }
