@@ -64,6 +64,13 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       list_.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
       list_.add(reg, {"SIGVEL", "SIGVEL", 0, true, downlink::kFpsPerMPerCs, "fps"});
       list_.add(reg, {"RRFLAG", "RRFLAG", 0, false, 1.0, "-"});
+      // RR acquisition (lgc/programs/rr_acquisition.hpp)
+      list_.add(reg, {"RRSRCH", "RRSRCH", 0, false, 1.0, "-"});
+      list_.add(reg, {"RRLOSS", "RRLOSS", 0, false, 1.0, "-"});
+      list_.add(reg, {"RRACQ", "RRACQ", 0, false, 1.0, "-"});
+      list_.add(reg, {"TRRSRCH", "TRRSRCH", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"TRRLOSS", "TRRLOSS", 0, true, downlink::kSPerCs, "s"});
+      list_.add(reg, {"TRRACQ", "TRRACQ", 0, true, downlink::kSPerCs, "s"});
       // ---- p20mc: midcourse corrections (docs/lgc-rendezvous.md, "P20 in the LGC") ----
       list_.add(reg, {"MCFLAG", "MCFLAG", 0, false, 1.0, "-"});
       list_.add(reg, {"MCCNT", "MCCNT", 0, false, 1.0, "-"});

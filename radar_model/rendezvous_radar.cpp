@@ -89,11 +89,20 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   } else {
     switch (cmd_.mode) {
       case RrMode::kDesignate: slew_toward(cmd_.designate, dt); break;
-      case RrMode::kSearch:
-        slew_toward(spiral_.advance(cmd_.designate, dt, cfg_.spiral_pitch_deg * kDeg,
-                                    cfg_.spiral_sweep_dps * kDeg, cfg_.spiral_max_radius_deg * kDeg),
-                    dt);
+      case RrMode::kSearch: {
+        // The pattern waits for the antenna: it advances only while the antenna is on its point
+        // (within a tenth of the beam). Otherwise, after a restart at the centre the antenna
+        // slewed back from the 12 deg edge while the spiral ran on, and reached it ~3 deg out:
+        // the centre (where a good designation puts the target) was never covered again.
+        const double pitch = cfg_.spiral_pitch_deg * kDeg;
+        GimbalAngles p = spiral_.at(cmd_.designate, pitch);
+        const double tol = 0.1 * cfg_.beam_width_deg * kDeg;
+        if (std::abs(wrap_pi(p.shaft_rad - pointing_.shaft_rad)) <= tol &&
+            std::abs(wrap_pi(p.trunnion_rad - pointing_.trunnion_rad)) <= tol)
+          p = spiral_.advance(cmd_.designate, dt, pitch, cfg_.spiral_sweep_dps * kDeg, cfg_.spiral_max_radius_deg * kDeg);
+        slew_toward(p, dt);
         break;
+      }
       case RrMode::kOff:
       case RrMode::kAutoTrack: break;  // antenna holds where it is
     }

@@ -109,6 +109,10 @@ struct RendezvousConfig {
   // Cycles charged for the parts still in double (the reference trajectory and Phi by RK4, the
   // b-vectors, the frame): an estimate, about 0.12 s of the LGC per mark cycle.
   int double_parts_mct = 10000;
+  // RR acquisition (lgc/programs/rr_acquisition.hpp): the LEM holds the commanded attitude when
+  // its CDUs read it to within this, and the antenna the designation likewise. Our choice: half the
+  // 2 deg half beam (R-446 7.4's ~4 deg beam).
+  double rr_held_deg = 1.0;
   MidcourseExecConfig midcourse;
   TerminalExecConfig terminal;
 
@@ -134,6 +138,8 @@ struct RendezvousConfig {
     a.field("e_lem0_velocity_fps2", e_lem0_velocity_fps2, "(E_LEM)_0 velocity variances [fps^2]");
     a.field("double_parts_mct", double_parts_mct, "cycles charged per mark cycle for the double parts [MCT]");
     a.check(double_parts_mct >= 0, "must not be negative");
+    a.field("rr_held_deg", rr_held_deg, "attitude and antenna held when the CDUs read the commanded angles to within this [deg]");
+    a.check(rr_held_deg > 0.0 && rr_held_deg <= 10.0, "must be within 0..10 deg");
     a.child("midcourse", midcourse);
     a.child("terminal", terminal);
   }

@@ -13,6 +13,7 @@
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/terminal_phase.hpp"
+#include "lgc/programs/rr_acquisition.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
@@ -32,7 +33,7 @@ constexpr double kTwoPi = 6.28318530717958647692;
 // Luminary's RDOTBIAS and RDOTCONV: word = 17000 - rdot / 0.6278 fps (docs/sensors-radar.md).
 constexpr double kRdotBiasCounts = 17000.0, kRdotConvFps = 0.6278;
 constexpr int kCountsPerRev = kCduCountsPerRev;
-constexpr int kStarted = 1, kImuOurs = 2, kRrOurs = 4, kReadRequested = 8, kReadIn = 16, kUpdate = 32;
+constexpr int kStarted = 1, kImuOurs = 2, kReadRequested = 8, kReadIn = 16, kUpdate = 32;  // 4, 256.. rr_acquisition.hpp
 // The terminal phase's range marks (R-446 7.2.4.2): a range reading requested, and its scale.
 constexpr int kRangeMark = 64, kRangeHighScale = 128;
 // RR range words (docs/sensors-radar.md): 9.38 ft per bit on the low scale, 8x on the high.
@@ -149,9 +150,10 @@ class P20 final : public RendezvousProgram {
 
   P20(Computer& c, Servicer& s, const LgcConfig& cfg)
       : c_(c), servicer_(s), cfg_(cfg.rendezvous), mcfg_(cfg.rendezvous.midcourse), period_cs_(cfg.servicer.period_cs), mu_(cfg.moon.mu_m3ps2), start_s_(cfg.servicer.start_s),
-        x_(c.registry()) {
+        x_(c.registry()), acq_(c.registry()) {
     if (cfg_.terminal.enabled) term_.emplace(cfg_.terminal, mu_, c.registry());
     Erasable& e = c_.erasable();
+    acq_.init(e);
     set_flags(e, *x_.rrflag, 0);
     write_sp(e, *x_.markcnt, 0.0);
     write_sp(e, *x_.markmiss, 0.0);
@@ -183,6 +185,9 @@ class P20 final : public RendezvousProgram {
     RendezvousReadout r;
     r.marks = static_cast<int>(read_sp(e, *x_.markcnt));
     r.misses = static_cast<int>(read_sp(e, *x_.markmiss));
+    r.rr_searches = acq_.searches(e);
+    r.rr_losses = acq_.losses(e);
+    r.rr_reacquisitions = acq_.reacquisitions(e);
     r.t_mark_s = read_dp(e, *x_.tmark) / 100.0;
     r.sigma_pos_m = read_dp(e, *x_.sigpos);
     r.sigma_vel_mps = read_dp(e, *x_.sigvel) * 100.0;
@@ -352,7 +357,8 @@ class P20 final : public RendezvousProgram {
     return d;
   }
 
-  // Step 0: point the LEM and the RR at the CSM; once the RR tracks, request the range rate.
+  // Step 0: point the LEM and the RR at the CSM (designate, autotrack, search: one look of
+  // lgc/programs/rr_acquisition.hpp); once the RR tracks, request the range rate.
   Step point(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
@@ -403,27 +409,20 @@ class P20 final : public RendezvousProgram {
                           : V3(V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized());
     const double shaft = std::atan2(l[0], l[2]), trunnion = std::asin(-l[1]);
     const bool good = ctx.channels().test(io::chan::kRrDataGood);
-    drive_rr_[0] = drive_rr_[1] = 0;
-    if (!good && !(f & kRrOurs)) {
-      // Designate: the error counters drive the antenna to the line of sight (2 s at the RR's
-      // 10 deg/s covers 20 deg); the next look hands it to the tracker.
-      ctx.set_channel(io::chan::kEnableRrErrorCounters, true);
-      ctx.set_channel(io::chan::kRrAutotrackEnable, false);
-      put_cdu(e, at(*x_.rrc, 0), io::cdu_count(e.read(addr::kOptX)));
-      put_cdu(e, at(*x_.rrc, 1), io::cdu_count(e.read(addr::kOptY)));
-      f |= kRrOurs;
-      drive_rr_[0] = drive_to(e, at(*x_.rrc, 0), rad_counts(shaft));
-      drive_rr_[1] = drive_to(e, at(*x_.rrc, 1), rad_counts(trunnion));
-    } else if (!good) {
-      // Auto-track where the antenna was designated: it locks if the CSM is in the beam (the
-      // line of sight is known to well under the 2 deg half beam); if not, designate again.
-      ctx.set_channel(io::chan::kEnableRrErrorCounters, false);
-      ctx.set_channel(io::chan::kRrAutotrackEnable, true);
-      f &= ~kRrOurs;
-    } else {
-      if (f & kRrOurs) ctx.set_channel(io::chan::kEnableRrErrorCounters, false);  // track
-      f &= ~kRrOurs;
-      ctx.set_channel(io::chan::kRrAutotrackEnable, true);
+    // The LEM holds the attitude the designation is computed through when its CDUs read the
+    // commanded angles (to within rr_held_deg): only then does a designation that does not lock
+    // call for the search (lgc/programs/rr_acquisition.hpp).
+    const auto held_counts = static_cast<std::int32_t>(std::lround(cfg_.rr_held_deg / 360.0 * kCountsPerRev));
+    // (In the terminal phase the designation is through the attitude the CDUs read: held.)
+    bool held = true;
+    for (int i = 0; i < 3 && !terminal; ++i)
+      held = held && std::abs(wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))) -
+                                          get_cdu(e, at(*x_.cduc, i)))) <= held_counts;
+    const std::int32_t want_rr[2] = {rad_counts(shaft), rad_counts(trunnion)};
+    using Look = RrAcquisition::Look;
+    const Look look = acq_.look(ctx, f, good, held, held_counts, want_rr, *x_.rrc, drive_rr_);
+    if (look == Look::kSearch) mct::charge(20 * fx::cost_basis::kTwo);  // the counts and times kept
+    if (look == Look::kTrack) {  // request the reading
       // Range replaces range rate in the terminal phase (R-446 7.2.4.2).
       const bool range = core_.tnav && core_.tnav->terminal();
       ctx.write_channel_masked(io::chan::kChan13, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),
@@ -1086,6 +1085,7 @@ class P20 final : public RendezvousProgram {
   double mu_;
   double start_s_;
   RendezvousErasable x_;
+  RrAcquisition acq_;
   Core core_;
   Core pending_;
   std::int32_t drive_imu_[3] = {0, 0, 0};

@@ -6,9 +6,10 @@
 //           Kepler, points the LEM (CALCGA: body +Z along the line of sight projected into the
 //           LEM's orbit plane, +Y along minus the orbit normal, +X up) through the IMU CDU error
 //           counters, designates the RR along the line of sight through the OPTX/OPTY error
-//           counters, and, until the RR reports data good (channel 33), keeps it searching
-//           (channel 12 autotrack + RR error counters); once data good it tracks (error counters
-//           off) and requests a range-rate reading (channel 13 select + radar activity);
+//           counters, and, until the RR reports data good (channel 33), looks again every 2 s:
+//           designate, autotrack, and the spiral search if those do not lock, with loss of lock
+//           and reacquisition (lgc/programs/rr_acquisition.hpp); once data good it tracks (error
+//           counters off) and requests a range-rate reading (channel 13 select + radar activity);
 //   RADARUPT stores RNRAD and the OPTX, OPTY, CDUX, CDUY, CDUZ counters and the time (the mark);
 //   step 1  waits for the mark (up to 1 s);
 //   step 2  incorporates the range rate and the two RR angles one at a time in the rendezvous
@@ -21,7 +22,9 @@
 // Erasable (besides SERVICER's):
 //   name       words  scale        what
 //   RRFLAG     SP     B14          1 started, 2 IMU error counters ours, 4 RR error counters ours,
-//                                  8 reading requested, 16 reading in, 32 update for SERVICER
+//                                  8 reading requested, 16 reading in, 32 update for SERVICER;
+//                                  64 range mark, 128 its high scale (terminal phase);
+//                                  256..4096 the acquisition's (rr_acquisition.hpp)
 //   MARKCNT    SP     B14          mark cycles incorporated
 //   MARKMISS   SP     B14          mark cycles without a reading (no lock / no answer)
 //   TRADAR     DP     B28 cs       time of the last reading (RADARUPT)
@@ -46,6 +49,7 @@
 //   DVCMD      DP x3  B7 m/cs      Delta-V-hat (re-solved at ignition), reference axes
 //   DVMEAS     DP x3  B7 m/cs      the PIPA-measured change (DELVNAV through REFSMMAT^T)
 //   MCRATIO    DP     B7           the last sqrt(DELU / DELV)
+//   RRSRCH, RRLOSS, RRACQ, TRRSRCH, TRRLOSS, TRRACQ: the acquisition's (rr_acquisition.hpp)
 // The covariance (W, 9x9) and the bias estimates are the navigator's, held in the program object
 // and committed at the completion of the step that changed them (like P12's Core).
 //
@@ -77,6 +81,7 @@ namespace lgc::programs {
 // What P20 did, decoded (tests and reports).
 struct RendezvousReadout {
   int marks = 0, misses = 0;
+  int rr_searches = 0, rr_losses = 0, rr_reacquisitions = 0;  // lgc/programs/rr_acquisition.hpp
   double t_mark_s = -1;
   double sigma_pos_m = 0, sigma_vel_mps = 0;
   double bias_rdot_mps = 0, bias_beta_rev = 0, bias_theta_rev = 0;

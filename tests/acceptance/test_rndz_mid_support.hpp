@@ -210,6 +210,7 @@ struct Correction {
   double est_range_nm = 0, true_range_nm = 0;
   double ratio = 0;               // sqrt(DELU/DELV) when SVC called it
   bool projected = false;
+  S6 lem, csm;                    // the truth states at the correction (the LEM's before it)
 };
 struct MarkLog {
   double t_s, ratio, delu, delv, est_range_nm;
@@ -358,6 +359,8 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
     k.true_range_nm = norm(sub(csm.r, lem.r)) / kNm;
     k.ratio = d.svc.ratio;
     k.projected = d.projected;
+    k.lem = {lem.r, sub(lem.v, applied)};
+    k.csm = csm;
     nav.apply_velocity_correction(to_vec(applied), d.cstar);
     out.corrections.push_back(k);
     out.total_dv_fps += k.dv_fps;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "rr_test_util.hpp"
 
@@ -87,6 +88,48 @@ TEST(RrAcquisition, SpiralSearchAcquiresATargetAFewDegreesOff) {
     const double bound_s = (rrtest::kPi * (off_deg + 3.0) * (off_deg + 3.0) / 3.0) / 6.0 + 0.25;
     EXPECT_LT(t_lock, bound_s) << off_deg;
     EXPECT_NEAR(rr.pointing().shaft_rad, angles_for(tgt.r_mci_m - own.r_mci_m, 1).shaft_rad, 1e-12);
+  }
+}
+
+TEST(RrAcquisition, SpiralCoversItsCentreAgainAfterARestartAndFromAFarAntenna) {
+  // The target 0.5 deg from the search centre, where a good designation puts it. (a) The tracker
+  // cannot lock (a loss_of_lock fault) through the first pattern and into the second: the
+  // pattern restarts at its centre past 12 deg while the antenna is at the edge. (b) The search
+  // starts with the antenna 15 deg away. Either way the antenna must reach the centre before the
+  // pattern runs on (before this was fixed it came back ~3 deg out and never locked).
+  // Arc of the whole pattern: s(phi) = (p / 2 pi) (phi sqrt(1 + phi^2) + asinh phi) / 2 to
+  // phi = 2 pi 12 / 3: 151.8 deg, 25.3 s at 6 deg/s.
+  const double p = 3.0, phi = 2 * rrtest::kPi * 12.0 / p;
+  const double period_s = p / (2 * rrtest::kPi) * 0.5 * (phi * std::sqrt(1 + phi * phi) + std::asinh(phi)) / 6.0;
+  for (int c = 0; c < 2; ++c) {
+    RrConfig cfg;
+    const double fault_end_s = c == 0 ? 1.5 * period_s : 0.0;
+    if (c == 0) {
+      FaultWindow w;
+      w.kind = "loss_of_lock";
+      w.start_s = 0.0;
+      w.end_s = fault_end_s;
+      cfg.faults.push_back(w);
+    }
+    RendezvousRadar rr(cfg, 1);
+    VehicleState own = lem_at();
+    VehicleState tgt = target_at(own, 0.5 * kDeg, 0, 60 * kNm);
+    rr.set_pointing(c == 0 ? GimbalAngles{0, 0} : GimbalAngles{15 * kDeg, 0});
+    rr.command(cmd(RrMode::kSearch, {0, 0}), 0);
+    double t_lock = -1;
+    for (int i = 0; i < 20000 && t_lock < 0; ++i) {
+      own.t_ns = tgt.t_ns = secs(0.01 * i);
+      if (rr.update(own, tgt).antenna.locked) t_lock = 0.01 * i;
+    }
+    ASSERT_GT(t_lock, 0) << c;
+    // (a) by the end of the second pattern: two periods, each with its slew back from the 12 deg
+    // edge at 10 deg/s, then the arc out to 2 deg (pi r^2 / p at 6 deg/s) and the 0.25 s dwell.
+    // (b) the slew in from 15 deg, the same arc and dwell.
+    const double arc_s = rrtest::kPi * 2.0 * 2.0 / p / 6.0 + 0.25;
+    const double bound_s = c == 0 ? 2 * (period_s + 12.0 / 10.0) + arc_s : 15.0 / 10.0 + arc_s;
+    std::printf("case %c: lock at %.2f s (bound %.2f s)\n", c == 0 ? 'a' : 'b', t_lock, bound_s);
+    EXPECT_LT(t_lock, bound_s) << c;
+    EXPECT_GT(t_lock, fault_end_s) << c;
   }
 }
 

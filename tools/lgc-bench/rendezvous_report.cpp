@@ -30,6 +30,19 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
   if (!v.count("MARKCNT")) return;
   seen_ = true;
   misses_ = static_cast<int>(v["MARKMISS"]);
+  // RR acquisition events: each new count with the time of the look that saw it (the downlink's
+  // 1 s is shorter than the 2 s between looks, so none is missed).
+  const struct {
+    const char *count, *time, *what;
+    int* seen;
+  } kinds[] = {{"RRSRCH", "TRRSRCH", "search", &searches_}, {"RRLOSS", "TRRLOSS", "loss_of_lock", &losses_},
+               {"RRACQ", "TRRACQ", "reacquired", &reacquisitions_}};
+  for (const auto& k : kinds) {
+    if (!v.count(k.count)) continue;
+    const int n = static_cast<int>(v[k.count]);
+    if (n != *k.seen) rr_events_.push_back({v[k.time], k.what});
+    *k.seen = n;
+  }
   if (v.count("MCCNT")) {
     midcourse_ = true;
     marks_skipped_ = static_cast<int>(v["MCSKIP"]);
@@ -69,6 +82,12 @@ nlohmann::ordered_json RendezvousReport::json() const {
   j["marks_taken"] = marks_;
   j["mark_cycles_missed"] = misses_;
   j["marks_judged"] = history_.size();
+  j["rr_searches"] = searches_;
+  j["rr_losses_of_lock"] = losses_;
+  j["rr_reacquisitions"] = reacquisitions_;
+  nlohmann::ordered_json ev = nlohmann::ordered_json::array();
+  for (const RrEvent& k : rr_events_) ev.push_back({k.t_s, k.what});
+  j["rr_events"] = ev;
   if (!history_.empty()) {
     const Mark& m = history_.back();
     j["last_mark_t_s"] = m.t_s;

@@ -7,6 +7,8 @@
 // correction as the LGC recorded it: the ignition time, what called for it (svc / final_range),
 // Delta-V-hat as last computed before ignition (DVCMD) and the change the PIPAs measured (DVMEAS),
 // and the angle between the two (the pointing error the attitude path left, plus any added).
+// The RR acquisition's counts (RRSRCH, RRLOSS, RRACQ) and each event at the time of the look that
+// saw it (rr_events: [t_s, search | loss_of_lock | reacquired]).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -43,6 +45,12 @@ class RendezvousReport {
   std::array<TruthAt, kPast> past_{};
   bool seen_ = false;
   int marks_ = 0, misses_ = 0;
+  struct RrEvent {
+    double t_s;
+    const char* what;
+  };
+  int searches_ = 0, losses_ = 0, reacquisitions_ = 0;
+  std::vector<RrEvent> rr_events_;
   std::vector<Mark> history_;
   int corrections_seen_ = 0, marks_skipped_ = 0;
   bool midcourse_ = false;
