@@ -251,8 +251,9 @@ class P20 final : public RendezvousProgram {
     // Channels 12-14 were reset: the error counters are off and the drives stopped, so their
     // commands are dropped and the next look takes the counters again from the CDUs' readings;
     // a radar reading in flight is lost. A state change waiting for SERVICER (kUpdate) is whole
-    // in erasable and stays.
-    f &= ~(kImuOurs | kRrOurs | kReadRequested | kReadIn | kRangeMark);
+    // in erasable and stays. The RR acquisition starts again with a designation (a track the
+    // restart broke is then seen as a loss of lock).
+    f &= ~(kImuOurs | RrAcquisition::kChannel12Bits | kReadRequested | kReadIn | kRangeMark);
     set_flags(e, *x_.rrflag, f);
     for (int i = 0; i < 3; ++i) e.write(static_cast<addr::address_t>(addr::kCduXCmd + i), kPlusZero);
     e.write(addr::kOptXCmd, kPlusZero);

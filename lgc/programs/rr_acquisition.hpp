@@ -57,6 +57,8 @@ class RrAcquisition {
  public:
   static constexpr addr::address_t kOpt[2] = {addr::kOptX, addr::kOptY};  // RNDRRC's order: shaft, trunnion
   static constexpr int kOurs = 4, kHeld = 256, kLooked = 512, kSearch = 1024, kTracking = 2048, kReacq = 4096;
+  // What describes channel 12's RR bits and the looks made with them (a restart clears them).
+  static constexpr int kChannel12Bits = kOurs | kHeld | kLooked | kSearch;
   enum class Look { kTrack, kDesignate, kAutoTrack, kSearch };
 
   explicit RrAcquisition(ErasableRegistry& reg)
