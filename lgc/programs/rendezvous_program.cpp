@@ -984,7 +984,10 @@ class P20 final : public RendezvousProgram {
     if (!term_->started()) {
       const int mf = flags(e, *x_.mcflag);
       const bool midcourse_over = !mcfg_.enabled || ((mf & kMcDone) && !(mf & kMcBusy));
-      if (!midcourse_over || (rc - rl).norm() > cfg_.terminal.program.nav.start_range_nm * kNm) return;
+      const V3 los = rc - rl;
+      const double closing_mps = std::max(-los.dot(vc - vl) / los.norm(), 0.0);
+      if (!midcourse_over || los.norm() - cfg_.terminal.lead_s * closing_mps > cfg_.terminal.program.nav.start_range_nm * kNm)
+        return;
       take_imu_counters(ctx);
       term_->begin(e, t_cs, terminal_mass_kg());
     }
@@ -1005,6 +1008,9 @@ class P20 final : public RendezvousProgram {
     if (out.point) point_body(ctx, out.body_x_ref, out.normal_ref);
     if (out.ignite) {
       set_jet_mask(ctx, out.jets);
+      // The channel writes take effect when this step completes (its cycles run first): that is
+      // the ignition.
+      ctx.at_completion([this](sim::time_ns t) { term_->note_ignition(c_.erasable(), std::floor(sim::to_seconds(t) * 100.0)); });
       term_ascent_on_ = out.ascent_engine;
       if (out.ascent_engine) {
         ctx.set_channel(io::chan::kEngineOff, false);

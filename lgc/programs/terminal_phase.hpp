@@ -14,7 +14,7 @@
 //   name     words  scale       what
 //   TRMFLAG  SP     B14         1 started, 2 orienting, 4 thrusting, 8 ended (docking range)
 //   TRMCNT   SP     B14         thrust periods started (a switched correction's second engine too)
-//   TRMTIG   DP     B28 cs      ignition of the last thrust period
+//   TRMTIG   DP     B28 cs      ignition of the last thrust period (when the thruster was turned on)
 //   TRMTCUT  DP     B28 cs      its cutoff
 //   TRMDV    DP     B7 m/cs     its sensed velocity change (PIPAs), magnitude
 //   TRMMASS  DP     B16 kg      the LGC's mass estimate (follows the sensed velocity, rocket equation)
@@ -60,6 +60,9 @@ class TerminalPhase {
 
   void begin(Erasable& e, double t_cs, double mass_kg);
   TerminalCycleOut cycle(Erasable& e, const TerminalCycleIn& in);
+  // The time P20 actually turned the thruster on (the guidance step runs after PIPTIME, later
+  // when the computer is busy): TRMTIG.
+  void note_ignition(Erasable& e, double t_cs) { write_dp(e, *tig_, t_cs); }
 
   bool started() const { return program_.has_value(); }
   const rendezvous::terminal::TerminalProgram* program() const { return program_ ? &*program_ : nullptr; }

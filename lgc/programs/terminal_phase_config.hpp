@@ -18,6 +18,13 @@ struct TerminalExecConfig {
   // R-446's "two +Z axis jets" (exhaust along +Z, thrust -Z) and "four -X axis jets".
   int jets_2z = 0x0088;
   int jets_4x = 0x1111;
+  // The program starts this long before the estimated range reaches the start range (at the
+  // estimated closing rate), in coast: it turns the LEM to the braking attitude of the engine it
+  // expects, so that the first thrust point (at the start range) finds it there. Otherwise the
+  // reorientation (up to 18 s at 10 deg/s) falls between the thrust point and the ignition, whose
+  // aim point and T'_A were fixed at the thrust point: Fig. 7.45's ascent-engine burn then has to
+  // take out 9 fps more and ends at -91 instead of -100 fps.
+  double lead_s = 30.0;
   // Range marks replace range rate (7.2.4.2): sigma 0.33 % (the radar preset's; Fig. 7.27 gives
   // none for range) RSS the low-scale word's quantization, 9.38 ft / sqrt(12).
   double range_pct = 0.33;
@@ -36,6 +43,8 @@ struct TerminalExecConfig {
     a.check(jets_2z > 0 && jets_2z <= 0xFFFF, "must name at least one of the 16 jets");
     a.field("jets_4x", jets_4x, "the four -X axis jets (thrust +X), effector bit mask [-]");
     a.check(jets_4x > 0 && jets_4x <= 0xFFFF, "must name at least one of the 16 jets");
+    a.field("lead_s", lead_s, "start the program this long before the start range, to orient [s]");
+    a.check(lead_s >= 0.0, "must not be negative");
     a.field("range_pct", range_pct, "range mark sigma, proportional part [%]");
     a.check(range_pct >= 0.0, "must not be negative");
     a.field("range_floor_ft", range_floor_ft, "range mark sigma floor, RSS [ft]");

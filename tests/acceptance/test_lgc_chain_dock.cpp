@@ -21,8 +21,9 @@
 //    500 ft crossing;
 //  - "a total time from ascent injection to initiation of docking of 57 minutes": the truth's
 //    500 ft crossing less P12's cutoff, within 1 minute (R-446 gives whole minutes);
-//  - the phase starts on the LGC's estimated range: within two guidance cycles (4 s, 570 ft at
-//    143 fps) plus 3 sigma of the filter's position at its last mark of the truth's 5 nm crossing;
+//  - the first thrust point is on the LGC's estimated range: its ignition within two guidance
+//    cycles (4 s, 570 ft at 143 fps) plus 3 sigma of the filter's position at its last mark of
+//    the truth's 5 nm crossing;
 //  - no alarm, no restart.
 // R-446 flew Fig. 7.43 at 4480 lb; this chain carries 5676 lb after the ascent (P12 burned
 // 4824 lb of the 10,500 lb stage), so its thrust periods are about 27 % longer at the same
@@ -145,8 +146,14 @@ TEST(LgcChainDock, LiftOffTo500ft) {
   ASSERT_TRUE(t["ended"].get<bool>()) << "the phase never reached the docking range";
   ASSERT_EQ(p.size(), 3u);  // "the three thrusting maneuvers"
   for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k][2].get<std::string>(), "rcs_2z") << k;
-  const double sig_ft = r["sigma_position_ft"].get<double>();
-  EXPECT_NEAR(t["t_start_s"].get<double>(), t["truth_t_5nm_s"].get<double>(), 4.0 + 3.0 * sig_ft / 143.0);
+  double sig_ft = 0;  // the filter's position sigma at its last mark before the phase
+  for (const auto& m : r["history"])
+    if (m[0].get<double>() <= t["t_start_s"].get<double>()) sig_ft = m[3].get<double>();
+  // The first thrust point is the first guidance cycle inside the estimated 5 nm, the attitude
+  // already held (the program starts lead_s = 30 s before): its ignition within two cycles plus
+  // what 3 sigma of the position estimate moves it at 143 fps of the truth's 5 nm crossing.
+  EXPECT_NEAR(p[0][0].get<double>(), t["truth_t_5nm_s"].get<double>(), 4.0 + 3.0 * sig_ft / 143.0);
+  EXPECT_LT(t["t_start_s"].get<double>(), p[0][0].get<double>() - 20.0);
   expect_like_the_harness(s);
   EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
   EXPECT_NEAR((t500 - t_cut) / 60.0, 57.0, 1.0);
