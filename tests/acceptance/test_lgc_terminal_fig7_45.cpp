@@ -14,6 +14,8 @@
 //  - each period's end against the schedule (-100, -20, -5 fps) on the truth's range rate at its
 //    cutoff, within 3 sigma of the LGC's velocity estimate before the phase plus 0.5 fps;
 //  - the phase ends at 500 ft at -5 +/- 1 fps (7.6.1);
+//  - the RR, out of coverage in the ascent engine's attitude, is reacquired before the second
+//    thrust period (issue 6 item 1);
 //  - no alarm, no restart.
 #include <gtest/gtest.h>
 
@@ -66,6 +68,16 @@ TEST(LgcTerminalFig745, AscentEngineBrakesFrom319fps) {
   const double schedule_fps[3] = {-100.0, -20.0, -5.0};
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], tol) << k;
   EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
+  // The ascent engine's attitude (body +X away from the CSM, held from the program's start) takes
+  // the CSM out of the RR's coverage; the radar is reacquired (rr_acquisition.hpp) after the burn
+  // and before the second thrust period, so the terminal navigation has marks again.
+  bool reacquired = false;
+  for (const auto& ev : r["rr_events"]) {
+    const double te = ev[0].get<double>();
+    std::printf("  RR %s at %.1f s\n", ev[1].get<std::string>().c_str(), te);
+    if (ev[1].get<std::string>() == "reacquired" && te > p[0][1].get<double>() && te < p[1][0].get<double>()) reacquired = true;
+  }
+  EXPECT_TRUE(reacquired) << "no RR reacquisition between the ascent burn and the second thrust period";
   EXPECT_EQ(lgc["alarms"].size(), 0u);
   EXPECT_EQ(lgc["restarts_software"].get<int>(), 0);
   EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 0);
