@@ -1,5 +1,6 @@
 #include "sim/initial_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/units.hpp"
@@ -7,6 +8,22 @@
 namespace sim {
 
 using Eigen::Vector3d;
+
+CartesianState disperse(const CartesianState& nominal, const StateDispersion& d, Rng& rng) {
+  if (!d.enabled()) return nominal;
+  const Vector3d y = nominal.r_mci_m.normalized();
+  const Vector3d x = (nominal.v_mci_mps - y * nominal.v_mci_mps.dot(y)).normalized();
+  const Vector3d axes[3] = {x, y, y.cross(x)};  // y x x is along r x v
+  CartesianState out = nominal;
+  for (int k = 0; k < 3; ++k) {
+    const double sr = std::sqrt(d.position_ft2[k]), sv = std::sqrt(d.velocity_fps2[k]);
+    const double rho = sr > 0.0 && sv > 0.0 ? std::clamp(d.cross_ft_fps[k] / (sr * sv), -1.0, 1.0) : 0.0;
+    const double z1 = rng.normal(), z2 = rng.normal();
+    out.r_mci_m += axes[k] * units::ft_to_m(sr * z1);
+    out.v_mci_mps += axes[k] * units::ft_to_m(sv * (rho * z1 + std::sqrt(1.0 - rho * rho) * z2));
+  }
+  return out;
+}
 
 CartesianState circular_orbit(const OrbitInit& orbit, const MoonProfile& moon) {
   const double a = moon.radius_m + units::nm_to_m(orbit.altitude_nm);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "sim/moon.hpp"
+#include "sim/random.hpp"
 #include "sim/sim_config.hpp"
 
 namespace sim {
@@ -11,6 +12,12 @@ struct CartesianState {
   Eigen::Vector3d r_mci_m;
   Eigen::Vector3d v_mci_mps;
 };
+
+// The state plus one draw of the dispersion (StateDispersion, sim_config.hpp) on its local axes
+// at t = 0: per axis k two standard normals z1, z2, dr_k = s_r z1, dv_k = s_v (rho z1 +
+// sqrt(1 - rho^2) z2) with rho = cross / (s_r s_v), so each (dr_k, dv_k) pair has the block's
+// covariance. A zero dispersion returns the state unchanged and draws nothing.
+CartesianState disperse(const CartesianState& nominal, const StateDispersion& d, Rng& rng);
 
 // Circular orbit of the given altitude; the position at argument of latitude phase_deg.
 CartesianState circular_orbit(const OrbitInit& orbit, const MoonProfile& moon);

@@ -89,6 +89,8 @@ void validate(const SimConfig& config, const std::string& prefix) {
     if (lem.initial == "state" && !(norm(lem.state.r_mci_m) > site_radius))
       fail(p + "lem.state.r_mci_m", "position at or below the lunar surface (|r| must exceed "
                                     "the reference radius plus lem.site.altitude_ft)");
+    if (lem.initial != "state" && lem.state.dispersion.enabled())
+      fail(p + "lem.state.dispersion", "applies to initial: state only (initial is " + lem.initial + ")");
     if (lem.initial != "on_surface") {
       const auto& q = lem.attitude.q_body_to_mci;
       if (!(std::fabs(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0) < 1e-6))
@@ -98,6 +100,8 @@ void validate(const SimConfig& config, const std::string& prefix) {
   if (config.csm.enabled) {
     const CsmConfig& csm = config.csm;
     if (csm.initial == "orbit") check_orbit(csm.orbit, moon, p + "csm.orbit");
+    if (csm.initial != "state" && csm.state.dispersion.enabled())
+      fail(p + "csm.state.dispersion", "applies to initial: state only (initial is " + csm.initial + ")");
     if (csm.initial == "state") {
       if (!(norm(csm.state.r_mci_m) > moon.radius_m))
         fail(p + "csm.state.r_mci_m", "position at or below the lunar surface");

@@ -27,13 +27,42 @@ struct OrbitInit {
   }
 };
 
+// A seeded dispersion of the initial state: the truth starts at the given state plus an error
+// drawn once per seed from a covariance on the vehicle's local axes at t = 0 (X downrange,
+// horizontal along the motion; Y up; Z along the angular momentum r x v), one 2x2 position-
+// velocity block per axis: R-446 Fig. 7.27's (E_LEM)_0 form, the injection errors R-446's
+// Monte Carlo draws for Fig. 7.22 (7.4.1). All zero (the default): off, the state as given.
+struct StateDispersion {
+  std::array<double, 3> position_ft2{0.0, 0.0, 0.0};   // variance of the position error, X Y Z
+  std::array<double, 3> velocity_fps2{0.0, 0.0, 0.0};  // variance of the velocity error
+  std::array<double, 3> cross_ft_fps{0.0, 0.0, 0.0};   // position-velocity covariance per axis
+  bool enabled() const {
+    for (int k = 0; k < 3; ++k)
+      if (position_ft2[k] != 0.0 || velocity_fps2[k] != 0.0 || cross_ft_fps[k] != 0.0) return true;
+    return false;
+  }
+  template <class A> void visit(A& a) {
+    a.field("position_ft2", position_ft2, "position error variance, local X (downrange) Y (up) Z (r x v) [ft^2]");
+    a.check(position_ft2[0] >= 0.0 && position_ft2[1] >= 0.0 && position_ft2[2] >= 0.0, "variances must not be negative");
+    a.field("velocity_fps2", velocity_fps2, "velocity error variance, local X Y Z [fps^2]");
+    a.check(velocity_fps2[0] >= 0.0 && velocity_fps2[1] >= 0.0 && velocity_fps2[2] >= 0.0, "variances must not be negative");
+    a.field("cross_ft_fps", cross_ft_fps, "position-velocity covariance, local X Y Z [ft fps]");
+    bool psd = true;
+    for (int k = 0; k < 3; ++k) psd = psd && cross_ft_fps[k] * cross_ft_fps[k] <= position_ft2[k] * velocity_fps2[k] * (1.0 + 1e-12);
+    a.check(psd, "|cross| must not exceed sqrt(position_ft2 * velocity_fps2) on any axis (the covariance "
+                 "must be positive semi-definite)");
+  }
+};
+
 // Explicit Moon-centred inertial position and velocity at t = 0.
 struct StateInit {
   std::array<double, 3> r_mci_m{0.0, 0.0, 0.0};
   std::array<double, 3> v_mci_mps{0.0, 0.0, 0.0};
+  StateDispersion dispersion;
   template <class A> void visit(A& a) {
     a.field("r_mci_m", r_mci_m, "position, Moon-centred inertial [m]");
     a.field("v_mci_mps", v_mci_mps, "velocity, Moon-centred inertial [m/s]");
+    a.child("dispersion", dispersion);
   }
 };
 

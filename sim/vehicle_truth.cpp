@@ -127,10 +127,13 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
       set_vec(y, 0, s.r_mci_m);
       set_vec(y, 3, s.v_mci_mps);
     } else {
-      for (int i = 0; i < 3; ++i) {
-        y[i] = state_init->r_mci_m[static_cast<std::size_t>(i)];
-        y[3 + i] = state_init->v_mci_mps[static_cast<std::size_t>(i)];
-      }
+      CartesianState s{Vector3d(state_init->r_mci_m[0], state_init->r_mci_m[1], state_init->r_mci_m[2]),
+                       Vector3d(state_init->v_mci_mps[0], state_init->v_mci_mps[1], state_init->v_mci_mps[2])};
+      // The initial-state dispersion on a stream of its own, so it shifts no other model's draws.
+      Rng dispersion_rng(scenario_seed, which == Vehicle::lem ? "sim.lem.state.dispersion" : "sim.csm.state.dispersion");
+      s = disperse(s, state_init->dispersion, dispersion_rng);
+      set_vec(y, 0, s.r_mci_m);
+      set_vec(y, 3, s.v_mci_mps);
     }
     slew_ = Slew::hold(q0, 0.0);
   }

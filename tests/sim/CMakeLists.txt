@@ -5,7 +5,8 @@ add_executable(test_sim
   test_propulsion.cpp
   test_events.cpp
   test_config.cpp
-  test_attitude.cpp)
+  test_attitude.cpp
+  test_state_dispersion.cpp)
 target_link_libraries(test_sim PRIVATE lgcb::sim lgcb::config GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_sim)
 
