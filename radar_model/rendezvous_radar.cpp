@@ -139,7 +139,10 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   a.off_boresight_rad = locked_ ? 0.0 : off_boresight;
   a.angles = pointing_;
   if (locked_) {
-    a.angles.shaft_rad = wrap_pi(pointing_.shaft_rad + bias_.shaft_rad + ns);
+    // line_of_sight: the shaft part of a boresight deflection reads 1/cos(trunnion) larger on the
+    // shaft angle (the boresight moves cos(trunnion) per radian of shaft).
+    const double shaft_gain = cfg_.errors.angle_error_axes == "line_of_sight" ? 1.0 / std::cos(pointing_.trunnion_rad) : 1.0;
+    a.angles.shaft_rad = wrap_pi(pointing_.shaft_rad + shaft_gain * (bias_.shaft_rad + ns));
     a.angles.trunnion_rad = wrap_pi(pointing_.trunnion_rad + bias_.trunnion_rad + nt);
   }
   if (pending_quantity_ && t >= pending_due_ns_) {

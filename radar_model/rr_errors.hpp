@@ -29,6 +29,14 @@ struct RrErrorConfig {
   double range_rate_noise_frac = 0.0;
   double range_rate_noise_floor_fps = 0.0;
   double range_rate_bias_fps = 0.0;
+  // What the angle bias and tracking error are fixed on. gimbal: each gimbal angle reads its own
+  // offset (a resolver zero error); a shaft offset then moves the line of sight by only
+  // offset x cos(trunnion), which changes as the trunnion angle does. line_of_sight: a deflection
+  // of the boresight in the antenna's own frame (along the shaft and the trunnion directions, both
+  // normal to the line of sight), so the shaft angle reads offset / cos(trunnion): R-446's biases
+  // and noise on the measured line-of-sight angles (7.2.2, Fig. 7.27), which the filter's bias
+  // states model (docs/lgc-rendezvous.md, "Fig. 7.22 on the bench").
+  std::string angle_error_axes = "gimbal";
 
   // Sets every value from a named preset; false if the name is unknown.
   bool apply_preset(const std::string& name);
@@ -64,6 +72,9 @@ struct RrErrorConfig {
             "range-rate error, constant part, 1 sigma [ft/s]");
     a.check(range_rate_noise_floor_fps >= 0.0, "must not be negative");
     a.field("range_rate_bias_fps", range_rate_bias_fps, "fixed range-rate bias [ft/s]");
+    a.field("angle_error_axes", angle_error_axes,
+            "gimbal (offsets of the gimbal angles) | line_of_sight (deflections of the boresight) [-]");
+    a.check(angle_error_axes == "gimbal" || angle_error_axes == "line_of_sight", "must be gimbal or line_of_sight");
   }
 };
 

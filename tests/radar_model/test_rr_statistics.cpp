@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+#include <algorithm>
+#include <string>
 
 #include "rr_test_util.hpp"
 
@@ -166,4 +168,39 @@ TEST(RrStatistics, TrackingErrorIsCorrelatedOverTau) {
   }
   // Standard error of a lag-1 autocorrelation ~ sqrt((1 - rho^2)... ) < 1/sqrt(N) = 0.007.
   EXPECT_NEAR(num / den, std::exp(-1.0), 3.0 / std::sqrt(20000.0));
+}
+
+// angle_error_axes: line_of_sight puts the bias on the boresight, so the reported line of sight
+// (the boresight formula at the read angles, written out here) is off the true one by the bias
+// whatever the trunnion angle; gimbal puts it on the shaft angle, which moves the line of sight by
+// bias x cos(trunnion). At T = 60 deg: 10 mr against 5 mr. Noise off, the bias exact.
+TEST(RrStatistics, ShaftBiasOnTheLineOfSightOrOnTheGimbal) {
+  for (const char* axes : {"gimbal", "line_of_sight"}) {
+    RrConfig cfg;
+    cfg.errors = RrErrorConfig::from_preset("perfect");
+    cfg.errors.shaft_bias_mr = 10.0;
+    cfg.errors.angle_error_axes = axes;
+    VehicleState own = lem_at();
+    const double s = 10 * kDeg, t = -60 * kDeg;
+    VehicleState tgt = target_at(own, s, t, 100e3);
+    RendezvousRadar rr(cfg, 1);
+    rr.set_pointing(angles_for(tgt.r_mci_m - own.r_mci_m, 1));
+    RrCommand c;
+    c.mode = RrMode::kAutoTrack;
+    rr.command(c, 0);
+    RrOutput o;
+    for (int i = 0; i < 3; ++i) {
+      own.t_ns = tgt.t_ns = secs(i);
+      o = rr.update(own, tgt);
+    }
+    ASSERT_TRUE(o.antenna.locked);
+    const double sh = o.antenna.angles.shaft_rad, tr = o.antenna.angles.trunnion_rad;
+    const Eigen::Vector3d read(std::sin(sh) * std::cos(tr), -std::sin(tr), std::cos(sh) * std::cos(tr));
+    const Eigen::Vector3d truth(std::sin(s) * std::cos(t), -std::sin(t), std::cos(s) * std::cos(t));
+    const double off_mr = std::acos(std::clamp(read.dot(truth), -1.0, 1.0)) * 1e3;
+    const double want_mr = std::string(axes) == "gimbal" ? 10.0 * std::cos(t) : 10.0;
+    std::printf("  %-13s shaft bias 10 mr at T = -60 deg: line of sight off by %.3f mr (expected %.3f)\n", axes, off_mr,
+                want_mr);
+    EXPECT_NEAR(off_mr, want_mr, 0.01) << axes;
+  }
 }
