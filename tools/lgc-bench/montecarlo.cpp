@@ -11,6 +11,7 @@
 #include <map>
 
 #include "sim/random.hpp"
+#include "tools/lgc-bench/midcourse_statistics.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
@@ -146,6 +147,7 @@ int run_montecarlo(const MonteCarloOptions& opt) {
   mc["failed"] = failed.size();
   mc["rerun"] = "lgc-bench run " + opt.scenario_path + " --seed SEED  (SEED from runs[k].seed)";
   mc["statistics"] = aggregate_summaries(summaries);
+  if (auto m = midcourse_statistics(summaries); !m.is_null()) mc["lem_rendezvous_midcourse"] = m;
   mc["run_list"] = runs;
   const std::string path = (fs::path(opt.out_dir) / "montecarlo.json").string();
   std::ofstream(path + ".partial") << mc.dump(2) << "\n";

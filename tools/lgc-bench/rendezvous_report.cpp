@@ -73,7 +73,9 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
       er += dr * dr;
       ev += dv * dv;
     }
-    history_.push_back({sim::to_seconds(t_ns), std::sqrt(er), std::sqrt(ev), v["SIGPOS"], v["SIGVEL"]});
+    if (v["TWSIGR"] > 0) twin_ = true;
+    history_.push_back({sim::to_seconds(t_ns), std::sqrt(er), std::sqrt(ev), v["SIGPOS"], v["SIGVEL"], v["EIGMIN"],
+                        v["TWDR"], v["TWDV"], v["TWSIGR"], v["EIGMINT"]});
   }
 }
 
@@ -101,6 +103,29 @@ nlohmann::ordered_json RendezvousReport::json() const {
     h.push_back({m.t_s, m.position_error_ft, m.velocity_error_fps, m.sigma_position_ft, m.sigma_velocity_fps});
   j["history_columns"] = {"t_s", "position_error_ft", "velocity_error_fps", "sigma_position_ft", "sigma_velocity_fps"};
   j["history"] = h;
+  if (!history_.empty()) {
+    // The flight covariance is positive definite at every mark cycle when this is finite
+    // (> -127: log2 of the smallest eigenvalue of E's correlation matrix, EIGMIN).
+    double lmin = 1e9;
+    for (const Mark& m : history_) lmin = std::min(lmin, m.log2_eigmin);
+    j["log2_eigmin_correlation_min"] = lmin;
+  }
+  if (twin_) {
+    // The double twin on the same marks (lem.lgc.rendezvous.twin): the fixed point's part.
+    nlohmann::ordered_json t = nlohmann::ordered_json::array();
+    double dr_max = 0, dv_max = 0;
+    for (const Mark& m : history_) {
+      t.push_back({m.t_s, m.twin_position_diff_ft, m.twin_velocity_diff_fps, m.sigma_position_ft, m.twin_sigma_position_ft,
+                   m.log2_eigmin, m.twin_log2_eigmin});
+      dr_max = std::max(dr_max, m.twin_position_diff_ft);
+      dv_max = std::max(dv_max, m.twin_velocity_diff_fps);
+    }
+    j["twin_columns"] = {"t_s", "position_diff_ft", "velocity_diff_fps", "sigma_position_ft", "twin_sigma_position_ft",
+                         "log2_eigmin", "twin_log2_eigmin"};
+    j["twin"] = t;
+    j["twin_position_diff_max_ft"] = dr_max;
+    j["twin_velocity_diff_max_fps"] = dv_max;
+  }
   if (midcourse_) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     double total = 0;

@@ -25,10 +25,19 @@ class RendezvousReport {
   void on_lem(const lgcb::truth_state_t& m);
   void on_downlink(const lgcb::lgc_downlink_t& d);
   bool enabled() const { return seen_; }
+  // The final (25 nm) midcourse correction has been flown: what the truth does after the run is a
+  // coast, and its closest approach is the final miss.
+  bool final_correction_done() const {
+    return !corrections_.empty() && corrections_.back().kind == 3;
+  }
   nlohmann::ordered_json json() const;
 
   struct Mark {
     double t_s, position_error_ft, velocity_error_fps, sigma_position_ft, sigma_velocity_fps;
+    // Fixed point against double (lgc/programs/rendezvous_instruments.hpp): log2 of the smallest
+    // eigenvalue of the flight E's correlation matrix; the double twin's |estimate - flight|,
+    // its sigma and its log2 eigenvalue (zeros without lem.lgc.rendezvous.twin).
+    double log2_eigmin, twin_position_diff_ft, twin_velocity_diff_fps, twin_sigma_position_ft, twin_log2_eigmin;
   };
   struct Correction {
     double t_decision_s, t_s;  // the decision (mark cycle or 25 nm crossing), the ignition
@@ -54,6 +63,7 @@ class RendezvousReport {
   std::vector<Mark> history_;
   int corrections_seen_ = 0, marks_skipped_ = 0;
   bool midcourse_ = false;
+  bool twin_ = false;
   std::vector<Correction> corrections_;
 };
 

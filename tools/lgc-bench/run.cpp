@@ -17,6 +17,7 @@
 #include "imu_model/imu_component.hpp"
 #include "lgc/lgc_component.hpp"
 #include "radar_model/radar_components.hpp"
+#include "sim/random.hpp"
 #include "sim/truth_component.hpp"
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
@@ -140,6 +141,10 @@ std::unique_ptr<lgc::LgcComponent> make_lgc(bus::Bus& b, const Scenario& sc) {
   lgc::LgcConfig cfg = sc.lem.lgc;
   cfg.bus.vehicle = "LEM";
   if (cfg.load.from_scenario) lgc::apply_scenario_load(cfg, sc.sim, sc.lem.imu.initial_q_sm_to_mci);
+  // pointing_seed 0: the midcourse pointing-error draws follow the scenario seed (a Monte Carlo
+  // draws them anew per run), on a stream of their own.
+  auto& mc = cfg.rendezvous.midcourse;
+  if (mc.pointing_seed == 0) mc.pointing_seed = static_cast<int>(sim::derive_seed(sc.seed, "lem.lgc.rendezvous.pointing") & 0x7fffffff);
   return std::make_unique<lgc::LgcComponent>(b, cfg);
 }
 

@@ -4,6 +4,7 @@
 
 #include "sim/time.hpp"
 #include "sim/units.hpp"
+#include "tools/lgc-bench/coast_approach.hpp"
 
 namespace bench {
 
@@ -81,6 +82,16 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();
     if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();
+    if (rendezvous_.final_correction_done() && !terminal_.enabled() && lem_.last && csm_.last) {
+      // The final miss (R-446 Figs. 7.30/7.32): both truths coasting on from the end of the run
+      // (a run that flies the terminal phase burns again after the 25 nm correction: not a coast).
+      auto s6 = [](const lgcb::truth_state_t& m) {
+        return std::array<double, 6>{m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2], m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2]};
+      };
+      const CoastApproach ca = coast_closest_approach(s6(*lem_.last), s6(*csm_.last), moon_.mu_m3ps2, 1500.0, 2.0);
+      j["lem_rendezvous"]["final_miss_ft"] = m_to_ft(ca.miss_m);
+      j["lem_rendezvous"]["final_miss_t_s"] = sim::to_seconds(lem_.last->t_ns) + ca.dt_s;
+    }
   }
   if (downlink_) {
     // What the LEM's computer said about itself on its downlink: the LGC's view, not truth.
