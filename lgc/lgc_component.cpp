@@ -93,6 +93,13 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
         list_.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
         list_.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / 0.45359237, "lb"});
       }
+      // ---- p20 instruments: fixed point against double (rendezvous_instruments.hpp) ----
+      list_.add(reg, {"EIGMIN", "EIGMIN", 0, true, 1.0, "log2"});
+      list_.add(reg, {"EIGMINT", "EIGMINT", 0, true, 1.0, "log2"});
+      list_.add(reg, {"TWDR", "TWDR", 0, true, downlink::kFtPerM, "ft"});
+      list_.add(reg, {"TWDV", "TWDV", 0, true, downlink::kFtPerM, "fps"});
+      list_.add(reg, {"TWSIGR", "TWSIGR", 0, true, downlink::kFtPerM, "ft"});
+      // ---- end p20 instruments ----
     }
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});

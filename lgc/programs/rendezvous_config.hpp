@@ -61,7 +61,7 @@ struct MidcourseExecConfig {
   // normal angles of this sigma (a bench stand-in for the attitude deadband / jet misalignment;
   // 0: the attitude path's own error only).
   double pointing_error_mr = 0.0;
-  int pointing_seed = 1;
+  int pointing_seed = 1;  // 0: derived from the scenario seed by the bench (tools/lgc-bench/run.cpp)
   // Cycles charged for the decision's double parts (the shadow navigator's Phi and X, C* by RK4,
   // Lambert in double): an estimate.
   int double_parts_mct = 20000;
@@ -81,7 +81,7 @@ struct MidcourseExecConfig {
     a.check(accel_guess_fps2 > 0.0, "must be positive");
     a.field("pointing_error_mr", pointing_error_mr, "added thrust-pointing error sigma per axis [mr] (Fig. 7.27: 10)");
     a.check(pointing_error_mr >= 0.0, "must not be negative");
-    a.field("pointing_seed", pointing_seed, "seed of the pointing-error draws [-]");
+    a.field("pointing_seed", pointing_seed, "seed of the pointing-error draws; 0: from the scenario seed [-]");
     a.field("double_parts_mct", double_parts_mct, "cycles charged per decision for the double parts [MCT]");
     a.check(double_parts_mct >= 0, "must not be negative");
   }
@@ -113,6 +113,8 @@ struct RendezvousConfig {
   // its CDUs read it to within this, and the antenna the designation likewise. Our choice: half the
   // 2 deg half beam (R-446 7.4's ~4 deg beam).
   double rr_held_deg = 1.0;
+  // A double twin of the navigator on the same marks (bench instrument, rendezvous_instruments.hpp).
+  bool twin = false;
   MidcourseExecConfig midcourse;
   TerminalExecConfig terminal;
 
@@ -140,6 +142,7 @@ struct RendezvousConfig {
     a.check(double_parts_mct >= 0, "must not be negative");
     a.field("rr_held_deg", rr_held_deg, "attitude and antenna held when the CDUs read the commanded angles to within this [deg]");
     a.check(rr_held_deg > 0.0 && rr_held_deg <= 10.0, "must be within 0..10 deg");
+    a.field("twin", twin, "fly a ScaledNavigator<RefArith> twin on the same marks, downlinked as TWDR/TWDV (bench instrument) [-]");
     a.child("midcourse", midcourse);
     a.child("terminal", terminal);
   }

@@ -14,6 +14,7 @@
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/terminal_phase.hpp"
 #include "lgc/programs/rr_acquisition.hpp"
+#include "lgc/programs/rendezvous_instruments.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
@@ -150,7 +151,7 @@ class P20 final : public RendezvousProgram {
 
   P20(Computer& c, Servicer& s, const LgcConfig& cfg)
       : c_(c), servicer_(s), cfg_(cfg.rendezvous), mcfg_(cfg.rendezvous.midcourse), period_cs_(cfg.servicer.period_cs), mu_(cfg.moon.mu_m3ps2), start_s_(cfg.servicer.start_s),
-        x_(c.registry()), acq_(c.registry()) {
+        x_(c.registry()), acq_(c.registry()), inst_(c.registry()) {
     if (cfg_.terminal.enabled) term_.emplace(cfg_.terminal, mu_, c.registry());
     Erasable& e = c_.erasable();
     acq_.init(e);
@@ -229,6 +230,7 @@ class P20 final : public RendezvousProgram {
     core_.t_nav_cs = read_dp(e, *x_.piptime);
     core_.nav.emplace(mu_, rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, initial_covariance(r, v));
     if (term_) core_.tnav.emplace(cfg_.terminal.program.nav);
+    inst_.begin(cfg_.twin, mu_, core_.nav->state(), initial_covariance(r, v), core_.t_nav_cs);
     pending_ = core_;
     if (mcfg_.enabled) begin_midcourse(e, r, v);
     servicer_.set_guidance([this](Context& c2, int) { return apply_update(c2); });
@@ -551,6 +553,12 @@ class P20 final : public RendezvousProgram {
     }
     k.residual[1] = nav.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1).residual;
     k.residual[2] = nav.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2).residual;
+    if (auto* tw = inst_.twin_at(t_mark_cs)) {  // the double twin (bench instrument): same marks, same state
+      tw->set_state(s_before);
+      tw->mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);
+      tw->mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1);
+      tw->mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2);
+    }
     if (mc_.logic && !(flags(e, *x_.mcflag) & (kMcBusy | kMcFinalDue | kMcDone))) {
       // The midcourse decision (R-446 Fig. 7.12) on E_LEM and X from the shadow navigator, fed
       // the same marks from the same state, then given the flight navigator's estimate.
@@ -580,6 +588,7 @@ class P20 final : public RendezvousProgram {
     const rv::M9<Ref> cov = nav.covariance();
     write_dp(e, *x_.sigpos, std::sqrt(cov(0, 0) + cov(1, 1) + cov(2, 2)));
     write_dp(e, *x_.sigvel, std::sqrt(cov(3, 3) + cov(4, 4) + cov(5, 5)) / 100.0);
+    inst_.record(e, cov, nav.state(), inst_.twin());
     write_sp(e, *x_.markcnt, read_sp(e, *x_.markcnt) + 1);
     set_flags(e, *x_.rrflag, (flags(e, *x_.rrflag) & ~kReadIn) | kUpdate);
     ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
@@ -1093,6 +1102,7 @@ class P20 final : public RendezvousProgram {
   double start_s_;
   RendezvousErasable x_;
   RrAcquisition acq_;
+  RendezvousInstruments inst_;  // EIGMIN and the double twin (bench instruments, not charged)
   Core core_;
   Core pending_;
   std::int32_t drive_imu_[3] = {0, 0, 0};
