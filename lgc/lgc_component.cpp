@@ -99,6 +99,11 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       list_.add(reg, {"TWDR", "TWDR", 0, true, downlink::kFtPerM, "ft"});
       list_.add(reg, {"TWDV", "TWDV", 0, true, downlink::kFtPerM, "fps"});
       list_.add(reg, {"TWSIGR", "TWSIGR", 0, true, downlink::kFtPerM, "ft"});
+      list_.add(reg, {"TWDW", "TWDW", 0, true, 1.0, "lsb"});
+      list_.add(reg, {"TWBNDR", "TWBNDR", 0, true, downlink::kFtPerM, "ft"});
+      list_.add(reg, {"TWBNDV", "TWBNDV", 0, true, downlink::kFtPerM, "fps"});
+      list_.add_vector(reg, "DELRN", downlink::kFtPerM, "ft");
+      list_.add_vector(reg, "DELVN", downlink::kFpsPerMPerCs, "fps");
       // ---- end p20 instruments ----
     }
   }

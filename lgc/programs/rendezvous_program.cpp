@@ -543,6 +543,14 @@ class P20 final : public RendezvousProgram {
     const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * rdot_mps, cfg_.range_rate_floor_fps * kFt);
     const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
     const rv::CsmState<Ref> cm{to_vec(rc), to_vec(vc)};
+    if (inst_.twin_on() && !(k.tnav && (k.tnav->inflated() || k.tnav->terminal()))) {
+      // The double twin (bench instrument): the same marks from the same state, over the midcourse
+      // phase (the terminal phase's inflation, freeze and range marks are not mirrored on it).
+      inst_.cycle_begin(t_mark_cs, s_before, nav);
+      inst_.mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);
+      inst_.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1);
+      inst_.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2);
+    }
     const int rf = flags(e, *x_.rrflag);
     if (rf & kRangeMark) {
       const double range_m = word * ((rf & kRangeHighScale) ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFt;
@@ -553,12 +561,6 @@ class P20 final : public RendezvousProgram {
     }
     k.residual[1] = nav.mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1).residual;
     k.residual[2] = nav.mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2).residual;
-    if (auto* tw = inst_.twin_at(t_mark_cs)) {  // the double twin (bench instrument): same marks, same state
-      tw->set_state(s_before);
-      tw->mark(rv::Meas::RangeRate, rdot_mps, sd_rdot * sd_rdot, cm, frame, 0);
-      tw->mark(rv::Meas::Beta, beta_rev, sd_ang * sd_ang, cm, frame, 1);
-      tw->mark(rv::Meas::Theta, theta_rev, sd_ang * sd_ang, cm, frame, 2);
-    }
     if (mc_.logic && !(flags(e, *x_.mcflag) & (kMcBusy | kMcFinalDue | kMcDone))) {
       // The midcourse decision (R-446 Fig. 7.12) on E_LEM and X from the shadow navigator, fed
       // the same marks from the same state, then given the flight navigator's estimate.
@@ -588,7 +590,7 @@ class P20 final : public RendezvousProgram {
     const rv::M9<Ref> cov = nav.covariance();
     write_dp(e, *x_.sigpos, std::sqrt(cov(0, 0) + cov(1, 1) + cov(2, 2)));
     write_dp(e, *x_.sigvel, std::sqrt(cov(3, 3) + cov(4, 4) + cov(5, 5)) / 100.0);
-    inst_.record(e, cov, nav.state(), inst_.twin());
+    inst_.record(e, nav);
     write_sp(e, *x_.markcnt, read_sp(e, *x_.markcnt) + 1);
     set_flags(e, *x_.rrflag, (flags(e, *x_.rrflag) & ~kReadIn) | kUpdate);
     ctx.at_completion([this](sim::time_ns) { core_ = pending_; });

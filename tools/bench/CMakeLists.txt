@@ -40,3 +40,10 @@ add_executable(bench_chain bench_chain.cpp)
 target_link_libraries(bench_chain PRIVATE lgcb::runner lgcb_warnings)
 target_compile_definitions(bench_chain PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_chain ----
+
+# ---- bench_rendezvous_montecarlo: the 200-run standard ascent rendezvous Monte Carlo, wall time
+# against issue 6's 2 minutes on 2 cores ----
+add_executable(bench_rendezvous_montecarlo bench_rendezvous_montecarlo.cpp)
+target_link_libraries(bench_rendezvous_montecarlo PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_rendezvous_montecarlo PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_rendezvous_montecarlo ----

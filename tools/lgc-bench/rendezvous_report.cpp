@@ -74,8 +74,11 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
       ev += dv * dv;
     }
     if (v["TWSIGR"] > 0) twin_ = true;
+    double ur = 0, uv = 0;
+    for (const char* c : {"x", "y", "z"}) ur += std::pow(v[std::string("DELRN.") + c], 2), uv += std::pow(v[std::string("DELVN.") + c], 2);
     history_.push_back({sim::to_seconds(t_ns), std::sqrt(er), std::sqrt(ev), v["SIGPOS"], v["SIGVEL"], v["EIGMIN"],
-                        v["TWDR"], v["TWDV"], v["TWSIGR"], v["EIGMINT"]});
+                        v["TWDR"], v["TWDV"], v["TWSIGR"], v["EIGMINT"], std::sqrt(ur), std::sqrt(uv), v["TWDW"],
+                        v["TWBNDR"], v["TWBNDV"]});
   }
 }
 
@@ -115,13 +118,16 @@ nlohmann::ordered_json RendezvousReport::json() const {
     nlohmann::ordered_json t = nlohmann::ordered_json::array();
     double dr_max = 0, dv_max = 0;
     for (const Mark& m : history_) {
+      if (!(m.twin_sigma_position_ft > 0)) continue;  // the twin was not fed (terminal phase)
       t.push_back({m.t_s, m.twin_position_diff_ft, m.twin_velocity_diff_fps, m.sigma_position_ft, m.twin_sigma_position_ft,
-                   m.log2_eigmin, m.twin_log2_eigmin});
+                   m.log2_eigmin, m.twin_log2_eigmin, m.update_position_ft, m.update_velocity_fps, m.twin_w_diff_lsb,
+                   m.twin_bound_position_ft, m.twin_bound_velocity_fps});
       dr_max = std::max(dr_max, m.twin_position_diff_ft);
       dv_max = std::max(dv_max, m.twin_velocity_diff_fps);
     }
     j["twin_columns"] = {"t_s", "position_diff_ft", "velocity_diff_fps", "sigma_position_ft", "twin_sigma_position_ft",
-                         "log2_eigmin", "twin_log2_eigmin"};
+                         "log2_eigmin", "twin_log2_eigmin", "update_position_ft", "update_velocity_fps", "w_diff_lsb",
+                         "bound_position_ft", "bound_velocity_fps"};
     j["twin"] = t;
     j["twin_position_diff_max_ft"] = dr_max;
     j["twin_velocity_diff_max_fps"] = dv_max;

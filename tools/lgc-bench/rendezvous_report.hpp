@@ -38,6 +38,8 @@ class RendezvousReport {
     // eigenvalue of the flight E's correlation matrix; the double twin's |estimate - flight|,
     // its sigma and its log2 eigenvalue (zeros without lem.lgc.rendezvous.twin).
     double log2_eigmin, twin_position_diff_ft, twin_velocity_diff_fps, twin_sigma_position_ft, twin_log2_eigmin;
+    double update_position_ft, update_velocity_fps;  // |DELRN|, |DELVN|: this cycle's state change
+    double twin_w_diff_lsb, twin_bound_position_ft, twin_bound_velocity_fps;  // TWDW, TWBNDR, TWBNDV
   };
   struct Correction {
     double t_decision_s, t_s;  // the decision (mark cycle or 25 nm crossing), the ignition
