@@ -12,7 +12,10 @@
 #    error drawn per seed from (E_LEM)_0 of Fig. 7.27 on the local axes (X downrange, Y up, Z along
 #    the angular momentum): sim.lem.state.dispersion, the filter's own initial covariance, so the
 #    filter's statistics are right, as a covariance study assumes;
-#  - RR angle biases drawn per seed from the filter's 10 mr prior (bias_sigma_mr), no fixed bias;
+#  - RR angle biases drawn per seed from the filter's 10 mr prior (bias_sigma_mr), no fixed bias,
+#    and with the random error fixed on the line of sight (angle_error_axes: line_of_sight, R-446's
+#    errors on the measured angles; on the gimbal angles a shaft bias moves the line of sight by
+#    only x cos(trunnion), which the filter's constant bias states cannot follow: 3 x the sigma);
 #  - the row's random angle error and range-rate accuracy on both the RR and the filter's alpha^2
 #    (first row: 1 mr, 0.33 % RSS 1 fps);
 #  - the 10 mr pointing error drawn per seed (pointing_seed 0: from the scenario seed).

@@ -57,7 +57,7 @@ TEST(LgcRendezvousFixed, FlightFilterAgainstItsDoubleTwinOverAWholeRendezvous) {
       const bool midcourse = t <= t_final;
       std::printf("  %7.1f %9.4f (%8.4f) %9.2e (%8.2e) %7.0f  %7.1f/%7.1f  %7.3f/%7.3f%s\n", t, dr, br, dv, bv, m[9].get<double>(),
                   m[3].get<double>(), m[4].get<double>(), m[5].get<double>(), m[6].get<double>(),
-                  midcourse ? "" : "  (below 42 km: outside the angle scales)");
+                  midcourse ? "" : "  (after the 25 nm correction: not held)");
       EXPECT_GT(m[5].get<double>(), -40.0) << "flight E not positive definite at " << t << " s, seed " << seed;
       if (!midcourse) continue;
       EXPECT_LE(dr, br) << "position at " << t << " s, seed " << seed;

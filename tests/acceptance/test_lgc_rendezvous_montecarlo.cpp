@@ -8,9 +8,10 @@
 // 5.5 fps, "total Delta-V requirement" 27 fps. That total is the sum of the three rms values (on
 // every row of the figure, docs/lgc-rendezvous.md "Readings" 8), so the statistic compared is the
 // sum of the per-correction rms over the runs, with a 95 % percentile-bootstrap interval over
-// the runs (tools/lgc-bench/midcourse_statistics.cpp): R-446's 27 must lie inside it. The mean
-// of the per-run totals is a different, lower number (the double harness: 23.1 fps for a sum of
-// rms of 27.0) and is printed with its own interval, not held to 27.
+// the runs (tools/lgc-bench/midcourse_statistics.cpp): R-446's 27 must lie inside it. It does not
+// (the bench is 8-10 % above R-446 on every row of the figure): reported as a known disagreement,
+// the reason as far as traced below. The mean of the per-run totals is a different, lower number
+// (the double harness: 23.1 fps for a sum of rms of 27.0), printed with its own interval.
 // Times: an SVC decision falls on a mark, so within one mark interval (60 s) of R-446's; the
 // final correction within 30 s of 2050 s (tests/acceptance/test_rndz_mid_fig7_22.cpp's bands).
 // 100 runs: the bootstrap interval of the sum is then about +/- 8 %, narrower than the 10 % the
