@@ -17,7 +17,9 @@ long allocations_in_frames(const std::string& scenario_file, const std::vector<s
   bench::Scenario sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/" + scenario_file, sets);
   long at_from = 0, at_to = 0;
   bench::RunOptions ro;
-  ro.out_dir = "no_alloc_out";
+  // A directory per test: ctest -j2 runs these tests at once, and a shared one made a run's
+  // final rename fail now and then.
+  ro.out_dir = std::string("no_alloc_out_") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   ro.on_frame = [&](std::int64_t f) {
     if (f == from) at_from = g_allocations.load();
     if (f == to) at_to = g_allocations.load();
