@@ -39,9 +39,9 @@ constexpr int kStarted = 1, kImuOurs = 2, kReadRequested = 8, kReadIn = 16, kUpd
 constexpr int kRangeMark = 64, kRangeHighScale = 128;
 // RR range words (docs/sensors-radar.md): 9.38 ft per bit on the low scale, 8x on the high.
 constexpr double kRangeLowFtPerBit = 9.38, kRangeHighFtPerBit = 75.04;
-constexpr double kNm = 1852.0;
-constexpr double kLbf = 0.45359237 * 9.80665;
-constexpr double kLbm = 0.45359237;
+using rv::terminal::kLbf;
+using rv::terminal::kLbm;
+using rv::terminal::kNm;
 // The LEM at 5 nm when nothing better is known (R-446 7.6.2: 4480 lb).
 constexpr double kDefaultTerminalMassLb = 4480.0;
 constexpr int kAscEngineOff = 8;  // P12's ASCFLAG bit
@@ -142,6 +142,21 @@ Eigen::Matrix3d body_to_sm(double outer, double inner, double middle) {
   return (Eigen::AngleAxisd(inner, V3::UnitY()) * Eigen::AngleAxisd(middle, V3::UnitZ()) *
           Eigen::AngleAxisd(outer, V3::UnitX()))
       .toRotationMatrix();
+}
+
+// REFSMMAT (reference to stable member, rows the SM axes) in double and on the policy.
+Eigen::Matrix3d read_refsmmat(const Erasable& e, const ErasableVar& v) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = read_dp(e, v, 3 * i + j);
+  return m;
+}
+template <class A>
+typename A::template M<1> read_refsmmat_a(const Erasable& e, const ErasableVar& v) {
+  typename A::template M<1> m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.a[i][j] = get<A, 1>(e, v, 3 * i + j);
+  return m;
 }
 
 template <class A>
@@ -379,9 +394,7 @@ class P20 final : public RendezvousProgram {
     const V3 n = rl.cross(vl).normalized();
     // CALCGA: body +X = los x n (up), +Y = -n, so +Z = the line of sight in the orbit plane.
     const V3 xb = los.cross(n).normalized();
-    typename A::template M<1> refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
+    const auto refsmmat = read_refsmmat_a<A>(e, *x_.refsmmat);
     const GimbalCommand<A> g =
         calcga<A>(A::template v<1>(xb[0], xb[1], xb[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
     const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
@@ -532,9 +545,7 @@ class P20 final : public RendezvousProgram {
     for (int i = 0; i < 5; ++i) cdu[i] = sp_value(e.read(at(*x_.markcdu, i)));
     const double sh = counts_rad(cdu[0]), tr = counts_rad(cdu[1]);
     const V3 l_nb(std::sin(sh) * std::cos(tr), -std::sin(tr), std::cos(sh) * std::cos(tr));
-    Eigen::Matrix3d refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *x_.refsmmat);
     const V3 l = refsmmat.transpose() * (body_to_sm(counts_rad(cdu[2]), counts_rad(cdu[3]), counts_rad(cdu[4])) * l_nb);
     const double beta_rev = std::asin(std::clamp(l.dot(j_ax), -1.0, 1.0)) / kTwoPi;
     const double theta_rev = std::atan2(-l.dot(k_ax), l.dot(i_ax)) / kTwoPi;
@@ -756,25 +767,7 @@ class P20 final : public RendezvousProgram {
     const V3 u = mc_.dv_mps.normalized();
     const V3 e1 = u.cross(n).normalized(), e2 = u.cross(e1);
     mc_.u_thrust = (u + e1 * mc_.err1_rad + e2 * mc_.err2_rad).normalized();
-    typename A::template M<1> refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
-    const V3& x = mc_.u_thrust;
-    const GimbalCommand<A> g = calcga<A>(A::template v<1>(x[0], x[1], x[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
-    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
-    take_imu_counters(ctx);
-    for (int i = 0; i < 3; ++i)
-      drive_mc_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
-    ctx.at_completion([this](sim::time_ns) {
-      Erasable& m = c_.erasable();
-      for (int i = 0; i < 3; ++i) {
-        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
-        m.write(a, sp_raw(sp_value(m.read(a)) + drive_mc_[i]));
-      }
-    });
-    ctx.set_channel(io::chan::kDriveCduX, true);
-    ctx.set_channel(io::chan::kDriveCduY, true);
-    ctx.set_channel(io::chan::kDriveCduZ, true);
+    point_body(ctx, mc_.u_thrust, n, drive_mc_);
     mc_.settle_waited_s = 0;
     mc_.last_worst = -100;
     return Step::delay(1, kSettleCheckCs);
@@ -852,11 +845,7 @@ class P20 final : public RendezvousProgram {
     if (t_guess < t_cs + period_cs_) schedule_cutoff(ctx, t_guess);
   }
 
-  void set_jets(Context& ctx, bool on) {
-    const auto m = static_cast<std::uint16_t>(mcfg_.rcs_jets);
-    ctx.write_channel_masked(05, 0377, on ? static_cast<std::uint16_t>(m & 0377) : 0);
-    ctx.write_channel_masked(06, 0377, on ? static_cast<std::uint16_t>((m >> 8) & 0377) : 0);
-  }
+  void set_jets(Context& ctx, bool on) { set_jet_mask(ctx, on ? mcfg_.rcs_jets : 0); }
 
   void schedule_cutoff(Context& ctx, double t_cut_cs) {
     const int seq = ++mc_.cut_seq;
@@ -884,9 +873,7 @@ class P20 final : public RendezvousProgram {
   void burn_cycle(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kApplyMct);
-    Eigen::Matrix3d refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *x_.refsmmat);
     const V3 dv_sm(read_sp(e, *x_.delvnav, 0) * 1e-4, read_sp(e, *x_.delvnav, 1) * 1e-4, read_sp(e, *x_.delvnav, 2) * 1e-4);
     const V3 meas = read_v(e, *x_.dvmeas) + refsmmat.transpose() * dv_sm;  // m/cs
     write_v(e, *x_.dvmeas, meas);
@@ -955,17 +942,11 @@ class P20 final : public RendezvousProgram {
   }
 
   // ---- the terminal phase (R-446 7.2.4.2, 7.6; terminal_phase.hpp) -------------------------------
-  bool terminal_holds_attitude(const Erasable& e) const {
-    if (!term_ || !term_->started()) return false;
-    const int f = static_cast<int>(read_sp(e, c_.registry().at("TRMFLAG")));
-    return (f & (TerminalPhase::kOrienting | TerminalPhase::kThrusting)) != 0;
-  }
+  bool terminal_holds_attitude(const Erasable& e) const { return term_ && term_->holds_attitude(e); }
 
   // Body axes in reference coordinates (columns): the CDUs through REFSMMAT^T.
-  Eigen::Matrix3d body_to_ref(const Erasable& e) const {
-    Eigen::Matrix3d refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+  Eigen::Matrix3d body_to_ref(const Erasable& e) const { return body_to_ref(e, read_refsmmat(e, *x_.refsmmat)); }
+  Eigen::Matrix3d body_to_ref(const Erasable& e, const Eigen::Matrix3d& refsmmat) const {
     const auto cdu = [&](int i) { return counts_rad(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i)))); };
     return refsmmat.transpose() * body_to_sm(cdu(0), cdu(1), cdu(2));
   }
@@ -1003,9 +984,7 @@ class P20 final : public RendezvousProgram {
       term_->begin(e, t_cs, terminal_mass_kg());
     }
     mct::charge(cfg_.terminal.double_parts_mct);
-    Eigen::Matrix3d refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat(i, j) = read_dp(e, *x_.refsmmat, 3 * i + j);
+    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *x_.refsmmat);
     TerminalCycleIn in;
     in.t_cs = t_cs;
     in.r_lem_m = rl;
@@ -1014,9 +993,9 @@ class P20 final : public RendezvousProgram {
     in.v_cm_mps = vc;
     const V3 dv_sm(read_sp(e, *x_.delvnav, 0) * 1e-4, read_sp(e, *x_.delvnav, 1) * 1e-4, read_sp(e, *x_.delvnav, 2) * 1e-4);
     in.dv_mps = refsmmat.transpose() * dv_sm * 100.0;
-    in.body_to_ref = body_to_ref(e);
+    in.body_to_ref = body_to_ref(e, refsmmat);
     const TerminalCycleOut out = term_->cycle(e, in);
-    if (out.point) point_body(ctx, out.body_x_ref, out.normal_ref);
+    if (out.point) point_body(ctx, out.body_x_ref, out.normal_ref, drive_trm_);
     if (out.ignite) {
       set_jet_mask(ctx, out.jets);
       // The channel writes take effect when this step completes (its cycles run first): that is
@@ -1056,24 +1035,24 @@ class P20 final : public RendezvousProgram {
     }
   }
 
-  // CALCGA for body +X along x_ref, +Y along minus the part of normal_ref across it, through the
-  // IMU CDU error counters (as P12 steers).
-  void point_body(Context& ctx, const V3& x_ref, const V3& normal_ref) {
+  // CALCGA for body +X along x_ref, +Y along minus the part of the unit normal n_ref across it,
+  // through the IMU CDU error counters (as P12 steers); `drive` holds the counts until the step
+  // completes. A midcourse correction's orientation and the terminal phase's attitude.
+  void point_body(Context& ctx, const V3& x_ref, const V3& n_ref, std::int32_t (&drive)[3]) {
     Erasable& e = ctx.erasable();
-    typename A::template M<1> refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
-    const V3 x = x_ref.normalized(), n = normal_ref.normalized();
-    const GimbalCommand<A> g = calcga<A>(A::template v<1>(x[0], x[1], x[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
+    const auto refsmmat = read_refsmmat_a<A>(e, *x_.refsmmat);
+    const GimbalCommand<A> g =
+        calcga<A>(A::template v<1>(x_ref[0], x_ref[1], x_ref[2]), A::template v<1>(n_ref[0], n_ref[1], n_ref[2]), refsmmat);
     const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
     take_imu_counters(ctx);
     for (int i = 0; i < 3; ++i)
-      drive_trm_[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
-    ctx.at_completion([this](sim::time_ns) {
+      drive[i] = drive_to(e, at(*x_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    std::int32_t* d = drive;
+    ctx.at_completion([this, d](sim::time_ns) {
       Erasable& m = c_.erasable();
       for (int i = 0; i < 3; ++i) {
         const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
-        m.write(a, sp_raw(sp_value(m.read(a)) + drive_trm_[i]));
+        m.write(a, sp_raw(sp_value(m.read(a)) + d[i]));
       }
     });
     ctx.set_channel(io::chan::kDriveCduX, true);

@@ -65,6 +65,10 @@ class TerminalPhase {
   void note_ignition(Erasable& e, double t_cs) { write_dp(e, *tig_, t_cs); }
 
   bool started() const { return program_.has_value(); }
+  // Orienting or thrusting (TRMFLAG): the program owns the attitude, P20's marks wait.
+  bool holds_attitude(const Erasable& e) const {
+    return started() && (static_cast<int>(read_sp(e, *flag_)) & (kOrienting | kThrusting)) != 0;
+  }
   const rendezvous::terminal::TerminalProgram* program() const { return program_ ? &*program_ : nullptr; }
   const TerminalExecConfig& config() const { return cfg_; }
 

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "tests/acceptance/test_rndz_mid_support.hpp"
+#include "tests/acceptance/test_summary_state.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
@@ -44,16 +45,6 @@ using namespace rndz_mid;
 const std::string kScenario = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml";
 constexpr double kMuR446 = 4.904e12;  // profile r446
 constexpr double kMidcoursePointingMr = 10.0;  // Fig. 7.27
-
-S6 final_state(const nlohmann::ordered_json& s, const char* vehicle) {
-  const auto& f = s["vehicles"][vehicle]["final"];
-  S6 x;
-  for (int k = 0; k < 3; ++k) {
-    x.r[k] = f["r_mci_ft"][k].get<double>() * kFt;
-    x.v[k] = f["v_mci_fps"][k].get<double>() * kFt;
-  }
-  return x;
-}
 
 struct Flown {
   nlohmann::ordered_json summary;

@@ -27,6 +27,7 @@
 
 #include "tests/acceptance/test_known_disagreement.hpp"
 #include "tests/acceptance/test_rndz_mid_support.hpp"
+#include "tests/acceptance/test_summary_state.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
@@ -50,16 +51,6 @@ nlohmann::ordered_json fly(std::vector<std::string> sets = {}) {
 const Ensemble& harness() {
   static const Ensemble e = run_ensemble(load_case(kCase), kHarnessSeeds);
   return e;
-}
-
-S6 final_state(const nlohmann::ordered_json& s, const char* vehicle) {
-  const auto& f = s["vehicles"][vehicle]["final"];
-  S6 x;
-  for (int k = 0; k < 3; ++k) {
-    x.r[k] = f["r_mci_ft"][k].get<double>() * kFt;
-    x.v[k] = f["v_mci_fps"][k].get<double>() * kFt;
-  }
-  return x;
 }
 
 TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
