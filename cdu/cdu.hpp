@@ -23,8 +23,8 @@
 #include "cdu/angle_counter.hpp"
 #include "cdu/cdu_config.hpp"
 #include "imu_model/gimbal.hpp"
-#include "sim/random.hpp"
-#include "sim/time.hpp"
+#include "sim/core/random.hpp"
+#include "sim/core/time.hpp"
 
 namespace cdu {
 

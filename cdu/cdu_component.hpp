@@ -14,7 +14,7 @@
 #include "lgcb/cdu_pulses_t.hpp"
 #include "lgcb/imu_gimbal_t.hpp"
 #include "lgcb/rr_antenna_t.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 
 namespace cdu {
 

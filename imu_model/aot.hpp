@@ -22,8 +22,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "sim/random.hpp"
-#include "sim/time.hpp"
+#include "sim/core/random.hpp"
+#include "sim/core/time.hpp"
 
 namespace imu {
 

@@ -9,7 +9,7 @@
 #include "imu_model/aot.hpp"
 #include "lgcb/aot_mark_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 
 namespace imu {
 

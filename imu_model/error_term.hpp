@@ -6,7 +6,7 @@
 #include <array>
 #include <cstddef>
 
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace imu {
 

@@ -30,8 +30,8 @@
 #include "imu_model/imu_errors.hpp"
 #include "imu_model/pipa.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/random.hpp"
-#include "sim/time.hpp"
+#include "sim/core/random.hpp"
+#include "sim/core/time.hpp"
 
 namespace imu {
 

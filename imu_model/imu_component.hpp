@@ -11,7 +11,7 @@
 #include "lgcb/imu_cmd_t.hpp"
 #include "lgcb/imu_gimbal_t.hpp"
 #include "lgcb/imu_pulses_t.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 
 namespace imu {
 

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "imu_model/imu_config.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace imu {
 

@@ -65,7 +65,7 @@ add_library(lgcb_lgc_node STATIC
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)
 target_include_directories(lgcb_lgc_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::lgc_rendezvous lgcb::config lgcb::bus lgcb::lcmtypes
-  lgcb::sim PRIVATE lgcb_warnings)
+  lgcb::truth PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_node ----
 
 # ---- lgcb_lgc_guidance: powered ascent E guidance, T_go, 1/a_T filter, burnout prediction,
@@ -88,7 +88,7 @@ target_link_libraries(lgcb_lgc_targeting PUBLIC lgcb::lgc_orbit lgcb::lgc_fixed 
 # The scenario side of the program (world from `sim` terms -> prelaunch load), used by
 # `lgc-calc aimpoint` and the acceptance tests; its source lives in tools/lgc-calc/.
 add_library(lgcb_aimpoint_scenario STATIC ${PROJECT_SOURCE_DIR}/tools/lgc-calc/aimpoint_scenario.cpp)
-target_link_libraries(lgcb_aimpoint_scenario PUBLIC lgcb::lgc_targeting lgcb::config lgcb::sim PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_aimpoint_scenario PUBLIC lgcb::lgc_targeting lgcb::config lgcb::truth PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_targeting ----
 
 # ---- lgcb_lgc_node aim point program: the prelaunch aim point search as a program in the LGC

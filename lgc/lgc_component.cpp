@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "sim/initial_state.hpp"
-#include "sim/moon.hpp"
+#include "sim/truth/initial_state.hpp"
+#include "sim/truth/moon.hpp"
 
 namespace lgc {
 

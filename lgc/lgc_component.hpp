@@ -25,9 +25,9 @@
 #include "lgc/programs/ascent_program.hpp"
 #include "lgc/programs/rendezvous_program.hpp"
 #include "lgc/programs/servicer.hpp"
-#include "sim/bus.hpp"
-#include "sim/lockstep.hpp"
-#include "sim/sim_config.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/lockstep.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace lgc {
 

@@ -34,8 +34,8 @@ struct StateVectorLoad {
 // The LGC's lunar constants (its rope). A scenario may set them apart from the truth's profile
 // to fly with a wrong mu.
 struct LgcMoonConstants {
-  double mu_m3ps2 = 4.904e12;                 // profile r446 (sim/moon.hpp)
-  double rotation_rate_radps = 2.6616995e-6;  // sidereal, 27.321661 d (sim/moon.hpp)
+  double mu_m3ps2 = 4.904e12;                 // profile r446 (sim/truth/moon.hpp)
+  double rotation_rate_radps = 2.6616995e-6;  // sidereal, 27.321661 d (sim/truth/moon.hpp)
 
   template <class A>
   void visit(A& a) {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace radar {
 

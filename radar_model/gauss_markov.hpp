@@ -4,7 +4,7 @@
 // noise (a fresh N(0, sigma^2) draw per step). The first step draws from the stationary law.
 #include <cmath>
 
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace radar {
 

@@ -15,7 +15,7 @@
 #include "radar_model/lr_geometry.hpp"
 #include "radar_model/terrain.hpp"
 #include "radar_model/vehicle_state.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace radar {
 

@@ -9,7 +9,7 @@
 // radius_m; its ENU frame has x east, y north, z up, origin at the site point.
 #include <Eigen/Dense>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace radar {
 

@@ -14,7 +14,7 @@
 #include "radar_model/landing_radar.hpp"
 #include "radar_model/messages.hpp"
 #include "radar_model/rendezvous_radar.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 
 namespace radar {
 

@@ -17,7 +17,7 @@
 #include "radar_model/rr_geometry.hpp"
 #include "radar_model/rr_spiral.hpp"
 #include "radar_model/vehicle_state.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace radar {
 

@@ -3,7 +3,7 @@
 // radar/messages.hpp). Pure value type so the models stay free of the bus.
 #include <Eigen/Dense>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace radar {
 

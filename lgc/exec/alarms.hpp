@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc {
 

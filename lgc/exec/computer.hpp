@@ -27,7 +27,7 @@
 #include "lgc/exec/waitlist.hpp"
 #include "lgc/io/channels.hpp"
 #include "lgc/io/counters.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc {
 

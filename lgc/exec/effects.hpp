@@ -14,7 +14,7 @@
 
 #include "lgc/erasable/erasable.hpp"
 #include "lgc/exec/job.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc {
 

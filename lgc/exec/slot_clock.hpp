@@ -6,7 +6,7 @@
 // frame therefore holds 853 or 854 slots (853 1/3 on average: 854, 853, 853, ...), and no
 // fraction of a cycle is ever lost between frames.
 #include "lgc/mct.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc {
 

@@ -26,7 +26,7 @@
 // In this convention the CSM's orbit is the MCI x-y plane and the site is at latitude I_0.
 #include <array>
 
-#include "sim/sim_config.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace lgc::guidance {
 
@@ -48,7 +48,7 @@ struct AscentCaseSpec {
   // placed earlier in the Moon's rotation and the CSM earlier on its orbit, so that a run can
   // stand on the surface (SERVICER on the surface, the prelaunch programs) before lift-off.
   double ignition_s = 0.0;
-  double moon_rotation_radps = 2.6616995e-6;  // profile r446 (sim/moon.hpp)
+  double moon_rotation_radps = 2.6616995e-6;  // profile r446 (sim/truth/moon.hpp)
 };
 
 struct AscentCase {

@@ -42,8 +42,8 @@
 #include <lgcb/imu_pulses_t.hpp>
 
 #include "lgc/exec/computer.hpp"
-#include "sim/bus.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/lockstep.hpp"
 
 namespace lgc::io {
 

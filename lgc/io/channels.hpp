@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lgc/io/channel_bits.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc::io {
 

@@ -17,7 +17,7 @@ struct AimpointProgramConfig {
   // (TCSM), so no advance. The window times are sim times (t_ref + offsets).
   double t_ref_s = -1.0;
   // The LGC's lunar reference radius: the injection and perilune altitudes are above it. Not part
-  // of SERVICER's load; defaults to the `r446` profile (sim/moon.hpp).
+  // of SERVICER's load; defaults to the `r446` profile (sim/truth/moon.hpp).
   double moon_radius_m = 1741.6e3;
   // Which family's aim point is the chosen one (AIMSEL): above | below | min_dv (the family found
   // with the least Delta V_T at its aim point). R-446 Sec. 5.4 leaves the choice to the mission

@@ -50,7 +50,7 @@ struct MidcourseExecConfig {
   bool enabled = false;
   rendezvous::MidcourseConfig logic;  // SVC ratio 0.3, the 180 +/- 20 deg band, final at 25 nm
   MidcourseTargetConfig target;
-  // The translation jets, effector bit i = jet i (sim/rcs.hpp): jets 4q+0 thrust +X ("the four
+  // The translation jets, effector bit i = jet i (sim/truth/rcs.hpp): jets 4q+0 thrust +X ("the four
   // -X axis RCS jets", R-446 7.6: their exhaust is along -X), channel 5 bits 0, 4 and 6 bits 0, 4.
   int rcs_jets = 0x1111;
   double settle_mr = 1.0;           // CDU readings within this of the commanded angles: settled
@@ -71,7 +71,7 @@ struct MidcourseExecConfig {
     a.field("enabled", enabled, "fly midcourse corrections [-]");
     a.child("logic", logic);
     a.child("target", target);
-    a.field("rcs_jets", rcs_jets, "translation jets fired, effector bit mask (sim/rcs.hpp) [-]");
+    a.field("rcs_jets", rcs_jets, "translation jets fired, effector bit mask (sim/truth/rcs.hpp) [-]");
     a.check(rcs_jets > 0 && rcs_jets <= 0xFFFF, "must name at least one of the 16 jets");
     a.field("settle_mr", settle_mr, "CDU settle threshold [mr]");
     a.check(settle_mr > 0.0, "must be positive");

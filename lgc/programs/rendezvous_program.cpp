@@ -19,7 +19,7 @@
 #include "lgc/rendezvous/midcourse.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace lgc::programs {
 namespace {

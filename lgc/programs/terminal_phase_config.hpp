@@ -14,7 +14,7 @@ struct TerminalExecConfig {
   // corrections' PIPA-measured acceleration and the jets' rated thrust (m = n F / a), which needs
   // at least one correction that burned a whole SERVICER period.
   double mass_lb = 0.0;
-  // Effector bit masks (sim/rcs.hpp: jet 4q+3 of quads 0 and 1 thrusts -Z, jets 4q+0 thrust +X):
+  // Effector bit masks (sim/truth/rcs.hpp: jet 4q+3 of quads 0 and 1 thrusts -Z, jets 4q+0 thrust +X):
   // R-446's "two +Z axis jets" (exhaust along +Z, thrust -Z) and "four -X axis jets".
   int jets_2z = 0x0088;
   int jets_4x = 0x1111;

@@ -41,7 +41,7 @@ namespace lgc::rendezvous {
 inline constexpr double kFtPerM = 1.0 / 0.3048;
 inline constexpr double kMPerNm = 1852.0;
 
-// ---- configuration (plain struct with the project's visitor, sim/config.hpp) ------------------
+// ---- configuration (plain struct with the project's visitor, sim/core/config.hpp) ------------------
 struct MidcourseConfig {
   std::string schedule = "svc";  // svc | fixed_time (R-446 7.2.4.1, 7.5.3)
   double ratio = 0.3;            // SVC threshold on sqrt(DELU / DELV) (Fig. 7.27)

@@ -1,7 +1,7 @@
 #pragma once
 // Configuration of the terminal rendezvous phase (R-446 Vol. II 7.2.4.2, 7.6): the R-Rdot
 // criterion, the engine choice, the thrust guidance and the navigation changes. Plain structs with
-// the project's visitor (sim/config.hpp); fields in R-446's units, with the unit in the name.
+// the project's visitor (sim/core/config.hpp); fields in R-446's units, with the unit in the name.
 #include <string>
 #include <vector>
 

@@ -14,7 +14,7 @@
 // "The four -X axis jets" fire along -X and push +X, the ascent engine's direction: that is why
 // Case 2 needs no reorientation. "The +Z axis jets" fire along +Z and push -Z: braking thrust points
 // away from the CSM, so the front face (+Z, where the rendezvous radar looks) faces the CSM.
-// (sim/rcs.hpp names jets by their thrust: the same jets are its "+X thrust" and "-Z thrust" jets.)
+// (sim/truth/rcs.hpp names jets by their thrust: the same jets are its "+X thrust" and "-Z thrust" jets.)
 #include <cmath>
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the prelaunch aim point and launch window program (R-446 Sec. 5.4, Fig. 5.6).
-// Plain struct with one visit() (sim/config.hpp); R-446 units (ft, fps, deg, s) in the names.
+// Plain struct with one visit() (sim/core/config.hpp); R-446 units (ft, fps, deg, s) in the names.
 // The program converts these to its own scaled units once, at its start.
 #include <string>
 

@@ -12,7 +12,7 @@
 
 #include "lgc/exec/job.hpp"
 #include "lgc/targeting/aimpoint.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace lgc::targeting {
 

@@ -49,7 +49,7 @@ lem:
           reference: at_start   # (R_LEM)_0, (V_LEM)_0: the LGC's state at P20's start
           aim_point: csm_ephemeris
           # t_arrival_s: P12's, filled by ascent_case
-        rcs_jets: 4369          # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/rcs.hpp)
+        rcs_jets: 4369          # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
         accel_guess_fps2: 2.3   # 4 x 100 lbf on the 5676 lb left after the ascent (P12 burned 4824 lb)
         pointing_error_mr: 10.0 # Fig. 7.27
         pointing_seed: 1

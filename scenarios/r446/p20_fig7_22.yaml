@@ -82,7 +82,7 @@ lem:
           v_ref0_mci_mps: [1251.684043, -1156.223008, -60.291018]
           t_arrival_s: 2539.582570
           aim_point: csm_ephemeris
-        rcs_jets: 4369   # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/rcs.hpp)
+        rcs_jets: 4369   # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
         accel_guess_fps2: 1.2  # 4 x 100 lbf on the 10,500 lb ascent stage
         pointing_error_mr: 10.0
         pointing_seed: 0  # from the scenario seed: a new draw per Monte Carlo run

@@ -1,12 +1,12 @@
 # tests/acceptance: reproductions of R-446 results. One glob block per prefix, so each part adds
 # its own without touching the others'.
 
-# ---- powered ascent (R-446 6.2-6.4; lgcb::lgc_guidance on lgcb::sim) ----
+# ---- powered ascent (R-446 6.2-6.4; lgcb::lgc_guidance on lgcb::truth) ----
 file(GLOB LGCB_ACCEPT_ASCENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ascent_*.cpp)
 foreach(src ${LGCB_ACCEPT_ASCENT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::lgc_guidance lgcb::sim lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::lgc_guidance lgcb::truth lgcb_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
 if(TARGET test_ascent_scenarios)
@@ -31,7 +31,7 @@ file(GLOB LGCB_ACCEPT_LGC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 foreach(src ${LGCB_ACCEPT_LGC_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::sim lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::truth lgcb_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name MATCHES "montecarlo")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "acceptance;slow" TIMEOUT 900)
@@ -41,12 +41,12 @@ foreach(src ${LGCB_ACCEPT_LGC_TESTS})
 endforeach()
 # ---- end powered ascent flown by the LGC ----
 
-# ---- terminal rendezvous (R-446 7.2.4.2, 7.6, Figs. 7.43-7.46; lgcb::lgc_rendezvous on lgcb::sim) ----
+# ---- terminal rendezvous (R-446 7.2.4.2, 7.6, Figs. 7.43-7.46; lgcb::lgc_rendezvous on lgcb::truth) ----
 file(GLOB LGCB_ACCEPT_RNDZ_TERM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_rndz_term_*.cpp)
 foreach(src ${LGCB_ACCEPT_RNDZ_TERM_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::lgc_guidance lgcb::sim lgcb_warnings
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::lgc_guidance lgcb::truth lgcb_warnings
     GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
@@ -69,7 +69,7 @@ file(GLOB LGCB_ACCEPT_SURFACE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 foreach(src ${LGCB_ACCEPT_SURFACE_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::sim lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::truth lgcb_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
 # ---- end surface tracking ----

@@ -16,7 +16,7 @@
 #include "lgc/guidance/ascent_targets.hpp"
 #include "lgc/guidance/e_guidance.hpp"
 #include "lgc/mct.hpp"
-#include "sim/truth_sim.hpp"
+#include "sim/truth/truth_sim.hpp"
 #include "tests/acceptance/test_known_disagreement.hpp"
 
 namespace ascent_test {

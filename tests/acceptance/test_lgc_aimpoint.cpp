@@ -22,9 +22,9 @@
 
 #include "lgc/mct.hpp"
 #include "lgc/targeting/aimpoint.hpp"
-#include "sim/config.hpp"
-#include "sim/moon.hpp"
-#include "sim/units.hpp"
+#include "sim/core/config.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/units.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 #include "tools/lgc-calc/aimpoint_scenario.hpp"

@@ -80,7 +80,7 @@ TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
   EXPECT_EQ(mc.logic.band_deg, c.midcourse.band_deg);
   EXPECT_EQ(mc.logic.final_range_nm, c.midcourse.final_range_nm);
   EXPECT_EQ(mc.pointing_error_mr, c.execution.pointing_error_mr);
-  EXPECT_EQ(mc.rcs_jets, 0x1111);  // jets 0, 4, 8, 12: thrust +X (sim/rcs.hpp)
+  EXPECT_EQ(mc.rcs_jets, 0x1111);  // jets 0, 4, 8, 12: thrust +X (sim/truth/rcs.hpp)
 }
 
 void check_case1(const char* name, const nlohmann::ordered_json& s) {

@@ -1,7 +1,7 @@
 #pragma once
 // The midcourse rendezvous case files (scenarios/r446/rendezvous/*.yaml): one R-446 simulation
 // of Figs. 7.30/7.32 (or a Monte Carlo setting of Figs. 7.22/7.40) per file, loaded with the
-// project's visitor (sim/config.hpp). The schema is plain so that the bench's P20 can fly the
+// project's visitor (sim/core/config.hpp). The schema is plain so that the bench's P20 can fly the
 // same files later. Readings of R-446 behind each default: docs/lgc-rendezvous.md, "Midcourse".
 #include <array>
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lgc/rendezvous/midcourse.hpp"
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 
 namespace rndz_mid {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "lgc/rendezvous/midcourse.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 #include "test_rndz_mid_case.hpp"
 
 namespace rndz_mid {

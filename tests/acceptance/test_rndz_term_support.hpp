@@ -32,9 +32,9 @@
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 #include "lgc/rendezvous/terminal_program.hpp"
-#include "sim/random.hpp"
-#include "sim/rcs.hpp"
-#include "sim/truth_sim.hpp"
+#include "sim/core/random.hpp"
+#include "sim/truth/rcs.hpp"
+#include "sim/truth/truth_sim.hpp"
 #include "test_ascent_support.hpp"  // lambert_v1 (the test's own Lambert), LGCB_KNOWN_DISAGREEMENT
 
 namespace term_test {

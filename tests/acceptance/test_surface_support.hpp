@@ -32,8 +32,8 @@
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/scaled_navigator.hpp"
 #include "lgc/rendezvous/surface_navigator.hpp"
-#include "sim/moon.hpp"
-#include "sim/random.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/random.hpp"
 
 namespace surf_test {
 
@@ -49,7 +49,7 @@ using V6d = Matrix<double, 6, 1>;
 inline constexpr double kFt = 0.3048;
 inline constexpr double kNm = 1852.0;
 inline constexpr double kDeg = std::numbers::pi / 180.0;
-inline constexpr double kMu = rndz_truth::kMu;        // r446 profile (sim/moon.hpp)
+inline constexpr double kMu = rndz_truth::kMu;        // r446 profile (sim/truth/moon.hpp)
 inline constexpr double kRMoon = rndz_truth::kRMoon;  // r446 profile
 inline constexpr double kOmegaMoon = 2 * std::numbers::pi / sim::kLunarSiderealDay_s;
 

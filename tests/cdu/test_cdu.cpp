@@ -7,7 +7,7 @@
 
 #include "cdu/cdu.hpp"
 #include "imu_model/imu.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 #include "truth.hpp"
 
 using namespace imu_test;

@@ -58,7 +58,7 @@ TEST(CduFaults, NoisyCounterJittersWithoutDrift) {
   EXPECT_LE(worst, static_cast<long long>(6.0 * sigma_counts));  // 6 sigma over 20,000 frames
 }
 
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 
 TEST(CduConfig, LoadsFaultsAndNamesBadKeys) {
   cdu::CduConfig c;

@@ -11,7 +11,7 @@
 
 #include "cdu/cdu_component.hpp"
 #include "imu_model/imu_component.hpp"
-#include "sim/truth_component.hpp"
+#include "sim/truth/truth_component.hpp"
 
 namespace {
 

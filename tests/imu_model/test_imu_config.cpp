@@ -3,7 +3,7 @@
 
 #include "imu_model/aot.hpp"
 #include "imu_model/imu_config.hpp"
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 
 namespace {
 imu::ImuConfig load(const std::string& yaml) {

@@ -6,7 +6,7 @@
 
 #include "imu_model/imu.hpp"
 #include "imu_model/pipa.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 #include "truth.hpp"
 
 using namespace imu_test;

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "lgcb/truth_state_t.hpp"
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace imu_test {
 

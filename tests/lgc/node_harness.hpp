@@ -14,9 +14,9 @@
 #include "cdu/cdu_component.hpp"
 #include "imu_model/imu_component.hpp"
 #include "lgc/lgc_component.hpp"
-#include "sim/initial_state.hpp"
-#include "sim/moon.hpp"
-#include "sim/truth_component.hpp"
+#include "sim/truth/initial_state.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/truth/truth_component.hpp"
 
 namespace node_test {
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lgc/lgc_component.hpp"
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 
 namespace {
 

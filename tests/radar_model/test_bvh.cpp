@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "radar_model/bvh.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 using namespace radar;
 

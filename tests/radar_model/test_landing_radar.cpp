@@ -8,7 +8,7 @@
 
 #include "lr_test_util.hpp"
 #include "radar_model/radar_words.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 using namespace radar;
 using namespace lrtest;

@@ -12,7 +12,7 @@
 
 #include "radar_model/radar_components.hpp"
 #include "radar_model/radar_words.hpp"
-#include "sim/truth_component.hpp"
+#include "sim/truth/truth_component.hpp"
 
 using namespace radar;
 

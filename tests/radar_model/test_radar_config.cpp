@@ -3,7 +3,7 @@
 
 #include "radar_model/lr_config.hpp"
 #include "radar_model/rr_config.hpp"
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 
 using namespace radar;
 

@@ -9,7 +9,7 @@
 
 #include "lr_test_util.hpp"
 #include "radar_model/terrain.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 using namespace radar;
 using lrtest::terrain;

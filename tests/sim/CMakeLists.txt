@@ -7,10 +7,10 @@ add_executable(test_sim
   test_config.cpp
   test_attitude.cpp
   test_state_dispersion.cpp)
-target_link_libraries(test_sim PRIVATE lgcb::sim lgcb::config GTest::gtest_main lgcb_warnings)
+target_link_libraries(test_sim PRIVATE lgcb::truth lgcb::config GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_sim)
 
 # Interposes malloc to count allocations: its own executable.
 add_executable(test_sim_no_alloc test_no_alloc.cpp)
-target_link_libraries(test_sim_no_alloc PRIVATE lgcb::sim GTest::gtest_main lgcb_warnings)
+target_link_libraries(test_sim_no_alloc PRIVATE lgcb::truth GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_sim_no_alloc)

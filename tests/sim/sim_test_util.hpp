@@ -5,8 +5,8 @@
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/sim_config.hpp"
-#include "sim/truth_sim.hpp"
+#include "sim/truth/sim_config.hpp"
+#include "sim/truth/truth_sim.hpp"
 
 namespace simtest {
 

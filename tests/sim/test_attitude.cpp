@@ -161,7 +161,7 @@ TEST(Attitude, ManySmallSlewsWhileThrustingFollowTheCommandedSteps) {
 
 // R-446 Fig. 6.17's IMU errors make the LGC re-command the attitude by ~1e-8 rad nearly every
 // frame (gyro drift through the platform). The truth carries such steps in closed form instead
-// of restarting for each (sim/vehicle_truth.cpp, "small attitude steps"). Independent truth:
+// of restarting for each (sim/truth/vehicle_truth.cpp, "small attitude steps"). Independent truth:
 // with the attitude R_k x constant on frame k, the sensed velocity is exactly the sum of
 // v_e ln(m_k / m_k+1) R_k x (rocket equation per frame). Position and velocity are held against
 // the exact restart at every step (defer_small_steps false, on the one-step integrator, whose

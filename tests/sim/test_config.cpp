@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sim/config.hpp"
+#include "sim/core/config.hpp"
 #include "sim_test_util.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/rcs.hpp"
+#include "sim/truth/rcs.hpp"
 #include "sim_test_util.hpp"
 
 using namespace simtest;

@@ -1,4 +1,4 @@
-// The seeded initial-state dispersion (sim.<vehicle>.state.dispersion, sim/initial_state.hpp):
+// The seeded initial-state dispersion (sim.<vehicle>.state.dispersion, sim/truth/initial_state.hpp):
 // many draws reproduce the covariance they are drawn from (the truth: the configured blocks,
 // sample covariance within its own sampling error), zero is off (the state exactly as given),
 // the same seed gives the same state and bad input names its field.
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/initial_state.hpp"
+#include "sim/truth/initial_state.hpp"
 #include "sim_test_util.hpp"
 
 namespace {

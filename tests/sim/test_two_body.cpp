@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 #include "sim_test_util.hpp"
 
 using namespace simtest;

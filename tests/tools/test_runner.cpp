@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/moon.hpp"
-#include "sim/units.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/units.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 

@@ -6,7 +6,7 @@ target_compile_definitions(bench_backbone PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOU
 
 # ---- bench_sim: truth simulation wall cost per 10 ms frame (issue 2, item 4) ----
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE lgcb::sim lgcb_warnings)
+target_link_libraries(bench_sim PRIVATE lgcb::truth lgcb_warnings)
 # ---- end bench_sim ----
 
 # ---- bench_lgc_exec: idle-frame wall cost and Executive overhead (issue 3, items 2-3) ----

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "lgcb/frame_clock_t.hpp"
-#include "sim/bus.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/lockstep.hpp"
 #include "tools/lgc-bench/montecarlo.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"

@@ -16,7 +16,7 @@
 
 #include "radar_model/landing_radar.hpp"
 #include "radar_model/rendezvous_radar.hpp"
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 #include "tools/terrain/terrain_gen.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "sim/truth_sim.hpp"
+#include "sim/truth/truth_sim.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lgcb/effector_cmd_t.hpp"
-#include "sim/truth_sim.hpp"
+#include "sim/truth/truth_sim.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 

@@ -1,12 +1,12 @@
 # The bench runner: a library (so tests can drive runs in-process) and the lgc-bench executable.
 find_package(CLI11 REQUIRED)
-if(NOT TARGET lgcb_sim)
-  message(STATUS "lgc-bench: waiting for lgcb_sim")
+if(NOT TARGET lgcb_truth)
+  message(STATUS "lgc-bench: waiting for lgcb_truth")
   return()
 endif()
 add_library(lgcb_runner STATIC scenario.cpp ascent_case_section.cpp ascent_report.cpp rendezvous_report.cpp terminal_report.cpp coast_approach.cpp midcourse_statistics.cpp logger.cpp sequencer.cpp summary.cpp run.cpp montecarlo.cpp)
 target_include_directories(lgcb_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lgcb_runner PUBLIC lgcb::sim lgcb::truth_component lgcb::bus lgcb::config lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus lgcb::lgc_node nlohmann_json::nlohmann_json PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_runner PUBLIC lgcb::truth lgcb::truth_component lgcb::bus lgcb::config lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus lgcb::lgc_node nlohmann_json::nlohmann_json PRIVATE lgcb_warnings)
 target_compile_definitions(lgcb_runner PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(lgcb::runner ALIAS lgcb_runner)
 

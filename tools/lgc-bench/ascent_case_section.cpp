@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <numbers>
 
-#include "sim/moon.hpp"
+#include "sim/truth/moon.hpp"
 
 namespace bench {
 

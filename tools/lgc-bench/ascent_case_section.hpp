@@ -17,7 +17,7 @@
 
 #include "lgc/guidance/ascent_case.hpp"
 #include "lgc/lgc_config.hpp"
-#include "sim/sim_config.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace bench {
 

@@ -11,7 +11,7 @@
 
 #include "lgcb/lgc_downlink_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/moon.hpp"
+#include "sim/truth/moon.hpp"
 
 namespace bench {
 

@@ -8,8 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sim/bus.hpp"
-#include "sim/time.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/time.hpp"
 
 namespace lcm {
 class LogFile;

@@ -12,8 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sim/bus.hpp"
-#include "sim/config.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/config.hpp"
 #include "tools/lgc-bench/montecarlo.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace bench {
 

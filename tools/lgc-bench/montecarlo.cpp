@@ -10,7 +10,7 @@
 #include <fstream>
 #include <map>
 
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 #include "tools/lgc-bench/midcourse_statistics.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"

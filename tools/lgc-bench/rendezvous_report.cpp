@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "sim/time.hpp"
-#include "sim/units.hpp"
+#include "sim/core/time.hpp"
+#include "sim/core/units.hpp"
 
 namespace bench {
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
 namespace bench {

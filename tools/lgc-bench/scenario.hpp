@@ -1,6 +1,6 @@
 #pragma once
 // A bench scenario: what to run, for how long, on which bus, with what world and hardware.
-// Loaded from YAML by the config visitor (sim/config.hpp); `lgc-bench scenario show` prints it
+// Loaded from YAML by the config visitor (sim/core/config.hpp); `lgc-bench scenario show` prints it
 // back with every default filled in.
 #include <array>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/config.hpp"
-#include "sim/time.hpp"
-#include "sim/moon.hpp"
-#include "sim/sim_config.hpp"
+#include "sim/core/config.hpp"
+#include "sim/core/time.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/truth/sim_config.hpp"
 #include "tools/lgc-bench/ascent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/frame_clock_t.hpp"
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
 namespace bench {

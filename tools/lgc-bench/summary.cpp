@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "sim/time.hpp"
-#include "sim/units.hpp"
+#include "sim/core/time.hpp"
+#include "sim/core/units.hpp"
 #include "tools/lgc-bench/coast_approach.hpp"
 
 namespace bench {

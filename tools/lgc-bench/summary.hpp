@@ -12,9 +12,9 @@
 
 #include "lgcb/lgc_downlink_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/bus.hpp"
-#include "sim/lockstep.hpp"
-#include "sim/moon.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/lockstep.hpp"
+#include "sim/truth/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
 #include "tools/lgc-bench/terminal_report.hpp"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "sim/time.hpp"
-#include "sim/units.hpp"
+#include "sim/core/time.hpp"
+#include "sim/core/units.hpp"
 
 namespace bench {
 

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/initial_state.hpp"
-#include "sim/moon.hpp"
-#include "sim/units.hpp"
+#include "sim/truth/initial_state.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/units.hpp"
 
 namespace calc {
 

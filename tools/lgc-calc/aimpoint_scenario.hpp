@@ -8,8 +8,8 @@
 
 #include "lgc/targeting/aimpoint_config.hpp"
 #include "lgc/targeting/aimpoint_inputs.hpp"
-#include "sim/config.hpp"
-#include "sim/sim_config.hpp"
+#include "sim/core/config.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace calc {
 

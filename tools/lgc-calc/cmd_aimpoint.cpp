@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lgc/targeting/aimpoint.hpp"
-#include "sim/moon.hpp"
+#include "sim/truth/moon.hpp"
 #include "tools/lgc-calc/aimpoint_scenario.hpp"
 #include "tools/lgc-calc/command.hpp"
 #include "tools/lgc-calc/json_input.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/moon.hpp"
+#include "sim/truth/moon.hpp"
 
 namespace calc {
 

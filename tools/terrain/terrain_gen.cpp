@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/random.hpp"
+#include "sim/core/random.hpp"
 
 namespace bench::terrain {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the truth simulation (scenario key `sim`). Plain structs, defaults in the
-// member initialisers, one visit() each (see sim/config.hpp). Units follow R-446 (lb, lbf, ft,
+// member initialisers, one visit() each (see sim/core/config.hpp). Units follow R-446 (lb, lbf, ft,
 // nm, deg) with the unit in the field name; sim::TruthSim converts to SI.
 //
 // Default masses are chosen to reproduce R-446's worked cases, not taken from Apollo records:
@@ -99,7 +99,7 @@ struct IntegratorConfig {
   // "erk" are kept to compare (tools/bench/bench_sim_ascent).
   std::string burn_method = "auto";
   // While thrusting and holding, carry a new target that is a step of under 1 us of slew
-  // (~1.7e-7 rad at 10 deg/s) in closed form instead of restarting (sim/vehicle_truth.cpp,
+  // (~1.7e-7 rad at 10 deg/s) in closed form instead of restarting (sim/truth/vehicle_truth.cpp,
   // "small attitude steps"); not with burn_method adams. false: restart for every one.
   bool defer_small_steps = true;
   template <class A> void visit(A& a) {
@@ -247,7 +247,7 @@ struct CsmConfig {
 };
 
 struct SimConfig {
-  std::string profile = "r446";  // lunar constants, sim/moon.hpp
+  std::string profile = "r446";  // lunar constants, sim/truth/moon.hpp
   IntegratorConfig integrator;
   LemConfig lem;
   CsmConfig csm;

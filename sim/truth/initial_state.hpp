@@ -2,9 +2,9 @@
 // Initial conditions: circular orbits placed by elements, and landing sites on the rotating Moon.
 #include <Eigen/Geometry>
 
-#include "sim/moon.hpp"
-#include "sim/random.hpp"
-#include "sim/sim_config.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/random.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace sim {
 

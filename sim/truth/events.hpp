@@ -4,7 +4,7 @@
 #include <array>
 #include <cstdint>
 
-#include "sim/time.hpp"
+#include "sim/core/time.hpp"
 
 namespace sim {
 

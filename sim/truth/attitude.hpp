@@ -10,12 +10,12 @@ namespace sim {
 
 class Slew {
  public:
-  // A turn shorter than this is a step to the target at its start (sim/attitude.cpp).
+  // A turn shorter than this is a step to the target at its start (sim/truth/attitude.cpp).
   static constexpr double kStep_s = 1e-6;
   // Holds q (inertially fixed) from t0_s on.
   static Slew hold(const Eigen::Quaterniond& q, double t0_s);
   // Turns from q_now at t0_s toward q_cmd along the shortest eigen-axis rotation at rate_radps.
-  // A turn that would take less than 1 us is a step to q_cmd at t0_s (sim/attitude.cpp).
+  // A turn that would take less than 1 us is a step to q_cmd at t0_s (sim/truth/attitude.cpp).
   static Slew toward(const Eigen::Quaterniond& q_now, const Eigen::Quaterniond& q_cmd,
                      double rate_radps, double t0_s);
 

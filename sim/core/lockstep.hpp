@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/bus.hpp"
-#include "sim/time.hpp"
+#include "sim/core/bus.hpp"
+#include "sim/core/time.hpp"
 
 namespace sim {
 

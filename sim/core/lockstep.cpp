@@ -1,4 +1,4 @@
-#include "sim/lockstep.hpp"
+#include "sim/core/lockstep.hpp"
 
 #include <chrono>
 #include <thread>

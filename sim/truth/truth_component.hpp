@@ -8,8 +8,8 @@
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/frame_clock_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/lockstep.hpp"
-#include "sim/truth_sim.hpp"
+#include "sim/core/lockstep.hpp"
+#include "sim/truth/truth_sim.hpp"
 
 namespace sim {
 

@@ -1,4 +1,4 @@
-#include "sim/attitude.hpp"
+#include "sim/truth/attitude.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
-#include "sim/sim_config.hpp"
+#include "sim/truth/sim_config.hpp"
 
 namespace sim {
 

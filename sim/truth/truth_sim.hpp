@@ -7,10 +7,10 @@
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/events.hpp"
-#include "sim/moon.hpp"
-#include "sim/sim_config.hpp"
-#include "sim/time.hpp"
+#include "sim/truth/events.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/truth/sim_config.hpp"
+#include "sim/core/time.hpp"
 
 namespace sim {
 

@@ -1,8 +1,8 @@
-#include "sim/moon.hpp"
+#include "sim/truth/moon.hpp"
 
 #include <stdexcept>
 
-#include "sim/units.hpp"
+#include "sim/core/units.hpp"
 
 namespace sim {
 

@@ -1,4 +1,4 @@
-#include "sim/bus.hpp"
+#include "sim/core/bus.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 

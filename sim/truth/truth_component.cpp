@@ -1,4 +1,4 @@
-#include "sim/truth_component.hpp"
+#include "sim/truth/truth_component.hpp"
 
 namespace sim {
 

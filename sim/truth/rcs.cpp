@@ -1,4 +1,4 @@
-#include "sim/rcs.hpp"
+#include "sim/truth/rcs.hpp"
 
 #include <cmath>
 

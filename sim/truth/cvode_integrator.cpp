@@ -1,4 +1,4 @@
-#include "sim/cvode_integrator.hpp"
+#include "sim/truth/cvode_integrator.hpp"
 
 #include <stdexcept>
 

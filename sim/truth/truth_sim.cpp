@@ -1,8 +1,8 @@
-#include "sim/truth_sim.hpp"
+#include "sim/truth/truth_sim.hpp"
 
 #include <stdexcept>
 
-#include "sim/vehicle_truth.hpp"
+#include "sim/truth/vehicle_truth.hpp"
 
 namespace sim {
 

@@ -14,14 +14,14 @@
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/truth_state_t.hpp"
-#include "sim/attitude.hpp"
-#include "sim/cvode_integrator.hpp"
-#include "sim/erk_integrator.hpp"
-#include "sim/events.hpp"
-#include "sim/moon.hpp"
-#include "sim/random.hpp"
-#include "sim/sim_config.hpp"
-#include "sim/time.hpp"
+#include "sim/truth/attitude.hpp"
+#include "sim/truth/cvode_integrator.hpp"
+#include "sim/truth/erk_integrator.hpp"
+#include "sim/truth/events.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/core/random.hpp"
+#include "sim/truth/sim_config.hpp"
+#include "sim/core/time.hpp"
 
 namespace sim {
 

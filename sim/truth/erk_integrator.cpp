@@ -1,4 +1,4 @@
-#include "sim/erk_integrator.hpp"
+#include "sim/truth/erk_integrator.hpp"
 
 #include <algorithm>
 #include <cmath>

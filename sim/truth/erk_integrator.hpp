@@ -12,7 +12,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
-#include "sim/cvode_integrator.hpp"
+#include "sim/truth/cvode_integrator.hpp"
 
 namespace sim {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/moon.hpp"
-#include "sim/sim_config.hpp"
-#include "sim/units.hpp"
+#include "sim/truth/moon.hpp"
+#include "sim/truth/sim_config.hpp"
+#include "sim/core/units.hpp"
 
 namespace sim {
 namespace {

@@ -1,13 +1,13 @@
-#include "sim/vehicle_truth.hpp"
+#include "sim/truth/vehicle_truth.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "sim/initial_state.hpp"
-#include "sim/rcs.hpp"
-#include "sim/units.hpp"
+#include "sim/truth/initial_state.hpp"
+#include "sim/truth/rcs.hpp"
+#include "sim/core/units.hpp"
 
 namespace sim {
 
@@ -23,7 +23,7 @@ constexpr double kTimeSlack_s = 1e-9;
 // 2 ulp of t).
 constexpr double kRoundSlack = 16.0 * std::numeric_limits<double>::epsilon();
 // Lift-off: the exact impact test is armed this far above the site; below it, an impact is a
-// sink this deep (sim/vehicle_truth.cpp, root_functions).
+// sink this deep (sim/truth/vehicle_truth.cpp, root_functions).
 constexpr double kArmHeight_m = 1.0;
 constexpr double kHopSink_m = 0.1;
 // With no event ahead, CVODE's stop time is put this far out (it then never binds).
@@ -201,7 +201,7 @@ Quaterniond VehicleTruth::attitude(double t_s) const {
 //
 // Under the IMU errors of R-446 Fig. 6.17 the LGC re-commands the attitude by ~1e-8 rad on
 // almost every frame (gyro drift seen through the platform). Each is a step of the thrust
-// direction (a slew under 1 us is a step, sim/attitude.cpp), and restarting the integrator for
+// direction (a slew under 1 us is a step, sim/truth/attitude.cpp), and restarting the integrator for
 // each costs more than the rest of the bench. A step by the small rotation dtheta (MCI) at t_k
 // changes the thrust acceleration by dtheta x f / m(t) (first order), which integrates in closed
 // form with m(t) linear: dv(t) = c [ln m_k - ln m(t)], dr(t) = c [(t - t_k) ln m_k - Lambda(t) +

@@ -1,9 +1,9 @@
-#include "sim/initial_state.hpp"
+#include "sim/truth/initial_state.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/units.hpp"
+#include "sim/core/units.hpp"
 
 namespace sim {
 
