@@ -17,12 +17,22 @@
 // type, or a failed check is a cfg::Error naming the file, the dotted key path and the reason.
 // cfg::Dumper writes the struct back as YAML with every default filled in, so a logged run can
 // be rerun exactly. Defaults live in the member initialisers.
+//
+// An enum field is read and printed by name. The enum's own header names its values once, in
+// declaration order (values 0..N-1), with a function found by argument-dependent lookup:
+//
+//   enum class Family { above, below, both };
+//   constexpr auto enum_names(Family) { return cfg::names("above", "below", "both"); }
+//
+// A value not in the list is "FILE: key.path: must be one of above, below, both".
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -43,6 +53,46 @@ class Error : public std::runtime_error {
  private:
   std::string file_, key_path_, reason_;
 };
+
+// The names of an enum's values 0..N-1, for its `enum_names` function (see the top of the file).
+template <class... S>
+constexpr std::array<std::string_view, sizeof...(S)> names(S... s) {
+  return {std::string_view(s)...};
+}
+
+// An enum whose header declares `enum_names(E)`.
+template <class E>
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  { enum_names(e)[0] } -> std::convertible_to<std::string_view>;
+};
+
+template <NamedEnum E>
+constexpr std::string_view name_of(E e) {
+  constexpr auto n = enum_names(E{});
+  const auto i = static_cast<std::size_t>(e);
+  return i < n.size() ? n[i] : std::string_view("?");
+}
+
+// The value named `s`; false when no value has that name.
+template <NamedEnum E>
+constexpr bool parse_enum(std::string_view s, E& out) {
+  constexpr auto n = enum_names(E{});
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (n[i] == s) {
+      out = static_cast<E>(i);
+      return true;
+    }
+  return false;
+}
+
+// "a, b, c": the reason a bad value gives.
+template <NamedEnum E>
+std::string one_of() {
+  std::string r = "must be one of ";
+  constexpr auto n = enum_names(E{});
+  for (std::size_t i = 0; i < n.size(); ++i) r += (i ? ", " : "") + std::string(n[i]);
+  return r;
+}
 
 namespace detail {
 template <class T> struct is_std_array : std::false_type {};
@@ -151,6 +201,8 @@ class Loader {
         read(v[i], x, path + "[" + std::to_string(i) + "]");
         value.push_back(x);
       }
+    } else if constexpr (NamedEnum<T>) {
+      if (!v.IsScalar() || !parse_enum(v.Scalar(), value)) fail(path, one_of<T>());
     } else {
       if (!v.IsScalar()) fail(path, std::string("expected ") + detail::type_name(&value));
       if constexpr (std::is_same_v<T, std::string>) {
@@ -217,6 +269,8 @@ class Dumper {
       out_ << YAML::Flow << YAML::BeginSeq;
       for (const auto& x : value) write(x);
       out_ << YAML::EndSeq;
+    } else if constexpr (NamedEnum<T>) {
+      out_ << std::string(name_of(value));
     } else if constexpr (std::is_floating_point_v<T>) {
       out_ << YAML::Precision(17) << value;
     } else {
