@@ -6,9 +6,9 @@
 // period and its cutoff) on the LGC's own words: SERVICER's state, the CSM ephemeris, the PIPA
 // counts of the cycle and the attitude from the IMU CDUs through REFSMMAT. This class turns the
 // program's thrust axis and direction into CALCGA's inputs and its thruster into jets or the
-// ascent engine; P20 drives the counters and channels (rendezvous_program.cpp). The navigation
-// changes of the phase (bias freeze, E inflation, range marks) are in P20's mark job with
-// terminal_nav.hpp.
+// ascent engine; P20's terminal room drives the counters and channels (terminal_thrusting.hpp).
+// The navigation changes of the phase (bias freeze, E inflation, range marks) are P20's
+// navigation's (rendezvous_navigation.hpp) with terminal_nav.hpp.
 //
 // Erasable:
 //   name     words  scale       what

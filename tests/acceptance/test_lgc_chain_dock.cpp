@@ -166,7 +166,7 @@ TEST(LgcChainDock, LiftOffTo500ft) {
 
 namespace {
 
-// Restart protection (P20's restart group 5, rendezvous_program.cpp): the same chain with six
+// Restart protection (P20's restart groups 5, 6 and 3, lgc/programs/rendezvous_program.hpp): the same chain with six
 // GOJAMs, each where a restart loses something P20 must re-establish (the Waitlist and the
 // Executive are cleared, channels 11-14 reset): during P12's burn before P20 starts (its
 // engine-off poll), in a short midcourse burn whose cutoff task was already set, in a mark cycle

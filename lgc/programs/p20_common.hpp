@@ -1,0 +1,268 @@
+#pragma once
+// What P20's rooms (rendezvous_program.cpp) share: SERVICER's words they read, P20's own block
+// (RRFLAG's P20 bits, RNDCDUC: the IMU error counters P20 drives), the arithmetic around the
+// words (Kepler, the CSM ephemeris, REFSMMAT, CALCGA through the counters, the jets), and
+// P20Links, what a room asks of the others, answered by P20.
+//
+// P20's own erasable block (the rooms' blocks are in their headers):
+//   name     words  scale      what
+//   RRFLAG   SP     B14        P20's bits here (1 started, 2 IMU error counters ours); the mark
+//                              cycle's and the navigation's bits are theirs (mark_cycle.hpp,
+//                              rendezvous_navigation.hpp); one word, so the downlink keeps one RRFLAG
+//   RNDCDUC  SP x3  B-1 rev    the angles the IMU CDU error counters have been driven to (the
+//                              mark cycle's attitude, a correction's, the terminal phase's)
+//
+// Restart groups: SERVICER has 1 and 2, P12 3 (phase 1), the aim point program 4. P20's rooms
+// take 5 (P20's start and the mark cycle), 6 (midcourse correction) and 3 at phase 2 (terminal
+// thrusting: P12 frees group 3 at its cutoff, and P20 starts only after that). The navigation has
+// none: what it leaves between jobs is whole in erasable (DELRN, DELVN, TMARK and RRFLAG's update
+// bit) or committed at a step's completion (the navigator's W and estimate), so a restart loses
+// nothing of it (Luminary has six groups: docs/ARCHITECTURE.md).
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "lgc/erasable/layout.hpp"
+#include "lgc/exec/computer.hpp"
+#include "lgc/io/channel_bits.hpp"
+#include "lgc/io/counters.hpp"
+#include "lgc/orbit/kepler.hpp"
+#include "lgc/programs/calcga.hpp"
+#include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/erasable_access.hpp"
+#include "lgc/rendezvous/navigator.hpp"
+
+namespace lgc::programs::p20 {
+
+namespace rv = lgc::rendezvous;
+namespace lo = lgc::orbit;
+using Ref = fx::RefArith;
+using V3 = Eigen::Vector3d;
+
+constexpr double kFt = 0.3048;
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr int kCountsPerRev = kCduCountsPerRev;
+// Flag tests, the CDU differences and the channel writes around the arithmetic: an estimate.
+constexpr mct_t kBookkeepingMct = 80 * fx::cost_basis::kTwo;
+constexpr mct_t kApplyMct = 6 * kDpMoveMct + 12 * fx::cost_basis::kTwo;
+constexpr int kRestartPriority = 30;
+
+// RRFLAG's P20 bits (the others: MarkCycle::kBits, RendezvousNavigation::kBits).
+struct P20Bits {
+  static constexpr int kStarted = 1, kImuOurs = 2;
+  static constexpr int kAll = kStarted | kImuOurs;
+};
+
+// The restart groups (see the header).
+constexpr int kGroupMarkCycle = 5, kGroupMidcourse = 6, kGroupTerminal = 3, kPhaseTerminal = 2;
+
+inline int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
+inline void set_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
+inline addr::address_t at(const ErasableVar& v, int i) { return static_cast<addr::address_t>(v.address + i); }
+inline addr::address_t cdu_reg(int i) { return static_cast<addr::address_t>(addr::kCduX + i); }
+
+inline double counts_rad(std::int32_t c) { return wrap_counts(c) * kTwoPi / kCountsPerRev; }
+inline std::int32_t rad_counts(double a) {
+  return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCountsPerRev)));
+}
+
+inline V3 read_v(const Erasable& e, const ErasableVar& v, double f = 1.0) {
+  return {read_dp(e, v, 0) * f, read_dp(e, v, 1) * f, read_dp(e, v, 2) * f};
+}
+inline void write_v(Erasable& e, const ErasableVar& v, const V3& x, double f = 1.0) {
+  for (int i = 0; i < 3; ++i) write_dp(e, v, x[i] * f, i);
+}
+inline rv::Vec<Ref> to_vec(const V3& a) { return {{a[0], a[1], a[2]}}; }
+inline V3 from_vec(const rv::Vec<Ref>& a) { return {a[0], a[1], a[2]}; }
+
+// C_body_to_sm = Ry(inner) Rz(middle) Rx(outer) (imu_model/gimbal.hpp; CDUX outer, CDUY inner,
+// CDUZ middle).
+inline Eigen::Matrix3d body_to_sm(double outer, double inner, double middle) {
+  return (Eigen::AngleAxisd(inner, V3::UnitY()) * Eigen::AngleAxisd(middle, V3::UnitZ()) *
+          Eigen::AngleAxisd(outer, V3::UnitX()))
+      .toRotationMatrix();
+}
+
+// REFSMMAT (reference to stable member, rows the SM axes) in double and on the policy.
+inline Eigen::Matrix3d read_refsmmat(const Erasable& e, const ErasableVar& v) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = read_dp(e, v, 3 * i + j);
+  return m;
+}
+template <class A>
+typename A::template M<1> read_refsmmat_a(const Erasable& e, const ErasableVar& v) {
+  typename A::template M<1> m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.a[i][j] = get<A, 1>(e, v, 3 * i + j);
+  return m;
+}
+
+// DELVNAV (SERVICER's PIPA counts of the cycle, SM axes, 1e-4 m/cs units).
+inline V3 delvnav_sm(const Erasable& e, const ErasableVar& v) {
+  return {read_sp(e, v, 0) * 1e-4, read_sp(e, v, 1) * 1e-4, read_sp(e, v, 2) * 1e-4};
+}
+
+// Adds `want` (counts) to the CDU error counter at cmd_addr, tracking what was sent in `sent`.
+inline std::int32_t drive_to(Erasable& e, addr::address_t sent, std::int32_t want) {
+  const std::int32_t d = wrap_counts(want - get_cdu(e, sent));
+  put_cdu(e, sent, want);
+  return d;
+}
+
+// A Waitlist time for t_cs (sim centiseconds), not before the next 10 ms.
+inline sim::time_ns not_before_next_tick(const Context& ctx, double t_cs) {
+  return std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(t_cs * 1e7)));
+}
+
+// Channels 5 and 6: the RCS jets, effector bit i = jet i (sim/truth/rcs.hpp).
+inline void set_jet_mask(Context& ctx, int m) {
+  ctx.write_channel_masked(05, 0377, static_cast<std::uint16_t>(m & 0377));
+  ctx.write_channel_masked(06, 0377, static_cast<std::uint16_t>((m >> 8) & 0377));
+}
+
+// SERVICER's words P20 reads and writes (and P12's, if it flies).
+struct ServicerWords {
+  const ErasableVar *piptime, *rn, *vn, *rlem, *vlem, *tlem, *rcsm, *vcsm, *tcsm, *refsmmat, *delvnav;
+  const ErasableVar *ascflag = nullptr, *p12_cduc = nullptr;
+
+  explicit ServicerWords(const ErasableRegistry& reg) {
+    const auto need = [&](const char* n) {
+      const ErasableVar* v = reg.find(n);
+      if (v == nullptr) throw std::logic_error(std::string("P20 needs SERVICER's ") + n);
+      return v;
+    };
+    piptime = need("PIPTIME");
+    rn = need("RN");
+    vn = need("VN");
+    rlem = need("RLEM");
+    vlem = need("VLEM");
+    tlem = need("TLEM");
+    rcsm = need("RCSM");
+    vcsm = need("VCSM");
+    tcsm = need("TCSM");
+    refsmmat = need("REFSMMAT");
+    delvnav = need("DELVNAV");
+    ascflag = reg.find("ASCFLAG");
+    p12_cduc = reg.find("CDUC");
+  }
+};
+
+// The marks of one mark cycle as the navigation took them (R-446 7.2.2): the midcourse decision's
+// shadow navigator takes the same ones (midcourse_correction.hpp).
+struct MarkSet {
+  double t_mark_cs = 0;
+  rv::NavState<Ref> s_before;  // SERVICER's state at the mark, before the marks
+  double rdot_mps = 0, var_rdot = 0;
+  double beta_rev = 0, theta_rev = 0, var_ang = 0;
+  rv::CsmState<Ref> cm;
+  rv::MeasFrame<Ref> frame;
+};
+
+// What a room asks of the others; P20 (rendezvous_program.cpp) answers.
+class P20Links {
+ public:
+  virtual ~P20Links() = default;
+  // A midcourse correction (orienting, burning, cut off) or the terminal phase (orienting,
+  // thrusting) holds the attitude: the mark cycle takes no marks.
+  virtual bool correction_holds_attitude(const Erasable& e) const = 0;
+  virtual bool terminal_holds_attitude(const Erasable& e) const = 0;
+  virtual bool terminal_started() const = 0;
+  // MCSKIP: a mark cycle skipped while a correction held the attitude.
+  virtual void note_mark_skipped(Erasable& e) = 0;
+  // The navigation's marks of this cycle and its estimate after them (the midcourse decision).
+  virtual void after_marks(Context& ctx, const MarkSet& m, const rv::NavState<Ref>& estimate) = 0;
+};
+
+// P20's block and the arithmetic the rooms share.
+template <class A>
+class P20Common {
+ public:
+  P20Common(Computer& c, double mu, double period_cs)
+      : c_(c), mu_(mu), period_cs_(period_cs), sv(c.registry()),
+        rrflag(&c.registry().allocate("RRFLAG", 1, 14, "")),
+        cduc(&c.registry().allocate("RNDCDUC", 3, -1, "rev")) {}
+
+  Computer& computer() const { return c_; }
+  double mu() const { return mu_; }
+  double period_cs() const { return period_cs_; }
+
+  // Kepler on the policy's arithmetic (lgc/orbit), in SI at the interface.
+  std::pair<V3, V3> kepler_si(const V3& r, const V3& v_mps, double dt_s) const {
+    if (std::fabs(dt_s) < 0.005) return {r, v_mps};
+    const auto k = lo::kepler<A>(lo::pos_m<A>(r[0], r[1], r[2]), lo::vel_mps<A>(v_mps[0], v_mps[1], v_mps[2]),
+                                 lo::time_s<A>(dt_s), lo::mu_m3ps2<A>(mu_));
+    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+    return {V3(A::value(k.r[0]), A::value(k.r[1]), A::value(k.r[2])),
+            V3(A::value(k.v[0]), A::value(k.v[1]), A::value(k.v[2])) * 100.0};
+  }
+  // The CSM ephemeris at t_cs (sim centiseconds), from RCSM, VCSM at TCSM.
+  std::pair<V3, V3> csm_at(const Erasable& e, double t_cs) const {
+    return kepler_si(read_v(e, *sv.rcsm), read_v(e, *sv.vcsm, 100.0), (t_cs - read_dp(e, *sv.tcsm)) / 100.0);
+  }
+  // The LGC's LEM state at t_cs: SERVICER's (RN, VN at PIPTIME) on a conic.
+  std::pair<V3, V3> lem_at(const Erasable& e, double t_cs) const {
+    return kepler_si(read_v(e, *sv.rn), read_v(e, *sv.vn, 100.0), (t_cs - read_dp(e, *sv.piptime)) / 100.0);
+  }
+
+  // Body axes in reference coordinates (columns): the CDUs through REFSMMAT^T.
+  Eigen::Matrix3d body_to_ref(const Erasable& e) const { return body_to_ref(e, read_refsmmat(e, *sv.refsmmat)); }
+  Eigen::Matrix3d body_to_ref(const Erasable& e, const Eigen::Matrix3d& refsmmat) const {
+    const auto cdu = [&](int i) { return counts_rad(io::cdu_count(e.read(cdu_reg(i)))); };
+    return refsmmat.transpose() * body_to_sm(cdu(0), cdu(1), cdu(2));
+  }
+
+  // The IMU error counters: P20's from here on (their commanded angles from the CDUs now).
+  void take_imu_counters(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    const int f = flags(e, *rrflag);
+    if (f & P20Bits::kImuOurs) return;
+    ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
+    for (int i = 0; i < 3; ++i) put_cdu(e, at(*cduc, i), io::cdu_count(e.read(cdu_reg(i))));
+    set_flags(e, *rrflag, f | P20Bits::kImuOurs);
+  }
+
+  // The IMU CDU error counters driven by `drive` when the step completes (Luminary's CDU drive
+  // through the counters: the counts go out with the step's channel writes).
+  void drive_imu_at_completion(Context& ctx, const std::int32_t* d) {
+    ctx.at_completion([this, d](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      for (int i = 0; i < 3; ++i) {
+        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
+        m.write(a, sp_raw(sp_value(m.read(a)) + d[i]));
+      }
+    });
+  }
+
+  // CALCGA for body +X along x_ref, +Y along minus the part of the unit normal n_ref across it,
+  // through the IMU CDU error counters (as P12 steers); `drive` holds the counts until the step
+  // completes. A midcourse correction's orientation and the terminal phase's attitude.
+  void point_body(Context& ctx, const V3& x_ref, const V3& n_ref, std::int32_t (&drive)[3]) {
+    Erasable& e = ctx.erasable();
+    const auto refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
+    const GimbalCommand<A> g =
+        calcga<A>(A::template v<1>(x_ref[0], x_ref[1], x_ref[2]), A::template v<1>(n_ref[0], n_ref[1], n_ref[2]), refsmmat);
+    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
+    take_imu_counters(ctx);
+    for (int i = 0; i < 3; ++i)
+      drive[i] = drive_to(e, at(*cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    drive_imu_at_completion(ctx, drive);
+    ctx.set_channel(io::chan::kDriveCduX, true);
+    ctx.set_channel(io::chan::kDriveCduY, true);
+    ctx.set_channel(io::chan::kDriveCduZ, true);
+  }
+
+ private:
+  Computer& c_;
+  double mu_, period_cs_;
+
+ public:
+  const ServicerWords sv;
+  const ErasableVar* rrflag;
+  const ErasableVar* cduc;
+};
+
+}  // namespace lgc::programs::p20
