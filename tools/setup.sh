@@ -26,8 +26,8 @@ venv="$here/.venv"
 if [ ! -x "$venv/bin/python" ]; then
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c 'import lcm, numpy, yaml' 2>/dev/null; then
-  "$venv/bin/pip" install -q --disable-pip-version-check lcm numpy pyyaml
+if ! "$venv/bin/python" -c 'import lcm, numpy, yaml, matplotlib' 2>/dev/null; then
+  "$venv/bin/pip" install -q --disable-pip-version-check lcm numpy pyyaml matplotlib
 fi
 
 # udpm on a host with no network needs a multicast route on loopback (root only).

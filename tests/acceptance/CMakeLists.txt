@@ -1,6 +1,15 @@
 # tests/acceptance: reproductions of R-446 results. One glob block per prefix, so each part adds
 # its own without touching the others'.
 
+# ---- the R-446 registry (disagreements.yaml; docs/disagreements.md): every acceptance test links
+# it (the loop at the end of this file), so any check can go through r446::check ----
+add_library(lgcb_r446_registry STATIC r446_registry.cpp)
+target_include_directories(lgcb_r446_registry PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lgcb_r446_registry PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(lgcb_r446_registry PUBLIC GTest::gtest yaml-cpp PRIVATE lgcb_warnings)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/disagreements.yaml)
+# ---- end the R-446 registry ----
+
 # ---- powered ascent (R-446 6.2-6.4; lgcb::lgc_guidance on lgcb::truth) ----
 file(GLOB LGCB_ACCEPT_ASCENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ascent_*.cpp)
 foreach(src ${LGCB_ACCEPT_ASCENT_TESTS})
@@ -80,3 +89,29 @@ if(TARGET test_lgc_aimpoint)
   target_link_libraries(test_lgc_aimpoint PRIVATE lgcb_aimpoint_scenario)
 endif()
 # ---- end aim point program in the LGC ----
+
+# ---- the R-446 registry, linked into every acceptance test; and the count, named in ctest's own
+# output. CMake counts the registry's entries at configure time for the test's name; the test
+# reads the registry again, checks every entry and fails if its counts are not the name's. ----
+get_property(lgcb_accept_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(t ${lgcb_accept_targets})
+  get_target_property(t_type ${t} TYPE)
+  if(t_type STREQUAL "EXECUTABLE" AND t MATCHES "^test_")
+    target_link_libraries(${t} PRIVATE lgcb_r446_registry)
+  endif()
+endforeach()
+add_executable(r446_registry_count r446_registry_count.cpp)
+target_link_libraries(r446_registry_count PRIVATE lgcb_r446_registry lgcb_warnings)
+target_compile_definitions(r446_registry_count PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/disagreements.yaml lgcb_registry_text)
+string(FIND "${lgcb_registry_text}" "\nreproduced:" lgcb_split)
+string(SUBSTRING "${lgcb_registry_text}" 0 ${lgcb_split} lgcb_dis_text)
+string(SUBSTRING "${lgcb_registry_text}" ${lgcb_split} -1 lgcb_rep_text)
+string(REGEX MATCHALL "\n  - id:" lgcb_dis_ids "${lgcb_dis_text}")
+string(REGEX MATCHALL "\n  - id:" lgcb_rep_ids "${lgcb_rep_text}")
+list(LENGTH lgcb_dis_ids lgcb_n_dis)
+list(LENGTH lgcb_rep_ids lgcb_n_rep)
+add_test(NAME "R-446 checks: ${lgcb_n_rep} reproduced, ${lgcb_n_dis} disagreements (guarded)"
+         COMMAND r446_registry_count ${lgcb_n_rep} ${lgcb_n_dis})
+set_tests_properties("R-446 checks: ${lgcb_n_rep} reproduced, ${lgcb_n_dis} disagreements (guarded)" PROPERTIES LABELS acceptance)
+# ---- end the R-446 registry's count ----

@@ -5,6 +5,7 @@
 
 #include <ostream>
 
+#include "tests/acceptance/r446_registry.hpp"
 #include "tests/acceptance/test_ascent_support.hpp"
 
 namespace {
@@ -43,10 +44,9 @@ TEST_P(AscentFig6_13, LaunchDelayRow) {
   EXPECT_NEAR(r.gamma_deg, row.alpha1_deg, 0.15);
   EXPECT_EQ(r.perilune_before_aim, row.before);
   EXPECT_LT(r.miss_ft, 500.0);
-  LGCB_KNOWN_DISAGREEMENT(r.dv2_fps, row.dv2_fps, 15.0,
-                          "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
-  LGCB_KNOWN_DISAGREEMENT(r.h_perilune_ft, row.h_per_ft, 3000.0,
-                          "powered range 9.86 deg vs R-446's 9.99 deg from the p1/p2 steering profile, docs/lgc-ascent.md");
+  const std::string id = "fig6_13.delay_" + std::to_string(static_cast<int>(row.delay_s)) + "s.";
+  r446::check(id + "dv2.ref", r.dv2_fps, row.dv2_fps, 15.0);
+  r446::check(id + "h_perilune.ref", r.h_perilune_ft, row.h_per_ft, 3000.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, AscentFig6_13, ::testing::ValuesIn(kRows),

@@ -5,6 +5,7 @@
 // Delta V of only 31 ft/sec" (Delta V_T = V1 + Delta V2 + Delta V lost, Sec. 6.4).
 #include <gtest/gtest.h>
 
+#include "tests/acceptance/r446_registry.hpp"
 #include "tests/acceptance/test_ascent_support.hpp"
 
 namespace {
@@ -38,8 +39,13 @@ TEST(AscentFig6_14, LaunchDelayTrends) {
   const double ddvt = dvt(r[0]) - dvt(r[5]);
   std::printf("Fig. 6.14: 35,000 ft perilune at %.1f s delay (R-446 about 90); dV_T(0) - dV_T(90 s) = %.1f fps "
               "(R-446 31)\n", t35, ddvt);
-  EXPECT_NEAR(t35, 90.0, 10.0);
-  EXPECT_NEAR(ddvt, 31.0, 15.0);
+  // "About 90 seconds": a delay R-446 rounds to tens of seconds, so 85 .. 95 s (was +/-10 s).
+  r446::check("fig6_14.perilune_35000ft_delay", t35, 90.0, 5.0);
+  // "Only 31 ft/sec": two figures, so +/-0.5 fps of rounding; the harness's cutoff falls on the
+  // centisecond grid (0.2 fps of V1 per cs) in each of the two runs: 0.4 fps more. Hence 1 fps
+  // (was +/-15 fps, 48 % of the value, which a sign error of Delta V2's trend would have passed).
+  // dV_T at 90 s is flat in the delay (0.1 fps per 10 s), so "about 90" adds nothing.
+  r446::check("fig6_14.dvt_difference_0_90s", ddvt, 31.0, 1.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // instances of the same E guidance. Truth: the figures' values; tolerances from issue 5.
 #include <gtest/gtest.h>
 
+#include "tests/acceptance/r446_registry.hpp"
 #include "tests/acceptance/test_ascent_support.hpp"
 
 namespace {
@@ -11,13 +12,14 @@ using namespace ascent_test;
 
 struct Figure {
   const char* name;
+  const char* id;  // the registry's prefix (tests/acceptance/disagreements.yaml)
   double phi_ff_deg;
   double burn_s, v1_fps, gamma_deg, h_per_ft, dv2_fps;
   bool perilune_before;
 };
 // R-446 Sec. 6.3 text and Figs. 6.8, 6.10: burn 421 s for both.
-constexpr Figure kFig6_8{"Fig. 6.8/6.9", 153.5, 421.0, 5576.0, 0.26, 59433.0, 140.0, false};
-constexpr Figure kFig6_10{"Fig. 6.10/6.11", 213.5, 421.0, 5580.0, -0.18, 59540.0, 148.0, true};
+constexpr Figure kFig6_8{"Fig. 6.8/6.9", "fig6_8", 153.5, 421.0, 5576.0, 0.26, 59433.0, 140.0, false};
+constexpr Figure kFig6_10{"Fig. 6.10/6.11", "fig6_10", 213.5, 421.0, 5580.0, -0.18, 59540.0, 148.0, true};
 
 template <class A>
 FlightResult fly_figure(const Figure& f) {
@@ -46,9 +48,9 @@ void check_figure(const Figure& f, const FlightResult& r, const char* arith) {
 // Delta V2 on its own: with the intercept met (miss of tens of feet), Delta V2 is fixed by the
 // geometry built from I0 (docs/lgc-ascent.md, "I0"), not by the guidance, so a failure here points
 // at the case construction.
-void check_dv2(const Figure& f, const FlightResult& r) {
-  LGCB_KNOWN_DISAGREEMENT(r.dv2_fps, f.dv2_fps, 15.0,
-                          "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
+void check_dv2(const Figure& f, const FlightResult& r, const char* arith) {
+  ASSERT_TRUE(r.cut_off);
+  r446::check(std::string(f.id) + ".dv2." + arith, r.dv2_fps, f.dv2_fps, 15.0);
 }
 
 TEST(AscentFig6_8, ReferenceArithmetic) {
@@ -56,8 +58,8 @@ TEST(AscentFig6_8, ReferenceArithmetic) {
   print("Fig. 6.8 ref", r);
   check_figure(kFig6_8, r, "ref");
 }
-TEST(AscentFig6_8, DeltaV2Reference) { check_dv2(kFig6_8, fly_figure<fx::RefArith>(kFig6_8)); }
-TEST(AscentFig6_8, DeltaV2Flight) { check_dv2(kFig6_8, fly_figure<fx::FlightArith>(kFig6_8)); }
+TEST(AscentFig6_8, DeltaV2Reference) { check_dv2(kFig6_8, fly_figure<fx::RefArith>(kFig6_8), "ref"); }
+TEST(AscentFig6_8, DeltaV2Flight) { check_dv2(kFig6_8, fly_figure<fx::FlightArith>(kFig6_8), "flight"); }
 TEST(AscentFig6_8, FlightArithmetic) {
   const auto r = fly_figure<fx::FlightArith>(kFig6_8);
   print("Fig. 6.8 flight", r);
@@ -68,8 +70,8 @@ TEST(AscentFig6_10, ReferenceArithmetic) {
   print("Fig. 6.10 ref", r);
   check_figure(kFig6_10, r, "ref");
 }
-TEST(AscentFig6_10, DeltaV2Reference) { check_dv2(kFig6_10, fly_figure<fx::RefArith>(kFig6_10)); }
-TEST(AscentFig6_10, DeltaV2Flight) { check_dv2(kFig6_10, fly_figure<fx::FlightArith>(kFig6_10)); }
+TEST(AscentFig6_10, DeltaV2Reference) { check_dv2(kFig6_10, fly_figure<fx::RefArith>(kFig6_10), "ref"); }
+TEST(AscentFig6_10, DeltaV2Flight) { check_dv2(kFig6_10, fly_figure<fx::FlightArith>(kFig6_10), "flight"); }
 TEST(AscentFig6_10, FlightArithmetic) {
   const auto r = fly_figure<fx::FlightArith>(kFig6_10);
   print("Fig. 6.10 flight", r);
@@ -110,7 +112,10 @@ TEST(AscentFig6_12, AccelerationsAndCutoffBand) {
   }
   EXPECT_NEAR(r8.dv_lost_fps, 460.0, 30.0);
   EXPECT_NEAR(r10.dv_lost_fps, 460.0, 30.0);
-  EXPECT_LT(std::fabs(r8.dv_lost_fps - r10.dv_lost_fps), 20.0);
+  // "About 10 fps apart" (Fig. 6.15), no sign given: R-446 states the difference to one figure,
+  // so what it would write as "about 10" lies in 5 .. 15 fps. The former bound (|d| < 20) passed
+  // any difference from 0 to twice R-446's.
+  r446::check("fig6_15.dv_lost_difference", std::fabs(r8.dv_lost_fps - r10.dv_lost_fps), 10.0, 5.0);
 }
 
 }  // namespace

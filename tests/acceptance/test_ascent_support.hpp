@@ -17,7 +17,6 @@
 #include "lgc/guidance/e_guidance.hpp"
 #include "lgc/mct.hpp"
 #include "sim/truth/truth_sim.hpp"
-#include "tests/acceptance/test_known_disagreement.hpp"
 
 namespace ascent_test {
 
@@ -346,4 +345,3 @@ inline void print(const char* name, const FlightResult& r) {
 
 }  // namespace ascent_test
 
-// LGCB_KNOWN_DISAGREEMENT: tests/acceptance/test_known_disagreement.hpp.

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/acceptance/test_known_disagreement.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
@@ -29,7 +29,7 @@ struct Expect {
   bool before;
 };
 
-void check(const char* name, const nlohmann::ordered_json& s, const Expect& x, bool dv2_known_disagreement = false) {
+void check(const char* name, const char* id, const nlohmann::ordered_json& s, const Expect& x) {
   const auto& a = s["lem_ascent"];
   ASSERT_TRUE(a["cut_off"].get<bool>()) << name << ": the engine was never cut off";
   const double burn = a["burn_s"], v1 = a["injection_velocity_fps"], g = a["injection_flight_path_deg"],
@@ -44,23 +44,16 @@ void check(const char* name, const nlohmann::ordered_json& s, const Expect& x, b
   EXPECT_NEAR(g, x.gamma_deg, 0.15);
   EXPECT_EQ(a["perilune_before_aim_point"].get<bool>(), x.before);
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
-  if (dv2_known_disagreement) {
-    LGCB_KNOWN_DISAGREEMENT(hp, x.h_per_ft, 3000.0,
-                            "powered range 9.86 deg vs R-446's 9.99 deg from the p1/p2 steering profile, docs/lgc-ascent.md");
-    LGCB_KNOWN_DISAGREEMENT(dv2, x.dv2_fps, 15.0,
-                            "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
-  } else {
-    EXPECT_NEAR(hp, x.h_per_ft, 3000.0);
-    EXPECT_NEAR(dv2, x.dv2_fps, 15.0);
-  }
+  r446::check(std::string(id) + ".h_perilune.lgc", hp, x.h_per_ft, 3000.0);
+  r446::check(std::string(id) + ".dv2.lgc", dv2, x.dv2_fps, 15.0);
 }
 
 TEST(LgcAscent, Fig6_8) {
-  check("Fig. 6.8", fly("fig6_8.yaml"), {421.0, 5576.0, 0.26, 59433.0, 140.0, false}, true);
+  check("Fig. 6.8", "fig6_8", fly("fig6_8.yaml"), {421.0, 5576.0, 0.26, 59433.0, 140.0, false});
 }
 
 TEST(LgcAscent, Fig6_10) {
-  check("Fig. 6.10", fly("fig6_10.yaml"), {421.0, 5580.0, -0.18, 59540.0, 148.0, true}, false);
+  check("Fig. 6.10", "fig6_10", fly("fig6_10.yaml"), {421.0, 5580.0, -0.18, 59540.0, 148.0, true});
 }
 
 // The same ascent with P12 in the double instance of the same source (SERVICER stays fixed point).
@@ -118,10 +111,9 @@ TEST_P(LgcAscentFig6_13, LaunchDelayRow) {
   EXPECT_NEAR(v1, row.v1_fps, 10.0);
   EXPECT_NEAR(g, row.alpha1_deg, 0.15);
   EXPECT_EQ(before, row.before);
-  LGCB_KNOWN_DISAGREEMENT(dv2, row.dv2_fps, 15.0,
-                          "Delta V2 follows from how I0 is read (wedge vs injection offset), docs/lgc-ascent.md");
-  LGCB_KNOWN_DISAGREEMENT(hp, row.h_per_ft, 3000.0,
-                          "powered range 9.86 deg vs R-446's 9.99 deg from the p1/p2 steering profile, docs/lgc-ascent.md");
+  const std::string id = "fig6_13.delay_" + std::to_string(static_cast<int>(row.delay_s)) + "s.";
+  r446::check(id + "dv2.lgc", dv2, row.dv2_fps, 15.0);
+  r446::check(id + "h_perilune.lgc", hp, row.h_per_ft, 3000.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, LgcAscentFig6_13, ::testing::ValuesIn(kDelayRows), [](const auto& info) {

@@ -25,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "tests/acceptance/test_known_disagreement.hpp"
 #include "tests/acceptance/test_rndz_mid_support.hpp"
 #include "tests/acceptance/test_summary_state.hpp"
 #include "tools/lgc-bench/run.hpp"

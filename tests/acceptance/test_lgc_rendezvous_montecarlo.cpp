@@ -27,7 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/acceptance/test_known_disagreement.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 #include "tools/lgc-bench/montecarlo.hpp"
 
 namespace {
@@ -87,11 +87,7 @@ TEST(LgcRendezvousMonteCarlo, Fig7_22FirstRowOnTheBench) {
   // normal) turns against the filter's beta/theta frame (j toward the CSM's orbit normal) as the
   // line of sight leaves the LEM's plane, so the drawn 10 mr biases are not quite constant on
   // beta/theta (docs/lgc-rendezvous.md, "Fig. 7.22 on the bench").
-  const double tol = sum > kR446TotalFps ? sum - lo : hi - sum;
-  LGCB_KNOWN_DISAGREEMENT(sum, kR446TotalFps, tol,
-                          "the bench navigation runs 1.4 x its sigma with R-446's 10 mr biases fixed on the RR's "
-                          "antenna frame, not on the filter's beta/theta frame (docs/lgc-rendezvous.md, Fig. 7.22 on "
-                          "the bench)");
+  r446::check_inside("fig7_22.row1.sum_rms.lgc", sum, kR446TotalFps, lo, hi);
 }
 
 }  // namespace

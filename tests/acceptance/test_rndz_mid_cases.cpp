@@ -8,16 +8,23 @@
 // (2.5% .. 97.5% quantiles) for the total Delta-V and the final miss; the number of corrections
 // must equal our most frequent count (the SVC times follow from the covariances, not the draw);
 // the uncorrected miss (no draw at all) must be within 10% of R-446's (the case geometry is
-// rebuilt from Fig. 7.26's few numbers on the r446 Moon). Where a check fails for a traced
-// reason, LGCB_KNOWN_DISAGREEMENT reports it SKIPPED with the measured difference;
+// rebuilt from Fig. 7.26's few numbers on the r446 Moon). Every check goes through r446::check
+// with an id of tests/acceptance/disagreements.yaml: one that fails for a traced reason is a
+// registered disagreement whose measured value the test guards (docs/disagreements.md);
 // docs/lgc-rendezvous.md, "Midcourse", explains each.
+//
+// The per-case interval check is what a single draw supports and cannot be narrowed case by case
+// (a 50 % interval would fail a correct model in half the cases). What the table does support
+// beyond it is collective: if R-446's 14 runs were draws from our distributions, the rank of
+// each of R-446's values within our ensemble would be uniform on 0..1, so the mean rank over the
+// cases is 0.5 within its own sampling error (MeanRankOfR446InOurEnsembles).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <ostream>
 #include <map>
 
-#include "test_known_disagreement.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 #include "test_rndz_mid_support.hpp"
 
 using namespace rndz_mid;
@@ -30,32 +37,15 @@ struct R446Case {
   const char* file;
   int corrections;
   double final_miss_ft, total_dv_fps, uncorrected_nm, dv0_fps;
-  // Traced reasons for a known disagreement (nullptr: the check must pass).
-  const char* why_corrections = nullptr;
-  const char* why_total = nullptr;
-  const char* why_miss = nullptr;
 };
-
-constexpr const char* kCase3 =
-    "case 3 (15 mr bias not estimated): the result depends on the bias signs relative to the "
-    "geometry, which R-446 does not give; over the four sign readings our medians span 59-118 fps "
-    "and 1300-3730 ft (R-446 90.4 fps, 3720 ft; test Case3BiasSignReadings), and without bias "
-    "states E shrinks faster, so SVC fires at 420, ~1300 and ~1950 s: four corrections with the "
-    "final one";
-constexpr const char* kCase6 =
-    "case 6 (3 x injection errors, 30 mr bias): R-446's 80 fps is 0.6 fps above our 97.5% "
-    "quantile; our 3 x cases run 5-7 fps below R-446's at the median (case 5: 73 against 78, "
-    "inside), none of the geometry readings moves them by more than 3 fps, and the 30 mr bias costs "
-    "us nothing over 5 mr where R-446 adds 2 fps (cases 1 -> 4: us +1.2, R-446 +3.6); with 28 "
-    "interval checks at 95%, one or two exceedances are also expected by chance";
 
 const R446Case kCases[] = {
     {"fig7_30_case01", 3, 225, 27.0, 8.4, 9.9},
     {"fig7_30_case02", 3, 150, 13.4, 0.0, 0.0},
-    {"fig7_30_case03", 3, 3720, 90.4, 8.4, 9.9, kCase3, kCase3, kCase3},
+    {"fig7_30_case03", 3, 3720, 90.4, 8.4, 9.9},
     {"fig7_30_case04", 3, 220, 30.6, 8.4, 9.9},
     {"fig7_30_case05", 3, 395, 78.0, 22.7, 29.7},
-    {"fig7_30_case06", 3, 390, 80.0, 22.7, 29.7, nullptr, kCase6},
+    {"fig7_30_case06", 3, 390, 80.0, 22.7, 29.7},
     {"fig7_30_case07", 4, 425, 60.6, 8.4, 9.9},
     {"fig7_30_case08", 3, 600, 43.7, 8.4, 9.9},
     {"fig7_30_case09", 3, 200, 28.3, 8.4, 9.9},
@@ -88,8 +78,7 @@ TEST_P(RndzMidCase, NumberOfCorrections) {
               100 * e.fraction_with(e.modal_corrections()));
   for (int k = 0; k < e.modal_corrections(); ++k) std::printf(" %.0f s (%.1f fps rms)", e.median_time_s(k), e.rms_dv_fps(k));
   std::printf("\n");
-  if (c.why_corrections) LGCB_KNOWN_DISAGREEMENT(e.modal_corrections(), c.corrections, 0.0, c.why_corrections);
-  EXPECT_EQ(e.modal_corrections(), c.corrections);
+  r446::check(std::string(c.file) + ".corrections", e.modal_corrections(), c.corrections, 0.0);
 }
 
 TEST_P(RndzMidCase, TotalDeltaV) {
@@ -98,9 +87,7 @@ TEST_P(RndzMidCase, TotalDeltaV) {
   const double lo = Ensemble::quantile(v, 0.025), hi = Ensemble::quantile(v, 0.975);
   std::printf("%s: total Delta-V median %.1f fps, 95%% %.1f .. %.1f (R-446 %.1f)\n", c.file, median(v), lo, hi,
               c.total_dv_fps);
-  if (c.why_total) LGCB_KNOWN_DISAGREEMENT(0.5 * (lo + hi), c.total_dv_fps, 0.5 * (hi - lo), c.why_total);
-  EXPECT_GE(c.total_dv_fps, lo);
-  EXPECT_LE(c.total_dv_fps, hi);
+  r446::check_inside(std::string(c.file) + ".total_dv", median(v), c.total_dv_fps, lo, hi);
 }
 
 TEST_P(RndzMidCase, FinalMiss) {
@@ -109,9 +96,7 @@ TEST_P(RndzMidCase, FinalMiss) {
   const double lo = Ensemble::quantile(v, 0.025), hi = Ensemble::quantile(v, 0.975);
   std::printf("%s: final miss median %.0f ft, 95%% %.0f .. %.0f (R-446 %.0f)\n", c.file, median(v), lo, hi,
               c.final_miss_ft);
-  if (c.why_miss) LGCB_KNOWN_DISAGREEMENT(0.5 * (lo + hi), c.final_miss_ft, 0.5 * (hi - lo), c.why_miss);
-  EXPECT_GE(c.final_miss_ft, lo);
-  EXPECT_LE(c.final_miss_ft, hi);
+  r446::check_inside(std::string(c.file) + ".final_miss", median(v), c.final_miss_ft, lo, hi);
 }
 
 TEST_P(RndzMidCase, UncorrectedMissAndInjectionError) {
@@ -124,11 +109,39 @@ TEST_P(RndzMidCase, UncorrectedMissAndInjectionError) {
   std::printf("%s: uncorrected miss %.2f nm at T_A %+.0f s (R-446 %.1f nm); [dV]_0 %.1f fps (R-446 %.1f)\n", c.file,
               r.uncorrected_miss_nm, r.uncorrected_ca_from_arrival_s, c.uncorrected_nm, dv0, c.dv0_fps);
   EXPECT_NEAR(dv0, c.dv0_fps, 0.1);
-  EXPECT_NEAR(r.uncorrected_miss_nm, c.uncorrected_nm, std::max(0.1 * c.uncorrected_nm, 0.05));
+  r446::check(std::string(c.file) + ".uncorrected_miss", r.uncorrected_miss_nm, c.uncorrected_nm,
+              std::max(0.1 * c.uncorrected_nm, 0.05));
 }
 
 INSTANTIATE_TEST_SUITE_P(Fig7_30_7_32, RndzMidCase, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.file); });
+
+// The collective check (see the head of this file). Rank of R-446's value = the fraction of our
+// draws below it (ties count half). Under the hypothesis, each rank is uniform on 0..1 (sd
+// 1/sqrt(12) = 0.289), and the mean of n ranks has sd 0.289/sqrt(n): the tolerance is 1.96 of
+// that (a 95 % test). Case 3 is left out: its bias signs are not given by R-446, so its ensemble
+// is not R-446's distribution (registered). Caveat: if R-446 flew its cases with one noise draw,
+// its ranks are correlated and the test is stricter than 95 %; a failure is then still a finding
+// (our ensembles sit to one side of R-446's values), to be read with that in mind.
+double rank_of(double x, const std::vector<double>& v) {
+  double below = 0;
+  for (double y : v) below += y < x ? 1.0 : (y == x ? 0.5 : 0.0);
+  return below / static_cast<double>(v.size());
+}
+TEST(RndzMidRelations, MeanRankOfR446InOurEnsembles) {
+  double dv_sum = 0, miss_sum = 0;
+  int n = 0;
+  for (const auto& c : kCases) {
+    if (std::string(c.file) == "fig7_30_case03") continue;
+    const Ensemble& e = ensemble(c.file);
+    const double rd = rank_of(c.total_dv_fps, e.total_dv_fps()), rm = rank_of(c.final_miss_ft, e.final_miss_ft());
+    std::printf("%s: rank of R-446's total Delta-V %.2f, of its final miss %.2f\n", c.file, rd, rm);
+    dv_sum += rd, miss_sum += rm, ++n;
+  }
+  const double tol = 1.96 / std::sqrt(12.0 * n);
+  r446::check("fig7_30_7_32.total_dv.mean_rank", dv_sum / n, 0.5, tol);
+  r446::check("fig7_30_7_32.final_miss.mean_rank", miss_sum / n, 0.5, tol);
+}
 
 // Case 1's uncorrected trajectory arrives "approximately 100 seconds sooner than the reference"
 // (7.4.2). (The sign of the Z axis of the injection errors was read from the 8.4 nm, so the miss
@@ -174,11 +187,7 @@ TEST(RndzMidRelations, Fig7_33ReferenceTrajectoryMiss) {
   const RunResult& r = ensemble("fig7_32_case12", {"injection_errors.scale=0.0"}).runs.front();
   std::printf("Fig. 7.33: reference trajectory against the actual CSM: closest approach %.2f nm (R-446 6.5)\n",
               r.uncorrected_miss_nm);
-  LGCB_KNOWN_DISAGREEMENT(r.uncorrected_miss_nm, 6.5, 0.65,
-                          "not traced: with the LEM's injection errors added the same CSM error reading gives "
-                          "15.7 and 16.1 nm against R-446's 16.1 and 16.4 (cases 11, 12), and the other Z "
-                          "reading 8.3-8.7 nm; the distance at T_A is 9.2-9.6 nm");
-  EXPECT_NEAR(r.uncorrected_miss_nm, 6.5, 0.65);
+  r446::check("fig7_33.reference_miss", r.uncorrected_miss_nm, 6.5, 0.65);
 }
 
 // Case 9: perfect corrections give "negligible Delta-V improvement" (28.3 against 27 fps).

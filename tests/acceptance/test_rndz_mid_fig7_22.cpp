@@ -18,7 +18,6 @@
 #include <cstdio>
 #include <ostream>
 
-#include "test_known_disagreement.hpp"
 #include "test_rndz_mid_support.hpp"
 
 using namespace rndz_mid;

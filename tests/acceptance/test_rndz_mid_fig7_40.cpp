@@ -19,7 +19,7 @@
 #include <cstdio>
 #include <ostream>
 
-#include "test_known_disagreement.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 #include "test_rndz_mid_support.hpp"
 
 using namespace rndz_mid;
@@ -72,13 +72,13 @@ const Fig740 kFig740[] = {
     {3, "TC 10/25/40", &kTc10, {}, {13.5, 5.4, 3.1, 1.1}, 23.1},
 };
 
-constexpr const char* kLastCorrection =
-    "the small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 "
-    "while the earlier ones and the totals agree; they are sensitive to the angle-bias estimation "
-    "(item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls "
-    "(final at 26 nm: 4.3 fps); not traced further (docs/lgc-rendezvous.md)";
-
 void PrintTo(const Fig740& c, std::ostream* os) { *os << "item " << c.item << " " << c.logic_name; }
+
+std::string row_name(const Fig740& r) {
+  std::string s = "item" + std::to_string(r.item) + "_";
+  for (const char* c = r.logic_name; *c; ++c) s += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+  return s;
+}
 
 class RndzMidFig7_40 : public ::testing::TestWithParam<Fig740> {};
 
@@ -99,14 +99,11 @@ TEST_P(RndzMidFig7_40, Row) {
   for (std::size_t k = 0; k < r.t_min.size(); ++k) EXPECT_NEAR(e.median_time_s(static_cast<int>(k)), 60.0 * r.t_min[k], 60.0);
   const int n = static_cast<int>(r.rms_fps.size());
   for (int k = 0; k + 1 < n; ++k) EXPECT_NEAR(e.rms_dv_fps(k), r.rms_fps[k], 0.15 * r.rms_fps[k]) << "correction " << k + 1;
-  LGCB_KNOWN_DISAGREEMENT(e.rms_dv_fps(n - 1), r.rms_fps[n - 1], 0.15 * r.rms_fps[n - 1], kLastCorrection);
+  // The last (25 nm) correction: the registry holds the rows where it disagrees.
+  r446::check("fig7_40." + row_name(r) + ".last_rms", e.rms_dv_fps(n - 1), r.rms_fps[n - 1], 0.15 * r.rms_fps[n - 1]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Items, RndzMidFig7_40, ::testing::ValuesIn(kFig740), [](const auto& info) {
-  std::string s = "item" + std::to_string(info.param.item) + "_";
-  for (const char* c = info.param.logic_name; *c; ++c) s += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
-  return s;
-});
+INSTANTIATE_TEST_SUITE_P(Items, RndzMidFig7_40, ::testing::ValuesIn(kFig740), [](const auto& info) { return row_name(info.param); });
 
 // 7.5.3: "the selection of 10 minutes and 25 minutes yields results which are essentially
 // identical to the SVC logic for the two ascents (items 1 and 2)"; "on an ensemble basis [the

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "test_rndz_term_support.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 
 namespace {
 using namespace term_test;
@@ -78,9 +79,7 @@ TEST(RndzTermFig743, LastAimPointShiftLiteralReading) {
   ASSERT_FALSE(r.aims.empty());
   std::printf("last aim point %.2f deg from R_CM(T_A), T'_A - T_A %.1f s\n", r.aim_shift_deg,
               r.aims.back().t_arrive_s - r.start.t_arrival_s);
-  LGCB_KNOWN_DISAGREEMENT(r.aim_shift_deg, 22.4, 1.0,
-                          "the last aim point is 304 s past the last thrust point, ~100 s past 500 ft; "
-                          "R-446's 22.4 deg is the CSM's travel from T_A to the end of the phase (checked above)");
+  r446::check("fig7_43.aim_shift_literal", r.aim_shift_deg, 22.4, 1.0);
 }
 
 // The explicit equations of 7.6.1 steer each thrust period through the aim point at T'_A. With a
@@ -97,9 +96,7 @@ TEST(RndzTermFig743, FixedScheduleExplicitGuidance) {
   EXPECT_NEAR(r.rdot_500ft_fps, -5.0, 1.0);
   // What the explicit guidance is for: it meets the aim point (a collision course to 1 ft).
   EXPECT_LT(r.miss_ft, 2.0);
-  LGCB_KNOWN_DISAGREEMENT(r.duration_s(), kR446PhaseS, 20.0,
-                          "explicit guidance arrives at T'_A; R-446's timeline is that of Delta-V-hat applied as "
-                          "measured (7.2.4.2), reproduced by FixedScheduleDeltaV");
+  r446::check("fig7_43.duration_explicit", r.duration_s(), kR446PhaseS, 20.0);
 }
 
 }  // namespace

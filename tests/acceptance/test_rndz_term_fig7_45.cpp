@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "test_rndz_term_support.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 
 namespace {
 using namespace term_test;
@@ -83,9 +84,7 @@ TEST(RndzTermFig745, Case1BurnTimeAgainstR446) {
   const double burn = c[0].t_cutoff_s - c[0].t_ignition_s;
   std::printf("case 1 ascent burn %.2f s; rocket equation for R-446's numbers %.2f s\n", burn,
               ascent_burn_s(4480.0, 219.0));
-  LGCB_KNOWN_DISAGREEMENT(burn, 8.9, 0.15,
-                          "R-446's 8.9 s is 0.28 s above the rocket equation for its own weight, thrust, Isp and "
-                          "219 fps (8.62 s)");
+  r446::check("fig7_45.case1_burn", burn, 8.9, 0.15);
 }
 
 TEST(RndzTermFig745, Case2AscentThenFourXJets) {
@@ -133,9 +132,7 @@ TEST(RndzTermFig745, Case3AscentThenReorientAndZJets) {
 TEST(RndzTermFig745, Case3ReorientationCoastAgainstR446) {
   const RunResult r = run_case("ascent_rcs_z", 4480.0);
   ASSERT_GE(r.periods.size(), 2u);
-  LGCB_KNOWN_DISAGREEMENT(r.periods[1].t_ignition_s - r.periods[0].t_cutoff_s, 15.0, 2.0,
-                          "a kinematic 10 deg/s slew turns 90 deg in 9 s; R-446's 15 s implies a slower turn or a "
-                          "settling time it does not state");
+  r446::check("fig7_45.case3_coast", r.periods[1].t_ignition_s - r.periods[0].t_cutoff_s, 15.0, 2.0);
 }
 
 // R-446's own numbers put nearly all of the 47 s before the 1.5 nm thrust point (8.9 + 194 s

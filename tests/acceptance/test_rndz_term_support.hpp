@@ -35,7 +35,7 @@
 #include "sim/core/random.hpp"
 #include "sim/truth/rcs.hpp"
 #include "sim/truth/truth_sim.hpp"
-#include "test_ascent_support.hpp"  // lambert_v1 (the test's own Lambert), LGCB_KNOWN_DISAGREEMENT
+#include "test_ascent_support.hpp"  // lambert_v1 (the test's own Lambert)
 
 namespace term_test {
 

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <tuple>
 
-#include "test_known_disagreement.hpp"
+#include "tests/acceptance/r446_registry.hpp"
 #include "test_surface_support.hpp"
 
 using namespace surf_test;
@@ -22,18 +22,6 @@ namespace {
 // decide between (alternating either way, angles first or last) the normal case's RSS moved by
 // 2% in position and 20% in velocity (docs), so a difference under 25% is not a finding.
 constexpr double kTableTol = 0.25;
-
-const char* kWhySite =
-    "the landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error "
-    "(consider parameter; estimating the site instead changes it by under 5%), a ~3100 ft floor "
-    "under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as "
-    "crossrange the first-sector RSS is 2250-4940 ft (docs/lgc-rendezvous.md, Surface tracking)";
-const char* kWhyVel =
-    "the table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity "
-    "to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only; "
-    "R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; "
-    "with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9 "
-    "(docs/lgc-rendezvous.md, Surface tracking)";
 
 const TableCase& table_case(int n) {
   static const std::vector<TableCase> t = table_5_2();
@@ -77,8 +65,8 @@ TEST_P(Table52, RssAgainstR446) {
               l1[0], l1[1], l1[2], l1[3], l1[4], l1[5]);
   const double ours[4] = {r.rss1.pos_ft, r.rss1.vel_fps, r.rss2.pos_ft, r.rss2.vel_fps};
   const double r446[4] = {c.pos1_ft, c.vel1_fps, c.pos2_ft, c.vel2_fps};
-  LGCB_KNOWN_DISAGREEMENT(ours[q], r446[q], kTableTol * r446[q], (q % 2 == 0 ? kWhySite : kWhyVel));
-  EXPECT_NEAR(ours[q], r446[q], kTableTol * r446[q]);
+  static const char* const kQ[] = {"pos1", "vel1", "pos_overhead", "vel_overhead"};
+  r446::check("table5_2.case" + std::to_string(n) + "." + kQ[q], ours[q], r446[q], kTableTol * r446[q]);
 }
 
 std::string table52_name(const ::testing::TestParamInfo<std::tuple<int, int>>& info) {

@@ -24,3 +24,8 @@ gtest_discover_tests(test_runner_no_alloc WORKING_DIRECTORY ${CMAKE_CURRENT_BINA
 # The Python log reader decodes every channel with the generated Python types.
 add_test(NAME python_log_reader_decodes_every_channel
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lgc_log_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# tools/lgc-plot draws a run's standard plots (PNG) from summary.json and run.lcmlog.
+add_test(NAME lgc_plot_draws_the_standard_plots
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lgc_plot_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(lgc_plot_draws_the_standard_plots PROPERTIES TIMEOUT 300)

@@ -1,0 +1,742 @@
+# The R-446 registry: every check of a number against R-446 that goes through r446::check
+# (tests/acceptance/r446_registry.hpp) is listed here once, as a disagreement or as reproduced.
+# Format, noise bands and the procedure (record a disagreement, update a guarded value):
+# docs/disagreements.md. measured: our value from a real run (see run); the test fails when
+# ours leaves measured +/- band, or when the check comes to agree with R-446.
+disagreements:
+  - id: fig5_8.optimum_dv_window.above
+    r446: "Fig. 5.8 / Sec. 5.4, optimum-Delta V launch window, above 180 deg"
+    units: "s"
+    r446_value: 140
+    measured: 69.6131093
+    difference: -70.3869  # measured - r446_value; the check: check |ours - R-446| <= 20
+    band: 7.0e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_aimpoint_fig5_8 AimpointFig5_8.OptimumDvWindows140And60s; scenarios/r446/fig5_8.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc/targeting, reference instance; the flight instance agrees within one 2 s row)"
+    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. Running the program with the out-of-plane angle scaled by 0.8 gives 137.2 s and 59.4 s, and Fig. 6.13's Delta V2 too: R-446's Sec. 5.4/6.4 results behave as if the injection point were 0.8 I0 out of the CSM plane (the I0 reading, as Fig. 6.8's Delta V2); Sec. 7.4's 2.2 deg ascent points the other way. No factor is applied."
+    docs: "docs/lgc-aimpoint.md#fig-58-not-reproduced"
+  - id: fig5_8.optimum_dv_window.below
+    r446: "Fig. 5.8 / Sec. 5.4, optimum-Delta V launch window, below 180 deg"
+    units: "s"
+    r446_value: 60
+    measured: 28.66422148
+    difference: -31.3358  # measured - r446_value; the check: check |ours - R-446| <= 20
+    band: 2.9e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_aimpoint_fig5_8 AimpointFig5_8.OptimumDvWindows140And60s; scenarios/r446/fig5_8.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc/targeting, reference instance; the flight instance agrees within one 2 s row)"
+    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. Running the program with the out-of-plane angle scaled by 0.8 gives 137.2 s and 59.4 s, and Fig. 6.13's Delta V2 too: R-446's Sec. 5.4/6.4 results behave as if the injection point were 0.8 I0 out of the CSM plane (the I0 reading, as Fig. 6.8's Delta V2); Sec. 7.4's 2.2 deg ascent points the other way. No factor is applied."
+    docs: "docs/lgc-aimpoint.md#fig-58-not-reproduced"
+  - id: fig6_13.delay_0s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
+    units: "fps"
+    r446_value: 140
+    measured: 124.5853474
+    difference: -15.4147  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00012
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_0s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_13.delay_0s.dv2.ref
+    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
+    units: "fps"
+    r446_value: 140
+    measured: 124.418815
+    difference: -15.5812  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00012
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_0s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_13.delay_100s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
+    units: "ft"
+    r446_value: 21200
+    measured: 16152.46673
+    difference: -5047.53  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.016
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_100s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_13.delay_100s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
+    units: "ft"
+    r446_value: 21200
+    measured: 16519.88826
+    difference: -4680.11  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.017
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_100s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_13.delay_80s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 80 s, perilune altitude"
+    units: "ft"
+    r446_value: 36200
+    measured: 32297.54482
+    difference: -3902.46  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.032
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_13.delay_80s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 80 s, perilune altitude"
+    units: "ft"
+    r446_value: 36200
+    measured: 32612.5506
+    difference: -3587.45  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.033
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_80s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_14.dvt_difference_0_90s
+    r446: "Fig. 6.14 / Sec. 6.4, dV_T(0 s) - dV_T(90 s delay), 'only 31 ft/sec'"
+    units: "fps"
+    r446_value: 31
+    measured: 29.16366381
+    difference: -1.83634  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 2.9e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_14 AscentFig6_14.LaunchDelayTrends; no random draw; recorded 2026-12-22 at main 63f4b49 + this change"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "Found by tightening the bound (issue 18 item 6; it was +/-15 fps, 48 %). Not traced. The documented candidates: Delta V2's offset from R-446 changes with the delay (the I0 reading: in Fig. 6.13 it goes from -15.6 to -1.3 fps over 0-100 s), and Delta V lost follows our steering profile; both enter dV_T."
+    docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
+  - id: fig6_15.dv_lost_difference
+    r446: "Fig. 6.15, Delta V lost: difference between the +/- injection flight-path angles (Figs. 6.8, 6.10)"
+    units: "fps"
+    r446_value: 10
+    measured: 3.080659895
+    difference: -6.91934  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 3.1e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_8 AscentFig6_12.AccelerationsAndCutoffBand; no random draw; recorded 2026-12-22 at main 63f4b49 + this change"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "Found by tightening the bound (issue 18 item 6; it was |d| < 20 fps). Delta V lost is 473.0 fps (+0.20 deg) and 476.1 fps (-0.22 deg) against R-446's ~460: our p1 = 1, p2 = T - t steering sweeps the thrust angle from 38 deg to -15 deg inertial, R-446's undisclosed p-functions 'slowly' to about 10 deg below the horizontal; the gravity loss of each ascent, and so their difference, follows the profile. Not traced further."
+    docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
+  - id: fig6_8.dv2.flight
+    r446: "Fig. 6.8, Delta V2"
+    units: "fps"
+    r446_value: 140
+    measured: 124.403875
+    difference: -15.5961  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00012
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_8 AscentFig6_8.DeltaV2Flight; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "flight-arithmetic harness (lgc::guidance, FlightArith, on the truth simulation, outside the LGC)"
+    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_8.dv2.lgc
+    r446: "Fig. 6.8, Delta V2"
+    units: "fps"
+    r446_value: 140
+    measured: 124.5853474
+    difference: -15.4147  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00012
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent LgcAscent.Fig6_8; scenarios/r446/fig6_8.yaml (its seed); recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig6_8.dv2.ref
+    r446: "Fig. 6.8, Delta V2"
+    units: "fps"
+    r446_value: 140
+    measured: 124.418815
+    difference: -15.5812  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00012
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_ascent_fig6_8 AscentFig6_8.DeltaV2Reference; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
+    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
+    docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig7_30_7_32.total_dv.mean_rank
+    r446: "Figs. 7.30/7.32, cases 1-2 and 4-14, total Delta-V: mean rank of R-446's value in our ensembles"
+    units: "rank (0..1)"
+    r446_value: 0.5
+    measured: 0.7476923077
+    difference: 0.247692  # measured - r446_value; the check: check |ours - R-446| <= 0.1569255907
+    band: 0.0217
+    noise: monte carlo
+    band_why: "twice the sampling error of the mean of 13 ranks, each a fraction of 100 seeded runs: sqrt(sum p(1-p) / 100) / 13"
+    run: "test_rndz_mid_cases RndzMidRelations.MeanRankOfR446InOurEnsembles; 100 draws per case, seeds of run_ensemble, scenarios/r446/rendezvous/fig7_3*_case*.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Found by the collective check added for issue 18 item 6. R-446's total Delta-V lies above our median in 12 of the 13 cases (ranks 0.41-0.99): our ensembles run low against R-446's single runs, most in the 3 x injection cases 5-6, case 7 and the optics cases 13-14. Documented parts: our bias estimate recovers from a 3-sigma bias faster than R-446's (case 6), and R-446's case-13 run is 19 fps above its own Fig. 7.24 mean for the same tracking. Not traced further. Caveat: if R-446 flew its cases with one noise draw, its ranks are correlated and the 95 % test is stricter than stated."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_30_case03.corrections
+    r446: "Fig. 7.30, case 3, number of corrections"
+    units: "corrections"
+    r446_value: 3
+    measured: 4
+    difference: 1  # measured - r446_value; the check: check |ours - R-446| <= 0
+    band: 0
+    noise: monte carlo
+    band_why: "an integer (the modal count of the seeded ensemble): any change is a change to look at"
+    run: "test_rndz_mid_cases Fig7_30_7_32/RndzMidCase.NumberOfCorrections/fig7_30_case03; 100 draws per case, seeds 1..100 of run_ensemble, scenarios/r446/rendezvous/fig7_30_case03.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Case 3 (15 mr bias not estimated): the result depends on the bias signs relative to the geometry, which R-446 does not give; over the four sign readings our medians span 59-118 fps and 1300-3730 ft, containing R-446's 90.4 fps and 3720 ft (test Case3BiasSignReadings), no single reading matching both; without bias states E shrinks faster, so SVC fires at 420, ~1300 and ~1950 s: four corrections with the final one."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_30_case03.final_miss
+    r446: "Fig. 7.30, case 3, final miss"
+    units: "ft"
+    r446_value: 3720
+    measured: 1294.644613
+    difference: -2425.36  # measured - r446_value; the check: check R-446 inside our interval 891.6364762 .. 1709.635481
+    band: 52.306
+    noise: monte carlo
+    band_why: "twice the sampling error of the median of 100 seeded runs: 1.2533 x sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92 = 209 from this run"
+    run: "test_rndz_mid_cases Fig7_30_7_32/RndzMidCase.FinalMiss/fig7_30_case03; 100 draws per case, seeds 1..100 of run_ensemble, scenarios/r446/rendezvous/fig7_30_case03.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Case 3 (15 mr bias not estimated): the result depends on the bias signs relative to the geometry, which R-446 does not give; over the four sign readings our medians span 59-118 fps and 1300-3730 ft, containing R-446's 90.4 fps and 3720 ft (test Case3BiasSignReadings), no single reading matching both; without bias states E shrinks faster, so SVC fires at 420, ~1300 and ~1950 s: four corrections with the final one."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_30_case03.total_dv
+    r446: "Fig. 7.30, case 3, total Delta-V"
+    units: "fps"
+    r446_value: 90.4
+    measured: 117.9863873
+    difference: 27.5864  # measured - r446_value; the check: check R-446 inside our interval 100.654078 .. 139.2537741
+    band: 2.468
+    noise: monte carlo
+    band_why: "twice the sampling error of the median of 100 seeded runs: 1.2533 x sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92 = 9.85 from this run"
+    run: "test_rndz_mid_cases Fig7_30_7_32/RndzMidCase.TotalDeltaV/fig7_30_case03; 100 draws per case, seeds 1..100 of run_ensemble, scenarios/r446/rendezvous/fig7_30_case03.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Case 3 (15 mr bias not estimated): the result depends on the bias signs relative to the geometry, which R-446 does not give; over the four sign readings our medians span 59-118 fps and 1300-3730 ft, containing R-446's 90.4 fps and 3720 ft (test Case3BiasSignReadings), no single reading matching both; without bias states E shrinks faster, so SVC fires at 420, ~1300 and ~1950 s: four corrections with the final one."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_30_case06.total_dv
+    r446: "Fig. 7.30, case 6, total Delta-V"
+    units: "fps"
+    r446_value: 80
+    measured: 72.51053708
+    difference: -7.48946  # measured - r446_value; the check: check R-446 inside our interval 64.96220801 .. 79.38289855
+    band: 0.922
+    noise: monte carlo
+    band_why: "twice the sampling error of the median of 100 seeded runs: 1.2533 x sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92 = 3.68 from this run"
+    run: "test_rndz_mid_cases Fig7_30_7_32/RndzMidCase.TotalDeltaV/fig7_30_case06; 100 draws per case, seeds 1..100 of run_ensemble, scenarios/r446/rendezvous/fig7_30_case06.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Case 6 (3 x injection errors, 30 mr bias): R-446's 80 fps is 0.6 fps above our 97.5 % quantile. Our 3 x cases run 5-7 fps below R-446's at the median (case 5: 73 against 78, inside); no geometry reading moves them by more than 3 fps; the 30 mr bias costs us nothing over 5 mr where R-446's adds 2 fps (cases 1 -> 4: us +1.2, R-446 +3.6). With 28 interval checks at 95 %, one exceedance is also what chance gives."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_33.reference_miss
+    r446: "Fig. 7.33, closest approach of the reference trajectory to the actual CSM (case 12's errors)"
+    units: "nm"
+    r446_value: 6.5
+    measured: 8.361091257
+    difference: 1.86109  # measured - r446_value; the check: check |ours - R-446| <= 0.65
+    band: 8.4e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_mid_cases RndzMidRelations.Fig7_33ReferenceTrajectoryMiss; fig7_32_case12.yaml with injection_errors.scale=0.0 (no draw); recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (the test's two-body truth; no draw)"
+    cause: "Not traced. With the LEM's injection errors added, the same CSM-error reading gives 15.7 and 16.1 nm against R-446's 16.1 and 16.4 (cases 11, 12); the other Z reading gives 8.3-8.7 nm; the distance at T_A is 9.2-9.6 nm."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_40.item1_TC_10_25.last_rms
+    r446: "Fig. 7.40, item 1 TC 10 25, rms of the last (25 nm) correction"
+    units: "fps"
+    r446_value: 3.8
+    measured: 4.558413002
+    difference: 0.758413  # measured - r446_value; the check: check |ours - R-446| <= 0.57
+    band: 0.456
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item1_TC_10_25; 200 draws, seeds of run_ensemble, fig7_30_case01.yaml with the item's sets; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "The small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 while the earlier ones and the totals agree. Sensitive to the angle-bias estimation (item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls (final at 26 nm: 4.3 fps; our 25 nm point is 15 s later than R-446's). Not traced further."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_40.item2_SVC.last_rms
+    r446: "Fig. 7.40, item 2 SVC, rms of the last (25 nm) correction"
+    units: "fps"
+    r446_value: 2.5
+    measured: 2.903197446
+    difference: 0.403197  # measured - r446_value; the check: check |ours - R-446| <= 0.375
+    band: 0.29
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item2_SVC; 200 draws, seeds of run_ensemble, fig7_30_case01.yaml with the item's sets; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "The small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 while the earlier ones and the totals agree. Sensitive to the angle-bias estimation (item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls (final at 26 nm: 4.3 fps; our 25 nm point is 15 s later than R-446's). Not traced further."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_40.item2_TC_10_25.last_rms
+    r446: "Fig. 7.40, item 2 TC 10 25, rms of the last (25 nm) correction"
+    units: "fps"
+    r446_value: 2.4
+    measured: 3.316227756
+    difference: 0.916228  # measured - r446_value; the check: check |ours - R-446| <= 0.36
+    band: 0.332
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item2_TC_10_25; 200 draws, seeds of run_ensemble, fig7_30_case01.yaml with the item's sets; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "The small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 while the earlier ones and the totals agree. Sensitive to the angle-bias estimation (item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls (final at 26 nm: 4.3 fps; our 25 nm point is 15 s later than R-446's). Not traced further."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_40.item2_TC_5_20.last_rms
+    r446: "Fig. 7.40, item 2 TC 5 20, rms of the last (25 nm) correction"
+    units: "fps"
+    r446_value: 4.7
+    measured: 5.668891849
+    difference: 0.968892  # measured - r446_value; the check: check |ours - R-446| <= 0.705
+    band: 0.567
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item2_TC_5_20; 200 draws, seeds of run_ensemble, fig7_30_case01.yaml with the item's sets; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "The small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 while the earlier ones and the totals agree. Sensitive to the angle-bias estimation (item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls (final at 26 nm: 4.3 fps; our 25 nm point is 15 s later than R-446's). Not traced further."
+    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_43.aim_shift_literal
+    r446: "Fig. 7.43 / 7.6.2, aim point 'shifted a total of 22.4 degrees', read as the angle to the last aim point"
+    units: "deg"
+    r446_value: 22.4
+    measured: 27.56831785
+    difference: 5.16832  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 2.8e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_term_fig7_43 RndzTermFig743.LastAimPointShiftLiteralReading; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation, perfect navigation)"
+    cause: "R-446's 22.4 deg is the CSM's travel from T_A to the end of the phase (reproduced, test FixedScheduleDeltaV). Read literally, as the angle to the last aim point R_CM(T'_A), it is 304 s past the last thrust point and ~100 s past 500 ft, hence about 5 deg more."
+    docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
+  - id: fig7_43.duration_explicit
+    r446: "Fig. 7.43, duration of the terminal phase (5 nm to 500 ft) flown with explicit guidance"
+    units: "s"
+    r446_value: 671.2
+    measured: 763.7978002
+    difference: 92.5978  # measured - r446_value; the check: check |ours - R-446| <= 20
+    band: 0.00076
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_term_fig7_43 RndzTermFig743.FixedScheduleExplicitGuidance; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation, perfect navigation)"
+    cause: "Explicit guidance (7.6.1) arrives at T'_A and leaves each finite burn slower than Rdot_d, so the phase lasts about 90 s longer; R-446's timeline is that of Delta-V-hat applied as measured (7.2.4.2), which test FixedScheduleDeltaV reproduces."
+    docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
+  - id: fig7_45.case1_burn
+    r446: "Fig. 7.45, case 1, ascent-engine burn time"
+    units: "s"
+    r446_value: 8.9
+    measured: 8.646102276
+    difference: -0.253898  # measured - r446_value; the check: check |ours - R-446| <= 0.15
+    band: 8.6e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_term_fig7_45 RndzTermFig745.Case1BurnTimeAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
+    cause: "R-446's 8.9 s is 0.28 s above the rocket equation for its own 4480 lb, 3500 lbf, Isp 306 s and 219 fps (8.62 s); ours is that."
+    docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
+  - id: fig7_45.case3_coast
+    r446: "Fig. 7.45, case 3, coast B to E (reorientation 90 deg)"
+    units: "s"
+    r446_value: 15
+    measured: 11.29197619
+    difference: -3.70802  # measured - r446_value; the check: check |ours - R-446| <= 2
+    band: 1.1e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_term_fig7_45 RndzTermFig745.Case3ReorientationCoastAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
+    cause: "A kinematic 10 deg/s slew (the truth simulation's rate limit) turns 90 deg in 9 s, plus the wait for the next 2 s guidance cycle; R-446's 15 s implies a slower turn or a settling time it does not state."
+    docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
+  - id: table5_2.case1.pos1
+    r446: "Table 5.2, case 1, position RSS at the end of the first tracking sector"
+    units: "ft"
+    r446_value: 2650
+    measured: 3512.496064
+    difference: 862.496  # measured - r446_value; the check: check |ours - R-446| <= 662.5
+    band: 0.0035
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case1Pos1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error (a consider parameter; estimating the site instead changes it by under 5 %): a ~3100 ft floor under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as crossrange the first-sector RSS is 2250-4940 ft."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case1.vel1
+    r446: "Table 5.2, case 1, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 3
+    measured: 4.756090848
+    difference: 1.75609  # measured - r446_value; the check: check |ours - R-446| <= 0.75
+    band: 4.8e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case1Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case2.pos1
+    r446: "Table 5.2, case 2, position RSS at the end of the first tracking sector"
+    units: "ft"
+    r446_value: 2830
+    measured: 3716.102489
+    difference: 886.102  # measured - r446_value; the check: check |ours - R-446| <= 707.5
+    band: 0.0037
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case2Pos1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error (a consider parameter; estimating the site instead changes it by under 5 %): a ~3100 ft floor under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as crossrange the first-sector RSS is 2250-4940 ft."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case2.vel1
+    r446: "Table 5.2, case 2, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 3.1
+    measured: 11.76725316
+    difference: 8.66725  # measured - r446_value; the check: check |ours - R-446| <= 0.775
+    band: 1.2e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case2Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case2.vel_overhead
+    r446: "Table 5.2, case 2, velocity RSS overhead at launch"
+    units: "fps"
+    r446_value: 3.8
+    measured: 12.64939634
+    difference: 8.8494  # measured - r446_value; the check: check |ours - R-446| <= 0.95
+    band: 1.3e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case2VelOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case3.pos1
+    r446: "Table 5.2, case 3, position RSS at the end of the first tracking sector"
+    units: "ft"
+    r446_value: 2650
+    measured: 4699.829217
+    difference: 2049.83  # measured - r446_value; the check: check |ours - R-446| <= 662.5
+    band: 0.0047
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case3Pos1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error (a consider parameter; estimating the site instead changes it by under 5 %): a ~3100 ft floor under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as crossrange the first-sector RSS is 2250-4940 ft."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case3.vel1
+    r446: "Table 5.2, case 3, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 2.7
+    measured: 21.73022635
+    difference: 19.0302  # measured - r446_value; the check: check |ours - R-446| <= 0.675
+    band: 2.2e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case3Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case3.vel_overhead
+    r446: "Table 5.2, case 3, velocity RSS overhead at launch"
+    units: "fps"
+    r446_value: 3.8
+    measured: 19.91296412
+    difference: 16.113  # measured - r446_value; the check: check |ours - R-446| <= 0.95
+    band: 2.0e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case3VelOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case4.pos1
+    r446: "Table 5.2, case 4, position RSS at the end of the first tracking sector"
+    units: "ft"
+    r446_value: 3230
+    measured: 5629.361014
+    difference: 2399.36  # measured - r446_value; the check: check |ours - R-446| <= 807.5
+    band: 0.0056
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case4Pos1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error (a consider parameter; estimating the site instead changes it by under 5 %): a ~3100 ft floor under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as crossrange the first-sector RSS is 2250-4940 ft."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case4.vel1
+    r446: "Table 5.2, case 4, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 3.2
+    measured: 26.27797979
+    difference: 23.078  # measured - r446_value; the check: check |ours - R-446| <= 0.8
+    band: 2.6e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case4Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case4.vel_overhead
+    r446: "Table 5.2, case 4, velocity RSS overhead at launch"
+    units: "fps"
+    r446_value: 5.2
+    measured: 25.49908561
+    difference: 20.2991  # measured - r446_value; the check: check |ours - R-446| <= 1.3
+    band: 2.5e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case4VelOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case5.pos_overhead
+    r446: "Table 5.2, case 5, position RSS overhead at launch"
+    units: "ft"
+    r446_value: 3760
+    measured: 5029.188522
+    difference: 1269.19  # measured - r446_value; the check: check |ours - R-446| <= 940
+    band: 0.005
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case5PosOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The landing site's 3060 ft dX (downrange) maps one to one into the CSM's downrange error (a consider parameter; estimating the site instead changes it by under 5 %): a ~3100 ft floor under the CSM RSS that R-446's 2650-3230 ft first-sector values sit below; with dX read as crossrange the first-sector RSS is 2250-4940 ft."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case5.vel1
+    r446: "Table 5.2, case 5, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 3.5
+    measured: 23.60112804
+    difference: 20.1011  # measured - r446_value; the check: check |ours - R-446| <= 0.875
+    band: 2.4e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case5Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case5.vel_overhead
+    r446: "Table 5.2, case 5, velocity RSS overhead at launch"
+    units: "fps"
+    r446_value: 3.6
+    measured: 21.27529412
+    difference: 17.6753  # measured - r446_value; the check: check |ours - R-446| <= 0.9
+    band: 2.1e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case5VelOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case6.vel1
+    r446: "Table 5.2, case 6, velocity RSS at the end of the first tracking sector"
+    units: "fps"
+    r446_value: 9.9
+    measured: 26.92981017
+    difference: 17.0298  # measured - r446_value; the check: check |ours - R-446| <= 2.475
+    band: 2.7e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case6Vel1; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: table5_2.case6.vel_overhead
+    r446: "Table 5.2, case 6, velocity RSS overhead at launch"
+    units: "fps"
+    r446_value: 11.6
+    measured: 26.79360339
+    difference: 15.1936  # measured - r446_value; the check: check |ours - R-446| <= 2.9
+    band: 2.7e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_surface_table5_2 Cases/Table52.RssAgainstR446/Case6VelOverhead; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
+    cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
+    docs: "docs/lgc-rendezvous.md#surface-tracking"
+reproduced:
+  - id: fig6_10.dv2.flight
+    r446: "Fig. 6.10, Delta V2"
+  - id: fig6_10.dv2.lgc
+    r446: "Fig. 6.10, Delta V2"
+  - id: fig6_10.dv2.ref
+    r446: "Fig. 6.10, Delta V2"
+  - id: fig6_10.h_perilune.lgc
+    r446: "Fig. 6.10, perilune altitude"
+  - id: fig6_13.delay_0s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 0 s, perilune altitude"
+  - id: fig6_13.delay_0s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 0 s, perilune altitude"
+  - id: fig6_13.delay_100s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 100 s, Delta V2"
+  - id: fig6_13.delay_100s.dv2.ref
+    r446: "Fig. 6.13, launch delay 100 s, Delta V2"
+  - id: fig6_13.delay_20s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 20 s, Delta V2"
+  - id: fig6_13.delay_20s.dv2.ref
+    r446: "Fig. 6.13, launch delay 20 s, Delta V2"
+  - id: fig6_13.delay_20s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 20 s, perilune altitude"
+  - id: fig6_13.delay_20s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 20 s, perilune altitude"
+  - id: fig6_13.delay_40s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 40 s, Delta V2"
+  - id: fig6_13.delay_40s.dv2.ref
+    r446: "Fig. 6.13, launch delay 40 s, Delta V2"
+  - id: fig6_13.delay_40s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 40 s, perilune altitude"
+  - id: fig6_13.delay_40s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 40 s, perilune altitude"
+  - id: fig6_13.delay_60s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 60 s, Delta V2"
+  - id: fig6_13.delay_60s.dv2.ref
+    r446: "Fig. 6.13, launch delay 60 s, Delta V2"
+  - id: fig6_13.delay_60s.h_perilune.lgc
+    r446: "Fig. 6.13, launch delay 60 s, perilune altitude"
+  - id: fig6_13.delay_60s.h_perilune.ref
+    r446: "Fig. 6.13, launch delay 60 s, perilune altitude"
+  - id: fig6_13.delay_80s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 80 s, Delta V2"
+  - id: fig6_13.delay_80s.dv2.ref
+    r446: "Fig. 6.13, launch delay 80 s, Delta V2"
+  - id: fig6_14.perilune_35000ft_delay
+    r446: "Fig. 6.14 / Sec. 6.4, delay at which the perilune reaches 35,000 ft ('about 90 seconds')"
+  - id: fig6_8.h_perilune.lgc
+    r446: "Fig. 6.8, perilune altitude"
+  - id: fig7_22.row1.sum_rms.lgc
+    r446: "Fig. 7.22, first row (0.33 %, 1 mr), sum of the per-correction rms Delta-V, on the bench"
+  - id: fig7_30_7_32.final_miss.mean_rank
+    r446: "Figs. 7.30/7.32, cases 1-2 and 4-14, final miss: mean rank of R-446's value in our ensembles"
+  - id: fig7_30_case01.corrections
+    r446: "Fig. 7.30, case 1, number of corrections"
+  - id: fig7_30_case01.final_miss
+    r446: "Fig. 7.30, case 1, final miss"
+  - id: fig7_30_case01.total_dv
+    r446: "Fig. 7.30, case 1, total Delta-V"
+  - id: fig7_30_case01.uncorrected_miss
+    r446: "Fig. 7.30, case 1, uncorrected miss"
+  - id: fig7_30_case02.corrections
+    r446: "Fig. 7.30, case 2, number of corrections"
+  - id: fig7_30_case02.final_miss
+    r446: "Fig. 7.30, case 2, final miss"
+  - id: fig7_30_case02.total_dv
+    r446: "Fig. 7.30, case 2, total Delta-V"
+  - id: fig7_30_case02.uncorrected_miss
+    r446: "Fig. 7.30, case 2, uncorrected miss"
+  - id: fig7_30_case03.uncorrected_miss
+    r446: "Fig. 7.30, case 3, uncorrected miss"
+  - id: fig7_30_case04.corrections
+    r446: "Fig. 7.30, case 4, number of corrections"
+  - id: fig7_30_case04.final_miss
+    r446: "Fig. 7.30, case 4, final miss"
+  - id: fig7_30_case04.total_dv
+    r446: "Fig. 7.30, case 4, total Delta-V"
+  - id: fig7_30_case04.uncorrected_miss
+    r446: "Fig. 7.30, case 4, uncorrected miss"
+  - id: fig7_30_case05.corrections
+    r446: "Fig. 7.30, case 5, number of corrections"
+  - id: fig7_30_case05.final_miss
+    r446: "Fig. 7.30, case 5, final miss"
+  - id: fig7_30_case05.total_dv
+    r446: "Fig. 7.30, case 5, total Delta-V"
+  - id: fig7_30_case05.uncorrected_miss
+    r446: "Fig. 7.30, case 5, uncorrected miss"
+  - id: fig7_30_case06.corrections
+    r446: "Fig. 7.30, case 6, number of corrections"
+  - id: fig7_30_case06.final_miss
+    r446: "Fig. 7.30, case 6, final miss"
+  - id: fig7_30_case06.uncorrected_miss
+    r446: "Fig. 7.30, case 6, uncorrected miss"
+  - id: fig7_30_case07.corrections
+    r446: "Fig. 7.30, case 7, number of corrections"
+  - id: fig7_30_case07.final_miss
+    r446: "Fig. 7.30, case 7, final miss"
+  - id: fig7_30_case07.total_dv
+    r446: "Fig. 7.30, case 7, total Delta-V"
+  - id: fig7_30_case07.uncorrected_miss
+    r446: "Fig. 7.30, case 7, uncorrected miss"
+  - id: fig7_30_case08.corrections
+    r446: "Fig. 7.30, case 8, number of corrections"
+  - id: fig7_30_case08.final_miss
+    r446: "Fig. 7.30, case 8, final miss"
+  - id: fig7_30_case08.total_dv
+    r446: "Fig. 7.30, case 8, total Delta-V"
+  - id: fig7_30_case08.uncorrected_miss
+    r446: "Fig. 7.30, case 8, uncorrected miss"
+  - id: fig7_30_case09.corrections
+    r446: "Fig. 7.30, case 9, number of corrections"
+  - id: fig7_30_case09.final_miss
+    r446: "Fig. 7.30, case 9, final miss"
+  - id: fig7_30_case09.total_dv
+    r446: "Fig. 7.30, case 9, total Delta-V"
+  - id: fig7_30_case09.uncorrected_miss
+    r446: "Fig. 7.30, case 9, uncorrected miss"
+  - id: fig7_32_case10.corrections
+    r446: "Fig. 7.32, case 10, number of corrections"
+  - id: fig7_32_case10.final_miss
+    r446: "Fig. 7.32, case 10, final miss"
+  - id: fig7_32_case10.total_dv
+    r446: "Fig. 7.32, case 10, total Delta-V"
+  - id: fig7_32_case10.uncorrected_miss
+    r446: "Fig. 7.32, case 10, uncorrected miss"
+  - id: fig7_32_case11.corrections
+    r446: "Fig. 7.32, case 11, number of corrections"
+  - id: fig7_32_case11.final_miss
+    r446: "Fig. 7.32, case 11, final miss"
+  - id: fig7_32_case11.total_dv
+    r446: "Fig. 7.32, case 11, total Delta-V"
+  - id: fig7_32_case11.uncorrected_miss
+    r446: "Fig. 7.32, case 11, uncorrected miss"
+  - id: fig7_32_case12.corrections
+    r446: "Fig. 7.32, case 12, number of corrections"
+  - id: fig7_32_case12.final_miss
+    r446: "Fig. 7.32, case 12, final miss"
+  - id: fig7_32_case12.total_dv
+    r446: "Fig. 7.32, case 12, total Delta-V"
+  - id: fig7_32_case12.uncorrected_miss
+    r446: "Fig. 7.32, case 12, uncorrected miss"
+  - id: fig7_32_case13.corrections
+    r446: "Fig. 7.32, case 13, number of corrections"
+  - id: fig7_32_case13.final_miss
+    r446: "Fig. 7.32, case 13, final miss"
+  - id: fig7_32_case13.total_dv
+    r446: "Fig. 7.32, case 13, total Delta-V"
+  - id: fig7_32_case13.uncorrected_miss
+    r446: "Fig. 7.32, case 13, uncorrected miss"
+  - id: fig7_32_case14.corrections
+    r446: "Fig. 7.32, case 14, number of corrections"
+  - id: fig7_32_case14.final_miss
+    r446: "Fig. 7.32, case 14, final miss"
+  - id: fig7_32_case14.total_dv
+    r446: "Fig. 7.32, case 14, total Delta-V"
+  - id: fig7_32_case14.uncorrected_miss
+    r446: "Fig. 7.32, case 14, uncorrected miss"
+  - id: fig7_40.item1_SVC.last_rms
+    r446: "Fig. 7.40, item 1 SVC, rms of the last (25 nm) correction"
+  - id: fig7_40.item1_TC_5_20.last_rms
+    r446: "Fig. 7.40, item 1 TC 5 20, rms of the last (25 nm) correction"
+  - id: table5_2.case1.pos_overhead
+    r446: "Table 5.2, case 1, position RSS overhead at launch"
+  - id: table5_2.case1.vel_overhead
+    r446: "Table 5.2, case 1, velocity RSS overhead at launch"
+  - id: table5_2.case2.pos_overhead
+    r446: "Table 5.2, case 2, position RSS overhead at launch"
+  - id: table5_2.case3.pos_overhead
+    r446: "Table 5.2, case 3, position RSS overhead at launch"
+  - id: table5_2.case4.pos_overhead
+    r446: "Table 5.2, case 4, position RSS overhead at launch"
+  - id: table5_2.case5.pos1
+    r446: "Table 5.2, case 5, position RSS at the end of the first tracking sector"
+  - id: table5_2.case6.pos1
+    r446: "Table 5.2, case 6, position RSS at the end of the first tracking sector"
+  - id: table5_2.case6.pos_overhead
+    r446: "Table 5.2, case 6, position RSS overhead at launch"
