@@ -196,7 +196,7 @@ def plot_relative(summary, lem, csm, out_dir):
     ax.set_xlabel("LEM along track of the CSM [nm] (+ ahead)")
     ax.set_ylabel("LEM height above the CSM [nm]")
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="lower right")
+    ax.legend(loc="upper left")
     ax.set_title(f"{summary['scenario']}: relative motion in the CSM's local frame (R-446 Figs. 7.29/7.34 form)")
     path = os.path.join(out_dir, "relative_motion.png")
     fig.tight_layout()
