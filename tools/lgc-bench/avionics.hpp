@@ -1,7 +1,10 @@
 #pragma once
-// The hardware each vehicle carries in a scenario (keys `lem` and `csm`): each unit is its
-// model's config plus `enabled`. The models live in imu_model/, cdu/ and radar_model/; the
-// runner hosts the enabled ones as lockstep components.
+// The hardware each vehicle carries in a scenario (keys `lem` and `csm`): its sensors, each its
+// model's config plus `enabled`, and its computer. The models live in imu_model/, cdu/ and
+// radar_model/, the computer in lgc/; the runner hosts the enabled ones as lockstep components,
+// found through VehicleUnits (below), so it has no code of its own for either vehicle.
+#include <string>
+
 #include "cdu/cdu_config.hpp"
 #include "imu_model/aot.hpp"
 #include "imu_model/imu_config.hpp"
@@ -19,6 +22,27 @@ struct Unit : Config {
     a.field("enabled", enabled, "this unit is fitted and powered [-]");
     Config::visit(a);
   }
+};
+
+// One vehicle's units as the runner sees them: its bus prefix, and a pointer to each slot the
+// vehicle has (null: not fitted to this vehicle yet, e.g. the CSM's IMU and CDUs, issue 16).
+// The runner builds an enabled unit's component with the vehicle's prefix; a computer is a
+// component of the main process in memq and lcm-memq, its own process (node) in udpm.
+struct VehicleUnits {
+  const char* prefix;         // channel prefix: LEM, CSM
+  const char* target;         // the other vehicle, which its rendezvous radar tracks
+  const char* key;            // scenario key: lem, csm
+  const char* computer_key;   // the computer's key under it (lgc, cmc) and its udpm node name
+  const Unit<imu::ImuConfig>* imu = nullptr;
+  const Unit<cdu::CduConfig>* cdu = nullptr;
+  const Unit<imu::AotConfig>* aot = nullptr;
+  const Unit<radar::RrConfig>* rr = nullptr;
+  const Unit<radar::LrConfig>* lr = nullptr;
+  const lgc::LgcConfig* computer = nullptr;
+
+  bool has_computer() const { return computer != nullptr && computer->enabled; }
+  template <class U>
+  static bool fitted(const U* u) { return u != nullptr && u->enabled; }
 };
 
 struct LemAvionics {
@@ -43,14 +67,43 @@ struct LemAvionics {
     a.child("lgc", lgc);
     a.check(!lgc.enabled || (imu.enabled && cdu.enabled), "the LGC reads PIPAs and CDUs: enable lem.imu and lem.cdu");
   }
+  VehicleUnits units() const { return {"LEM", "CSM", "lem", "lgc", &imu, &cdu, &aot, &rr, &lr, &lgc}; }
 };
+
+// The CSM's computer slot (R-446 Ch. 9's CMC): the same emulated computer as the LGC, its own
+// erasable, Executive, Waitlist and channels, on the CSM_* channels. Off unless a scenario fits
+// it; with no programs it idles in P00 (TIME3 and the Waitlist running, its duty counted, its
+// downlink on CSM_DOWNLINK). The CSM has no IMU or CDUs yet, so a frame waits for nothing but
+// the clock; its programs, sensors and prelaunch load come with the CSM back-up issue (16).
+inline lgc::LgcConfig cmc_default_config() {
+  lgc::LgcConfig c = lgc::default_lgc_config();
+  c.enabled = false;
+  c.programs.clear();
+  c.bus = lgc::io::BusAdapterConfig{};
+  c.bus.vehicle = "CSM";
+  c.bus.require_cdu = false;
+  c.bus.require_imu = false;
+  c.load.from_scenario = false;
+  return c;
+}
 
 struct CsmAvionics {
   Unit<radar::RrConfig> rr{radar::RrConfig::csm_default()};  // the CSM's tracking of the LEM (R-446 5.3.1, 9.2.3)
+  lgc::LgcConfig cmc = cmc_default_config();
   template <class A>
   void visit(A& a) {
     a.child("rr", rr);
+    a.child("cmc", cmc);
+    // Checked on csm.cmc (the key just visited): what a P00 computer without sensors can be.
+    if (!cmc.enabled) return;
+    a.check(cmc.programs.empty(), "programs must be empty (P00): the CMC's programs come with the CSM back-up issue (16)");
+    a.check(!cmc.bus.require_imu && !cmc.bus.require_cdu,
+            "the CSM has no IMU or CDUs yet: set bus.require_imu and bus.require_cdu false");
+    a.check(!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd,
+            "a computer in P00 commands nothing: set bus.publish_effectors and bus.publish_rr_cmd false");
+    a.check(!cmc.load.from_scenario, "load.from_scenario must be false: the scenario's load is the LEM's (issue 16 brings the CMC's)");
   }
+  VehicleUnits units() const { return {"CSM", "LEM", "csm", "cmc", nullptr, nullptr, nullptr, &rr, nullptr, &cmc}; }
 };
 
 }  // namespace bench

@@ -109,19 +109,26 @@ pid_t spawn_node(const std::string& exe, const std::string& node, const std::str
   return pid;
 }
 
-// The sensors, in the order their outputs feed each other (IMU and RR before the CDUs).
+// Every vehicle's sensors, built from the scenario's vehicle list (Scenario::vehicles()), in the
+// order their outputs feed each other: all IMUs and rendezvous radars before the CDUs (which read
+// the gimbals and the RR antenna in the same frame), then the AOTs and the landing radars.
 std::vector<std::unique_ptr<sim::Component>> make_hardware(bus::Bus& b, const Scenario& sc) {
   std::vector<std::unique_ptr<sim::Component>> hw;
-  if (sc.lem.imu.enabled) hw.push_back(std::make_unique<imu::ImuComponent>(b, sc.lem.imu, sc.seed, "LEM"));
-  if (sc.lem.rr.enabled) hw.push_back(std::make_unique<radar::RrComponent>(b, sc.lem.rr, sc.seed, "LEM", "CSM"));
-  if (sc.csm.rr.enabled) hw.push_back(std::make_unique<radar::RrComponent>(b, sc.csm.rr, sc.seed, "CSM", "LEM"));
-  if (sc.lem.cdu.enabled) hw.push_back(std::make_unique<cdu::CduComponent>(b, sc.lem.cdu, "LEM", sc.lem.rr.enabled, sc.seed));
-  if (sc.lem.aot.enabled) hw.push_back(std::make_unique<imu::AotComponent>(b, sc.lem.aot, sc.seed, "LEM"));
-  if (sc.lem.lr.enabled) hw.push_back(std::make_unique<radar::LrComponent>(b, sc.lem.lr, sc.seed, "LEM"));
+  const auto vehicles = sc.vehicles();
+  using V = VehicleUnits;
+  for (const V& v : vehicles)
+    if (V::fitted(v.imu)) hw.push_back(std::make_unique<imu::ImuComponent>(b, *v.imu, sc.seed, v.prefix));
+  for (const V& v : vehicles)
+    if (V::fitted(v.rr)) hw.push_back(std::make_unique<radar::RrComponent>(b, *v.rr, sc.seed, v.prefix, v.target));
+  for (const V& v : vehicles)
+    if (V::fitted(v.cdu)) hw.push_back(std::make_unique<cdu::CduComponent>(b, *v.cdu, v.prefix, V::fitted(v.rr), sc.seed));
+  for (const V& v : vehicles)
+    if (V::fitted(v.aot)) hw.push_back(std::make_unique<imu::AotComponent>(b, *v.aot, sc.seed, v.prefix));
+  for (const V& v : vehicles)
+    if (V::fitted(v.lr)) hw.push_back(std::make_unique<radar::LrComponent>(b, *v.lr, sc.seed, v.prefix));
   return hw;
 }
 
-// The LEM's computer, with its pre-launch load filled from the scenario when asked.
 // The ascent is judged when the LGC flies P12 (summary.json `lem_ascent`).
 AscentJudge ascent_judge(const Scenario& sc) {
   AscentJudge j;
@@ -137,15 +144,29 @@ AscentJudge ascent_judge(const Scenario& sc) {
   return j;
 }
 
-std::unique_ptr<lgc::LgcComponent> make_lgc(bus::Bus& b, const Scenario& sc) {
-  lgc::LgcConfig cfg = sc.lem.lgc;
-  cfg.bus.vehicle = "LEM";
-  if (cfg.load.from_scenario) lgc::apply_scenario_load(cfg, sc.sim, sc.lem.imu.initial_q_sm_to_mci);
+// One vehicle's computer on its vehicle's channels, with its pre-launch load filled from the
+// scenario when asked (only the LEM's may ask: csm.cmc's check refuses it, and the LEM's check
+// makes sure it has an IMU).
+std::unique_ptr<lgc::LgcComponent> make_computer(bus::Bus& b, const Scenario& sc, const VehicleUnits& v) {
+  lgc::LgcConfig cfg = *v.computer;
+  cfg.bus.vehicle = v.prefix;
+  if (cfg.load.from_scenario) lgc::apply_scenario_load(cfg, sc.sim, v.imu->initial_q_sm_to_mci);
   // pointing_seed 0: the midcourse pointing-error draws follow the scenario seed (a Monte Carlo
-  // draws them anew per run), on a stream of their own.
+  // draws them anew per run), on a stream of their own ("lem.lgc.rendezvous.pointing").
   auto& mc = cfg.rendezvous.midcourse;
-  if (mc.pointing_seed == 0) mc.pointing_seed = static_cast<int>(sim::derive_seed(sc.seed, "lem.lgc.rendezvous.pointing") & 0x7fffffff);
+  if (mc.pointing_seed == 0) {
+    const std::string stream = std::string(v.key) + "." + v.computer_key + ".rendezvous.pointing";
+    mc.pointing_seed = static_cast<int>(sim::derive_seed(sc.seed, stream) & 0x7fffffff);
+  }
   return std::make_unique<lgc::LgcComponent>(b, cfg);
+}
+
+// The computers of every vehicle that has one fitted, LEM first.
+std::vector<std::unique_ptr<lgc::LgcComponent>> make_computers(bus::Bus& b, const Scenario& sc) {
+  std::vector<std::unique_ptr<lgc::LgcComponent>> out;
+  for (const VehicleUnits& v : sc.vehicles())
+    if (v.has_computer()) out.push_back(make_computer(b, sc, v));
+  return out;
 }
 
 }  // namespace
@@ -175,7 +196,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     if (!node_file.empty()) fs::remove(node_file);
   };
   std::unique_ptr<sim::TruthComponent> truth;
-  std::unique_ptr<lgc::LgcComponent> computer;
+  std::vector<std::unique_ptr<lgc::LgcComponent>> computers;
   if (multi_process) {
     if (opt.self_exe.empty()) throw std::runtime_error("a udpm run needs the lgc-bench executable path");
     node_file = out.enabled() ? (fs::path(opt.out_dir) / "node-scenario.yaml").string()
@@ -189,13 +210,13 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   std::vector<std::unique_ptr<sim::Component>> hardware;
   try {
     hardware = make_hardware(b, sc);
-    if (!multi_process && sc.lem.lgc.enabled) computer = make_lgc(b, sc);
+    if (!multi_process) computers = make_computers(b, sc);
   } catch (...) {
     stop_children();
     throw;
   }
   for (auto& h : hardware) components.push_back(h.get());
-  if (computer) components.push_back(computer.get());
+  for (auto& c : computers) components.push_back(c.get());
   if (sequencer) components.push_back(&*sequencer);
   components.push_back(&summary);
 
@@ -266,12 +287,19 @@ void run_node(const std::string& node, Scenario& sc) {
       if (n != "truth") lo.peer_nodes.push_back(n);
     lo.stop_requested = [&truth] { return truth.impact(); };
     sim::run_lockstep(b, {&truth}, lo);
-  } else if (node == "lgc") {
-    auto computer = make_lgc(b, sc);
-    lo.publish_acks = true;
-    sim::run_lockstep(b, {computer.get()}, lo);
   } else {
-    throw std::runtime_error("unknown node '" + node + "' (known: truth, lgc)");
+    // A vehicle's computer, named by its key (lgc: the LEM's, cmc: the CSM's).
+    std::string known = "truth";
+    for (const VehicleUnits& v : sc.vehicles()) {
+      if (!v.has_computer()) continue;
+      known += std::string(", ") + v.computer_key;
+      if (node != v.computer_key) continue;
+      auto computer = make_computer(b, sc, v);
+      lo.publish_acks = true;
+      sim::run_lockstep(b, {computer.get()}, lo);
+      return;
+    }
+    throw std::runtime_error("unknown node '" + node + "' (known: " + known + ")");
   }
 }
 

@@ -142,19 +142,25 @@ struct Scenario {
                      "the sequence and lem.lgc both command the LEM's effectors");
   }
 
+  // Every vehicle's units, LEM first: the runner builds the components from this list alone.
+  std::array<VehicleUnits, 2> vehicles() const { return {lem.units(), csm.units()}; }
+
   // The effector channels some component publishes each frame (the truth waits for them).
   std::vector<std::string> commanded_channels() const {
-    bool lem_cmd = lem.lgc.enabled && lem.lgc.bus.publish_effectors, csm_cmd = false;
-    for (const auto& s : sequence) (s.vehicle == "csm" ? csm_cmd : lem_cmd) = true;
     std::vector<std::string> out;
-    if (lem_cmd) out.push_back("LEM_EFFECTORS");
-    if (csm_cmd) out.push_back("CSM_EFFECTORS");
+    for (const VehicleUnits& v : vehicles()) {
+      bool cmd = v.has_computer() && v.computer->bus.publish_effectors;
+      for (const auto& s : sequence) cmd = cmd || s.vehicle == v.key;
+      if (cmd) out.push_back(std::string(v.prefix) + "_EFFECTORS");
+    }
     return out;
   }
-  // The processes of a multi-process (udpm) run besides "main": the truth, and the LGC if flown.
+  // The processes of a multi-process (udpm) run besides "main": the truth, and each vehicle's
+  // computer if fitted, named by its key (lgc, cmc).
   std::vector<std::string> node_processes() const {
     std::vector<std::string> out = {"truth"};
-    if (lem.lgc.enabled) out.push_back("lgc");
+    for (const VehicleUnits& v : vehicles())
+      if (v.has_computer()) out.emplace_back(v.computer_key);
     return out;
   }
 

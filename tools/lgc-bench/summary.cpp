@@ -28,6 +28,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     terminal_.on_csm(m);
   });
   b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { on_downlink(m); });
+  b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { csm_cmc_.on_downlink(m); });
 }
 
 bool SummaryRecorder::ready(std::int64_t frame) const {
@@ -43,9 +44,37 @@ void SummaryRecorder::on_truth(Track& t, const lgcb::truth_state_t& m) {
   if (m.phase == 2) impact_ = true;
 }
 
-void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
+void ComputerReport::on_downlink(const lgcb::lgc_downlink_t& m) {
   for (int i = 0; i < m.n_new_alarms; ++i) alarms_.emplace_back(m.new_alarm_codes[static_cast<std::size_t>(i)], m.new_alarm_t_ns[static_cast<std::size_t>(i)]);
-  downlink_ = m;
+  last_ = m;
+}
+
+nlohmann::ordered_json ComputerReport::json() const {
+  // The computer's view of itself, not truth.
+  const auto& d = *last_;
+  nlohmann::ordered_json c;
+  c["t_s"] = sim::to_seconds(d.t_ns);
+  c["program"] = d.program;
+  nlohmann::ordered_json alarms = nlohmann::ordered_json::array();
+  for (const auto& [code, t] : alarms_) alarms.push_back({{"code", code}, {"t_s", sim::to_seconds(t)}});
+  c["alarms"] = alarms;
+  c["restarts_software"] = d.restarts_software;
+  c["restarts_hardware"] = d.restarts_hardware;
+  c["duty_mean"] = d.duty_mean;
+  c["duty_max"] = d.duty_max;
+  c["stolen_mean"] = d.stolen_mean;
+  nlohmann::ordered_json values = nlohmann::ordered_json::object();
+  for (int i = 0; i < d.n_values; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::string unit = d.units[k] == "-" || d.units[k].empty() ? "" : "_" + d.units[k];
+    values[d.names[k] + unit] = d.values[k];
+  }
+  c["values"] = values;
+  return c;
+}
+
+void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
+  lem_lgc_.on_downlink(m);
   ascent_.on_downlink(m);
   rendezvous_.on_downlink(m);
   terminal_.on_downlink(m);
@@ -93,27 +122,10 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
       j["lem_rendezvous"]["final_miss_t_s"] = sim::to_seconds(lem_.last->t_ns) + ca.dt_s;
     }
   }
-  if (downlink_) {
+  if (lem_lgc_.enabled()) {
     // What the LEM's computer said about itself on its downlink: the LGC's view, not truth.
-    const auto& d = *downlink_;
-    nlohmann::ordered_json lgc;
-    lgc["t_s"] = sim::to_seconds(d.t_ns);
-    lgc["program"] = d.program;
-    nlohmann::ordered_json alarms = nlohmann::ordered_json::array();
-    for (const auto& [code, t] : alarms_) alarms.push_back({{"code", code}, {"t_s", sim::to_seconds(t)}});
-    lgc["alarms"] = alarms;
-    lgc["restarts_software"] = d.restarts_software;
-    lgc["restarts_hardware"] = d.restarts_hardware;
-    lgc["duty_mean"] = d.duty_mean;
-    lgc["duty_max"] = d.duty_max;
-    lgc["stolen_mean"] = d.stolen_mean;
-    nlohmann::ordered_json values = nlohmann::ordered_json::object();
-    for (int i = 0; i < d.n_values; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const std::string unit = d.units[k] == "-" || d.units[k].empty() ? "" : "_" + d.units[k];
-      values[d.names[k] + unit] = d.values[k];
-    }
-    lgc["values"] = values;
+    nlohmann::ordered_json lgc = lem_lgc_.json();
+    const nlohmann::ordered_json values = lgc["values"];  // a copy: lgc grows below
     // The navigation error: the LGC's position (valid at PIPTIME) against the truth then.
     if (values.contains("RN.x_ft") && values.contains("PIPTIME_s")) {
       const std::int64_t t_nav = sim::from_seconds(values["PIPTIME_s"].get<double>());
@@ -130,6 +142,8 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
     }
     j["lem_lgc"] = lgc;
   }
+  // The CSM's computer (csm.cmc), from CSM_DOWNLINK: its cycle, duty, alarms and restarts.
+  if (csm_cmc_.enabled()) j["csm_cmc"] = csm_cmc_.json();
   return j;
 }
 

@@ -21,6 +21,21 @@
 
 namespace bench {
 
+// What one computer said about itself on its downlink (<V>_DOWNLINK): the last list and every
+// alarm seen. Its JSON block is summary.json's `lem_lgc` (the LEM's LGC) or `csm_cmc` (the CSM's).
+class ComputerReport {
+ public:
+  void on_downlink(const lgcb::lgc_downlink_t& m);
+  bool enabled() const { return last_.has_value(); }
+  const lgcb::lgc_downlink_t& last() const { return *last_; }
+  // t_s, program, alarms, restarts, duty (mean, max), stolen_mean and the downlinked values.
+  nlohmann::ordered_json json() const;
+
+ private:
+  std::optional<lgcb::lgc_downlink_t> last_;
+  std::vector<std::pair<std::int32_t, std::int64_t>> alarms_;
+};
+
 // A monitor component: it steps frame k once the truth of every vehicle for frame k has arrived,
 // so in a multi-process run the main node does not finish before the last truth is in.
 class SummaryRecorder final : public sim::Component {
@@ -56,9 +71,8 @@ class SummaryRecorder final : public sim::Component {
   AscentReport ascent_;
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
-  // The LGC as its downlink reported it: the last list, and every alarm seen.
-  std::optional<lgcb::lgc_downlink_t> downlink_;
-  std::vector<std::pair<std::int32_t, std::int64_t>> alarms_;
+  ComputerReport lem_lgc_;  // LEM_DOWNLINK
+  ComputerReport csm_cmc_;  // CSM_DOWNLINK (the CSM's computer slot)
 };
 
 }  // namespace bench
