@@ -45,6 +45,11 @@ TEST(RunnerNoAlloc, DefaultScenarioWithoutLgc) {
   EXPECT_EQ(allocations_in_frames("default.yaml", {"duration_s=60", "lem.lgc.enabled=false"}, 100, 5900), 0);
 }
 
+TEST(RunnerNoAlloc, TwoComputersWithLog) {
+  // The CSM's computer in P00 beside the LEM's LGC: its frames and downlink allocate nothing.
+  EXPECT_EQ(allocations_in_frames("two_computers.yaml", {"duration_s=60"}, 1000, 5900), 0);
+}
+
 TEST(RunnerNoAlloc, EngineSequenceWithLog) {
   // Frames 3000-5900 cover staging, the ascent burn, RCS and the attitude slew.
   EXPECT_EQ(allocations_in_frames("engines.yaml", {"duration_s=60"}, 3100, 5900), 0);

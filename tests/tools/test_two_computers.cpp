@@ -100,7 +100,10 @@ TEST(TwoComputers, AGojamOnTheCsmComputerIsItsOwn) {
   const auto s = run_summary(two_computers({"duration_s=20", "csm.cmc.gojam_at_s=[10.005]"}));
   EXPECT_EQ(s["csm_cmc"]["restarts_hardware"].get<int>(), 1);
   EXPECT_EQ(s["lem_lgc"]["restarts_hardware"].get<int>(), 0);
-  EXPECT_GT(s["csm_cmc"]["duty_mean"].get<double>(), p00_duty(2001));
+  // With no restart group active, the restart costs its processing alone (lgc::ExecCosts
+  // restart_mct) on top of P00's count: no job or task to re-enter.
+  const double slots = std::ceil(2001.0 * 2560 / 3);
+  EXPECT_NEAR(s["csm_cmc"]["duty_mean"].get<double>(), p00_duty(2001) + lgc::ExecCosts{}.restart_mct / slots, 0.5 / slots);
 }
 
 TEST(TwoComputers, BenchMemqAndLiblcmMemqGiveTheSameSummary) {
