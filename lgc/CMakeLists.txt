@@ -65,16 +65,17 @@ add_library(lgcb_lgc_node STATIC
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)
 target_include_directories(lgcb_lgc_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::lgc_rendezvous lgcb::config lgcb::bus lgcb::lcmtypes
-  lgcb::truth PRIVATE lgcb_warnings)
+  Eigen3::Eigen PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_node ----
 
-# ---- lgcb_lgc_guidance: powered ascent E guidance, T_go, 1/a_T filter, burnout prediction,
-# R-446 ascent-case geometry (issue 5, item 4) ----
-add_library(lgcb_lgc_guidance STATIC guidance/ascent_case.cpp)
+# ---- lgcb_lgc_guidance: powered ascent E guidance, T_go, 1/a_T filter, burnout prediction
+# (issue 5, item 4); header-only templates over the arithmetic policy. The R-446 ascent-case
+# geometry is the ground's (tools/ground/ascent_case.hpp, lgcb::ground). ----
+add_library(lgcb_lgc_guidance INTERFACE)
 add_library(lgcb::lgc_guidance ALIAS lgcb_lgc_guidance)
-target_include_directories(lgcb_lgc_guidance PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(lgcb_lgc_guidance PUBLIC cxx_std_20)
-target_link_libraries(lgcb_lgc_guidance PUBLIC lgcb::lgc_fixed lgcb::lgc_orbit PRIVATE lgcb_warnings)
+target_include_directories(lgcb_lgc_guidance INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_features(lgcb_lgc_guidance INTERFACE cxx_std_20)
+target_link_libraries(lgcb_lgc_guidance INTERFACE lgcb::lgc_fixed lgcb::lgc_orbit)
 # ---- end lgcb_lgc_guidance ----
 
 # ---- lgcb_lgc_targeting: prelaunch aim point and launch window, R-446 5.4 (issue 5, item 3) ----
@@ -85,10 +86,8 @@ add_library(lgcb::lgc_targeting ALIAS lgcb_lgc_targeting)
 target_include_directories(lgcb_lgc_targeting PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lgcb_lgc_targeting PUBLIC cxx_std_20)
 target_link_libraries(lgcb_lgc_targeting PUBLIC lgcb::lgc_orbit lgcb::lgc_fixed lgcb::lgc_exec PRIVATE lgcb_warnings)
-# The scenario side of the program (world from `sim` terms -> prelaunch load), used by
-# `lgc-calc aimpoint` and the acceptance tests; its source lives in tools/lgc-calc/.
-add_library(lgcb_aimpoint_scenario STATIC ${PROJECT_SOURCE_DIR}/tools/lgc-calc/aimpoint_scenario.cpp)
-target_link_libraries(lgcb_aimpoint_scenario PUBLIC lgcb::lgc_targeting lgcb::config lgcb::truth PRIVATE lgcb_warnings)
+# The scenario side of the program (world from `sim` terms -> prelaunch load) is the ground's:
+# tools/ground/aimpoint_scenario.hpp (lgcb::ground).
 # ---- end lgcb_lgc_targeting ----
 
 # ---- lgcb_lgc_node aim point program: the prelaunch aim point search as a program in the LGC

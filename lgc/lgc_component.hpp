@@ -27,7 +27,6 @@
 #include "lgc/programs/servicer.hpp"
 #include "sim/core/bus.hpp"
 #include "sim/core/lockstep.hpp"
-#include "sim/truth/sim_config.hpp"
 
 namespace lgc {
 
@@ -75,13 +74,6 @@ class LgcComponent final : public sim::Component {
   std::size_t next_gojam_ = 0;  // index into cfg_.gojam_at_s
   lgcb::lgc_downlink_t msg_{};
 };
-
-// The pre-launch load from the scenario's initial conditions (if cfg.load.from_scenario): the
-// LEM's orbit or state at t = 0 (epoch servicer.start_s must then be 0) or its landing site, the
-// CSM's state at t = 0, and REFSMMAT from the IMU's intended stable-member orientation. This is
-// the ground's knowledge before the run, computed from the same formulas the truth starts from;
-// at run time the LGC reads nothing but its bus inputs.
-void apply_scenario_load(LgcConfig& cfg, const sim::SimConfig& sim, const std::array<double, 4>& q_sm_to_mci);
 
 // The defaults (LgcConfig{}: SERVICER, a frame waits for FRAME_CLOCK, <V>_CDU and <V>_IMU).
 inline LgcConfig default_lgc_config() { return LgcConfig{}; }

@@ -49,7 +49,7 @@ struct LgcMoonConstants {
 // The pre-launch erasable load (ground uplink / crew entry before the program starts).
 struct PrelaunchLoad {
   // true: the bench fills lem_initial, lem, csm, site_fixed_m and q_sm_to_mci from the
-  // scenario's initial conditions before the run (lgc::apply_scenario_load: what the ground
+  // scenario's initial conditions before the run (ground::apply_scenario_load, tools/ground/: what the ground
   // knew, exactly); false: the values below as written (a scenario can make them wrong).
   bool from_scenario = true;
   // "orbit": the LEM's own state vector is `lem`. "surface": the LEM stands at `site_fixed_m`

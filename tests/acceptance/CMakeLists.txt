@@ -10,12 +10,12 @@ target_link_libraries(lgcb_r446_registry PUBLIC GTest::gtest yaml-cpp PRIVATE lg
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/disagreements.yaml)
 # ---- end the R-446 registry ----
 
-# ---- powered ascent (R-446 6.2-6.4; lgcb::lgc_guidance on lgcb::truth) ----
+# ---- powered ascent (R-446 6.2-6.4; lgcb::lgc_guidance on lgcb::truth, cases from lgcb::ground) ----
 file(GLOB LGCB_ACCEPT_ASCENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ascent_*.cpp)
 foreach(src ${LGCB_ACCEPT_ASCENT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::lgc_guidance lgcb::truth lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::lgc_guidance lgcb::ground lgcb::truth lgcb_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
 if(TARGET test_ascent_scenarios)
@@ -29,7 +29,7 @@ file(GLOB LGCB_ACCEPT_AIMPOINT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 foreach(src ${LGCB_ACCEPT_AIMPOINT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb_aimpoint_scenario lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::ground lgcb_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
@@ -40,7 +40,7 @@ file(GLOB LGCB_ACCEPT_LGC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 foreach(src ${LGCB_ACCEPT_LGC_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::truth lgcb_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::ground lgcb::truth lgcb_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name MATCHES "montecarlo")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "acceptance;slow" TIMEOUT 900)
@@ -55,7 +55,7 @@ file(GLOB LGCB_ACCEPT_RNDZ_TERM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 foreach(src ${LGCB_ACCEPT_RNDZ_TERM_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::lgc_guidance lgcb::truth lgcb_warnings
+  target_link_libraries(${name} PRIVATE lgcb::lgc_rendezvous lgcb::lgc_orbit lgcb::lgc_guidance lgcb::ground lgcb::truth lgcb_warnings
     GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
@@ -83,12 +83,8 @@ foreach(src ${LGCB_ACCEPT_SURFACE_TESTS})
 endforeach()
 # ---- end surface tracking ----
 
-# ---- aim point program in the LGC (test_lgc_aimpoint: the bench run beside lgc-calc's path,
-# lgcb_aimpoint_scenario; issue 5, item 3) ----
-if(TARGET test_lgc_aimpoint)
-  target_link_libraries(test_lgc_aimpoint PRIVATE lgcb_aimpoint_scenario)
-endif()
-# ---- end aim point program in the LGC ----
+# (test_lgc_aimpoint, the aim point program's bench run beside lgc-calc's path, reads the aim
+# point scenario through lgcb::ground, linked by the block above.)
 
 # ---- the R-446 registry, linked into every acceptance test; and the count, named in ctest's own
 # output. CMake counts the registry's entries at configure time for the test's name; the test

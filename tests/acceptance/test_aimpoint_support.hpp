@@ -5,14 +5,14 @@
 #include <string>
 
 #include "lgc/targeting/aimpoint.hpp"
-#include "tools/lgc-calc/aimpoint_scenario.hpp"
+#include "tools/ground/aimpoint_scenario.hpp"
 
 namespace aimpoint_acceptance {
 
 using namespace lgc::targeting;
 
 struct AimRun {
-  calc::AimpointScenario sc;
+  ground::AimpointScenario sc;
   AimpointInputs in;
   AimpointResult ref, flight;
   lgc::mct_t flight_mct = 0;
@@ -20,8 +20,8 @@ struct AimRun {
 
 inline AimRun run_scenario(const std::string& file) {
   AimRun r;
-  r.sc = calc::load_aimpoint_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file);
-  r.in = calc::prelaunch_load(r.sc);
+  r.sc = ground::load_aimpoint_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file);
+  r.in = ground::prelaunch_load(r.sc);
   r.ref = run_aimpoint(r.in, r.sc.aimpoint, Arithmetic::reference);
   r.flight = run_aimpoint(r.in, r.sc.aimpoint, Arithmetic::flight, &r.flight_mct);
   return r;

@@ -1,5 +1,5 @@
 // The reproduced ascent cases (scenarios/r446/fig6_*.yaml) are built by the scenario's ascent_case
-// section: the loaded scenario must hold exactly what lgc::guidance::make_ascent_case gives for
+// section: the loaded scenario must hold exactly what ground::make_ascent_case gives for
 // R-446's phi_FF, I0 and theta_0 at the stated ignition time, in the truth's initial conditions
 // and in the LGC's pre-launch target load.
 #include <gtest/gtest.h>
@@ -7,17 +7,17 @@
 #include <cmath>
 #include <string>
 
-#include "lgc/guidance/ascent_case.hpp"
+#include "tools/ground/ascent_case.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
 namespace {
 
 void check(const std::string& file, double phi_ff_deg) {
   const bench::Scenario s = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file, {});
-  lgc::guidance::AscentCaseSpec spec;
+  ground::AscentCaseSpec spec;
   spec.phi_ff_deg = phi_ff_deg;
   spec.ignition_s = s.ascent_case.ignition_s;
-  const auto c = lgc::guidance::make_ascent_case(spec);
+  const auto c = ground::make_ascent_case(spec);
   EXPECT_EQ(s.sim.profile, "r446");
   EXPECT_TRUE(s.sim.lem.staged);
   EXPECT_EQ(s.sim.lem.initial, "on_surface");

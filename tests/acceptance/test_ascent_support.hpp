@@ -11,7 +11,7 @@
 #include <array>
 #include <vector>
 
-#include "lgc/guidance/ascent_case.hpp"
+#include "tools/ground/ascent_case.hpp"
 #include "lgc/guidance/ascent_intercept.hpp"
 #include "lgc/guidance/ascent_targets.hpp"
 #include "lgc/guidance/e_guidance.hpp"
@@ -77,7 +77,7 @@ inline Conic conic(const Vector3d& r, const Vector3d& v, double mu) {
 enum class Targeting { intercept, orbit_insertion, parking_orbit, emergency };
 
 struct FlightSetup {
-  lg::AscentCaseSpec spec;
+  ground::AscentCaseSpec spec;
   double launch_delay_s = 0.0;
   Targeting targeting = Targeting::intercept;
   double vertical_rise_s = 10.0;   // R-446 Sec. 6.3
@@ -125,7 +125,7 @@ inline Eigen::Quaterniond attitude_for(const Vector3d& x_body, const Vector3d& n
 template <class A>
 FlightResult fly(const FlightSetup& fs) {
   using G = lg::EGuidance<A>;
-  const lg::AscentCase kase = lg::make_ascent_case(fs.spec);
+  const ground::AscentCase kase = ground::make_ascent_case(fs.spec);
   sim::SimConfig cfg;
   cfg.profile = "r446";
   cfg.lem.initial = "on_surface";

@@ -16,7 +16,7 @@ template <class A>
 void yaw_case(double phi_ff_deg, double dv2_r446) {
   FlightSetup fs;
   fs.spec.phi_ff_deg = phi_ff_deg;
-  fs.spec.convention = lg::I0Convention::injection_offset;
+  fs.spec.convention = ground::I0Convention::injection_offset;
   const auto r = fly<A>(fs);
   ASSERT_TRUE(r.cut_off);
   std::printf("injection-offset I0, phi_FF %.1f (%s): y %.1f ft, y' %.3f fps at burnout, miss %.0f ft, "

@@ -27,7 +27,7 @@
 #include "sim/core/units.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
-#include "tools/lgc-calc/aimpoint_scenario.hpp"
+#include "tools/ground/aimpoint_scenario.hpp"
 
 namespace {
 
@@ -174,8 +174,8 @@ TEST(LgcAimpoint, NoResultBeforeItsCycles) {
 TEST(LgcAimpoint, InputsAreTheLoad) {
   const LgcRun& r = fig57_lgc();
   const lt::AimpointInputs in = stored_inputs(r);
-  const calc::AimpointScenario calc_sc = calc::load_aimpoint_scenario(kDir + "fig5_7.yaml");
-  const lt::AimpointInputs exact = calc::prelaunch_load(calc_sc);
+  const ground::AimpointScenario calc_sc = ground::load_aimpoint_scenario(kDir + "fig5_7.yaml");
+  const lt::AimpointInputs exact = ground::prelaunch_load(calc_sc);
   EXPECT_EQ(in.t_ref_s, 0.0);
   const double lsb_r = 0.5, lsb_v = std::ldexp(1.0, -21) * 100;  // B27 m; B7 m/cs in m/s
   for (std::size_t i = 0; i < 3; ++i) {
@@ -235,7 +235,7 @@ TEST(LgcAimpoint, DownlinkEqualsLgcCalcOnTheSameWords) {
 // in test_aimpoint_fig5_7.cpp.
 TEST(LgcAimpoint, NearLgcCalcScenarioPath) {
   const LgcRun& r = fig57_lgc();
-  calc::AimpointScenario calc_sc = calc::load_aimpoint_scenario(kDir + "fig5_7.yaml");
+  ground::AimpointScenario calc_sc = ground::load_aimpoint_scenario(kDir + "fig5_7.yaml");
   // Same geometry and search settings in both scenario files.
   bench::Scenario sc = r.sc;
   EXPECT_EQ(cfg::dump(calc_sc.aimpoint), cfg::dump(sc.lem.lgc.aimpoint.search));
@@ -244,7 +244,7 @@ TEST(LgcAimpoint, NearLgcCalcScenarioPath) {
   EXPECT_EQ(calc_sc.sim.profile, r.sc.sim.profile);
   EXPECT_EQ(calc_sc.t_ref_s, 0.0);
   lgc::mct_t mct = 0;
-  const lt::AimpointResult c = lt::run_aimpoint(calc::prelaunch_load(calc_sc), calc_sc.aimpoint, lt::Arithmetic::flight, &mct);
+  const lt::AimpointResult c = lt::run_aimpoint(ground::prelaunch_load(calc_sc), calc_sc.aimpoint, lt::Arithmetic::flight, &mct);
   for (const auto& [x, fr] : {std::pair<std::string, const lt::FamilyResult*>{"A", &c.above}, {"B", &c.below}}) {
     ASSERT_TRUE(fr->found) << fr->reason;
     const Family d = family(r.values, x);
@@ -264,7 +264,7 @@ TEST(LgcAimpoint, NearLgcCalcScenarioPath) {
   }
   // The whole difference is V_CM's rounding: the scenario path's exact inputs with the LGC's V_CM
   // words alone give the LGC's result, word for word.
-  lt::AimpointInputs mixed = calc::prelaunch_load(calc_sc);
+  lt::AimpointInputs mixed = ground::prelaunch_load(calc_sc);
   mixed.v_csm_mci_mps = stored_inputs(r).v_csm_mci_mps;
   const lt::AimpointResult m = lt::run_aimpoint(mixed, calc_sc.aimpoint, lt::Arithmetic::flight);
   for (const auto& [x, fr] : {std::pair<std::string, const lt::FamilyResult*>{"A", &m.above}, {"B", &m.below}}) {

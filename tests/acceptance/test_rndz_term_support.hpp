@@ -10,7 +10,7 @@
 // Start state (R-446 gives none; our construction). The ascent of the figure (Fig. 7.34/7.35 for
 // Figs. 7.43/7.44/7.46-style runs: phi_FF 153.5 deg, theta_0 8.5 deg, injection at 60,000 ft, 10 deg
 // of powered range; Fig. 7.28/7.29 for Figs. 7.45/7.46: phi_FF 132.5 deg, theta_0 8.5 deg, 50,600 ft)
-// is built by lgc::guidance::make_ascent_case (CSM in an 80 nm circular orbit, aim point and
+// is built by ground::make_ascent_case (CSM in an 80 nm circular orbit, aim point and
 // time of arrival) and its coast flown exactly to the aim point: the injection velocity is the
 // two-body Lambert velocity (this harness's own, from test_ascent_support.hpp), so the LEM arrives
 // on a collision course, as after a perfect last midcourse correction. The out-of-plane launch
@@ -28,7 +28,7 @@
 #include <utility>
 #include <vector>
 
-#include "lgc/guidance/ascent_case.hpp"
+#include "tools/ground/ascent_case.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 #include "lgc/rendezvous/terminal_program.hpp"
@@ -99,12 +99,12 @@ struct Start {
 };
 
 inline Start coast_for_wedge(const CaseSpec& c, double wedge_deg) {
-  lgc::guidance::AscentCaseSpec sp;
+  ground::AscentCaseSpec sp;
   sp.phi_ff_deg = c.phi_ff_deg;
   sp.theta0_deg = c.theta0_deg;
   sp.i0_deg = wedge_deg;
   sp.burnout_altitude_ft = c.burnout_alt_ft;
-  const auto k = lgc::guidance::make_ascent_case(sp);
+  const auto k = ground::make_ascent_case(sp);
   Start s;
   s.wedge_deg = wedge_deg;
   const double a = sp.powered_range_deg * kDeg;  // injection point, in the LEM's plane (MCI x-y)

@@ -44,7 +44,8 @@ endif()
 # ---- end Executive ----
 
 # ---- powered ascent guidance (lgcb::lgc_guidance) ----
-lgcb_lgc_tests(ascent lgcb::lgc_guidance)
+# (test_ascent_guidance also checks the ground's R-446 case geometry, tools/ground/ascent_case.hpp.)
+lgcb_lgc_tests(ascent lgcb::lgc_guidance lgcb::ground)
 # ---- end powered ascent guidance ----
 
 # ---- LGC node (lgcb::lgc_node): LgcComponent, SERVICER, downlink; the integration tests need

@@ -17,6 +17,7 @@
 #include "sim/truth/initial_state.hpp"
 #include "sim/truth/moon.hpp"
 #include "sim/truth/truth_component.hpp"
+#include "tools/ground/scenario_load.hpp"
 
 namespace node_test {
 
@@ -135,7 +136,7 @@ inline void load_orbit(RunOptions& o) {
   o.sim.lem.staged = true;
   o.sim.lem.thrust_termination_sigma_fps = 0.0;
   o.sim.csm.enabled = false;
-  lgc::apply_scenario_load(o.lgc, o.sim, imu::ImuConfig::perfect().initial_q_sm_to_mci);
+  ground::apply_scenario_load(o.lgc, o.sim, imu::ImuConfig::perfect().initial_q_sm_to_mci);
 }
 
 }  // namespace node_test

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "lgc/guidance/ascent_case.hpp"
+#include "tools/ground/ascent_case.hpp"
 #include "lgc/guidance/e_guidance.hpp"
 
 namespace {
@@ -117,10 +117,10 @@ TEST(AscentTgo, PassAndAHalfTracksElapsedTime) {
 }
 
 TEST(AscentCase, FreeFallTimesAgainstFig6_8And6_10) {
-  lg::AscentCaseSpec s;
-  const auto c8 = lg::make_ascent_case(s);
+  ground::AscentCaseSpec s;
+  const auto c8 = ground::make_ascent_case(s);
   s.phi_ff_deg = 213.5;
-  const auto c10 = lg::make_ascent_case(s);
+  const auto c10 = ground::make_ascent_case(s);
   std::printf("t_FF %.1f s (R-446 Fig. 6.8: 2963), TOF %.1f (3384); t_FF %.1f (Fig. 6.10: 4611 - 421 = 4190), TOF %.1f (4611)\n",
               c8.t_ff_s, c8.tof_s, c10.t_ff_s, c10.tof_s);
   EXPECT_NEAR(c8.t_ff_s, 2963, 10);

@@ -111,7 +111,7 @@ TEST(NodeServicer, SurfaceThenLiftOffMatchesTruth) {
   o.sim.csm.enabled = false;
   o.sim.lem.site.latitude_deg = 10.0;
   o.sim.lem.site.longitude_deg = 25.0;
-  lgc::apply_scenario_load(o.lgc, o.sim, imu::ImuConfig::perfect().initial_q_sm_to_mci);
+  ground::apply_scenario_load(o.lgc, o.sim, imu::ImuConfig::perfect().initial_q_sm_to_mci);
   ASSERT_EQ(o.lgc.load.lem_initial, "surface");
   o.lgc.servicer.liftoff_s = 31.37;
   o.burn_on_s = 31.37;

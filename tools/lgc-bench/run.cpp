@@ -19,6 +19,7 @@
 #include "radar_model/radar_components.hpp"
 #include "sim/core/random.hpp"
 #include "sim/truth/truth_component.hpp"
+#include "tools/ground/scenario_load.hpp"
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
@@ -150,7 +151,7 @@ AscentJudge ascent_judge(const Scenario& sc) {
 std::unique_ptr<lgc::LgcComponent> make_computer(bus::Bus& b, const Scenario& sc, const VehicleUnits& v) {
   lgc::LgcConfig cfg = *v.computer;
   cfg.bus.vehicle = v.prefix;
-  if (cfg.load.from_scenario) lgc::apply_scenario_load(cfg, sc.sim, v.imu->initial_q_sm_to_mci);
+  if (cfg.load.from_scenario) ground::apply_scenario_load(cfg, sc.sim, v.imu->initial_q_sm_to_mci);
   // pointing_seed 0: the midcourse pointing-error draws follow the scenario seed (a Monte Carlo
   // draws them anew per run), on a stream of their own ("lem.lgc.rendezvous.pointing").
   auto& mc = cfg.rendezvous.midcourse;

@@ -19,7 +19,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
   Scenario sc;
   cfg::load(root, file_name, sc);
   try {
-    apply_ascent_case(sc.ascent_case, sc.sim, sc.lem.lgc, sc.lem.imu.initial_q_sm_to_mci);
+    ground::apply_ascent_case(sc.ascent_case, sc.sim, sc.lem.lgc, sc.lem.imu.initial_q_sm_to_mci);
   } catch (const std::invalid_argument& e) {
     throw cfg::Error(file_name, "ascent_case", e.what());
   }

@@ -12,7 +12,7 @@
 #include "sim/core/time.hpp"
 #include "sim/truth/moon.hpp"
 #include "sim/truth/sim_config.hpp"
-#include "tools/lgc-bench/ascent_case_section.hpp"
+#include "tools/ground/ascent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 
 namespace bench {
@@ -100,7 +100,7 @@ struct Scenario {
   LemAvionics lem;
   CsmAvionics csm;
   std::vector<SequenceStep> sequence;
-  AscentCaseSection ascent_case;  // applied after reading (ascent_case_section.hpp)
+  ground::AscentCaseSection ascent_case;  // applied after reading (tools/ground/ascent_case_section.hpp)
 
   template <class A>
   void visit(A& a) {

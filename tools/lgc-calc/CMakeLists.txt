@@ -7,8 +7,6 @@ endif()
 file(GLOB LGC_CALC_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(lgc-calc main.cpp json_input.cpp ${LGC_CALC_COMMANDS})
 target_link_libraries(lgc-calc PRIVATE lgcb::lgc_orbit lgcb::truth nlohmann_json::nlohmann_json lgcb_warnings)
-# Subcommands built on other libraries (e.g. cmd_aimpoint.cpp on the aim point program).
-if(TARGET lgcb_aimpoint_scenario)
-  target_link_libraries(lgc-calc PRIVATE lgcb_aimpoint_scenario)
-endif()
+# cmd_aimpoint.cpp reads an aim point scenario through the ground layer (tools/ground).
+target_link_libraries(lgc-calc PRIVATE lgcb::ground)
 set_target_properties(lgc-calc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -12,7 +12,7 @@
 
 #include "lgc/targeting/aimpoint.hpp"
 #include "sim/truth/moon.hpp"
-#include "tools/lgc-calc/aimpoint_scenario.hpp"
+#include "tools/ground/aimpoint_scenario.hpp"
 #include "tools/lgc-calc/command.hpp"
 #include "tools/lgc-calc/json_input.hpp"
 
@@ -91,10 +91,10 @@ int run_aimpoint_cmd(const json& in, const Options& opt, json& out) {
         sets.push_back(s.get<std::string>());
       }
     }
-    AimpointScenario sc;
+    ground::AimpointScenario sc;
     try {
-      sc = load_aimpoint_scenario(text_or(in, "scenario", ""), sets);
-      inputs = prelaunch_load(sc);
+      sc = ground::load_aimpoint_scenario(text_or(in, "scenario", ""), sets);
+      inputs = ground::prelaunch_load(sc);
     } catch (const cfg::Error& e) {
       throw InputError("scenario", e.what());
     } catch (const std::invalid_argument& e) {

@@ -1,11 +1,11 @@
-#include "lgc/guidance/ascent_case.hpp"
+#include "tools/ground/ascent_case.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-namespace lgc::guidance {
+namespace ground {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -95,4 +95,4 @@ AscentCase make_ascent_case(const AscentCaseSpec& s) {
   return c;
 }
 
-}  // namespace lgc::guidance
+}  // namespace ground

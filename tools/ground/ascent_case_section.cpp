@@ -1,4 +1,4 @@
-#include "tools/lgc-bench/ascent_case_section.hpp"
+#include "tools/ground/ascent_case_section.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,14 +6,13 @@
 
 #include "sim/truth/moon.hpp"
 
-namespace bench {
+namespace ground {
 
 void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc,
                        std::array<double, 4>& imu_q_sm_to_mci) {
   if (!c.enabled) return;
-  namespace lg = lgc::guidance;
   const sim::MoonProfile moon = sim::moon_profile(sim.profile);
-  lg::AscentCaseSpec spec;
+  AscentCaseSpec spec;
   spec.phi_ff_deg = c.phi_ff_deg;
   spec.i0_deg = c.i0_deg;
   spec.theta0_deg = c.theta0_deg;
@@ -21,14 +20,14 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   spec.powered_range_deg = c.powered_range_deg;
   spec.powered_time_s = c.powered_time_s;
   spec.csm_altitude_nm = c.csm_altitude_nm;
-  spec.convention = c.i0_convention == "site_offset"        ? lg::I0Convention::site_offset
-                    : c.i0_convention == "injection_offset" ? lg::I0Convention::injection_offset
-                                                            : lg::I0Convention::wedge;
+  spec.convention = c.i0_convention == "site_offset"        ? I0Convention::site_offset
+                    : c.i0_convention == "injection_offset" ? I0Convention::injection_offset
+                                                            : I0Convention::wedge;
   spec.moon_radius_m = moon.radius_m;
   spec.mu_m3ps2 = moon.mu_m3ps2;
   spec.moon_rotation_radps = moon.rotation_rate_radps;
   spec.ignition_s = c.ignition_s;
-  const lg::AscentCase k = lg::make_ascent_case(spec);
+  const AscentCase k = make_ascent_case(spec);
 
   sim.lem.enabled = true;
   sim.lem.initial = "on_surface";
@@ -62,4 +61,4 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   imu_q_sm_to_mci = {q.w(), q.x(), q.y(), q.z()};
 }
 
-}  // namespace bench
+}  // namespace ground

@@ -1,4 +1,4 @@
-#include "tools/lgc-calc/aimpoint_scenario.hpp"
+#include "tools/ground/aimpoint_scenario.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -9,7 +9,7 @@
 #include "sim/truth/moon.hpp"
 #include "sim/core/units.hpp"
 
-namespace calc {
+namespace ground {
 
 AimpointScenario parse_aimpoint_scenario(const std::string& yaml_text, const std::string& file_name,
                                          const std::vector<std::string>& sets) {
@@ -73,4 +73,4 @@ lgc::targeting::AimpointInputs prelaunch_load(const AimpointScenario& s) {
   return in;
 }
 
-}  // namespace calc
+}  // namespace ground

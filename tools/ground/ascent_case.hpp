@@ -1,5 +1,5 @@
 #pragma once
-// The initial conditions of an R-446 powered-ascent case, built from the parameters R-446 states
+// Ground planning (lgcb::ground): the initial conditions of an R-446 powered-ascent case, built from the parameters R-446 states
 // for it (Sec. 5.4, 6.3, Figs. 5.5, 6.8-6.13):
 //   phi_FF  central angle of the free fall, from injection to the aim point on the CSM orbit;
 //   theta_0 phase angle of the CSM ahead of the LEM at injection ("initial separation angle");
@@ -28,7 +28,9 @@
 
 #include "sim/truth/sim_config.hpp"
 
-namespace lgc::guidance {
+// What the ground computes, in the truth's terms (a site and an orbit for the run) and the LGC's
+// (aim point, plane, times for P12's load). No flight code uses it: the LGC is given the result.
+namespace ground {
 
 enum class I0Convention { wedge, site_offset, injection_offset };
 
@@ -69,4 +71,4 @@ struct AscentCase {
 // I_0 negative or the site-offset wedge undefined).
 AscentCase make_ascent_case(const AscentCaseSpec& spec);
 
-}  // namespace lgc::guidance
+}  // namespace ground

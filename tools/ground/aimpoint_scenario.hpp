@@ -1,5 +1,5 @@
 #pragma once
-// An aim point scenario (scenarios/r446/fig5_*.yaml): the world in the bench's own `sim` terms (the
+// Ground planning (lgcb::ground). An aim point scenario (scenarios/r446/fig5_*.yaml): the world in the bench's own `sim` terms (the
 // CSM orbit, the landing site, the lunar profile) and the program's `aimpoint` settings. The
 // prelaunch load handed to the program is that world at the reference time, with no navigation
 // error (R-446 Sec. 5.4 takes its inputs from the surface tracking of Sec. 5.3).
@@ -11,7 +11,7 @@
 #include "sim/core/config.hpp"
 #include "sim/truth/sim_config.hpp"
 
-namespace calc {
+namespace ground {
 
 struct AimpointScenario {
   std::string name = "unnamed";
@@ -42,4 +42,4 @@ std::string dump_aimpoint_scenario(AimpointScenario& s);
 // Throws std::invalid_argument if the scenario has no CSM orbit or no LEM on the surface.
 lgc::targeting::AimpointInputs prelaunch_load(const AimpointScenario& s);
 
-}  // namespace calc
+}  // namespace ground

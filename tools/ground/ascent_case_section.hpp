@@ -1,7 +1,7 @@
 #pragma once
 // Scenario key `ascent_case`: an R-446 powered-ascent case (phi_FF, I0, theta_0; Sec. 5.4, 6.3,
 // Figs. 6.8-6.13) from which the run's initial conditions and the LGC's pre-launch target load
-// are built by lgc::guidance::make_ascent_case (docs/lgc-ascent.md). When enabled it sets, after
+// are built by ground::make_ascent_case (docs/lgc-ascent.md). When enabled it sets, after
 // the file is read (its values win over the same keys written in the file):
 //   sim.lem: on the surface at the case's site;  sim.csm: the case's circular orbit;
 //   lem.lgc.ascent: t_ignition_nominal_s, t_arrival_s, r_aim_mci_m, n_plane, r_burnout_m;
@@ -15,11 +15,11 @@
 #include <array>
 #include <string>
 
-#include "lgc/guidance/ascent_case.hpp"
 #include "lgc/lgc_config.hpp"
 #include "sim/truth/sim_config.hpp"
+#include "tools/ground/ascent_case.hpp"
 
-namespace bench {
+namespace ground {
 
 struct AscentCaseSection {
   bool enabled = false;
@@ -65,4 +65,4 @@ struct AscentCaseSection {
 void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::LgcConfig& lgc,
                        std::array<double, 4>& imu_q_sm_to_mci);
 
-}  // namespace bench
+}  // namespace ground

@@ -1,0 +1,65 @@
+# The floor check on #include lines (ctest `floors_includes`; docs/ARCHITECTURE.md):
+#   cmake -DROOT=<repository> -P cmake/check_includes.cmake
+# Every source and header under a checked folder (cmake/floors_rules.cmake) may include only its
+# own folder's headers, those of the folders it may reach (sim/core/, and lcmtypes/'s generated
+# `lgcb/...`), and third-party or standard headers. Prints each violation as
+# "FILE: #include <what>: reaches FOLDER/" and fails if there is one.
+cmake_minimum_required(VERSION 3.25)
+if(NOT ROOT)
+  message(FATAL_ERROR "usage: cmake -DROOT=<repository> -P check_includes.cmake")
+endif()
+include(${CMAKE_CURRENT_LIST_DIR}/floors_rules.cmake)
+# First path components that name a folder of this repository (anything else is third-party).
+set(ours lgc imu_model cdu radar_model sim tools tests lcmtypes scenarios docs cmake)
+
+set(n_violations 0)
+set(n_files 0)
+set(n_includes 0)
+foreach(folder ${LGCB_FLOOR_CHECKED})
+  file(GLOB_RECURSE files "${ROOT}/${folder}/*.hpp" "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.cpp"
+       "${ROOT}/${folder}/*.cc" "${ROOT}/${folder}/*.ipp" "${ROOT}/${folder}/*.inl")
+  foreach(f ${files})
+    math(EXPR n_files "${n_files} + 1")
+    file(RELATIVE_PATH rel_f "${ROOT}" "${f}")
+    get_filename_component(f_dir "${f}" DIRECTORY)
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line ${lines})
+      if(NOT line MATCHES "#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+        continue()
+      endif()
+      set(delim "${CMAKE_MATCH_1}")
+      set(what "${CMAKE_MATCH_2}")
+      math(EXPR n_includes "${n_includes} + 1")
+      if(delim STREQUAL "<")
+        set(shown "<${what}>")
+      else()
+        set(shown "\"${what}\"")
+      endif()
+      # Where the header lives: lcmtypes' generated `lgcb/...`, a path from the repository root
+      # (the project's include root), or, for a quoted name, a file beside the includer.
+      string(REGEX MATCH "^[^/]+" head "${what}")
+      set(to "")
+      if(head STREQUAL "lgcb")
+        set(to lcmtypes)
+      elseif(head IN_LIST ours)
+        lgcb_floor_folder("${ROOT}/${what}" "${ROOT}" to)
+      elseif(delim STREQUAL "\"" AND EXISTS "${f_dir}/${what}")
+        get_filename_component(abs "${f_dir}/${what}" ABSOLUTE)
+        lgcb_floor_folder("${abs}" "${ROOT}" to)
+      endif()
+      if(to STREQUAL "")
+        continue()  # third-party or standard
+      endif()
+      lgcb_floor_allows("${folder}" "${to}" ok)
+      if(NOT ok)
+        string(REPLACE ";" "/ " may "${LGCB_FLOOR_MAY_${folder}}")
+        message(NOTICE "${rel_f}: #include ${shown}: reaches ${to}/ (${folder}/ may include only ${folder}/ ${may}/)")
+        math(EXPR n_violations "${n_violations} + 1")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(n_violations GREATER 0)
+  message(FATAL_ERROR "floor check: ${n_violations} #include line(s) above cross a floor (cmake/floors_rules.cmake, docs/ARCHITECTURE.md)")
+endif()
+message(STATUS "floor check: ${n_includes} #include lines in ${n_files} files of ${LGCB_FLOOR_CHECKED} stay within their floors")
