@@ -38,8 +38,8 @@ add_subdirectory(radar_model)
 add_subdirectory(tools)
 add_subdirectory(tests)
 
-# The floors are a fact of the build (docs/ARCHITECTURE.md): flight and sensor targets link only
-# sim/core, lcmtypes and third-party libraries, checked here over every target's links; ctest
-# `floors_includes` checks the #include lines the same way.
+# The floors are a fact of the build (docs/ARCHITECTURE.md): flight, sensor and truth targets link
+# only sim/core, lcmtypes and third-party libraries (cmake/floors_rules.cmake), checked here over
+# every target's links; ctest `floors_includes` checks the #include lines the same way.
 include(cmake/floors.cmake)
 lgcb_check_floors()

@@ -5,15 +5,18 @@
 #
 #   sim/core                      the ground floor: time, units, random, config, bus, lockstep
 #   lgc/ imu_model/ cdu/ radar_model/   flight and sensors, peers over sim/core
-#   sim/truth                     the truth simulation (above sim/core, beside flight)
+#   sim/truth                     the truth simulation, over sim/core beside flight and sensors
 #   tools/ (tools/ground, the runner) and tests/   above everything; unchecked
 #
 # LGCB_FLOOR_CHECKED lists the folders whose code is held to a rule; LGCB_FLOOR_MAY_<folder> the
 # project folders it may include and link besides its own. Third-party libraries and headers
 # (Eigen, yaml-cpp, LCM, assimp, the standard library) are always allowed; `lgcb/...` headers are
 # lcmtypes/'s generated ones.
-set(LGCB_FLOOR_CHECKED lgc imu_model cdu radar_model sim/core)
+set(LGCB_FLOOR_CHECKED lgc imu_model cdu radar_model sim/core sim/truth)
 set(LGCB_FLOOR_MAY_sim/core lcmtypes)
+# The truth stands on the ground floor beside flight and sensors: it knows no flight or sensor
+# code (what it learns of them comes as bus messages: effector commands, the frame clock).
+set(LGCB_FLOOR_MAY_sim/truth sim/core lcmtypes)
 set(LGCB_FLOOR_MAY_lgc sim/core lcmtypes)
 set(LGCB_FLOOR_MAY_imu_model sim/core lcmtypes)
 set(LGCB_FLOOR_MAY_radar_model sim/core lcmtypes)
