@@ -10,6 +10,8 @@ add_library(lgcb_truth
   cvode_integrator.cpp
   erk_integrator.cpp
   vehicle_truth.cpp
+  vehicle_commands.cpp
+  vehicle_attitude_steps.cpp
   truth_sim.cpp)
 target_include_directories(lgcb_truth PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_truth

@@ -7,46 +7,15 @@
 
 #include "sim/truth/initial_state.hpp"
 #include "sim/truth/rcs.hpp"
-#include "sim/core/units.hpp"
+#include "sim/truth/vehicle_detail.hpp"
 
+// VehicleTruth's construction, state, dynamics, segments, time and output; its effector commands
+// are vehicle_commands.cpp, its small attitude steps while thrusting vehicle_attitude_steps.cpp.
 namespace sim {
 
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
-
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// Event times computed in closed form are compared with this slack (far below 1 ns).
-constexpr double kTimeSlack_s = 1e-9;
-// Relative slack on a time that is the same instant up to rounding (CVODE refuses a step below
-// 2 ulp of t).
-constexpr double kRoundSlack = 16.0 * std::numeric_limits<double>::epsilon();
-// Lift-off: the exact impact test is armed this far above the site; below it, an impact is a
-// sink this deep (sim/truth/vehicle_truth.cpp, root_functions).
-constexpr double kArmHeight_m = 1.0;
-constexpr double kHopSink_m = 0.1;
-// With no event ahead, CVODE's stop time is put this far out (it then never binds).
-constexpr double kFarStop_s = 1e12;
-// A thrusting segment expected shorter than this runs on the one-step integrator: about where
-// an Adams restart (~10 steps) costs as much as the Verner's dearer frames (bench_sim_ascent).
-constexpr double kShortSegment_s = 0.05;
-// Small attitude steps are carried in closed form for at most this long before a restart folds
-// them into the integrated state (bounds the neglected gravity-gradient term).
-constexpr double kDeferMax_s = 1.0;
-
-Quaterniond from_wxyz(const double* q) { return Quaterniond(q[0], q[1], q[2], q[3]); }
-
-double exhaust_velocity_mps(double isp_s) { return isp_s * units::kG0Mps2; }
-
-Vector3d vec(const StateVector& y, int i) { return Vector3d(y[i], y[i + 1], y[i + 2]); }
-void set_vec(StateVector& y, int i, const Vector3d& v) {
-  y[i] = v.x();
-  y[i + 1] = v.y();
-  y[i + 2] = v.z();
-}
-
-}  // namespace
+using namespace vehicle_detail;
 
 VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonProfile& moon,
                            std::uint64_t scenario_seed)
@@ -195,70 +164,6 @@ Quaterniond VehicleTruth::attitude(double t_s) const {
     return Quaterniond(Eigen::AngleAxisd(moon_.rotation_rate_radps * t_s, Vector3d::UnitZ())) *
            q_fixed_;
   return q_deferred_ * slew_.at(t_s);
-}
-
-// ---- small attitude steps while thrusting ------------------------------------------------
-//
-// Under the IMU errors of R-446 Fig. 6.17 the LGC re-commands the attitude by ~1e-8 rad on
-// almost every frame (gyro drift seen through the platform). Each is a step of the thrust
-// direction (a slew under 1 us is a step, sim/truth/attitude.cpp), and restarting the integrator for
-// each costs more than the rest of the bench. A step by the small rotation dtheta (MCI) at t_k
-// changes the thrust acceleration by dtheta x f / m(t) (first order), which integrates in closed
-// form with m(t) linear: dv(t) = c [ln m_k - ln m(t)], dr(t) = c [(t - t_k) ln m_k - Lambda(t) +
-// Lambda(t_k)], c = dtheta x f / mdot, Lambda = integral of ln m dt = -(m ln m - m) / mdot.
-// So the integrator goes on with the old direction, the state adds these terms, and the next
-// restart folds them in. What this leaves out: dtheta^2 (1e-14 relative) and the gravity
-// gradient acting on dr (~ 2 mu/r^3 * dv * T^2 / 6, with T <= kDeferMax_s: ~1e-13 m/s);
-// tests/sim/test_attitude.cpp holds it against the exact restart.
-
-bool VehicleTruth::defer_small_step(const Quaterniond& q_now, const Quaterniond& q_cmd) {
-  if (!defer_small_steps_ || burn_method_ == BurnMethod::adams || phase_ != Phase::flight || !thrusting_ ||
-      slew_.turning(now_s_) || !attitude_cmd_valid_)
-    return false;
-  // Only what would be a step anyway (Slew::toward), and only for kDeferMax_s.
-  Quaterniond dq = q_cmd.normalized() * q_now.conjugate();  // MCI-frame rotation
-  if (dq.w() < 0.0) dq.coeffs() = -dq.coeffs();
-  const Vector3d dtheta = 2.0 * dq.vec();
-  if (dtheta.norm() >= rate_limit_radps_ * Slew::kStep_s) return false;
-  if (defer_active_ && now_s_ - t_defer0_s_ > kDeferMax_s) return false;
-  const StateVector y = integrator_state();
-  const double m = y[6];
-  if (!(mdot_kgps_ > 0.0) || !(m > 0.0)) return false;
-  if (!defer_active_) {
-    defer_active_ = true;
-    t_defer0_s_ = now_s_;
-    defer_s1_.setZero();
-    defer_s2_.setZero();
-    defer_s3_.setZero();
-    defer_s4_.setZero();
-  }
-  const Vector3d f_mci = slew_.at(now_s_) * force_body_n_;  // the integrator's direction
-  const Vector3d c = dtheta.cross(f_mci) / mdot_kgps_;
-  const double ln_m = std::log(m);
-  const double lambda = -(m * ln_m - m) / mdot_kgps_;
-  defer_s1_ += c;
-  defer_s2_ += c * ln_m;
-  defer_s3_ += c * ((now_s_ - t_defer0_s_) * ln_m);
-  defer_s4_ += c * lambda;
-  q_deferred_ = (Quaterniond(dq.w(), dq.x(), dq.y(), dq.z()) * q_deferred_).normalized();
-  return true;
-}
-
-StateVector VehicleTruth::integrator_state() const {
-  return on_erk_ ? burn_integrator_.state() : integrator_.state();
-}
-
-StateVector VehicleTruth::with_deferred(StateVector y) const {
-  if (!defer_active_) return y;
-  const double m = y[6];
-  const double ln_m = std::log(m);
-  const double lambda = -(m * ln_m - m) / mdot_kgps_;
-  const Vector3d dv = defer_s2_ - defer_s1_ * ln_m;
-  const Vector3d dr = (now_s_ - t_defer0_s_) * defer_s2_ - defer_s3_ - defer_s1_ * lambda + defer_s4_;
-  set_vec(y, 0, vec(y, 0) + dr);
-  set_vec(y, 3, vec(y, 3) + dv);
-  set_vec(y, 7, vec(y, 7) + dv);
-  return y;
 }
 
 // ---- dynamics ----------------------------------------------------------------------------
@@ -434,127 +339,6 @@ void VehicleTruth::handle_internal_events(AdvanceResult& events) {
     events.add(event(EventKind::propellant_depleted, Engine::rcs));
   begin_segment(state_now());
   if (phase_ == Phase::surface && liftoff_time_s() <= now_s_ + kTimeSlack_s) lift_off(events);
-}
-
-// ---- commands ----------------------------------------------------------------------------
-
-void VehicleTruth::command(const lgcb::effector_cmd_t& cmd, AdvanceResult& events) {
-  const time_ns t = std::max(now_ns_, static_cast<time_ns>(cmd.t_ns));
-  if (t == now_ns_) {
-    apply(cmd, events);
-    return;
-  }
-  int i = 0;
-  while (i < n_pending_ && pending_[static_cast<std::size_t>(i)].t_ns < t) ++i;
-  if (i < n_pending_ && pending_[static_cast<std::size_t>(i)].t_ns == t) {
-    pending_[static_cast<std::size_t>(i)].cmd = cmd;  // a later command for the same time wins
-    return;
-  }
-  if (n_pending_ == kMaxPending)
-    throw std::length_error("sim: more than 8 future-stamped effector commands pending");
-  for (int k = n_pending_; k > i; --k)
-    pending_[static_cast<std::size_t>(k)] = pending_[static_cast<std::size_t>(k - 1)];
-  pending_[static_cast<std::size_t>(i)] = Pending{t, cmd};
-  ++n_pending_;
-}
-
-bool VehicleTruth::same_as_commanded(const lgcb::effector_cmd_t& cmd) const {
-  // The bus repeats the same command every frame: recognise it before computing any state.
-  const bool lem = which_ == Vehicle::lem;
-  if ((lem && cmd.stage && !staged_) ||
-      (lem && cmd.ascent_engine_on) != engine_cmd_[static_cast<int>(Engine::ascent)] ||
-      (lem && cmd.descent_engine_on) != engine_cmd_[static_cast<int>(Engine::descent)] ||
-      (!lem && cmd.sps_on) != engine_cmd_[static_cast<int>(Engine::sps)])
-    return false;
-  if (lem && std::isfinite(cmd.descent_throttle) && cmd.descent_throttle != throttle_cmd_)
-    return false;
-  if ((has_rcs_ ? (static_cast<std::uint32_t>(cmd.rcs_jets) & 0xFFFFu) : 0u) != rcs_cmd_)
-    return false;
-  const Quaterniond q_cmd = from_wxyz(cmd.q_cmd_body_to_mci);
-  const bool valid = cmd.attitude_cmd_valid && q_cmd.norm() > 0.5;
-  if (valid != attitude_cmd_valid_) return false;
-  return !valid || q_cmd.coeffs() == q_cmd_.coeffs();
-}
-
-void VehicleTruth::apply(const lgcb::effector_cmd_t& cmd, AdvanceResult& events) {
-  if (phase_ == Phase::impacted || same_as_commanded(cmd)) return;
-  settle_tanks(now_s_);
-  StateVector y = state_now();
-  const bool lem = which_ == Vehicle::lem;
-  bool changed = false;
-
-  if (lem && cmd.stage && !staged_) {
-    // The ascent stage separates: the truth continues with the ascent stage's mass.
-    staged_ = true;
-    const double jettison = descent_dry_kg_ + tank_kg_[kDescentTank];
-    tank_kg_[kDescentTank] = 0.0;
-    y[6] -= jettison;
-    if (engine_on_[static_cast<int>(Engine::descent)])
-      events.add(event(EventKind::engine_off, Engine::descent, 0.0));
-    events.add(event(EventKind::staged, Engine::descent, jettison));
-    changed = true;
-  }
-
-  const std::array<bool, kMainEngines> want{lem && cmd.ascent_engine_on,
-                                            lem && cmd.descent_engine_on, !lem && cmd.sps_on};
-  const Quaterniond q_now = attitude(now_s_);
-  for (int e = 0; e < kMainEngines; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    if (want[ue] == engine_cmd_[ue]) continue;
-    engine_cmd_[ue] = want[ue];
-    changed = true;
-    const EngineModel& m = engines_[ue];
-    if (want[ue]) {
-      if (m.present && tank_kg_[m.tank] > 0.0 && !(e == static_cast<int>(Engine::descent) && staged_))
-        events.add(event(EventKind::engine_on, static_cast<Engine>(e)));
-    } else if (engine_on_[ue]) {
-      // R-446 Fig. 6.17 item 8: thrust-termination uncertainty, an impulse along the thrust
-      // axis at cutoff, drawn from this vehicle's own seeded stream.
-      double dv = 0.0;
-      if (phase_ == Phase::flight && cutoff_sigma_mps_ > 0.0) {
-        dv = cutoff_sigma_mps_ * rng_.normal();
-        const Vector3d x = q_now * Vector3d::UnitX();
-        set_vec(y, 3, vec(y, 3) + dv * x);
-        set_vec(y, 7, vec(y, 7) + dv * x);
-      }
-      events.add(event(EventKind::engine_off, static_cast<Engine>(e), dv));
-    }
-  }
-
-  if (lem && std::isfinite(cmd.descent_throttle) && cmd.descent_throttle != throttle_cmd_) {
-    throttle_cmd_ = cmd.descent_throttle;
-    if (engine_on_[static_cast<int>(Engine::descent)]) changed = true;
-  }
-
-  const std::uint32_t jets = has_rcs_ ? (static_cast<std::uint32_t>(cmd.rcs_jets) & 0xFFFFu) : 0u;
-  if (jets != rcs_cmd_) {
-    rcs_cmd_ = jets;
-    changed = true;
-  }
-
-  Quaterniond q_cmd = from_wxyz(cmd.q_cmd_body_to_mci);
-  const bool valid = cmd.attitude_cmd_valid && q_cmd.norm() > 0.5;
-  const bool new_target =
-      valid && (!attitude_cmd_valid_ || q_cmd.coeffs() != q_cmd_.coeffs());
-  if (new_target && !changed && defer_small_step(q_now, q_cmd)) {
-    q_cmd_ = q_cmd;  // the truth is there (attitude()); the integrator catches up later
-  } else if (new_target || (!valid && attitude_cmd_valid_)) {
-    attitude_cmd_valid_ = valid;
-    if (valid) q_cmd_ = q_cmd;
-    target_interval_s_ = now_s_ - t_last_target_s_;
-    t_last_target_s_ = now_s_;
-    q_deferred_ = Quaterniond::Identity();  // q_now includes it; the new slew starts there
-    if (phase_ == Phase::flight)
-      slew_ = valid ? Slew::toward(q_now, q_cmd_, rate_limit_radps_, now_s_)
-                    : Slew::hold(q_now, now_s_);
-    // The thrust direction now follows a new law: restart unless nothing pushes.
-    if (thrusting_) changed = true;
-  }
-
-  if (changed) {
-    begin_segment(y);
-    if (phase_ == Phase::surface && liftoff_time_s() <= now_s_ + kTimeSlack_s) lift_off(events);
-  }
 }
 
 // ---- time ----------------------------------------------------------------------------------
