@@ -23,7 +23,8 @@ add_library(lgcb_lgc_exec STATIC
   exec/executive.cpp
   exec/waitlist.cpp
   exec/restart.cpp
-  exec/computer.cpp)
+  exec/computer.cpp
+  exec/computer_frame.cpp)
 add_library(lgcb::lgc_exec ALIAS lgcb_lgc_exec)
 target_include_directories(lgcb_lgc_exec PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lgcb_lgc_exec PUBLIC cxx_std_20)
