@@ -26,6 +26,7 @@
 //
 // A value not in the list is "FILE: key.path: must be one of above, below, both".
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <set>
@@ -111,6 +112,36 @@ const char* type_name(const T*) { return "an integer"; }
 template <class T>
   requires std::is_floating_point_v<T>
 const char* type_name(const T*) { return "a number"; }
+
+// Where `text` stops being UTF-8 (RFC 3629: no overlongs, no surrogates, at most U+10FFFF), or
+// npos. YAML text is UTF-8, and summary.json is written as UTF-8: a string that is not would
+// fail only when the run has finished.
+inline std::size_t invalid_utf8_at(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = s[i];
+    std::size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEC) len = 3;
+    else if (c == 0xED) len = 3, hi = 0x9F;
+    else if (c >= 0xEE && c <= 0xEF) len = 3;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else return i;
+    if (i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned b = s[i + k];
+      if (b < (k == 1 ? lo : 0x80u) || b > (k == 1 ? hi : 0xBFu)) return i;
+    }
+    i += len;
+  }
+  return std::string::npos;
+}
 }  // namespace detail
 
 // Loads a struct from a YAML mapping. `file` and `path` locate it for error messages.
@@ -119,6 +150,7 @@ class Loader {
   Loader(YAML::Node node, std::string file, std::string path = "")
       : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
     if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_, "expected a mapping of keys");
+    check_keys();
   }
   static constexpr bool loading = true;
 
@@ -130,6 +162,7 @@ class Loader {
     YAML::Node v = node_[key];
     if (!v) return;  // absent: keep the default
     read(v, value, last_);
+    check_time_range(key, value, last_);
   }
 
   template <class S>
@@ -173,7 +206,7 @@ class Loader {
   void finish() const {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();
       if (!seen_.count(k)) fail(detail::join(path_, k), "unknown key");
     }
   }
@@ -184,6 +217,45 @@ class Loader {
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
     throw Error(file_, path, reason);
+  }
+
+  // A key named in seconds (`_s`) or milliseconds (`_ms`) is a time (docs/CONVENTIONS.md: the
+  // unit is in the name), and every time becomes sim::time_ns, int64 nanoseconds, whose range
+  // is +-2^63 ns = +-292 years. A bound of 1e9 s (31.7 years) keeps a time, and a time plus a
+  // duration, inside it: 1e30 s would otherwise wrap into a negative frame count.
+  static constexpr double kMaxTime_s = 1e9;
+  template <class T>
+  void check_time_range(const std::string& key, const T& value, const std::string& path) const {
+    if constexpr (detail::is_std_array<T>::value || detail::is_std_vector<T>::value) {
+      for (std::size_t i = 0; i < value.size(); ++i)
+        check_time_range(key, value[i], path + "[" + std::to_string(i) + "]");
+    } else if constexpr (std::is_floating_point_v<T>) {
+      const auto ends = [&](const char* suffix) {
+        const std::string sfx(suffix);
+        return key.size() > sfx.size() && key.compare(key.size() - sfx.size(), sfx.size(), sfx) == 0;
+      };
+      const double scale = ends("_s") ? 1.0 : ends("_ms") ? 1e3 : 0.0;
+      if (scale > 0 && std::abs(static_cast<double>(value)) > kMaxTime_s * scale)
+        fail(path, "must be within +-" + std::string(scale == 1.0 ? "1e9 s" : "1e12 ms") +
+                       " (31.7 years): sim time is counted in int64 nanoseconds");
+    }
+  }
+
+  // Every key a plain name, each once: YAML lets a key be a list or a mapping, and yaml-cpp keeps
+  // a repeated key and reads its first value, so a later line would be ignored without a word.
+  void check_keys() const {
+    if (!node_ || !node_.IsMap()) return;
+    std::set<std::string> keys;
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar())
+        fail(path_, "a key must be a plain name, not a " + std::string(kv.first.IsSequence() ? "list" : "mapping") +
+                        " (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+      const std::string& k = kv.first.Scalar();
+      if (detail::invalid_utf8_at(k) != std::string::npos) fail(path_, "a key is not UTF-8 text");
+      if (!keys.insert(k).second)
+        fail(detail::join(path_, k), "duplicate key (line " + std::to_string(kv.first.Mark().line + 1) +
+                                         "): each key is given once");
+    }
   }
 
   template <class T>
@@ -207,6 +279,8 @@ class Loader {
       if (!v.IsScalar()) fail(path, std::string("expected ") + detail::type_name(&value));
       if constexpr (std::is_same_v<T, std::string>) {
         value = v.Scalar();
+        if (const std::size_t at = detail::invalid_utf8_at(value); at != std::string::npos)
+          fail(path, "is not UTF-8 text (byte " + std::to_string(at) + " of the value)");
       } else {
         const std::string& s = v.Scalar();
         if constexpr (std::is_same_v<T, bool>) {
@@ -219,6 +293,10 @@ class Loader {
           } catch (const YAML::Exception&) {
             fail(path, std::string("expected ") + detail::type_name(&value) + ", got '" + s + "'");
           }
+          // Every number finite: no check written as `x > 0` refuses NaN, and an infinity
+          // overflows whatever integer it is turned into (a duration into frames).
+          if constexpr (std::is_floating_point_v<T>)
+            if (!std::isfinite(value)) fail(path, "must be a finite number, got '" + s + "'");
         }
       }
     }
@@ -307,6 +385,7 @@ inline void apply_set(YAML::Node root, const std::string& file, const std::strin
       } catch (const std::exception&) {
         throw cfg::Error(file, path, "bad index in --set path");
       }
+      if (index < 0) throw cfg::Error(file, path, "bad index in --set path");
       key = key.substr(0, lb);
     }
     so_far += (so_far.empty() ? "" : ".") + key;

@@ -2,7 +2,7 @@ if(NOT TARGET lgcb_runner)
   return()
 endif()
 # The bench runner: scenarios, determinism, transports, bad input, the command line.
-add_executable(test_runner test_scenario.cpp test_runner.cpp test_cli.cpp test_two_computers.cpp)
+add_executable(test_runner test_scenario.cpp test_runner.cpp test_cli.cpp test_two_computers.cpp test_bad_input.cpp)
 target_link_libraries(test_runner PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
 target_compile_definitions(test_runner PRIVATE
   LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -22,8 +22,8 @@ void expect_error(const std::string& text, const std::string& key_path, const st
   }
 }
 
-TEST(Scenario, EmptyFileGivesDefaults) {
-  bench::Scenario sc = parse("");
+TEST(Scenario, EmptyMappingGivesDefaults) {
+  bench::Scenario sc = parse("{}");  // an empty file is refused (test_bad_input.cpp)
   EXPECT_EQ(sc.sim.profile, "r446");
   EXPECT_EQ(sc.frame_ns(), 10'000'000);
   EXPECT_EQ(sc.bus.transport, "memq");
@@ -55,7 +55,7 @@ TEST(Scenario, SetIntoListElement) {
 
 TEST(Scenario, UnknownKeyIsNamed) {
   expect_error("sim: {csm: {orbit: {altitud_nm: 60}}}\n", "sim.csm.orbit.altitud_nm", "unknown key");
-  expect_error("", "sim.csm.orbt", "unknown key", {"sim.csm.orbt.altitude_nm=1"});
+  expect_error("{}", "sim.csm.orbt", "unknown key", {"sim.csm.orbt.altitude_nm=1"});
 }
 
 TEST(Scenario, WrongTypeIsNamed) {

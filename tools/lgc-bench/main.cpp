@@ -69,8 +69,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string scenario_path, out_dir, transport, node_name;
   std::vector<std::string> sets;
-  std::uint64_t seed = 0;
-  double realtime = -1;
+  // --seed, --transport and --realtime are read as text and applied as the last --set: the
+  // scenario's own checks judge them (a seed of -1 is refused, not wrapped to 2^64-1).
+  std::string seed, realtime;
   bool quiet = false;
   int runs = 10, jobs = 2;
 
@@ -78,9 +79,9 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_path, "scenario YAML file")->required();
   run->add_option("--out", out_dir, "output directory (run.lcmlog, summary.json)");
   run->add_option("--set", sets, "override a scenario field: key.path=value");
-  auto* seed_opt = run->add_option("--seed", seed, "scenario seed");
+  run->add_option("--seed", seed, "scenario seed (as --set seed=N)");
   run->add_option("--transport", transport, "memq | lcm-memq | udpm")->check(CLI::IsMember({"memq", "lcm-memq", "udpm"}));
-  run->add_option("--realtime", realtime, "pace at X times real time (0: as fast as possible)")->check(CLI::NonNegativeNumber);
+  run->add_option("--realtime", realtime, "pace at X times real time (0: as fast as possible; as --set realtime=X)");
   run->add_flag("--quiet", quiet, "no progress line or summary table");
 
   auto* scen = app.add_subcommand("scenario", "scenario tools");
@@ -108,10 +109,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
+      if (!seed.empty()) sets.push_back("seed=" + seed);
+      if (!transport.empty()) sets.push_back("bus.transport=" + transport);
+      if (!realtime.empty()) sets.push_back("realtime=" + realtime);
       bench::Scenario sc = bench::load_scenario(scenario_path, sets);
-      if (*seed_opt) sc.seed = seed;
-      if (!transport.empty()) sc.bus.transport = transport;
-      if (realtime >= 0) sc.realtime = realtime;
       bench::RunOptions ro;
       ro.out_dir = out_dir;
       ro.progress = !quiet && isatty(STDERR_FILENO);

@@ -176,6 +176,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   OutputDir out(opt.out_dir);
   const std::string resolved = dump_scenario(sc);
   bus::Bus b(sc.bus.url());
+  if (opt.on_bus) opt.on_bus(b);
   const bool multi_process = sc.bus.transport == "udpm";
 
   RunResult result;

@@ -16,6 +16,7 @@ struct RunOptions {
   bool progress = false;    // a progress line on stderr
   std::string self_exe;     // this executable, to start node processes for udpm
   std::function<void(std::int64_t frame)> on_frame;  // after each frame (tests, benchmarks)
+  std::function<void(bus::Bus&)> on_bus;   // the run's bus, once made (tests/fuzz inject messages on it)
 };
 
 struct RunResult {

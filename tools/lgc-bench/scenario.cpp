@@ -1,23 +1,57 @@
 #include "tools/lgc-bench/scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace bench {
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name, const std::vector<std::string>& sets) {
-  YAML::Node root;
+namespace {
+
+// The file as one YAML document holding a mapping. An empty file (or a bare `---`) is refused,
+// not read as every default: a truncated or mistyped path must not run an unnamed scenario.
+// A second document is refused too, since only the first would be read.
+YAML::Node read_document(const std::string& yaml_text, const std::string& file_name) {
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(yaml_text);
+    docs = YAML::LoadAll(yaml_text);
   } catch (const YAML::Exception& e) {
     throw cfg::Error(file_name, "", std::string("not valid YAML: ") + e.what());
   }
-  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw cfg::Error(file_name, "", "a scenario is a mapping of keys");
-  for (const auto& s : sets) cfg::apply_set(root, file_name, s);
+  if (docs.size() > 1) {
+    const int line = docs[1].Mark().line;  // -1 for an empty document
+    throw cfg::Error(file_name, "", "a second YAML document" + (line >= 0 ? " at line " + std::to_string(line + 1) : std::string()) +
+                                        " (after '---'): a scenario file holds one");
+  }
+  if (docs.empty() || !docs[0] || docs[0].IsNull())
+    throw cfg::Error(file_name, "", "the file holds no scenario (write {} for every default)");
+  if (!docs[0].IsMap()) throw cfg::Error(file_name, "", "a scenario is a mapping of keys");
+  return docs[0];
+}
+
+// YAML is UTF-8 text. yaml-cpp passes any byte through, so the loader checks every string it
+// reads (naming its key); this catches what is left, a stray byte in a comment or a key.
+void check_utf8(const std::string& yaml_text, const std::string& file_name) {
+  const std::size_t at = cfg::detail::invalid_utf8_at(yaml_text);
+  if (at == std::string::npos) return;
+  const auto line = 1 + std::count(yaml_text.begin(), yaml_text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  throw cfg::Error(file_name, "", "line " + std::to_string(line) + " is not UTF-8 text (byte " + std::to_string(at) + ")");
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name, const std::vector<std::string>& sets) {
+  YAML::Node root = read_document(yaml_text, file_name);
   Scenario sc;
-  cfg::load(root, file_name, sc);
+  try {
+    for (const auto& s : sets) cfg::apply_set(root, file_name, s);
+    cfg::load(root, file_name, sc);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own errors name no file: every one reaching here is still bad input.
+    throw cfg::Error(file_name, "", std::string("not a readable scenario: ") + e.what());
+  }
+  check_utf8(yaml_text, file_name);
   try {
     ground::apply_ascent_case(sc.ascent_case, sc.sim, sc.lem.lgc, sc.lem.imu.initial_q_sm_to_mci);
   } catch (const std::invalid_argument& e) {

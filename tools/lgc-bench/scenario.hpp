@@ -14,6 +14,7 @@
 #include "sim/truth/sim_config.hpp"
 #include "tools/ground/ascent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
+#include "tools/lgc-bench/channel_pattern.hpp"
 
 namespace bench {
 
@@ -31,6 +32,10 @@ struct LogConfig {
     a.field("periodic_every_n_frames", periodic_every_n_frames, "log per-frame channels every n-th frame [-]");
     a.check(periodic_every_n_frames >= 1, "must be at least 1");
     a.field("event_channels", event_channels, "channel patterns logged whole (not decimated)");
+    if constexpr (A::loading)
+      for (std::size_t i = 0; i < event_channels.size(); ++i)
+        if (const std::string why = channel_pattern_problem(event_channels[i]); !why.empty())
+          a.check(false, "entry " + std::to_string(i) + " " + why);
   }
 };
 
