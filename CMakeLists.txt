@@ -43,3 +43,8 @@ add_subdirectory(tests)
 # every target's links; ctest `floors_includes` checks the #include lines the same way.
 include(cmake/floors.cmake)
 lgcb_check_floors()
+# libFuzzer targets: a clang build of their own (tools/fuzz.sh, build-fuzz/).
+option(LGCB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; tools/fuzz.sh)" OFF)
+if(LGCB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -8,6 +8,8 @@ debs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libsundials-dev liblcm-dev liblcm-bin liblcm-java libassimp-dev libglib2.0-dev
       libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       openjdk-17-jdk-headless xvfb libjchart2d-java iproute2 python3-venv)
+# The fuzz build (tools/fuzz.sh) needs clang with its libFuzzer and sanitizer runtimes.
+[ -n "${LGCB_WITH_CLANG:-}" ] && debs+=(clang libomp-dev)  # SUNDIALS' CMake config asks for OpenMP
 
 missing=()
 for p in "${debs[@]}"; do

@@ -1,0 +1,2 @@
+name: tiny
+duration_s: 1

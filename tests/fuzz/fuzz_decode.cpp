@@ -1,0 +1,116 @@
+// libFuzzer target: every bus message through the decode path of the component that reads it.
+//
+// Each input is a short run of the rendezvous chain (tools/lgc-bench/run.cpp, memq, every
+// sensor on: IMU, CDUs, RR, AOT, LR, the LGC flying P12, the summary) into which the input's
+// records are published between frames, as a stray or corrupted packet would arrive:
+//   record = [frame u8][channel u8][length u16 little-endian][length bytes]
+// `frame` picks the frame after which it is sent (mod the run's frames), `channel` one of the
+// channels the run uses (kChannels, mod its size). Seeds (tests/fuzz/corpus/decode) hold real
+// messages of every type, so mutations start past LCM's 8-byte type fingerprint.
+//
+// Today an undecodable message ends the run with a bus::Error naming the channel (issue 12
+// item 3 makes it a counted drop); any other way out, a crash or a sanitizer report is a finding.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/core/bus.hpp"
+#include "tools/lgc-bench/run.hpp"
+#include "tools/lgc-bench/scenario.hpp"
+
+namespace {
+
+// Every channel a component subscribes to (radar_components.cpp, cdu_component.cpp,
+// bus_adapter.cpp, lgc_component.cpp, imu/aot components, truth_component.cpp, summary.cpp,
+// lockstep.cpp), for both vehicles where the name has one.
+const std::vector<std::string> kChannels = {
+    "FRAME_CLOCK",    "FRAME_ACK",      "LEM_TRUTH",     "CSM_TRUTH",      "LEM_EFFECTORS", "CSM_EFFECTORS",
+    "LEM_IMU",        "LEM_IMU_GIMBAL", "LEM_IMU_CMD",   "LEM_CDU",        "LEM_CDU_DRIVE", "LEM_CDU_ACTUATION",
+    "LEM_RR_DATA",    "LEM_RR_CMD",     "LEM_RR_ANTENNA", "CSM_RR_DATA",   "CSM_RR_CMD",    "CSM_RR_ANTENNA",
+    "LEM_LR_DATA",    "LEM_LR_CMD",     "LEM_AOT_MARK",  "LEM_AOT_REQUEST", "LEM_DOWNLINK",
+};
+
+bench::Scenario& scenario() {
+  static bench::Scenario sc = bench::load_scenario(
+      std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml",
+      {"duration_s=0.08", "lem.aot.enabled=true", "lem.lr.enabled=true", "lem.lr.terrain_file=scenarios/terrain/flat.obj",
+       "lem.lr.site.latitude_deg=0.0", "lem.lr.site.longitude_deg=23.5", "sim.lem.site.latitude_deg=0.0",
+       "sim.lem.site.longitude_deg=23.5", "log.enabled=false"});
+  return sc;
+}
+
+struct Record {
+  int frame;
+  const std::string* channel;
+  const std::uint8_t* data;
+  int size;
+};
+
+}  // namespace
+
+// LGCB_FUZZ_MAKE_CORPUS=DIR: writes one seed per channel, the first message the run sends on it
+// (a record for the frame it was sent in), and lists the channels the run uses that kChannels
+// lacks. This is how tests/fuzz/corpus/decode was made.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  const char* dir = std::getenv("LGCB_FUZZ_MAKE_CORPUS");
+  if (!dir) return 0;
+  bench::Scenario sc = scenario();
+  std::map<std::string, std::vector<std::uint8_t>> first;
+  std::int64_t frame = 0;
+  bench::RunOptions ro;
+  ro.on_bus = [&](bus::Bus& b) {
+    b.subscribe_raw(".*", [&](const std::string& ch, const std::uint8_t* d, int n) {
+      if (first.count(ch)) return;
+      std::vector<std::uint8_t> rec = {static_cast<std::uint8_t>(frame), 0, static_cast<std::uint8_t>(n & 0xff),
+                                       static_cast<std::uint8_t>(n >> 8)};
+      rec.insert(rec.end(), d, d + n);
+      first[ch] = rec;
+    });
+  };
+  ro.on_frame = [&](std::int64_t f) { frame = f + 1; };
+  bench::run_scenario(sc, ro);
+  for (auto& [ch, rec] : first) {
+    const auto it = std::find(kChannels.begin(), kChannels.end(), ch);
+    if (it == kChannels.end()) {
+      std::fprintf(stderr, "fuzz_decode: channel %s is not in kChannels\n", ch.c_str());
+      continue;
+    }
+    rec[1] = static_cast<std::uint8_t>(it - kChannels.begin());
+    std::ofstream(std::string(dir) + "/" + ch, std::ios::binary).write(reinterpret_cast<const char*>(rec.data()),
+                                                                       static_cast<std::streamsize>(rec.size()));
+  }
+  std::fprintf(stderr, "fuzz_decode: %zu seeds written to %s\n", first.size(), dir);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  bench::Scenario sc = scenario();
+  const std::int64_t frames = sc.frames();
+  std::vector<Record> records;
+  for (std::size_t i = 0; i + 4 <= size;) {
+    const int frame = static_cast<int>(data[i] % frames);
+    const std::string* ch = &kChannels[data[i + 1] % kChannels.size()];
+    std::size_t n = data[i + 2] | (static_cast<std::size_t>(data[i + 3]) << 8);
+    i += 4;
+    if (n > size - i) n = size - i;
+    records.push_back({frame, ch, data + i, static_cast<int>(n)});
+    i += n;
+  }
+  bus::Bus* bus = nullptr;
+  bench::RunOptions ro;
+  ro.on_bus = [&bus](bus::Bus& b) { bus = &b; };
+  ro.on_frame = [&](std::int64_t f) {
+    for (const auto& r : records)
+      if (r.frame == f) bus->publish_raw(*r.channel, r.data, r.size);
+  };
+  try {
+    bench::run_scenario(sc, ro);
+  } catch (const bus::Error&) {
+  }
+  return 0;
+}
