@@ -3,6 +3,8 @@
 // a NaN in the summary, or a run of 0 frames that exits 0.
 #include <gtest/gtest.h>
 
+#include "tests/tools/bench_cli.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,20 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = bench_test::CliResult;
 
-Result bench(const std::string& args) {
-  const std::string cmd = std::string(LGCB_BENCH_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
+Result bench(const std::string& args) { return bench_test::bench_cli(args); }
 
 std::string scen(const std::string& name) { return std::string(LGCB_SOURCE_DIR) + "/scenarios/" + name; }
 std::string read_text(const fs::path& p) {

@@ -3,6 +3,8 @@
 // does in P00, against the same run without the second computer, and across the transports.
 #include <gtest/gtest.h>
 
+#include "tests/tools/bench_cli.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -113,20 +115,8 @@ TEST(TwoComputers, BenchMemqAndLiblcmMemqGiveTheSameSummary) {
   EXPECT_EQ(a.dump(2), b.dump(2));
 }
 
-struct Cli {
-  int code;
-  std::string output;
-};
-
-Cli bench_cli(const std::string& args) {
-  const std::string cmd = std::string(LGCB_BENCH_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
+using bench_test::bench_cli;
+using Cli = bench_test::CliResult;
 
 TEST(TwoComputers, EachComputerInItsOwnProcessOverUdpmGivesTheSameSummary) {
   // udpm: the truth, the LGC (node lgc) and the CMC (node cmc) are three processes beside the
