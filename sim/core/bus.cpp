@@ -2,20 +2,30 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <exception>
+#include <map>
+#include <optional>
 #include <regex>
-#include <utility>
 #include <unordered_map>
+#include <utility>
+
+#include "lgcb/frame_ack_t.hpp"
+#include "sim/core/bus_stamp.hpp"
+#include "sim/core/udpm_socket.hpp"
 
 namespace bus {
 
 namespace {
 constexpr std::string_view kInProcess = "memq://";
 constexpr std::string_view kLcmMemq = "lcm-memq://";
+constexpr std::string_view kUdpm = "udpm://";
+constexpr const char* kAckChannel = "FRAME_ACK";
+const std::string kUnparsed = "(not LCM)";
 }  // namespace
 
 struct Bus::Impl {
-  // --- memq:// (bench in-process) ---
+  // --- the bench's own queue: memq://, and local delivery on udpm:// ---
   struct Sub {
     std::regex pattern;
     RawHandler handler;
@@ -44,8 +54,14 @@ struct Bus::Impl {
       if (std::regex_match(name, subs[s].pattern)) routes.back().push_back(static_cast<int>(s));
     return id;
   }
+  void enqueue(const std::string& channel, const std::uint8_t* p, int size) {
+    const int id = channel_id(channel);
+    const std::size_t off = queue_bytes.size();
+    queue_bytes.insert(queue_bytes.end(), p, p + size);
+    queue.push_back({id, off, size});
+  }
 
-  // --- liblcm ---
+  // --- liblcm (lcm-memq://, file://) ---
   std::unique_ptr<lcm::LCM> lcm;
   // liblcm is C: an exception must not unwind through it, so a handler's exception is held
   // here and rethrown once liblcm has returned.
@@ -66,15 +82,59 @@ struct Bus::Impl {
   void rethrow_pending() {
     if (pending) std::rethrow_exception(std::exchange(pending, nullptr));
   }
+
+  // --- udpm:// (framed) ---
+  std::unique_ptr<UdpmSocket> udpm;
+  Identity id;
+  bool identified = false;
+  std::int64_t frames = 0;
+  // What a step publishes: its frame, its publisher, the channels so far (for the marker).
+  std::int64_t step_frame = -1;
+  int step_publisher = kControl;
+  std::vector<std::string> step_channels;
+  struct Held {
+    std::string channel;
+    std::vector<std::uint8_t> bytes;  // payload + stamp
+    std::int64_t release_frame;       // delay: sent at the end of this frame's step
+  };
+  std::vector<Held> delayed;
+  std::optional<Held> reorder_held;
+  std::vector<FaultInjection> injections;
+  std::map<std::string, std::map<std::string, std::int64_t>> injected;  // channel -> kind -> n
+  std::vector<std::uint8_t> out;  // payload + stamp being sent
+
+  // Received groups, by (frame, publisher).
+  struct Msg {
+    std::string channel;
+    std::vector<std::uint8_t> payload;  // without the stamp
+    bool present = false;
+    bool corrupt = false;
+  };
+  struct Group {
+    std::vector<Msg> msgs;  // by seq
+    std::uint32_t max_seq_seen = 0;
+    bool any = false;
+    bool marker = false;
+    std::vector<std::string> marker_channels;
+  };
+  std::unordered_map<std::uint64_t, Group> groups;
+  std::vector<std::int64_t> delivered;  // per publisher: last frame delivered (-1: none)
+  std::vector<std::string> hellos;
+  std::int64_t end_frame = -1;
+  std::int64_t foreign_runs = 0;
+  static std::uint64_t key(std::int64_t frame, int publisher) {
+    return (static_cast<std::uint64_t>(frame) << 16) | static_cast<std::uint64_t>(publisher);
+  }
 };
 
 Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
-  if (url == kInProcess) {
-    impl_->in_process = true;
+  if (url == kInProcess || url.rfind(kUdpm, 0) == 0) {
+    impl_->in_process = url == kInProcess;
     impl_->queue.reserve(256);
     impl_->delivering.reserve(256);
     impl_->queue_bytes.reserve(1 << 16);
     impl_->delivering_bytes.reserve(1 << 16);
+    if (!impl_->in_process) impl_->udpm = std::make_unique<UdpmSocket>(url);
     return;
   }
   const std::string lcm_url = url.rfind(kLcmMemq, 0) == 0 ? std::string("memq://") : url;
@@ -88,23 +148,62 @@ Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
 Bus::~Bus() = default;
 
 bool Bus::in_process() const { return impl_->in_process; }
+bool Bus::framed() const { return impl_->udpm != nullptr; }
 
 void Bus::publish_raw(const std::string& channel, const void* data, int size) {
-  if (!impl_->in_process) {
-    if (impl_->lcm->publish(channel, data, static_cast<unsigned>(size)) != 0)
+  auto& q = *impl_;
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  if (q.lcm) {
+    if (q.lcm->publish(channel, data, static_cast<unsigned>(size)) != 0)
       throw Error("bus: publish failed on " + channel + " (" + url_ + ")");
     return;
   }
-  auto& q = *impl_;
-  const int id = q.channel_id(channel);
-  const std::size_t off = q.queue_bytes.size();
-  const auto* p = static_cast<const std::uint8_t*>(data);
-  q.queue_bytes.insert(q.queue_bytes.end(), p, p + size);
-  q.queue.push_back({id, off, size});
+  q.enqueue(channel, p, size);
+  if (!q.udpm || !q.identified) return;
+  // To the network: the payload and its stamp, through the injected faults.
+  const std::int64_t frame = q.step_frame;
+  Stamp s;
+  s.run_id = q.id.run_id;
+  s.frame = frame;
+  s.node = q.id.node;
+  s.publisher = static_cast<std::uint16_t>(q.step_publisher);
+  s.seq = static_cast<std::uint32_t>(q.step_channels.size());
+  s.crc = crc32(p, static_cast<std::size_t>(size));
+  if (q.step_publisher != kControl) q.step_channels.push_back(channel);
+  q.out.resize(static_cast<std::size_t>(size) + kStampSize);
+  std::copy(p, p + size, q.out.begin());
+  write_stamp(q.out.data() + size, s);
+  const FaultInjection* inj = nullptr;
+  if (q.step_publisher != kControl)
+    for (const auto& f : q.injections)
+      if (f.applies(channel, frame)) inj = &f;
+  // A message held by a reorder goes out after this one: the two arrive swapped.
+  std::optional<Impl::Held> held = std::move(q.reorder_held);
+  q.reorder_held.reset();
+  const int n = static_cast<int>(q.out.size());
+  if (!inj) {
+    q.udpm->queue(channel, q.out.data(), n);
+  } else {
+    const std::string& k = inj->kind;
+    ++q.injected[channel][k];
+    if (k == "duplicate") {
+      q.udpm->queue(channel, q.out.data(), n);
+      q.udpm->queue(channel, q.out.data(), n);
+    } else if (k == "delay") {
+      q.delayed.push_back({channel, q.out, frame + inj->delay_frames});
+    } else if (k == "corrupt") {
+      const std::size_t b = inj->byte >= 0 ? static_cast<std::size_t>(inj->byte) : static_cast<std::size_t>(size / 2);
+      if (b < static_cast<std::size_t>(size)) q.out[b] ^= 0x5A;
+      q.udpm->queue(channel, q.out.data(), n);
+    } else if (k == "reorder") {
+      q.reorder_held = Impl::Held{channel, q.out, frame};
+    }  // drop: never sent
+  }
+  if (held) q.udpm->queue(held->channel, held->bytes.data(), static_cast<int>(held->bytes.size()));
 }
 
 void Bus::subscribe_raw(const std::string& channel_pattern, RawHandler handler) {
-  if (!impl_->in_process) {
+  if (impl_->lcm) {
     impl_->lcm_subs.push_back(std::make_unique<Impl::LcmHandler>(Impl::LcmHandler{impl_.get(), std::move(handler)}));
     impl_->lcm->subscribeFunction(channel_pattern, &Impl::on_lcm, impl_->lcm_subs.back().get());
     return;
@@ -123,15 +222,15 @@ void Bus::subscribe_raw(const std::string& channel_pattern, RawHandler handler) 
 }
 
 int Bus::deliver() {
-  if (!impl_->in_process) {
+  auto& q = *impl_;
+  if (q.lcm) {
     int n = 0;
-    while (impl_->lcm->handleTimeout(0) > 0) {
+    while (q.lcm->handleTimeout(0) > 0) {
       ++n;
-      impl_->rethrow_pending();
+      q.rethrow_pending();
     }
     return n;
   }
-  auto& q = *impl_;
   int delivered = 0;
   // Handlers may publish while we deliver: they append to the (swapped-out) queue, which the
   // next pass delivers, so order stays first-published, first-delivered.
@@ -143,19 +242,247 @@ int Bus::deliver() {
     for (const auto& m : q.delivering) {
       const std::string& ch = q.channels[static_cast<std::size_t>(m.channel_id)];
       const std::uint8_t* data = q.delivering_bytes.data() + m.offset;
-      for (int s : q.routes[static_cast<std::size_t>(m.channel_id)]) q.subs[static_cast<std::size_t>(s)].handler(ch, data, m.size);
       ++delivered;
+      if (frame_end_ns_ >= 0) {
+        // Within a lockstep frame: nothing from the future (a t_ns past the frame's end).
+        const std::int64_t t = message_time_ns(data, m.size);
+        if (m.size >= 16 && (t < 0 || t >= frame_end_ns_)) {
+          count_fault(ch, Fault::out_of_range);
+          continue;
+        }
+      }
+      for (int s : q.routes[static_cast<std::size_t>(m.channel_id)]) q.subs[static_cast<std::size_t>(s)].handler(ch, data, m.size);
     }
   }
   return delivered;
 }
 
 int Bus::wait_and_deliver(int timeout_ms) {
-  if (impl_->in_process) return deliver();
+  auto& q = *impl_;
+  if (q.in_process) return deliver();
+  if (q.udpm) {
+    receive(timeout_ms);
+    return deliver();
+  }
   int n = 0;
-  if (impl_->lcm->handleTimeout(timeout_ms) > 0) ++n;
-  impl_->rethrow_pending();
+  if (q.lcm->handleTimeout(timeout_ms) > 0) ++n;
+  q.rethrow_pending();
   return n + deliver();
 }
+
+// --- framed delivery ---
+
+void Bus::set_injections(std::vector<FaultInjection> inj) { impl_->injections = std::move(inj); }
+const std::map<std::string, std::map<std::string, std::int64_t>>& Bus::injected() const { return impl_->injected; }
+
+void Bus::set_identity(Identity id, int publishers, std::int64_t frames) {
+  if (!impl_->udpm) return;
+  impl_->id = id;
+  impl_->identified = true;
+  impl_->frames = frames;
+  impl_->delivered.assign(static_cast<std::size_t>(publishers), -1);
+}
+const Identity& Bus::identity() const { return impl_->id; }
+
+void Bus::begin_step(std::int64_t frame, int publisher) {
+  auto& q = *impl_;
+  q.step_frame = frame;
+  q.step_publisher = publisher;
+  q.step_channels.clear();
+}
+
+void Bus::end_step() {
+  auto& q = *impl_;
+  if (!q.udpm || !q.identified) return;
+  if (q.reorder_held) {  // nothing came after it in the step: it goes out in order
+    q.udpm->queue(q.reorder_held->channel, q.reorder_held->bytes.data(), static_cast<int>(q.reorder_held->bytes.size()));
+    q.reorder_held.reset();
+  }
+  lgcb::frame_ack_t m{};
+  m.t_ns = q.step_frame * frame_ns_;
+  m.frame = q.step_frame;
+  m.kind = 0;
+  m.n_messages = static_cast<std::int32_t>(q.step_channels.size());
+  m.channels = q.step_channels;
+  const int n = m.getEncodedSize();
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(n) + kStampSize);
+  m.encode(buf.data(), 0, n);
+  Stamp s;
+  s.run_id = q.id.run_id;
+  s.frame = q.step_frame;
+  s.node = q.id.node;
+  s.publisher = static_cast<std::uint16_t>(q.step_publisher);
+  s.seq = static_cast<std::uint32_t>(m.n_messages);
+  s.crc = crc32(buf.data(), static_cast<std::size_t>(n));
+  write_stamp(buf.data() + n, s);
+  q.udpm->queue(kAckChannel, buf.data(), static_cast<int>(buf.size()));
+  // Delayed messages due now go after the marker: they arrive after their group closed.
+  for (auto it = q.delayed.begin(); it != q.delayed.end();) {
+    if (it->release_frame <= q.step_frame) {
+      q.udpm->queue(it->channel, it->bytes.data(), static_cast<int>(it->bytes.size()));
+      it = q.delayed.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  q.step_publisher = kControl;
+  q.step_channels.clear();
+}
+
+void Bus::send_control(std::int8_t kind, std::int64_t frame, const std::string& node) {
+  auto& q = *impl_;
+  if (!q.udpm || !q.identified) return;
+  lgcb::frame_ack_t m{};
+  m.frame = frame;
+  m.node = node;
+  m.kind = kind;
+  const int n = m.getEncodedSize();
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(n) + kStampSize);
+  m.encode(buf.data(), 0, n);
+  Stamp s;
+  s.run_id = q.id.run_id;
+  s.frame = frame;
+  s.node = q.id.node;
+  s.publisher = kControl;
+  s.crc = crc32(buf.data(), static_cast<std::size_t>(n));
+  write_stamp(buf.data() + n, s);
+  q.udpm->queue(kAckChannel, buf.data(), static_cast<int>(buf.size()));
+  q.udpm->flush();
+}
+
+void Bus::flush() {
+  if (impl_->udpm) impl_->udpm->flush();
+}
+
+int Bus::receive(int timeout_ms) {
+  auto& q = *impl_;
+  if (!q.udpm) return 0;
+  flush();
+  const int n = q.udpm->receive(
+      timeout_ms,
+      [this, &q](const char* channel_c, const std::uint8_t* d, int size) {
+        const std::string channel(channel_c);
+        Stamp s;
+        if (!read_stamp(d, size, s)) {
+          count_fault(channel, Fault::foreign);
+          return;
+        }
+        if (s.run_id != q.id.run_id) {
+          ++q.foreign_runs;
+          count_fault(channel, Fault::foreign);
+          return;
+        }
+        if (s.node == q.id.node) return;  // our own datagram, looped back
+        const int payload = size - kStampSize;
+        const bool crc_ok = crc32(d, static_cast<std::size_t>(payload)) == s.crc;
+        if (s.publisher == kControl) {
+          if (channel != kAckChannel) {  // published outside any step: no frame it belongs to
+            count_fault(channel, Fault::out_of_range);
+            return;
+          }
+          lgcb::frame_ack_t m;
+          if (!crc_ok || m.decode(d, 0, payload) < 0) {
+            count_fault(channel, crc_ok ? Fault::undecodable : Fault::corrupt);
+            return;
+          }
+          if (m.kind == 1 && std::find(q.hellos.begin(), q.hellos.end(), m.node) == q.hellos.end()) q.hellos.push_back(m.node);
+          if (m.kind == 2 && (q.end_frame < 0 || m.frame < q.end_frame)) q.end_frame = m.frame;
+          return;
+        }
+        // A group message or marker: its frame must be the next few of its publisher's.
+        if (s.publisher >= q.delivered.size() || s.frame < 0 || s.frame >= q.frames) {
+          count_fault(channel, Fault::out_of_range);
+          return;
+        }
+        const std::int64_t cursor = q.delivered[s.publisher];
+        if (s.frame <= cursor) {
+          count_fault(channel, Fault::stale);
+          return;
+        }
+        if (s.frame > cursor + kMaxFramesAhead) {
+          count_fault(channel, Fault::out_of_range);
+          return;
+        }
+        Impl::Group& g = q.groups[Impl::key(s.frame, s.publisher)];
+        const bool is_marker = channel == kAckChannel;
+        if (is_marker) {
+          lgcb::frame_ack_t m;
+          if (!crc_ok) {
+            count_fault(channel, Fault::corrupt);
+            return;
+          }
+          if (m.decode(d, 0, payload) < 0 || m.n_messages < 0 || static_cast<std::uint32_t>(m.n_messages) != s.seq) {
+            count_fault(channel, Fault::undecodable);
+            return;
+          }
+          if (g.marker) {
+            count_fault(channel, Fault::duplicate);
+            return;
+          }
+          g.marker = true;
+          g.marker_channels = std::move(m.channels);
+          if (g.msgs.size() < g.marker_channels.size()) g.msgs.resize(g.marker_channels.size());
+          return;
+        }
+        if (s.seq > 100000) {
+          count_fault(channel, Fault::out_of_range);
+          return;
+        }
+        if (g.msgs.size() <= s.seq) g.msgs.resize(s.seq + 1);
+        Impl::Msg& msg = g.msgs[s.seq];
+        if (msg.present || msg.corrupt) {
+          count_fault(channel, Fault::duplicate);
+          return;
+        }
+        if (g.any && s.seq < g.max_seq_seen) count_fault(channel, Fault::reordered);
+        g.any = true;
+        g.max_seq_seen = std::max(g.max_seq_seen, s.seq);
+        msg.channel = channel;
+        if (!crc_ok) {
+          msg.corrupt = true;
+          count_fault(channel, Fault::corrupt);
+          return;
+        }
+        msg.present = true;
+        msg.payload.assign(d, d + payload);
+      },
+      [this] { count_fault(kUnparsed, Fault::foreign); });
+  return n;
+}
+
+bool Bus::group_ready(std::int64_t frame, int publisher) const {
+  const auto it = impl_->groups.find(Impl::key(frame, publisher));
+  return it != impl_->groups.end() && it->second.marker;
+}
+
+void Bus::deliver_group(std::int64_t frame, int publisher) {
+  auto& q = *impl_;
+  const auto it = q.groups.find(Impl::key(frame, publisher));
+  if (it != q.groups.end()) {
+    Impl::Group& g = it->second;
+    for (std::size_t i = 0; i < g.msgs.size(); ++i) {
+      Impl::Msg& m = g.msgs[i];
+      if (i >= g.marker_channels.size()) {
+        // Beyond what the marker announced: not part of the step.
+        if (m.present) count_fault(m.channel, Fault::out_of_range);
+        continue;
+      }
+      if (!m.present) {
+        if (!m.corrupt) count_fault(g.marker_channels[i], Fault::lost);
+        continue;
+      }
+      q.enqueue(m.channel, m.payload.data(), static_cast<int>(m.payload.size()));
+    }
+    q.groups.erase(it);
+  }
+  if (static_cast<std::size_t>(publisher) < q.delivered.size()) q.delivered[static_cast<std::size_t>(publisher)] = frame;
+  deliver();
+}
+
+bool Bus::hello_from(const std::string& node) const {
+  return std::find(impl_->hellos.begin(), impl_->hellos.end(), node) != impl_->hellos.end();
+}
+std::int64_t Bus::end_frame() const { return impl_->end_frame; }
+std::int64_t Bus::foreign_runs_seen() const { return impl_->foreign_runs; }
 
 }  // namespace bus

@@ -8,18 +8,33 @@
 //                    once warm. liblcm's own memq costs about 1.3 us a message through a pipe,
 //                    more than the whole per-frame budget of the bench.
 //   lcm-memq://      liblcm's memq provider (same semantics; kept to cross-check the above).
-//   udpm://...       liblcm UDP multicast, for components in separate processes.
+//   udpm://ADDR:PORT?ttl=N
+//                    UDP multicast in LCM's wire format (LC02 datagrams: lcm-spy and liblcm
+//                    read them), sent and received by the bench itself (udpm_socket.hpp), for
+//                    components in separate processes. Every datagram the bench sends carries
+//                    a trailer after the LCM payload (bus_stamp.hpp: run id, process, frame,
+//                    publisher, sequence, CRC-32); LCM decoders ignore trailing bytes.
 //   file://...       liblcm's log-file provider.
 // Channel patterns in subscribe are regular expressions matched against the whole channel
 // name, as in LCM. Every bench message starts with `int64_t t_ns` (sim time), so the bus can
 // read a message's time without knowing its type (message_time_ns).
+//
+// Faults (bus_faults.hpp): a message that does not decode, comes from another run, is stale or
+// out of range is dropped and counted on its channel (faults()); it is never fatal.
+//
+// Framed delivery (udpm; sim/core/lockstep.hpp drives it): what a process receives is held in
+// groups, one per (frame, publisher), and delivered to the subscribers only when the lockstep
+// says, in the order a one-process run would have delivered it.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "sim/core/bus_faults.hpp"
 
 namespace bus {
 
@@ -27,6 +42,15 @@ using RawHandler = std::function<void(const std::string& channel, const std::uin
 
 class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// Who is talking, for a framed (udpm) bus: the run and the process within it.
+// The publisher of what is sent outside any component's step (hello, end).
+constexpr int kNoPublisher = 0xFFFF;
+
+struct Identity {
+  std::uint64_t run_id = 0;
+  std::uint16_t node = 0;
 };
 
 class Bus {
@@ -39,6 +63,8 @@ class Bus {
   const std::string& url() const { return url_; }
   // True for memq:// (the bench's own queue): delivery is synchronous with deliver().
   bool in_process() const;
+  // True for udpm://: the bus stamps what it sends and holds what it receives in frame groups.
+  bool framed() const;
 
   void publish_raw(const std::string& channel, const void* data, int size);
 
@@ -54,8 +80,8 @@ class Bus {
 
   // Subscribers of one type on one channel pattern share one decoded message: it is decoded
   // once per message, into an object reused across messages, so a fixed-size message costs no
-  // allocation. A message that does not decode (wrong type or truncated) is a bus::Error naming
-  // the channel: a bad message on a bus is never silently half-read.
+  // allocation. A message that does not decode (wrong type or truncated) reaches no handler
+  // and is counted as undecodable on its channel.
   template <class M>
   void subscribe(const std::string& channel_pattern, std::function<void(const M&)> handler) {
     const std::string key = channel_pattern + '\0' + M::getTypeName();
@@ -70,18 +96,63 @@ class Bus {
     typed->handlers.push_back(std::move(handler));
     Typed<M>* t = typed.get();
     typed_.push_back(std::move(typed));
-    subscribe_raw(channel_pattern, [t](const std::string& ch, const std::uint8_t* data, int size) {
-      if (t->msg.decode(data, 0, size) < 0)
-        throw Error("bus: message on " + ch + " does not decode as " + M::getTypeName());
+    subscribe_raw(channel_pattern, [this, t](const std::string& ch, const std::uint8_t* data, int size) {
+      if (t->msg.decode(data, 0, size) < 0) {
+        count_fault(ch, Fault::undecodable);
+        return;
+      }
       for (auto& h : t->handlers) h(t->msg);
     });
   }
 
   // Delivers every message queued so far (and those published by handlers meanwhile).
-  // Returns the number delivered.
+  // Returns the number delivered. On a framed bus: the local publications only.
   int deliver();
-  // Waits up to timeout_ms for at least one message, then delivers what is there.
+  // Waits up to timeout_ms for at least one message, then delivers what is there (not on a
+  // framed bus, where the lockstep delivers by group).
   int wait_and_deliver(int timeout_ms);
+
+  // --- the frame, for range checks (set by the lockstep before each step) ---
+  // A message delivered while the bus is in frame k must carry a t_ns in [0, (k+1) frame_ns):
+  // one from a later frame is out of range. -1: no check (a bus outside a lockstep).
+  void set_frame(std::int64_t frame, std::int64_t frame_ns) {
+    frame_ = frame;
+    frame_ns_ = frame_ns;
+    frame_end_ns_ = frame < 0 ? -1 : (frame + 1) * frame_ns;
+  }
+  std::int64_t frame() const { return frame_; }
+
+  // --- faults ---
+  void count_fault(const std::string& channel, Fault f) { faults_.add(channel, f); }
+  const FaultCounts& faults() const { return faults_; }
+  // Faults injected into what this bus sends (a framed bus only).
+  void set_injections(std::vector<FaultInjection> inj);
+  const std::map<std::string, std::map<std::string, std::int64_t>>& injected() const;  // channel -> kind -> n
+
+  // --- framed delivery (udpm), driven by the lockstep ---
+  void set_identity(Identity id, int publishers, std::int64_t frames);
+  const Identity& identity() const;
+  // What is published between begin_step and end_step belongs to (frame, publisher); end_step
+  // sends the group's marker (its message count and channels).
+  void begin_step(std::int64_t frame, int publisher);
+  void end_step();
+  // A control message (hello, end): frame_ack_t with kind 1 or 2, from this process.
+  void send_control(std::int8_t kind, std::int64_t frame, const std::string& node);
+  // Sends what is queued for the network (one sendmmsg).
+  void flush();
+  // Reads what has arrived; waits up to timeout_ms (0: poll) for a first datagram. Returns the
+  // number of datagrams read.
+  int receive(int timeout_ms);
+  // True once the group's marker is in.
+  bool group_ready(std::int64_t frame, int publisher) const;
+  // Delivers the group's messages in publication order to the local subscribers; a missing one
+  // is counted lost on its channel. Later copies of the group's messages are stale.
+  void deliver_group(std::int64_t frame, int publisher);
+  // Control messages seen: hellos by process name, and the end frame (-1: none).
+  bool hello_from(const std::string& node) const;
+  std::int64_t end_frame() const;
+  // Bench messages of another run seen on this URL (a live run there).
+  std::int64_t foreign_runs_seen() const;
 
  private:
   struct TypedBase {
@@ -98,6 +169,9 @@ class Bus {
   std::string url_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::uint8_t> scratch_;
+  std::int64_t frame_ = -1, frame_ns_ = 0, frame_end_ns_ = -1;
+  FaultCounts faults_;
+
 };
 
 // The sim time of a bench message: its first field, after LCM's 8-byte type fingerprint.

@@ -26,14 +26,44 @@ class Component {
   virtual bool ready(std::int64_t frame) const = 0;
   // Computes frame `frame` and publishes its outputs.
   virtual void step(std::int64_t frame) = 0;
+  // A component of another process of the run, holding its place in the lockstep order
+  // (sim::Remote): its messages arrive over the bus as groups, one per frame.
+  virtual bool remote() const { return false; }
+  // Publishes nothing ever (a recorder): other processes need not wait for its steps.
+  virtual bool sink() const { return false; }
 };
 
-// Keeps the last message seen on a channel and the frame it belongs to.
+// The place of a component hosted by another process (`process`) of a multi-process run.
+class Remote final : public Component {
+ public:
+  Remote(std::string name, std::string process, bool sink = false)
+      : name_(std::move(name)), process_(std::move(process)), sink_(sink) {}
+  std::string_view name() const override { return name_; }
+  bool ready(std::int64_t) const override { return false; }
+  void step(std::int64_t) override {}
+  bool remote() const override { return true; }
+  bool sink() const override { return sink_; }
+  const std::string& process() const { return process_; }
+
+ private:
+  std::string name_, process_;
+  bool sink_;
+};
+
+// Keeps the last message seen on a channel and the frame it belongs to. Within a lockstep a
+// per-frame message is delivered in the frame it was published for: one whose own frame field
+// is older than the bus's frame is stale, one that is later is out of range; both are dropped
+// and counted on the channel (a lost or late message leaves the previous one in place).
 template <class M>
 class Latest {
  public:
   Latest(bus::Bus& b, const std::string& channel) {
-    b.subscribe<M>(channel, [this](const M& m) {
+    b.subscribe<M>(channel, [this, &b, channel](const M& m) {
+      const std::int64_t now = b.frame();
+      if (now >= 0 && m.frame != now) {
+        b.count_fault(channel, m.frame < now ? bus::Fault::stale : bus::Fault::out_of_range);
+        return;
+      }
       msg_ = m;
       frame_ = m.frame;
     });
@@ -53,6 +83,10 @@ struct LockstepStats {
   double sim_s = 0.0;
   std::int64_t overruns = 0;   // paced mode: frames that finished after their wall-clock slot
   double worst_lag_s = 0.0;    // paced mode: largest lateness of a frame
+  double late_p99_s = 0.0;     // paced mode: 99th percentile of the frames' lateness (0 if on time)
+  bool interrupted = false;    // ended early by LockstepOptions::interrupted
+  // Multi-process: steps a component took without its inputs (a lost message), by component.
+  std::vector<std::pair<std::string, std::int64_t>> steps_without_input;
 };
 
 struct LockstepOptions {
@@ -65,9 +99,27 @@ struct LockstepOptions {
   int stall_timeout_ms = 10'000;           // a multi-process run with no progress for this long fails
   std::function<bool()> stop_requested;    // e.g. the truth reported a surface impact
   std::function<void(std::int64_t frame)> on_frame_done;  // progress display, after each frame
+  // Checked at every frame boundary: true ends the run there (a signal asked for a stop).
+  std::function<bool()> interrupted;
+  // Called while a multi-process node waits for input (every kPollMs): throws if a peer process
+  // died (the runner names it).
+  std::function<void()> check_peers;
 };
 
+// How often a waiting multi-process node looks at its peers and its stall clock.
+constexpr int kPollMs = 20;
+
 // Runs the node's components to the end of the run. Throws bus::Error on a stall.
+//
+// On a framed bus (udpm) the components are the whole run's lockstep order, those of other
+// processes as sim::Remote. The rule: frame k of component i is computed after, and only from,
+// every message published by components before i at frame k and by every component at frames
+// before k, delivered in that order: exactly what a one-process run delivers. A remote
+// component's messages of frame k are held until its marker is in (it lists them) and then
+// delivered at its place; a component whose ready() is false there (an input was lost) steps
+// anyway, as hardware would, and is counted. The frame master (the process hosting the first
+// component) starts once every other process has said hello. A process that stops (end of
+// run, stop condition, interrupt) after frame k tells the others, which stop there too.
 LockstepStats run_lockstep(bus::Bus& bus, std::vector<Component*> components, const LockstepOptions& opt);
 
 }  // namespace sim

@@ -187,18 +187,21 @@ TEST(NodeDownlink, AlarmAndRestartReported) {
   EXPECT_GT(value(got.back(), "PIPTIME"), 4.0);
 }
 
-// The LGC never subscribes to a truth channel. A message that does not decode is a bus::Error
-// for every subscriber of its channel: garbage on every *_TRUTH channel is delivered without
-// error, while the same garbage on LEM_IMU (which the LGC does read) throws. Then the LGC runs
-// with no truth publisher at all (the tests above).
+// The LGC never subscribes to a truth channel. A message that does not decode is dropped and
+// counted as undecodable for a subscriber of its channel: garbage on every *_TRUTH channel
+// reaches no subscriber and counts nothing, while the same garbage on LEM_IMU (which the LGC
+// does read) is counted once. Then the LGC runs with no truth publisher at all (the tests above).
 TEST(NodeTruthIsolation, NoTruthSubscription) {
   bus::Bus b("memq://");
   lgc::LgcComponent lgc_c(b, config());
   const std::uint8_t junk[20] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20};
   for (const char* ch : {"LEM_TRUTH", "CSM_TRUTH", "SIM_TRUTH"}) b.publish_raw(ch, junk, sizeof junk);
   EXPECT_NO_THROW(b.deliver());
+  EXPECT_EQ(b.faults().total(), 0);
   b.publish_raw("LEM_IMU", junk, sizeof junk);
-  EXPECT_THROW(b.deliver(), bus::Error);
+  EXPECT_NO_THROW(b.deliver());
+  EXPECT_EQ(b.faults().count("LEM_IMU", bus::Fault::undecodable), 1);
+  EXPECT_EQ(b.faults().total(), 1);
 }
 
 // The guidance hook (AVEGEXIT): runs in the SERVICER job after each navigation, sees the state

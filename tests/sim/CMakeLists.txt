@@ -15,3 +15,8 @@ add_executable(test_sim_no_alloc test_no_alloc.cpp)
 target_link_libraries(test_sim_no_alloc PRIVATE lgcb::truth GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_sim_no_alloc)
 add_subdirectory(core)
+
+# The bus's framed (udpm) delivery and its fault counting, two buses in one process.
+add_executable(test_bus_faults test_bus_faults.cpp)
+target_link_libraries(test_bus_faults PRIVATE lgcb::bus GTest::gtest_main lgcb_warnings)
+gtest_discover_tests(test_bus_faults)

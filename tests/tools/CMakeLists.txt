@@ -29,3 +29,13 @@ add_test(NAME python_log_reader_decodes_every_channel
 add_test(NAME lgc_plot_draws_the_standard_plots
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lgc_plot_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lgc_plot_draws_the_standard_plots PROPERTIES TIMEOUT 300)
+
+# Multi-process (udpm) runs: transports, injected faults, isolation, dead peers, stop signals.
+# Needs the loopback multicast route (tools/setup.sh): fails without it, never skips.
+add_executable(test_udpm test_udpm.cpp)
+target_link_libraries(test_udpm PRIVATE lgcb::bus nlohmann_json::nlohmann_json lcm::lcm GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_udpm PRIVATE
+  LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LGCB_BENCH_EXE="$<TARGET_FILE:lgc-bench>")
+add_dependencies(test_udpm lgc-bench)
+gtest_discover_tests(test_udpm WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

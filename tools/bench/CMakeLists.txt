@@ -47,3 +47,12 @@ add_executable(bench_rendezvous_montecarlo bench_rendezvous_montecarlo.cpp)
 target_link_libraries(bench_rendezvous_montecarlo PRIVATE lgcb::runner lgcb_warnings)
 target_compile_definitions(bench_rendezvous_montecarlo PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_rendezvous_montecarlo ----
+
+# ---- bench_udpm: udpm (three processes) beside memq, Fig. 6.8 and the chain (issue 12, item 9) ----
+if(TARGET lgc-bench)
+  add_executable(bench_udpm bench_udpm.cpp)
+  target_link_libraries(bench_udpm PRIVATE lgcb::runner lgcb_warnings)
+  target_compile_definitions(bench_udpm PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LGCB_BENCH_EXE="$<TARGET_FILE:lgc-bench>")
+  add_dependencies(bench_udpm lgc-bench)
+endif()
+# ---- end bench_udpm ----

@@ -3,7 +3,8 @@
 //                          [--transport memq|lcm-memq|udpm] [--realtime X] [--quiet]
 //   lgc-bench scenario show SCENARIO [--set key.path=value]...
 //   lgc-bench montecarlo SCENARIO --runs N [--jobs J] [--out DIR] [--set ...]
-//   lgc-bench node NAME --scenario FILE      (internal: one process of a udpm run)
+//   lgc-bench node NAME --scenario FILE --run-id HEX --plan FILE --report FILE
+//                                            (internal: one process of a udpm run)
 #include <unistd.h>
 
 #include <cstdio>
@@ -67,7 +68,7 @@ void print_summary(const bench::RunResult& r, const bench::Scenario& sc, const s
 int main(int argc, char** argv) {
   CLI::App app{"lgc-bench: the emulated LEM Guidance Computer bench"};
   app.require_subcommand(1);
-  std::string scenario_path, out_dir, transport, node_name;
+  std::string scenario_path, out_dir, transport, node_name, node_run_id, node_plan, node_report;
   std::vector<std::string> sets;
   // --seed, --transport and --realtime are read as text and applied as the last --set: the
   // scenario's own checks judge them (a seed of -1 is refused, not wrapped to 2^64-1).
@@ -100,6 +101,9 @@ int main(int argc, char** argv) {
   auto* node = app.add_subcommand("node", "internal: one process of a multi-process run");
   node->add_option("name", node_name)->required();
   node->add_option("--scenario", scenario_path)->required();
+  node->add_option("--run-id", node_run_id, "the run's identity on the bus (hex)")->required();
+  node->add_option("--plan", node_plan, "the run's lockstep order")->required();
+  node->add_option("--report", node_report, "where to write what this node's bus counted");
 
   try {
     app.parse(argc, argv);
@@ -119,6 +123,10 @@ int main(int argc, char** argv) {
       ro.self_exe = self_exe(argv[0]);
       const bench::RunResult r = bench::run_scenario(sc, ro);
       if (!quiet) print_summary(r, sc, out_dir);
+      if (r.end_reason == "interrupted") {
+        std::fprintf(stderr, "lgc-bench: interrupted at frame %lld; summary written\n", static_cast<long long>(r.stats.frames));
+        return 130;
+      }
     } else if (*show) {
       bench::Scenario sc = bench::load_scenario(scenario_path, sets);
       std::cout << bench::dump_scenario(sc);
@@ -136,7 +144,12 @@ int main(int argc, char** argv) {
       return failed == 0 ? 0 : 1;
     } else if (*node) {
       bench::Scenario sc = bench::load_scenario(scenario_path, {});
-      bench::run_node(node_name, sc);
+      bench::NodeArgs na;
+      na.node = node_name;
+      na.run_id = std::stoull(node_run_id, nullptr, 16);
+      na.plan_file = node_plan;
+      na.report_file = node_report;
+      bench::run_node(na, sc);
     }
   } catch (const cfg::Error& e) {
     std::fprintf(stderr, "lgc-bench: error: %s\n", e.what());

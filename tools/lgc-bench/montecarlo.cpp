@@ -24,6 +24,21 @@ std::uint64_t montecarlo_seed(std::uint64_t base_seed, int run) {
   return sim::derive_seed(base_seed, "montecarlo.run." + std::to_string(run)) >> 11;
 }
 
+std::string udpm_url_for_run(const std::string& url, int run) {
+  const auto colon = url.rfind(':');
+  const auto end = url.find('?', colon == std::string::npos ? 0 : colon);
+  if (colon == std::string::npos || colon < std::string("udpm://").size()) return url;
+  const std::string digits = url.substr(colon + 1, end == std::string::npos ? std::string::npos : end - colon - 1);
+  int port = 0;
+  try {
+    port = std::stoi(digits);
+  } catch (const std::exception&) {
+    return url;
+  }
+  const int p = 1024 + (port - 1024 + 1 + run) % (65535 - 1024);
+  return url.substr(0, colon + 1) + std::to_string(p) + (end == std::string::npos ? "" : url.substr(end));
+}
+
 namespace {
 
 void collect_numeric(const nlohmann::ordered_json& j, const std::string& path, std::map<std::string, std::vector<double>>& out) {
@@ -108,10 +123,14 @@ int run_montecarlo(const MonteCarloOptions& opt) {
         try {
           Scenario sc = base;
           sc.seed = montecarlo_seed(base.seed, k);
+          // udpm: each run on a port of its own (the runs' identities keep them apart anyway;
+          // their own ports spare each the others' traffic).
+          if (sc.bus.transport == "udpm") sc.bus.udpm_url = udpm_url_for_run(sc.bus.udpm_url, k);
           RunOptions ro;
           ro.out_dir = run_dir(k);
           ro.self_exe = opt.self_exe;
-          run_scenario(sc, ro);
+          // An interrupted run is not a result: it counts as failed.
+          if (run_scenario(sc, ro).end_reason == "interrupted") rc = 130;
         } catch (const std::exception& e) {
           std::fprintf(stderr, "\nmontecarlo run %d: %s\n", k, e.what());
           rc = 1;

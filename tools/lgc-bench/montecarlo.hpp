@@ -21,6 +21,9 @@ struct MonteCarloOptions {
 
 std::uint64_t montecarlo_seed(std::uint64_t base_seed, int run);
 
+// Run k's udpm URL: the base URL's port + 1 + k (wrapping within 1024..65534).
+std::string udpm_url_for_run(const std::string& url, int run);
+
 // Mean, standard deviation and percentiles of every numeric leaf of the runs' summaries.
 nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_json>& summaries);
 

@@ -5,11 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <random>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "cdu/cdu_component.hpp"
@@ -20,7 +23,9 @@
 #include "sim/core/random.hpp"
 #include "sim/truth/truth_component.hpp"
 #include "tools/ground/scenario_load.hpp"
+#include "tools/lgc-bench/bus_report.hpp"
 #include "tools/lgc-bench/logger.hpp"
+#include "tools/lgc-bench/nodes.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
 
@@ -30,8 +35,9 @@ namespace bench {
 
 namespace {
 
-// Files are written under a .partial name and renamed only when the run has finished, so a
-// failed or interrupted run never leaves a directory that looks complete.
+// Files are written under a .partial name and renamed when the run has ended, summary.json
+// last, so a directory without summary.json is not a finished run. Nothing recorded is deleted:
+// a run that fails before its summary leaves its .partial files for a look.
 class OutputDir {
  public:
   explicit OutputDir(const std::string& dir) : dir_(dir) {
@@ -40,11 +46,6 @@ class OutputDir {
     fs::create_directories(dir_, ec);
     if (ec) throw std::runtime_error("cannot create the output directory " + dir_ + ": " + ec.message());
     for (const char* f : {"summary.json", "run.lcmlog", "scenario.resolved.yaml"}) fs::remove(fs::path(dir_) / f, ec);
-  }
-  ~OutputDir() {
-    if (committed_ || dir_.empty()) return;
-    std::error_code ec;
-    for (const auto& p : partials_) fs::remove(p, ec);
   }
   std::string partial(const std::string& name) {
     if (dir_.empty()) return {};
@@ -65,14 +66,13 @@ class OutputDir {
       return (a.find("summary.json") == std::string::npos) > (b.find("summary.json") == std::string::npos);
     });
     for (const auto& p : partials_) fs::rename(p, p.substr(0, p.size() - std::string(".partial").size()));
-    committed_ = true;
+    partials_.clear();
   }
   bool enabled() const { return !dir_.empty(); }
 
  private:
   std::string dir_;
   std::vector<std::string> partials_;
-  bool committed_ = false;
 };
 
 class Progress {
@@ -98,16 +98,50 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
 
-// Starts `exe node NAME --scenario FILE` and returns its pid.
-pid_t spawn_node(const std::string& exe, const std::string& node, const std::string& scenario_file) {
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    execl(exe.c_str(), exe.c_str(), "node", node.c_str(), "--scenario", scenario_file.c_str(), static_cast<char*>(nullptr));
-    std::perror("exec lgc-bench node");
-    _exit(127);
+// A run's identity on the bus: unique per run (not derived from the seed: two runs of one
+// scenario must not take each other's messages). It is never logged nor in the summary.
+std::uint64_t new_run_id() {
+  std::random_device rd;
+  const auto t = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  std::uint64_t id = (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ (t * 0x9E3779B97F4A7C15ull) ^ static_cast<std::uint64_t>(getpid());
+  return id == 0 ? 1 : id;
+}
+
+// The lockstep order of a multi-process run, one line per component: name, process, sink.
+// Every process rebuilds the same order from it (run_node), its own component in its place.
+std::string plan_text(const std::vector<sim::Component*>& components) {
+  std::string out;
+  for (const sim::Component* c : components) {
+    const std::string proc = c->remote() ? static_cast<const sim::Remote*>(c)->process() : "main";
+    out += std::string(c->name()) + "\t" + proc + "\t" + (c->sink() ? "1" : "0") + "\n";
   }
-  return pid;
+  return out;
+}
+
+// The processes of a plan in order of first appearance: a process's node id is its index.
+std::vector<std::string> plan_processes(const std::string& plan) {
+  std::vector<std::string> procs;
+  std::istringstream in(plan);
+  for (std::string line; std::getline(in, line);) {
+    const auto a = line.find('\t'), b = line.find('\t', a + 1);
+    const std::string p = line.substr(a + 1, b - a - 1);
+    if (std::find(procs.begin(), procs.end(), p) == procs.end()) procs.push_back(p);
+  }
+  return procs;
+}
+
+std::uint16_t node_id(const std::string& plan, const std::string& process) {
+  const auto procs = plan_processes(plan);
+  return static_cast<std::uint16_t>(std::find(procs.begin(), procs.end(), process) - procs.begin());
+}
+
+// A live run on the URL: its stamped datagrams arrive within a few frames' time.
+void refuse_live_url(bus::Bus& b, const std::string& url) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(60);
+  while (std::chrono::steady_clock::now() < until) b.receive(10);
+  if (b.foreign_runs_seen() > 0)
+    throw std::runtime_error("another bench run is live on " + url + " (" + std::to_string(b.foreign_runs_seen()) +
+                             " of its messages in 60 ms): set bus.udpm_url to another port");
 }
 
 // Every vehicle's sensors, built from the scenario's vehicle list (Scenario::vehicles()), in the
@@ -173,11 +207,14 @@ std::vector<std::unique_ptr<lgc::LgcComponent>> make_computers(bus::Bus& b, cons
 }  // namespace
 
 RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
+  const bool multi_process = sc.bus.transport == "udpm";
+  if (!sc.bus.faults.empty() && !multi_process)
+    throw cfg::Error(sc.name, "bus.faults", "faults are injected on the network between processes: needs bus.transport udpm");
   OutputDir out(opt.out_dir);
   const std::string resolved = dump_scenario(sc);
   bus::Bus b(sc.bus.url());
   if (opt.on_bus) opt.on_bus(b);
-  const bool multi_process = sc.bus.transport == "udpm";
+  StopSignals stop_signals;
 
   RunResult result;
   SummaryRecorder summary(b, sim::moon_profile(sc.sim.profile), sc.sim.lem.enabled, sc.sim.csm.enabled, ascent_judge(sc));
@@ -188,71 +225,115 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   std::optional<Sequencer> sequencer;
   if (!sc.sequence.empty()) sequencer.emplace(b, sc.sequence, sc.frame_ns());
 
-  // In a udpm run the truth (and the LGC, if flown) are processes of their own; in one process
-  // they are components here, in the same order.
-  std::vector<pid_t> children;
-  std::string node_file;
-  auto stop_children = [&] {
-    for (pid_t c : children) kill(c, SIGTERM), waitpid(c, nullptr, 0);
-    children.clear();
-    if (!node_file.empty()) fs::remove(node_file);
-  };
+  // In a udpm run the truth (and the LGC, if flown) are processes of their own; here they hold
+  // their place in the lockstep order (sim::Remote), which is the one-process order.
   std::unique_ptr<sim::TruthComponent> truth;
   std::vector<std::unique_ptr<lgc::LgcComponent>> computers;
+  std::vector<std::unique_ptr<sim::Remote>> remotes;
   if (multi_process) {
     if (opt.self_exe.empty()) throw std::runtime_error("a udpm run needs the lgc-bench executable path");
-    node_file = out.enabled() ? (fs::path(opt.out_dir) / "node-scenario.yaml").string()
-                              : (fs::temp_directory_path() / ("lgcb-node-" + std::to_string(getpid()) + ".yaml")).string();
-    std::ofstream(node_file) << resolved;
-    for (const auto& node : sc.node_processes()) children.push_back(spawn_node(opt.self_exe, node, node_file));
+    remotes.push_back(std::make_unique<sim::Remote>("truth", "truth"));
+    components.push_back(remotes.back().get());
   } else {
     truth = std::make_unique<sim::TruthComponent>(b, sc.sim, sc.seed, sc.frame_ns(), sc.frames(), sc.commanded_channels());
     components.push_back(truth.get());
   }
-  std::vector<std::unique_ptr<sim::Component>> hardware;
-  try {
-    hardware = make_hardware(b, sc);
-    if (!multi_process) computers = make_computers(b, sc);
-  } catch (...) {
-    stop_children();
-    throw;
-  }
+  std::vector<std::unique_ptr<sim::Component>> hardware = make_hardware(b, sc);
+  if (!multi_process) computers = make_computers(b, sc);
   for (auto& h : hardware) components.push_back(h.get());
   for (auto& c : computers) components.push_back(c.get());
+  // A udpm run's computers are processes of their own, named by their scenario keys (lgc, cmc),
+  // in the one-process order (LEM first).
+  if (multi_process)
+    for (const VehicleUnits& v : sc.vehicles()) {
+      if (!v.has_computer()) continue;
+      remotes.push_back(std::make_unique<sim::Remote>(std::string(v.prefix) + "_LGC", v.computer_key));
+      components.push_back(remotes.back().get());
+    }
   if (sequencer) components.push_back(&*sequencer);
   components.push_back(&summary);
+
+  // The node processes: the run's identity, the lockstep order, and a report file each for
+  // what their buses counted. Scratch files live in a directory of their own, removed after.
+  NodeProcesses procs;
+  fs::path scratch;
+  std::vector<std::string> report_files;
+  if (multi_process) {
+    const std::string plan = plan_text(components);
+    const std::uint64_t run_id = new_run_id();
+    b.set_identity({run_id, node_id(plan, "main")}, static_cast<int>(components.size()), sc.frames());
+    b.set_injections(sc.bus.faults);
+    refuse_live_url(b, sc.bus.udpm_url);
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(run_id));
+    scratch = fs::temp_directory_path() / ("lgcb-run-" + std::string(hex));
+    fs::create_directories(scratch);
+    std::ofstream(scratch / "scenario.yaml") << resolved;
+    std::ofstream(scratch / "plan.txt") << plan;
+    for (const auto& p : plan_processes(plan)) {
+      if (p == "main") continue;
+      const std::string report = (scratch / (p + ".report.json")).string();
+      report_files.push_back(report);
+      procs.spawn(opt.self_exe, p, {"--scenario", (scratch / "scenario.yaml").string(), "--run-id", hex, "--plan",
+                                    (scratch / "plan.txt").string(), "--report", report});
+    }
+  }
+  struct ScratchGone {
+    fs::path p;
+    ~ScratchGone() {
+      std::error_code ec;
+      if (!p.empty()) fs::remove_all(p, ec);
+    }
+  } scratch_gone{scratch};
 
   Progress progress(opt.progress, sc);
   sim::LockstepOptions lo;
   lo.frames = sc.frames();
   lo.frame_ns = sc.frame_ns();
   lo.node = "main";
-  lo.publish_acks = multi_process;
-  // The main node reports what the other non-master processes (the LGC) sent: it waits for them.
-  if (multi_process)
-    for (const auto& n : sc.node_processes())
-      if (n != "truth") lo.peer_nodes.push_back(n);
   lo.realtime_factor = sc.realtime;
+  lo.stall_timeout_ms = sc.bus.stall_timeout_ms;
   lo.stop_requested = [&summary] { return summary.impact_seen(); };
-  lo.on_frame_done = [&progress, &opt](std::int64_t f) {
+  lo.interrupted = [] { return StopSignals::requested(); };
+  if (multi_process) lo.check_peers = [&procs] { procs.check(); };
+  std::int64_t frames_done = 0;
+  lo.on_frame_done = [&progress, &opt, &frames_done](std::int64_t f) {
+    frames_done = f + 1;
     progress.frame_done(f);
     if (opt.on_frame) opt.on_frame(f);
   };
+  // A failure during the run (a dead peer, a stall) still ends with what was recorded: the log
+  // closed, the resolved scenario, and a summary saying why the run ended.
+  std::string end_reason, error;
   try {
     result.stats = sim::run_lockstep(b, components, lo);
-  } catch (...) {
-    stop_children();
-    throw;
+    if (multi_process) procs.wait_all(sc.bus.stall_timeout_ms);
+  } catch (const PeerDied& e) {
+    end_reason = "peer_died";
+    error = e.what();
+  } catch (const bus::Error& e) {
+    end_reason = "stalled";
+    error = e.what();
   }
-  bool children_ok = true;
-  for (pid_t c : children) {
-    int status = 0;
-    waitpid(c, &status, 0);
-    children_ok = children_ok && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!error.empty()) {
+    procs.kill_all();
+    result.stats.frames = frames_done;
+    result.stats.sim_s = sim::to_seconds((frames_done > 0 ? frames_done - 1 : 0) * sc.frame_ns());
   }
-  children.clear();
-  if (!node_file.empty()) fs::remove(node_file);
-  if (!children_ok) throw std::runtime_error("a node process of the udpm run failed");
+  if (result.stats.interrupted) end_reason = "interrupted";
+
+  BusReport report;
+  report.faults = b.faults();
+  report.injected = b.injected();
+  report.add_steps(result.stats.steps_without_input);
+  for (const auto& f : report_files) {
+    std::ifstream in(f);
+    if (!in) continue;
+    try {
+      report.merge(BusReport::from_json(nlohmann::json::parse(in)));
+    } catch (const std::exception&) {
+    }
+  }
 
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
@@ -262,7 +343,19 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   j["duration_s"] = result.stats.sim_s;
   const nlohmann::ordered_json truth_summary = summary.summary();
   for (const auto& [k, v] : truth_summary.items()) j[k] = v;
+  if (!end_reason.empty()) j["end_reason"] = end_reason;
+  if (!error.empty()) j["error"] = error;
+  j["bus"] = report.to_json();
+  if (sc.realtime > 0) {
+    nlohmann::ordered_json p;
+    p["realtime"] = sc.realtime;
+    p["overruns"] = result.stats.overruns;
+    p["late_p99_ms"] = result.stats.late_p99_s * 1e3;
+    p["late_max_ms"] = result.stats.worst_lag_s * 1e3;
+    j["pacing"] = p;
+  }
   result.summary = j;
+  result.end_reason = j.contains("end_reason") ? j["end_reason"].get<std::string>() : "";
   if (logger) {
     result.log_events = logger->events();
     logger->close();
@@ -272,36 +365,66 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     out.write("summary.json", j.dump(2) + "\n");
     out.commit();
   }
+  if (!error.empty()) throw std::runtime_error(error + (out.enabled() ? " (the run's log, resolved scenario and summary are in " + opt.out_dir + ")" : ""));
   return result;
 }
 
-void run_node(const std::string& node, Scenario& sc) {
+void run_node(const NodeArgs& args, Scenario& sc) {
+  std::ifstream plan_in(args.plan_file);
+  if (!plan_in) throw std::runtime_error("node " + args.node + ": cannot read the plan " + args.plan_file);
+  std::stringstream ss;
+  ss << plan_in.rdbuf();
+  const std::string plan = ss.str();
   bus::Bus b(sc.bus.url());
-  sim::LockstepOptions lo;
-  lo.frames = sc.frames();
-  lo.frame_ns = sc.frame_ns();
-  lo.node = node;
-  if (node == "truth") {
-    sim::TruthComponent truth(b, sc.sim, sc.seed, sc.frame_ns(), sc.frames(), sc.commanded_channels());
-    // The frame master waits for every other process to finish each frame.
-    lo.peer_nodes = {"main"};
-    for (const auto& n : sc.node_processes())
-      if (n != "truth") lo.peer_nodes.push_back(n);
-    lo.stop_requested = [&truth] { return truth.impact(); };
-    sim::run_lockstep(b, {&truth}, lo);
+  std::unique_ptr<sim::TruthComponent> truth;
+  std::unique_ptr<lgc::LgcComponent> computer;
+  sim::Component* mine = nullptr;
+  if (args.node == "truth") {
+    truth = std::make_unique<sim::TruthComponent>(b, sc.sim, sc.seed, sc.frame_ns(), sc.frames(), sc.commanded_channels());
+    mine = truth.get();
   } else {
     // A vehicle's computer, named by its key (lgc: the LEM's, cmc: the CSM's).
     std::string known = "truth";
     for (const VehicleUnits& v : sc.vehicles()) {
       if (!v.has_computer()) continue;
       known += std::string(", ") + v.computer_key;
-      if (node != v.computer_key) continue;
-      auto computer = make_computer(b, sc, v);
-      lo.publish_acks = true;
-      sim::run_lockstep(b, {computer.get()}, lo);
-      return;
+      if (args.node == v.computer_key) computer = make_computer(b, sc, v);
     }
-    throw std::runtime_error("unknown node '" + node + "' (known: " + known + ")");
+    if (!computer) throw std::runtime_error("unknown node '" + args.node + "' (known: " + known + ")");
+    mine = computer.get();
+  }
+  // The run's lockstep order, this process's component in its place.
+  std::vector<std::unique_ptr<sim::Remote>> remotes;
+  std::vector<sim::Component*> components;
+  std::istringstream in(plan);
+  for (std::string line; std::getline(in, line);) {
+    const auto a = line.find('\t'), c = line.find('\t', a + 1);
+    if (a == std::string::npos || c == std::string::npos) throw std::runtime_error("node " + args.node + ": bad plan line '" + line + "'");
+    const std::string name = line.substr(0, a), proc = line.substr(a + 1, c - a - 1);
+    if (proc == args.node) {
+      if (name != mine->name()) throw std::runtime_error("node " + args.node + ": the plan names '" + name + "', this process hosts '" + std::string(mine->name()) + "'");
+      components.push_back(mine);
+    } else {
+      remotes.push_back(std::make_unique<sim::Remote>(name, proc, line.substr(c + 1) == "1"));
+      components.push_back(remotes.back().get());
+    }
+  }
+  b.set_identity({args.run_id, node_id(plan, args.node)}, static_cast<int>(components.size()), sc.frames());
+  b.set_injections(sc.bus.faults);
+  sim::LockstepOptions lo;
+  lo.frames = sc.frames();
+  lo.frame_ns = sc.frame_ns();
+  lo.node = args.node;
+  lo.stall_timeout_ms = sc.bus.stall_timeout_ms;
+  if (truth) lo.stop_requested = [&truth] { return truth->impact(); };
+  const sim::LockstepStats stats = sim::run_lockstep(b, components, lo);
+  if (!args.report_file.empty()) {
+    BusReport r;
+    r.faults = b.faults();
+    r.injected = b.injected();
+    r.add_steps(stats.steps_without_input);
+    std::ofstream(args.report_file + ".partial") << r.to_json().dump() << "\n";
+    fs::rename(args.report_file + ".partial", args.report_file);
   }
 }
 

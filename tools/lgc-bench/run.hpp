@@ -21,15 +21,27 @@ struct RunOptions {
 
 struct RunResult {
   nlohmann::ordered_json summary;
+  std::string end_reason;  // duration | surface_impact | interrupted
   sim::LockstepStats stats;
   std::int64_t log_events = 0;
 };
 
-// Throws cfg::Error (bad scenario), bus::Error (bus trouble) or std::runtime_error; on any
-// failure the output directory holds no summary.json and no run.lcmlog.
+// Throws cfg::Error (bad scenario, nothing written) or std::runtime_error. A run that fails
+// once started (a node process died: end_reason peer_died; a stall: stalled) still writes its
+// log, resolved scenario and a summary saying so, then throws naming the cause. SIGINT or
+// SIGTERM ends the run at the next frame boundary (end_reason interrupted, no throw); a second
+// signal exits at once.
 RunResult run_scenario(Scenario& sc, const RunOptions& opt);
 
-// A node process of a multi-process run: hosts `node` ("truth") on the scenario's bus.
-void run_node(const std::string& node, Scenario& sc);
+// A node process of a multi-process run (lgc-bench node NAME ...): hosts `node` ("truth",
+// "lgc") in the run's lockstep order (plan_file), on the run's bus identity; writes what its
+// bus counted to report_file.
+struct NodeArgs {
+  std::string node;
+  std::uint64_t run_id = 0;
+  std::string plan_file;
+  std::string report_file;
+};
+void run_node(const NodeArgs& args, Scenario& sc);
 
 }  // namespace bench

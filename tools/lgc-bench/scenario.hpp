@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/bus_faults.hpp"
 #include "sim/core/config.hpp"
 #include "sim/core/time.hpp"
 #include "sim/truth/moon.hpp"
@@ -77,6 +78,8 @@ struct SequenceStep {
 struct BusConfig {
   std::string transport = "memq";  // memq | lcm-memq | udpm
   std::string udpm_url = "udpm://239.255.76.67:7667?ttl=0";
+  int stall_timeout_ms = 10'000;
+  std::vector<bus::FaultInjection> faults;  // udpm: injected on the network (sim/core/bus_faults.hpp)
 
   template <class A>
   void visit(A& a) {
@@ -84,6 +87,9 @@ struct BusConfig {
     a.check(transport == "memq" || transport == "lcm-memq" || transport == "udpm",
             "must be memq, lcm-memq or udpm");
     a.field("udpm_url", udpm_url, "LCM URL for udpm");
+    a.field("stall_timeout_ms", stall_timeout_ms, "udpm: a process with no input for this long fails the run [ms]");
+    a.check(stall_timeout_ms >= 100 && stall_timeout_ms <= 3'600'000, "must be between 100 and 3600000");
+    a.list("faults", faults);  // udpm: faults injected on chosen channels (drop, duplicate, delay, corrupt, reorder)
   }
   std::string url() const {
     if (transport == "udpm") return udpm_url;

@@ -44,6 +44,7 @@ class SummaryRecorder final : public sim::Component {
   std::string_view name() const override { return "summary"; }
   bool ready(std::int64_t frame) const override;
   void step(std::int64_t) override {}
+  bool sink() const override { return true; }  // publishes nothing
   bool impact_seen() const { return impact_; }
   // The summary, keys with their unit as a suffix (R-446 units: ft, fps, lb, s).
   nlohmann::ordered_json summary() const;

@@ -1,0 +1,43 @@
+#pragma once
+// UDP multicast in LCM's wire format, done by the bench itself (no receive thread, no pipe):
+// one non-blocking socket per process, joined to the URL's group, datagrams sent in batches
+// (sendmmsg) and read in batches (recvmmsg). Each datagram is one LCM "short" message:
+//   u32 magic "LC02", u32 sequence number, channel NUL, payload
+// (LCM's fragmented LC03 messages are never sent; a received one is not a bench message).
+// liblcm's udpm provider costs two thread hand-offs and a pipe write per message; in a lockstep
+// where every frame is three process-to-process hops, that was most of a udpm run's time.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bus {
+
+class UdpmSocket {
+ public:
+  // url: udpm://ADDR:PORT?ttl=N (LCM's syntax; other options are ignored). Throws bus::Error.
+  explicit UdpmSocket(const std::string& url);
+  ~UdpmSocket();
+  UdpmSocket(const UdpmSocket&) = delete;
+  UdpmSocket& operator=(const UdpmSocket&) = delete;
+
+  // Queues one datagram (sent by flush()).
+  void queue(const std::string& channel, const std::uint8_t* payload, int size);
+  void flush();
+  // Waits up to timeout_ms (0: not at all) for a datagram, then reads all that are there.
+  // on_message(channel, payload, size) for each LC02 datagram; on_other() for anything else.
+  // Returns the number of datagrams read.
+  int receive(int timeout_ms, const std::function<void(const char* channel, const std::uint8_t* payload, int size)>& on_message,
+              const std::function<void()>& on_other);
+
+ private:
+  int fd_ = -1;
+  std::uint32_t seqno_ = 0;
+  std::vector<std::vector<std::uint8_t>> out_;  // queued datagrams
+  std::size_t n_out_ = 0;
+  std::vector<std::vector<std::uint8_t>> in_;   // receive buffers
+  std::uint32_t group_ = 0;
+  std::uint16_t port_ = 0;
+};
+
+}  // namespace bus
