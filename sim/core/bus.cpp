@@ -54,6 +54,8 @@ struct Bus::Impl {
       if (std::regex_match(name, subs[s].pattern)) routes.back().push_back(static_cast<int>(s));
     return id;
   }
+  // Whether a subscriber here reads the channel: a process counts faults only on what it reads.
+  bool routed(const std::string& channel) { return !routes[static_cast<std::size_t>(channel_id(channel))].empty(); }
   void enqueue(const std::string& channel, const std::uint8_t* p, int size) {
     const int id = channel_id(channel);
     const std::size_t off = queue_bytes.size();
@@ -362,14 +364,17 @@ int Bus::receive(int timeout_ms) {
       timeout_ms,
       [this, &q](const char* channel_c, const std::uint8_t* d, int size) {
         const std::string channel(channel_c);
+        auto count_here = [&](const std::string& ch, Fault f) {
+          if (ch == kAckChannel || q.routed(ch)) count_fault(ch, f);
+        };
         Stamp s;
         if (!read_stamp(d, size, s)) {
-          count_fault(channel, Fault::foreign);
+          count_here(channel, Fault::foreign);
           return;
         }
         if (s.run_id != q.id.run_id) {
           ++q.foreign_runs;
-          count_fault(channel, Fault::foreign);
+          count_here(channel, Fault::foreign);
           return;
         }
         if (s.node == q.id.node) return;  // our own datagram, looped back
@@ -377,12 +382,12 @@ int Bus::receive(int timeout_ms) {
         const bool crc_ok = crc32(d, static_cast<std::size_t>(payload)) == s.crc;
         if (s.publisher == kControl) {
           if (channel != kAckChannel) {  // published outside any step: no frame it belongs to
-            count_fault(channel, Fault::out_of_range);
+            count_here(channel, Fault::out_of_range);
             return;
           }
           lgcb::frame_ack_t m;
           if (!crc_ok || m.decode(d, 0, payload) < 0) {
-            count_fault(channel, crc_ok ? Fault::undecodable : Fault::corrupt);
+            count_here(channel, crc_ok ? Fault::undecodable : Fault::corrupt);
             return;
           }
           if (m.kind == 1 && std::find(q.hellos.begin(), q.hellos.end(), m.node) == q.hellos.end()) q.hellos.push_back(m.node);
@@ -391,16 +396,16 @@ int Bus::receive(int timeout_ms) {
         }
         // A group message or marker: its frame must be the next few of its publisher's.
         if (s.publisher >= q.delivered.size() || s.frame < 0 || s.frame >= q.frames) {
-          count_fault(channel, Fault::out_of_range);
+          count_here(channel, Fault::out_of_range);
           return;
         }
         const std::int64_t cursor = q.delivered[s.publisher];
         if (s.frame <= cursor) {
-          count_fault(channel, Fault::stale);
+          count_here(channel, Fault::stale);
           return;
         }
         if (s.frame > cursor + kMaxFramesAhead) {
-          count_fault(channel, Fault::out_of_range);
+          count_here(channel, Fault::out_of_range);
           return;
         }
         Impl::Group& g = q.groups[Impl::key(s.frame, s.publisher)];
@@ -408,15 +413,15 @@ int Bus::receive(int timeout_ms) {
         if (is_marker) {
           lgcb::frame_ack_t m;
           if (!crc_ok) {
-            count_fault(channel, Fault::corrupt);
+            count_here(channel, Fault::corrupt);
             return;
           }
           if (m.decode(d, 0, payload) < 0 || m.n_messages < 0 || static_cast<std::uint32_t>(m.n_messages) != s.seq) {
-            count_fault(channel, Fault::undecodable);
+            count_here(channel, Fault::undecodable);
             return;
           }
           if (g.marker) {
-            count_fault(channel, Fault::duplicate);
+            count_here(channel, Fault::duplicate);
             return;
           }
           g.marker = true;
@@ -425,22 +430,22 @@ int Bus::receive(int timeout_ms) {
           return;
         }
         if (s.seq > 100000) {
-          count_fault(channel, Fault::out_of_range);
+          count_here(channel, Fault::out_of_range);
           return;
         }
         if (g.msgs.size() <= s.seq) g.msgs.resize(s.seq + 1);
         Impl::Msg& msg = g.msgs[s.seq];
         if (msg.present || msg.corrupt) {
-          count_fault(channel, Fault::duplicate);
+          count_here(channel, Fault::duplicate);
           return;
         }
-        if (g.any && s.seq < g.max_seq_seen) count_fault(channel, Fault::reordered);
+        if (g.any && s.seq < g.max_seq_seen) count_here(channel, Fault::reordered);
         g.any = true;
         g.max_seq_seen = std::max(g.max_seq_seen, s.seq);
         msg.channel = channel;
         if (!crc_ok) {
           msg.corrupt = true;
-          count_fault(channel, Fault::corrupt);
+          count_here(channel, Fault::corrupt);
           return;
         }
         msg.present = true;
@@ -468,7 +473,7 @@ void Bus::deliver_group(std::int64_t frame, int publisher) {
         continue;
       }
       if (!m.present) {
-        if (!m.corrupt) count_fault(g.marker_channels[i], Fault::lost);
+        if (!m.corrupt && q.routed(g.marker_channels[i])) count_fault(g.marker_channels[i], Fault::lost);
         continue;
       }
       q.enqueue(m.channel, m.payload.data(), static_cast<int>(m.payload.size()));

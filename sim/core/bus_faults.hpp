@@ -1,7 +1,9 @@
 #pragma once
 // Bus faults: what a receiver drops and counts, and what a scenario may inject.
 //
-// Counted on the receiving side, per channel (summary.json `bus.faults`):
+// Counted on the receiving side, per channel (summary.json `bus.faults`), by each process that
+// reads the channel (has a subscriber for it; the main process's logger reads every channel),
+// summed over the run's processes:
 //   undecodable   the bytes do not decode as the subscriber's type (fingerprint, length)
 //   foreign       not from this run: no bench trailer, or another run's id (another run or
 //                 program on the same multicast URL)

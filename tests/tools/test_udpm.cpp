@@ -157,10 +157,11 @@ TEST_F(Faults, DropOnLemImuIsLostCounts) {
 }
 
 // A duplicate is recognised by its (frame, publisher, sequence) and a reordered pair put back:
-// the run is the clean one.
+// the run is the clean one. LEM_EFFECTORS (from the LGC) is read by the truth and by the main
+// process's logger: each counts the duplicates; LEM_IMU (from main) only by the LGC.
 TEST_F(Faults, DuplicateAndReorderCostNothing) {
   const json u = run_ok(kAscent + " " + url(7815) + fault("LEM_EFFECTORS", "duplicate", ", count: 100"), "faults_dup");
-  EXPECT_EQ(counted(u, "LEM_EFFECTORS").value("duplicate", 0), 100) << u["bus"].dump();
+  EXPECT_EQ(counted(u, "LEM_EFFECTORS").value("duplicate", 0), 200) << u["bus"].dump();
   const json r = run_ok(kAscent + " " + url(7816) + fault("LEM_IMU", "reorder", ", count: 50, every: 7"), "faults_reorder");
   EXPECT_EQ(counted(r, "LEM_IMU").value("reordered", 0), 50) << r["bus"].dump();
   for (const json* s : {&u, &r}) {
