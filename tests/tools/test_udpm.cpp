@@ -164,8 +164,9 @@ TEST_F(Faults, DuplicateAndReorderCostNothing) {
   EXPECT_EQ(counted(u, "LEM_EFFECTORS").value("duplicate", 0), 200) << u["bus"].dump();
   const json r = run_ok(kAscent + " " + url(7816) + fault("LEM_IMU", "reorder", ", count: 50, every: 7"), "faults_reorder");
   EXPECT_EQ(counted(r, "LEM_IMU").value("reordered", 0), 50) << r["bus"].dump();
+  EXPECT_EQ(u["bus"]["dropped_total"], 200);  // the second copies
+  EXPECT_EQ(r["bus"]["dropped_total"], 0);    // put back in order, nothing dropped
   for (const json* s : {&u, &r}) {
-    EXPECT_EQ(s->at("bus")["dropped_total"], 0);
     EXPECT_EQ((*s)["lem_lgc"].dump(), (*clean_)["lem_lgc"].dump());
     EXPECT_EQ((*s)["vehicles"].dump(), (*clean_)["vehicles"].dump());
   }
