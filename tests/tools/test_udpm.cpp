@@ -275,7 +275,7 @@ TEST(Isolation, LiveUrlRefusedAndStrangersDropped) {
   for (const char* ch : {"LEM_IMU", "FRAME_CLOCK", "LEM_RR_DATA", "CSM_TRUTH"})
     EXPECT_GE(counted(s, ch).value("foreign", 0), 1) << ch << " " << s["bus"].dump();
   EXPECT_TRUE(s["bus"]["steps_without_input"].empty());
-  const json clean = run_ok(kAscent + " --transport memq", "iso_memq");
+  const json clean = run_ok(scen("r446/fig6_8.yaml") + " --set duration_s=40", "iso_memq");
   EXPECT_EQ(s["lem_lgc"].dump(), clean["lem_lgc"].dump());
   EXPECT_EQ(s["vehicles"].dump(), clean["vehicles"].dump());
 }
@@ -368,20 +368,29 @@ void interrupt_stops_at_boundary(const std::string& transport, int sig, int port
 TEST(Stop, SigintEndsAtAFrameBoundaryMemq) { interrupt_stops_at_boundary("memq", SIGINT, 7841); }
 TEST(Stop, SigtermEndsAtAFrameBoundaryUdpm) { interrupt_stops_at_boundary("udpm", SIGTERM, 7842); }
 
+// The second signal is for a stop that cannot come: the truth node is stopped (SIGSTOP), so the
+// main process waits at a frame no boundary follows; the first SIGINT is noted, the second
+// aborts at once, kills the nodes and keeps the partial log.
 TEST(Stop, SecondSignalAbortsAtOnce) {
   fs::remove_all("stop_twice");
-  const pid_t run = spawn_bench("run " + scen("r446/fig6_8.yaml") + " --transport udpm " + url(7843) + " --realtime 1 --out stop_twice",
+  const pid_t run = spawn_bench("run " + scen("r446/fig6_8.yaml") + " --transport udpm " + url(7843) + " --out stop_twice",
                                 "stop_twice.txt");
-  const pid_t lgc = wait_for_node(run, "lgc");
+  const pid_t truth = wait_for_node(run, "truth"), lgc = wait_for_node(run, "lgc");
+  ASSERT_GT(truth, 0);
   ASSERT_GT(lgc, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(truth, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(run, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(waitpid(run, nullptr, WNOHANG), 0) << "the first signal waits for a frame boundary";
   kill(run, SIGINT);
   const int st = wait_exit(run, 2);
   ASSERT_NE(st, -1) << read_text("stop_twice.txt");
   EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 128 + SIGINT) << st;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_NE(kill(lgc, 0), 0) << "the LGC node outlived the abort";
+  EXPECT_NE(kill(truth, 0), 0) << "the truth node outlived the abort";
   EXPECT_TRUE(fs::exists("stop_twice/run.lcmlog.partial"));  // kept, never deleted
 }
 
