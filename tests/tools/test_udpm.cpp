@@ -222,6 +222,15 @@ std::string cmdline(pid_t pid) {
   return s;
 }
 
+// Alive: exists and is not a zombie (a killed orphan waits for init to reap it).
+bool alive(pid_t pid) {
+  std::ifstream st("/proc/" + std::to_string(pid) + "/stat");
+  std::string s;
+  if (!std::getline(st, s)) return false;
+  const auto rp = s.rfind(')');
+  return rp != std::string::npos && rp + 2 < s.size() && s[rp + 2] != 'Z';
+}
+
 // Waits (up to 20 s) for the run's node process named `node` and returns its pid.
 pid_t wait_for_node(pid_t run, const std::string& node) {
   for (int i = 0; i < 2000; ++i) {
@@ -318,7 +327,7 @@ TEST(Peers, NodesDieWithTheirParent) {
   waitpid(run, nullptr, 0);
   bool gone = false;
   for (int i = 0; i < 200 && !gone; ++i) {
-    gone = kill(truth, 0) != 0 && kill(lgc, 0) != 0;
+    gone = !alive(truth) && !alive(lgc);
     if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_TRUE(gone) << "node processes outlived their parent by 2 s";
@@ -389,8 +398,8 @@ TEST(Stop, SecondSignalAbortsAtOnce) {
   ASSERT_NE(st, -1) << read_text("stop_twice.txt");
   EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 128 + SIGINT) << st;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  EXPECT_NE(kill(lgc, 0), 0) << "the LGC node outlived the abort";
-  EXPECT_NE(kill(truth, 0), 0) << "the truth node outlived the abort";
+  EXPECT_FALSE(alive(lgc)) << "the LGC node outlived the abort";
+  EXPECT_FALSE(alive(truth)) << "the truth node outlived the abort";
   EXPECT_TRUE(fs::exists("stop_twice/run.lcmlog.partial"));  // kept, never deleted
 }
 
