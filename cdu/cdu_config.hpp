@@ -14,7 +14,10 @@
 // counter, so the angle the LGC reads only dithers by one count: the cost is real, the net
 // angle change is zero.
 #include <array>
+#include <cstdint>
 #include <string>
+
+#include "sim/core/config.hpp"
 
 namespace cdu {
 
@@ -36,8 +39,12 @@ struct CduFaultConfig {
   }
 };
 
+// The CDU's preset (CduConfig::preset): R-446 gives no CDU error, so both are error-free.
+enum class CduPreset : std::int8_t { perfect, r446_fig6_17 };
+constexpr auto enum_names(CduPreset) { return cfg::names("perfect", "r446_fig6_17"); }
+
 struct CduConfig {
-  std::string preset = "perfect";
+  CduPreset preset = CduPreset::perfect;
   bool rr_flood_fault = false;            // fault on from rr_flood_start_s
   double rr_flood_start_s = 0.0;          // sim time the fault starts [s]
   double rr_flood_rate_pps = 5547.0;      // flood pulses per second, per RR counter
@@ -55,7 +62,6 @@ struct CduConfig {
   template <class A>
   void visit(A& a) {
     a.field("preset", preset, "perfect | r446_fig6_17 (identical: R-446 gives no CDU error)");
-    a.check(preset == "perfect" || preset == "r446_fig6_17", "must be perfect or r446_fig6_17");
     a.field("rr_flood_fault", rr_flood_fault, "Apollo 11 RR CDU phase-mismatch flood on");
     a.field("rr_flood_start_s", rr_flood_start_s, "sim time the flood starts [s]");
     a.check(rr_flood_start_s >= 0.0, "must be >= 0");

@@ -8,7 +8,7 @@ add_library(lgcb_imu STATIC
   aot.cpp
   fill.cpp)
 target_include_directories(lgcb_imu PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lgcb_imu PUBLIC lgcb::time lgcb::lcmtypes Eigen3::Eigen PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_imu PUBLIC lgcb::time lgcb::config lgcb::lcmtypes Eigen3::Eigen PRIVATE lgcb_warnings)
 add_library(lgcb::imu ALIAS lgcb_imu)
 
 # The IMU and the AOT as bus components: the IMU subscribes <V>_TRUTH and <V>_IMU_CMD and

@@ -22,16 +22,21 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/core/config.hpp"
 #include "sim/core/random.hpp"
 #include "sim/core/time.hpp"
 
 namespace imu {
 
+// The AOT's mark-noise preset (AotConfig::preset); r446_fig6_17 is an alias of r446_fig7_32.
+enum class AotPreset : std::int8_t { perfect, r446_fig7_32, r446_fig6_17 };
+constexpr auto enum_names(AotPreset) { return cfg::names("perfect", "r446_fig7_32", "r446_fig6_17"); }
+
 struct AotConfig {
   // perfect: no noise. r446_fig7_32 (alias r446_fig6_17): 1 mr per axis, the LEM optics angle
   // tracking accuracy of R-446 Vol. II Fig. 7.32 Case 13 (Fig. 6.17 itself names no AOT error:
   // its 1 mr alignment is what AOT sightings achieve).
-  std::string preset = "perfect";
+  AotPreset preset = AotPreset::perfect;
   double reticle_noise_mrad = 0.0;  // 1-sigma per reticle axis
   std::array<double, 3> detent_azimuth_deg{-60.0, 0.0, 60.0};
   double detent_elevation_deg = 45.0;
@@ -42,14 +47,12 @@ struct AotConfig {
   // table must use the same rotation.
   std::array<double, 4> q_j2000_to_mci{1.0, 0.0, 0.0, 0.0};
 
-  void apply_preset() { reticle_noise_mrad = (preset == "perfect") ? 0.0 : 1.0; }
+  void apply_preset() { reticle_noise_mrad = (preset == AotPreset::perfect) ? 0.0 : 1.0; }
 
   template <class A>
   void visit(A& a) {
-    const std::string before = preset;
+    const AotPreset before = preset;
     a.field("preset", preset, "perfect | r446_fig7_32 | r446_fig6_17 (1 mr), before overrides");
-    a.check(preset == "perfect" || preset == "r446_fig7_32" || preset == "r446_fig6_17",
-            "must be perfect, r446_fig7_32 or r446_fig6_17");
     if constexpr (A::loading) {
       if (preset != before) apply_preset();
     }

@@ -37,7 +37,7 @@ double slew(double x, double target, double step, bool wrap) {
 Imu::Imu(const ImuConfig& cfg, std::uint64_t scenario_seed, std::string_view name)
     : cfg_(cfg), rng_(scenario_seed, name), noise_rng_(scenario_seed, std::string(name) + ".noise") {
   errors_ = ImuErrors::realise(cfg_.errors, rng_);
-  parse_mode(cfg_.initial_mode, mode_);
+  mode_ = cfg_.initial_mode;
   const auto& q = cfg_.initial_q_sm_to_mci;
   // True SM = intended SM rotated by the misalignment (a rotation about SM axes).
   q_sm_to_mci_ = (Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized() * rotation(errors_.misalignment_rad))
@@ -156,23 +156,6 @@ const ImuOutput& Imu::update(const lgcb::truth_state_t& truth, sim::time_ns t) {
   return out_;
 }
 
-bool parse_mode(const std::string& s, Mode& out) {
-  if (s == "caged") out = Mode::caged;
-  else if (s == "coarse_align") out = Mode::coarse_align;
-  else if (s == "fine_align") out = Mode::fine_align;
-  else if (s == "operate") out = Mode::operate;
-  else return false;
-  return true;
-}
-
-const char* mode_name(Mode m) {
-  switch (m) {
-    case Mode::caged: return "caged";
-    case Mode::coarse_align: return "coarse_align";
-    case Mode::fine_align: return "fine_align";
-    case Mode::operate: return "operate";
-  }
-  return "?";
-}
+const char* mode_name(Mode m) { return cfg::name_of(m).data(); }
 
 }  // namespace imu

@@ -10,9 +10,11 @@
 // Loading applies the preset when the `preset` key changes it, then reads the overrides, so the
 // printed (dumped) scenario shows the resolved values.
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include "imu_model/error_term.hpp"
+#include "sim/core/config.hpp"
 
 namespace imu {
 
@@ -80,15 +82,19 @@ struct ImuFaultConfig {
 };
 
 enum class Mode : int { caged = 0, coarse_align = 1, fine_align = 2, operate = 3 };
+constexpr auto enum_names(Mode) { return cfg::names("caged", "coarse_align", "fine_align", "operate"); }
 
-bool parse_mode(const std::string& s, Mode& out);
 const char* mode_name(Mode m);
 
+// The IMU's error preset (ImuConfig::preset): none, or R-446 Vol. II Fig. 6.17's.
+enum class ImuPreset : std::int8_t { perfect, r446_fig6_17 };
+constexpr auto enum_names(ImuPreset) { return cfg::names("perfect", "r446_fig6_17"); }
+
 struct ImuConfig {
-  std::string preset = "perfect";
+  ImuPreset preset = ImuPreset::perfect;
   ImuErrorConfig errors;
   ImuFaultConfig faults;
-  std::string initial_mode = "operate";
+  Mode initial_mode = Mode::operate;
   // Intended (and, with zero misalignment, actual) SM orientation at t = 0, (w, x, y, z).
   std::array<double, 4> initial_q_sm_to_mci{1.0, 0.0, 0.0, 0.0};
   // Gimbal slew rate in caged and coarse align. Assumption (R-446 Vol. II gives none): a few
@@ -107,27 +113,24 @@ struct ImuConfig {
   static ImuConfig perfect() { return {}; }
   static ImuConfig r446_fig6_17() {
     ImuConfig c;
-    c.preset = "r446_fig6_17";
+    c.preset = ImuPreset::r446_fig6_17;
     c.errors = ImuErrorConfig::r446_fig6_17();
     return c;
   }
   void apply_preset() {
-    errors = (preset == "r446_fig6_17") ? ImuErrorConfig::r446_fig6_17() : ImuErrorConfig::perfect();
+    errors = (preset == ImuPreset::r446_fig6_17) ? ImuErrorConfig::r446_fig6_17() : ImuErrorConfig::perfect();
   }
 
   template <class A>
   void visit(A& a) {
-    const std::string before = preset;
+    const ImuPreset before = preset;
     a.field("preset", preset, "perfect | r446_fig6_17 (R-446 Vol. II Fig. 6.17), before overrides");
-    a.check(preset == "perfect" || preset == "r446_fig6_17", "must be perfect or r446_fig6_17");
     if constexpr (A::loading) {
       if (preset != before) apply_preset();
     }
     a.child("errors", errors);
     a.child("faults", faults);
     a.field("initial_mode", initial_mode, "caged | coarse_align | fine_align | operate");
-    Mode m;
-    a.check(parse_mode(initial_mode, m), "must be caged, coarse_align, fine_align or operate");
     a.field("initial_q_sm_to_mci", initial_q_sm_to_mci, "intended SM orientation at t=0 (w,x,y,z)");
     a.check(initial_q_sm_to_mci[0] * initial_q_sm_to_mci[0] + initial_q_sm_to_mci[1] * initial_q_sm_to_mci[1] +
                     initial_q_sm_to_mci[2] * initial_q_sm_to_mci[2] + initial_q_sm_to_mci[3] * initial_q_sm_to_mci[3] >

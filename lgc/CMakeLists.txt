@@ -59,6 +59,8 @@ target_link_libraries(lgcb_lgc_orbit PUBLIC lgcb::lgc_fixed PRIVATE lgcb_warning
 add_library(lgcb_lgc_node STATIC
   lgc_component.cpp
   downlink/downlink_list.cpp
+  programs/program_table.cpp
+  programs/rendezvous_start.cpp
   programs/servicer.cpp
   programs/ascent_program.cpp
   programs/rendezvous_program.cpp
@@ -86,7 +88,7 @@ add_library(lgcb_lgc_targeting STATIC targeting/aimpoint.cpp targeting/aimpoint_
 add_library(lgcb::lgc_targeting ALIAS lgcb_lgc_targeting)
 target_include_directories(lgcb_lgc_targeting PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lgcb_lgc_targeting PUBLIC cxx_std_20)
-target_link_libraries(lgcb_lgc_targeting PUBLIC lgcb::lgc_orbit lgcb::lgc_fixed lgcb::lgc_exec PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_lgc_targeting PUBLIC lgcb::lgc_orbit lgcb::lgc_fixed lgcb::lgc_exec lgcb::config PRIVATE lgcb_warnings)
 # The scenario side of the program (world from `sim` terms -> prelaunch load) is the ground's:
 # tools/ground/aimpoint_scenario.hpp (lgcb::ground).
 # ---- end lgcb_lgc_targeting ----
@@ -103,7 +105,7 @@ add_library(lgcb_lgc_rendezvous STATIC rendezvous/rendezvous.cpp)
 add_library(lgcb::lgc_rendezvous ALIAS lgcb_lgc_rendezvous)
 target_include_directories(lgcb_lgc_rendezvous PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lgcb_lgc_rendezvous PUBLIC cxx_std_20)
-target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_fixed PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_lgc_rendezvous PUBLIC lgcb::lgc_fixed lgcb::config PRIVATE lgcb_warnings)
 # ---- end lgcb_lgc_rendezvous ----
 
 # ---- lgcb_lgc_rendezvous midcourse: SVC / fixed-time decision, 180 deg band, Lambert Delta-V-hat,

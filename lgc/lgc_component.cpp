@@ -1,6 +1,7 @@
 #include "lgc/lgc_component.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace lgc {
 
@@ -10,99 +11,20 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
       downlink_period_ns_(static_cast<sim::time_ns>(cfg.downlink.period_cs) * 10'000'000) {
   // MODREG: the major mode the DSKY shows (P00 until a program claims it).
   modreg_ = &computer_.registry().allocate("MODREG", 1, 14, "");
-  for (const auto& p : cfg_.programs) {
-    if (p == "servicer" && !servicer_) {
-      servicer_ = std::make_unique<programs::Servicer>(computer_, cfg_);
-      servicer_->start();
-      const ErasableRegistry& reg = computer_.registry();
-      list_.add(reg, {"PIPTIME", "PIPTIME", 0, true, downlink::kSPerCs, "s"});
-      list_.add_vector(reg, "RN", downlink::kFtPerM, "ft");
-      list_.add_vector(reg, "VN", downlink::kFpsPerMPerCs, "fps");
-      for (int i = 0; i < 3; ++i)
-        list_.add(reg, {std::string("DELV.") + "xyz"[i], "DELV", i, false, 0.01 / 0.3048, "fps"});
-      for (int i = 0; i < 3; ++i)
-        list_.add(reg, {std::string("CDUTEMP.") + "xyz"[i], "CDUTEMP", i, false, downlink::kDegPerRev, "deg"});
-      list_.add_vector(reg, "UNITX", 1.0, "-");
-      list_.add(reg, {"SURFFLAG", "SURFFLAG", 0, false, 1.0, "-"});
-      list_.add_vector(reg, "RCSM", downlink::kFtPerM, "ft");
-      list_.add_vector(reg, "VCSM", downlink::kFpsPerMPerCs, "fps");
-      list_.add(reg, {"TCSM", "TCSM", 0, true, downlink::kSPerCs, "s"});
-    }
-    if (p == "p12" && servicer_ && !ascent_) {
-      ascent_ = programs::make_ascent_program(computer_, *servicer_, cfg_);
-      ascent_->start();
-      write_sp(computer_.erasable(), *modreg_, 12.0);
-      const ErasableRegistry& reg = computer_.registry();
-      list_.add(reg, {"TGO", "TGO", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"TCUTOFF", "TCUTOFF", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"RDOTD", "RDOTD", 0, true, downlink::kFpsPerMPerCs, "fps"});
-      list_.add(reg, {"VTHETAD", "VTHETAD", 0, true, downlink::kFpsPerMPerCs, "fps"});
-      list_.add(reg, {"VEEST", "VEEST", 0, true, downlink::kFpsPerMPerCs, "fps"});
-      list_.add_vector(reg, "UNFC", 1.0, "-");
-      for (int i = 0; i < 3; ++i)
-        list_.add(reg, {std::string("CDUD.") + "xyz"[i], "CDUD", i, false, downlink::kDegPerRev, "deg"});
-      list_.add(reg, {"ASCFLAG", "ASCFLAG", 0, false, 1.0, "-"});
-    }
-    if (p == "aimpoint" && servicer_ && !aimpoint_) {
-      aimpoint_ = std::make_unique<programs::AimpointProgram>(computer_, cfg_);
-      aimpoint_->start();
-      programs::add_aimpoint_downlink(list_, computer_.registry());
-    }
-    if (p == "p20" && servicer_ && !rendezvous_) {
-      rendezvous_ = programs::make_rendezvous_program(computer_, *servicer_, cfg_);
-      rendezvous_->start();
-      if (!ascent_) write_sp(computer_.erasable(), *modreg_, 20.0);
-      const ErasableRegistry& reg = computer_.registry();
-      list_.add(reg, {"MARKCNT", "MARKCNT", 0, false, 1.0, "-"});
-      list_.add(reg, {"MARKMISS", "MARKMISS", 0, false, 1.0, "-"});
-      list_.add(reg, {"TMARK", "TMARK", 0, true, downlink::kSPerCs, "s"});
-      list_.add_vector(reg, "RNMARK", downlink::kFtPerM, "ft");
-      list_.add_vector(reg, "VNMARK", downlink::kFpsPerMPerCs, "fps");
-      list_.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
-      list_.add(reg, {"SIGVEL", "SIGVEL", 0, true, downlink::kFpsPerMPerCs, "fps"});
-      list_.add(reg, {"RRFLAG", "RRFLAG", 0, false, 1.0, "-"});
-      // RR acquisition (lgc/programs/rr_acquisition.hpp)
-      list_.add(reg, {"RRSRCH", "RRSRCH", 0, false, 1.0, "-"});
-      list_.add(reg, {"RRLOSS", "RRLOSS", 0, false, 1.0, "-"});
-      list_.add(reg, {"RRACQ", "RRACQ", 0, false, 1.0, "-"});
-      list_.add(reg, {"TRRSRCH", "TRRSRCH", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"TRRLOSS", "TRRLOSS", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"TRRACQ", "TRRACQ", 0, true, downlink::kSPerCs, "s"});
-      // ---- p20mc: midcourse corrections (docs/lgc-rendezvous.md, "P20 in the LGC") ----
-      list_.add(reg, {"MCFLAG", "MCFLAG", 0, false, 1.0, "-"});
-      list_.add(reg, {"MCCNT", "MCCNT", 0, false, 1.0, "-"});
-      list_.add(reg, {"MCSKIP", "MCSKIP", 0, false, 1.0, "-"});
-      list_.add(reg, {"MCKIND", "MCKIND", 0, false, 1.0, "-"});
-      list_.add(reg, {"MCTIME", "MCTIME", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"MCTDEC", "MCTDEC", 0, true, downlink::kSPerCs, "s"});
-      list_.add(reg, {"MCRATIO", "MCRATIO", 0, true, 1.0, "-"});
-      list_.add_vector(reg, "DVCMD", downlink::kFpsPerMPerCs, "fps");
-      list_.add_vector(reg, "DVMEAS", downlink::kFpsPerMPerCs, "fps");
-      // ---- end p20mc ----
-      // ---- p20 terminal phase (lgc/programs/terminal_phase.hpp) ----
-      if (reg.find("TRMFLAG") != nullptr) {
-        list_.add(reg, {"TRMFLAG", "TRMFLAG", 0, false, 1.0, "-"});
-        list_.add(reg, {"TRMCNT", "TRMCNT", 0, false, 1.0, "-"});
-        list_.add(reg, {"TRMKIND", "TRMKIND", 0, false, 1.0, "-"});
-        list_.add(reg, {"TRMTSTRT", "TRMTSTRT", 0, true, downlink::kSPerCs, "s"});
-        list_.add(reg, {"TRMTIG", "TRMTIG", 0, true, downlink::kSPerCs, "s"});
-        list_.add(reg, {"TRMTCUT", "TRMTCUT", 0, true, downlink::kSPerCs, "s"});
-        list_.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
-        list_.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / 0.45359237, "lb"});
-      }
-      // ---- p20 instruments: fixed point against double (rendezvous_instruments.hpp) ----
-      list_.add(reg, {"EIGMIN", "EIGMIN", 0, true, 1.0, "log2"});
-      list_.add(reg, {"EIGMINT", "EIGMINT", 0, true, 1.0, "log2"});
-      list_.add(reg, {"TWDR", "TWDR", 0, true, downlink::kFtPerM, "ft"});
-      list_.add(reg, {"TWDV", "TWDV", 0, true, downlink::kFtPerM, "fps"});
-      list_.add(reg, {"TWSIGR", "TWSIGR", 0, true, downlink::kFtPerM, "ft"});
-      list_.add(reg, {"TWDW", "TWDW", 0, true, 1.0, "lsb"});
-      list_.add(reg, {"TWBNDR", "TWBNDR", 0, true, downlink::kFtPerM, "ft"});
-      list_.add(reg, {"TWBNDV", "TWBNDV", 0, true, downlink::kFtPerM, "fps"});
-      list_.add_vector(reg, "DELRN", downlink::kFtPerM, "ft");
-      list_.add_vector(reg, "DELVN", downlink::kFpsPerMPerCs, "fps");
-      // ---- end p20 instruments ----
-    }
+  const std::string bad = programs::check_program_list(cfg_.programs);
+  if (!bad.empty()) throw std::invalid_argument("programs: " + bad);
+  for (const auto& name : cfg_.programs) {
+    const programs::ProgramEntry& entry = *programs::find_program(name);
+    programs::StartContext ctx{computer_, cfg_, list_, programs_};
+    programs_.add(entry.start(ctx));
+  }
+  // The major mode the DSKY shows: of the programs started, the first in the table's order that
+  // has one (P12 before P20: P20 waits for P12's engine off). None: P00.
+  for (const auto& entry : programs::program_table()) {
+    if (entry.major_mode == 0) continue;
+    if (std::find(cfg_.programs.begin(), cfg_.programs.end(), entry.name) == cfg_.programs.end()) continue;
+    write_sp(computer_.erasable(), *modreg_, static_cast<double>(entry.major_mode));
+    break;
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});
   msg_.n_values = static_cast<std::int32_t>(list_.entries().size());

@@ -1,7 +1,8 @@
 #pragma once
 // One emulated LGC on the bus, as a lockstep component (library lgcb::lgc_node): an
 // lgc::Computer, its bus adapter (the only path between the computer and the world), the
-// programs started at power-up, and the telemetry downlink.
+// programs started at power-up (built through the program registry, lgc/programs/program_registry.hpp;
+// none is P00), and the telemetry downlink.
 //
 //   in   FRAME_CLOCK, <V>_IMU (PIPA pulses), <V>_CDU (CDU pulses), <V>_RR_DATA, <V>_LR_DATA
 //   out  <V>_CDU_DRIVE every frame; <V>_EFFECTORS every frame if lgc.bus.publish_effectors;
@@ -21,9 +22,7 @@
 #include "lgc/exec/computer.hpp"
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/lgc_config.hpp"
-#include "lgc/programs/aimpoint_program.hpp"
-#include "lgc/programs/ascent_program.hpp"
-#include "lgc/programs/rendezvous_program.hpp"
+#include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/servicer.hpp"
 #include "sim/core/bus.hpp"
 #include "sim/core/lockstep.hpp"
@@ -32,7 +31,8 @@ namespace lgc {
 
 class LgcComponent final : public sim::Component {
  public:
-  // The vehicle prefix is cfg.bus.vehicle ("LEM"). Throws std::invalid_argument on a bad load.
+  // The vehicle prefix is cfg.bus.vehicle ("LEM"). Starts cfg.programs in order through the
+  // registry. Throws std::invalid_argument on a bad load or program list.
   LgcComponent(bus::Bus& b, const LgcConfig& cfg);
   std::string_view name() const override { return adapter_.name(); }
   bool ready(std::int64_t frame) const override { return adapter_.ready(frame); }
@@ -40,15 +40,13 @@ class LgcComponent final : public sim::Component {
 
   Computer& computer() { return computer_; }
   const Computer& computer() const { return computer_; }
+  // A started program by its type (programs::AscentProgram, programs::RendezvousProgram, ...),
+  // or null if it was not listed.
+  template <class P>
+  const P* program() const { return programs_.find<P>(); }
   // SERVICER, if started (else null).
-  const programs::Servicer* servicer() const { return servicer_.get(); }
-  programs::Servicer* servicer() { return servicer_.get(); }  // e.g. to install the guidance
-  // P12, if started (else null).
-  const programs::AscentProgram* ascent() const { return ascent_.get(); }
-  // The prelaunch aim point program, if started (else null).
-  const programs::AimpointProgram* aimpoint() const { return aimpoint_.get(); }
-  // P20, if started (else null).
-  const programs::RendezvousProgram* rendezvous() const { return rendezvous_.get(); }
+  const programs::Servicer* servicer() const { return programs_.find<programs::Servicer>(); }
+  programs::Servicer* servicer() { return programs_.find<programs::Servicer>(); }  // e.g. to install the guidance
   downlink::List& downlink_list() { return list_; }
   double duty_max() const { return duty_max_; }
   const std::string& downlink_channel() const { return ch_downlink_; }
@@ -61,10 +59,7 @@ class LgcComponent final : public sim::Component {
   Computer computer_;
   io::BusAdapter adapter_;
   sim::Latest<lgcb::frame_clock_t> clock_;
-  std::unique_ptr<programs::Servicer> servicer_;
-  std::unique_ptr<programs::AscentProgram> ascent_;
-  std::unique_ptr<programs::AimpointProgram> aimpoint_;
-  std::unique_ptr<programs::RendezvousProgram> rendezvous_;
+  programs::StartedPrograms programs_;
   const ErasableVar* modreg_ = nullptr;
   downlink::List list_;
   std::string ch_downlink_;

@@ -5,6 +5,7 @@
 // uplinked it: the LGC never reads the truth at run time, so a scenario can make it wrong.
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,9 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program_config.hpp"
 #include "lgc/programs/ascent_config.hpp"
+#include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
+#include "sim/core/config.hpp"
 
 namespace lgc {
 
@@ -46,6 +49,10 @@ struct LgcMoonConstants {
   }
 };
 
+// What the pre-launch load says the LEM is doing (PrelaunchLoad::lem_initial).
+enum class LemLoad : std::int8_t { orbit, surface };
+constexpr auto enum_names(LemLoad) { return cfg::names("orbit", "surface"); }
+
 // The pre-launch erasable load (ground uplink / crew entry before the program starts).
 struct PrelaunchLoad {
   // true: the bench fills lem_initial, lem, csm, site_fixed_m and q_sm_to_mci from the
@@ -54,7 +61,7 @@ struct PrelaunchLoad {
   bool from_scenario = true;
   // "orbit": the LEM's own state vector is `lem`. "surface": the LEM stands at `site_fixed_m`
   // (Moon-fixed, equal to MCI at t = 0) and rotates with the Moon until lift-off.
-  std::string lem_initial = "orbit";
+  LemLoad lem_initial = LemLoad::orbit;
   StateVectorLoad lem;
   StateVectorLoad csm;
   std::array<double, 3> site_fixed_m{0.0, 0.0, 0.0};
@@ -65,7 +72,6 @@ struct PrelaunchLoad {
   void visit(A& a) {
     a.field("from_scenario", from_scenario, "fill the load from the scenario's initial conditions [-]");
     a.field("lem_initial", lem_initial, "orbit (state vector `lem`) or surface (site vector) [-]");
-    a.check(lem_initial == "orbit" || lem_initial == "surface", "must be orbit or surface");
     a.child("lem", lem);
     a.child("csm", csm);
     a.field("site_fixed_m", site_fixed_m, "landing site, Moon-fixed frame (= MCI at t = 0) [m]");
@@ -111,7 +117,9 @@ inline io::BusAdapterConfig navigating_bus() {
 
 struct LgcConfig {
   bool enabled = true;
-  std::vector<std::string> programs{"servicer"};  // started at power-up, in order: servicer, p12
+  // Started at power-up, in order, through the program registry (lgc/programs/program_table.cpp).
+  // Empty: P00, the Executive and Waitlist alone.
+  std::vector<std::string> programs{"servicer"};
   ComputerConfig computer;
   io::BusAdapterConfig bus = navigating_bus();
   LgcMoonConstants moon;
@@ -129,27 +137,17 @@ struct LgcConfig {
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
     a.field("programs", programs, "programs started at power-up: servicer, p12, p20 [-]");
-    bool has_servicer = false, has_p12 = false, has_p20 = false;
-    for (const auto& p : programs) {
-      a.check(p == "servicer" || p == "p12" || p == "p20" || p == "aimpoint",
-              "unknown program '" + p + "' (known: servicer, p12, p20, aimpoint)");
-      has_servicer = has_servicer || p == "servicer";
-      has_p12 = has_p12 || p == "p12";
-      has_p20 = has_p20 || p == "p20";
-    }
-    a.check(!has_p12 || has_servicer, "p12 runs as SERVICER's guidance: list servicer too");
-    a.check(!has_p20 || has_servicer, "p20 updates SERVICER's state vector: list servicer too");
+    const std::string bad_list = programs::check_program_list(programs);
+    a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
     a.child("bus", bus);
+    const std::string unwired = programs::check_wiring(programs, bus);
+    a.check(unwired.empty(), unwired);
     a.child("moon", moon);
     a.child("load", load);
     a.child("servicer", servicer);
     a.child("ascent", ascent);
-    a.check(!has_p12 || (bus.publish_effectors && bus.ascent_stage),
-            "p12 commands the ascent engine: set bus.publish_effectors and bus.ascent_stage");
     a.child("rendezvous", rendezvous);
-    a.check(!has_p20 || (bus.publish_effectors && bus.publish_rr_cmd),
-            "p20 points the LEM and the RR: set bus.publish_effectors and bus.publish_rr_cmd");
     a.child("downlink", downlink);
     a.field("gojam_at_s", gojam_at_s, "GOJAM (hardware restart) at these sim times, ascending [s]");
     bool ascending = true;
@@ -157,11 +155,6 @@ struct LgcConfig {
       ascending = ascending && gojam_at_s[i] >= 0.0 && (i == 0 || gojam_at_s[i] > gojam_at_s[i - 1]);
     a.check(ascending, "must be non-negative and ascending");
     a.child("aimpoint", aimpoint);
-    // The aim point program reads SERVICER's pre-launch load (RCSM, VCSM, TCSM, RLS, MUM).
-    for (auto it = programs.begin(); it != programs.end(); ++it)
-      if (*it == "aimpoint")
-        a.check(std::find(programs.begin(), it, "servicer") != it,
-                "the aim point program reads SERVICER's load: list servicer before aimpoint in programs");
   }
 };
 

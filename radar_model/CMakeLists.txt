@@ -16,7 +16,7 @@ add_library(lgcb_radar
   messages.cpp)
 target_include_directories(lgcb_radar PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_radar
-  PUBLIC lgcb::time lgcb::lcmtypes Eigen3::Eigen
+  PUBLIC lgcb::time lgcb::config lgcb::lcmtypes Eigen3::Eigen
   PRIVATE assimp::assimp lgcb_warnings)
 add_library(lgcb::radar ALIAS lgcb_radar)
 

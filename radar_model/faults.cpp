@@ -2,20 +2,7 @@
 
 namespace radar {
 
-FaultKind FaultWindow::fault_kind() const {
-  if (kind == "loss_of_lock") return FaultKind::kLossOfLock;
-  if (kind == "stuck") return FaultKind::kStuck;
-  if (kind == "noisy") return FaultKind::kNoisy;
-  return FaultKind::kDropout;
-}
-
-bool FaultWindow::hits(const std::string& ch) const {
-  if (channel == "all" || channel == ch) return true;
-  return channel == "velocity" && (ch == "vx" || ch == "vy" || ch == "vz");
-}
-
-ChannelFaults faults_at(const std::vector<FaultWindow>& faults, const std::string& channel,
-                        sim::time_ns t) {
+ChannelFaults faults_at(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t) {
   ChannelFaults out;
   if (faults.empty()) return out;
   for (const auto& f : faults) {

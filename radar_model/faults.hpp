@@ -11,18 +11,27 @@
 //         stuck         the channel's word freezes at its last value before the window
 //         noisy         the channel's random error is multiplied by noise_factor
 // channels: RR  range, range_rate, angles, all;   LR  altitude, vx, vy, vz, velocity, all
-#include <string>
+#include <cstdint>
 #include <vector>
 
+#include "sim/core/config.hpp"
 #include "sim/core/time.hpp"
 
 namespace radar {
 
-enum class FaultKind { kDropout, kLossOfLock, kStuck, kNoisy };
+enum class FaultKind : std::int8_t { kDropout, kLossOfLock, kStuck, kNoisy };
+constexpr auto enum_names(FaultKind) { return cfg::names("dropout", "loss_of_lock", "stuck", "noisy"); }
+
+// The channel a fault hits: all of them, one of the RR's (range, range_rate, angles) or one of
+// the LR's (altitude, vx, vy, vz, velocity = the three beams).
+enum class FaultChannel : std::int8_t { all, range, range_rate, angles, altitude, vx, vy, vz, velocity };
+constexpr auto enum_names(FaultChannel) {
+  return cfg::names("all", "range", "range_rate", "angles", "altitude", "vx", "vy", "vz", "velocity");
+}
 
 struct FaultWindow {
-  std::string kind = "dropout";
-  std::string channel = "all";
+  FaultKind kind = FaultKind::kDropout;
+  FaultChannel channel = FaultChannel::all;
   double start_s = 0.0;
   double end_s = 0.0;
   double noise_factor = 10.0;
@@ -30,8 +39,6 @@ struct FaultWindow {
   template <class A>
   void visit(A& a) {
     a.field("kind", kind, "dropout | loss_of_lock | stuck | noisy");
-    a.check(kind == "dropout" || kind == "loss_of_lock" || kind == "stuck" || kind == "noisy",
-            "must be one of dropout, loss_of_lock, stuck, noisy");
     a.field("channel", channel, "channel the fault hits (see radar_model/faults.hpp)");
     a.field("start_s", start_s, "window start, sim time [s]");
     a.field("end_s", end_s, "window end, sim time [s]");
@@ -40,14 +47,18 @@ struct FaultWindow {
     a.check(noise_factor >= 0.0, "must not be negative");
   }
 
-  FaultKind fault_kind() const;
+  FaultKind fault_kind() const { return kind; }
   bool active(sim::time_ns t) const {
     const double s = sim::to_seconds(t);
     return s >= start_s && s < end_s;
   }
-  // True if this window hits `ch` ("all" hits every channel; for the LR "velocity" hits
-  // vx, vy and vz).
-  bool hits(const std::string& ch) const;
+  // True if this window hits `ch` (all hits every channel; for the LR velocity hits vx, vy and
+  // vz). `ch` is the channel a reading is on, never all or velocity.
+  bool hits(FaultChannel ch) const {
+    if (channel == FaultChannel::all || channel == ch) return true;
+    return channel == FaultChannel::velocity &&
+           (ch == FaultChannel::vx || ch == FaultChannel::vy || ch == FaultChannel::vz);
+  }
 };
 
 // The faults in force at one instant, for one channel.
@@ -58,7 +69,6 @@ struct ChannelFaults {
   double noise_factor = 1.0;
 };
 
-ChannelFaults faults_at(const std::vector<FaultWindow>& faults, const std::string& channel,
-                        sim::time_ns t);
+ChannelFaults faults_at(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t);
 
 }  // namespace radar

@@ -11,12 +11,12 @@ namespace {
 double quadrature(double frac, double value, double floor) {
   return std::sqrt(frac * frac * value * value + floor * floor);
 }
-const char* channel_name(LrQuantity q) {
+FaultChannel channel_of(LrQuantity q) {
   switch (q) {
-    case LrQuantity::kVx: return "vx";
-    case LrQuantity::kVy: return "vy";
-    case LrQuantity::kVz: return "vz";
-    default: return "altitude";
+    case LrQuantity::kVx: return FaultChannel::vx;
+    case LrQuantity::kVy: return FaultChannel::vy;
+    case LrQuantity::kVz: return FaultChannel::vz;
+    default: return FaultChannel::altitude;
   }
 }
 }  // namespace
@@ -83,8 +83,8 @@ LrReading LandingRadar::read(const LrBeams& b, sim::time_ns t) {
   r.read_seq = pending_seq_;
   r.quantity = *pending_;
   r.antenna_position = cmd_.antenna_position;
-  const ChannelFaults f = faults_at(cfg_.faults, channel_name(r.quantity), t);
-  const bool lock_fault = faults_at(cfg_.faults, "all", t).loss_of_lock;
+  const ChannelFaults f = faults_at(cfg_.faults, channel_of(r.quantity), t);
+  const bool lock_fault = faults_at(cfg_.faults, FaultChannel::all, t).loss_of_lock;
 
   // Fixed draw pattern per reading: altitude, three beams, dropout.
   const double w_alt = rng_.normal();

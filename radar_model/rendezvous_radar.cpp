@@ -71,8 +71,8 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   have_last_t_ = true;
 
   const Geometry g = geometry(own, target);
-  const ChannelFaults angle_faults = faults_at(cfg_.faults, "angles", t);
-  const bool lock_fault = faults_at(cfg_.faults, "all", t).loss_of_lock;
+  const ChannelFaults angle_faults = faults_at(cfg_.faults, FaultChannel::angles, t);
+  const bool lock_fault = faults_at(cfg_.faults, FaultChannel::all, t).loss_of_lock;
   const bool trackable = g.in_range && !g.masked && g.in_coverage && !lock_fault;
 
   // Tracking error runs all the time so its statistics do not depend on the lock history.
@@ -130,7 +130,7 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   a.mode = cmd_.mode;
   a.antenna_mode = cmd_.antenna_mode;
   a.locked = locked_;
-  a.data_good = locked_ && !faults_at(cfg_.faults, "all", t).dropout;
+  a.data_good = locked_ && !faults_at(cfg_.faults, FaultChannel::all, t).dropout;
   a.in_coverage = g.in_coverage;
   a.masked = g.masked;
   a.true_los = g.los;
@@ -141,7 +141,7 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   if (locked_) {
     // line_of_sight: the shaft part of a boresight deflection reads 1/cos(trunnion) larger on the
     // shaft angle (the boresight moves cos(trunnion) per radian of shaft).
-    const double shaft_gain = cfg_.errors.angle_error_axes == "line_of_sight" ? 1.0 / std::cos(pointing_.trunnion_rad) : 1.0;
+    const double shaft_gain = cfg_.errors.angle_error_axes == AngleErrorAxes::line_of_sight ? 1.0 / std::cos(pointing_.trunnion_rad) : 1.0;
     a.angles.shaft_rad = wrap_pi(pointing_.shaft_rad + shaft_gain * (bias_.shaft_rad + ns));
     a.angles.trunnion_rad = wrap_pi(pointing_.trunnion_rad + bias_.trunnion_rad + nt);
   }
@@ -160,7 +160,7 @@ RrReading RendezvousRadar::read(const Geometry& g, sim::time_ns t) {
   r.read_seq = pending_seq_;
   r.quantity = *pending_quantity_;
   const bool is_range = r.quantity == RrQuantity::kRange;
-  const std::string channel = is_range ? "range" : "range_rate";
+  const FaultChannel channel = is_range ? FaultChannel::range : FaultChannel::range_rate;
   const ChannelFaults f = faults_at(cfg_.faults, channel, t);
 
   // Draws are taken for every reading, used or not, to keep the stream configuration-free.

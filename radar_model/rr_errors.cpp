@@ -51,7 +51,7 @@ bool RrErrorConfig::apply_preset(const std::string& name) {
     range_rate_noise_frac = p.rate_frac;
     range_rate_noise_floor_fps = p.rate_floor_fps;
     range_rate_bias_fps = 0.0;
-    angle_error_axes = "gimbal";
+    angle_error_axes = AngleErrorAxes::gimbal;
     return true;
   }
   return false;

@@ -11,10 +11,17 @@
 // i.e. a proportional part and a constant part, independent and added in quadrature. This is how
 // we read Fig. 7.27's "0.33% +/- 1 fps" (a 1-sigma level). R-446 gives no range accuracy for
 // Fig. 7.27; we use 0.33% of range, the level Tables 5.1 and 5.2 (case 2) use.
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "sim/core/config.hpp"
+
 namespace radar {
+
+// What the RR's angle bias and tracking error are fixed on (RrErrorConfig::angle_error_axes).
+enum class AngleErrorAxes : std::int8_t { gimbal, line_of_sight };
+constexpr auto enum_names(AngleErrorAxes) { return cfg::names("gimbal", "line_of_sight"); }
 
 struct RrErrorConfig {
   std::string preset = "perfect";
@@ -36,7 +43,7 @@ struct RrErrorConfig {
   // normal to the line of sight), so the shaft angle reads offset / cos(trunnion): R-446's biases
   // and noise on the measured line-of-sight angles (7.2.2, Fig. 7.27), which the filter's bias
   // states model (docs/lgc-rendezvous.md, "Fig. 7.22 on the bench").
-  std::string angle_error_axes = "gimbal";
+  AngleErrorAxes angle_error_axes = AngleErrorAxes::gimbal;
 
   // Sets every value from a named preset; false if the name is unknown.
   bool apply_preset(const std::string& name);
@@ -74,7 +81,6 @@ struct RrErrorConfig {
     a.field("range_rate_bias_fps", range_rate_bias_fps, "fixed range-rate bias [ft/s]");
     a.field("angle_error_axes", angle_error_axes,
             "gimbal (offsets of the gimbal angles) | line_of_sight (deflections of the boresight) [-]");
-    a.check(angle_error_axes == "gimbal" || angle_error_axes == "line_of_sight", "must be gimbal or line_of_sight");
   }
 };
 

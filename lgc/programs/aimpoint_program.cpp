@@ -228,8 +228,8 @@ struct AimpointProgram::Impl {
     }
     int sel = 0;
     if (r.above.found && r.below.found) {
-      if (cfg.choose == "above") sel = kSelAbove;
-      else if (cfg.choose == "below") sel = kSelBelow;
+      if (cfg.choose == AimpointChoice::above) sel = kSelAbove;
+      else if (cfg.choose == AimpointChoice::below) sel = kSelBelow;
       else sel = r.above.aim.dvt_fps <= r.below.aim.dvt_fps ? kSelAbove : kSelBelow;
     } else if (r.above.found) {
       sel = kSelAbove;
@@ -291,6 +291,13 @@ void add_aimpoint_downlink(downlink::List& list, const ErasableRegistry& reg) {
     time("TLDL" + x);
     time("TLPO" + x);
   }
+}
+
+std::unique_ptr<Started> start_aimpoint(StartContext& ctx) {
+  auto p = std::make_unique<AimpointProgram>(ctx.computer, ctx.cfg);
+  p->start();
+  add_aimpoint_downlink(ctx.downlink, ctx.computer.registry());
+  return hold(std::move(p));
 }
 
 }  // namespace lgc::programs

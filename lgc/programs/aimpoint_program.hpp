@@ -84,4 +84,8 @@ class AimpointProgram {
 // TAIMSTRT_s, .., RAIMA.x_ft, TNDLA_s, PHIB_deg, ... Call after the program is constructed.
 void add_aimpoint_downlink(downlink::List& list, const ErasableRegistry& reg);
 
+// The registry's start (program_table.cpp): the program on SERVICER's load (listed before it),
+// started, its words on the downlink (add_aimpoint_downlink).
+std::unique_ptr<Started> start_aimpoint(StartContext& ctx);
+
 }  // namespace lgc::programs

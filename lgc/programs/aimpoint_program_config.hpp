@@ -4,11 +4,16 @@
 // keys `lgc-calc aimpoint` reads under `aimpoint:` (dv_limit_fps, perilune_min_ft, ...), plus what
 // the program in the computer needs besides the pre-launch load SERVICER holds (RCSM, VCSM, TCSM,
 // RLS, LUNROTR, LUNROT, MUM).
-#include <string>
+#include <cstdint>
 
 #include "lgc/targeting/aimpoint_config.hpp"
+#include "sim/core/config.hpp"
 
 namespace lgc::programs {
+
+// Which family's aim point the program chooses (AimpointProgramConfig::choose).
+enum class AimpointChoice : std::int8_t { above, below, min_dv };
+constexpr auto enum_names(AimpointChoice) { return cfg::names("above", "below", "min_dv"); }
 
 struct AimpointProgramConfig {
   targeting::AimpointConfig search;
@@ -23,7 +28,7 @@ struct AimpointProgramConfig {
   // with the least Delta V_T at its aim point). R-446 Sec. 5.4 leaves the choice to the mission
   // ("assume that an aim point greater than 180 deg is desired"); a chosen family that found
   // nothing falls back to the other.
-  std::string choose = "min_dv";
+  AimpointChoice choose = AimpointChoice::min_dv;
   // Executive priority. R-446 computes the aim point in the two hours before launch (Sec. 5.2):
   // a background job that SERVICER (priority 20) pre-empts.
   int priority = 5;
@@ -35,7 +40,6 @@ struct AimpointProgramConfig {
     a.field("moon_radius_m", moon_radius_m, "lunar reference radius of the altitudes [m]");
     a.check(moon_radius_m > 1.6e6 && moon_radius_m < 1.9e6, "must be within 1.6e6..1.9e6 m");
     a.field("choose", choose, "above | below | min_dv: the family whose aim point is chosen [-]");
-    a.check(choose == "above" || choose == "below" || choose == "min_dv", "must be above, below or min_dv");
     a.field("priority", priority, "Executive priority of the search job [-]");
     a.check(priority >= 1 && priority < 20, "must be within 1..19 (below SERVICER's 20)");
     search.visit(a);

@@ -7,20 +7,34 @@
 // `lem.lgc.servicer.liftoff_s`.
 #include <array>
 #include <cmath>
-#include <string>
+#include <cstdint>
+
+#include "lgc/guidance/e_guidance.hpp"
+#include "lgc/programs/arithmetic_choice.hpp"
+#include "sim/core/config.hpp"
+
+namespace lgc::guidance {
+constexpr auto enum_names(AscentMode) { return cfg::names("radius_control", "free_altitude", "burnout_attitude"); }
+}  // namespace lgc::guidance
 
 namespace lgc::programs {
+
+// P12's targeting (AscentConfig::targeting).
+enum class AscentTargeting : std::int8_t { intercept, parking_orbit, emergency, insertion };
+constexpr auto enum_names(AscentTargeting) {
+  return cfg::names("intercept", "parking_orbit", "emergency", "insertion");
+}
 
 struct AscentConfig {
   // intercept: Lambert each cycle to the aim point (R-446 6.2.5). parking_orbit / emergency:
   // circular insertion at r_burnout_m (emergency adds a perilune-clearing overspeed, 6.2.1).
   // insertion: the fixed rdot_d_fps / vtheta_d_fps below.
-  std::string targeting = "intercept";
+  AscentTargeting targeting = AscentTargeting::intercept;
   // radius_control (6.2.2), free_altitude (6.2.4) or burnout_attitude (6.2.7).
-  std::string mode = "radius_control";
+  guidance::AscentMode mode = guidance::AscentMode::radius_control;
   // flight: the LGC's fixed point (every operation charges MCTs). reference: the double
   // instance of the same program source (no cycle cost), for the fixed-versus-double comparison.
-  std::string arithmetic = "flight";
+  Arithmetic arithmetic = Arithmetic::flight;
   double t_ignition_nominal_s = 0.0;  // guidance clock origin (sim time)
   double t_arrival_s = 0.0;           // time of arrival at the aim point (sim time, intercept)
   std::array<double, 3> r_aim_mci_m{0.0, 0.0, 0.0};
@@ -38,19 +52,13 @@ struct AscentConfig {
   template <class A>
   void visit(A& a) {
     a.field("targeting", targeting, "intercept | parking_orbit | emergency | insertion [-]");
-    a.check(targeting == "intercept" || targeting == "parking_orbit" || targeting == "emergency" ||
-                targeting == "insertion",
-            "must be intercept, parking_orbit, emergency or insertion");
     a.field("mode", mode, "radius_control | free_altitude | burnout_attitude [-]");
-    a.check(mode == "radius_control" || mode == "free_altitude" || mode == "burnout_attitude",
-            "must be radius_control, free_altitude or burnout_attitude");
     a.field("arithmetic", arithmetic, "flight (fixed point) or reference (double) [-]");
-    a.check(arithmetic == "flight" || arithmetic == "reference", "must be flight or reference");
     a.field("t_ignition_nominal_s", t_ignition_nominal_s, "nominal ignition, the guidance clock origin [s]");
     a.check(t_ignition_nominal_s >= 0.0, "must not be negative");
     a.field("t_arrival_s", t_arrival_s, "time of arrival at the aim point [s]");
     // 0 until a scenario's ascent_case fills it; P12 refuses to start without one.
-    a.check(targeting != "intercept" || t_arrival_s == 0.0 ||
+    a.check(targeting != AscentTargeting::intercept || t_arrival_s == 0.0 ||
                 (t_arrival_s > t_ignition_nominal_s + 60.0 && t_arrival_s < t_ignition_nominal_s + 5200.0),
             "must lie 60..5200 s after t_ignition_nominal_s (guidance clock B19 cs)");
     a.field("r_aim_mci_m", r_aim_mci_m, "aim point, Moon-centred inertial [m]");

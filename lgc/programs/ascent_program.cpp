@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lgc/downlink/downlink_list.hpp"
 #include "lgc/erasable/layout.hpp"
 #include "lgc/guidance/ascent_intercept.hpp"
 #include "lgc/guidance/ascent_targets.hpp"
@@ -27,12 +28,6 @@ constexpr int kFlagIgnition = 1, kFlagSteering = 2, kFlagCutoff = 4, kFlagEngine
 // The steering and cutoff bookkeeping around the E guidance (flag tests, CDU differences, the
 // Waitlist call's own cost is charged by the Context): about 60 basic instructions.
 constexpr mct_t kBookkeepingMct = 60 * fx::cost_basis::kTwo;
-
-lg::AscentMode mode_of(const std::string& m) {
-  if (m == "free_altitude") return lg::AscentMode::free_altitude;
-  if (m == "burnout_attitude") return lg::AscentMode::burnout_attitude;
-  return lg::AscentMode::radius_control;
-}
 
 // Erasable of P12 (see the header).
 struct AscentErasable {
@@ -203,7 +198,7 @@ class P12 final : public AscentProgram {
   // The pre-launch load (the ground's work: no cycles charged).
   void load(const LgcConfig& cfg) {
     if (liftoff_s_ < 0) throw std::invalid_argument("lgc.servicer.liftoff_s: P12 needs the ignition time");
-    if (cfg_.targeting == "intercept" && !(cfg_.t_arrival_s > cfg_.t_ignition_nominal_s + 60.0 &&
+    if (cfg_.targeting == AscentTargeting::intercept && !(cfg_.t_arrival_s > cfg_.t_ignition_nominal_s + 60.0 &&
                                            cfg_.t_arrival_s < cfg_.t_ignition_nominal_s + 5200.0))
       throw std::invalid_argument("lgc.ascent.t_arrival_s: intercept needs a time of arrival 60..5200 s after "
                                   "t_ignition_nominal_s (write it, or enable ascent_case)");
@@ -221,20 +216,20 @@ class P12 final : public AscentProgram {
     write_sp(e, *x_.ascflag, 0.0);
     // The targets for this flight (R-446 Fig. 6.2); intercept replaces rdot_d, vtheta_d each cycle.
     typename G::Targets& tg = core_.tg;
-    tg.mode = mode_of(cfg_.mode);
+    tg.mode = cfg_.mode;
     tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
     tg.n_plane = A::template v<1>(cfg_.n_plane[0], cfg_.n_plane[1], cfg_.n_plane[2]);
     tg.sin_alpha_d = A::template q<1>(cfg_.sin_alpha_d);
     tg.rdot_d = A::template q<7, dim::MPerCs>(cfg_.rdot_d_fps * kFt / 100.0);
     tg.vtheta_d = A::template q<7, dim::MPerCs>(cfg_.vtheta_d_fps * kFt / 100.0);
-    if (cfg_.targeting == "parking_orbit" || cfg_.targeting == "emergency") {
-      const double over = cfg_.targeting == "emergency" ? cfg_.overspeed_fps * kFt / 100.0 : 0.0;
+    if (cfg_.targeting == AscentTargeting::parking_orbit || cfg_.targeting == AscentTargeting::emergency) {
+      const double over = cfg_.targeting == AscentTargeting::emergency ? cfg_.overspeed_fps * kFt / 100.0 : 0.0;
       tg = lg::circular_insertion_targets<A>(tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(cfg.moon.mu_m3ps2 * 1e-4),
                                             tg.n_plane, A::template q<7, dim::MPerCs>(over));
     }
     // Before the first cycle the present position and the nominal burnout time stand in for the
     // burnout prediction (R-446 6.2.5: "the starting value is not critical").
-    if (cfg_.targeting == "intercept") {
+    if (cfg_.targeting == AscentTargeting::intercept) {
       const double t_bo_cs = std::round((liftoff_s_ - cfg_.t_ignition_nominal_s + kNominalPoweredTimeS) * 100.0);
       const std::array<double, 3>& r0 = cfg.load.site_fixed_m;
       core_.intercept.predict(A::template v<24, dim::M>(r0[0], r0[1], r0[2]), A::template q<19, dim::Cs>(t_bo_cs));
@@ -255,7 +250,7 @@ class P12 final : public AscentProgram {
     Erasable& e = ctx.erasable();
     if (!flying(e)) return Step::done();
     pending_ = core_;
-    if (cfg_.targeting == "intercept") {
+    if (cfg_.targeting == AscentTargeting::intercept) {
       if (pending_.intercept.update(guidance_clock(e), pending_.tg) != lgc::orbit::Status::ok)
         ++pending_.lambert_failures;
     }
@@ -375,8 +370,27 @@ class P12 final : public AscentProgram {
 }  // namespace
 
 std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
-  if (cfg.ascent.arithmetic == "reference") return std::make_unique<P12<fx::RefArith>>(c, servicer, cfg);
+  if (cfg.ascent.arithmetic == Arithmetic::reference) return std::make_unique<P12<fx::RefArith>>(c, servicer, cfg);
   return std::make_unique<P12<fx::FlightArith>>(c, servicer, cfg);
+}
+
+std::unique_ptr<Started> start_ascent(StartContext& ctx) {
+  Servicer* servicer = ctx.started.find<Servicer>();
+  if (!servicer) throw std::invalid_argument("p12 runs in servicer: list servicer before p12");
+  std::unique_ptr<AscentProgram> p = make_ascent_program(ctx.computer, *servicer, ctx.cfg);
+  p->start();
+  const ErasableRegistry& reg = ctx.computer.registry();
+  downlink::List& list = ctx.downlink;
+  list.add(reg, {"TGO", "TGO", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"TCUTOFF", "TCUTOFF", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"RDOTD", "RDOTD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"VTHETAD", "VTHETAD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"VEEST", "VEEST", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add_vector(reg, "UNFC", 1.0, "-");
+  for (int i = 0; i < 3; ++i)
+    list.add(reg, {std::string("CDUD.") + "xyz"[i], "CDUD", i, false, downlink::kDegPerRev, "deg"});
+  list.add(reg, {"ASCFLAG", "ASCFLAG", 0, false, 1.0, "-"});
+  return hold(std::move(p));
 }
 
 }  // namespace lgc::programs

@@ -53,4 +53,8 @@ class AscentProgram {
 // when the load cannot be flown (no lift-off time, targets outside the scales).
 std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg);
 
+// The registry's start (program_table.cpp): P12 inside the SERVICER listed before it, started,
+// its words (TGO, TCUTOFF, RDOTD, VTHETAD, VEEST, UNFC, CDUD, ASCFLAG) on the downlink.
+std::unique_ptr<Started> start_ascent(StartContext& ctx);
+
 }  // namespace lgc::programs

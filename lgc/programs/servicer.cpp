@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lgc/downlink/downlink_list.hpp"
 #include "lgc/io/counters.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/servicer_cycle.hpp"
@@ -72,7 +73,7 @@ Servicer::Servicer(Computer& c, const LgcConfig& cfg)
 void Servicer::load(const LgcConfig& cfg) {
   Erasable& e = c_.erasable();
   const PrelaunchLoad& L = cfg.load;
-  const bool surface = L.lem_initial == "surface";
+  const bool surface = L.lem_initial == LemLoad::surface;
   const double t_start_cs = std::round(start_s_ * 100.0);
   // The epoch of RN, VN is the first READACCS: that reading only zeroes the PIPAs.
   put(e, *piptime_, t_start_cs);
@@ -293,6 +294,26 @@ std::optional<NavReadout> Servicer::reference() const {
   }
   o.on_surface = shadow_.on_surface;
   return o;
+}
+
+std::unique_ptr<Started> start_servicer(StartContext& ctx) {
+  auto s = std::make_unique<Servicer>(ctx.computer, ctx.cfg);
+  s->start();
+  const ErasableRegistry& reg = ctx.computer.registry();
+  downlink::List& list = ctx.downlink;
+  list.add(reg, {"PIPTIME", "PIPTIME", 0, true, downlink::kSPerCs, "s"});
+  list.add_vector(reg, "RN", downlink::kFtPerM, "ft");
+  list.add_vector(reg, "VN", downlink::kFpsPerMPerCs, "fps");
+  for (int i = 0; i < 3; ++i)
+    list.add(reg, {std::string("DELV.") + "xyz"[i], "DELV", i, false, 0.01 / 0.3048, "fps"});
+  for (int i = 0; i < 3; ++i)
+    list.add(reg, {std::string("CDUTEMP.") + "xyz"[i], "CDUTEMP", i, false, downlink::kDegPerRev, "deg"});
+  list.add_vector(reg, "UNITX", 1.0, "-");
+  list.add(reg, {"SURFFLAG", "SURFFLAG", 0, false, 1.0, "-"});
+  list.add_vector(reg, "RCSM", downlink::kFtPerM, "ft");
+  list.add_vector(reg, "VCSM", downlink::kFpsPerMPerCs, "fps");
+  list.add(reg, {"TCSM", "TCSM", 0, true, downlink::kSPerCs, "s"});
+  return hold(std::move(s));
 }
 
 }  // namespace lgc::programs

@@ -38,6 +38,7 @@
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/lgc_config.hpp"
+#include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/servicer_avg.hpp"
 
 namespace lgc::programs {
@@ -102,5 +103,9 @@ class Servicer {
   const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;
 };
+
+// The registry's start (program_table.cpp): SERVICER built on the load, started, its words (PIPTIME,
+// RN, VN, DELV, CDUTEMP, UNITX, SURFFLAG, RCSM, VCSM, TCSM) on the downlink.
+std::unique_ptr<Started> start_servicer(StartContext& ctx);
 
 }  // namespace lgc::programs

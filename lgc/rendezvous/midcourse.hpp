@@ -29,12 +29,14 @@
 // interface types and compile for both arithmetic policies; the orchestration (`MidcourseLogic`)
 // works on `Navigator<A>`, which so far exists for RefArith only (docs/lgc-rendezvous.md).
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "lgc/orbit/orbit.hpp"
 #include "lgc/rendezvous/navigator.hpp"
+#include "sim/core/config.hpp"
 
 namespace lgc::rendezvous {
 
@@ -42,14 +44,21 @@ inline constexpr double kFtPerM = 1.0 / 0.3048;
 inline constexpr double kMPerNm = 1852.0;
 
 // ---- configuration (plain struct with the project's visitor, sim/core/config.hpp) ------------------
+// When corrections are decided (R-446 7.2.4.1 SVC, 7.5.3 fixed times).
+enum class MidcourseSchedule : std::int8_t { svc, fixed_time };
+constexpr auto enum_names(MidcourseSchedule) { return cfg::names("svc", "fixed_time"); }
+// Inside the band about 180 deg: by_schedule ("default") inhibits for svc, projects for fixed_time.
+enum class BandPolicy : std::int8_t { by_schedule, inhibit, project };
+constexpr auto enum_names(BandPolicy) { return cfg::names("default", "inhibit", "project"); }
+
 struct MidcourseConfig {
-  std::string schedule = "svc";  // svc | fixed_time (R-446 7.2.4.1, 7.5.3)
+  MidcourseSchedule schedule = MidcourseSchedule::svc;
   double ratio = 0.3;            // SVC threshold on sqrt(DELU / DELV) (Fig. 7.27)
   double band_deg = 20.0;        // half-width of the band about 180 deg (7.2.4.1)
   // inhibit: no correction inside the band (SVC, 7.2.4.1); project: Lambert from the projection of
   // R-hat into the original plane (fixed time, 7.5.2); default: inhibit for svc, project for
   // fixed_time.
-  std::string band_policy = "default";
+  BandPolicy band_policy = BandPolicy::by_schedule;
   std::vector<double> fixed_times_min{10.0, 25.0, 40.0};  // after injection (7.5.3)
   double repeat_interval_min = 20.0;  // after the last fixed time, until the final range (7.5.3)
   double min_dv_fps = -1.0;           // below this a correction is not applied; < 0: 0 for svc, 1 for fixed_time
@@ -58,14 +67,11 @@ struct MidcourseConfig {
   template <class V>
   void visit(V& a) {
     a.field("schedule", schedule, "svc | fixed_time (R-446 7.2.4.1, 7.5.3)");
-    a.check(schedule == "svc" || schedule == "fixed_time", "must be svc or fixed_time");
     a.field("ratio", ratio, "SVC threshold on sqrt(DELU/DELV) (Fig. 7.27: 0.3)");
     a.check(ratio >= 0.0, "must not be negative");
     a.field("band_deg", band_deg, "half-width of the band about 180 deg [deg] (7.2.4.1: 20)");
     a.check(band_deg >= 0.0 && band_deg < 90.0, "must be in [0, 90)");
     a.field("band_policy", band_policy, "default | inhibit | project (7.2.4.1, 7.5.2)");
-    a.check(band_policy == "default" || band_policy == "inhibit" || band_policy == "project",
-            "must be default, inhibit or project");
     a.field("fixed_times_min", fixed_times_min, "fixed-time corrections after injection [min] (7.5.3)");
     bool increasing = true;
     for (std::size_t i = 0; i < fixed_times_min.size(); ++i)
@@ -78,8 +84,10 @@ struct MidcourseConfig {
     a.check(final_range_nm > 0.0, "must be positive");
   }
 
-  bool svc() const { return schedule == "svc"; }
-  bool project_in_band() const { return band_policy == "default" ? !svc() : band_policy == "project"; }
+  bool svc() const { return schedule == MidcourseSchedule::svc; }
+  bool project_in_band() const {
+    return band_policy == BandPolicy::by_schedule ? !svc() : band_policy == BandPolicy::project;
+  }
   double threshold_fps() const { return min_dv_fps >= 0.0 ? min_dv_fps : (svc() ? 0.0 : 1.0); }
   // The n-th scheduled time after injection (7.5.3), n = 0, 1, ...; a negative value past the end.
   double scheduled_time_s(int n) const {

@@ -61,7 +61,7 @@ struct BurnStep {
 class TerminalBurn {
  public:
   TerminalBurn(const BurnConfig& cfg, double mu_m3ps2)
-      : cfg_(cfg), mu_(mu_m3ps2), delta_v_(cfg.steering == "delta_v") {}
+      : cfg_(cfg), mu_(mu_m3ps2), delta_v_(cfg.steering == Steering::delta_v) {}
 
   // Ignition. dv_impulsive_mps: the correction of Fig. 7.15 (Delta-V-hat), which gives the first
   // steering direction and T_go; v_d_mps: V_C, the first burnout-velocity guess.

@@ -2,10 +2,22 @@
 // Configuration of the terminal rendezvous phase (R-446 Vol. II 7.2.4.2, 7.6): the R-Rdot
 // criterion, the engine choice, the thrust guidance and the navigation changes. Plain structs with
 // the project's visitor (sim/core/config.hpp); fields in R-446's units, with the unit in the name.
-#include <string>
+#include <cstdint>
 #include <vector>
 
+#include "sim/core/config.hpp"
+
 namespace lgc::rendezvous::terminal {
+
+// The braking criteria (CriteriaConfig::kind, 7.2.4.2).
+enum class CriteriaKind : std::int8_t { fixed_schedule, parabolic };
+constexpr auto enum_names(CriteriaKind) { return cfg::names("fixed_schedule", "parabolic"); }
+// The engines of a correction above the RCS capability (Fig. 7.45 cases 1, 2, 3).
+enum class EnginePlanChoice : std::int8_t { ascent, ascent_rcs_x, ascent_rcs_z };
+constexpr auto enum_names(EnginePlanChoice) { return cfg::names("ascent", "ascent_rcs_x", "ascent_rcs_z"); }
+// How a thrust period is steered and cut off (BurnConfig::steering).
+enum class Steering : std::int8_t { explicit_guidance, delta_v };
+constexpr auto enum_names(Steering) { return cfg::names("explicit", "delta_v"); }
 
 inline constexpr double kFt = 0.3048;       // m per ft
 inline constexpr double kNm = 1852.0;       // m per nautical mile
@@ -15,7 +27,7 @@ inline constexpr double kLbf = kLbm * kG0;  // N per lbf
 
 // The R-Rdot criterion (7.2.4.2 "LEM controlled terminal rendezvous", 7.6.2).
 struct CriteriaConfig {
-  std::string kind = "fixed_schedule";  // fixed_schedule | parabolic
+  CriteriaKind kind = CriteriaKind::fixed_schedule;
   // Fixed range-range rate schedule (7.2.4.2; 7.6.2, Fig. 7.43): thrust at each range to the
   // desired range rate.
   std::vector<double> schedule_range_nm{5.0, 1.5, 0.25};
@@ -41,7 +53,6 @@ struct CriteriaConfig {
   template <class V>
   void visit(V& a) {
     a.field("kind", kind, "fixed_schedule | parabolic (R-446 7.2.4.2)");
-    a.check(kind == "fixed_schedule" || kind == "parabolic", "must be fixed_schedule or parabolic");
     a.field("schedule_range_nm", schedule_range_nm, "thrust points of the fixed schedule [nm], decreasing");
     a.field("schedule_rdot_fps", schedule_rdot_fps, "desired range rate at each thrust point [fps] (< 0 closing)");
     bool ok = schedule_range_nm.size() == schedule_rdot_fps.size() && !schedule_range_nm.empty() &&
@@ -74,10 +85,10 @@ struct EngineChoiceConfig {
   //   ascent          Case 1: the ascent engine makes the whole correction (if its propellant suffices)
   //   ascent_rcs_x    Case 2: ascent engine to -capability, then the four -X axis jets, same attitude
   //   ascent_rcs_z    Case 3: ascent engine to -capability, reorient 90 deg, then the two +Z axis jets
-  std::string high_rate_plan = "ascent";
+  EnginePlanChoice high_rate_plan = EnginePlanChoice::ascent;
   // Case 1 falls back to this plan when the ascent propellant the LGC believes is left would not
   // cover the correction (7.6.2: "When insufficient ascent engine propellant is available ...").
-  std::string fallback_plan = "ascent_rcs_z";
+  EnginePlanChoice fallback_plan = EnginePlanChoice::ascent_rcs_z;
   double rcs_jet_thrust_lbf = 100.0;  // docs/sim.md: 16 x 100 lbf
   double rcs_isp_s = 270.0;           // 7.6.2: "effective exhaust velocity ... 8700 fps (Isp = 270 seconds)"
   double ascent_thrust_lbf = 3500.0;  // 7.6.2: "3500 pounds thrust, Isp = 306 seconds"
@@ -88,11 +99,9 @@ struct EngineChoiceConfig {
   void visit(V& a) {
     a.field("rcs_capability_fps", rcs_capability_fps, "closing rate the RCS handles [fps] (7.2.4.2: 200)");
     a.check(rcs_capability_fps > 0.0, "must be positive");
-    auto plan_ok = [](const std::string& p) { return p == "ascent" || p == "ascent_rcs_x" || p == "ascent_rcs_z"; };
     a.field("high_rate_plan", high_rate_plan, "ascent | ascent_rcs_x | ascent_rcs_z (Fig. 7.45 cases 1, 2, 3)");
-    a.check(plan_ok(high_rate_plan), "must be ascent, ascent_rcs_x or ascent_rcs_z");
     a.field("fallback_plan", fallback_plan, "plan when the ascent propellant would not cover case 1");
-    a.check(plan_ok(fallback_plan) && fallback_plan != "ascent", "must be ascent_rcs_x or ascent_rcs_z");
+    a.check(fallback_plan != EnginePlanChoice::ascent, "must be ascent_rcs_x or ascent_rcs_z");
     a.field("rcs_jet_thrust_lbf", rcs_jet_thrust_lbf, "thrust of one RCS jet [lbf]");
     a.check(rcs_jet_thrust_lbf > 0.0, "must be positive");
     a.field("rcs_isp_s", rcs_isp_s, "RCS specific impulse [s]");
@@ -112,7 +121,7 @@ struct BurnConfig {
   // delta_v: 7.2.4.2's last paragraph, Delta-V-hat "presented ... as an attitude command, an
   // engine-on signal, followed by an engine-off signal after the desired velocity correction had
   // been achieved as measured by the IMU" (the finite burn then arrives early, 7.2.4.2).
-  std::string steering = "explicit";
+  Steering steering = Steering::explicit_guidance;
   double cycle_s = 2.0;     // guidance cycle (the ascent guidance's, docs/lgc-ascent.md)
   int lambert_cycles = 3;   // 7.6.1 item 2: Lambert interrogated in the first few cycles only
   double freeze_s = 4.0;    // 6.2.2: steering not recomputed in the last seconds
@@ -121,7 +130,6 @@ struct BurnConfig {
   template <class V>
   void visit(V& a) {
     a.field("steering", steering, "explicit (7.6.1) | delta_v (7.2.4.2): how a thrust period is steered and cut off");
-    a.check(steering == "explicit" || steering == "delta_v", "must be explicit or delta_v");
     a.field("cycle_s", cycle_s, "guidance cycle [s]");
     a.check(cycle_s > 0.0, "must be positive");
     a.field("lambert_cycles", lambert_cycles, "cycles that re-solve Lambert from the predicted burnout point [-]");

@@ -32,7 +32,7 @@ struct ThrustCall {
 
 class Criteria {
  public:
-  explicit Criteria(const CriteriaConfig& c) : c_(c), parabolic_(c.kind == "parabolic") {}
+  explicit Criteria(const CriteriaConfig& c) : c_(c), parabolic_(c.kind == CriteriaKind::parabolic) {}
 
   // Called at each guidance cycle of a coast with the estimated range and range rate. A point
   // that is passed is consumed whether or not it asks for thrust.

@@ -85,17 +85,17 @@ inline EnginePlan choose_engines(double rdot_mps, double dv_mps, double mass_kg,
   EnginePlan p;
   const double cap = c.rcs_capability_fps * kFt;
   if (-rdot_mps <= cap) return p;  // within the RCS capability: two +Z axis jets
-  std::string plan = c.high_rate_plan;
-  if (plan == "ascent") {
+  EnginePlanChoice plan = c.high_rate_plan;
+  if (plan == EnginePlanChoice::ascent) {
     // Case 1 needs the whole correction's propellant (rocket equation).
     const double need_kg = mass_kg * (1.0 - std::exp(-dv_mps / (c.ascent_isp_s * kG0)));
     if (need_kg > ascent_propellant_kg) plan = c.fallback_plan;
   }
   p.first = ThrusterKind::ascent;
-  if (plan == "ascent") return p;
+  if (plan == EnginePlanChoice::ascent) return p;
   p.switch_engines = true;
   p.switch_rdot_mps = -cap;
-  p.second = plan == "ascent_rcs_x" ? ThrusterKind::rcs_4x : ThrusterKind::rcs_2z;
+  p.second = plan == EnginePlanChoice::ascent_rcs_x ? ThrusterKind::rcs_4x : ThrusterKind::rcs_2z;
   return p;
 }
 

@@ -96,8 +96,8 @@ AimpointResult run(const AimpointInputs& in, const AimpointConfig& cfg) {
   r.site_out_of_plane_deg = rev_to_deg(val<A>(s.site_out_of_plane));
   const auto omega = angular_rate<A>(s.r_csm0, s.v_csm0);
   r.seconds_per_deg_theta0 = 1.0 / (val<A>(omega) * 100.0 * 360.0);
-  if (cfg.family != "below") r.above = run_family<A>(s, cfg, in, Family::above);
-  if (cfg.family != "above") r.below = run_family<A>(s, cfg, in, Family::below);
+  if (cfg.family != FamilySearch::below) r.above = run_family<A>(s, cfg, in, Family::above);
+  if (cfg.family != FamilySearch::above) r.below = run_family<A>(s, cfg, in, Family::below);
   return r;
 }
 

@@ -2,9 +2,15 @@
 // Configuration of the prelaunch aim point and launch window program (R-446 Sec. 5.4, Fig. 5.6).
 // Plain struct with one visit() (sim/core/config.hpp); R-446 units (ft, fps, deg, s) in the names.
 // The program converts these to its own scaled units once, at its start.
-#include <string>
+#include <cstdint>
+
+#include "sim/core/config.hpp"
 
 namespace lgc::targeting {
+
+// The families of transfers searched (AimpointConfig::family).
+enum class FamilySearch : std::int8_t { above, below, both };
+constexpr auto enum_names(FamilySearch) { return cfg::names("above", "below", "both"); }
 
 struct AimpointConfig {
   // Acceptance criteria of Fig. 5.6: both "arbitrarily" set by R-446 Sec. 5.4.
@@ -21,7 +27,7 @@ struct AimpointConfig {
   double theta0_initial_deg = 8.5;
   // The family of transfers searched: "above" (central angle phi > 180 deg), "below" (< 180 deg)
   // or "both". Each family is solved independently; Fig. 5.7 shows one zone for each.
-  std::string family = "both";
+  FamilySearch family = FamilySearch::both;
   // The sequencer's first aim point, as a central angle from R'_LEM. Sec. 5.4: the initial t_A is
   // larger than expected for the above-180 family (Point 1 of Fig. 5.7 is at 270 deg) and less than
   // expected for the below-180 family; the sequencer then walks t_A toward 180 deg.
@@ -55,7 +61,6 @@ struct AimpointConfig {
     a.field("theta0_initial_deg", theta0_initial_deg, "first separation angle theta_0 [deg]");
     a.check(theta0_initial_deg > -60.0 && theta0_initial_deg < 60.0, "must be within +/-60");
     a.field("family", family, "above | below | both (central angle vs 180 deg)");
-    a.check(family == "above" || family == "below" || family == "both", "must be above, below or both");
     a.field("phi_start_above_deg", phi_start_above_deg, "first aim point, above-180 family [deg]");
     a.check(phi_start_above_deg > 180.0 && phi_start_above_deg < 355.0, "must be in (180, 355)");
     a.field("phi_start_below_deg", phi_start_below_deg, "first aim point, below-180 family [deg]");

@@ -15,17 +15,17 @@ JobSpec make_aimpoint_job(const AimpointInputs& in, const AimpointConfig& cfg, A
   };
   auto st = std::make_shared<State>(State{in, cfg, std::move(on_done), {}});
   JobFn fn = [st](Context& ctx) -> Step {
-    const bool above = st->cfg.family != "below", below = st->cfg.family != "above";
+    const bool above = st->cfg.family != FamilySearch::below, below = st->cfg.family != FamilySearch::above;
     AimpointConfig one = st->cfg;
     if (ctx.step() == 0) {
-      one.family = "above";
+      one.family = FamilySearch::above;
       if (above) {
         const AimpointResult r = run_aimpoint_flight_here(st->in, one);
         st->result = r;  // header fields and the above family
       }
       if (below) return Step::next(1);
     } else {
-      one.family = "below";
+      one.family = FamilySearch::below;
       const AimpointResult r = run_aimpoint_flight_here(st->in, one);
       if (!above) st->result = r;
       st->result.below = r.below;

@@ -91,7 +91,7 @@ template <NamedEnum E>
 std::string one_of() {
   std::string r = "must be one of ";
   constexpr auto n = enum_names(E{});
-  for (std::size_t i = 0; i < n.size(); ++i) r += (i ? ", " : "") + std::string(n[i]);
+  for (std::size_t i = 0; i < n.size(); ++i) r += (i ? ", " : "") + (n[i].empty() ? std::string("\"\"") : std::string(n[i]));
   return r;
 }
 

@@ -15,7 +15,7 @@ add_library(lgcb_truth
   truth_sim.cpp)
 target_include_directories(lgcb_truth PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_truth
-  PUBLIC lgcb::time lgcb::lcmtypes Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode
+  PUBLIC lgcb::time lgcb::config lgcb::lcmtypes Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode
   PRIVATE lgcb_warnings)
 add_library(lgcb::truth ALIAS lgcb_truth)
 

@@ -8,9 +8,16 @@
 //   4902.800 km^3/s^2 (GRGM1200A / JPL DE430).
 // Both profiles rotate the Moon about the MCI +z axis with the sidereal period 27.321661 d
 // (IAU), so the Moon-fixed frame is the MCI frame turned by omega * t (identical at t = 0).
+#include <cstdint>
 #include <string>
 
+#include "sim/core/config.hpp"
+
 namespace sim {
+
+// The profiles by name (SimConfig::profile).
+enum class LunarProfile : std::int8_t { r446, modern };
+constexpr auto enum_names(LunarProfile) { return cfg::names("r446", "modern"); }
 
 struct MoonProfile {
   std::string name;
@@ -23,5 +30,6 @@ inline constexpr double kLunarSiderealDay_s = 27.321661 * 86400.0;
 
 // Throws std::invalid_argument for an unknown profile name.
 MoonProfile moon_profile(const std::string& name);
+MoonProfile moon_profile(LunarProfile p);
 
 }  // namespace sim

@@ -85,13 +85,13 @@ void validate(const SimConfig& config, const std::string& prefix) {
     const double site_radius = moon.radius_m + units::ft_to_m(lem.site.altitude_ft);
     if (!(site_radius > 0.5 * moon.radius_m))
       fail(p + "lem.site.altitude_ft", "site below half the lunar radius");
-    if (lem.initial == "orbit") check_orbit(lem.orbit, moon, p + "lem.orbit");
-    if (lem.initial == "state" && !(norm(lem.state.r_mci_m) > site_radius))
+    if (lem.initial == LemInitial::orbit) check_orbit(lem.orbit, moon, p + "lem.orbit");
+    if (lem.initial == LemInitial::state && !(norm(lem.state.r_mci_m) > site_radius))
       fail(p + "lem.state.r_mci_m", "position at or below the lunar surface (|r| must exceed "
                                     "the reference radius plus lem.site.altitude_ft)");
-    if (lem.initial != "state" && lem.state.dispersion.enabled())
-      fail(p + "lem.state.dispersion", "applies to initial: state only (initial is " + lem.initial + ")");
-    if (lem.initial != "on_surface") {
+    if (lem.initial != LemInitial::state && lem.state.dispersion.enabled())
+      fail(p + "lem.state.dispersion", "applies to initial: state only (initial is " + std::string(cfg::name_of(lem.initial)) + ")");
+    if (lem.initial != LemInitial::on_surface) {
       const auto& q = lem.attitude.q_body_to_mci;
       if (!(std::fabs(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0) < 1e-6))
         fail(p + "lem.attitude.q_body_to_mci", "must be a unit quaternion");
@@ -99,10 +99,10 @@ void validate(const SimConfig& config, const std::string& prefix) {
   }
   if (config.csm.enabled) {
     const CsmConfig& csm = config.csm;
-    if (csm.initial == "orbit") check_orbit(csm.orbit, moon, p + "csm.orbit");
-    if (csm.initial != "state" && csm.state.dispersion.enabled())
-      fail(p + "csm.state.dispersion", "applies to initial: state only (initial is " + csm.initial + ")");
-    if (csm.initial == "state") {
+    if (csm.initial == CsmInitial::orbit) check_orbit(csm.orbit, moon, p + "csm.orbit");
+    if (csm.initial != CsmInitial::state && csm.state.dispersion.enabled())
+      fail(p + "csm.state.dispersion", "applies to initial: state only (initial is " + std::string(cfg::name_of(csm.initial)) + ")");
+    if (csm.initial == CsmInitial::state) {
       if (!(norm(csm.state.r_mci_m) > moon.radius_m))
         fail(p + "csm.state.r_mci_m", "position at or below the lunar surface");
       if (!(perilune_radius_m(csm.state.r_mci_m, csm.state.v_mci_mps, moon.mu_m3ps2) >

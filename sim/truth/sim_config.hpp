@@ -8,9 +8,24 @@
 // propellant for the 421.5 s powered ascent (3500 lbf / 306 s * 421.5 s = 4821 lb) plus a small
 // reserve; the descent stage is a landed stage with a little propellant left.
 #include <array>
+#include <cstdint>
 #include <string>
 
+#include "sim/core/config.hpp"
+#include "sim/truth/moon.hpp"
+
 namespace sim {
+
+// The integrator while a vehicle thrusts (IntegratorConfig::burn_method): automatic ("auto")
+// picks ERK for short constant-force segments and CVODE Adams otherwise.
+enum class BurnMethod : std::int8_t { automatic, adams, erk };
+constexpr auto enum_names(BurnMethod) { return cfg::names("auto", "adams", "erk"); }
+
+// Where a vehicle starts: standing at its site, in its circular orbit, or at a given state.
+enum class LemInitial : std::int8_t { on_surface, orbit, state };
+constexpr auto enum_names(LemInitial) { return cfg::names("on_surface", "orbit", "state"); }
+enum class CsmInitial : std::int8_t { orbit, state };
+constexpr auto enum_names(CsmInitial) { return cfg::names("orbit", "state"); }
 
 // Circular orbit, placed by inclination, node and phase (argument of latitude at t = 0).
 struct OrbitInit {
@@ -97,7 +112,7 @@ struct IntegratorConfig {
   // long ones; docs/sim.md "Cost of a burn"), "adams" (CVODE throughout, restarting at order 1
   // at every segment) or "erk" (Verner throughout). Same tolerances either way; "adams" and
   // "erk" are kept to compare (tools/bench/bench_sim_ascent).
-  std::string burn_method = "auto";
+  BurnMethod burn_method = BurnMethod::automatic;
   // While thrusting and holding, carry a new target that is a step of under 1 us of slew
   // (~1.7e-7 rad at 10 deg/s) in closed form instead of restarting (sim/truth/vehicle_truth.cpp,
   // "small attitude steps"); not with burn_method adams. false: restart for every one.
@@ -115,8 +130,6 @@ struct IntegratorConfig {
     a.field("atol_mass_kg", atol_mass_kg, "absolute tolerance on mass [kg]");
     a.check(atol_mass_kg > 0.0, "must be positive");
     a.field("burn_method", burn_method, "integrator while thrusting: auto, adams or erk [-]");
-    a.check(burn_method == "auto" || burn_method == "adams" || burn_method == "erk",
-            "must be auto, adams or erk");
     a.field("defer_small_steps", defer_small_steps,
             "carry sub-microsecond attitude steps while thrusting in closed form [-]");
   }
@@ -180,7 +193,7 @@ struct LemMassConfig {
 
 struct LemConfig {
   bool enabled = true;
-  std::string initial = "on_surface";  // on_surface | orbit | state
+  LemInitial initial = LemInitial::on_surface;
   bool staged = false;                 // start as the ascent stage alone
   SurfaceSite site;
   OrbitInit orbit{60000.0 / 6076.12, 0.0, 0.0, 0.0};
@@ -194,8 +207,6 @@ struct LemConfig {
   template <class A> void visit(A& a) {
     a.field("enabled", enabled, "the scenario has a LEM [-]");
     a.field("initial", initial, "initial condition: on_surface, orbit or state [-]");
-    a.check(initial == "on_surface" || initial == "orbit" || initial == "state",
-            "must be on_surface, orbit or state");
     a.field("staged", staged, "start as the ascent stage alone (descent stage gone) [-]");
     a.child("site", site);
     a.child("orbit", orbit);
@@ -224,7 +235,7 @@ struct CsmMassConfig {
 
 struct CsmConfig {
   bool enabled = true;
-  std::string initial = "orbit";  // orbit | state
+  CsmInitial initial = CsmInitial::orbit;
   OrbitInit orbit;
   StateInit state;
   CsmMassConfig mass;
@@ -234,7 +245,6 @@ struct CsmConfig {
   template <class A> void visit(A& a) {
     a.field("enabled", enabled, "the scenario has a CSM [-]");
     a.field("initial", initial, "initial condition: orbit or state [-]");
-    a.check(initial == "orbit" || initial == "state", "must be orbit or state");
     a.child("orbit", orbit);
     a.child("state", state);
     a.child("mass", mass);
@@ -247,13 +257,12 @@ struct CsmConfig {
 };
 
 struct SimConfig {
-  std::string profile = "r446";  // lunar constants, sim/truth/moon.hpp
+  LunarProfile profile = LunarProfile::r446;  // lunar constants, sim/truth/moon.hpp
   IntegratorConfig integrator;
   LemConfig lem;
   CsmConfig csm;
   template <class A> void visit(A& a) {
     a.field("profile", profile, "lunar constants profile: r446 or modern [-]");
-    a.check(profile == "r446" || profile == "modern", "must be r446 or modern");
     a.child("integrator", integrator);
     a.child("lem", lem);
     a.child("csm", csm);

@@ -28,9 +28,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
            which == Vehicle::lem ? "sim.lem.thrust_termination" : "sim.csm.thrust_termination"),
       integrator_(config.integrator, *this),
       burn_integrator_(config.integrator, *this),
-      burn_method_(config.integrator.burn_method == "adams" ? BurnMethod::adams
-                   : config.integrator.burn_method == "erk" ? BurnMethod::erk
-                                                             : BurnMethod::automatic),
+      burn_method_(config.integrator.burn_method),
       defer_small_steps_(config.integrator.defer_small_steps) {
   StateVector y{};
   auto engine = [](const EngineConfig& e, int tank) {
@@ -43,7 +41,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     return m;
   };
   Quaterniond q0 = Quaterniond::Identity();
-  std::string initial;
+  bool in_orbit = false;  // the circular orbit (else the given state)
   const StateInit* state_init = nullptr;
   const OrbitInit* orbit_init = nullptr;
 
@@ -65,10 +63,10 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     rate_limit_radps_ = units::deg_to_rad(c.attitude.rate_limit_dps);
     cutoff_sigma_mps_ = units::ft_to_m(c.thrust_termination_sigma_fps);
     q0 = from_wxyz(c.attitude.q_body_to_mci.data());
-    initial = c.initial;
+    in_orbit = c.initial == LemInitial::orbit;
     state_init = &c.state;
     orbit_init = &c.orbit;
-    if (initial == "on_surface") {
+    if (c.initial == LemInitial::on_surface) {
       phase_ = Phase::surface;
       r_fixed_m_ = site_position_fixed_m(c.site, moon);
       q_fixed_ = site_attitude_fixed(c.site);
@@ -81,7 +79,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     rate_limit_radps_ = units::deg_to_rad(c.attitude.rate_limit_dps);
     cutoff_sigma_mps_ = units::ft_to_m(c.thrust_termination_sigma_fps);
     q0 = from_wxyz(c.attitude.q_body_to_mci.data());
-    initial = c.initial;
+    in_orbit = c.initial == CsmInitial::orbit;
     state_init = &c.state;
     orbit_init = &c.orbit;
   }
@@ -91,7 +89,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     slew_ = Slew::hold(q_fixed_, 0.0);
     y = surface_state(0.0);
   } else {
-    if (initial == "orbit") {
+    if (in_orbit) {
       const CartesianState s = circular_orbit(*orbit_init, moon);
       set_vec(y, 0, s.r_mci_m);
       set_vec(y, 3, s.v_mci_mps);

@@ -127,7 +127,6 @@ class VehicleTruth final : public OdeSystem {
   double now_s_ = 0.0;
   CvodeIntegrator integrator_;      // coast (and every burn with integrator.burn_method adams)
   ErkIntegrator burn_integrator_;   // short thrusting segments (integrator.burn_method)
-  enum class BurnMethod : std::int8_t { automatic, adams, erk };
   BurnMethod burn_method_ = BurnMethod::automatic;
   bool on_erk_ = false;             // the current segment runs on burn_integrator_
   // Interval between the last two new attitude targets: short means the commands come every

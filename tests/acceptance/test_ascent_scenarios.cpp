@@ -18,9 +18,9 @@ void check(const std::string& file, double phi_ff_deg) {
   spec.phi_ff_deg = phi_ff_deg;
   spec.ignition_s = s.ascent_case.ignition_s;
   const auto c = ground::make_ascent_case(spec);
-  EXPECT_EQ(s.sim.profile, "r446");
+  EXPECT_EQ(s.sim.profile, sim::LunarProfile::r446);
   EXPECT_TRUE(s.sim.lem.staged);
-  EXPECT_EQ(s.sim.lem.initial, "on_surface");
+  EXPECT_EQ(s.sim.lem.initial, sim::LemInitial::on_surface);
   EXPECT_NEAR(s.sim.lem.site.latitude_deg, c.site.latitude_deg, 1e-9);
   EXPECT_NEAR(s.sim.lem.site.longitude_deg, c.site.longitude_deg, 1e-9);
   EXPECT_NEAR(s.sim.csm.orbit.inclination_deg, c.csm.inclination_deg, 1e-9);

@@ -127,8 +127,8 @@ FlightResult fly(const FlightSetup& fs) {
   using G = lg::EGuidance<A>;
   const ground::AscentCase kase = ground::make_ascent_case(fs.spec);
   sim::SimConfig cfg;
-  cfg.profile = "r446";
-  cfg.lem.initial = "on_surface";
+  cfg.profile = sim::LunarProfile::r446;
+  cfg.lem.initial = sim::LemInitial::on_surface;
   cfg.lem.staged = true;  // the ascent stage alone, 10,500 lb (sim defaults)
   cfg.lem.site = kase.site;
   cfg.lem.thrust_termination_sigma_fps = 0.0;  // the guidance's own cutoff error only

@@ -77,7 +77,7 @@ const term_test::RunResult& harness_at(double mass_lb) {
     term_test::RunSetup su;
     su.kase = term_test::kFig743;
     su.weight_lb = mass_lb;
-    su.cfg.burn.steering = "delta_v";
+    su.cfg.burn.steering = lgc::rendezvous::terminal::Steering::delta_v;
     const term_test::RunResult r = term_test::run(su);
     term_test::print(r, "the double harness at the chain's mass, perfect navigation");
     return r;

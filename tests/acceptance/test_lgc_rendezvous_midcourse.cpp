@@ -74,7 +74,7 @@ TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
   EXPECT_LT(norm(sub(aim, geo.r_aim)), 1.0);
   const auto& mc = sc.lem.lgc.rendezvous.midcourse;
   EXPECT_TRUE(mc.enabled);
-  EXPECT_EQ(mc.logic.schedule, "svc");
+  EXPECT_EQ(mc.logic.schedule, lgc::rendezvous::MidcourseSchedule::svc);
   EXPECT_EQ(mc.logic.ratio, c.midcourse.ratio);
   EXPECT_EQ(mc.logic.band_deg, c.midcourse.band_deg);
   EXPECT_EQ(mc.logic.final_range_nm, c.midcourse.final_range_nm);

@@ -134,8 +134,8 @@ TEST(LgcRrAcquisition, ReacquiresAfterALossOfLockWindow) {
   constexpr double kFaultStart = 630.0, kFaultEnd = 700.0;
   bench::Scenario sc = bench::load_scenario(kScenario, {});
   radar::FaultWindow w;
-  w.kind = "loss_of_lock";
-  w.channel = "all";
+  w.kind = radar::FaultKind::kLossOfLock;
+  w.channel = radar::FaultChannel::all;
   w.start_s = kFaultStart;
   w.end_s = kFaultEnd;
   sc.lem.rr.faults.push_back(w);

@@ -30,7 +30,7 @@ RunSetup fig743(const char* steering) {
   RunSetup su;
   su.kase = kFig743;
   su.weight_lb = 4480.0;
-  su.cfg.burn.steering = steering;
+  cfg::parse_enum(steering, su.cfg.burn.steering);
   return su;
 }
 

@@ -36,7 +36,7 @@ Ensemble ensemble(const char* steering, double inflate_nm, double exec_mr) {
   for (int seed = 1; seed <= kRuns; ++seed) {
     RunSetup su;
     su.kase = kFig743;
-    su.cfg.burn.steering = steering;
+    cfg::parse_enum(steering, su.cfg.burn.steering);
     su.cfg.nav.inflate_range_nm = inflate_nm;
     su.perfect_nav = false;
     su.exec_error_mr = exec_mr;

@@ -23,8 +23,8 @@ using namespace term_test;
 RunSetup setup(const char* kind) {
   RunSetup su;
   su.kase = kFig743;
-  su.cfg.burn.steering = "delta_v";  // the mode of R-446's Fig. 7.43 timeline (test_rndz_term_fig7_43)
-  su.cfg.criteria.kind = kind;
+  su.cfg.burn.steering = lgc::rendezvous::terminal::Steering::delta_v;  // the mode of R-446's Fig. 7.43 timeline (test_rndz_term_fig7_43)
+  cfg::parse_enum(kind, su.cfg.criteria.kind);
   return su;
 }
 

@@ -30,8 +30,8 @@ RunResult run_case(const char* plan, double weight_lb) {
   RunSetup su;
   su.kase = kFig745;
   su.weight_lb = weight_lb;
-  su.cfg.burn.steering = "delta_v";  // the mode of R-446's timelines (test_rndz_term_fig7_43)
-  su.cfg.engines.high_rate_plan = plan;
+  su.cfg.burn.steering = lgc::rendezvous::terminal::Steering::delta_v;  // the mode of R-446's timelines (test_rndz_term_fig7_43)
+  cfg::parse_enum(plan, su.cfg.engines.high_rate_plan);
   return run(su);
 }
 

@@ -243,8 +243,8 @@ inline RunResult run(const RunSetup& su) {
   const Start& st = res.start;
 
   sim::SimConfig sc;
-  sc.profile = "r446";
-  sc.lem.initial = "state";
+  sc.profile = sim::LunarProfile::r446;
+  sc.lem.initial = sim::LemInitial::state;
   sc.lem.staged = true;
   sc.lem.state.r_mci_m = {st.lem0.r.x(), st.lem0.r.y(), st.lem0.r.z()};
   sc.lem.state.v_mci_mps = {st.lem0.v.x(), st.lem0.v.y(), st.lem0.v.z()};
@@ -252,7 +252,7 @@ inline RunResult run(const RunSetup& su) {
   sc.lem.mass.rcs_propellant_lb = su.rcs_propellant_lb;
   sc.lem.mass.ascent_dry_lb = su.weight_lb - su.ascent_propellant_lb - su.rcs_propellant_lb;
   sc.lem.thrust_termination_sigma_fps = su.cutoff_sigma_fps;
-  sc.csm.initial = "state";
+  sc.csm.initial = sim::CsmInitial::state;
   sc.csm.state.r_mci_m = {st.csm0.r.x(), st.csm0.r.y(), st.csm0.r.z()};
   sc.csm.state.v_mci_mps = {st.csm0.v.x(), st.csm0.v.y(), st.csm0.v.z()};
   sim::TruthSim truth(sc, su.seed);

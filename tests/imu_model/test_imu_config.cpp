@@ -15,7 +15,7 @@ imu::ImuConfig load(const std::string& yaml) {
 
 TEST(ImuConfig, DefaultIsPerfect) {
   const imu::ImuConfig c = load("{}");
-  EXPECT_EQ(c.preset, "perfect");
+  EXPECT_EQ(c.preset, imu::ImuPreset::perfect);
   EXPECT_EQ(c.errors.gyro_bias_meru.sigma, 0.0);
   EXPECT_EQ(c.errors.misalignment_mrad.sigma, 0.0);
 }

@@ -83,7 +83,7 @@ TEST(Pipa, QuantizerCarriesEveryRemainder) {
 // The SM turns with the body, so PIPA X reads a t and PIPA Y nothing, within one pulse.
 TEST(Pipa, CagedPlatformOnTurningVehicle) {
   imu::ImuConfig c = imu::ImuConfig::perfect();
-  c.initial_mode = "caged";
+  c.initial_mode = imu::Mode::caged;
   imu::Imu u(c, 1);
   // 3.00017 m/s^2: a t = 30,001.7 pulses at 100 s, off a pulse boundary so that "within one
   // pulse" is strict (at exactly 30,000 the mid-frame resolution's (w dt)^2/24 shortfall, 0.004

@@ -76,3 +76,6 @@ endif()
 # ---- rendezvous navigation and SVC logic (lgcb::lgc_rendezvous; issue 6) ----
 lgcb_lgc_tests(rndz lgcb::lgc_rendezvous)
 # ---- end rendezvous navigation ----
+
+# ---- lgc/programs: the program registry ----
+add_subdirectory(programs)

@@ -132,7 +132,7 @@ inline RunResult run_node(RunOptions o) {
 // The LGC's pre-launch load for a LEM in the orbit the scenario starts it in: the ground's
 // state vector (the scenario's, computed here as the ground would: not read from the truth).
 inline void load_orbit(RunOptions& o) {
-  o.sim.lem.initial = "orbit";
+  o.sim.lem.initial = sim::LemInitial::orbit;
   o.sim.lem.staged = true;
   o.sim.lem.thrust_termination_sigma_fps = 0.0;
   o.sim.csm.enabled = false;

@@ -82,7 +82,7 @@ TEST(AimpointProgram, LaunchTimesFollowFig5_4) {
 
 TEST(AimpointProgram, OneFamilyOnly) {
   AimpointConfig cfg;
-  cfg.family = "below";
+  cfg.family = lgc::targeting::FamilySearch::below;
   const AimpointResult r = run_aimpoint(inputs(0.5), cfg, Arithmetic::reference);
   EXPECT_TRUE(r.above.family.empty());
   EXPECT_EQ(r.below.family, "below");

@@ -22,14 +22,14 @@ constexpr double kPi = 3.14159265358979323846;
 lgc::LgcConfig fig57_config() {
   lgc::LgcConfig cfg;
   cfg.programs = {"servicer", "aimpoint"};
-  cfg.load.lem_initial = "surface";
+  cfg.load.lem_initial = lgc::LemLoad::surface;
   const double r_moon = 1741.6e3, a = r_moon + 80 * 1852.0, vc = std::sqrt(cfg.moon.mu_m3ps2 / a);
   const double ph = -2.0 * kPi / 180, lat = 0.5 * kPi / 180;
   cfg.load.csm.r_mci_m = {a * std::cos(ph), a * std::sin(ph), 0};
   cfg.load.csm.v_mci_mps = {-vc * std::sin(ph), vc * std::cos(ph), 0};
   cfg.load.site_fixed_m = {r_moon * std::cos(lat), 0, r_moon * std::sin(lat)};
   cfg.aimpoint.search.injection_altitude_ft = 50000;
-  cfg.aimpoint.choose = "above";
+  cfg.aimpoint.choose = lgc::programs::AimpointChoice::above;
   return cfg;
 }
 

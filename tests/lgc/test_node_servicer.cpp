@@ -105,14 +105,14 @@ TEST(NodeServicer, CoastTwentyMinutesThenBurnMatchesTruth) {
 // support-force correction is exercised.
 TEST(NodeServicer, SurfaceThenLiftOffMatchesTruth) {
   node_test::RunOptions o;
-  o.sim.lem.initial = "on_surface";
+  o.sim.lem.initial = sim::LemInitial::on_surface;
   o.sim.lem.staged = true;
   o.sim.lem.thrust_termination_sigma_fps = 0.0;
   o.sim.csm.enabled = false;
   o.sim.lem.site.latitude_deg = 10.0;
   o.sim.lem.site.longitude_deg = 25.0;
   ground::apply_scenario_load(o.lgc, o.sim, imu::ImuConfig::perfect().initial_q_sm_to_mci);
-  ASSERT_EQ(o.lgc.load.lem_initial, "surface");
+  ASSERT_EQ(o.lgc.load.lem_initial, lgc::LemLoad::surface);
   o.lgc.servicer.liftoff_s = 31.37;
   o.burn_on_s = 31.37;
   o.burn_off_s = 71.37;

@@ -93,10 +93,10 @@ TEST(RndzMidcourse, FixedTimeSchedule) {
   for (int n = 0; n < 6; ++n) EXPECT_DOUBLE_EQ(c.scheduled_time_s(n), expect[n]);
   c.repeat_interval_min = 0;
   EXPECT_LT(c.scheduled_time_s(3), 0.0);
-  c.schedule = "fixed_time";
+  c.schedule = lgc::rendezvous::MidcourseSchedule::fixed_time;
   EXPECT_DOUBLE_EQ(c.threshold_fps(), 1.0);  // 7.5.3 "typically 1 fps"
   EXPECT_TRUE(c.project_in_band());          // 7.5.2
-  c.schedule = "svc";
+  c.schedule = lgc::rendezvous::MidcourseSchedule::svc;
   EXPECT_DOUBLE_EQ(c.threshold_fps(), 0.0);
   EXPECT_FALSE(c.project_in_band());  // 7.2.4.1: held off instead
 }
@@ -119,7 +119,7 @@ TEST(RndzMidcourse, FixedTimeDecisions) {
   est[4] += 2.0;  // the estimate 2 m/s off the reference: a nonzero Delta-V-hat
   for (double threshold : {0.0, 1.0, 1000.0}) {
     rv::MidcourseConfig cfg;
-    cfg.schedule = "fixed_time";
+    cfg.schedule = lgc::rendezvous::MidcourseSchedule::fixed_time;
     cfg.min_dv_fps = threshold;
     rv::MidcourseLogic<R> logic(cfg, ref);
     auto nav = navigator(su, est);
@@ -208,10 +208,10 @@ TEST(RndzMidcourse, BandHoldsSvcAndProjectsFixedTime) {
   est[2] += 2000.0;  // out of plane
   for (const char* policy : {"inhibit", "project"}) {
     rv::MidcourseConfig cfg;
-    cfg.schedule = "fixed_time";
+    cfg.schedule = lgc::rendezvous::MidcourseSchedule::fixed_time;
     cfg.fixed_times_min = {1.0};
     cfg.min_dv_fps = 0.0;
-    cfg.band_policy = policy;
+    cfg::parse_enum(policy, cfg.band_policy);
     rv::MidcourseLogic<R> logic(cfg, ref);
     auto nav = navigator(su, est);
     nav.extrapolate(60.0);
@@ -224,14 +224,14 @@ TEST(RndzMidcourse, BandHoldsSvcAndProjectsFixedTime) {
   }
   // The exact Lambert there asks for a plane change: more than the projected correction.
   rv::MidcourseConfig cfg;
-  cfg.schedule = "fixed_time";
+  cfg.schedule = lgc::rendezvous::MidcourseSchedule::fixed_time;
   cfg.fixed_times_min = {1.0};
   cfg.band_deg = 0.0;  // no band: the exact solution
   rv::MidcourseLogic<R> exact(cfg, ref);
   auto nav = navigator(su, est);
   nav.extrapolate(60.0);
   cfg.band_deg = 20.0;
-  cfg.band_policy = "project";
+  cfg.band_policy = lgc::rendezvous::BandPolicy::project;
   rv::MidcourseLogic<R> projected(cfg, ref);
   const double dv_exact = lgc::fixed::abval(exact.after_marks(60.0, nav).dv_mps);
   const double dv_proj = lgc::fixed::abval(projected.after_marks(60.0, nav).dv_mps);

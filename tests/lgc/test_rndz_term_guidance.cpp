@@ -161,7 +161,7 @@ TEST(RndzTermBurn, ExplicitPassesThroughTheAimPointAtTheTimeOfArrival) {
     ASSERT_EQ(ap.status, lo::Status::ok);
     const double t_arrive = ap.t_go * 0.01;
     tm::BurnConfig bc;
-    bc.steering = "explicit";
+    bc.steering = lgc::rendezvous::terminal::Steering::explicit_guidance;
     tm::TerminalBurn burn(bc, kMu);
     const auto th = tm::thruster_spec(run.th, e);
     const double m0 = 4480 * 0.45359237;
@@ -183,7 +183,7 @@ TEST(RndzTermBurn, DeltaVDeliversTheCommandedCorrection) {
   const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
                                             -100 * kFt * 0.01, lo::mu_m3ps2<R>(kMu));
   tm::BurnConfig bc;
-  bc.steering = "delta_v";
+  bc.steering = lgc::rendezvous::terminal::Steering::delta_v;
   tm::TerminalBurn burn(bc, kMu);
   const auto th = tm::thruster_spec(tm::ThrusterKind::rcs_2z, e);
   const tm::V3 dv = ap.dv * 100.0;

@@ -47,7 +47,7 @@ TEST(RndzTermCriteria, FixedSchedulePointSkippedWhenAlreadySlower) {
 // 7.6.2: engine on at (Rdot + 5)^2 / 2 (R - 500) = 1/3 fps^2, off at 1/6.
 TEST(RndzTermCriteria, ParabolicOnAtOneThirdAimedAtTheOneSixthParabola) {
   tm::CriteriaConfig cfg;
-  cfg.kind = "parabolic";
+  cfg.kind = lgc::rendezvous::terminal::CriteriaKind::parabolic;
   tm::Criteria c(cfg);
   const double rdot = -143 * kFt;
   // The on-range for this rate: (138)^2 / 2 (R - 500) = 1/3  ->  R = 500 + 3 * 138^2 / 2 ft.
@@ -65,7 +65,7 @@ TEST(RndzTermCriteria, ParabolicOnAtOneThirdAimedAtTheOneSixthParabola) {
 // x to x/2 (the next engine-on) shorter than 15 s -> the period goes to -5 fps.
 TEST(RndzTermCriteria, ParabolicFinalPeriodWhenTheNextCoastIsTooShort) {
   tm::CriteriaConfig cfg;
-  cfg.kind = "parabolic";
+  cfg.kind = lgc::rendezvous::terminal::CriteriaKind::parabolic;
   auto coast_s = [](double x_ft) { return (x_ft / 2.0) / (5.0 + std::sqrt(x_ft / 3.0)); };
   for (double x_ft : {300.0, 800.0, 2000.0}) {
     tm::Criteria c(cfg);
@@ -112,7 +112,7 @@ TEST(RndzTermEngine, ChoiceFollowsFig745) {
   EXPECT_DOUBLE_EQ(p.switch_rdot_mps, -200 * kFt);
   p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 100 * 0.45359237, e);
   EXPECT_FALSE(p.switch_engines);
-  e.high_rate_plan = "ascent_rcs_x";
+  e.high_rate_plan = lgc::rendezvous::terminal::EnginePlanChoice::ascent_rcs_x;
   p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 1e9, e);
   EXPECT_TRUE(p.switch_engines);
   EXPECT_EQ(p.second, tm::ThrusterKind::rcs_4x);

@@ -210,8 +210,8 @@ TEST(LandingRadar, AltimeterNoiseMatchesTheNominalPreset) {
 TEST(LandingRadar, DropoutAndStuckFaults) {
   const Site site;
   LrConfig cfg = site.config("flat.obj");
-  cfg.faults.push_back({"dropout", "velocity", 10.0, 20.0, 1.0});
-  cfg.faults.push_back({"stuck", "altitude", 30.0, 1e9, 1.0});
+  cfg.faults.push_back({radar::FaultKind::kDropout, radar::FaultChannel::velocity, 10.0, 20.0, 1.0});
+  cfg.faults.push_back({radar::FaultKind::kStuck, radar::FaultChannel::altitude, 30.0, 1e9, 1.0});
   LandingRadar lr(cfg, 1);
   LrCommand c;
   int seq = 0;

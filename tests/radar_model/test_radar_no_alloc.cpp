@@ -25,8 +25,8 @@ using namespace radar;
 TEST(RadarNoAlloc, FrameLoopsDoNotAllocate) {
   RrConfig rc;
   rc.errors = RrErrorConfig::from_preset("r446_fig7_27");
-  rc.faults.push_back({"noisy", "range_rate", 5.0, 6.0, 3.0});
-  rc.faults.push_back({"dropout", "range", 7.0, 8.0, 1.0});
+  rc.faults.push_back({radar::FaultKind::kNoisy, radar::FaultChannel::range_rate, 5.0, 6.0, 3.0});
+  rc.faults.push_back({radar::FaultKind::kDropout, radar::FaultChannel::range, 7.0, 8.0, 1.0});
   RendezvousRadar rr(rc, 1);
   VehicleState lem, csm;
   lem.r_mci_m = {1741.6e3 + 50e3, 0, 0};

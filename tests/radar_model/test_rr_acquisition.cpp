@@ -106,7 +106,7 @@ TEST(RrAcquisition, SpiralCoversItsCentreAgainAfterARestartAndFromAFarAntenna) {
     const double fault_end_s = c == 0 ? 1.5 * period_s : 0.0;
     if (c == 0) {
       FaultWindow w;
-      w.kind = "loss_of_lock";
+      w.kind = radar::FaultKind::kLossOfLock;
       w.start_s = 0.0;
       w.end_s = fault_end_s;
       cfg.faults.push_back(w);

@@ -58,7 +58,7 @@ TEST(RrReadTiming, WordArrivesAfterTheSamplingTime) {
 
 TEST(RrFaults, DropoutWindowClearsDataGoodOnlyInside) {
   Fixture f;
-  f.cfg.faults.push_back({"dropout", "range", 10.0, 20.0, 1.0});
+  f.cfg.faults.push_back({radar::FaultKind::kDropout, radar::FaultChannel::range, 10.0, 20.0, 1.0});
   RendezvousRadar rr(f.cfg, 1);
   rr.set_pointing({0, 0});
   rr.command(f.c, 0);
@@ -71,7 +71,7 @@ TEST(RrFaults, DropoutWindowClearsDataGoodOnlyInside) {
 
 TEST(RrFaults, LossOfLockWindowBreaksTrackAndItReacquires) {
   Fixture f;
-  f.cfg.faults.push_back({"loss_of_lock", "all", 3.0, 4.0, 1.0});
+  f.cfg.faults.push_back({radar::FaultKind::kLossOfLock, radar::FaultChannel::all, 3.0, 4.0, 1.0});
   RendezvousRadar rr(f.cfg, 1);
   rr.set_pointing({0, 0});
   rr.command(f.c, 0);
@@ -82,7 +82,7 @@ TEST(RrFaults, LossOfLockWindowBreaksTrackAndItReacquires) {
 
 TEST(RrFaults, StuckChannelRepeatsItsWordWhileTheRangeChanges) {
   Fixture f;
-  f.cfg.faults.push_back({"stuck", "range", 10.0, 1e9, 1.0});
+  f.cfg.faults.push_back({radar::FaultKind::kStuck, radar::FaultChannel::range, 10.0, 1e9, 1.0});
   RendezvousRadar rr(f.cfg, 1);
   rr.set_pointing({0, 0});
   rr.command(f.c, 0);
@@ -98,7 +98,7 @@ TEST(RrFaults, StuckChannelRepeatsItsWordWhileTheRangeChanges) {
 TEST(RrFaults, NoisyChannelScalesTheRandomError) {
   Fixture f;
   f.cfg.errors = RrErrorConfig::from_preset("r446_table5_1");  // range 0.33 %
-  f.cfg.faults.push_back({"noisy", "range", 0.0, 1e9, 5.0});
+  f.cfg.faults.push_back({radar::FaultKind::kNoisy, radar::FaultChannel::range, 0.0, 1e9, 5.0});
   RendezvousRadar rr(f.cfg, 11);
   rr.set_pointing({0, 0});
   rr.command(f.c, 0);

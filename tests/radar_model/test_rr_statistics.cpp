@@ -179,7 +179,7 @@ TEST(RrStatistics, ShaftBiasOnTheLineOfSightOrOnTheGimbal) {
     RrConfig cfg;
     cfg.errors = RrErrorConfig::from_preset("perfect");
     cfg.errors.shaft_bias_mr = 10.0;
-    cfg.errors.angle_error_axes = axes;
+    cfg::parse_enum(axes, cfg.errors.angle_error_axes);
     VehicleState own = lem_at();
     const double s = 10 * kDeg, t = -60 * kDeg;
     VehicleState tgt = target_at(own, s, t, 100e3);

@@ -46,7 +46,7 @@ inline sim::SimConfig csm_only() {
 inline sim::SimConfig lem_ascent_in_orbit() {
   sim::SimConfig c;
   c.csm.enabled = false;
-  c.lem.initial = "orbit";
+  c.lem.initial = sim::LemInitial::orbit;
   c.lem.staged = true;
   c.lem.thrust_termination_sigma_fps = 0.0;
   return c;

@@ -86,7 +86,7 @@ lgcb::effector_cmd_t about_z(double angle_rad, bool engine_on) {
 TEST(Attitude, APicoradianSlewWhileThrustingIsTakenAtOnce) {
   for (const char* method : {"auto", "erk", "adams"}) {
     sim::SimConfig cfg = lem_ascent_in_orbit();
-    cfg.integrator.burn_method = method;
+    cfg::parse_enum(method, cfg.integrator.burn_method);
     sim::TruthSim sim(cfg, 2);
     const double t_burn = 20000.0;  // coast first: 2 ulp of 20,000 s is 9e-12 s
     sim.advance_to(sim::from_seconds(t_burn));
@@ -141,7 +141,7 @@ TEST(Attitude, ManySmallSlewsWhileThrustingFollowTheCommandedSteps) {
   }
   for (const char* method : {"auto", "erk", "adams"}) {
     sim::SimConfig cfg = lem_ascent_in_orbit();
-    cfg.integrator.burn_method = method;
+    cfg::parse_enum(method, cfg.integrator.burn_method);
     sim::TruthSim sim(cfg, 2);
     long frame = 0;
     for (int k = 0; k < n_cmds; ++k) {
@@ -201,7 +201,7 @@ TEST(Attitude, DriftLikeStepsWhileThrustingMatchTheExactRestart) {
   long resets[4];
   for (int i = 0; i < 4; ++i) {
     sim::SimConfig cfg = lem_ascent_in_orbit();
-    cfg.integrator.burn_method = cases[i].method;
+    cfg::parse_enum(cases[i].method, cfg.integrator.burn_method);
     cfg.integrator.defer_small_steps = cases[i].defer;
     sim::TruthSim sim(cfg, 2);
     for (int k = 0; k < frames; ++k) {

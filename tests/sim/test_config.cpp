@@ -40,7 +40,7 @@ TEST(Config, OrbitBelowTheSurfaceNamesTheField) {
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.csm.orbit.altitude_nm: orbit at or below"))
       << error_of(cfg);
   cfg = sim::SimConfig{};
-  cfg.csm.initial = "state";
+  cfg.csm.initial = sim::CsmInitial::state;
   cfg.csm.state.r_mci_m = {1700e3, 0.0, 0.0};
   cfg.csm.state.v_mci_mps = {0.0, 1600.0, 0.0};
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.csm.state.r_mci_m: position at or below"))
@@ -51,7 +51,7 @@ TEST(Config, OrbitBelowTheSurfaceNamesTheField) {
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.csm.state.v_mci_mps: orbit perilune below"))
       << error_of(cfg);
   cfg = sim::SimConfig{};
-  cfg.lem.initial = "state";
+  cfg.lem.initial = sim::LemInitial::state;
   cfg.lem.state.r_mci_m = {0.0, 0.0, 1741.0e3};
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.state.r_mci_m: position at or below"))
       << error_of(cfg);
@@ -59,12 +59,18 @@ TEST(Config, OrbitBelowTheSurfaceNamesTheField) {
 
 TEST(Config, OtherBadValuesNameTheirFields) {
   sim::SimConfig cfg;
-  cfg.profile = "flat";
-  EXPECT_TRUE(starts_with(error_of(cfg), "sim.profile: must be r446 or modern")) << error_of(cfg);
-  cfg = sim::SimConfig{};
-  cfg.lem.initial = "hovering";
-  EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.initial: must be")) << error_of(cfg);
-  cfg = sim::SimConfig{};
+  // A mode names its choices when loaded (an enum field cannot hold a bad value once built).
+  const auto load_error = [](const char* yaml) {
+    sim::SimConfig c;
+    try {
+      cfg::load(YAML::Load(yaml), "s.yaml", c);
+    } catch (const cfg::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(load_error("profile: flat\n"), "s.yaml: profile: must be one of r446, modern");
+  EXPECT_EQ(load_error("lem: {initial: hovering}\n"), "s.yaml: lem.initial: must be one of on_surface, orbit, state");
   cfg.lem.descent.min_throttle = 0.0;
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.descent.min_throttle:")) << error_of(cfg);
   cfg = sim::SimConfig{};
@@ -83,7 +89,7 @@ TEST(Config, OtherBadValuesNameTheirFields) {
 TEST(Config, YamlLoadsThroughTheVisitorAndDumpsEveryDefault) {
   sim::SimConfig cfg;
   cfg::load(YAML::Load("profile: modern\ncsm: {orbit: {altitude_nm: 60}}\n"), "s.yaml", cfg);
-  EXPECT_EQ(cfg.profile, "modern");
+  EXPECT_EQ(cfg.profile, sim::LunarProfile::modern);
   EXPECT_EQ(cfg.csm.orbit.altitude_nm, 60.0);
   sim::SimConfig bad;
   try {

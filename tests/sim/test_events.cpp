@@ -83,7 +83,7 @@ TEST(Events, StagingDropsTheDescentStageExactly) {
 // x = r / r0 (the degenerate Kepler ellipse).
 TEST(Events, ImpactIsReportedAtTheRadialFreeFallTime) {
   sim::SimConfig cfg = lem_ascent_in_orbit();
-  cfg.lem.initial = "state";
+  cfg.lem.initial = sim::LemInitial::state;
   cfg.lem.site.altitude_ft = 1000.0;
   const double r_site = kRadius + 1000.0 * kFt;
   const double r0 = r_site + 500.0;

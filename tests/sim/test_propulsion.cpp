@@ -101,7 +101,7 @@ TEST(Propulsion, RcsGeometryHasFourQuadsOfFourJets) {
 TEST(Propulsion, AscentFig612Accelerations) {
   sim::SimConfig cfg;
   cfg.csm.enabled = false;
-  cfg.lem.initial = "on_surface";
+  cfg.lem.initial = sim::LemInitial::on_surface;
   cfg.lem.staged = true;  // lift-off weight is the ascent stage alone
   cfg.lem.thrust_termination_sigma_fps = 0.0;
   cfg.lem.mass = {5100.0, 4900.0, 500.0, 4700.0, 0.0};

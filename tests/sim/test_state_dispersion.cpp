@@ -26,7 +26,7 @@ sim::StateDispersion fig7_27() {
 
 sim::SimConfig lem_state(const sim::StateDispersion& d) {
   sim::SimConfig c = lem_ascent_in_orbit();
-  c.lem.initial = "state";
+  c.lem.initial = sim::LemInitial::state;
   c.lem.state.r_mci_m = {1741.6e3 + 15423.0, 0.0, 0.0};
   c.lem.state.v_mci_mps = {12.0, 1700.0, 30.0};
   c.lem.state.dispersion = d;
@@ -103,7 +103,7 @@ TEST(StateDispersion, BadInputNamesTheField) {
   EXPECT_EQ(error_of(lem_state(d)).rfind("sim.lem.state.dispersion.cross_ft_fps: |cross| must not exceed", 0), 0u)
       << error_of(lem_state(d));
   sim::SimConfig orbit = lem_state(fig7_27());
-  orbit.lem.initial = "orbit";
+  orbit.lem.initial = sim::LemInitial::orbit;
   EXPECT_EQ(error_of(orbit).rfind("sim.lem.state.dispersion: applies to initial: state only", 0), 0u) << error_of(orbit);
 }
 

@@ -88,7 +88,7 @@ TEST(TwoBody, EccentricOrbitMatchesKepler) {
   const double a = 0.5 * (rp + ra);
   const double vp = std::sqrt(kMuR446 * (2.0 / rp - 1.0 / a));
   const double inc = 0.3;
-  cfg.csm.initial = "state";
+  cfg.csm.initial = sim::CsmInitial::state;
   cfg.csm.state.r_mci_m = {rp, 0.0, 0.0};
   cfg.csm.state.v_mci_mps = {0.0, vp * std::cos(inc), vp * std::sin(inc)};
   sim::TruthSim sim(cfg, 1);
@@ -118,7 +118,7 @@ TEST(TwoBody, EccentricOrbitMatchesKepler) {
 
 TEST(TwoBody, ModernProfileUsesItsOwnConstants) {
   sim::SimConfig cfg = csm_only();
-  cfg.profile = "modern";
+  cfg.profile = sim::LunarProfile::modern;
   sim::TruthSim sim(cfg, 1);
   const lgcb::truth_state_t s0 = truth(sim, sim::Vehicle::csm);
   const double a = 1737.4e3 + 80.0 * 1852.0;  // IAU mean radius

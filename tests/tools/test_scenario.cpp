@@ -24,9 +24,9 @@ void expect_error(const std::string& text, const std::string& key_path, const st
 
 TEST(Scenario, EmptyMappingGivesDefaults) {
   bench::Scenario sc = parse("{}");  // an empty file is refused (test_bad_input.cpp)
-  EXPECT_EQ(sc.sim.profile, "r446");
+  EXPECT_EQ(sc.sim.profile, sim::LunarProfile::r446);
   EXPECT_EQ(sc.frame_ns(), 10'000'000);
-  EXPECT_EQ(sc.bus.transport, "memq");
+  EXPECT_EQ(sc.bus.transport, bench::Transport::memq);
 }
 
 TEST(Scenario, ShowRoundTripsEveryField) {
@@ -43,7 +43,7 @@ TEST(Scenario, SetOverridesByPath) {
                              {"sim.csm.orbit.altitude_nm=80.5", "duration_s=3", "sim.lem.initial=orbit"});
   EXPECT_DOUBLE_EQ(sc.sim.csm.orbit.altitude_nm, 80.5);
   EXPECT_DOUBLE_EQ(sc.duration_s, 3.0);
-  EXPECT_EQ(sc.sim.lem.initial, "orbit");
+  EXPECT_EQ(sc.sim.lem.initial, sim::LemInitial::orbit);
 }
 
 TEST(Scenario, SetIntoListElement) {
@@ -92,7 +92,18 @@ TEST(Scenario, MalformedYamlIsNamed) {
 }
 
 TEST(Scenario, SequenceActionChecked) {
-  expect_error("sequence: [{t_s: 1, action: warp_drive}]\n", "sequence[0].action", "unknown action");
+  expect_error("sequence: [{t_s: 1, action: warp_drive}]\n", "sequence[0].action", "must be one of \"\", ascent_engine_on, ascent_engine_off");
 }
 
 }  // namespace
+
+// The vehicle must carry what its computer's programs need (lgc/programs/program_registry.hpp).
+TEST(Scenario, AProgramWhoseUnitTheVehicleLacksIsNamed) {
+  expect_error("lem: {imu: {enabled: true}, cdu: {enabled: true},\n"
+               "      lgc: {enabled: true, programs: [servicer, p20], bus: {publish_effectors: true, publish_rr_cmd: true}}}\n",
+               "lem.lgc", "p20 needs the rendezvous radar: enable lem.rr");
+  expect_error("lem: {lgc: {enabled: true, programs: [servicer]}}\n", "lem.lgc",
+               "servicer needs the IMU's PIPA pulses: enable lem.imu");
+  // P00 needs nothing: a computer wired to the frame clock alone is a valid vehicle.
+  EXPECT_NO_THROW(parse("lem: {lgc: {enabled: true, programs: [], bus: {require_imu: false, require_cdu: false}}}\n"));
+}

@@ -43,7 +43,7 @@ std::string dump_aimpoint_scenario(AimpointScenario& s) { return cfg::dump(s); }
 
 lgc::targeting::AimpointInputs prelaunch_load(const AimpointScenario& s) {
   if (!s.sim.csm.enabled) throw std::invalid_argument("sim.csm.enabled: the aim point program needs the CSM");
-  if (!s.sim.lem.enabled || s.sim.lem.initial != "on_surface")
+  if (!s.sim.lem.enabled || s.sim.lem.initial != sim::LemInitial::on_surface)
     throw std::invalid_argument("sim.lem.initial: the prelaunch program needs the LEM on_surface");
   const sim::MoonProfile moon = sim::moon_profile(s.sim.profile);
   lgc::targeting::AimpointInputs in;
@@ -51,7 +51,7 @@ lgc::targeting::AimpointInputs prelaunch_load(const AimpointScenario& s) {
   in.moon_radius_m = moon.radius_m;
   in.mu_m3ps2 = moon.mu_m3ps2;
   Eigen::Vector3d r, v;
-  if (s.sim.csm.initial == "orbit") {
+  if (s.sim.csm.initial == sim::CsmInitial::orbit) {
     // A circular orbit advanced to t_ref by its mean motion.
     sim::OrbitInit o = s.sim.csm.orbit;
     const double a = moon.radius_m + sim::units::nm_to_m(o.altitude_nm);

@@ -20,9 +20,7 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   spec.powered_range_deg = c.powered_range_deg;
   spec.powered_time_s = c.powered_time_s;
   spec.csm_altitude_nm = c.csm_altitude_nm;
-  spec.convention = c.i0_convention == "site_offset"        ? I0Convention::site_offset
-                    : c.i0_convention == "injection_offset" ? I0Convention::injection_offset
-                                                            : I0Convention::wedge;
+  spec.convention = c.i0_convention;
   spec.moon_radius_m = moon.radius_m;
   spec.mu_m3ps2 = moon.mu_m3ps2;
   spec.moon_rotation_radps = moon.rotation_rate_radps;
@@ -30,10 +28,10 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   const AscentCase k = make_ascent_case(spec);
 
   sim.lem.enabled = true;
-  sim.lem.initial = "on_surface";
+  sim.lem.initial = sim::LemInitial::on_surface;
   sim.lem.site = k.site;
   sim.csm.enabled = true;
-  sim.csm.initial = "orbit";
+  sim.csm.initial = sim::CsmInitial::orbit;
   sim.csm.orbit = k.csm;
 
   lgc.ascent.t_ignition_nominal_s = c.ignition_s;

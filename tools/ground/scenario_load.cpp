@@ -19,13 +19,13 @@ void apply_scenario_load(lgc::LgcConfig& cfg, const sim::SimConfig& simcfg, cons
     out.epoch_s = 0.0;
   };
   const sim::LemConfig& lem = simcfg.lem;
-  if (lem.initial == "on_surface") {
-    L.lem_initial = "surface";
+  if (lem.initial == sim::LemInitial::on_surface) {
+    L.lem_initial = lgc::LemLoad::surface;
     const Eigen::Vector3d site = sim::site_position_fixed_m(lem.site, moon);
     for (int i = 0; i < 3; ++i) L.site_fixed_m[i] = site[i];
   } else {
-    L.lem_initial = "orbit";
-    if (lem.initial == "orbit") {
+    L.lem_initial = lgc::LemLoad::orbit;
+    if (lem.initial == sim::LemInitial::orbit) {
       const sim::CartesianState s = sim::circular_orbit(lem.orbit, moon);
       set(L.lem, s.r_mci_m, s.v_mci_mps);
     } else {
@@ -34,7 +34,7 @@ void apply_scenario_load(lgc::LgcConfig& cfg, const sim::SimConfig& simcfg, cons
   }
   const sim::CsmConfig& csm = simcfg.csm;
   if (csm.enabled) {
-    if (csm.initial == "orbit") {
+    if (csm.initial == sim::CsmInitial::orbit) {
       const sim::CartesianState s = sim::circular_orbit(csm.orbit, moon);
       set(L.csm, s.r_mci_m, s.v_mci_mps);
     } else {

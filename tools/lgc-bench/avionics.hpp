@@ -65,7 +65,18 @@ struct LemAvionics {
     a.child("rr", rr);
     a.child("lr", lr);
     a.child("lgc", lgc);
-    a.check(!lgc.enabled || (imu.enabled && cdu.enabled), "the LGC reads PIPAs and CDUs: enable lem.imu and lem.cdu");
+    // The LGC's programs need their units aboard (lgc/programs/program_registry.hpp).
+    const std::string unfitted = lgc.enabled ? lgc::programs::check_fitted(lgc.programs, lgc.bus, fitted(), "lem") : "";
+    a.check(unfitted.empty(), unfitted);
+  }
+  lgc::programs::Hw fitted() const {
+    using lgc::programs::Hw;
+    Hw h = Hw::effectors | Hw::ascent_engine;  // the LEM's engines and jets
+    if (imu.enabled) h = h | Hw::imu;
+    if (cdu.enabled) h = h | Hw::cdu;
+    if (rr.enabled) h = h | Hw::rr;
+    if (lr.enabled) h = h | Hw::lr;
+    return h;
   }
   VehicleUnits units() const { return {"LEM", "CSM", "lem", "lgc", &imu, &cdu, &aot, &rr, &lr, &lgc}; }
 };

@@ -55,7 +55,7 @@ void print_summary(const bench::RunResult& r, const bench::Scenario& sc, const s
     std::printf("\n");
   }
   std::printf("  wall %.3f s: %.0fx real time on %s", r.stats.wall_s, r.stats.wall_s > 0 ? r.stats.sim_s / r.stats.wall_s : 0.0,
-              sc.bus.transport.c_str());
+              std::string(cfg::name_of(sc.bus.transport)).c_str());
   if (sc.realtime > 0)
     std::printf(" (paced at %gx: %lld frame overruns, worst %.1f ms late)", sc.realtime,
                 static_cast<long long>(r.stats.overruns), r.stats.worst_lag_s * 1e3);

@@ -125,7 +125,7 @@ int run_montecarlo(const MonteCarloOptions& opt) {
           sc.seed = montecarlo_seed(base.seed, k);
           // udpm: each run on a port of its own (the runs' identities keep them apart anyway;
           // their own ports spare each the others' traffic).
-          if (sc.bus.transport == "udpm") sc.bus.udpm_url = udpm_url_for_run(sc.bus.udpm_url, k);
+          if (sc.bus.transport == Transport::udpm) sc.bus.udpm_url = udpm_url_for_run(sc.bus.udpm_url, k);
           RunOptions ro;
           ro.out_dir = run_dir(k);
           ro.self_exe = opt.self_exe;

@@ -171,7 +171,7 @@ AscentJudge ascent_judge(const Scenario& sc) {
   j.enabled = sc.lem.lgc.enabled && std::find(p.begin(), p.end(), "p12") != p.end();
   if (!j.enabled) return j;
   const auto& a = sc.lem.lgc.ascent;
-  if (a.targeting == "intercept" && sc.sim.csm.enabled) {
+  if (a.targeting == lgc::programs::AscentTargeting::intercept && sc.sim.csm.enabled) {
     j.t_arrival_s = a.t_arrival_s;
     j.r_aim_mci_m = a.r_aim_mci_m;
   }
@@ -207,7 +207,7 @@ std::vector<std::unique_ptr<lgc::LgcComponent>> make_computers(bus::Bus& b, cons
 }  // namespace
 
 RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
-  const bool multi_process = sc.bus.transport == "udpm";
+  const bool multi_process = sc.bus.transport == Transport::udpm;
   if (!sc.bus.faults.empty() && !multi_process)
     throw cfg::Error(sc.name, "bus.faults", "faults are injected on the network between processes: needs bus.transport udpm");
   OutputDir out(opt.out_dir);

@@ -40,13 +40,24 @@ struct LogConfig {
   }
 };
 
+// Which vehicle a sequence step commands.
+enum class SequenceVehicle : std::int8_t { lem, csm };
+constexpr auto enum_names(SequenceVehicle) { return cfg::names("lem", "csm"); }
+// A sequence step's effector change; none ("", the default) changes nothing.
+enum class SequenceAction : std::int8_t {
+  none, ascent_engine_on, ascent_engine_off, descent_engine_on, descent_engine_off, sps_on, sps_off, rcs, rcs_off,
+  stage, attitude
+};
+constexpr auto enum_names(SequenceAction) {
+  return cfg::names("", "ascent_engine_on", "ascent_engine_off", "descent_engine_on", "descent_engine_off", "sps_on",
+                    "sps_off", "rcs", "rcs_off", "stage", "attitude");
+}
+
 // One scripted effector change, for scenarios flown without a computer (engine tests).
 struct SequenceStep {
   double t_s = 0.0;
-  std::string vehicle = "lem";
-  // ascent_engine_on|ascent_engine_off|descent_engine_on|descent_engine_off|sps_on|sps_off|
-  // rcs|rcs_off|stage|attitude
-  std::string action;
+  SequenceVehicle vehicle = SequenceVehicle::lem;
+  SequenceAction action = SequenceAction::none;
   double throttle = 1.0;
   std::int32_t rcs_jets = 0;
   std::array<double, 4> q_body_to_mci{1.0, 0.0, 0.0, 0.0};
@@ -56,27 +67,22 @@ struct SequenceStep {
     a.field("t_s", t_s, "when [s]");
     a.check(t_s >= 0.0, "must not be negative");
     a.field("vehicle", vehicle, "lem|csm");
-    a.check(vehicle == "lem" || vehicle == "csm", "must be lem or csm");
     a.field("action", action, "effector change");
-    a.check(is_action(action), "unknown action '" + action +
-                                   "' (ascent_engine_on|ascent_engine_off|descent_engine_on|descent_engine_off|"
-                                   "sps_on|sps_off|rcs|rcs_off|stage|attitude)");
     a.field("throttle", throttle, "descent_engine_on: fraction of 10,500 lbf [-]");
     a.check(throttle >= 0.1 && throttle <= 1.0, "must be between 0.1 and 1.0");
     a.field("rcs_jets", rcs_jets, "rcs: bitmask of jets on [-]");
     a.check(rcs_jets >= 0 && rcs_jets < (1 << 16), "must be a 16-bit mask");
     a.field("q_body_to_mci", q_body_to_mci, "attitude: commanded quaternion w,x,y,z [-]");
   }
-  static bool is_action(const std::string& s) {
-    for (const char* k : {"ascent_engine_on", "ascent_engine_off", "descent_engine_on", "descent_engine_off", "sps_on",
-                          "sps_off", "rcs", "rcs_off", "stage", "attitude"})
-      if (s == k) return true;
-    return s.empty();
-  }
 };
 
+// How the components talk: one process on an in-memory bus (memq), the same through LCM's
+// in-process provider (lcm-memq), or separate processes over UDP multicast (udpm).
+enum class Transport : std::int8_t { memq, lcm_memq, udpm };
+constexpr auto enum_names(Transport) { return cfg::names("memq", "lcm-memq", "udpm"); }
+
 struct BusConfig {
-  std::string transport = "memq";  // memq | lcm-memq | udpm
+  Transport transport = Transport::memq;
   std::string udpm_url = "udpm://239.255.76.67:7667?ttl=0";
   int stall_timeout_ms = 10'000;
   std::vector<bus::FaultInjection> faults;  // udpm: injected on the network (sim/core/bus_faults.hpp)
@@ -84,16 +90,14 @@ struct BusConfig {
   template <class A>
   void visit(A& a) {
     a.field("transport", transport, "memq (one process) | lcm-memq | udpm (processes)");
-    a.check(transport == "memq" || transport == "lcm-memq" || transport == "udpm",
-            "must be memq, lcm-memq or udpm");
     a.field("udpm_url", udpm_url, "LCM URL for udpm");
     a.field("stall_timeout_ms", stall_timeout_ms, "udpm: a process with no input for this long fails the run [ms]");
     a.check(stall_timeout_ms >= 100 && stall_timeout_ms <= 3'600'000, "must be between 100 and 3600000");
     a.list("faults", faults);  // udpm: faults injected on chosen channels (drop, duplicate, delay, corrupt, reorder)
   }
   std::string url() const {
-    if (transport == "udpm") return udpm_url;
-    if (transport == "lcm-memq") return "lcm-memq://";
+    if (transport == Transport::udpm) return udpm_url;
+    if (transport == Transport::lcm_memq) return "lcm-memq://";
     return "memq://";
   }
 };
@@ -136,8 +140,8 @@ struct Scenario {
     if (lem.lr.enabled) {
       const sim::MoonProfile moon = sim::moon_profile(sim.profile);
       a.check_struct(std::abs(lem.lr.moon.rate_radps - moon.rotation_rate_radps) <= 1e-12 * moon.rotation_rate_radps,
-                     "lem.lr.moon.rate_radps differs from the rotation of sim.profile '" + sim.profile + "'");
-      if (sim.lem.initial == "on_surface")
+                     "lem.lr.moon.rate_radps differs from the rotation of sim.profile '" + std::string(cfg::name_of(sim.profile)) + "'");
+      if (sim.lem.initial == sim::LemInitial::on_surface)
         a.check_struct(lem.lr.site.latitude_deg == sim.lem.site.latitude_deg &&
                            lem.lr.site.longitude_deg == sim.lem.site.longitude_deg,
                        "lem.lr.site (" + std::to_string(lem.lr.site.latitude_deg) + ", " +
@@ -149,7 +153,7 @@ struct Scenario {
     a.check_struct(!csm.rr.enabled || sim.lem.enabled, "csm.rr tracks the LEM: the scenario has no LEM");
     a.list("sequence", sequence);  // steps after the end of the run are never reached
     for (const auto& st : sequence)
-      a.check_struct(!(st.vehicle == "lem" && lem.lgc.enabled && lem.lgc.bus.publish_effectors),
+      a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.lgc.enabled && lem.lgc.bus.publish_effectors),
                      "the sequence and lem.lgc both command the LEM's effectors");
   }
 
@@ -161,7 +165,7 @@ struct Scenario {
     std::vector<std::string> out;
     for (const VehicleUnits& v : vehicles()) {
       bool cmd = v.has_computer() && v.computer->bus.publish_effectors;
-      for (const auto& s : sequence) cmd = cmd || s.vehicle == v.key;
+      for (const auto& s : sequence) cmd = cmd || cfg::name_of(s.vehicle) == v.key;
       if (cmd) out.push_back(std::string(v.prefix) + "_EFFECTORS");
     }
     return out;

@@ -11,7 +11,7 @@ Sequencer::Sequencer(bus::Bus& b, const std::vector<SequenceStep>& steps, sim::t
     c->cmd.descent_throttle = 1.0;
     c->cmd.q_cmd_body_to_mci[0] = 1.0;
   }
-  for (const auto& s : steps_) (s.vehicle == "csm" ? csm_ : lem_).used = true;
+  for (const auto& s : steps_) (s.vehicle == SequenceVehicle::csm ? csm_ : lem_).used = true;
 }
 
 void Sequencer::step(std::int64_t frame) {
@@ -21,20 +21,23 @@ void Sequencer::step(std::int64_t frame) {
   // Steps are applied on the frame that contains their time (the AGC's TIME3 resolution).
   while (next_step_ < steps_.size() && sim::from_seconds(steps_[next_step_].t_s) < t_frame + frame_ns_) {
     const SequenceStep& s = steps_[next_step_++];
-    lgcb::effector_cmd_t& c = (s.vehicle == "csm" ? csm_ : lem_).cmd;
-    const std::string& a = s.action;
-    if (a == "ascent_engine_on") c.ascent_engine_on = true;
-    else if (a == "ascent_engine_off") c.ascent_engine_on = false;
-    else if (a == "descent_engine_on") { c.descent_engine_on = true; c.descent_throttle = s.throttle; }
-    else if (a == "descent_engine_off") c.descent_engine_on = false;
-    else if (a == "sps_on") c.sps_on = true;
-    else if (a == "sps_off") c.sps_on = false;
-    else if (a == "rcs") c.rcs_jets = s.rcs_jets;
-    else if (a == "rcs_off") c.rcs_jets = 0;
-    else if (a == "stage") c.stage = true;
-    else if (a == "attitude") {
-      c.attitude_cmd_valid = true;
-      std::copy(s.q_body_to_mci.begin(), s.q_body_to_mci.end(), c.q_cmd_body_to_mci);
+    lgcb::effector_cmd_t& c = (s.vehicle == SequenceVehicle::csm ? csm_ : lem_).cmd;
+    using A = SequenceAction;
+    switch (s.action) {
+      case A::none: break;
+      case A::ascent_engine_on: c.ascent_engine_on = true; break;
+      case A::ascent_engine_off: c.ascent_engine_on = false; break;
+      case A::descent_engine_on: c.descent_engine_on = true; c.descent_throttle = s.throttle; break;
+      case A::descent_engine_off: c.descent_engine_on = false; break;
+      case A::sps_on: c.sps_on = true; break;
+      case A::sps_off: c.sps_on = false; break;
+      case A::rcs: c.rcs_jets = s.rcs_jets; break;
+      case A::rcs_off: c.rcs_jets = 0; break;
+      case A::stage: c.stage = true; break;
+      case A::attitude:
+        c.attitude_cmd_valid = true;
+        std::copy(s.q_body_to_mci.begin(), s.q_body_to_mci.end(), c.q_cmd_body_to_mci);
+        break;
     }
   }
   for (auto* c : {&lem_, &csm_}) {

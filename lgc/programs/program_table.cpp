@@ -1,0 +1,108 @@
+// The program table (program_registry.hpp): one line per program. A new program adds its start
+// function beside its own source, its header's include here and one line in kPrograms.
+#include <algorithm>
+
+#include "lgc/io/bus_adapter.hpp"
+#include "lgc/programs/aimpoint_program.hpp"
+#include "lgc/programs/ascent_program.hpp"
+#include "lgc/programs/program_registry.hpp"
+#include "lgc/programs/rendezvous_start.hpp"
+#include "lgc/programs/servicer.hpp"
+
+namespace lgc::programs {
+namespace {
+
+// clang-format off
+constexpr ProgramEntry kPrograms[] = {
+  // name       config child   needs                                   runs in     major mode  start
+  {"servicer",  "servicer",    Hw::imu | Hw::cdu,                      "",         0,          &start_servicer},
+  {"p12",       "ascent",      Hw::effectors | Hw::ascent_engine,      "servicer", 12,         &start_ascent},
+  {"p20",       "rendezvous",  Hw::effectors | Hw::rr,                 "servicer", 20,         &start_rendezvous},
+  {"aimpoint",  "aimpoint",    Hw::none,                               "servicer", 0,          &start_aimpoint},
+};
+// clang-format on
+
+// Each bit: what it is, the bus adapter key that wires it, the vehicle unit that provides it.
+struct HwName {
+  Hw bit;
+  const char* what;
+  const char* bus_key;  // "" when no bus key carries it
+  const char* unit;     // "" when it is the vehicle's own (engines)
+};
+constexpr HwName kHw[] = {
+    {Hw::imu, "the IMU's PIPA pulses", "require_imu", "imu"},
+    {Hw::cdu, "the CDU angle counters", "require_cdu", "cdu"},
+    {Hw::effectors, "the engine and jet commands", "publish_effectors", ""},
+    {Hw::ascent_engine, "the ascent engine", "ascent_stage", ""},
+    {Hw::rr, "the rendezvous radar", "publish_rr_cmd", "rr"},
+    {Hw::lr, "the landing radar", "", "lr"},
+};
+
+bool wired(const io::BusAdapterConfig& bus, Hw bit) {
+  switch (bit) {
+    case Hw::imu: return bus.require_imu;
+    case Hw::cdu: return bus.require_cdu;
+    case Hw::effectors: return bus.publish_effectors;
+    case Hw::ascent_engine: return bus.ascent_stage;
+    case Hw::rr: return bus.publish_rr_cmd;
+    default: return true;  // no bus key: the vehicle check decides
+  }
+}
+
+std::string known_names() {
+  std::string s;
+  for (const auto& e : kPrograms) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
+
+}  // namespace
+
+std::span<const ProgramEntry> program_table() { return kPrograms; }
+
+const ProgramEntry* find_program(std::string_view name) {
+  for (const auto& e : kPrograms)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string check_program_list(const std::vector<std::string>& programs) {
+  for (auto it = programs.begin(); it != programs.end(); ++it) {
+    const ProgramEntry* e = find_program(*it);
+    if (!e) return "unknown program '" + *it + "' (known: " + known_names() + ")";
+    if (std::find(programs.begin(), it, *it) != it) return "program '" + *it + "' is listed twice";
+    if (!e->runs_in.empty() && std::find(programs.begin(), it, e->runs_in) == it)
+      return *it + " runs in " + std::string(e->runs_in) + ": list " + std::string(e->runs_in) + " before " + *it;
+  }
+  return "";
+}
+
+std::string check_wiring(const std::vector<std::string>& programs, const io::BusAdapterConfig& bus) {
+  for (const auto& p : programs) {
+    const ProgramEntry* e = find_program(p);
+    if (!e) continue;  // check_program_list's
+    for (const auto& h : kHw)
+      if (has(e->needs, h.bit) && !wired(bus, h.bit))
+        return p + " needs " + h.what + ": set bus." + h.bus_key;
+  }
+  return "";
+}
+
+std::string check_fitted(const std::vector<std::string>& programs, const io::BusAdapterConfig& bus, Hw fitted,
+                         std::string_view vehicle_key) {
+  const std::string v(vehicle_key);
+  for (const auto& p : programs) {
+    const ProgramEntry* e = find_program(p);
+    if (!e) continue;
+    for (const auto& h : kHw)
+      if (*h.unit && has(e->needs, h.bit) && !has(fitted, h.bit))
+        return p + " needs " + h.what + ": enable " + v + "." + h.unit;
+  }
+  // A frame waits for the units the adapter requires: one the vehicle lacks would hold it forever.
+  if (bus.require_imu && !has(fitted, Hw::imu))
+    return "bus.require_imu waits each frame for the IMU: enable " + v + ".imu or set bus.require_imu false";
+  if (bus.require_cdu && !has(fitted, Hw::cdu))
+    return "bus.require_cdu waits each frame for the CDU: enable " + v + ".cdu or set bus.require_cdu false";
+  return "";
+}
+
+}  // namespace lgc::programs
