@@ -50,7 +50,7 @@ void expect_error(const std::vector<std::string>& sets, const std::string& key, 
 
 TEST(RndzMidFiles, BadInputNamesFileKeyAndReason) {
   expect_error({"tracking.actual.angle_nois_mr=2.0"}, "tracking.actual.angle_nois_mr", "unknown key");
-  expect_error({"midcourse.schedule=weekly"}, "midcourse.schedule", "svc or fixed_time");
+  expect_error({"midcourse.schedule=weekly"}, "midcourse.schedule", "must be one of svc, fixed_time");
   expect_error({"tracking.kind=sextant"}, "tracking.kind", "radar, optics or range_rate");
   expect_error({"midcourse.ratio=abc"}, "midcourse.ratio", "expected a number");
   expect_error({"injection_errors.position_ft=[1.0, 2.0]"}, "injection_errors.position_ft", "3 values");

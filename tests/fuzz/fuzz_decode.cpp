@@ -8,8 +8,9 @@
 // channels the run uses (kChannels, mod its size). Seeds (tests/fuzz/corpus/decode) hold real
 // messages of every type, so mutations start past LCM's 8-byte type fingerprint.
 //
-// Today an undecodable message ends the run with a bus::Error naming the channel (issue 12
-// item 3 makes it a counted drop); any other way out, a crash or a sanitizer report is a finding.
+// An undecodable message is dropped and counted on its channel (summary.json bus.faults,
+// docs/bus-and-lockstep.md); the run goes on. Any exception out of the run, a crash or a
+// sanitizer report is a finding.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -108,9 +109,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& r : records)
       if (r.frame == f) bus->publish_raw(*r.channel, r.data, r.size);
   };
-  try {
-    bench::run_scenario(sc, ro);
-  } catch (const bus::Error&) {
-  }
+  bench::run_scenario(sc, ro);
   return 0;
 }

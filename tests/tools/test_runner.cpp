@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/truth/moon.hpp"
 #include "sim/core/units.hpp"
 #include "tools/lgc-bench/run.hpp"
@@ -104,10 +106,16 @@ TEST(Runner, FailedRunLeavesNoSummary) {
 namespace {
 
 TEST(Runner, PacedRunGivesTheSameResult) {
-  // Pacing only sleeps between frames: the summary is that of the lockstep run.
+  // Pacing only sleeps between frames: the summary is that of the lockstep run, plus the paced
+  // run's own `pacing` block (overruns and lateness), which is wall-clock and comes last.
   auto fast = run(scenario("engines.yaml", {"duration_s=2"}), "paced_fast");
   auto paced = run(scenario("engines.yaml", {"duration_s=2", "realtime=50"}), "paced_slow");
-  EXPECT_EQ(read_file("paced_fast/summary.json"), read_file("paced_slow/summary.json"));
+  nlohmann::ordered_json slow = nlohmann::ordered_json::parse(read_file("paced_slow/summary.json"));
+  ASSERT_TRUE(slow.contains("pacing"));
+  EXPECT_EQ(slow["pacing"]["realtime"].get<double>(), 50.0);
+  EXPECT_TRUE(slow["pacing"].contains("late_p99_ms"));
+  slow.erase("pacing");
+  EXPECT_EQ(read_file("paced_fast/summary.json"), slow.dump(2) + "\n");
   EXPECT_GE(paced.stats.wall_s, 2.0 / 50.0 * 0.99);
 }
 

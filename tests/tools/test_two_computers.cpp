@@ -138,19 +138,23 @@ TEST(TwoComputers, EachComputerInItsOwnProcessOverUdpmGivesTheSameSummary) {
 }
 
 TEST(TwoComputers, ACsmComputerWithProgramsOrSensorsItLacksIsRefused) {
-  const auto refused = [](const std::string& set, const std::string& reason) {
+  const auto refused = [](const std::vector<std::string>& sets, const std::string& reason) {
     try {
-      two_computers({set});
-      ADD_FAILURE() << set << " was accepted";
+      two_computers(sets);
+      ADD_FAILURE() << sets[0] << " was accepted";
     } catch (const cfg::Error& e) {
       const std::string m = e.what();
-      EXPECT_NE(m.find("two_computers.yaml: csm.cmc: " + reason), std::string::npos) << m;
+      EXPECT_NE(m.find("two_computers.yaml: csm.cmc" + reason), std::string::npos) << m;
     }
   };
-  refused("csm.cmc.programs=[servicer]", "programs must be empty (P00)");
-  refused("csm.cmc.bus.require_imu=true", "the CSM has no IMU or CDUs yet");
-  refused("csm.cmc.bus.publish_effectors=true", "a computer in P00 commands nothing");
-  refused("csm.cmc.load.from_scenario=true", "load.from_scenario must be false");
+  // A program is refused first by the program table's own check (every program needs the IMU's
+  // PIPAs, or SERVICER which does), then by the slot's P00 rule.
+  refused({"csm.cmc.programs=[servicer]"}, ".bus: servicer needs the IMU's PIPA pulses: set bus.require_imu");
+  refused({"csm.cmc.programs=[servicer]", "csm.cmc.bus.require_imu=true", "csm.cmc.bus.require_cdu=true"},
+          ": programs must be empty (P00)");
+  refused({"csm.cmc.bus.require_imu=true"}, ": the CSM has no IMU or CDUs yet");
+  refused({"csm.cmc.bus.publish_effectors=true"}, ": a computer in P00 commands nothing");
+  refused({"csm.cmc.load.from_scenario=true"}, ": load.from_scenario must be false");
 }
 
 }  // namespace
