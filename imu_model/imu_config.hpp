@@ -15,13 +15,14 @@
 
 #include "imu_model/error_term.hpp"
 #include "sim/core/config.hpp"
+#include "sim/core/units.hpp"
 
 namespace imu {
 
 // 1 MERU (milli earth rate unit) = 0.015 deg/hr; Fig. 6.18 lists 10 MERU as 0.15 deg/hr.
 inline constexpr double kMeruRadps = 0.015 * 3.14159265358979323846 / 180.0 / 3600.0;
 // Standard gravity: the "g" of per-g and per-g^2 coefficients.
-inline constexpr double kStandardGravityMps2 = 9.80665;
+using sim::units::kG0Mps2;
 
 struct ImuErrorConfig {
   // Initial platform misalignment: small rotation of the true SM from the intended SM, SM axes.

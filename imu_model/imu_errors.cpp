@@ -1,6 +1,7 @@
 #include "imu_model/imu_errors.hpp"
 
 #include <cmath>
+#include "sim/core/units.hpp"
 
 namespace imu {
 
@@ -33,7 +34,7 @@ Eigen::Vector3d apply_accel_errors(const ImuErrors& e, const Eigen::Vector3d& dv
   Eigen::Vector3d dv = dv_sm + e.nonorthogonality * dv_sm;
   // 2. scale factor, with its acceleration-sensitive part on the frame's mean acceleration
   if (dt_s > 0.0) {
-    const Eigen::Vector3d abs_g = (dv / (dt_s * kStandardGravityMps2)).cwiseAbs();
+    const Eigen::Vector3d abs_g = (dv / (dt_s * kG0Mps2)).cwiseAbs();
     dv = dv.cwiseProduct(Eigen::Vector3d::Ones() + e.scale_factor + e.scale_factor_per_g.cwiseProduct(abs_g));
   } else {
     dv = dv.cwiseProduct(Eigen::Vector3d::Ones() + e.scale_factor);
@@ -43,7 +44,7 @@ Eigen::Vector3d apply_accel_errors(const ImuErrors& e, const Eigen::Vector3d& dv
 }
 
 Eigen::Vector3d gyro_drift_radps(const ImuErrors& e, const Eigen::Vector3d& a_sm_mps2) {
-  const Eigen::Vector3d ag = a_sm_mps2 / kStandardGravityMps2;
+  const Eigen::Vector3d ag = a_sm_mps2 / kG0Mps2;
   return e.gyro_bias_radps + e.gyro_accel_radps_per_g.cwiseProduct(ag) +
          e.gyro_accel2_radps_per_g2.cwiseProduct(ag.cwiseProduct(ag));
 }

@@ -49,8 +49,8 @@ LrBeams LandingRadar::beams(const VehicleState& own) const {
   const Eigen::Matrix3d enu_from_nb = site_.enu_from_mci(t) * own.q_body_to_mci.toRotationMatrix() * body_from_nb_;
   b.origin_enu = site_.point_to_enu(own.r_mci_m, t);
   const Eigen::Vector3d v_enu = site_.surface_relative_velocity_enu(own.r_mci_m, own.v_mci_mps, t);
-  const double alt_max = cfg_.altitude_max_range_ft * kMPerFt;
-  const double vel_max = cfg_.velocity_max_range_ft * kMPerFt;
+  const double alt_max = cfg_.altitude_max_range_ft * kFtToM;
+  const double vel_max = cfg_.velocity_max_range_ft * kFtToM;
   b.velocity_in_range = true;
   Eigen::Vector3d doppler;
   for (int i = 0; i < 4; ++i) {
@@ -98,7 +98,7 @@ LrReading LandingRadar::read(const LrBeams& b, sim::time_ns t) {
   if (r.quantity == LrQuantity::kAltitude) {
     const double slant_ft = b.hits[3].range_m * kFtPerM;
     const double sigma_ft = quadrature(e.altitude_noise_frac, slant_ft, e.altitude_noise_floor_ft) * f.noise_factor;
-    r.value = (slant_ft + sigma_ft * w_alt) * kMPerFt;
+    r.value = (slant_ft + sigma_ft * w_alt) * kFtToM;
     r.altitude_scale_high = r.value * kFtPerM > cfg_.altitude_scale_switch_ft;
     r.word = r.range_data_good ? lr_altitude_word(r.value, r.altitude_scale_high) : 0;
   } else {
@@ -106,7 +106,7 @@ LrReading LandingRadar::read(const LrBeams& b, sim::time_ns t) {
     for (int i = 0; i < 3; ++i) {
       const double sigma_fps =
           quadrature(e.velocity_noise_frac, b.doppler_mps[i] * kFtPerM, e.velocity_noise_floor_fps) * f.noise_factor;
-      d[i] = b.doppler_mps[i] + sigma_fps * w_b[i] * kMPerFt;
+      d[i] = b.doppler_mps[i] + sigma_fps * w_b[i] * kFtToM;
     }
     const int axis = q - static_cast<int>(LrQuantity::kVx);
     r.value = (geometry().velocity_from_doppler * d)[axis];

@@ -10,12 +10,13 @@
 //                   bias); scale VX -0.644, VY 1.212, VZ 0.8668 ft/s per bit (Luminary V*SCAL)
 // Counts are rounded to nearest and saturate at 0 and 32767.
 #include <cstdint>
+#include "sim/core/units.hpp"
 
 namespace radar {
 
-inline constexpr double kFtPerM = 1.0 / 0.3048;
-inline constexpr double kMPerFt = 0.3048;
-inline constexpr double kMPerNm = 1852.0;
+using sim::units::kFtPerM;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 inline constexpr std::int32_t kWordMax = 32767;
 
 inline constexpr double kRrRangeLowFtPerBit = 9.38;

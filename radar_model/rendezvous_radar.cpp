@@ -50,7 +50,7 @@ RendezvousRadar::Geometry RendezvousRadar::geometry(const VehicleState& own,
   g.los = angles_for(g.los_nb, cmd_.antenna_mode);
   g.masked = moon_masks(own.r_mci_m, target.r_mci_m, cfg_.moon_radius_m);
   g.in_coverage = in_coverage(g.los, limits());
-  g.in_range = g.range_m <= cfg_.max_range_nm * kMPerNm && g.range_m >= cfg_.min_range_ft * kMPerFt;
+  g.in_range = g.range_m <= cfg_.max_range_nm * kNmToM && g.range_m >= cfg_.min_range_ft * kFtToM;
   return g;
 }
 
@@ -168,13 +168,13 @@ RrReading RendezvousRadar::read(const Geometry& g, sim::time_ns t) {
   const double sr_ft = quadrature(e.range_noise_frac, g.range_m * kFtPerM, e.range_noise_floor_ft);
   const double sv_fps = quadrature(e.range_rate_noise_frac, g.range_rate_mps * kFtPerM,
                                    e.range_rate_noise_floor_fps);
-  r.range_m = g.range_m + (e.range_bias_ft + sr_ft * f.noise_factor * w_range) * kMPerFt;
-  r.range_rate_mps = g.range_rate_mps + (e.range_rate_bias_fps + sv_fps * f.noise_factor * w_rate) * kMPerFt;
+  r.range_m = g.range_m + (e.range_bias_ft + sr_ft * f.noise_factor * w_range) * kFtToM;
+  r.range_rate_mps = g.range_rate_mps + (e.range_rate_bias_fps + sv_fps * f.noise_factor * w_rate) * kFtToM;
 
   const bool random_drop = u_drop < cfg_.dropout_probability;
   r.data_good = locked_ && !f.dropout && !random_drop;
   switch (cmd_.range_scale) {
-    case RangeScale::kAuto: r.range_scale_high = r.range_m > cfg_.range_switch_nm * kMPerNm; break;
+    case RangeScale::kAuto: r.range_scale_high = r.range_m > cfg_.range_switch_nm * kNmToM; break;
     case RangeScale::kLow: r.range_scale_high = false; break;
     case RangeScale::kHigh: r.range_scale_high = true; break;
   }

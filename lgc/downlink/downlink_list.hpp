@@ -7,12 +7,13 @@
 
 #include "lgc/erasable/erasable.hpp"
 #include "lgc/erasable/registry.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::downlink {
 
 // Engineering unit -> display unit factors (exact definitions: 1 ft = 0.3048 m).
-inline constexpr double kFtPerM = 1.0 / 0.3048;
-inline constexpr double kFpsPerMPerCs = 100.0 / 0.3048;  // m/cs -> ft/s
+using sim::units::kFtPerM;
+using sim::units::kFpsPerMPerCs;
 inline constexpr double kDegPerRev = 360.0;
 inline constexpr double kSPerCs = 0.01;
 

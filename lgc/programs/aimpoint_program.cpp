@@ -9,6 +9,7 @@
 #include "lgc/programs/servicer_avg.hpp"
 #include "lgc/targeting/aimpoint_job.hpp"
 #include "lgc/targeting/aimpoint_orbit.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -22,7 +23,7 @@ constexpr int kFlagInputs = 1, kFlagDone = 2, kFlagAbove = 4, kFlagBelow = 8, kF
 constexpr int kSelAbove = 1, kSelBelow = 2;
 // Steps 0 and 1 are make_aimpoint_job's (the two families); this one stores the result.
 constexpr int kStoreStep = 2;
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 // Flag tests and the t_ref and family choices around the loads and stores (whose moves are
 // charged by erasable_access): about 20 basic instructions per step.
 constexpr mct_t kBookkeepingMct = 20 * fx::cost_basis::kTwo;
@@ -58,11 +59,11 @@ void set_sp(Erasable& e, const ErasableVar& v, int value) {
 // at the scale of its word, so converting back and rounding to the word gives the search's own LSBs.
 fx::Q<28, dim::Cs> cs_of(double t_s) { return F::q<28, dim::Cs>(t_s * 100.0); }
 fx::Q<0, dim::Rev> rev_of(double deg) { return F::q<0, dim::Rev>(deg / 360.0); }
-fx::Q<7, dim::MPerCs> mpcs_of(double fps) { return F::q<7, dim::MPerCs>(fps * kFt / 100.0); }
+fx::Q<7, dim::MPerCs> mpcs_of(double fps) { return F::q<7, dim::MPerCs>(fps * kFtToM / 100.0); }
 
 void store_family(Erasable& e, const FamilyVars& v, const lt::FamilyResult& f) {
   const auto& p = f.aim_point_mci_ft;
-  stv(e, *v.raim, F::v<27, dim::M>(p[0] * kFt, p[1] * kFt, p[2] * kFt));
+  stv(e, *v.raim, F::v<27, dim::M>(p[0] * kFtToM, p[1] * kFtToM, p[2] * kFtToM));
   st(e, *v.tarr, cs_of(f.t_arrival_s));
   st(e, *v.tinj, cs_of(f.t_injection_s));
   st(e, *v.phi, rev_of(f.aim.phi_deg));
@@ -72,7 +73,7 @@ void store_family(Erasable& e, const FamilyVars& v, const lt::FamilyResult& f) {
   st(e, *v.v1, mpcs_of(f.aim.v1_fps));
   st(e, *v.dv2, mpcs_of(f.aim.dv2_fps));
   st(e, *v.dvt, mpcs_of(f.aim.dvt_fps));
-  st(e, *v.hper, F::q<22, dim::M>(f.aim.perilune_ft * kFt));
+  st(e, *v.hper, F::q<22, dim::M>(f.aim.perilune_ft * kFtToM));
   st(e, *v.tndl, cs_of(f.t_ndl_s));
   st(e, *v.tldl, cs_of(f.t_ldl_s));
   st(e, *v.tlpo, cs_of(f.t_lpo_s));

@@ -12,6 +12,7 @@
 #include "lgc/guidance/e_guidance.hpp"
 #include "lgc/programs/arithmetic_choice.hpp"
 #include "sim/core/config.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::guidance {
 constexpr auto enum_names(AscentMode) { return cfg::names("radius_control", "free_altitude", "burnout_attitude"); }
@@ -39,7 +40,7 @@ struct AscentConfig {
   double t_arrival_s = 0.0;           // time of arrival at the aim point (sim time, intercept)
   std::array<double, 3> r_aim_mci_m{0.0, 0.0, 0.0};
   std::array<double, 3> n_plane{0.0, 0.0, 1.0};  // unit normal of the target plane (r x v sense)
-  double r_burnout_m = 1741.6e3 + 60000.0 * 0.3048;
+  double r_burnout_m = 1741.6e3 + 60000.0 * sim::units::kFtToM;
   double rdot_d_fps = 0.0;     // insertion targets
   double vtheta_d_fps = 0.0;
   double sin_alpha_d = 0.0;    // burnout_attitude mode
@@ -47,7 +48,7 @@ struct AscentConfig {
   double vertical_rise_s = 10.0;  // R-446 Sec. 6.3: vertical rise before the pitch-over
   double freeze_s = 10.0;         // c1, c2 frozen below this T_go (6.2.2)
   double cutoff_s = 4.0;          // cutoff scheduled on the Waitlist once T_go falls below this
-  double ve_nominal_mps = 306.0 * 9.80665;  // 1/a_T filter prior (App. B)
+  double ve_nominal_mps = 306.0 * sim::units::kG0Mps2;  // 1/a_T filter prior (App. B)
 
   template <class A>
   void visit(A& a) {

@@ -13,6 +13,7 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 namespace lg = lgc::guidance;
 namespace dim = fx::dim;
 
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 constexpr double kNominalPoweredTimeS = 421.0;  // R-446 Fig. 6.8: the first burnout-time guess
 constexpr int kGroupAscent = 3;       // SERVICER has 1 and 2, the aim point program 4
 constexpr int kRestartPriority = 30;  // re-establish the burn before anything else runs
@@ -220,10 +221,10 @@ class P12 final : public AscentProgram {
     tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
     tg.n_plane = A::template v<1>(cfg_.n_plane[0], cfg_.n_plane[1], cfg_.n_plane[2]);
     tg.sin_alpha_d = A::template q<1>(cfg_.sin_alpha_d);
-    tg.rdot_d = A::template q<7, dim::MPerCs>(cfg_.rdot_d_fps * kFt / 100.0);
-    tg.vtheta_d = A::template q<7, dim::MPerCs>(cfg_.vtheta_d_fps * kFt / 100.0);
+    tg.rdot_d = A::template q<7, dim::MPerCs>(cfg_.rdot_d_fps * kFtToM / 100.0);
+    tg.vtheta_d = A::template q<7, dim::MPerCs>(cfg_.vtheta_d_fps * kFtToM / 100.0);
     if (cfg_.targeting == AscentTargeting::parking_orbit || cfg_.targeting == AscentTargeting::emergency) {
-      const double over = cfg_.targeting == AscentTargeting::emergency ? cfg_.overspeed_fps * kFt / 100.0 : 0.0;
+      const double over = cfg_.targeting == AscentTargeting::emergency ? cfg_.overspeed_fps * kFtToM / 100.0 : 0.0;
       tg = lg::circular_insertion_targets<A>(tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(cfg.moon.mu_m3ps2 * 1e-4),
                                             tg.n_plane, A::template q<7, dim::MPerCs>(over));
     }

@@ -355,7 +355,7 @@ class MidcourseCorrection {
     // when SERVICER has measured it (one Waitlist task at a time: stale ones pile up otherwise).
     mc_.t_cut_sched_cs = -1;
     mc_.burning_whole_cycle = false;
-    if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFt;
+    if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFtToM;
     const double t_guess = t_cs + mc_.dv_mps.norm() / mc_.accel_mps2 * 100.0;
     if (t_guess < t_cs + p_.period_cs()) schedule_cutoff(ctx, t_guess);
   }

@@ -34,6 +34,7 @@
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/rendezvous/navigator.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs::p20 {
 
@@ -42,7 +43,7 @@ namespace lo = lgc::orbit;
 using Ref = fx::RefArith;
 using V3 = Eigen::Vector3d;
 
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr int kCountsPerRev = kCduCountsPerRev;
 // Flag tests, the CDU differences and the channel writes around the arithmetic: an estimate.

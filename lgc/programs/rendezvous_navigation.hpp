@@ -70,7 +70,7 @@ class RendezvousNavigation {
     const V3 z = y.cross(x);  // along r x v
     const V3 ax[3] = {x, y, z};
     rv::M9<Ref> e;
-    const double ft2 = kFt * kFt;
+    const double ft2 = kFtToM * kFtToM;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         double pp = 0, pv = 0, vv = 0;
@@ -83,7 +83,7 @@ class RendezvousNavigation {
         e(i, 3 + j) = e(3 + i, j) = pv * ft2;
         e(3 + i, 3 + j) = vv * ft2;
       }
-    const double b_rdot = cfg_.range_rate_bias_sd_fps * kFt, b_ang = cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi;
+    const double b_rdot = cfg_.range_rate_bias_sd_fps * kFtToM, b_ang = cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi;
     e(6, 6) = b_rdot * b_rdot;
     e(7, 7) = e(8, 8) = b_ang * b_ang;
     return e;
@@ -142,8 +142,8 @@ class RendezvousNavigation {
     const V3 l = refsmmat.transpose() * (body_to_sm(counts_rad(rd.cdu[2]), counts_rad(rd.cdu[3]), counts_rad(rd.cdu[4])) * l_nb);
     m.beta_rev = std::asin(std::clamp(l.dot(j_ax), -1.0, 1.0)) / kTwoPi;
     m.theta_rev = std::atan2(-l.dot(k_ax), l.dot(i_ax)) / kTwoPi;
-    m.rdot_mps = (kRdotBiasCounts - rd.word) * kRdotConvFps * kFt;
-    const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * m.rdot_mps, cfg_.range_rate_floor_fps * kFt);
+    m.rdot_mps = (kRdotBiasCounts - rd.word) * kRdotConvFps * kFtToM;
+    const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * m.rdot_mps, cfg_.range_rate_floor_fps * kFtToM);
     const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
     m.var_rdot = sd_rdot * sd_rdot;
     m.var_ang = sd_ang * sd_ang;
@@ -157,8 +157,8 @@ class RendezvousNavigation {
       inst_.mark(rv::Meas::Theta, m.theta_rev, m.var_ang, m.cm, m.frame, 2);
     }
     if (rd.range) {
-      const double range_m = rd.word * (rd.high_scale ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFt;
-      const double sd_range = std::hypot(cfg_.terminal.range_pct / 100.0 * range_m, cfg_.terminal.range_floor_ft * kFt);
+      const double range_m = rd.word * (rd.high_scale ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFtToM;
+      const double sd_range = std::hypot(cfg_.terminal.range_pct / 100.0 * range_m, cfg_.terminal.range_floor_ft * kFtToM);
       k.residual[0] = nav.mark(rv::Meas::Range, range_m, sd_range * sd_range, m.cm, m.frame, -1).residual;
     } else {
       k.residual[0] = nav.mark(rv::Meas::RangeRate, m.rdot_mps, m.var_rdot, m.cm, m.frame, 0).residual;

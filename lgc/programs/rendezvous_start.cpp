@@ -6,6 +6,7 @@
 #include "lgc/downlink/downlink_list.hpp"
 #include "lgc/programs/rendezvous_program.hpp"
 #include "lgc/programs/servicer.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs {
 
@@ -50,7 +51,7 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
     list.add(reg, {"TRMTIG", "TRMTIG", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMTCUT", "TRMTCUT", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
-    list.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / 0.45359237, "lb"});
+    list.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / sim::units::kLbToKg, "lb"});
   }
   // Instruments: fixed point against double (rendezvous_instruments.hpp)
   list.add(reg, {"EIGMIN", "EIGMIN", 0, true, 1.0, "log2"});

@@ -7,6 +7,7 @@
 #include "lgc/io/counters.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/servicer_cycle.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -305,7 +306,7 @@ std::unique_ptr<Started> start_servicer(StartContext& ctx) {
   list.add_vector(reg, "RN", downlink::kFtPerM, "ft");
   list.add_vector(reg, "VN", downlink::kFpsPerMPerCs, "fps");
   for (int i = 0; i < 3; ++i)
-    list.add(reg, {std::string("DELV.") + "xyz"[i], "DELV", i, false, 0.01 / 0.3048, "fps"});
+    list.add(reg, {std::string("DELV.") + "xyz"[i], "DELV", i, false, 0.01 / sim::units::kFtToM, "fps"});
   for (int i = 0; i < 3; ++i)
     list.add(reg, {std::string("CDUTEMP.") + "xyz"[i], "CDUTEMP", i, false, downlink::kDegPerRev, "deg"});
   list.add_vector(reg, "UNITX", 1.0, "-");

@@ -20,6 +20,7 @@
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/terminal_phase.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::programs::p20 {
 
@@ -57,7 +58,7 @@ class TerminalThrusting {
       const V3 los = rc - rl;
       const double closing_mps = std::max(-los.dot(vc - vl) / los.norm(), 0.0);
       if (!midcourse_over ||
-          los.norm() - cfg_.terminal.lead_s * closing_mps > cfg_.terminal.program.nav.start_range_nm * rv::terminal::kNm)
+          los.norm() - cfg_.terminal.lead_s * closing_mps > cfg_.terminal.program.nav.start_range_nm * rv::terminal::kNmToM)
         return;
       p_.take_imu_counters(ctx);
       term_->begin(e, t_cs, mass_kg(rcs));
@@ -111,13 +112,13 @@ class TerminalThrusting {
   // jets' rated thrust (m = n F / a), or R-446's 4480 lb.
   double mass_kg(const RcsAcceleration& rcs) const {
     const TerminalExecConfig& tc = cfg_.terminal;
-    if (tc.mass_lb > 0) return tc.mass_lb * rv::terminal::kLbm;
+    if (tc.mass_lb > 0) return tc.mass_lb * rv::terminal::kLbToKg;
     if (rcs.measured && rcs.accel_mps2 > 0) {
       int n = 0;
       for (int m = rcs.jets; m != 0; m &= m - 1) ++n;
-      return n * tc.program.engines.rcs_jet_thrust_lbf * rv::terminal::kLbf / rcs.accel_mps2;
+      return n * tc.program.engines.rcs_jet_thrust_lbf * rv::terminal::kLbfToN / rcs.accel_mps2;
     }
-    return kDefaultMassLb * rv::terminal::kLbm;
+    return kDefaultMassLb * rv::terminal::kLbToKg;
   }
 
   static void ascent_engine_on(Context& ctx) {

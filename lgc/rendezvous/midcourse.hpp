@@ -37,11 +37,12 @@
 #include "lgc/orbit/orbit.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "sim/core/config.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::rendezvous {
 
-inline constexpr double kFtPerM = 1.0 / 0.3048;
-inline constexpr double kMPerNm = 1852.0;
+using sim::units::kFtPerM;
+using sim::units::kNmToM;
 
 // ---- configuration (plain struct with the project's visitor, sim/core/config.hpp) ------------------
 // When corrections are decided (R-446 7.2.4.1 SVC, 7.5.3 fixed times).
@@ -250,7 +251,7 @@ class MidcourseLogic {
   // range, both extrapolated on conics from t (the LGC's Kepler); negative when it does not.
   Scalar<A> final_range_crossing_s(Scalar<A> dt_max_s, const NavState<A>& s, const CsmState<A>& cm) const {
     if (finished_) return -1.0;
-    const double target_m = cfg_.final_range_nm * kMPerNm;
+    const double target_m = cfg_.final_range_nm * kNmToM;
     auto range_at = [&](double dt) {
       if (dt <= 0.0) return A::value(fixed::abval(cm.r_cm_m - s.r_lem_m));
       const auto l = kepler_si(s.r_lem_m, s.v_lem_mps, dt);

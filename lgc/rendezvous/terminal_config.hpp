@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/core/config.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::rendezvous::terminal {
 
@@ -19,11 +20,11 @@ constexpr auto enum_names(EnginePlanChoice) { return cfg::names("ascent", "ascen
 enum class Steering : std::int8_t { explicit_guidance, delta_v };
 constexpr auto enum_names(Steering) { return cfg::names("explicit", "delta_v"); }
 
-inline constexpr double kFt = 0.3048;       // m per ft
-inline constexpr double kNm = 1852.0;       // m per nautical mile
-inline constexpr double kLbm = 0.45359237;  // kg per lb (mass)
-inline constexpr double kG0 = 9.80665;      // m/s^2 (defines lbf and Isp)
-inline constexpr double kLbf = kLbm * kG0;  // N per lbf
+using sim::units::kFtToM;
+using sim::units::kNmToM;
+using sim::units::kLbToKg;
+using sim::units::kG0Mps2;
+using sim::units::kLbfToN;
 
 // The R-Rdot criterion (7.2.4.2 "LEM controlled terminal rendezvous", 7.6.2).
 struct CriteriaConfig {

@@ -38,13 +38,13 @@ class Criteria {
   // that is passed is consumed whether or not it asks for thrust.
   ThrustCall check(double range_m, double rdot_mps) {
     ThrustCall call;
-    const double r_dock = c_.dock_range_ft * kFt, rdot_dock = c_.dock_rdot_fps * kFt;
+    const double r_dock = c_.dock_range_ft * kFtToM, rdot_dock = c_.dock_rdot_fps * kFtToM;
     if (!parabolic_) {
       const int n = static_cast<int>(c_.schedule_range_nm.size());
-      while (next_ < n && range_m <= c_.schedule_range_nm[next_] * kNm) {
+      while (next_ < n && range_m <= c_.schedule_range_nm[next_] * kNmToM) {
         const int k = next_++;
-        const double rdot_d = c_.schedule_rdot_fps[k] * kFt;
-        if (rdot_mps < rdot_d - c_.skip_margin_fps * kFt) {  // closing faster than desired
+        const double rdot_d = c_.schedule_rdot_fps[k] * kFtToM;
+        if (rdot_mps < rdot_d - c_.skip_margin_fps * kFtToM) {  // closing faster than desired
           call = {true, k == n - 1, rdot_d, k};
         }
       }
@@ -53,7 +53,7 @@ class Criteria {
     const double x = range_m - r_dock;
     if (x <= 0.0 || rdot_mps >= rdot_dock || done_) return call;
     const double a = (rdot_mps - rdot_dock) * (rdot_mps - rdot_dock) / (2.0 * x);
-    const double a_on = c_.a_on_fps2 * kFt, a_off = c_.a_off_fps2 * kFt;
+    const double a_on = c_.a_on_fps2 * kFtToM, a_off = c_.a_off_fps2 * kFtToM;
     if (a < a_on) return call;
     call.thrust = true;
     call.point = count_++;
@@ -72,15 +72,15 @@ class Criteria {
 
   // The range rate on the engine-off parabola at R - R_dock = x (parabolic criterion).
   double engine_off_rdot(double x_m) const {
-    return c_.dock_rdot_fps * kFt - std::sqrt(2.0 * c_.a_off_fps2 * kFt * std::max(x_m, 0.0));
+    return c_.dock_rdot_fps * kFtToM - std::sqrt(2.0 * c_.a_off_fps2 * kFtToM * std::max(x_m, 0.0));
   }
   // The braking level (Rdot - Rdot_dock)^2 / 2 (R - R_dock) [m/s^2].
   double braking_level(double range_m, double rdot_mps) const {
-    const double d = rdot_mps - c_.dock_rdot_fps * kFt;
-    return d * d / (2.0 * (range_m - c_.dock_range_ft * kFt));
+    const double d = rdot_mps - c_.dock_rdot_fps * kFtToM;
+    return d * d / (2.0 * (range_m - c_.dock_range_ft * kFtToM));
   }
   // The phase ends at the docking range (7.6.1).
-  bool at_docking_range(double range_m) const { return range_m <= c_.dock_range_ft * kFt; }
+  bool at_docking_range(double range_m) const { return range_m <= c_.dock_range_ft * kFtToM; }
   bool parabolic() const { return parabolic_; }
   const CriteriaConfig& config() const { return c_; }
 

@@ -20,6 +20,7 @@
 
 #include "lgc/fixed/vector.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::rendezvous::terminal {
 
@@ -50,18 +51,18 @@ inline ThrusterSpec thruster_spec(ThrusterKind k, const EngineChoiceConfig& c) {
   switch (k) {
     case ThrusterKind::none: break;
     case ThrusterKind::rcs_2z:
-      s.thrust_n = 2.0 * c.rcs_jet_thrust_lbf * kLbf;
-      s.v_e_mps = c.rcs_isp_s * kG0;
+      s.thrust_n = 2.0 * c.rcs_jet_thrust_lbf * kLbfToN;
+      s.v_e_mps = c.rcs_isp_s * kG0Mps2;
       s.body_axis = {{0, 0, -1}};
       break;
     case ThrusterKind::rcs_4x:
-      s.thrust_n = 4.0 * c.rcs_jet_thrust_lbf * kLbf;
-      s.v_e_mps = c.rcs_isp_s * kG0;
+      s.thrust_n = 4.0 * c.rcs_jet_thrust_lbf * kLbfToN;
+      s.v_e_mps = c.rcs_isp_s * kG0Mps2;
       s.body_axis = {{1, 0, 0}};
       break;
     case ThrusterKind::ascent:
-      s.thrust_n = c.ascent_thrust_lbf * kLbf;
-      s.v_e_mps = c.ascent_isp_s * kG0;
+      s.thrust_n = c.ascent_thrust_lbf * kLbfToN;
+      s.v_e_mps = c.ascent_isp_s * kG0Mps2;
       s.body_axis = {{1, 0, 0}};
       break;
   }
@@ -83,12 +84,12 @@ struct EnginePlan {
 inline EnginePlan choose_engines(double rdot_mps, double dv_mps, double mass_kg, double ascent_propellant_kg,
                                  const EngineChoiceConfig& c) {
   EnginePlan p;
-  const double cap = c.rcs_capability_fps * kFt;
+  const double cap = c.rcs_capability_fps * kFtToM;
   if (-rdot_mps <= cap) return p;  // within the RCS capability: two +Z axis jets
   EnginePlanChoice plan = c.high_rate_plan;
   if (plan == EnginePlanChoice::ascent) {
     // Case 1 needs the whole correction's propellant (rocket equation).
-    const double need_kg = mass_kg * (1.0 - std::exp(-dv_mps / (c.ascent_isp_s * kG0)));
+    const double need_kg = mass_kg * (1.0 - std::exp(-dv_mps / (c.ascent_isp_s * kG0Mps2)));
     if (need_kg > ascent_propellant_kg) plan = c.fallback_plan;
   }
   p.first = ThrusterKind::ascent;

@@ -25,11 +25,11 @@ class TerminalNav {
   // freeze_biases.
   template <class N>
   bool update(N& nav, double range_m) {
-    if (!inflated_ && range_m <= c_.inflate_range_nm * kNm) {
+    if (!inflated_ && range_m <= c_.inflate_range_nm * kNmToM) {
       nav.inflate(c_.inflate_pos_factor, c_.inflate_vel_factor);
       inflated_ = true;
     }
-    if (!terminal_ && range_m <= c_.start_range_nm * kNm) {
+    if (!terminal_ && range_m <= c_.start_range_nm * kNmToM) {
       nav.freeze_biases();
       terminal_ = true;
       return true;

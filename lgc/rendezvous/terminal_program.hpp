@@ -63,7 +63,7 @@ class TerminalProgram {
 
   TerminalProgram(const TerminalConfig& cfg, double mass_kg)
       : cfg_(cfg), criteria_(cfg.criteria), burn_(cfg.burn, cfg.mu_m3ps2), mass_kg_(mass_kg),
-        ascent_prop_kg_(cfg.engines.ascent_propellant_lb * kLbm) {}
+        ascent_prop_kg_(cfg.engines.ascent_propellant_lb * kLbToKg) {}
 
   ProgramOutput cycle(const ProgramInput& in) {
     ProgramOutput out;
@@ -126,7 +126,7 @@ class TerminalProgram {
         // Between thrust points: hold the braking attitude of the expected next thruster (the
         // corrections are "essentially entirely along the line of sight", 7.6.1), so that little
         // reorientation is left at the thrust point.
-        const ThrusterKind next = -rdot > cfg_.engines.rcs_capability_fps * kFt ? ThrusterKind::ascent
+        const ThrusterKind next = -rdot > cfg_.engines.rcs_capability_fps * kFtToM ? ThrusterKind::ascent
                                                                                 : ThrusterKind::rcs_2z;
         out.thruster = ThrusterKind::none;
         out.thruster_body_axis = thruster_spec(next, cfg_.engines).body_axis;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "lgc/targeting/launch_window_map.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::targeting {
 namespace {
@@ -13,8 +14,8 @@ namespace {
 using F = fx::FlightArith;
 using R = fx::RefArith;
 
-constexpr double kMToFt = 1.0 / 0.3048;
-constexpr double kMpcsToFps = 100.0 / 0.3048;
+using sim::units::kFtPerM;
+using sim::units::kFpsPerMPerCs;
 
 template <class A, class X>
 double val(const X& x) {
@@ -23,7 +24,7 @@ double val(const X& x) {
 
 template <class A>
 std::array<double, 3> vec_ft(const typename Scaled<A>::Pos& r) {
-  return {val<A>(r[0]) * kMToFt, val<A>(r[1]) * kMToFt, val<A>(r[2]) * kMToFt};
+  return {val<A>(r[0]) * kFtPerM, val<A>(r[1]) * kFtPerM, val<A>(r[2]) * kFtPerM};
 }
 
 double rev_to_deg(double rev) { return rev * 360.0; }
@@ -36,12 +37,12 @@ CandidateReport report_of(const Candidate<A>& c, double theta0_deg) {
   r.t_a_s = val<A>(c.t_a) / 100.0;
   r.solved = c.solved;
   if (!c.solved) return r;
-  r.v1_fps = val<A>(c.dv1) * kMpcsToFps;
+  r.v1_fps = val<A>(c.dv1) * kFpsPerMPerCs;
   r.gamma1_deg = rev_to_deg(val<A>(c.gamma1));
-  r.dv2_fps = val<A>(c.dv2) * kMpcsToFps;
-  r.dvt_fps = val<A>(c.dvt) * kMpcsToFps;
-  r.perilune_ft = val<A>(c.perilune_alt) * kMToFt;
-  r.aim_miss_ft = val<A>(c.aim_miss) * kMToFt;
+  r.dv2_fps = val<A>(c.dv2) * kFpsPerMPerCs;
+  r.dvt_fps = val<A>(c.dvt) * kFpsPerMPerCs;
+  r.perilune_ft = val<A>(c.perilune_alt) * kFtPerM;
+  r.aim_miss_ft = val<A>(c.aim_miss) * kFtPerM;
   r.dv_ok = c.dv_ok;
   r.perilune_ok = c.perilune_ok;
   return r;

@@ -5,11 +5,12 @@
 #include "lgc/targeting/aimpoint_candidate.hpp"
 #include "lgc/targeting/aimpoint_config.hpp"
 #include "lgc/targeting/aimpoint_inputs.hpp"
+#include "sim/core/units.hpp"
 
 namespace lgc::targeting {
 
 inline constexpr double kDegToRev = 1.0 / 360.0;
-inline constexpr double kFtToM = 0.3048;
+using sim::units::kFtToM;
 inline constexpr double kMpsToMpcs = 0.01;
 
 template <class A>

@@ -6,6 +6,9 @@ namespace sim::units {
 
 inline constexpr double kFtToM = 0.3048;                 // international foot
 inline constexpr double kNmToM = 1852.0;                 // international nautical mile
+inline constexpr double kFtPerM = 1.0 / kFtToM;          // ft per m
+// The LGC's velocity words are in m/cs (centiseconds): m/cs -> ft/s for displays and downlink.
+inline constexpr double kFpsPerMPerCs = 100.0 / kFtToM;
 inline constexpr double kLbToKg = 0.45359237;            // avoirdupois pound (mass)
 inline constexpr double kG0Mps2 = 9.80665;               // standard gravity (defines lbf and Isp)
 inline constexpr double kLbfToN = kLbToKg * kG0Mps2;     // 4.4482216152605 N

@@ -4,31 +4,14 @@
 // lets a coasting vehicle take long internal steps while frames only interpolate (CV_NORMAL
 // dense output). Discontinuities (engine on/off, staging, cutoff impulse) are handled by the
 // owner with a stop time and reset(), so no step straddles one.
-#include <array>
-#include <string>
-
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
+#include "sim/truth/ode_system.hpp"
 #include "sim/truth/sim_config.hpp"
+#include "sim/truth/sundials_state.hpp"
 
 namespace sim {
-
-// State layout: r_mci_m[3], v_mci_mps[3], mass_kg, dv_sensed_mci_mps[3].
-inline constexpr int kStateSize = 10;
-using StateVector = std::array<double, kStateSize>;
-
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual void rhs(double t_s, const double* y, double* ydot) const = 0;
-  // Two root functions, CVODE directions {+1, -1}: g[0] rising through zero arms the impact
-  // check after a lift-off; g[1] falling through zero is a surface impact.
-  static constexpr int kRoots = 2;
-  virtual void root_functions(double t_s, const double* y, double* g) const = 0;
-};
 
 class CvodeIntegrator {
  public:
@@ -48,21 +31,15 @@ class CvodeIntegrator {
   Status advance(double tout_s, double& t_reached_s);
   // After Status::root: which root function crossed (0 or 1).
   int root_index() const;
-  const StateVector& state() const { return y_now_; }
+  const StateVector& state() const { return sv_.state(); }
   // Internal steps since construction (CVodeReInit zeroes CVODE's own counter).
   long steps() const;
   // reset() calls so far (each one restarts CVODE at order 1; for benchmarks).
   long resets() const { return resets_; }
 
  private:
-  static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user);
-  static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* user);
-  void check(int flag, const char* what) const;
-
   const OdeSystem& system_;
-  SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;
-  N_Vector atol_ = nullptr;
+  SundialsState sv_;
   void* mem_ = nullptr;
   SUNNonlinearSolver nls_ = nullptr;
   bool initialised_ = false;
@@ -70,7 +47,6 @@ class CvodeIntegrator {
   double rtol_;
   long resets_ = 0;
   long steps_before_ = 0;  // steps of the segments before the current one
-  StateVector y_now_{};
 };
 
 }  // namespace sim

@@ -11,43 +11,14 @@ namespace sim {
 
 namespace {
 constexpr double kMaxStep_s = 0.1;
+void check(int flag, const char* what) { check_flag(flag, "ARKODE", what); }
 }  // namespace
 
 ErkIntegrator::ErkIntegrator(const IntegratorConfig& config, const OdeSystem& system)
-    : system_(system), rtol_(config.rtol) {
-  check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
-  y_ = N_VNew_Serial(kStateSize, ctx_);
-  atol_ = N_VNew_Serial(kStateSize, ctx_);
-  if (!y_ || !atol_) throw std::runtime_error("sim: N_VNew_Serial failed");
-  double* a = N_VGetArrayPointer(atol_);
-  for (int i = 0; i < 3; ++i) a[i] = config.atol_position_m;
-  for (int i = 3; i < 6; ++i) a[i] = config.atol_velocity_mps;
-  a[6] = config.atol_mass_kg;
-  for (int i = 7; i < 10; ++i) a[i] = config.atol_dv_sensed_mps;
-}
+    : system_(system), sv_(config), rtol_(config.rtol) {}
 
 ErkIntegrator::~ErkIntegrator() {
   if (mem_) ERKStepFree(&mem_);
-  if (atol_) N_VDestroy(atol_);
-  if (y_) N_VDestroy(y_);
-  if (ctx_) SUNContext_Free(&ctx_);
-}
-
-void ErkIntegrator::check(int flag, const char* what) const {
-  if (flag < 0) throw std::runtime_error(std::string("sim: ARKODE ") + what + " failed, flag " +
-                                         std::to_string(flag));
-}
-
-int ErkIntegrator::rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  const auto* self = static_cast<const ErkIntegrator*>(user);
-  self->system_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-  return 0;
-}
-
-int ErkIntegrator::root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
-  const auto* self = static_cast<const ErkIntegrator*>(user);
-  self->system_.root_functions(t, N_VGetArrayPointer(y), g);
-  return 0;
 }
 
 long ErkIntegrator::steps_since_reset() const {
@@ -58,23 +29,21 @@ long ErkIntegrator::steps_since_reset() const {
 }
 
 void ErkIntegrator::reset(double t0_s, const StateVector& y0, double stop_s) {
-  double* y = N_VGetArrayPointer(y_);
-  for (int i = 0; i < kStateSize; ++i) y[i] = y0[i];
-  y_now_ = y0;
+  sv_.load(y0);
   ++resets_;
   double h_last = 0.0;
   if (!initialised_) {
-    mem_ = ERKStepCreate(rhs_cb, t0_s, y_, ctx_);
+    mem_ = ERKStepCreate(ode_rhs, t0_s, sv_.y(), sv_.context());
     if (!mem_) throw std::runtime_error("sim: ERKStepCreate failed");
     check(ERKStepSetTableNum(mem_, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum");
-    check(ERKStepSVtolerances(mem_, rtol_, atol_), "ERKStepSVtolerances");
-    check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
+    check(ERKStepSVtolerances(mem_, rtol_, sv_.atol()), "ERKStepSVtolerances");
+    check(ERKStepSetUserData(mem_, user_data(system_)), "ERKStepSetUserData");
     check(ERKStepSetMaxNumSteps(mem_, 1000000), "ERKStepSetMaxNumSteps");
     // The embedded error estimate is asymptotic: a first step of many seconds after a restart
     // (the kept step of a smooth burn) can pass it while being centimetres off, and so can
     // the Hermite output across it. Short segments are what this integrator is for.
     check(ERKStepSetMaxStep(mem_, kMaxStep_s), "ERKStepSetMaxStep");
-    check(ERKStepRootInit(mem_, OdeSystem::kRoots, root_cb), "ERKStepRootInit");
+    check(ERKStepRootInit(mem_, OdeSystem::kRoots, ode_roots), "ERKStepRootInit");
     int dirs[OdeSystem::kRoots] = {+1, -1};  // arm while rising; impact only while descending
     check(ERKStepSetRootDirection(mem_, dirs), "ERKStepSetRootDirection");
     check(ERKStepSetNoInactiveRootWarn(mem_), "ERKStepSetNoInactiveRootWarn");
@@ -87,7 +56,7 @@ void ErkIntegrator::reset(double t0_s, const StateVector& y0, double stop_s) {
       h_keep_s_ = last_hit_stop_ ? std::max(h_keep_s_, h_last) : h_last;
     h_last = h_keep_s_;
     steps_before_ += steps_since_reset();
-    check(ERKStepReInit(mem_, rhs_cb, t0_s, y_), "ERKStepReInit");
+    check(ERKStepReInit(mem_, ode_rhs, t0_s, sv_.y()), "ERKStepReInit");
   }
   // Bounded by the segment so the first step is not cut back by the stop time at once; 0 lets
   // ARKODE estimate it (the first segment).
@@ -99,10 +68,9 @@ void ErkIntegrator::reset(double t0_s, const StateVector& y0, double stop_s) {
 
 ErkIntegrator::Status ErkIntegrator::advance(double tout_s, double& t_reached_s) {
   sunrealtype t = 0.0;
-  const int flag = ERKStepEvolve(mem_, tout_s, y_, &t, ARK_NORMAL);
+  const int flag = ERKStepEvolve(mem_, tout_s, sv_.y(), &t, ARK_NORMAL);
   check(flag, "ERKStepEvolve");
-  const double* y = N_VGetArrayPointer(y_);
-  for (int i = 0; i < kStateSize; ++i) y_now_[i] = y[i];
+  sv_.store();
   t_reached_s = t;
   last_hit_stop_ = flag == ARK_TSTOP_RETURN;
   if (flag == ARK_ROOT_RETURN) return Status::root;

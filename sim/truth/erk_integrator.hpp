@@ -9,10 +9,8 @@
 // last accepted step size (bounded by the segment), so a restart costs nothing extra.
 // Same contract as CvodeIntegrator: stop times are hit exactly, roots are located by ARKODE's
 // root finder, frames interpolate (ARK_NORMAL dense output).
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-
 #include "sim/truth/cvode_integrator.hpp"
+#include "sim/truth/sundials_state.hpp"
 
 namespace sim {
 
@@ -31,20 +29,15 @@ class ErkIntegrator {
   void reset(double t0_s, const StateVector& y0, double stop_s);
   Status advance(double tout_s, double& t_reached_s);
   int root_index() const;
-  const StateVector& state() const { return y_now_; }
+  const StateVector& state() const { return sv_.state(); }
   long steps() const { return steps_before_ + steps_since_reset(); }
   long resets() const { return resets_; }
 
  private:
-  static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user);
-  static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* user);
-  void check(int flag, const char* what) const;
   long steps_since_reset() const;
 
   const OdeSystem& system_;
-  SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;
-  N_Vector atol_ = nullptr;
+  SundialsState sv_;
   void* mem_ = nullptr;
   bool initialised_ = false;
   double rtol_;
@@ -54,7 +47,6 @@ class ErkIntegrator {
   // time leaves ARKODE's next step near the cut one, so that one does not replace it.
   double h_keep_s_ = 0.0;
   bool last_hit_stop_ = false;
-  StateVector y_now_{};
 };
 
 }  // namespace sim

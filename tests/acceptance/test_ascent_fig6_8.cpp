@@ -82,8 +82,8 @@ TEST(AscentFig6_10, FlightArithmetic) {
 TEST(AscentFixedVsDouble, InjectionStateDifference) {
   const auto rf = fly_figure<fx::FlightArith>(kFig6_8);
   const auto rr = fly_figure<fx::RefArith>(kFig6_8);
-  const double dr_ft = (rf.r_inj - rr.r_inj).norm() / kFt;
-  const double dv_fps = (rf.v_inj - rr.v_inj).norm() / kFt;
+  const double dr_ft = (rf.r_inj - rr.r_inj).norm() / kFtToM;
+  const double dv_fps = (rf.v_inj - rr.v_inj).norm() / kFtToM;
   std::printf("fixed - double at injection (Fig. 6.8): |dr| %.2f ft, |dv| %.4f fps, burn %+.4f s, "
               "dV2 %+.3f fps\n", dr_ft, dv_fps, rf.burn_s - rr.burn_s, rf.dv2_fps - rr.dv2_fps);
   EXPECT_LT(dr_ft, 100.0);

@@ -35,10 +35,10 @@ void emergency() {
   const auto r = fly<A>(fs);
   ASSERT_TRUE(r.cut_off);
   // Vis-viva: r_p = r_D, v_p = v_circ + 20 fps -> r_a = r_p v_p^2 r_p / (2 mu - v_p^2 r_p).
-  const double mu = 4.904e12, rp = 1741.6e3 + 60000 * kFt;
-  const double vp = std::sqrt(mu / rp) + 20 * kFt;
+  const double mu = 4.904e12, rp = 1741.6e3 + 60000 * kFtToM;
+  const double vp = std::sqrt(mu / rp) + 20 * kFtToM;
   const double ra = rp * rp * vp * vp / (2 * mu - vp * vp * rp);
-  const double ha_ft = (ra - 1741.6e3) / kFt;
+  const double ha_ft = (ra - 1741.6e3) / kFtToM;
   std::printf("emergency launch (%s): perilune %.0f ft (60,000), apolune %.0f ft (vis-viva %.0f)\n",
               A::kFlight ? "flight" : "ref", r.h_perilune_ft, r.h_apolune_ft, ha_ft);
   EXPECT_NEAR(r.h_perilune_ft, 60000, 1000);

@@ -17,6 +17,7 @@
 #include "lgc/guidance/e_guidance.hpp"
 #include "lgc/mct.hpp"
 #include "sim/truth/truth_sim.hpp"
+#include "sim/core/units.hpp"
 
 namespace ascent_test {
 
@@ -24,7 +25,7 @@ namespace fx = lgc::fixed;
 namespace lg = lgc::guidance;
 using Eigen::Vector3d;
 
-inline constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 // ---- an independent double-precision Lambert (universal variables, bisection on z) ----------
@@ -165,12 +166,12 @@ FlightResult fly(const FlightSetup& fs) {
   tg.r_d = A::template q<24, fx::dim::M>(kase.r_burnout_m);
   tg.n_plane = A::template v<1>(n.x(), n.y(), n.z());
   tg.sin_alpha_d = A::template q<1>(fs.sin_alpha_d);
-  tg.rdot_d = A::template q<7, fx::dim::MPerCs>(fs.rdot_d_fps * kFt / 100);
-  tg.vtheta_d = A::template q<7, fx::dim::MPerCs>(fs.vtheta_d_fps * kFt / 100);
+  tg.rdot_d = A::template q<7, fx::dim::MPerCs>(fs.rdot_d_fps * kFtToM / 100);
+  tg.vtheta_d = A::template q<7, fx::dim::MPerCs>(fs.vtheta_d_fps * kFtToM / 100);
 
   if (fs.targeting == Targeting::parking_orbit || fs.targeting == Targeting::emergency) {
     const auto over = A::template q<7, fx::dim::MPerCs>(
-        fs.targeting == Targeting::emergency ? fs.overspeed_fps * kFt / 100 : 0.0);
+        fs.targeting == Targeting::emergency ? fs.overspeed_fps * kFtToM / 100 : 0.0);
     tg = lg::circular_insertion_targets<A>(tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(mu * 1e-4), tg.n_plane, over);
   }
   FlightResult res;
@@ -198,7 +199,7 @@ FlightResult fly(const FlightSetup& fs) {
     const Vector3d dvs(ts.dv_sensed_mci_mps[0], ts.dv_sensed_mci_mps[1], ts.dv_sensed_mci_mps[2]);
     const Vector3d dv = dvs - dv_prev;
     dv_prev = dvs;
-    if (k == 1) res.a_initial_fps2 = ts.thrust_n / m0 / kFt;  // F / m at lift-off
+    if (k == 1) res.a_initial_fps2 = ts.thrust_n / m0 / kFtToM;  // F / m at lift-off
 
     lgc::CycleMeter meter;  // the guidance cycle's cost in MCT: targeting and E guidance
     if (fs.targeting == Targeting::intercept && fs.lgc_lambert) {
@@ -240,9 +241,9 @@ FlightResult fly(const FlightSetup& fs) {
       intercept.predict(o.r_bo, nav.t + fx::rescale<19>(o.t_go));
       r_bo_pred = Vector3d(A::value(o.r_bo[0]), A::value(o.r_bo[1]), A::value(o.r_bo[2]));
       res.ve_est_mps = A::value(o.v_e) * 100;
-      res.rdot_d_final_fps = A::value(tg.rdot_d) * 100 / kFt;
+      res.rdot_d_final_fps = A::value(tg.rdot_d) * 100 / kFtToM;
       res.sin_alpha_final = A::value(o.sin_alpha);
-      res.alt_bo_pred_ft = (A::value(o.r_bo_mag) - truth.moon().radius_m) / kFt;
+      res.alt_bo_pred_ft = (A::value(o.r_bo_mag) - truth.moon().radius_m) / kFtToM;
     }
     lgcb::effector_cmd_t c{};
     c.t_ns = to_ns(t);
@@ -257,7 +258,7 @@ FlightResult fly(const FlightSetup& fs) {
       // Fig. 6.9's quantity: the commanded thrust direction's angle above the launch horizontal.
       const Vector3d x = q * Vector3d::UnitX();
       const Vector3d east0 = n.cross(up0).normalized();
-      res.profile.push_back({t - t_ign, (r.norm() - truth.moon().radius_m) / kFt,
+      res.profile.push_back({t - t_ign, (r.norm() - truth.moon().radius_m) / kFtToM,
                              std::atan2(x.dot(up0), x.dot(east0)) / kDeg});
     }
     c.q_cmd_body_to_mci[0] = q.w(); c.q_cmd_body_to_mci[1] = q.x();
@@ -281,34 +282,34 @@ FlightResult fly(const FlightSetup& fs) {
   // State just before cutoff for the final acceleration, then at cutoff.
   truth.advance_to(to_ns(t_cut) - 1000000);
   truth.fill_truth(sim::Vehicle::lem, ts);
-  res.a_final_fps2 = ts.thrust_n / ts.mass_kg / kFt;
+  res.a_final_fps2 = ts.thrust_n / ts.mass_kg / kFtToM;
   truth.advance_to(to_ns(t_cut) + 1000000);
   truth.fill_truth(sim::Vehicle::lem, ts);
   const Vector3d r1(ts.r_mci_m[0], ts.r_mci_m[1], ts.r_mci_m[2]);
   const Vector3d v1(ts.v_mci_mps[0], ts.v_mci_mps[1], ts.v_mci_mps[2]);
   res.r_inj = r1;
   res.powered_range_deg = std::acos(std::clamp(r1.normalized().dot(up0), -1.0, 1.0)) / kDeg;
-  res.rbo_pred_err_ft = (r1 - r_bo_pred).dot(n.cross(r1.normalized())) / kFt;
+  res.rbo_pred_err_ft = (r1 - r_bo_pred).dot(n.cross(r1.normalized())) / kFtToM;
   res.v_inj = v1;
   const Conic cn = conic(r1, v1, mu);
   const double r_moon = truth.moon().radius_m;
-  res.v1_fps = cn.speed_mps / kFt;
+  res.v1_fps = cn.speed_mps / kFtToM;
   res.gamma_deg = cn.gamma_deg;
-  res.h_perilune_ft = (cn.r_peri_m - r_moon) / kFt;
+  res.h_perilune_ft = (cn.r_peri_m - r_moon) / kFtToM;
   res.r_peri_m = cn.r_peri_m;
   {
     const double a_sm = 1.0 / (2.0 / r1.norm() - v1.squaredNorm() / mu);
-    res.h_apolune_ft = (2 * a_sm - cn.r_peri_m - r_moon) / kFt;
+    res.h_apolune_ft = (2 * a_sm - cn.r_peri_m - r_moon) / kFtToM;
   }
-  res.alt_bo_ft = (r1.norm() - r_moon) / kFt;
+  res.alt_bo_ft = (r1.norm() - r_moon) / kFtToM;
   const Vector3d rh = r1.normalized();
-  res.rdot_bo_fps = v1.dot(rh) / kFt;
-  res.vtheta_bo_fps = v1.dot(n.cross(rh).normalized()) / kFt;
-  res.y_bo_ft = r1.dot(n) / kFt;
-  res.ydot_bo_fps = v1.dot(n) / kFt;
+  res.rdot_bo_fps = v1.dot(rh) / kFtToM;
+  res.vtheta_bo_fps = v1.dot(n.cross(rh).normalized()) / kFtToM;
+  res.y_bo_ft = r1.dot(n) / kFtToM;
+  res.ydot_bo_fps = v1.dot(n) / kFtToM;
   const double ve = cfg.lem.ascent.isp_s * 9.80665;
   res.ve_true_mps = ve;
-  res.dv_thrust_fps = ve * std::log(m0 / ts.mass_kg) / kFt;
+  res.dv_thrust_fps = ve * std::log(m0 / ts.mass_kg) / kFtToM;
   res.dv_lost_fps = res.dv_thrust_fps - res.v1_fps;
   // Perilune before the aim point if the conic reaches true anomaly 360 within the transfer.
   double transfer = std::acos(std::clamp(rh.dot(r_aim.normalized()), -1.0, 1.0)) / kDeg;
@@ -317,9 +318,9 @@ FlightResult fly(const FlightSetup& fs) {
   if (fs.targeting == Targeting::intercept) {
     // The velocity the aim point needed from the actual injection point (diagnostic).
     const Vector3d vn = lambert_v1(r1, r_aim, kase.tof_s - t_cut, n, mu);
-    res.v_err_fps = (v1 - vn).norm() / kFt;
-    res.v_err_radial_fps = (v1 - vn).dot(rh) / kFt;
-    res.v_err_horiz_fps = (v1 - vn).dot(n.cross(rh).normalized()) / kFt;
+    res.v_err_fps = (v1 - vn).norm() / kFtToM;
+    res.v_err_radial_fps = (v1 - vn).dot(rh) / kFtToM;
+    res.v_err_horiz_fps = (v1 - vn).dot(n.cross(rh).normalized()) / kFtToM;
     truth.advance_to(to_ns(kase.tof_s));
     lgcb::truth_state_t tl{}, tc{};
     truth.fill_truth(sim::Vehicle::lem, tl);
@@ -327,8 +328,8 @@ FlightResult fly(const FlightSetup& fs) {
     const Vector3d dvv(tc.v_mci_mps[0] - tl.v_mci_mps[0], tc.v_mci_mps[1] - tl.v_mci_mps[1],
                        tc.v_mci_mps[2] - tl.v_mci_mps[2]);
     const Vector3d drr(tc.r_mci_m[0] - tl.r_mci_m[0], tc.r_mci_m[1] - tl.r_mci_m[1], tc.r_mci_m[2] - tl.r_mci_m[2]);
-    res.dv2_fps = dvv.norm() / kFt;
-    res.miss_ft = drr.norm() / kFt;
+    res.dv2_fps = dvv.norm() / kFtToM;
+    res.miss_ft = drr.norm() / kFtToM;
   }
   return res;
 }

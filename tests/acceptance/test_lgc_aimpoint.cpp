@@ -34,17 +34,17 @@ namespace {
 namespace lt = lgc::targeting;
 using json = nlohmann::ordered_json;
 
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 const std::string kDir = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/";
 
 // Half an LSB of each result word, in the downlink's units (aimpoint_program.hpp's scales), with
 // room for the double conversions on either side (1e-9 relative).
 double half_lsb(int scale_b, double factor) { return 0.5 * std::ldexp(1.0, scale_b - 28) * factor * (1 + 1e-9); }
-const double kPosFt = half_lsb(27, 1 / kFt);          // 0.82 ft
+const double kPosFt = half_lsb(27, 1 / kFtToM);          // 0.82 ft
 const double kTimeS = half_lsb(28, 0.01);             // 0.005 s
 const double kAngleDeg = half_lsb(0, 360.0);          // 6.7e-7 deg
-const double kVelFps = half_lsb(7, 100 / kFt);        // 7.8e-5 fps
-const double kPeriluneFt = half_lsb(22, 1 / kFt);     // 0.026 ft
+const double kVelFps = half_lsb(7, 100 / kFtToM);        // 7.8e-5 fps
+const double kPeriluneFt = half_lsb(22, 1 / kFtToM);     // 0.026 ft
 
 struct LgcRun {
   bench::Scenario sc;
@@ -80,9 +80,9 @@ lt::AimpointInputs stored_inputs(const LgcRun& r) {
   lt::AimpointInputs in;
   const auto rc = vec(r.values, "RCSMAIM", "ft"), vc = vec(r.values, "VCSMAIM", "fps"), rs = vec(r.values, "RLSAIM", "ft");
   for (std::size_t i = 0; i < 3; ++i) {
-    in.r_csm_mci_m[i] = rc[i] * kFt;
-    in.v_csm_mci_mps[i] = vc[i] * kFt;
-    in.r_site_mci_m[i] = rs[i] * kFt;
+    in.r_csm_mci_m[i] = rc[i] * kFtToM;
+    in.v_csm_mci_mps[i] = vc[i] * kFtToM;
+    in.r_site_mci_m[i] = rs[i] * kFtToM;
   }
   in.t_ref_s = val(r.values, "TREFAIM_s");
   in.mu_m3ps2 = r.sc.lem.lgc.moon.mu_m3ps2;

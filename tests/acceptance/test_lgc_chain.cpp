@@ -145,19 +145,19 @@ TEST(LgcChain, LiftOffTo25nm) {
   const V3 d = sub(csm.r, lem.r), w = sub(csm.v, lem.v);
   const double range_m = norm(d), rdot_mps = dot(d, w) / range_m;
   const Approach ca = closest_approach(lem, csm, kMuR446, 1500.0, 2.0);
-  const double miss_ft = ca.miss_m / kFt;
+  const double miss_ft = ca.miss_m / kFtToM;
   std::printf("  end at %.1f s: truth range %.2f nm, range rate %.1f fps; closest approach %.0f ft at %.1f s "
               "(T_A %.1f s)\n",
-              t_end, range_m / kNm, rdot_mps / kFt, miss_ft, t_end + ca.t_s, f.t_arrival_s);
+              t_end, range_m / kNmToM, rdot_mps / kFtToM, miss_ft, t_end + ca.t_s, f.t_arrival_s);
 
   // Where the coast reaches the terminal phase's 5 nm (R-446 7.4.3/7.6: -143 fps for Fig. 7.43).
   {
     S6 l = lem, c = csm;
     double t = 0;
-    while (t < 1500.0 && norm(sub(c.r, l.r)) > 5 * kNm) fly(l, 1.0, kMuR446), fly(c, 1.0, kMuR446), t += 1.0;
+    while (t < 1500.0 && norm(sub(c.r, l.r)) > 5 * kNmToM) fly(l, 1.0, kMuR446), fly(c, 1.0, kMuR446), t += 1.0;
     const V3 d5 = sub(c.r, l.r);
     std::printf("  coasting on: 5 nm at %.0f s (T_A - %.0f s), range rate there %.1f fps (R-446 Fig. 7.43: -143)\n",
-                t_end + t, f.t_arrival_s - t_end - t, dot(d5, sub(c.v, l.v)) / norm(d5) / kFt);
+                t_end + t, f.t_arrival_s - t_end - t, dot(d5, sub(c.v, l.v)) / norm(d5) / kFtToM);
   }
 
   // The navigation-limited bound (header): 3 sigma of the filter at its last mark and 3 x 10 mr

@@ -39,10 +39,11 @@
 #include "tests/acceptance/test_rndz_term_support.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
+#include "sim/core/units.hpp"
 
 namespace {
 
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 const std::string kScenario = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml";
 
 struct Flown {

@@ -58,12 +58,12 @@ std::vector<double> harness_sigma_ft(const MidcourseCaseSpec& c, const Geometry&
     const std::array<V3, 3> ax{i, j, cross(i, j)};
     const rv::MeasFrame<R> frame{to_vec(ax[0]), to_vec(ax[1]), to_vec(ax[2])};
     const TrueMeas m = measure(lem, csm, ax);
-    const double sd_rdot = std::hypot(0.0033 * m.range_rate_mps, 1.0 * kFt), sd_ang = kMr / (2 * kPi);
+    const double sd_rdot = std::hypot(0.0033 * m.range_rate_mps, 1.0 * kFtToM), sd_ang = kMr / (2 * kPi);
     nav.mark(rv::Meas::RangeRate, m.range_rate_mps, sd_rdot * sd_rdot, cm, frame, 0);
     nav.mark(rv::Meas::Beta, m.beta_rad / (2 * kPi), sd_ang * sd_ang, cm, frame, 1);
     nav.mark(rv::Meas::Theta, m.theta_rad / (2 * kPi), sd_ang * sd_ang, cm, frame, 2);
     const auto e = nav.covariance();
-    out.push_back(std::sqrt(e(0, 0) + e(1, 1) + e(2, 2)) / kFt);
+    out.push_back(std::sqrt(e(0, 0) + e(1, 1) + e(2, 2)) / kFtToM);
   }
   return out;
 }
@@ -84,8 +84,8 @@ TEST(LgcRendezvous, ScenarioIsTheFig7_26GeometryWithFig7_27Errors) {
   }
   const V3 dr = sub(truth_r, geo.lem0.r), dv = sub(truth_v, geo.lem0.v);
   for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(dot(dr, geo.lem_axes[a]) / kFt, c.injection_errors.position_ft[a], 0.01);
-    EXPECT_NEAR(dot(dv, geo.lem_axes[a]) / kFt, c.injection_errors.velocity_fps[a], 1e-4);
+    EXPECT_NEAR(dot(dr, geo.lem_axes[a]) / kFtToM, c.injection_errors.position_ft[a], 0.01);
+    EXPECT_NEAR(dot(dv, geo.lem_axes[a]) / kFtToM, c.injection_errors.velocity_fps[a], 1e-4);
   }
 }
 

@@ -91,7 +91,7 @@ void check_case1(const char* name, const nlohmann::ordered_json& s) {
   // The truth's closest approach after the last correction (the run ends after it).
   const Approach ca = closest_approach(final_state(s, "lem"), final_state(s, "csm"), 4.904e12, 1500.0, 2.0);
   const double t_end = s["vehicles"]["lem"]["final"]["t_s"].get<double>();
-  const double miss_ft = ca.miss_m / kFt;
+  const double miss_ft = ca.miss_m / kFtToM;
 
   const auto dv = h.total_dv_fps(), miss = h.final_miss_ft();
   std::printf("R-446 Fig. 7.30 case 1 on the bench (%s):\n", name);
@@ -153,7 +153,7 @@ TEST(LgcRendezvousMidcourse, AttitudePathPointing) {
   const auto& cs = s["lem_rendezvous"]["corrections"];
   ASSERT_GE(cs.size(), 2u);
   for (std::size_t k = 0; k < cs.size(); ++k) {
-    const double counts = cs[k][4].get<double>() * kFt * 100.0;
+    const double counts = cs[k][4].get<double>() * kFtToM * 100.0;
     const double bound_mr = 2.0 + 870.0 / counts;
     std::printf("  correction %zu: %.2f fps, pointing %.2f mr (bound %.1f mr)\n", k + 1, cs[k][4].get<double>(),
                 cs[k][5].get<double>(), bound_mr);

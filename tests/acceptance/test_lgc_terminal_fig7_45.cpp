@@ -25,6 +25,7 @@
 
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
+#include "sim/core/units.hpp"
 
 namespace {
 
@@ -57,12 +58,14 @@ TEST(LgcTerminalFig745, AscentEngineBrakesFrom319fps) {
   EXPECT_EQ(p[1][2].get<std::string>(), "rcs_2z");
   EXPECT_EQ(p[2][2].get<std::string>(), "rcs_2z");
   // The ascent engine's burn against the rocket equation at 7.6.2's figures.
-  constexpr double kG0 = 9.80665, kLb = 0.45359237, kFt = 0.3048;
-  const double m0 = 4480.0 * kLb, f = 3500.0 * kLb * kG0, ve = 306.0 * kG0;
-  const double dv = p[0][3].get<double>() * kFt;
+  using sim::units::kLbToKg;
+  using sim::units::kFtToM;
+  constexpr double kG0 = 9.80665;
+  const double m0 = 4480.0 * kLbToKg, f = 3500.0 * kLbToKg * kG0, ve = 306.0 * kG0;
+  const double dv = p[0][3].get<double>() * kFtToM;
   const double burn_rocket = m0 * ve / f * (1.0 - std::exp(-dv / ve));
   const double burn = p[0][1].get<double>() - p[0][0].get<double>();
-  std::printf("  ascent burn %.2f s; rocket equation for %.1f fps %.2f s; R-446 8.9 s\n", burn, dv / kFt, burn_rocket);
+  std::printf("  ascent burn %.2f s; rocket equation for %.1f fps %.2f s; R-446 8.9 s\n", burn, dv / kFtToM, burn_rocket);
   EXPECT_NEAR(burn, burn_rocket, 0.2);
   const double tol = 3.0 * sig_v + 0.5;
   const double schedule_fps[3] = {-100.0, -20.0, -5.0};

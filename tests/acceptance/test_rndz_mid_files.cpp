@@ -80,14 +80,14 @@ TEST(RndzMidGeometry, Fig7_26FromTheCutOffState) {
   // Range 25 nm and 5 nm on the nominal, and the range rate there.
   l = g.lem0, k = g.csm0;
   double t = 0, t25 = -1;
-  while (norm(sub(k.r, l.r)) > 5 * kNm) {
+  while (norm(sub(k.r, l.r)) > 5 * kNmToM) {
     fly(l, 1.0, mu);
     fly(k, 1.0, mu);
     t += 1.0;
-    if (t25 < 0 && norm(sub(k.r, l.r)) <= 25 * kNm) t25 = t;
+    if (t25 < 0 && norm(sub(k.r, l.r)) <= 25 * kNmToM) t25 = t;
   }
   const V3 p = sub(k.r, l.r), w = sub(k.v, l.v);
-  const double rf_fps = dot(p, w) / norm(p) / kFt;
+  const double rf_fps = dot(p, w) / norm(p) / kFtToM;
   std::printf("25 nm at %.0f s (R-446 2050), R_f at 5 nm %.1f fps (R-446 -319)\n", t25, rf_fps);
   EXPECT_NEAR(t25, 2050.0, 30.0);
   EXPECT_NEAR(rf_fps, -319.0, 10.0);
@@ -99,11 +99,11 @@ TEST(RndzMidGeometry, WedgeReadingMissesRf) {
   MidcourseCaseSpec c = load_case(case_path("fig7_30_case01"), {"geometry.out_of_plane_reading=wedge"});
   const Geometry g = make_geometry(c.geometry, c.mu.lgc_mu_m3ps2);
   S6 l = g.lem0, k = g.csm0;
-  while (norm(sub(k.r, l.r)) > 5 * kNm) {
+  while (norm(sub(k.r, l.r)) > 5 * kNmToM) {
     fly(l, 1.0, c.mu.lgc_mu_m3ps2);
     fly(k, 1.0, c.mu.lgc_mu_m3ps2);
   }
-  const double rf_fps = dot(sub(k.r, l.r), sub(k.v, l.v)) / norm(sub(k.r, l.r)) / kFt;
+  const double rf_fps = dot(sub(k.r, l.r), sub(k.v, l.v)) / norm(sub(k.r, l.r)) / kFtToM;
   std::printf("wedge reading: R_f %.1f fps\n", rf_fps);
   EXPECT_GT(std::abs(rf_fps + 319.0), 30.0);
 }

@@ -21,6 +21,7 @@
 #include "lgc/rendezvous/midcourse.hpp"
 #include "sim/core/random.hpp"
 #include "test_rndz_mid_case.hpp"
+#include "sim/core/units.hpp"
 
 namespace rndz_mid {
 
@@ -28,8 +29,8 @@ namespace rv = lgc::rendezvous;
 namespace fx = lgc::fixed;
 using R = fx::RefArith;
 
-inline constexpr double kFt = 0.3048;
-inline constexpr double kNm = 1852.0;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 inline constexpr double kMr = 1e-3;
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDeg = kPi / 180.0;
@@ -119,9 +120,9 @@ inline double ecc_anomaly(double nu, double e) {
 
 inline Geometry make_geometry(const GeometrySpec& g, double mu) {
   Geometry out;
-  const double r1 = g.moon_radius_m + g.injection_altitude_ft * kFt;
-  const double v = g.injection_velocity_fps * kFt, gam = g.flight_path_angle_deg * kDeg;
-  const double rc = g.moon_radius_m + g.csm_altitude_nm * kNm;
+  const double r1 = g.moon_radius_m + g.injection_altitude_ft * kFtToM;
+  const double v = g.injection_velocity_fps * kFtToM, gam = g.flight_path_angle_deg * kDeg;
+  const double rc = g.moon_radius_m + g.csm_altitude_nm * kNmToM;
   const double h = r1 * v * std::cos(gam), p = h * h / mu;
   const double a = 1.0 / (2.0 / r1 - v * v / mu);
   const double e = std::sqrt(std::max(0.0, 1.0 - p / a));
@@ -140,7 +141,7 @@ inline Geometry make_geometry(const GeometrySpec& g, double mu) {
   };
   out.t_arrival_s = (mean(nu2) - mean(nu1)) / mean_motion;
   out.phi_deg = phi / kDeg;
-  out.perilune_ft = (a * (1 - e) - g.moon_radius_m) / kFt;
+  out.perilune_ft = (a * (1 - e) - g.moon_radius_m) / kFtToM;
 
   const double inc = g.out_of_plane_deg * kDeg;
   double w = inc;
@@ -194,9 +195,9 @@ inline rv::M6<R> e_lem0_inertial(const ELem0Spec& s, const std::array<V3, 3>& ax
         pv += ax[k][i] * s.cross_ft_fps[k] * ax[k][j];
         vv += ax[k][i] * s.velocity_fps2[k] * ax[k][j];
       }
-      e(i, j) = pp * kFt * kFt * scale;
-      e(i, 3 + j) = e(3 + i, j) = pv * kFt * kFt * scale;
-      e(3 + i, 3 + j) = vv * kFt * kFt * scale;
+      e(i, j) = pp * kFtToM * kFtToM * scale;
+      e(i, 3 + j) = e(3 + i, j) = pv * kFtToM * kFtToM * scale;
+      e(3 + i, 3 + j) = vv * kFtToM * kFtToM * scale;
     }
   return e;
 }
@@ -293,23 +294,23 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
       const double sp = std::sqrt(c.e_lem0.position_ft2[a]), sv = std::sqrt(c.e_lem0.velocity_fps2[a]);
       const double rho = c.e_lem0.cross_ft_fps[a] / (sp * sv);
       const double z1 = rng_inj.normal(), z2 = rng_inj.normal();
-      dr_l[a] = ie.scale * sp * z1 * kFt;
-      dv_l[a] = ie.scale * sv * (rho * z1 + std::sqrt(1 - rho * rho) * z2) * kFt;
+      dr_l[a] = ie.scale * sp * z1 * kFtToM;
+      dv_l[a] = ie.scale * sv * (rho * z1 + std::sqrt(1 - rho * rho) * z2) * kFtToM;
     } else {
-      dr_l[a] = ie.scale * ie.position_ft[a] * kFt;
-      dv_l[a] = ie.scale * ie.velocity_fps[a] * kFt;
+      dr_l[a] = ie.scale * ie.position_ft[a] * kFtToM;
+      dv_l[a] = ie.scale * ie.velocity_fps[a] * kFtToM;
     }
   }
-  out.dr0_ft = norm(dr_l) / kFt;
-  out.dv0_fps = norm(dv_l) / kFt;
+  out.dr0_ft = norm(dr_l) / kFtToM;
+  out.dv0_fps = norm(dv_l) / kFtToM;
   S6 lem{add(geo.lem0.r, from_local(geo.lem_axes, dr_l)), add(geo.lem0.v, from_local(geo.lem_axes, dv_l))};
   const auto& ce = c.csm_ephemeris_error;
-  S6 csm{add(geo.csm0.r, from_local(geo.csm_axes, mul(V3{ce.position_ft[0], ce.position_ft[1], ce.position_ft[2]}, kFt))),
-         add(geo.csm0.v, from_local(geo.csm_axes, mul(V3{ce.velocity_fps[0], ce.velocity_fps[1], ce.velocity_fps[2]}, kFt)))};
+  S6 csm{add(geo.csm0.r, from_local(geo.csm_axes, mul(V3{ce.position_ft[0], ce.position_ft[1], ce.position_ft[2]}, kFtToM))),
+         add(geo.csm0.v, from_local(geo.csm_axes, mul(V3{ce.velocity_fps[0], ce.velocity_fps[1], ce.velocity_fps[2]}, kFtToM)))};
 
   {  // uncorrected: the truth with the injection errors and no correction
     const Approach u = closest_approach(lem, csm, mu_true, geo.t_arrival_s + 1200.0, 10.0);
-    out.uncorrected_miss_nm = u.miss_m / kNm;
+    out.uncorrected_miss_nm = u.miss_m / kNmToM;
     out.uncorrected_ca_from_arrival_s = u.t_s - geo.t_arrival_s;
   }
 
@@ -329,7 +330,7 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
     const double sd_rev = est.angle_bias_sd_mr * kMr * rv::kRevPerRad;
     e_bias0(1, 1) = e_bias0(2, 2) = sd_rev * sd_rev;
   }
-  if (range_rate) e_bias0(0, 0) = std::pow(est.range_rate_bias_sd_fps * kFt, 2);
+  if (range_rate) e_bias0(0, 0) = std::pow(est.range_rate_bias_sd_fps * kFtToM, 2);
   rv::Navigator<R> nav({mu_lgc, rv::CovForm::W, 10.0}, s0, e_lem0_inertial(c.e_lem0, geo.lem_axes, c.e_lem0.scale),
                        e_bias0);
   const CsmEphemeris eph{geo.csm0, mu_lgc};
@@ -353,10 +354,10 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
     Correction k;
     k.t_s = t;
     k.kind = d.kind;
-    k.dv_fps = mag / kFt;
+    k.dv_fps = mag / kFtToM;
     k.dv_mps = dv;
-    k.est_range_nm = norm(sub(from_vec(eph.at(t).r_cm_m), from_vec(nav.state().r_lem_m))) / kNm;
-    k.true_range_nm = norm(sub(csm.r, lem.r)) / kNm;
+    k.est_range_nm = norm(sub(from_vec(eph.at(t).r_cm_m), from_vec(nav.state().r_lem_m))) / kNmToM;
+    k.true_range_nm = norm(sub(csm.r, lem.r)) / kNmToM;
     k.ratio = d.svc.ratio;
     k.projected = d.projected;
     k.lem = {lem.r, sub(lem.v, applied)};
@@ -377,8 +378,8 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
       nav.extrapolate(dtc);
       t += dtc;
       out.final_range_t_s = t;
-      out.pos_err_at_final_ft = norm(sub(from_vec(nav.state().r_lem_m), lem.r)) / kFt;
-      out.vel_err_at_final_fps = norm(sub(from_vec(nav.state().v_lem_mps), lem.v)) / kFt;
+      out.pos_err_at_final_ft = norm(sub(from_vec(nav.state().r_lem_m), lem.r)) / kFtToM;
+      out.vel_err_at_final_fps = norm(sub(from_vec(nav.state().v_lem_mps), lem.v)) / kFtToM;
       const auto d = logic.final_correction(t, nav);
       if (d.apply) execute(d, t);
       break;
@@ -402,9 +403,9 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
     frame.k = to_vec(ax[2]);
     const TrueMeas m = measure(lem, csm, ax);
     if (range_rate) {
-      const double sd_act = std::hypot(act.range_rate_pct / 100.0 * m.range_rate_mps, act.range_rate_floor_fps * kFt);
-      const double q = m.range_rate_mps + act.range_rate_bias_fps * kFt + sd_act * rng_rr.normal();
-      const double sd_est = std::hypot(est.range_rate_pct / 100.0 * q, est.range_rate_floor_fps * kFt);
+      const double sd_act = std::hypot(act.range_rate_pct / 100.0 * m.range_rate_mps, act.range_rate_floor_fps * kFtToM);
+      const double q = m.range_rate_mps + act.range_rate_bias_fps * kFtToM + sd_act * rng_rr.normal();
+      const double sd_est = std::hypot(est.range_rate_pct / 100.0 * q, est.range_rate_floor_fps * kFtToM);
       nav.mark(rv::Meas::RangeRate, q, sd_est * sd_est, cm, frame, 0);
     }
     const double a_sd = act.angle_noise_mr * kMr;
@@ -418,13 +419,13 @@ inline RunResult run_case(CaseSetup& setup, std::uint64_t seed) {
 
     const auto d = logic.after_marks(t, nav);
     out.marks.push_back({t, d.svc.ratio, d.svc.delu, d.svc.delv,
-                         norm(sub(from_vec(cm.r_cm_m), from_vec(nav.state().r_lem_m))) / kNm, d.in_band});
+                         norm(sub(from_vec(cm.r_cm_m), from_vec(nav.state().r_lem_m))) / kNmToM, d.in_band});
     if (d.kind != rv::CorrectionKind::none && d.in_band && !d.apply) ++out.held_in_band;
     if (d.apply) execute(d, t);
   }
 
   const Approach f = closest_approach(lem, csm, mu_true, geo.t_arrival_s + 1200.0 - t, 2.0);
-  out.final_miss_ft = f.miss_m / kFt;
+  out.final_miss_ft = f.miss_m / kFtToM;
   out.final_ca_s = t + f.t_s;
   return out;
 }

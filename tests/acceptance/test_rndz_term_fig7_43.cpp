@@ -58,8 +58,8 @@ TEST(RndzTermFig743, FixedScheduleDeltaV) {
   // The thrust points are the schedule's ranges, found within one 2 s guidance cycle.
   const double sched_nm[3] = {5.0, 1.5, 0.25};
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LE(c[k].range_m, sched_nm[k] * kNm);
-    EXPECT_GE(c[k].range_m, sched_nm[k] * kNm + 2.0 * c[k].rdot_mps);
+    EXPECT_LE(c[k].range_m, sched_nm[k] * kNmToM);
+    EXPECT_GE(c[k].range_m, sched_nm[k] * kNmToM + 2.0 * c[k].rdot_mps);
   }
   EXPECT_NEAR(r.duration_s(), kR446PhaseS, 20.0);
   EXPECT_NEAR(r.t_500ft_s - r.start.t_arrival_s, 459.0, 20.0);

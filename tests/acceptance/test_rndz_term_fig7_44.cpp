@@ -42,7 +42,7 @@ TEST(RndzTermFig744, ParabolicCriterion) {
   EXPECT_EQ(c.size(), 7u);
   ASSERT_FALSE(c.empty());
   EXPECT_TRUE(c.back().final);
-  EXPECT_NEAR(c.back().rdot_d_mps / kFt, -5.0, 1e-9);  // left on to -5 fps
+  EXPECT_NEAR(c.back().rdot_d_mps / kFtToM, -5.0, 1e-9);  // left on to -5 fps
   EXPECT_NEAR(r.rdot_500ft_fps, -5.0, 1.0);
   const double shorter_min = (fixed.duration_s() - r.duration_s()) / 60.0;
   std::printf("Fig. 7.43 %.1f s, Fig. 7.44 %.1f s: %.2f min shorter (R-446: four minutes)\n", fixed.duration_s(),

@@ -37,7 +37,7 @@ RunResult run_case(const char* plan, double weight_lb) {
 
 // Burn time of the ascent engine for a sensed velocity change dv from mass m0 (rocket equation).
 double ascent_burn_s(double m0_lb, double dv_fps) {
-  const double ve_fps = 306.0 * 9.80665 / kFt;
+  const double ve_fps = 306.0 * 9.80665 / kFtToM;
   return m0_lb * 306.0 / 3500.0 * (1.0 - std::exp(-dv_fps / ve_fps));
 }
 
@@ -63,9 +63,9 @@ TEST(RndzTermFig745, Case1AscentEngine) {
   EXPECT_EQ(c[1].thruster, term::ThrusterKind::rcs_2z);
   EXPECT_EQ(c[2].thruster, term::ThrusterKind::rcs_2z);
   const double burn = c[0].t_cutoff_s - c[0].t_ignition_s;
-  EXPECT_NEAR(burn, ascent_burn_s(4480.0, c[0].dv_sensed_mps / kFt), 0.05);
+  EXPECT_NEAR(burn, ascent_burn_s(4480.0, c[0].dv_sensed_mps / kFtToM), 0.05);
   EXPECT_NEAR(sample_at(r, c[0].t_cutoff_s).rdot_fps, -100.0, 2.0);  // "to the desired -100 fps level"
-  EXPECT_NEAR(c[0].dv_sensed_mps / kFt, 219.0, 3.0);                 // "the 219 fps maneuver"
+  EXPECT_NEAR(c[0].dv_sensed_mps / kFtToM, 219.0, 3.0);                 // "the 219 fps maneuver"
   EXPECT_NEAR(coast_after(r, 0), 194.0, 5.0);                        // C to G
   EXPECT_NEAR(r.rdot_500ft_fps, -5.0, 1.0);
   // "The total time from injection to initiation of docking for the ascent trajectory of Fig. 7.28,

@@ -36,6 +36,7 @@
 #include "sim/truth/rcs.hpp"
 #include "sim/truth/truth_sim.hpp"
 #include "test_ascent_support.hpp"  // lambert_v1 (the test's own Lambert)
+#include "sim/core/units.hpp"
 
 namespace term_test {
 
@@ -45,9 +46,9 @@ using R = lgc::fixed::RefArith;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-inline constexpr double kFt = 0.3048;
-inline constexpr double kNm = 1852.0;
-inline constexpr double kLb = 0.45359237;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
+using sim::units::kLbToKg;
 inline constexpr double kDeg = 3.141592653589793 / 180.0;
 inline constexpr double kMr = 1e-3;
 inline constexpr double kRevPerRad = 1.0 / (2.0 * 3.141592653589793);
@@ -114,25 +115,25 @@ inline Start coast_for_wedge(const CaseSpec& c, double wedge_deg) {
   s.t_arrival_s = k.t_ff_s;
   const S6 csm_aim{s.r_aim, Vector3d(k.v_csm_aim_mci_mps[0], k.v_csm_aim_mci_mps[1], k.v_csm_aim_mci_mps[2])};
   s.csm0 = rk4(csm_aim, -k.t_ff_s, kMu, 2.0);
-  s.v_inj_fps = s.lem0.v.norm() / kFt;
+  s.v_inj_fps = s.lem0.v.norm() / kFtToM;
   s.gamma_inj_deg = std::asin(s.lem0.v.dot(s.lem0.r.normalized()) / s.lem0.v.norm()) / kDeg;
   // The 5 nm point: 10 s steps to the first one inside 5 nm, then bisection inside that step.
   double lo = 0;
   S6 l0 = s.lem0, c0 = s.csm0;
   while (lo < k.t_ff_s) {
     const S6 l1 = rk4(l0, 10.0, kMu, 2.0), c1 = rk4(c0, 10.0, kMu, 2.0);
-    if ((c1.r - l1.r).norm() <= 5 * kNm) break;
+    if ((c1.r - l1.r).norm() <= 5 * kNmToM) break;
     l0 = l1, c0 = c1, lo += 10.0;
   }
   double a_s = 0, b_s = 10.0;
   for (int i = 0; i < 50; ++i) {
     const double m = 0.5 * (a_s + b_s);
-    ((rk4(c0, m, kMu, 2.0).r - rk4(l0, m, kMu, 2.0).r).norm() > 5 * kNm ? a_s : b_s) = m;
+    ((rk4(c0, m, kMu, 2.0).r - rk4(l0, m, kMu, 2.0).r).norm() > 5 * kNmToM ? a_s : b_s) = m;
   }
   lo += a_s;
   s.t_5nm_s = lo;
   const S6 l = rk4(s.lem0, lo, kMu, 2.0), cm = rk4(s.csm0, lo, kMu, 2.0);
-  s.rdot_5nm_fps = range_rate(l, cm) / kFt;
+  s.rdot_5nm_fps = range_rate(l, cm) / kFtToM;
   // Measurement axes: i along the line of sight at 5 nm, j along the CSM's orbit normal, so the
   // azimuth stays on R-446's asin branch (x > 0) over the tracking arc (docs/lgc-rendezvous.md).
   const Vector3d i = (cm.r - l.r).normalized();
@@ -166,9 +167,9 @@ inline rv::M6<R> fig727_e_lem0() {
   rv::M6<R> e;
   const double pp[3] = {6.66e6, 3.28e6, 7.43e6}, pv[3] = {2010, 5938, 6451}, vv[3] = {12.25, 42.25, 43.56};
   for (int a = 0; a < 3; ++a) {
-    e(a, a) = pp[a] * kFt * kFt;
-    e(3 + a, 3 + a) = vv[a] * kFt * kFt;
-    e(a, 3 + a) = e(3 + a, a) = pv[a] * kFt * kFt;
+    e(a, a) = pp[a] * kFtToM * kFtToM;
+    e(3 + a, 3 + a) = vv[a] * kFtToM * kFtToM;
+    e(a, 3 + a) = e(3 + a, a) = pv[a] * kFtToM * kFtToM;
   }
   return e;
 }
@@ -261,7 +262,7 @@ inline RunResult run(const RunSetup& su) {
   term::TerminalConfig cfg = su.cfg;
   cfg.mu_m3ps2 = mu;
   cfg.engines.ascent_propellant_lb = su.ascent_propellant_lb;
-  term::TerminalProgram prog(cfg, su.weight_lb * kLb);
+  term::TerminalProgram prog(cfg, su.weight_lb * kLbToKg);
   term::TerminalNav tnav(cfg.nav);
 
   auto to_ns = [](double s) { return static_cast<sim::time_ns>(std::llround(s * 1e9)); };
@@ -365,7 +366,7 @@ inline RunResult run(const RunSetup& su) {
               q = rg + sd * rr.normal();
               break;
             case rv::Meas::RangeRate:
-              sd = std::hypot(su.rdot_noise_frac * rd, su.rdot_noise_floor_fps * kFt);
+              sd = std::hypot(su.rdot_noise_frac * rd, su.rdot_noise_floor_fps * kFtToM);
               q = rd + sd * rr.normal();
               break;
             case rv::Meas::Beta:
@@ -457,22 +458,22 @@ inline RunResult run(const RunSetup& su) {
 
     // ---- truth record ----
     const double rdot_true = range_rate(lem, csm);
-    res.profile.push_back({t, range_true / kFt, rdot_true / kFt, engine_on, q_att});
-    if (res.t_5nm_s < 0 && range_true <= 5 * kNm && t > t0)
-      res.t_5nm_s = t_prev + (t - t_prev) * (range_prev - 5 * kNm) / (range_prev - range_true);
-    if (res.t_500ft_s < 0 && range_true <= 500 * kFt && t > t0) {
-      const double f = (range_prev - 500 * kFt) / (range_prev - range_true);
+    res.profile.push_back({t, range_true / kFtToM, rdot_true / kFtToM, engine_on, q_att});
+    if (res.t_5nm_s < 0 && range_true <= 5 * kNmToM && t > t0)
+      res.t_5nm_s = t_prev + (t - t_prev) * (range_prev - 5 * kNmToM) / (range_prev - range_true);
+    if (res.t_500ft_s < 0 && range_true <= 500 * kFtToM && t > t0) {
+      const double f = (range_prev - 500 * kFtToM) / (range_prev - range_true);
       res.t_500ft_s = t_prev + (t - t_prev) * f;
-      res.rdot_500ft_fps = (rdot_prev + f * (rdot_true - rdot_prev)) / kFt;
+      res.rdot_500ft_fps = (rdot_prev + f * (rdot_true - rdot_prev)) / kFtToM;
     }
     if (prog.ended() && !was_ended) {
       res.ended = true;
       res.t_end_s = t;
-      res.range_end_ft = range_true / kFt;
-      res.rdot_end_fps = rdot_true / kFt;
+      res.range_end_ft = range_true / kFtToM;
+      res.rdot_end_fps = rdot_true / kFtToM;
       if (!su.perfect_nav) {
-        res.nav_pos_err_end_ft = (ev(nav.state().r_lem_m) - lem.r).norm() / kFt;
-        res.nav_vel_err_end_fps = (ev(nav.state().v_lem_mps) - lem.v).norm() / kFt;
+        res.nav_pos_err_end_ft = (ev(nav.state().r_lem_m) - lem.r).norm() / kFtToM;
+        res.nav_vel_err_end_fps = (ev(nav.state().v_lem_mps) - lem.v).norm() / kFtToM;
       }
     }
     range_prev = range_true;
@@ -485,7 +486,7 @@ inline RunResult run(const RunSetup& su) {
   for (int i = 0; i < prog.thrust_periods(); ++i) {
     res.periods.push_back(prog.thrust_period(i));
     if (!prog.thrust_period(i).continuation) ++res.corrections;
-    res.dv_total_fps += prog.thrust_period(i).dv_sensed_mps / kFt;
+    res.dv_total_fps += prog.thrust_period(i).dv_sensed_mps / kFtToM;
   }
   for (int i = 0; i < prog.aim_points(); ++i) res.aims.push_back(prog.aim_record(i));
   if (!res.aims.empty()) {
@@ -512,7 +513,7 @@ inline RunResult run(const RunSetup& su) {
         break;
       }
     }
-    res.miss_ft = best / kFt;
+    res.miss_ft = best / kFtToM;
     res.t_closest_s = tbest;
   }
   return res;
@@ -551,8 +552,8 @@ inline void print(const RunResult& r, const char* title) {
   for (const auto& p : r.periods)
     std::printf("  %s point %d%s: call %.1f s R %.0f ft Rdot %.1f -> %.1f fps, ign +%.1f s, burn %.1f s, dv %.1f (imp %.1f) fps%s\n",
                 term::to_string(p.thruster), p.point, p.final ? " final" : "", p.t_call_s - r.t_5nm_s,
-                p.range_m / kFt, p.rdot_mps / kFt, p.rdot_d_mps / kFt, p.t_ignition_s - r.t_5nm_s,
-                p.t_cutoff_s - p.t_ignition_s, p.dv_sensed_mps / kFt, p.dv_impulsive_mps / kFt,
+                p.range_m / kFtToM, p.rdot_mps / kFtToM, p.rdot_d_mps / kFtToM, p.t_ignition_s - r.t_5nm_s,
+                p.t_cutoff_s - p.t_ignition_s, p.dv_sensed_mps / kFtToM, p.dv_impulsive_mps / kFtToM,
                 p.continuation ? " (continuation)" : "");
   std::printf("corrections %d, 5 nm -> 500 ft %.1f s (%.2f min), Rdot at 500 ft %.2f fps, total dv %.1f fps\n",
               r.corrections, r.duration_s(), r.duration_s() / 60, r.rdot_500ft_fps, r.dv_total_fps);

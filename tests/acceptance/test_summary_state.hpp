@@ -12,8 +12,8 @@ inline S6 final_state(const nlohmann::ordered_json& s, const char* vehicle) {
   const auto& f = s["vehicles"][vehicle]["final"];
   S6 x;
   for (int k = 0; k < 3; ++k) {
-    x.r[k] = f["r_mci_ft"][k].get<double>() * kFt;
-    x.v[k] = f["v_mci_fps"][k].get<double>() * kFt;
+    x.r[k] = f["r_mci_ft"][k].get<double>() * kFtToM;
+    x.v[k] = f["v_mci_fps"][k].get<double>() * kFtToM;
   }
   return x;
 }

@@ -34,6 +34,7 @@
 #include "lgc/rendezvous/surface_navigator.hpp"
 #include "sim/truth/moon.hpp"
 #include "sim/core/random.hpp"
+#include "sim/core/units.hpp"
 
 namespace surf_test {
 
@@ -46,8 +47,8 @@ using M6d = Matrix<double, 6, 6>;
 using M9d = Matrix<double, 9, 9>;
 using V6d = Matrix<double, 6, 1>;
 
-inline constexpr double kFt = 0.3048;
-inline constexpr double kNm = 1852.0;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline constexpr double kMu = rndz_truth::kMu;        // r446 profile (sim/truth/moon.hpp)
 inline constexpr double kRMoon = rndz_truth::kRMoon;  // r446 profile
@@ -56,7 +57,7 @@ inline constexpr double kOmegaMoon = 2 * std::numbers::pi / sim::kLunarSiderealD
 // ---- nominal geometry ----------------------------------------------------------------------
 struct Geometry {
   double r_site = kRMoon;
-  double r_csm = kRMoon + 80 * kNm;
+  double r_csm = kRMoon + 80 * kNmToM;
   double n = std::sqrt(kMu / (r_csm * r_csm * r_csm));
   double rel = n - kOmegaMoon;  // rate of the CSM over the site
   double t_over1 = 0;           // first overhead (set from the first sighting at t = 0)
@@ -156,8 +157,8 @@ struct Reading {
 // Rows: the table's X (downrange), Y (radial), Z (out of plane) in inertial coordinates.
 inline M6d csm_cov0(const Geometry& g, double t, const Reading& rd) {
   const Matrix3d a = g.csm_axes(t).transpose();  // table axes -> inertial
-  const Vector3d sp = Vector3d(31780, 1712, 685) * (kFt * rd.error_scale);
-  const Vector3d sv = Vector3d(0.8, 27.9, 1.4) * (kFt * rd.error_scale);
+  const Vector3d sp = Vector3d(31780, 1712, 685) * (kFtToM * rd.error_scale);
+  const Vector3d sv = Vector3d(0.8, 27.9, 1.4) * (kFtToM * rd.error_scale);
   Matrix<double, 6, 6> local = Matrix<double, 6, 6>::Zero();
   local.topLeftCorner<3, 3>() = sp.cwiseAbs2().asDiagonal();
   local.bottomRightCorner<3, 3>() = sv.cwiseAbs2().asDiagonal();
@@ -169,7 +170,7 @@ inline M6d csm_cov0(const Geometry& g, double t, const Reading& rd) {
 }
 // Landing-site sigmas on the site's (downrange, up, crossrange) axes, m.
 inline Vector3d site_sigma_m(const Reading& rd) {
-  return (rd.site_x_cross ? Vector3d(1420, 1500, 3060) : Vector3d(3060, 1500, 1420)) * (kFt * rd.error_scale);
+  return (rd.site_x_cross ? Vector3d(1420, 1500, 3060) : Vector3d(3060, 1500, 1420)) * (kFtToM * rd.error_scale);
 }
 
 // The navigators' initial covariance: the 6x6 CSM block of an N x N (E_LEM 6x6, or the scaled
@@ -234,7 +235,7 @@ struct Rss {
   double pos_ft, vel_fps;
 };
 inline Rss rss(const M6d& c) {
-  return {std::sqrt(c.topLeftCorner<3, 3>().trace()) / kFt, std::sqrt(c.bottomRightCorner<3, 3>().trace()) / kFt};
+  return {std::sqrt(c.topLeftCorner<3, 3>().trace()) / kFtToM, std::sqrt(c.bottomRightCorner<3, 3>().trace()) / kFtToM};
 }
 
 template <class Nav>
@@ -347,8 +348,8 @@ inline CovResult covariance_run(const TableCase& c, const Reading& rd, rv::CovFo
 inline std::array<double, 6> local_sigmas(const M6d& c, const Geometry& g, double t) {
   const Matrix3d a = g.csm_axes(t);
   const Matrix3d p = a * c.topLeftCorner<3, 3>() * a.transpose(), v = a * c.bottomRightCorner<3, 3>() * a.transpose();
-  return {std::sqrt(p(0, 0)) / kFt, std::sqrt(p(1, 1)) / kFt, std::sqrt(p(2, 2)) / kFt,
-          std::sqrt(v(0, 0)) / kFt, std::sqrt(v(1, 1)) / kFt, std::sqrt(v(2, 2)) / kFt};
+  return {std::sqrt(p(0, 0)) / kFtToM, std::sqrt(p(1, 1)) / kFtToM, std::sqrt(p(2, 2)) / kFtToM,
+          std::sqrt(v(0, 0)) / kFtToM, std::sqrt(v(1, 1)) / kFtToM, std::sqrt(v(2, 2)) / kFtToM};
 }
 
 }  // namespace surf_test

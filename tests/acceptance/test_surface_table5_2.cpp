@@ -181,7 +181,7 @@ TEST(SurfaceTable52, FixedPointWMatchesTheDoubleFilterWithSurfaceScales) {
   Reading exact;
   exact.with_site = false;
   const Geometry g;
-  EXPECT_GT(31780 * kFt, rv::ScaledNavScales{}.pos_m);                   // the rendezvous scale overflows
+  EXPECT_GT(31780 * kFtToM, rv::ScaledNavScales{}.pos_m);                   // the rendezvous scale overflows
   EXPECT_GT(g.n * g.r_csm / (g.r_csm - g.r_site), 64.0 / 8192.0);        // and so does its range-rate b
   for (int n = 1; n <= 6; ++n) {
     const CovResult r = covariance_run(table_case(n), exact);

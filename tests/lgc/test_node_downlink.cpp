@@ -15,10 +15,11 @@
 #include <lgcb/lgc_downlink_t.hpp>
 
 #include "lgc/lgc_component.hpp"
+#include "sim/core/units.hpp"
 
 namespace {
 
-constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 
 // FRAME_CLOCK + LEM_IMU (pipa pulses per frame) + LEM_CDU (the pulses of frame 0 bring the CDU
 // counters to cdu0; no motion after).
@@ -99,15 +100,15 @@ TEST(NodeDownlink, DecodedValuesMatchLoadAndPulses) {
   const auto& m0 = got[0];
   EXPECT_EQ(unit(m0, "RN.x"), "ft");
   EXPECT_EQ(unit(m0, "VN.x"), "fps");
-  EXPECT_DOUBLE_EQ(value(m0, "RN.x"), 1.75e6 / kFt);
-  EXPECT_DOUBLE_EQ(value(m0, "RN.y"), -2.5e5 / kFt);
-  EXPECT_DOUBLE_EQ(value(m0, "RN.z"), 375000.5 / kFt);
-  const double vn_lsb_fps = std::ldexp(1.0, -21) * 100.0 / kFt;
-  EXPECT_NEAR(value(m0, "VN.x"), 1638.4 / kFt, 0.5 * vn_lsb_fps);
-  EXPECT_NEAR(value(m0, "VN.y"), -100.0 / kFt, 0.5 * vn_lsb_fps);
+  EXPECT_DOUBLE_EQ(value(m0, "RN.x"), 1.75e6 / kFtToM);
+  EXPECT_DOUBLE_EQ(value(m0, "RN.y"), -2.5e5 / kFtToM);
+  EXPECT_DOUBLE_EQ(value(m0, "RN.z"), 375000.5 / kFtToM);
+  const double vn_lsb_fps = std::ldexp(1.0, -21) * 100.0 / kFtToM;
+  EXPECT_NEAR(value(m0, "VN.x"), 1638.4 / kFtToM, 0.5 * vn_lsb_fps);
+  EXPECT_NEAR(value(m0, "VN.y"), -100.0 / kFtToM, 0.5 * vn_lsb_fps);
   EXPECT_DOUBLE_EQ(value(m0, "PIPTIME"), 0.0);
-  EXPECT_DOUBLE_EQ(value(m0, "RCSM.x"), 1.9e6 / kFt);  // B27: LSB 0.5 m, exact
-  EXPECT_NEAR(value(m0, "VCSM.y"), 1600.0 / kFt, std::ldexp(1.0, -23) * 100.0 / kFt);
+  EXPECT_DOUBLE_EQ(value(m0, "RCSM.x"), 1.9e6 / kFtToM);  // B27: LSB 0.5 m, exact
+  EXPECT_NEAR(value(m0, "VCSM.y"), 1600.0 / kFtToM, std::ldexp(1.0, -23) * 100.0 / kFtToM);
   EXPECT_DOUBLE_EQ(value(m0, "TCSM"), 12.5);
   EXPECT_DOUBLE_EQ(value(m0, "MODREG"), 0.0);
   EXPECT_EQ(m0.program, 0);
@@ -117,8 +118,8 @@ TEST(NodeDownlink, DecodedValuesMatchLoadAndPulses) {
   // started by it, has not completed yet in this frame (its MCTs span frames): PIPTIME is 0.
   const auto& m2 = got[2];
   EXPECT_DOUBLE_EQ(value(m2, "PIPTIME"), 0.0);
-  EXPECT_NEAR(value(m2, "DELV.x"), 6.0 / kFt, 1e-12);
-  EXPECT_NEAR(value(m2, "DELV.y"), -4.0 / kFt, 1e-12);
+  EXPECT_NEAR(value(m2, "DELV.x"), 6.0 / kFtToM, 1e-12);
+  EXPECT_NEAR(value(m2, "DELV.y"), -4.0 / kFtToM, 1e-12);
   EXPECT_DOUBLE_EQ(value(m2, "DELV.z"), 0.0);
   EXPECT_NEAR(value(m2, "CDUTEMP.x"), 200 * 360.0 / 32768, 1e-9);
   EXPECT_NEAR(value(m2, "CDUTEMP.y"), -300 * 360.0 / 32768, 1e-9);
@@ -136,8 +137,8 @@ TEST(NodeDownlink, DecodedValuesMatchLoadAndPulses) {
   // |g| = 1.50 m/s^2); the change of g over 2 s is below 1 cm here.
   const double r0 = std::sqrt(1.75e6 * 1.75e6 + 2.5e5 * 2.5e5 + 375000.5 * 375000.5);
   const double gx = -4.904e12 * 1.75e6 / (r0 * r0 * r0);
-  EXPECT_NEAR(value(m3, "RN.x"), (1.75e6 + 2 * (1638.4 + 3.0) + 0.5 * gx * 4.0) / kFt, 0.2 / kFt);
-  EXPECT_NEAR(value(m3, "VN.x"), (1638.4 + 6.0 + gx * 2.0) / kFt, 0.01 / kFt);
+  EXPECT_NEAR(value(m3, "RN.x"), (1.75e6 + 2 * (1638.4 + 3.0) + 0.5 * gx * 4.0) / kFtToM, 0.2 / kFtToM);
+  EXPECT_NEAR(value(m3, "VN.x"), (1638.4 + 6.0 + gx * 2.0) / kFtToM, 0.01 / kFtToM);
   // Health: no alarm, no restart; SERVICER's load is small: the duty cycle is well under 10%.
   EXPECT_EQ(m3.alarm_count, 0);
   EXPECT_EQ(m3.n_new_alarms, 0);

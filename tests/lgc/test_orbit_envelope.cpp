@@ -50,7 +50,7 @@ void kepler_case(const Inputs& in, double t, double period, double v_max, double
 // flight of either sign up to 2^20 cs (10,485 s), about 1.5 periods of the largest orbit.
 TEST(OrbitEnvelope, KeplerFlightAgainstReference) {
   Worst w;
-  for (double hp : {30000 * kFt, 50000 * kFt, 60 * kNm, 80 * kNm, 100 * kNm}) {
+  for (double hp : {30000 * kFtToM, 50000 * kFtToM, 60 * kNmToM, 80 * kNmToM, 100 * kNmToM}) {
     for (double e : {0.0, 0.01, 0.1, 0.2, 0.3}) {
       for (double nu_deg : {0.0, 100.0, 200.0, 300.0}) {
         const Orbit o{hp, e, nu_deg * kPi / 180, 0.4, 1.1};
@@ -71,7 +71,7 @@ TEST(OrbitEnvelope, KeplerFlightAgainstReference) {
 // for a Newton step below 2^-22 while tau was held at B7, 2^-21): the Fig. 5.7 CSM, 80 nm circular
 // in the MCI x-y plane, at every 1.01 s of time of flight up to 2^20 cs.
 TEST(OrbitEnvelope, KeplerFig5_7CsmOrbitEveryTime) {
-  const Orbit o{80 * kNm, 0.0, -2.0 * kPi / 180, 0.0, 0.0};
+  const Orbit o{80 * kNmToM, 0.0, -2.0 * kPi / 180, 0.0, 0.0};
   const Inputs in = inputs(o.r(), o.v());
   const double period = period_of(in.rr, in.vr);
   Worst w;
@@ -91,7 +91,7 @@ TEST(OrbitEnvelope, KeplerAimPointTransfers) {
   for (double h_ft : {50000.0, 60000.0}) {
     for (double speed : {1650.0, 1700.0, 1750.0, 1800.0}) {
       for (double gamma_deg : {-2.0, -1.0, 0.0, 1.0, 2.0}) {
-        const double r = kMoonR + h_ft * kFt, g = gamma_deg * kPi / 180;
+        const double r = kMoonR + h_ft * kFtToM, g = gamma_deg * kPi / 180;
         const V3 r0{r, 0, 0};
         const V3 v0{speed * std::sin(g), speed * std::cos(g) * std::cos(0.01), speed * std::cos(g) * std::sin(0.01)};
         const Inputs in = inputs(r0, v0);
@@ -130,7 +130,7 @@ TEST(OrbitEnvelope, LambertFlightAgainstReference) {
   };
   std::vector<Band> bands(36);
   int cases = 0, max_iterations = 0;
-  for (double hp : {30000 * kFt, 100 * kNm}) {
+  for (double hp : {30000 * kFtToM, 100 * kNmToM}) {
     for (double e : {0.0, 0.15, 0.3}) {
       for (double nu_deg : {0.0, 130.0, 250.0}) {
         for (double deg = 2.0; deg < 359.0; deg += 4.0) {

@@ -9,6 +9,7 @@
 
 #include "test_orbit_cases.hpp"
 #include "test_orbit_util.hpp"
+#include "sim/core/units.hpp"
 
 namespace orbit_envelope {
 
@@ -20,7 +21,8 @@ using R = lgc::fixed::RefArith;
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kMu = 4.904e12;        // profile r446 (sim::moon_profile)
 inline constexpr double kMoonR = 1741.6e3;     // profile r446 reference radius
-inline constexpr double kFt = 0.3048, kNm = 1852.0;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 
 // A conic from its elements: perilune altitude, eccentricity, true anomaly of the state, and the
 // plane's orientation (inclination about x, then a rotation about z).

@@ -41,8 +41,8 @@ Expected closure_truth(const Inputs& in, double delta) {
 // removes, kEpsPeriod, times the N periods, at the orbit's largest speed (gravity).
 TEST(OrbitLong, PeriodClosure) {
   double worst_r[2] = {0, 0}, worst_v[2] = {0, 0}, worst_ratio = 0;
-  for (const Orbit& o : {Orbit{30000 * kFt, 0.0, 0.0, 0.3, 0.2}, Orbit{60 * kNm, 0.1, 1.0, 0.7, 2.0},
-                         Orbit{50000 * kFt, 0.2, 4.0, 1.2, 0.5}, Orbit{100 * kNm, 0.3, 2.5, 0.0, 0.0}}) {
+  for (const Orbit& o : {Orbit{30000 * kFtToM, 0.0, 0.0, 0.3, 0.2}, Orbit{60 * kNmToM, 0.1, 1.0, 0.7, 2.0},
+                         Orbit{50000 * kFtToM, 0.2, 4.0, 1.2, 0.5}, Orbit{100 * kNmToM, 0.3, 2.5, 0.0, 0.0}}) {
     const Inputs in = inputs(o.r(), o.v());
     const double period = period_of(in.rr, in.vr);
     for (int n : {1, 2, 3, 5, 8, 16, 100, -4}) {
@@ -79,7 +79,7 @@ TEST(OrbitLong, PeriodClosure) {
 TEST(OrbitLong, FlightAgainstReferenceHours) {
   double worst_r = 0, worst_v = 0, ratio_r = 0, ratio_v = 0;
   int calls = 0;
-  for (double hp : {30000 * kFt, 60 * kNm, 100 * kNm}) {
+  for (double hp : {30000 * kFtToM, 60 * kNmToM, 100 * kNmToM}) {
     for (double e : {0.0, 0.1, 0.3}) {
       for (double nu_deg : {0.0, 120.0, 240.0}) {
         const Orbit o{hp, e, nu_deg * kPi / 180, 0.4, 1.1};

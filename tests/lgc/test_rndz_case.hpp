@@ -9,7 +9,7 @@ namespace rndz_case {
 
 namespace rv = lgc::rendezvous;
 using R = lgc::fixed::RefArith;
-using rndz_truth::kFt;
+using rndz_truth::kFtToM;
 using rndz_truth::S6;
 
 constexpr double kMr = 1e-3;
@@ -60,9 +60,9 @@ inline rv::M6<R> fig727_e_lem0() {
   rv::M6<R> e;
   const double pp[3] = {6.66e6, 3.28e6, 7.43e6}, pv[3] = {2010, 5938, 6451}, vv[3] = {12.25, 42.25, 43.56};
   for (int a = 0; a < 3; ++a) {
-    e(a, a) = pp[a] * kFt * kFt;
-    e(3 + a, 3 + a) = vv[a] * kFt * kFt;
-    e(a, 3 + a) = e(3 + a, a) = pv[a] * kFt * kFt;
+    e(a, a) = pp[a] * kFtToM * kFtToM;
+    e(3 + a, 3 + a) = vv[a] * kFtToM * kFtToM;
+    e(a, 3 + a) = e(3 + a, a) = pv[a] * kFtToM * kFtToM;
   }
   return e;
 }

@@ -50,7 +50,7 @@ std::vector<MarkData> make_marks(const Geometry& geo, std::uint64_t seed, rv::Na
     // Fig. 7.27's "0.33% +/- 1 fps" read as 0.33% of Rdot with a 1 fps floor (RSS). Without the
     // floor a range rate passing near zero makes the mark's variance vanish: s falls to ~1e-8
     // scaled and the scaled gain leaves its B4 range (docs/lgc-rendezvous.md).
-    const double sd_rdot = std::hypot(0.0033 * m.range_rate_mps, 1.0 * kFt);
+    const double sd_rdot = std::hypot(0.0033 * m.range_rate_mps, 1.0 * kFtToM);
     d.q[0] = m.range_rate_mps + sd_rdot * n();
     d.q[1] = m.beta_rad / rndz_truth::kRadPerRev + bias + sd_ang * n();
     d.q[2] = m.theta_rad / rndz_truth::kRadPerRev + bias + sd_ang * n();

@@ -14,7 +14,7 @@
 
 namespace rv = lgc::rendezvous;
 using R = lgc::fixed::RefArith;
-using rndz_truth::kFt;
+using rndz_truth::kFtToM;
 using rndz_truth::S6;
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include "lgc/rendezvous/terminal_burn.hpp"
 #include "test_rndz_truth.hpp"
+#include "sim/core/units.hpp"
 
 namespace {
 
@@ -16,7 +17,9 @@ namespace lo = lgc::orbit;
 using R = lgc::fixed::RefArith;
 using F = lgc::fixed::FlightArith;
 using rndz_truth::S6;
-constexpr double kFt = 0.3048, kNm = 1852.0, kMu = rndz_truth::kMu;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
+constexpr double kMu = rndz_truth::kMu;
 
 // CSM in an 80 nm circular orbit, the LEM `range_m` behind and below it on a near-collision
 // course closing at `rdot_fps` (the terminal geometry of 7.6).
@@ -24,14 +27,14 @@ struct Pair {
   S6 lem, csm;
 };
 Pair terminal_pair(double range_m, double rdot_fps) {
-  const double rc = rndz_truth::kRMoon + 80 * kNm, vc = std::sqrt(kMu / rc);
+  const double rc = rndz_truth::kRMoon + 80 * kNmToM, vc = std::sqrt(kMu / rc);
   Pair p;
   p.csm = {rc, 0, 0, 0, vc, 0};
   const double u[3] = {0.2, 0.978, 0.06};  // line of sight LEM -> CSM: mostly along track, rising
   const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   for (int c = 0; c < 3; ++c) {
     p.lem[c] = p.csm[c] - range_m * u[c] / n;
-    p.lem[3 + c] = p.csm[3 + c] - rdot_fps * kFt * u[c] / n;
+    p.lem[3 + c] = p.csm[3 + c] - rdot_fps * kFtToM * u[c] / n;
   }
   return p;
 }
@@ -47,12 +50,12 @@ constexpr Case kCases[] = {{5.0, -143, -100}, {1.5, -100, -20}, {0.25, -20, -5},
 // Fig. 7.14: T_GO = R / Rdot_d, R_CM(T'_A) the CM T_GO ahead; Fig. 7.15: V_C reaches it at T'_A.
 TEST(RndzTermAimPoint, ReferenceMeetsTheCmAtTheNewTimeOfArrival) {
   for (const Case& k : kCases) {
-    const Pair p = terminal_pair(k.range_nm * kNm, k.rdot_fps);
+    const Pair p = terminal_pair(k.range_nm * kNmToM, k.rdot_fps);
     const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
-                                              k.rdot_d_fps * kFt * 0.01, lo::mu_m3ps2<R>(kMu));
+                                              k.rdot_d_fps * kFtToM * 0.01, lo::mu_m3ps2<R>(kMu));
     ASSERT_EQ(ap.status, lo::Status::ok);
     const double t_go = ap.t_go * 0.01;
-    EXPECT_NEAR(t_go, k.range_nm * kNm / (-k.rdot_d_fps * kFt), 1e-9 * t_go);
+    EXPECT_NEAR(t_go, k.range_nm * kNmToM / (-k.rdot_d_fps * kFtToM), 1e-9 * t_go);
     const S6 csm = rndz_truth::propagate(p.csm, t_go, kMu, 2000);
     EXPECT_LT(dist(csm, ap.r_aim), 0.01);
     S6 lem = p.lem;
@@ -60,7 +63,7 @@ TEST(RndzTermAimPoint, ReferenceMeetsTheCmAtTheNewTimeOfArrival) {
     EXPECT_LT(dist(rndz_truth::propagate(lem, t_go, kMu, 2000), ap.r_aim), 0.01);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(ap.dv[c], ap.v_c[c] - p.lem[3 + c] * 0.01, 1e-15);
     std::printf("R %.2f nm, Rdot %.0f -> %.0f fps: T_GO %.1f s, |dV| %.2f fps\n", k.range_nm, k.rdot_fps, k.rdot_d_fps,
-                t_go, lgc::fixed::abval(ap.dv) * 100.0 / kFt);
+                t_go, lgc::fixed::abval(ap.dv) * 100.0 / kFtToM);
   }
 }
 
@@ -71,17 +74,17 @@ TEST(RndzTermAimPoint, ReferenceMeetsTheCmAtTheNewTimeOfArrival) {
 TEST(RndzTermAimPoint, FlightAgreesWithReference) {
   double worst = 0;
   for (const Case& k : kCases) {
-    const Pair p = terminal_pair(k.range_nm * kNm, k.rdot_fps);
+    const Pair p = terminal_pair(k.range_nm * kNmToM, k.rdot_fps);
     const auto rf = lo::pos_m<F>(p.lem[0], p.lem[1], p.lem[2]);
     const auto vf = lo::vel_mps<F>(p.lem[3], p.lem[4], p.lem[5]);
     const auto rcf = lo::pos_m<F>(p.csm[0], p.csm[1], p.csm[2]);
     const auto vcf = lo::vel_mps<F>(p.csm[3], p.csm[4], p.csm[5]);
-    const auto af = tm::terminal_aim_point<F>(rf, vf, rcf, vcf, F::q<7, lgc::fixed::dim::MPerCs>(k.rdot_d_fps * kFt * 0.01),
+    const auto af = tm::terminal_aim_point<F>(rf, vf, rcf, vcf, F::q<7, lgc::fixed::dim::MPerCs>(k.rdot_d_fps * kFtToM * 0.01),
                                               lo::mu_m3ps2<F>(kMu));
     ASSERT_EQ(af.status, lo::Status::ok);
     // The reference from the flight instance's rounded inputs.
     auto d = [](auto v) { return tm::V3{{v[0].to_double(), v[1].to_double(), v[2].to_double()}}; };
-    const auto ar = tm::terminal_aim_point<R>(d(rf), d(vf), d(rcf), d(vcf), k.rdot_d_fps * kFt * 0.01,
+    const auto ar = tm::terminal_aim_point<R>(d(rf), d(vf), d(rcf), d(vcf), k.rdot_d_fps * kFtToM * 0.01,
                                               lo::mu_m3ps2<R>(kMu));
     ASSERT_EQ(ar.status, lo::Status::ok);
     const tm::V3 dvf = d(af.dv);
@@ -155,9 +158,9 @@ TEST(RndzTermBurn, ExplicitPassesThroughTheAimPointAtTheTimeOfArrival) {
   } runs[] = {{kCases[0], tm::ThrusterKind::rcs_2z}, {kCases[1], tm::ThrusterKind::rcs_2z},
               {kCases[2], tm::ThrusterKind::rcs_2z}, {kCases[3], tm::ThrusterKind::ascent}};
   for (const auto& run : runs) {
-    const Pair p = terminal_pair(run.k.range_nm * kNm, run.k.rdot_fps);
+    const Pair p = terminal_pair(run.k.range_nm * kNmToM, run.k.rdot_fps);
     const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
-                                              run.k.rdot_d_fps * kFt * 0.01, lo::mu_m3ps2<R>(kMu));
+                                              run.k.rdot_d_fps * kFtToM * 0.01, lo::mu_m3ps2<R>(kMu));
     ASSERT_EQ(ap.status, lo::Status::ok);
     const double t_arrive = ap.t_go * 0.01;
     tm::BurnConfig bc;
@@ -179,9 +182,9 @@ TEST(RndzTermBurn, ExplicitPassesThroughTheAimPointAtTheTimeOfArrival) {
 // signal after the desired velocity correction had been achieved as measured by the IMU".
 TEST(RndzTermBurn, DeltaVDeliversTheCommandedCorrection) {
   const tm::EngineChoiceConfig e;
-  const Pair p = terminal_pair(5 * kNm, -143);
+  const Pair p = terminal_pair(5 * kNmToM, -143);
   const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
-                                            -100 * kFt * 0.01, lo::mu_m3ps2<R>(kMu));
+                                            -100 * kFtToM * 0.01, lo::mu_m3ps2<R>(kMu));
   tm::BurnConfig bc;
   bc.steering = lgc::rendezvous::terminal::Steering::delta_v;
   tm::TerminalBurn burn(bc, kMu);
@@ -190,7 +193,7 @@ TEST(RndzTermBurn, DeltaVDeliversTheCommandedCorrection) {
   burn.start({ap.r_aim, ap.t_go * 0.01}, th, 2032.0, 0.0, dv, ap.v_c * 100.0);
   const Flown f = fly(burn, p.lem, 0.0, 2032.0, th);
   const tm::V3 got{{f.dv_sensed[0], f.dv_sensed[1], f.dv_sensed[2]}};
-  EXPECT_NEAR(lgc::fixed::abval(got - dv) / kFt, 0.0, 0.01);
+  EXPECT_NEAR(lgc::fixed::abval(got - dv) / kFtToM, 0.0, 0.01);
   // Burn time: the rocket equation for |dV|.
   EXPECT_NEAR(f.t_end, 2032.0 * th.v_e_mps / th.thrust_n * (1 - std::exp(-lgc::fixed::abval(dv) / th.v_e_mps)), 0.01);
 }

@@ -9,39 +9,41 @@
 #include "lgc/rendezvous/terminal_engine.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 #include "test_rndz_case.hpp"
+#include "sim/core/units.hpp"
 
 namespace {
 
 namespace tm = lgc::rendezvous::terminal;
-constexpr double kFt = 0.3048, kNm = 1852.0;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 
 TEST(RndzTermCriteria, FixedScheduleThrustsAtEachRangeToItsRate) {
   tm::Criteria c(tm::CriteriaConfig{});  // 5 nm -100, 1.5 nm -20, 0.25 nm -5 (7.2.4.2)
-  EXPECT_FALSE(c.check(5.01 * kNm, -143 * kFt).thrust);
-  auto call = c.check(4.99 * kNm, -143 * kFt);
+  EXPECT_FALSE(c.check(5.01 * kNmToM, -143 * kFtToM).thrust);
+  auto call = c.check(4.99 * kNmToM, -143 * kFtToM);
   EXPECT_TRUE(call.thrust);
   EXPECT_EQ(call.point, 0);
-  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -100 * kFt);
+  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -100 * kFtToM);
   EXPECT_FALSE(call.final);
-  EXPECT_FALSE(c.check(4.0 * kNm, -100 * kFt).thrust);  // the point is consumed
-  call = c.check(1.49 * kNm, -98 * kFt);
+  EXPECT_FALSE(c.check(4.0 * kNmToM, -100 * kFtToM).thrust);  // the point is consumed
+  call = c.check(1.49 * kNmToM, -98 * kFtToM);
   EXPECT_TRUE(call.thrust);
-  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -20 * kFt);
-  call = c.check(0.249 * kNm, -19 * kFt);
+  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -20 * kFtToM);
+  call = c.check(0.249 * kNmToM, -19 * kFtToM);
   EXPECT_TRUE(call.thrust);
   EXPECT_TRUE(call.final);
-  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -5 * kFt);
-  EXPECT_FALSE(c.at_docking_range(501 * kFt));
-  EXPECT_TRUE(c.at_docking_range(500 * kFt));
+  EXPECT_DOUBLE_EQ(call.rdot_d_mps, -5 * kFtToM);
+  EXPECT_FALSE(c.at_docking_range(501 * kFtToM));
+  EXPECT_TRUE(c.at_docking_range(500 * kFtToM));
 }
 
 // Fig. 8.18 text: closing slower than the desired 100 fps at 5 nm, "the first terminal rendezvous
 // thrust maneuver would not be applied"; the two-thrust maneuver starts at 1.5 nm.
 TEST(RndzTermCriteria, FixedSchedulePointSkippedWhenAlreadySlower) {
   tm::Criteria c(tm::CriteriaConfig{});
-  EXPECT_FALSE(c.check(4.99 * kNm, -90 * kFt).thrust);
-  EXPECT_FALSE(c.check(2.0 * kNm, -90 * kFt).thrust);
-  EXPECT_TRUE(c.check(1.49 * kNm, -90 * kFt).thrust);
+  EXPECT_FALSE(c.check(4.99 * kNmToM, -90 * kFtToM).thrust);
+  EXPECT_FALSE(c.check(2.0 * kNmToM, -90 * kFtToM).thrust);
+  EXPECT_TRUE(c.check(1.49 * kNmToM, -90 * kFtToM).thrust);
 }
 
 // 7.6.2: engine on at (Rdot + 5)^2 / 2 (R - 500) = 1/3 fps^2, off at 1/6.
@@ -49,16 +51,16 @@ TEST(RndzTermCriteria, ParabolicOnAtOneThirdAimedAtTheOneSixthParabola) {
   tm::CriteriaConfig cfg;
   cfg.kind = lgc::rendezvous::terminal::CriteriaKind::parabolic;
   tm::Criteria c(cfg);
-  const double rdot = -143 * kFt;
+  const double rdot = -143 * kFtToM;
   // The on-range for this rate: (138)^2 / 2 (R - 500) = 1/3  ->  R = 500 + 3 * 138^2 / 2 ft.
   const double r_on_ft = 500.0 + 3.0 * 138.0 * 138.0 / 2.0;
-  EXPECT_FALSE(c.check((r_on_ft + 10) * kFt, rdot).thrust);
-  const auto call = c.check((r_on_ft - 10) * kFt, rdot);
+  EXPECT_FALSE(c.check((r_on_ft + 10) * kFtToM, rdot).thrust);
+  const auto call = c.check((r_on_ft - 10) * kFtToM, rdot);
   ASSERT_TRUE(call.thrust);
   EXPECT_FALSE(call.final);
   const double x_ft = r_on_ft - 10 - 500.0;
-  EXPECT_NEAR(call.rdot_d_mps / kFt, -5.0 - std::sqrt(x_ft / 3.0), 1e-9);  // (Rdot_d + 5)^2 / 2x = 1/6
-  EXPECT_NEAR(c.braking_level((r_on_ft - 10) * kFt, call.rdot_d_mps) / kFt, 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(call.rdot_d_mps / kFtToM, -5.0 - std::sqrt(x_ft / 3.0), 1e-9);  // (Rdot_d + 5)^2 / 2x = 1/6
+  EXPECT_NEAR(c.braking_level((r_on_ft - 10) * kFtToM, call.rdot_d_mps) / kFtToM, 1.0 / 6.0, 1e-12);
 }
 
 // The final period (our rule, CriteriaConfig::min_coast_s): the coast at the engine-off rate from
@@ -70,11 +72,11 @@ TEST(RndzTermCriteria, ParabolicFinalPeriodWhenTheNextCoastIsTooShort) {
   for (double x_ft : {300.0, 800.0, 2000.0}) {
     tm::Criteria c(cfg);
     const double v = 5.0 + std::sqrt(2.0 * x_ft / 3.0) + 0.5;  // just past engine-on
-    const auto call = c.check((500.0 + x_ft) * kFt, -v * kFt);
+    const auto call = c.check((500.0 + x_ft) * kFtToM, -v * kFtToM);
     ASSERT_TRUE(call.thrust) << x_ft;
     EXPECT_EQ(call.final, coast_s(x_ft) < 15.0) << x_ft;
     if (call.final) {
-      EXPECT_DOUBLE_EQ(call.rdot_d_mps, -5 * kFt);
+      EXPECT_DOUBLE_EQ(call.rdot_d_mps, -5 * kFtToM);
     }
   }
 }
@@ -83,7 +85,7 @@ TEST(RndzTermEngine, ThrustersAsR446AndTheSim) {
   const tm::EngineChoiceConfig e;
   const auto z = tm::thruster_spec(tm::ThrusterKind::rcs_2z, e);
   EXPECT_NEAR(z.thrust_n, 2 * 100 * 4.4482216152605, 1e-9);
-  EXPECT_NEAR(z.v_e_mps / kFt, 8700.0, 15.0);  // 7.6.2: "8700 fps (Isp = 270 seconds)"
+  EXPECT_NEAR(z.v_e_mps / kFtToM, 8700.0, 15.0);  // 7.6.2: "8700 fps (Isp = 270 seconds)"
   EXPECT_EQ(z.body_axis[2], -1.0);             // "+Z axis jets" fire along +Z, push -Z
   const auto x = tm::thruster_spec(tm::ThrusterKind::rcs_4x, e);
   EXPECT_NEAR(x.thrust_n, 4 * 100 * 4.4482216152605, 1e-9);
@@ -99,21 +101,21 @@ TEST(RndzTermEngine, ThrustersAsR446AndTheSim) {
 TEST(RndzTermEngine, ChoiceFollowsFig745) {
   tm::EngineChoiceConfig e;
   const double m = 4480 * 0.45359237;
-  auto p = tm::choose_engines(-143 * kFt, 43 * kFt, m, 1e9, e);
+  auto p = tm::choose_engines(-143 * kFtToM, 43 * kFtToM, m, 1e9, e);
   EXPECT_EQ(p.first, tm::ThrusterKind::rcs_2z);
   EXPECT_FALSE(p.switch_engines);
-  p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 1e9, e);
+  p = tm::choose_engines(-319 * kFtToM, 219 * kFtToM, m, 1e9, e);
   EXPECT_EQ(p.first, tm::ThrusterKind::ascent);
   EXPECT_FALSE(p.switch_engines);
   // Case 1 needs 4480 (1 - exp(-219 / 9845)) = 98.5 lb of ascent propellant.
-  p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 95 * 0.45359237, e);
+  p = tm::choose_engines(-319 * kFtToM, 219 * kFtToM, m, 95 * 0.45359237, e);
   EXPECT_TRUE(p.switch_engines);
   EXPECT_EQ(p.second, tm::ThrusterKind::rcs_2z);
-  EXPECT_DOUBLE_EQ(p.switch_rdot_mps, -200 * kFt);
-  p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 100 * 0.45359237, e);
+  EXPECT_DOUBLE_EQ(p.switch_rdot_mps, -200 * kFtToM);
+  p = tm::choose_engines(-319 * kFtToM, 219 * kFtToM, m, 100 * 0.45359237, e);
   EXPECT_FALSE(p.switch_engines);
   e.high_rate_plan = lgc::rendezvous::terminal::EnginePlanChoice::ascent_rcs_x;
-  p = tm::choose_engines(-319 * kFt, 219 * kFt, m, 1e9, e);
+  p = tm::choose_engines(-319 * kFtToM, 219 * kFtToM, m, 1e9, e);
   EXPECT_TRUE(p.switch_engines);
   EXPECT_EQ(p.second, tm::ThrusterKind::rcs_4x);
 }
@@ -130,13 +132,13 @@ TEST(RndzTermNav, InflationAt25nmFreezeAt5nm) {
   c.inflate_range_nm = 25.0;
   tm::TerminalNav tn(c);
   const double p0 = nav.covariance()(0, 0);
-  EXPECT_FALSE(tn.update(nav, 30 * kNm));
+  EXPECT_FALSE(tn.update(nav, 30 * kNmToM));
   EXPECT_EQ(tn.marks()[0], rv::Meas::RangeRate);
-  EXPECT_FALSE(tn.update(nav, 24 * kNm));
+  EXPECT_FALSE(tn.update(nav, 24 * kNmToM));
   EXPECT_TRUE(tn.inflated());
   EXPECT_NEAR(nav.covariance()(0, 0), 100 * p0, 1e-6 * p0);
   EXPECT_FALSE(nav.biases_frozen());
-  EXPECT_TRUE(tn.update(nav, 4.9 * kNm));
+  EXPECT_TRUE(tn.update(nav, 4.9 * kNmToM));
   EXPECT_TRUE(nav.biases_frozen());
   EXPECT_NEAR(nav.covariance()(0, 0), 100 * p0, 1e-6 * p0);  // inflated once only
   EXPECT_EQ(tn.marks()[0], rv::Meas::Range);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include "sim/core/units.hpp"
 
 namespace rndz_truth {
 
@@ -113,6 +114,6 @@ class Normal {
 // R-446 scale: lunar mu of the r446 profile (DESIGN.md) and radius.
 inline constexpr double kMu = 4.904e12;
 inline constexpr double kRMoon = 1741.6e3;
-inline constexpr double kFt = 0.3048;
+using sim::units::kFtToM;
 
 }  // namespace rndz_truth

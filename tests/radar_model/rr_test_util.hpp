@@ -3,14 +3,15 @@
 #include <cmath>
 
 #include "radar_model/rendezvous_radar.hpp"
+#include "sim/core/units.hpp"
 
 namespace rrtest {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kMoonR = 1741.6e3;
-constexpr double kNm = 1852.0;
-constexpr double kFt = 0.3048;
+using sim::units::kNmToM;
+using sim::units::kFtToM;
 
 // A LEM at rest at (R + alt, 0, 0) MCI with body axes = MCI axes (nav base x along MCI x).
 inline radar::VehicleState lem_at(double alt_m = 100e3) {

@@ -26,7 +26,7 @@ TEST(RrAcquisition, LocksOnlyWithTheTargetInsideHalfTheBeamWidth) {
   for (double off_deg : {1.0, 1.95, 2.05, 3.0}) {
     RendezvousRadar rr(RrConfig{}, 1);
     VehicleState own = lem_at();
-    VehicleState tgt = target_at(own, 0, 0, 30 * kNm);
+    VehicleState tgt = target_at(own, 0, 0, 30 * kNmToM);
     rr.set_pointing({off_deg * kDeg, 0});
     rr.command(cmd(RrMode::kAutoTrack), 0);
     const RrOutput o = run(rr, own, tgt, 0, 10.0);
@@ -41,7 +41,7 @@ TEST(RrAcquisition, LocksOnlyWithTheTargetInsideHalfTheBeamWidth) {
 TEST(RrAcquisition, LockTakesTheAcquisitionTime) {
   RendezvousRadar rr(RrConfig{}, 1);
   VehicleState own = lem_at();
-  VehicleState tgt = target_at(own, 0, 0, 30 * kNm);
+  VehicleState tgt = target_at(own, 0, 0, 30 * kNmToM);
   rr.set_pointing({0.5 * kDeg, 0});
   rr.command(cmd(RrMode::kAutoTrack), 0);
   // acquisition_time_s = 0.25
@@ -52,7 +52,7 @@ TEST(RrAcquisition, LockTakesTheAcquisitionTime) {
 TEST(RrAcquisition, DesignateSlewsAndDoesNotLock) {
   RendezvousRadar rr(RrConfig{}, 1);
   VehicleState own = lem_at();
-  VehicleState tgt = target_at(own, 20 * kDeg, 10 * kDeg, 30 * kNm);
+  VehicleState tgt = target_at(own, 20 * kDeg, 10 * kDeg, 30 * kNmToM);
   rr.command(cmd(RrMode::kDesignate, {20 * kDeg, 10 * kDeg}), 0);
   // 10 deg/s per axis: the shaft needs 2 s.
   const RrOutput half = run(rr, own, tgt, 0, 1.0);
@@ -71,7 +71,7 @@ TEST(RrAcquisition, SpiralSearchAcquiresATargetAFewDegreesOff) {
     VehicleState own = lem_at();
     // The LGC's predicted line of sight is off by off_deg (in trunnion and shaft together).
     const double a = off_deg / std::sqrt(2.0) * kDeg;
-    VehicleState tgt = target_at(own, a, a, 60 * kNm);
+    VehicleState tgt = target_at(own, a, a, 60 * kNmToM);
     rr.set_pointing({0, 0});
     // Auto-track alone at the designated direction does not lock ...
     rr.command(cmd(RrMode::kAutoTrack), 0);
@@ -113,7 +113,7 @@ TEST(RrAcquisition, SpiralCoversItsCentreAgainAfterARestartAndFromAFarAntenna) {
     }
     RendezvousRadar rr(cfg, 1);
     VehicleState own = lem_at();
-    VehicleState tgt = target_at(own, 0.5 * kDeg, 0, 60 * kNm);
+    VehicleState tgt = target_at(own, 0.5 * kDeg, 0, 60 * kNmToM);
     rr.set_pointing(c == 0 ? GimbalAngles{0, 0} : GimbalAngles{15 * kDeg, 0});
     rr.command(cmd(RrMode::kSearch, {0, 0}), 0);
     double t_lock = -1;
@@ -137,7 +137,7 @@ TEST(RrAcquisition, MaximumRange400Nm) {
   for (double range_nm : {399.0, 401.0}) {
     RendezvousRadar rr(RrConfig{}, 1);
     VehicleState own = lem_at();
-    VehicleState tgt = target_at(own, 0, 0, range_nm * kNm);
+    VehicleState tgt = target_at(own, 0, 0, range_nm * kNmToM);
     rr.set_pointing({0, 0});
     rr.command(cmd(RrMode::kAutoTrack), 0);
     EXPECT_EQ(run(rr, own, tgt, 0, 2.0).antenna.locked, range_nm < 400) << range_nm;
@@ -150,13 +150,13 @@ TEST(RrAcquisition, LeavingCoverageBreaksLock) {
   VehicleState own = lem_at();
   rr.set_pointing({0, 65 * kDeg});
   rr.command(cmd(RrMode::kAutoTrack), 0);
-  VehicleState tgt = target_at(own, 0, 65 * kDeg, 30 * kNm);
+  VehicleState tgt = target_at(own, 0, 65 * kDeg, 30 * kNmToM);
   ASSERT_TRUE(run(rr, own, tgt, 0, 2.0).antenna.locked);
   bool lost = false;
   double t_at_loss = 0;
   for (int i = 0; i <= 600 && !lost; ++i) {
     const double trunnion_deg = 65.0 + 0.01 * i;
-    tgt = target_at(own, 0, trunnion_deg * kDeg, 30 * kNm);
+    tgt = target_at(own, 0, trunnion_deg * kDeg, 30 * kNmToM);
     own.t_ns = tgt.t_ns = secs(2.0 + 0.01 * i);
     const RrOutput o = rr.update(own, tgt);
     if (!o.antenna.locked) {
@@ -179,7 +179,7 @@ TEST(RrAcquisition, SurfaceLemLosesTheCsmBelowItsHorizon) {
     RendezvousRadar rr(RrConfig{}, 1);
     const double e = e_deg * kDeg;
     VehicleState tgt = own;
-    tgt.r_mci_m = own.r_mci_m + 200 * kNm * Eigen::Vector3d(std::sin(e), std::cos(e), 0);
+    tgt.r_mci_m = own.r_mci_m + 200 * kNmToM * Eigen::Vector3d(std::sin(e), std::cos(e), 0);
     // The line of sight is S = e, T = 0 in mode 1.
     rr.set_pointing({e, 0});
     rr.command(cmd(RrMode::kAutoTrack), 0);
@@ -193,7 +193,7 @@ TEST(RrAcquisition, SurfaceLemLosesTheCsmBelowItsHorizon) {
 TEST(RrAcquisition, LockBreaksWhenTheCsmSetsBehindTheMoon) {
   // Both in orbit at 10 nm (the tangent chord, 275 nm, is inside the 400 nm range); the CSM's
   // central angle grows through the tangent limit.
-  const double r = kMoonR + 10 * kNm, limit = 2 * std::acos(kMoonR / r);
+  const double r = kMoonR + 10 * kNmToM, limit = 2 * std::acos(kMoonR / r);
   VehicleState own;
   own.r_mci_m = {r, 0, 0};
   // LEM body z (forward) along the chord direction at the limit angle.
@@ -223,9 +223,9 @@ TEST(RrAcquisition, CsmMountedRadarTracksTheLem) {
   // R-446 5.3.1 / 9.2.3: the same model on the CSM. CSM body +x toward the LEM: S = T = 0.
   RendezvousRadar rr(RrConfig::csm_default(), 1, "csm.rr");
   VehicleState csm;
-  csm.r_mci_m = {kMoonR + 80 * kNm, 0, 0};
+  csm.r_mci_m = {kMoonR + 80 * kNmToM, 0, 0};
   VehicleState lem = csm;
-  lem.r_mci_m = csm.r_mci_m + Eigen::Vector3d(50 * kNm, 0, 0);
+  lem.r_mci_m = csm.r_mci_m + Eigen::Vector3d(50 * kNmToM, 0, 0);
   rr.set_pointing({0, 0});
   rr.command(cmd(RrMode::kAutoTrack), 0);
   const RrOutput o = run(rr, csm, lem, 0, 2.0);
@@ -234,7 +234,7 @@ TEST(RrAcquisition, CsmMountedRadarTracksTheLem) {
   EXPECT_NEAR(o.antenna.true_los.trunnion_rad, 0, 1e-12);
   // CSM body +y toward the LEM: the boresight formula gives -y <-> T = 90 before the mount, and
   // with nav-base z = body x, nav-base y = body y: T = -90 deg -> out of mode-1 coverage.
-  lem.r_mci_m = csm.r_mci_m + Eigen::Vector3d(0, 50 * kNm, 0);
+  lem.r_mci_m = csm.r_mci_m + Eigen::Vector3d(0, 50 * kNmToM, 0);
   const RrOutput o2 = run(rr, csm, lem, 2.01, 0.5);
   EXPECT_NEAR(o2.antenna.true_los.trunnion_rad, -90 * kDeg, 1e-9);
   EXPECT_FALSE(o2.antenna.locked);

@@ -17,7 +17,7 @@ struct Fixture {
   RrCommand c;
   int seq = 0;
   Fixture() {
-    tgt = target_at(own, 0, 0, 20 * kNm);
+    tgt = target_at(own, 0, 0, 20 * kNmToM);
     c.mode = RrMode::kAutoTrack;
   }
   // Requests a reading at t and returns it from the update at t + 0.1 s.
@@ -88,7 +88,7 @@ TEST(RrFaults, StuckChannelRepeatsItsWordWhileTheRangeChanges) {
   rr.command(f.c, 0);
   run(rr, f.own, f.tgt, 0, 1.0);
   const RrReading before = f.read(rr, 5.0, RrQuantity::kRange);
-  f.tgt = target_at(f.own, 0, 0, 25 * kNm);
+  f.tgt = target_at(f.own, 0, 0, 25 * kNmToM);
   const RrReading stuck = f.read(rr, 12.0, RrQuantity::kRange);
   EXPECT_EQ(stuck.word, before.word);
   EXPECT_TRUE(stuck.data_good);
@@ -104,7 +104,7 @@ TEST(RrFaults, NoisyChannelScalesTheRandomError) {
   rr.command(f.c, 0);
   run(rr, f.own, f.tgt, 0, 1.0);
   std::vector<double> e;
-  const double range = 20 * kNm;
+  const double range = 20 * kNmToM;
   for (int i = 0; i < 3000; ++i) e.push_back(f.read(rr, 2.0 + 0.2 * i, RrQuantity::kRange).range_m - range);
   double ss = 0;
   for (double x : e) ss += x * x;

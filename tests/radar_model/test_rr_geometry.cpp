@@ -65,7 +65,7 @@ TEST(RrMasking, SurfaceVehicleSeesExactlyItsHorizon) {
   const Eigen::Vector3d lem(R, 0, 0);
   for (double e_deg : {-1.0, -0.01, 0.01, 1.0, 45.0}) {
     const double e = e_deg * kDeg;
-    const Eigen::Vector3d csm = lem + 100 * rrtest::kNm * Eigen::Vector3d(std::sin(e), std::cos(e), 0);
+    const Eigen::Vector3d csm = lem + 100 * rrtest::kNmToM * Eigen::Vector3d(std::sin(e), std::cos(e), 0);
     EXPECT_EQ(moon_masks(lem, csm, R), e_deg < 0) << e_deg;
   }
 }

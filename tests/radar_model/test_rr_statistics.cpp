@@ -93,13 +93,13 @@ TEST(RrStatistics, Fig727RangeAndRangeRate) {
     ASSERT_TRUE(o.reading.has_value());
     ASSERT_TRUE(o.reading->data_good);
     if (o.reading->quantity == RrQuantity::kRange)
-      range_ft.push_back((o.reading->range_m - b.range_m) / kFt);
+      range_ft.push_back((o.reading->range_m - b.range_m) / kFtToM);
     else
-      rate_fps.push_back((o.reading->range_rate_mps - b.rate_mps) / kFt);
+      rate_fps.push_back((o.reading->range_rate_mps - b.rate_mps) / kFtToM);
   }
   // Range: 0.33 % of range (Tables 5.1, 5.2). Range rate: 0.33 % with 1 fps, in quadrature.
-  const double sr = 0.0033 * b.range_m / kFt;
-  const double rate_fps_true = b.rate_mps / kFt;
+  const double sr = 0.0033 * b.range_m / kFtToM;
+  const double rate_fps_true = b.rate_mps / kFtToM;
   const double sv = std::sqrt(std::pow(0.0033 * rate_fps_true, 2) + 1.0);
   expect_matches(stats(range_ft), 0.0, sr, "range [ft]");
   expect_matches(stats(rate_fps), 0.0, sv, "range rate [fps]");

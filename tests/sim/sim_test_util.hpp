@@ -7,6 +7,7 @@
 #include "lgcb/truth_state_t.hpp"
 #include "sim/truth/sim_config.hpp"
 #include "sim/truth/truth_sim.hpp"
+#include "sim/core/units.hpp"
 
 namespace simtest {
 
@@ -30,10 +31,10 @@ inline V3 dvs_of(const lgcb::truth_state_t& s) {
 }
 
 // Independent unit constants (not the library's): international foot, pound, standard gravity.
-inline constexpr double kFt = 0.3048;
-inline constexpr double kLb = 0.45359237;
+using sim::units::kFtToM;
+using sim::units::kLbToKg;
 inline constexpr double kG0 = 9.80665;
-inline constexpr double kLbf = kLb * kG0;
+inline constexpr double kLbf = kLbToKg * kG0;
 
 inline sim::SimConfig csm_only() {
   sim::SimConfig c;

@@ -47,7 +47,7 @@ TEST(Attitude, ThrustFollowsTheSlewingAxis) {
   for (sim::time_ns t = sim::kDefaultFrameNs; t <= sim::from_seconds(9.0); t += sim::kDefaultFrameNs)
     sim.advance_to(t);
   const lgcb::truth_state_t s = truth(sim, sim::Vehicle::lem);
-  const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLb;
+  const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLbToKg;
   const double w = 10.0 * kPi / 180.0;
   const int n = 20000;
   double ix = 0.0, iy = 0.0;
@@ -102,7 +102,7 @@ TEST(Attitude, APicoradianSlewWhileThrustingIsTakenAtOnce) {
     ASSERT_NO_THROW(sim.advance_to(sim::from_seconds(t_burn + 2.0)));
     // Still the rocket equation (the picoradians turn the thrust by < 1e-11 m/s).
     const lgcb::truth_state_t s = truth(sim, sim::Vehicle::lem);
-    const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLb;
+    const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLbToKg;
     const double ve = 306.0 * kG0;
     EXPECT_NEAR(norm(dvs_of(s)), ve * std::log(m0 / (m0 - mdot * 2.0)), 1e-8) << method;
   }
@@ -115,7 +115,7 @@ TEST(Attitude, APicoradianSlewWhileThrustingIsTakenAtOnce) {
 // integrates F/m(t) (cos theta, sin theta). Both burn integrators must meet it.
 TEST(Attitude, ManySmallSlewsWhileThrustingFollowTheCommandedSteps) {
   const double kDeg = kPi / 180.0, w = 10.0 * kDeg;
-  const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLb;
+  const double f = 3500.0 * kLbf, mdot = f / (306.0 * kG0), m0 = 10500.0 * kLbToKg;
   const int frames_per_cmd = 13, n_cmds = 150;  // a command every 0.13 s for 19.5 s
   const double step_rad = 0.3 * kDeg;           // each slew lasts 0.03 s
   const double t_cmd = frames_per_cmd * 0.01, t_slew = step_rad / w;
@@ -168,7 +168,7 @@ TEST(Attitude, ManySmallSlewsWhileThrustingFollowTheCommandedSteps) {
 // restarts add no error). The old path (Adams restarting at every step) is printed beside:
 // its 3000 order-1 restarts cost it 1.4e-4 m and 3e-7 m/s.
 TEST(Attitude, DriftLikeStepsWhileThrustingMatchTheExactRestart) {
-  const double f = 3500.0 * kLbf, ve = 306.0 * kG0, mdot = f / ve, m0 = 10500.0 * kLb;
+  const double f = 3500.0 * kLbf, ve = 306.0 * kG0, mdot = f / ve, m0 = 10500.0 * kLbToKg;
   const double step_rad = 1.5e-8;  // per frame; below the 1 us slew, so each is a step
   const V3 axis{0.3 / 1.0173495, 0.5 / 1.0173495, 0.8 / 1.0173495};  // |(.3,.5,.8)| = 1.0173495
   const int frames = 4000, drifting = 3000;  // 30 s of steps, then 10 s holding the last

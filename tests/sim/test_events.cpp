@@ -45,7 +45,7 @@ TEST(Events, EngineOffInsideAFrameLandsExactly) {
   EXPECT_TRUE(off_seen);
   const lgcb::truth_state_t s1 = truth(sim, sim::Vehicle::lem);
   const double burn = sim::to_seconds(t_off) - 1.0;
-  const double ve = 306.0 * kG0, m0 = 10500.0 * kLb;
+  const double ve = 306.0 * kG0, m0 = 10500.0 * kLbToKg;
   const double mf = m0 - 3500.0 * kLbf / ve * burn;
   // A cutoff smeared over the frame would be off by up to 10 ms of flow (1.3e-1 kg) here.
   EXPECT_NEAR(s1.mass_kg, mf, 1e-9);
@@ -57,7 +57,7 @@ TEST(Events, StagingDropsTheDescentStageExactly) {
   cfg.lem.staged = false;
   sim::TruthSim sim(cfg, 11);
   const double total_lb = 5100.0 + 4900.0 + 500.0 + 4700.0 + 1000.0;
-  EXPECT_NEAR(truth(sim, sim::Vehicle::lem).mass_kg, total_lb * kLb, 1e-9);
+  EXPECT_NEAR(truth(sim, sim::Vehicle::lem).mass_kg, total_lb * kLbToKg, 1e-9);
   sim.advance_to(sim::from_seconds(5.0));
   lgcb::effector_cmd_t st = idle_cmd();
   st.stage = true;
@@ -66,17 +66,17 @@ TEST(Events, StagingDropsTheDescentStageExactly) {
   const sim::Event* e = find(r, sim::EventKind::staged);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->t_ns, sim::from_seconds(5.0));
-  EXPECT_NEAR(e->value, (4700.0 + 1000.0) * kLb, 1e-9);
+  EXPECT_NEAR(e->value, (4700.0 + 1000.0) * kLbToKg, 1e-9);
   const lgcb::truth_state_t s = truth(sim, sim::Vehicle::lem);
   EXPECT_TRUE(s.staged);
-  EXPECT_NEAR(s.mass_kg, (5100.0 + 4900.0 + 500.0) * kLb, 1e-9);
+  EXPECT_NEAR(s.mass_kg, (5100.0 + 4900.0 + 500.0) * kLbToKg, 1e-9);
   // The descent engine is gone with its stage.
   lgcb::effector_cmd_t de = idle_cmd();
   de.descent_engine_on = true;
   sim.command(sim::Vehicle::lem, de);
   sim.advance_to(sim::from_seconds(6.0));
   EXPECT_EQ(truth(sim, sim::Vehicle::lem).descent_engine_on, 0);
-  EXPECT_NEAR(truth(sim, sim::Vehicle::lem).mass_kg, (5100.0 + 4900.0 + 500.0) * kLb, 1e-9);
+  EXPECT_NEAR(truth(sim, sim::Vehicle::lem).mass_kg, (5100.0 + 4900.0 + 500.0) * kLbToKg, 1e-9);
 }
 
 // Radial free fall from rest at r0 to r: t = sqrt(r0^3 / 2mu) (sqrt(x(1-x)) + acos(sqrt x)),
@@ -85,7 +85,7 @@ TEST(Events, ImpactIsReportedAtTheRadialFreeFallTime) {
   sim::SimConfig cfg = lem_ascent_in_orbit();
   cfg.lem.initial = sim::LemInitial::state;
   cfg.lem.site.altitude_ft = 1000.0;
-  const double r_site = kRadius + 1000.0 * kFt;
+  const double r_site = kRadius + 1000.0 * kFtToM;
   const double r0 = r_site + 500.0;
   const double dir[3] = {0.6, 0.0, 0.8};
   cfg.lem.state.r_mci_m = {r0 * dir[0], r0 * dir[1], r0 * dir[2]};
@@ -123,7 +123,7 @@ TEST(Events, SurfaceLemMovesWithTheMoonAndSensesOneLunarG) {
   cfg.lem.site = {20.0, 30.0, 1000.0, 0.0};
   sim::TruthSim sim(cfg, 11);
   const double lat = 20.0 * kPi / 180.0, lon = 30.0 * kPi / 180.0;
-  const double rs = kRadius + 1000.0 * kFt;
+  const double rs = kRadius + 1000.0 * kFtToM;
   auto site_at = [&](double t) {
     return V3{rs * std::cos(lat) * std::cos(lon + kOmega * t),
               rs * std::cos(lat) * std::sin(lon + kOmega * t), rs * std::sin(lat)};
@@ -166,7 +166,7 @@ TEST(Events, LiftOffWhenThrustExceedsWeight) {
   cfg.csm.enabled = false;
   cfg.lem.site = {0.0, 0.0, 0.0, 0.0};
   sim::TruthSim sim(cfg, 11);
-  const double m0 = (5100.0 + 4900.0 + 500.0 + 4700.0 + 1000.0) * kLb;
+  const double m0 = (5100.0 + 4900.0 + 500.0 + 4700.0 + 1000.0) * kLbToKg;
   // Weight less the centripetal relief at the equator, computed here.
   const double g_eff = kMu / (kRadius * kRadius) - kOmega * kOmega * kRadius;
   // Throttle to 99 % of the weight: the LEM stays down until burning 1 % of its mass.
@@ -211,8 +211,8 @@ TEST(Events, ThrustTerminationDispersionIsSeededAndHalfAFootPerSecond) {
     const sim::AdvanceResult r = sim.advance_to(sim::from_seconds(0.51));
     const sim::Event* e = find(r, sim::EventKind::engine_off);
     ASSERT_NE(e, nullptr);
-    sum += e->value / kFt;
-    sum2 += (e->value / kFt) * (e->value / kFt);
+    sum += e->value / kFtToM;
+    sum2 += (e->value / kFtToM) * (e->value / kFtToM);
   }
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   std::printf("thrust termination: mean %.4f fps, sigma %.4f fps over %d cutoffs\n", mean, sd, n);

@@ -36,16 +36,16 @@ TEST(Propulsion, AscentBurnDeltaVMatchesRocketEquation) {
   const double burn_s = 300.0;
   const lgcb::truth_state_t s1 = burn(sim, sim::Vehicle::lem, on, 2.0, 2.0 + burn_s, 310.0);
   // Independent truth: m0 from the configured masses, mdot = F / (Isp g0), v_e = Isp g0.
-  const double m0 = (5100.0 + 4900.0 + 500.0) * kLb;
+  const double m0 = (5100.0 + 4900.0 + 500.0) * kLbToKg;
   const double ve = 306.0 * kG0;
   const double mf = m0 - 3500.0 * kLbf / ve * burn_s;
   const double dv_expected = ve * std::log(m0 / mf);
   const double dv = norm(dvs_of(s1) - dvs_of(s0));
   std::printf("ascent 300 s burn: dv_sensed %.6f m/s, v_e ln(m0/mf) %.6f m/s, error %.3e fps\n",
-              dv, dv_expected, (dv - dv_expected) / kFt);
+              dv, dv_expected, (dv - dv_expected) / kFtToM);
   EXPECT_NEAR(s0.mass_kg, m0, 1e-9);
   EXPECT_NEAR(s1.mass_kg, mf, 1e-6);
-  EXPECT_NEAR(dv, dv_expected, 0.01 * kFt);
+  EXPECT_NEAR(dv, dv_expected, 0.01 * kFtToM);
 }
 
 TEST(Propulsion, RcsPlusXBurnDeltaVMatchesRocketEquation) {
@@ -55,14 +55,14 @@ TEST(Propulsion, RcsPlusXBurnDeltaVMatchesRocketEquation) {
   lgcb::effector_cmd_t on = idle_cmd();
   on.rcs_jets = (1 << 0) | (1 << 4) | (1 << 8) | (1 << 12);  // the four +X jets, one per quad
   const lgcb::truth_state_t s1 = burn(sim, sim::Vehicle::lem, on, 0.0, 30.0, 31.0);
-  const double m0 = 10500.0 * kLb;
+  const double m0 = 10500.0 * kLbToKg;
   const double ve = 270.0 * kG0;
   const double mf = m0 - 4.0 * 100.0 * kLbf / ve * 30.0;
   const double dv = norm(dvs_of(s1) - dvs_of(s0));
   std::printf("RCS 4-jet 30 s: dv %.6f m/s, rocket equation %.6f m/s\n", dv,
               ve * std::log(m0 / mf));
   EXPECT_NEAR(s1.mass_kg, mf, 1e-6);
-  EXPECT_NEAR(dv, ve * std::log(m0 / mf), 0.01 * kFt);
+  EXPECT_NEAR(dv, ve * std::log(m0 / mf), 0.01 * kFtToM);
   // Thrust along body +X with the identity attitude: along MCI +x.
   const V3 d = dvs_of(s1) - dvs_of(s0);
   EXPECT_NEAR(d.x / dv, 1.0, 1e-12);
@@ -108,7 +108,7 @@ TEST(Propulsion, AscentFig612Accelerations) {
   sim::TruthSim sim(cfg, 3);
   const double frame_s = 0.01;
   const lgcb::truth_state_t s0 = truth(sim, sim::Vehicle::lem);
-  EXPECT_NEAR(s0.mass_kg / kLb, 10500.0, 1e-9);
+  EXPECT_NEAR(s0.mass_kg / kLbToKg, 10500.0, 1e-9);
   lgcb::effector_cmd_t on = idle_cmd();
   on.ascent_engine_on = true;
   sim.command(sim::Vehicle::lem, on);
@@ -116,22 +116,22 @@ TEST(Propulsion, AscentFig612Accelerations) {
   sim.advance_to(sim::from_seconds(frame_s));
   const lgcb::truth_state_t s1 = truth(sim, sim::Vehicle::lem);
   EXPECT_EQ(s1.phase, 1);  // lifted off at once: 3500 lbf against ~1730 lbf of lunar weight
-  const double a0_fps2 = norm(dvs_of(s1) - dvs_of(s0)) / frame_s / kFt;
+  const double a0_fps2 = norm(dvs_of(s1) - dvs_of(s0)) / frame_s / kFtToM;
   for (sim::time_ns t = sim.now() + sim::kDefaultFrameNs; t <= sim::from_seconds(421.49);
        t += sim::kDefaultFrameNs)
     sim.advance_to(t);
   const lgcb::truth_state_t s2 = truth(sim, sim::Vehicle::lem);
   sim.advance_to(sim::from_seconds(421.5));
   const lgcb::truth_state_t s3 = truth(sim, sim::Vehicle::lem);
-  const double af_fps2 = norm(dvs_of(s3) - dvs_of(s2)) / frame_s / kFt;
+  const double af_fps2 = norm(dvs_of(s3) - dvs_of(s2)) / frame_s / kFtToM;
   const double mf_lb = 10500.0 - 3500.0 / 306.0 * 421.5;
   std::printf("Fig. 6.12: initial %.3f fps^2 (R-446 10.8), final %.3f fps^2 (R-446 19.8), "
               "burnout mass %.1f lb, dv_sensed %.1f fps\n",
-              a0_fps2, af_fps2, s3.mass_kg / kLb, norm(dvs_of(s3)) / kFt);
-  EXPECT_NEAR(s3.mass_kg / kLb, mf_lb, 1e-6);
+              a0_fps2, af_fps2, s3.mass_kg / kLbToKg, norm(dvs_of(s3)) / kFtToM);
+  EXPECT_NEAR(s3.mass_kg / kLbToKg, mf_lb, 1e-6);
   // Over one frame the mean of F/m(t), which is F/m at mid-frame to first order.
-  EXPECT_NEAR(a0_fps2, 3500.0 / (10500.0 - 3500.0 / 306.0 * 0.005) * kG0 / kFt, 1e-6);
-  EXPECT_NEAR(af_fps2, 3500.0 / (mf_lb + 3500.0 / 306.0 * 0.005) * kG0 / kFt, 1e-6);
+  EXPECT_NEAR(a0_fps2, 3500.0 / (10500.0 - 3500.0 / 306.0 * 0.005) * kG0 / kFtToM, 1e-6);
+  EXPECT_NEAR(af_fps2, 3500.0 / (mf_lb + 3500.0 / 306.0 * 0.005) * kG0 / kFtToM, 1e-6);
   EXPECT_NEAR(a0_fps2, 10.8, 0.1);
   EXPECT_NEAR(af_fps2, 19.8, 0.1);
   // The engine stopped exactly at 421.5 s: no more thrust.
@@ -166,10 +166,10 @@ TEST(Propulsion, SpsBurnDeltaVMatchesRocketEquation) {
   lgcb::effector_cmd_t on = idle_cmd();
   on.sps_on = true;
   const lgcb::truth_state_t s1 = burn(sim, sim::Vehicle::csm, on, 1.0, 11.0, 12.0);
-  const double m0 = 36000.0 * kLb, ve = 314.0 * kG0;
+  const double m0 = 36000.0 * kLbToKg, ve = 314.0 * kG0;
   const double mf = m0 - 20500.0 * kLbf / ve * 10.0;
   EXPECT_NEAR(s1.mass_kg, mf, 1e-6);
-  EXPECT_NEAR(norm(dvs_of(s1) - dvs_of(s0)), ve * std::log(m0 / mf), 0.01 * kFt);
+  EXPECT_NEAR(norm(dvs_of(s1) - dvs_of(s0)), ve * std::log(m0 / mf), 0.01 * kFtToM);
 }
 
 TEST(Propulsion, PropellantDepletionStopsTheEngineExactly) {
@@ -194,5 +194,5 @@ TEST(Propulsion, PropellantDepletionStopsTheEngineExactly) {
   EXPECT_TRUE(seen);
   const lgcb::truth_state_t s = truth(sim, sim::Vehicle::lem);
   EXPECT_EQ(s.ascent_engine_on, 0);
-  EXPECT_NEAR(s.mass_kg / kLb, 5100.0 + 500.0, 1e-6);  // ascent tank dry, RCS untouched
+  EXPECT_NEAR(s.mass_kg / kLbToKg, 5100.0 + 500.0, 1e-6);  // ascent tank dry, RCS untouched
 }

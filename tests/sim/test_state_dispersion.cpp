@@ -60,7 +60,7 @@ TEST(StateDispersion, DrawsHaveTheConfiguredCovarianceOnTheLocalAxes) {
     const V3 dr{s.r_mci_m.x() - r.x, s.r_mci_m.y() - r.y, s.r_mci_m.z() - r.z};
     const V3 dv{s.v_mci_mps.x() - v.x, s.v_mci_mps.y() - v.y, s.v_mci_mps.z() - v.z};
     double p[3], w[3];
-    for (int k = 0; k < 3; ++k) p[k] = dot(dr, ax[k]) / kFt, w[k] = dot(dv, ax[k]) / kFt;
+    for (int k = 0; k < 3; ++k) p[k] = dot(dr, ax[k]) / kFtToM, w[k] = dot(dv, ax[k]) / kFtToM;
     for (int k = 0; k < 3; ++k) pp[k] += p[k] * p[k] / kN, vv[k] += w[k] * w[k] / kN, pv[k] += p[k] * w[k] / kN, mp[k] += p[k] / kN;
     off_axis += p[0] * p[1] / kN;  // independent axes: no X-Y position covariance
   }

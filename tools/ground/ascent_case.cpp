@@ -4,13 +4,14 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include "sim/core/units.hpp"
 
 namespace ground {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kFt = 0.3048;
-constexpr double kNm = 1852.0;
+using sim::units::kFtToM;
+using sim::units::kNmToM;
 
 // The Moon-fixed frame equals MCI at t = 0: the site is where the Moon's rotation will carry it
 // to the case's longitude at the nominal ignition.
@@ -25,9 +26,9 @@ AscentCase make_ascent_case(const AscentCaseSpec& s) {
   if (!(s.i0_deg >= 0.0 && s.i0_deg < 90.0)) throw std::invalid_argument("i0_deg: must be in [0, 90)");
   if (!(s.ignition_s >= 0.0)) throw std::invalid_argument("ignition_s: must not be negative");
   AscentCase c;
-  const double r_csm = s.moon_radius_m + s.csm_altitude_nm * kNm;
+  const double r_csm = s.moon_radius_m + s.csm_altitude_nm * kNmToM;
   c.csm_rate_radps = std::sqrt(s.mu_m3ps2 / (r_csm * r_csm * r_csm));
-  c.r_burnout_m = s.moon_radius_m + s.burnout_altitude_ft * kFt;
+  c.r_burnout_m = s.moon_radius_m + s.burnout_altitude_ft * kFtToM;
   c.t_ff_s = (s.phi_ff_deg - s.theta0_deg) * kDeg / c.csm_rate_radps;
   c.tof_s = s.powered_time_s + c.t_ff_s;
   c.t_arrival_s = s.ignition_s + c.tof_s;

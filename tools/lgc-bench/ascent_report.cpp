@@ -64,8 +64,8 @@ void AscentReport::navigation_error(const lgcb::lgc_downlink_t& d) {
     const double x = d.values[static_cast<std::size_t>(i)];
     if (n == "PIPTIME") piptime_s = x, ++found;
     for (int k = 0; k < 3; ++k) {
-      if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * 0.3048, ++found;
-      if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * 0.3048, ++found;
+      if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * sim::units::kFtToM, ++found;
+      if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * sim::units::kFtToM, ++found;
     }
   }
   if (found < 7 || piptime_s * 1e9 <= static_cast<double>(injection_->t_ns)) return;  // a reading after cutoff

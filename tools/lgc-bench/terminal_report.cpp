@@ -12,8 +12,8 @@ namespace bench {
 using sim::units::m_to_ft;
 
 namespace {
-constexpr double kStartRangeM = 5.0 * 1852.0;  // R-446 7.6.1: the phase starts at 5 nm
-constexpr double kDockRangeM = 500.0 * 0.3048;  // ... and ends at 500 ft
+constexpr double kStartRangeM = 5.0 * sim::units::kNmToM;  // R-446 7.6.1: the phase starts at 5 nm
+constexpr double kDockRangeM = 500.0 * sim::units::kFtToM;  // ... and ends at 500 ft
 
 void copy(const lgcb::truth_state_t& m, double r[3], double v[3]) {
   for (int i = 0; i < 3; ++i) {
