@@ -33,7 +33,6 @@
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
-#include "sim/core/random.hpp"
 
 namespace lgc::programs::p20 {
 
@@ -78,7 +77,7 @@ class MidcourseCorrection {
   void begin(Context& ctx, const V3& r, const V3& v, const rv::M9<Ref>& e9) {
     Erasable& e = ctx.erasable();
     MidcourseTargetConfig& tc = mcfg_.target;
-    if (tc.reference == "at_start") {
+    if (tc.reference == ReferenceSource::at_start) {
       // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
       // navigated: SERVICER's state at P20's start (the first cycle after P12's cutoff).
       tc.t_injection_s = read_dp(e, *p_.sv.piptime) / 100.0;
@@ -86,7 +85,7 @@ class MidcourseCorrection {
       tc.v_ref0_mci_mps = {v[0], v[1], v[2]};
     }
     if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
-    mc_.r_aim = tc.aim_point == "given" ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
+    mc_.r_aim = tc.aim_point == AimPointSource::given ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
                                         : p_.csm_at(e, tc.t_arrival_s * 100.0).first;
     const rv::MidcourseTarget<Ref> tg{to_vec(V3(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2])),
                                       to_vec(V3(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2])),
@@ -102,7 +101,6 @@ class MidcourseCorrection {
     mc_.nav.emplace(typename rv::Navigator<Ref>::Config{p_.mu(), rv::CovForm::W, 10.0},
                     rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, e6, eb);
     mc_.t_nav_cs = read_dp(e, *p_.sv.piptime);
-    rng_.emplace(static_cast<std::uint64_t>(mcfg_.pointing_seed), "p20.pointing");
     ctx.phase_change(kGroupMidcourse, 1);
   }
 
@@ -196,9 +194,7 @@ class MidcourseCorrection {
     std::optional<rv::MidcourseLogic<Ref>> logic;
     V3 r_aim{0, 0, 0};
     V3 dv_mps{0, 0, 0};    // Delta-V-hat of the correction in progress (reference axes)
-    V3 u_thrust{0, 0, 0};  // the commanded thrust axis (with the pointing error)
     rv::CorrectionKind kind = rv::CorrectionKind::none;
-    double err1_rad = 0, err2_rad = 0;  // this correction's pointing-error draws
     int repoints = 0;
     double settle_waited_s = 0;
     std::int32_t last_worst = -100;
@@ -257,11 +253,6 @@ class MidcourseCorrection {
     mc_.kind = kind;
     mc_.dv_mps = dv_mps;
     mc_.repoints = 0;
-    mc_.err1_rad = mc_.err2_rad = 0;
-    if (mcfg_.pointing_error_mr > 0) {
-      mc_.err1_rad = mcfg_.pointing_error_mr * 1e-3 * rng_->normal();
-      mc_.err2_rad = mcfg_.pointing_error_mr * 1e-3 * rng_->normal();
-    }
     write_v(e, dvcmd_, dv_mps, 0.01);
     write_dp(e, tdec_, static_cast<double>(ctx.time3_tick()));
     ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });
@@ -275,17 +266,17 @@ class MidcourseCorrection {
     }
   }
 
-  // Step 0: body +X along Delta-V-hat (turned by the pointing-error draws), +Y along minus the
-  // LEM's orbit normal, through CALCGA and the IMU CDU error counters (as P12 steers).
+  // Step 0: body +X along Delta-V-hat, +Y along minus the LEM's orbit normal, through CALCGA and
+  // the IMU CDU error counters (as P12 steers). The thrust's own pointing error is the truth's
+  // (sim.lem.rcs.thrust_misalignment_mr). (Delta-V-hat's unit vector is normalised once more, as
+  // it was when the error was added here: the same bits into CALCGA.)
   Step orient(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
     const V3 rl = read_v(e, *p_.sv.rn), vl = read_v(e, *p_.sv.vn, 100.0);
     const V3 n = rl.cross(vl).normalized();
     const V3 u = mc_.dv_mps.normalized();
-    const V3 e1 = u.cross(n).normalized(), e2 = u.cross(e1);
-    mc_.u_thrust = (u + e1 * mc_.err1_rad + e2 * mc_.err2_rad).normalized();
-    p_.point_body(ctx, mc_.u_thrust, n, drive_);
+    p_.point_body(ctx, u.normalized(), n, drive_);
     mc_.settle_waited_s = 0;
     mc_.last_worst = -100;
     return Step::delay(1, kSettleCheckCs);
@@ -410,7 +401,6 @@ class MidcourseCorrection {
   MidcourseExecConfig mcfg_;  // a copy: begin() fills the target's at_start reference
   const ErasableVar &flag_, &cnt_, &skip_, &kind_, &time_, &tdec_last_, &tdec_, &tign_, &tcut_, &dvcmd_, &dvmeas_, &ratio_;
   State mc_;
-  std::optional<sim::Rng> rng_;
   std::int32_t drive_[3] = {0, 0, 0};
   // What the restart re-establishes: the final correction's task.
   sim::time_ns final_t_ns_ = 0;

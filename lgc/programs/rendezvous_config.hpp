@@ -7,8 +7,16 @@
 
 #include "lgc/programs/terminal_phase_config.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
+#include "sim/core/config.hpp"
 
 namespace lgc::programs {
+
+// Where the midcourse target's original reference trajectory comes from (target.reference).
+enum class ReferenceSource : std::int8_t { given, at_start };
+constexpr auto enum_names(ReferenceSource) { return cfg::names("given", "at_start"); }
+// Where the aim point R_CM(T_A) comes from (target.aim_point).
+enum class AimPointSource : std::int8_t { csm_ephemeris, given };
+constexpr auto enum_names(AimPointSource) { return cfg::names("csm_ephemeris", "given"); }
 
 // The midcourse target (scenario key `lem.lgc.rendezvous.midcourse.target`, R-446 7.2.4.1,
 // Fig. 7.12): the aim point R_CM(T_A) and the arrival time T_A, and the ORIGINAL reference
@@ -19,27 +27,25 @@ namespace lgc::programs {
 // ascent (the whole chain, docs/lgc-rendezvous.md) the actual injection is known only on board,
 // and P20 starts at the first 2 s cycle after the cutoff, so that state is the injection state.
 struct MidcourseTargetConfig {
-  std::string reference = "given";             // given | at_start
+  ReferenceSource reference = ReferenceSource::given;
   double t_injection_s = 0.0;                  // epoch of the reference state (t = 0 of the logic)
   std::array<double, 3> r_ref0_mci_m{0, 0, 0};  // (R_LEM)_0, nominal injection position
   std::array<double, 3> v_ref0_mci_mps{0, 0, 0};  // (V_LEM)_0
   double t_arrival_s = 0.0;                    // T_A (LGC time)
   // csm_ephemeris: R_CM(T_A) from the LGC's CSM state (RCSM, VCSM at TCSM) by its Kepler at P20's
   // start; given: r_aim_mci_m as loaded.
-  std::string aim_point = "csm_ephemeris";
+  AimPointSource aim_point = AimPointSource::csm_ephemeris;
   std::array<double, 3> r_aim_mci_m{0, 0, 0};
 
   template <class A>
   void visit(A& a) {
     a.field("reference", reference, "given (t_injection_s, r_ref0, v_ref0 as loaded) | at_start (the LGC's state when P20 starts) [-]");
-    a.check(reference == "given" || reference == "at_start", "must be given or at_start");
     a.field("t_injection_s", t_injection_s, "epoch of the original reference state [s]");
     a.field("r_ref0_mci_m", r_ref0_mci_m, "(R_LEM)_0: nominal injection position, MCI [m]");
     a.field("v_ref0_mci_mps", v_ref0_mci_mps, "(V_LEM)_0: nominal injection velocity, MCI [m/s]");
     a.field("t_arrival_s", t_arrival_s, "T_A, the arrival time at the aim point [s]");
     a.check(t_arrival_s >= t_injection_s, "must not be before t_injection_s");
     a.field("aim_point", aim_point, "csm_ephemeris (R_CM(T_A) from the CSM state) | given [-]");
-    a.check(aim_point == "csm_ephemeris" || aim_point == "given", "must be csm_ephemeris or given");
     a.field("r_aim_mci_m", r_aim_mci_m, "R_CM(T_A) when aim_point is given, MCI [m]");
   }
 };
@@ -57,11 +63,8 @@ struct MidcourseExecConfig {
   double settle_timeout_s = 60.0;   // give the correction up if not settled by then
   double repoint_mr = 3.0;          // re-orient when Delta-V-hat recomputed at ignition turned more
   double accel_guess_fps2 = 2.0;    // first cutoff estimate before the PIPAs measured the burn
-  // Fig. 7.27's 10 mr: the commanded thrust axis turned off Delta-V-hat by two independent
-  // normal angles of this sigma (a bench stand-in for the attitude deadband / jet misalignment;
-  // 0: the attitude path's own error only).
-  double pointing_error_mr = 0.0;
-  int pointing_seed = 1;  // 0: derived from the scenario seed by the bench (tools/lgc-bench/run.cpp)
+  // (Fig. 7.27's 10 mr thrust-pointing error is the truth's: sim.lem.rcs.thrust_misalignment_mr.
+  // P20 points body +X along Delta-V-hat as it computes it.)
   // Cycles charged for the decision's double parts (the shadow navigator's Phi and X, C* by RK4,
   // Lambert in double): an estimate.
   int double_parts_mct = 20000;
@@ -79,9 +82,6 @@ struct MidcourseExecConfig {
     a.field("repoint_mr", repoint_mr, "re-orient when Delta-V-hat turned more than this at ignition [mr]");
     a.field("accel_guess_fps2", accel_guess_fps2, "first cutoff estimate of the RCS acceleration [fps^2]");
     a.check(accel_guess_fps2 > 0.0, "must be positive");
-    a.field("pointing_error_mr", pointing_error_mr, "added thrust-pointing error sigma per axis [mr] (Fig. 7.27: 10)");
-    a.check(pointing_error_mr >= 0.0, "must not be negative");
-    a.field("pointing_seed", pointing_seed, "seed of the pointing-error draws; 0: from the scenario seed [-]");
     a.field("double_parts_mct", double_parts_mct, "cycles charged per decision for the double parts [MCT]");
     a.check(double_parts_mct >= 0, "must not be negative");
   }

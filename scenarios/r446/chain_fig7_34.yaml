@@ -30,6 +30,7 @@ sim:
   lem:
     staged: true                        # the ascent stage alone, 10,500 lb
     thrust_termination_sigma_fps: 0.0   # the guidance's own cutoff only (no Fig. 6.17 dispersion)
+    rcs: {thrust_misalignment_mr: 10.0} # Fig. 7.27's thrust-pointing error, on every RCS firing
 lem:
   imu: {enabled: true, preset: perfect}
   cdu: {enabled: true}
@@ -51,8 +52,6 @@ lem:
           # t_arrival_s: P12's, filled by ascent_case
         rcs_jets: 4369          # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
         accel_guess_fps2: 2.3   # 4 x 100 lbf on the 5676 lb left after the ascent (P12 burned 4824 lb)
-        pointing_error_mr: 10.0 # Fig. 7.27
-        pointing_seed: 1
       terminal:
         enabled: true           # from 5 nm to 500 ft at -5 fps (R-446 7.2.4.2, 7.6, Fig. 7.43)
         program:

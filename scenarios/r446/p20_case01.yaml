@@ -13,8 +13,8 @@
 #    correction when the estimated range reaches 25 nm;
 #  - each correction flown with the four +X RCS jets after the attitude settles, cut off by a
 #    Waitlist task timed from the PIPA-measured acceleration; Fig. 7.27's 10 mr pointing error
-#    added as two seeded normal angles (pointing_error_mr), since the bench's attitude path alone
-#    points to well under 1 mr.
+#    as the truth's RCS thrust misalignment (sim.lem.rcs.thrust_misalignment_mr: two seeded
+#    normal angles per firing), since the bench's attitude path alone points to well under 1 mr.
 # The run ends at 2200 s, after the final (25 nm, ~2060 s) correction; the test flies both truth
 # states on from there to the closest approach (tests/acceptance/test_lgc_rendezvous_midcourse.cpp).
 name: r446_p20_case01
@@ -31,6 +31,7 @@ sim:
       r_mci_m: [-1187012.310770, -1294460.147631, -66666.131975]
       v_mci_mps: [1251.131768, -1158.506136, -58.395659]
     attitude: {q_body_to_mci: [0.688449688774, 0.725284100217, 0.0, 0.0]}
+    rcs: {thrust_misalignment_mr: 10.0}   # Fig. 7.27's thrust-pointing error
   csm:
     enabled: true
     initial: state
@@ -66,5 +67,3 @@ lem:
           aim_point: csm_ephemeris
         rcs_jets: 4369   # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
         accel_guess_fps2: 1.2  # 4 x 100 lbf on the 10,500 lb ascent stage
-        pointing_error_mr: 10.0
-        pointing_seed: 1

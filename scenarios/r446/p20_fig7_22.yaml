@@ -18,7 +18,8 @@
 #    only x cos(trunnion), which the filter's constant bias states cannot follow: 3 x the sigma);
 #  - the row's random angle error and range-rate accuracy on both the RR and the filter's alpha^2
 #    (first row: 1 mr, 0.33 % RSS 1 fps);
-#  - the 10 mr pointing error drawn per seed (pointing_seed 0: from the scenario seed).
+#  - the 10 mr pointing error, the truth's RCS thrust misalignment, drawn per seed (its stream
+#    follows the scenario seed).
 # The other rows by overrides (both sides of each accuracy):
 #   --set lem.rr.errors.angle_noise_mr=2 --set lem.lgc.rendezvous.angle_noise_mr=2          (2 mr)
 #   --set lem.rr.errors.range_rate_noise_frac=0.01 --set lem.lgc.rendezvous.range_rate_pct=1 (1 %)
@@ -43,6 +44,7 @@ sim:
         velocity_fps2: [12.25, 42.25, 43.56]
         cross_ft_fps: [2010.0, 5938.0, 6451.0]
     attitude: {q_body_to_mci: [0.688449688774, 0.725284100217, 0.0, 0.0]}
+    rcs: {thrust_misalignment_mr: 10.0}   # Fig. 7.27's thrust-pointing error
   csm:
     enabled: true
     initial: state
@@ -84,5 +86,3 @@ lem:
           aim_point: csm_ephemeris
         rcs_jets: 4369   # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
         accel_guess_fps2: 1.2  # 4 x 100 lbf on the 10,500 lb ascent stage
-        pointing_error_mr: 10.0
-        pointing_seed: 0  # from the scenario seed: a new draw per Monte Carlo run

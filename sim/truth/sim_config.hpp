@@ -152,11 +152,20 @@ struct EngineConfig {
 struct RcsConfig {
   double jet_thrust_lbf = 100.0;  // LEM RCS jet, 100 lbf class
   double isp_s = 270.0;
+  // R-446 Fig. 7.27's thrust-pointing error (10 mr), as an effector error of the truth: each
+  // firing episode of the jets (from all off to any on) turns their net thrust off its nominal
+  // direction by two independent normal angles of this sigma about the axes normal to it, drawn
+  // on the stream sim.lem.rcs.thrust_misalignment of the scenario seed (vehicle_truth.cpp). The
+  // LGC points where it computes; the PIPAs see the thrust as it is. 0: off.
+  double thrust_misalignment_mr = 0.0;
   template <class A> void visit(A& a) {
     a.field("jet_thrust_lbf", jet_thrust_lbf, "thrust of one RCS jet [lbf]");
     a.check(jet_thrust_lbf > 0.0, "must be positive");
     a.field("isp_s", isp_s, "RCS specific impulse [s]");
     a.check(isp_s > 0.0, "must be positive");
+    a.field("thrust_misalignment_mr", thrust_misalignment_mr,
+            "thrust-pointing error per firing episode, sigma per axis normal to the thrust [mr] (R-446 Fig. 7.27: 10)");
+    a.check(thrust_misalignment_mr >= 0.0, "must not be negative");
   }
 };
 

@@ -106,6 +106,11 @@ void VehicleTruth::apply(const lgcb::effector_cmd_t& cmd, AdvanceResult& events)
 
   const std::uint32_t jets = has_rcs_ ? (static_cast<std::uint32_t>(cmd.rcs_jets) & 0xFFFFu) : 0u;
   if (jets != rcs_cmd_) {
+    // A new firing episode (from all jets off): its thrust misalignment (RcsConfig).
+    if (rcs_cmd_ == 0 && rcs_misalign_sigma_rad_ > 0.0 && phase_ == Phase::flight) {
+      rcs_misalign_rad_[0] = rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
+      rcs_misalign_rad_[1] = rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
+    }
     rcs_cmd_ = jets;
     changed = true;
   }

@@ -26,6 +26,8 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
       cutoff_sigma_mps_(0.0),
       rng_(scenario_seed,
            which == Vehicle::lem ? "sim.lem.thrust_termination" : "sim.csm.thrust_termination"),
+      rcs_misalign_rng_(scenario_seed, which == Vehicle::lem ? "sim.lem.rcs.thrust_misalignment"
+                                                             : "sim.csm.rcs.thrust_misalignment"),
       integrator_(config.integrator, *this),
       burn_integrator_(config.integrator, *this),
       burn_method_(config.integrator.burn_method),
@@ -52,6 +54,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     has_rcs_ = true;
     rcs_jet_thrust_n_ = units::lbf_to_n(c.rcs.jet_thrust_lbf);
     rcs_jet_mdot_kgps_ = rcs_jet_thrust_n_ / exhaust_velocity_mps(c.rcs.isp_s);
+    rcs_misalign_sigma_rad_ = c.rcs.thrust_misalignment_mr * 1e-3;
     staged_ = c.staged;
     descent_dry_kg_ = units::lb_to_kg(c.mass.descent_dry_lb);
     tank_kg_[kAscentTank] = units::lb_to_kg(c.mass.ascent_propellant_lb);
@@ -270,12 +273,17 @@ void VehicleTruth::begin_segment(const StateVector& y) {
   rcs_on_ = (has_rcs_ && tank_kg_[kRcsTank] > 0.0) ? (rcs_cmd_ & 0xFFFFu) : 0u;
   if (rcs_on_) {
     const auto& dirs = rcs_jet_directions();
+    // With a misalignment the jets' net thrust is turned as one (misaligned_rcs); without, each
+    // jet adds to the force as it always did (the same sums, bit for bit).
+    const bool misaligned = rcs_misalign_sigma_rad_ > 0.0;
+    Vector3d f_rcs = Vector3d::Zero();
     for (int j = 0; j < kRcsJets; ++j) {
       if (!(rcs_on_ & (1u << j))) continue;
       const auto& d = dirs[static_cast<std::size_t>(j)];
-      force_body_n_ += rcs_jet_thrust_n_ * Vector3d(d[0], d[1], d[2]);
+      (misaligned ? f_rcs : force_body_n_) += rcs_jet_thrust_n_ * Vector3d(d[0], d[1], d[2]);
       tank_rate_[kRcsTank] += rcs_jet_mdot_kgps_;
     }
+    if (misaligned) force_body_n_ += misaligned_rcs(f_rcs);
   }
   mdot_kgps_ = 0.0;
   next_event_s_ = kInf;
@@ -337,6 +345,22 @@ void VehicleTruth::handle_internal_events(AdvanceResult& events) {
     events.add(event(EventKind::propellant_depleted, Engine::rcs));
   begin_segment(state_now());
   if (phase_ == Phase::surface && liftoff_time_s() <= now_s_ + kTimeSlack_s) lift_off(events);
+}
+
+// The jets' net thrust f (body axes) as the episode's misalignment turns it: d = f / |f| goes to
+// (d + a1 e1 + a2 e2) / |...| at the same magnitude, e1 = d x (-Y) / |d x Y|, e2 = d x e1. For the
+// +X translation jets that is e1 = -Z, e2 = +Y: the axes about which the LGC's attitude
+// convention (body +Y along minus the orbit normal) put Fig. 7.27's two angles when P20 drew them
+// on the commanded attitude. (Along +/-Y, e1 is taken from d x Z instead.)
+Vector3d VehicleTruth::misaligned_rcs(const Vector3d& f) const {
+  const double n = f.norm();
+  if (rcs_misalign_sigma_rad_ <= 0.0 || n <= 0.0) return f;
+  const Vector3d d = f / n;
+  Vector3d e1 = d.cross(-Vector3d::UnitY());
+  if (e1.norm() < 1e-6) e1 = d.cross(Vector3d::UnitZ());
+  e1.normalize();
+  const Vector3d e2 = d.cross(e1);
+  return n * (d + rcs_misalign_rad_[0] * e1 + rcs_misalign_rad_[1] * e2).normalized();
 }
 
 // ---- time ----------------------------------------------------------------------------------

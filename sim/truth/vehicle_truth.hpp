@@ -76,6 +76,7 @@ class VehicleTruth final : public OdeSystem {
   StateVector with_deferred(StateVector y) const;
   double liftoff_time_s() const;
   double perilune_radius_m(const StateVector& y) const;
+  Eigen::Vector3d misaligned_rcs(const Eigen::Vector3d& f_body_n) const;
   Event event(EventKind kind, Engine engine, double value = 0.0) const;
 
   Vehicle which_;
@@ -84,6 +85,11 @@ class VehicleTruth final : public OdeSystem {
   double rate_limit_radps_;
   double cutoff_sigma_mps_;
   Rng rng_;
+  // The RCS thrust's misalignment (RcsConfig::thrust_misalignment_mr): sigma, its own stream, and
+  // the current firing episode's two angles.
+  double rcs_misalign_sigma_rad_ = 0.0;
+  Rng rcs_misalign_rng_;
+  double rcs_misalign_rad_[2] = {0.0, 0.0};
 
   std::array<EngineModel, kMainEngines> engines_{};
   bool has_rcs_ = false;

@@ -72,8 +72,8 @@ TEST(LgcChain, TargetsFromTheSameCase) {
   const bench::Scenario sc = bench::load_scenario(kScenario, {});
   const auto& tg = sc.lem.lgc.rendezvous.midcourse.target;
   EXPECT_EQ(tg.t_arrival_s, sc.lem.lgc.ascent.t_arrival_s);  // P20 aims at P12's arrival
-  EXPECT_EQ(tg.reference, "at_start");
-  EXPECT_EQ(tg.aim_point, "csm_ephemeris");
+  EXPECT_EQ(tg.reference, lgc::programs::ReferenceSource::at_start);
+  EXPECT_EQ(tg.aim_point, lgc::programs::AimPointSource::csm_ephemeris);
   // The ascent case's CSM orbit puts the CSM on P12's aim point at T_A: a circular orbit flown by
   // the test's own RK4 from the scenario's CSM state is checked through the run's closest approach
   // below; here the time of arrival is the case's (t_FF 2968.8 s after a 421 s ascent from 20 s,

@@ -65,7 +65,7 @@ TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
   }
   // The aim point comes from the CSM ephemeris: the loaded CSM state at T_A is Fig. 7.26's aim
   // point (80 nm on +x).
-  ASSERT_EQ(tg.aim_point, "csm_ephemeris");
+  ASSERT_EQ(tg.aim_point, lgc::programs::AimPointSource::csm_ephemeris);
   const auto& load = sc.lem.lgc.load;
   const CsmEphemeris eph{{{load.csm.r_mci_m[0], load.csm.r_mci_m[1], load.csm.r_mci_m[2]},
                           {load.csm.v_mci_mps[0], load.csm.v_mci_mps[1], load.csm.v_mci_mps[2]}},
@@ -78,7 +78,7 @@ TEST(LgcRendezvousMidcourse, TargetIsTheFig7_26Reference) {
   EXPECT_EQ(mc.logic.ratio, c.midcourse.ratio);
   EXPECT_EQ(mc.logic.band_deg, c.midcourse.band_deg);
   EXPECT_EQ(mc.logic.final_range_nm, c.midcourse.final_range_nm);
-  EXPECT_EQ(mc.pointing_error_mr, c.execution.pointing_error_mr);
+  EXPECT_EQ(sc.sim.lem.rcs.thrust_misalignment_mr, c.execution.pointing_error_mr);  // the truth's, Fig. 7.27
   EXPECT_EQ(mc.rcs_jets, 0x1111);  // jets 0, 4, 8, 12: thrust +X (sim/truth/rcs.hpp)
 }
 
@@ -144,12 +144,12 @@ TEST(LgcRendezvousMidcourse, Case1OnTheBenchReference) {
   check_case1("P20 in the LGC, reference arithmetic", fly({"lem.lgc.rendezvous.arithmetic=reference"}));
 }
 
-// Without the added 10 mr: what the attitude path itself leaves (CALCGA in fixed point, the CDU
+// Without the truth's 10 mr thrust misalignment: what the attitude path itself leaves (CALCGA in fixed point, the CDU
 // drive and its count, the settle threshold), seen by the PIPAs. Bound: the 1 mr settle threshold
 // and CALCGA's rounding (2 mr together), plus the direction's quantisation by the PIPA counts
 // (half a 1 cm/s count on each axis: 0.87 / N rad for a change of N counts).
 TEST(LgcRendezvousMidcourse, AttitudePathPointing) {
-  const nlohmann::ordered_json s = fly({"lem.lgc.rendezvous.midcourse.pointing_error_mr=0"});
+  const nlohmann::ordered_json s = fly({"sim.lem.rcs.thrust_misalignment_mr=0"});
   const auto& cs = s["lem_rendezvous"]["corrections"];
   ASSERT_GE(cs.size(), 2u);
   for (std::size_t k = 0; k < cs.size(); ++k) {

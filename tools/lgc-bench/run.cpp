@@ -186,13 +186,6 @@ std::unique_ptr<lgc::LgcComponent> make_computer(bus::Bus& b, const Scenario& sc
   lgc::LgcConfig cfg = *v.computer;
   cfg.bus.vehicle = v.prefix;
   if (cfg.load.from_scenario) ground::apply_scenario_load(cfg, sc.sim, v.imu->initial_q_sm_to_mci);
-  // pointing_seed 0: the midcourse pointing-error draws follow the scenario seed (a Monte Carlo
-  // draws them anew per run), on a stream of their own ("lem.lgc.rendezvous.pointing").
-  auto& mc = cfg.rendezvous.midcourse;
-  if (mc.pointing_seed == 0) {
-    const std::string stream = std::string(v.key) + "." + v.computer_key + ".rendezvous.pointing";
-    mc.pointing_seed = static_cast<int>(sim::derive_seed(sc.seed, stream) & 0x7fffffff);
-  }
   return std::make_unique<lgc::LgcComponent>(b, cfg);
 }
 
