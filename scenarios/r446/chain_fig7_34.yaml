@@ -30,7 +30,10 @@ sim:
   lem:
     staged: true                        # the ascent stage alone, 10,500 lb
     thrust_termination_sigma_fps: 0.0   # the guidance's own cutoff only (no Fig. 6.17 dispersion)
-    rcs: {thrust_misalignment_mr: 10.0} # Fig. 7.27's thrust-pointing error, on every RCS firing
+    # Fig. 7.27's 10 mr thrust-pointing error on the midcourse corrections (the last ends near
+    # 2450 s); the terminal phase (from about 3170 s) fires exactly, as R-446's terminal analyses
+    # and the double harness the chain is compared with (test_lgc_chain_dock.cpp) do.
+    rcs: {thrust_misalignment_mr: 10.0, thrust_misalignment_end_s: 2800.0}
 lem:
   imu: {enabled: true, preset: perfect}
   cdu: {enabled: true}

@@ -158,6 +158,11 @@ struct RcsConfig {
   // on the stream sim.lem.rcs.thrust_misalignment of the scenario seed (vehicle_truth.cpp). The
   // LGC points where it computes; the PIPAs see the thrust as it is. 0: off.
   double thrust_misalignment_mr = 0.0;
+  // Episodes that start after this sim time fire exactly (negative: never). R-446 applies its
+  // 10 mr to the midcourse velocity corrections (Fig. 7.27, Case 9 of Fig. 7.30); its terminal
+  // analyses (Figs. 7.43-7.46) and the bench's terminal harness fire exactly, so a scenario
+  // reproducing both phases ends the error between the last correction and the terminal phase.
+  double thrust_misalignment_end_s = -1.0;
   template <class A> void visit(A& a) {
     a.field("jet_thrust_lbf", jet_thrust_lbf, "thrust of one RCS jet [lbf]");
     a.check(jet_thrust_lbf > 0.0, "must be positive");
@@ -166,6 +171,8 @@ struct RcsConfig {
     a.field("thrust_misalignment_mr", thrust_misalignment_mr,
             "thrust-pointing error per firing episode, sigma per axis normal to the thrust [mr] (R-446 Fig. 7.27: 10)");
     a.check(thrust_misalignment_mr >= 0.0, "must not be negative");
+    a.field("thrust_misalignment_end_s", thrust_misalignment_end_s,
+            "firing episodes starting after this sim time are exact; negative: the error never ends [s]");
   }
 };
 

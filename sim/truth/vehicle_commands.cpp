@@ -108,8 +108,9 @@ void VehicleTruth::apply(const lgcb::effector_cmd_t& cmd, AdvanceResult& events)
   if (jets != rcs_cmd_) {
     // A new firing episode (from all jets off): its thrust misalignment (RcsConfig).
     if (rcs_cmd_ == 0 && rcs_misalign_sigma_rad_ > 0.0 && phase_ == Phase::flight) {
-      rcs_misalign_rad_[0] = rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
-      rcs_misalign_rad_[1] = rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
+      const bool ended = rcs_misalign_end_s_ >= 0.0 && now_s_ > rcs_misalign_end_s_;
+      rcs_misalign_rad_[0] = ended ? 0.0 : rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
+      rcs_misalign_rad_[1] = ended ? 0.0 : rcs_misalign_sigma_rad_ * rcs_misalign_rng_.normal();
     }
     rcs_cmd_ = jets;
     changed = true;

@@ -55,6 +55,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     rcs_jet_thrust_n_ = units::lbf_to_n(c.rcs.jet_thrust_lbf);
     rcs_jet_mdot_kgps_ = rcs_jet_thrust_n_ / exhaust_velocity_mps(c.rcs.isp_s);
     rcs_misalign_sigma_rad_ = c.rcs.thrust_misalignment_mr * 1e-3;
+    rcs_misalign_end_s_ = c.rcs.thrust_misalignment_end_s;
     staged_ = c.staged;
     descent_dry_kg_ = units::lb_to_kg(c.mass.descent_dry_lb);
     tank_kg_[kAscentTank] = units::lb_to_kg(c.mass.ascent_propellant_lb);

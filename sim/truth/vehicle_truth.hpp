@@ -88,6 +88,7 @@ class VehicleTruth final : public OdeSystem {
   // The RCS thrust's misalignment (RcsConfig::thrust_misalignment_mr): sigma, its own stream, and
   // the current firing episode's two angles.
   double rcs_misalign_sigma_rad_ = 0.0;
+  double rcs_misalign_end_s_ = -1.0;
   Rng rcs_misalign_rng_;
   double rcs_misalign_rad_[2] = {0.0, 0.0};
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "sim/truth/rcs.hpp"
@@ -195,4 +196,58 @@ TEST(Propulsion, PropellantDepletionStopsTheEngineExactly) {
   const lgcb::truth_state_t s = truth(sim, sim::Vehicle::lem);
   EXPECT_EQ(s.ascent_engine_on, 0);
   EXPECT_NEAR(s.mass_kg / kLbToKg, 5100.0 + 500.0, 1e-6);  // ascent tank dry, RCS untouched
+}
+
+namespace {
+
+// The sensed delta-V of two +X RCS firing episodes (0-5 s and 10-15 s), identity attitude.
+struct TwoEpisodes {
+  V3 first, second;
+};
+TwoEpisodes two_rcs_episodes(double misalignment_mr, double end_s, std::uint64_t seed) {
+  sim::SimConfig cfg = lem_ascent_in_orbit();
+  cfg.lem.rcs.thrust_misalignment_mr = misalignment_mr;
+  cfg.lem.rcs.thrust_misalignment_end_s = end_s;
+  sim::TruthSim sim(cfg, seed);
+  lgcb::effector_cmd_t on = idle_cmd();
+  on.rcs_jets = (1 << 0) | (1 << 4) | (1 << 8) | (1 << 12);
+  const V3 d0 = dvs_of(truth(sim, sim::Vehicle::lem));
+  const V3 d1 = dvs_of(burn(sim, sim::Vehicle::lem, on, 0.0, 5.0, 6.0));
+  const V3 d2 = dvs_of(burn(sim, sim::Vehicle::lem, on, 10.0, 15.0, 16.0));
+  return {d1 - d0, d2 - d1};
+}
+double angle_rad(V3 a, V3 b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
+
+}  // namespace
+
+// The RCS thrust misalignment (sim.lem.rcs.thrust_misalignment_mr, R-446 Fig. 7.27's 10 mr as an
+// effector error of the truth): each firing episode turns the jets' net thrust by its own two
+// normal angles about the axes normal to it, keeps its size, is the same for the same seed, and
+// is gone for episodes that start after thrust_misalignment_end_s.
+TEST(Propulsion, RcsThrustMisalignmentTurnsEachEpisodeNotItsSize) {
+  const TwoEpisodes exact = two_rcs_episodes(0.0, -1.0, 7);
+  const TwoEpisodes turned = two_rcs_episodes(10.0, -1.0, 7);
+  const TwoEpisodes again = two_rcs_episodes(10.0, -1.0, 7);
+  const TwoEpisodes other_seed = two_rcs_episodes(10.0, -1.0, 8);
+  const TwoEpisodes ended = two_rcs_episodes(10.0, 8.0, 7);
+  const double a1 = angle_rad(exact.first, turned.first), a2 = angle_rad(exact.second, turned.second);
+  std::printf("episode angles off +X: %.3f mr, %.3f mr (sigma 10 mr per axis)\n", a1 * 1e3, a2 * 1e3);
+  // Along +X when exact; turned by a Rayleigh-distributed angle of sigma 10 mr (P(< 1 urad) ~ 5e-9,
+  // P(> 60 mr) ~ 2e-8); the two episodes' angles differ.
+  EXPECT_NEAR(exact.first.x / norm(exact.first), 1.0, 1e-12);
+  for (double a : {a1, a2}) {
+    EXPECT_GT(a, 1e-6);
+    EXPECT_LT(a, 60e-3);
+  }
+  EXPECT_GT(std::abs(a1 - a2), 1e-9);
+  // The size is the jets' (only the direction is in error): rocket equation as in the exact case.
+  EXPECT_NEAR(norm(turned.first), norm(exact.first), 1e-9 * norm(exact.first));
+  EXPECT_NEAR(norm(turned.second), norm(exact.second), 1e-9 * norm(exact.second));
+  // Reproducible from the seed, and another seed draws other angles.
+  EXPECT_EQ(turned.first.y, again.first.y);
+  EXPECT_EQ(turned.second.z, again.second.z);
+  EXPECT_GT(angle_rad(turned.first, other_seed.first), 1e-9);
+  // The first episode started before end_s (8 s): turned as before; the second, after it: exact.
+  EXPECT_EQ(ended.first.y, turned.first.y);
+  EXPECT_NEAR(angle_rad(exact.second, ended.second), 0.0, 1e-12);
 }
