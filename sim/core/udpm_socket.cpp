@@ -6,7 +6,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <sched.h>
+
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 #include "sim/core/bus.hpp"
@@ -51,6 +54,11 @@ UdpmSocket::UdpmSocket(const std::string& url) {
     const std::size_t amp = opts.find('&', pos);
     const std::string kv = opts.substr(pos, amp == std::string::npos ? std::string::npos : amp - pos);
     if (kv.rfind("ttl=", 0) == 0) ttl = std::atoi(kv.c_str() + 4);
+    if (kv.rfind("spin_us=", 0) == 0) {
+      const long us = std::strtol(kv.c_str() + 8, &end, 10);
+      if (*end != '\0' || us < 0 || us > 100'000) throw Error("bus: '" + url + "': spin_us must be 0..100000");
+      spin_us_ = static_cast<int>(us);
+    }
     if (amp == std::string::npos) break;
     pos = amp + 1;
   }
@@ -150,10 +158,24 @@ int UdpmSocket::receive(int timeout_ms,
                         const std::function<void(const char*, const std::uint8_t*, int)>& on_message,
                         const std::function<void()>& on_other) {
   if (timeout_ms > 0) {
+    // Spin a little before sleeping: in the lockstep the peer usually answers within tens of
+    // microseconds, while waking from poll() costs more than that on a busy 2-core machine.
+    // sched_yield lets a process that has work on this core run meanwhile.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(spin_us_);
+    while (spin_us_ > 0) {
+      if (const int got = read_ready(on_message, on_other); got > 0) return got;
+      if (std::chrono::steady_clock::now() >= until) break;
+      sched_yield();
+    }
     pollfd pfd{fd_, POLLIN, 0};
     const int r = poll(&pfd, 1, timeout_ms);
     if (r <= 0) return 0;
   }
+  return read_ready(on_message, on_other);
+}
+
+int UdpmSocket::read_ready(const std::function<void(const char*, const std::uint8_t*, int)>& on_message,
+                           const std::function<void()>& on_other) {
   int total = 0;
   mmsghdr msgs[kBatch];
   iovec iov[kBatch];

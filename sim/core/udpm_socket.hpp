@@ -15,7 +15,12 @@ namespace bus {
 
 class UdpmSocket {
  public:
-  // url: udpm://ADDR:PORT?ttl=N (LCM's syntax; other options are ignored). Throws bus::Error.
+  // url: udpm://ADDR:PORT?ttl=N[&spin_us=N] (LCM's syntax; other options are ignored). spin_us:
+  // how long receive() polls without sleeping (sched_yield between tries) before it blocks in
+  // poll(); default 0. On this 2-core machine with three processes it helps the chain (59x ->
+  // 79x real time) but ruins Fig. 6.8 (46x -> 3x: a spinner holds the core a woken peer was
+  // queued on for its whole slice), so it is off unless a URL asks (bench_udpm measures it).
+  // Throws bus::Error.
   explicit UdpmSocket(const std::string& url);
   ~UdpmSocket();
   UdpmSocket(const UdpmSocket&) = delete;
@@ -31,7 +36,12 @@ class UdpmSocket {
               const std::function<void()>& on_other);
 
  private:
+  // Reads every datagram waiting, without blocking.
+  int read_ready(const std::function<void(const char*, const std::uint8_t*, int)>& on_message,
+                 const std::function<void()>& on_other);
+
   int fd_ = -1;
+  int spin_us_ = 0;
   std::uint32_t seqno_ = 0;
   std::vector<std::vector<std::uint8_t>> out_;  // queued datagrams
   std::size_t n_out_ = 0;

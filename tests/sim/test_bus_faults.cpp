@@ -1,10 +1,15 @@
 // The bus's fault handling (sim/core/bus_faults.hpp): every bad message is dropped and counted
 // on its channel, never fatal; a framed (udpm) bus delivers a group in publication order, once,
 // whatever the arrival order. Two framed buses in one process stand for two processes of a run
-// (their own multicast port, so other tests' runs do not meet them).
+// (their own multicast port, so other tests' runs do not meet them). ctest runs each test in a
+// process of its own, two at a time: each process takes a port and a run id from its pid, so two
+// of these tests running at once do not take each other's datagrams for their own.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "lgcb/frame_clock_t.hpp"
@@ -14,7 +19,8 @@
 
 namespace {
 
-const char* kUrl = "udpm://239.255.76.67:7791?ttl=0";
+const std::string kUrl = "udpm://239.255.76.67:" + std::to_string(7900 + getpid() % 100) + "?ttl=0";
+const std::uint64_t kRun = 0x12340000ull + static_cast<std::uint64_t>(getpid());
 constexpr std::int64_t kFrameNs = 10'000'000;
 
 lgcb::frame_clock_t clock_msg(std::int64_t frame) {
@@ -29,7 +35,7 @@ lgcb::frame_clock_t clock_msg(std::int64_t frame) {
 struct Pair {
   bus::Bus a{kUrl}, b{kUrl};
   std::vector<std::int64_t> got;  // frames of the FRAME_CLOCK messages b delivered
-  explicit Pair(std::uint64_t run = 0x1234) {
+  explicit Pair(std::uint64_t run = kRun) {
     a.set_identity({run, 0}, 2, 1000);
     b.set_identity({run, 1}, 2, 1000);
     b.subscribe<lgcb::frame_clock_t>("CLOCK.*", [this](const lgcb::frame_clock_t& m) { got.push_back(m.frame); });

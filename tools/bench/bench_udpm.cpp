@@ -2,7 +2,9 @@
 // unpaced, as simulated seconds per wall second, three processes over loopback multicast (the
 // truth, the LGC, the rest) beside one process on the bench's queue; the wall time per 10 ms
 // frame; and whether the two summaries agree field for field. Prints, never asserts
-// (docs/CONVENTIONS.md). Usage: bench_udpm [duration_s (0: the whole scenario)] [runs]
+// (docs/CONVENTIONS.md). Usage: bench_udpm [duration_s (0: the whole scenario)] [runs] [spin_us,...]
+// spin_us: the receive spin before a process sleeps in poll() (the URL's spin_us option; default
+// 0); several values are measured one after the other in the same sitting.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,11 +23,11 @@ struct Best {
   std::string summary;
 };
 
-Best measure(const std::string& scenario, const std::string& transport, double duration_s, int runs) {
+Best measure(const std::string& scenario, const std::string& transport, double duration_s, int runs, int spin_us = 0) {
   Best b;
   for (int i = 0; i < runs; ++i) {
     std::vector<std::string> sets = {"bus.transport=" + transport, "log.enabled=false",
-                                     "bus.udpm_url=udpm://239.255.76.67:7890?ttl=0"};
+                                     "bus.udpm_url=udpm://239.255.76.67:7890?ttl=0&spin_us=" + std::to_string(spin_us)};
     if (duration_s > 0) sets.push_back("duration_s=" + std::to_string(duration_s));
     bench::Scenario sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + scenario, sets);
     bench::RunOptions opt;
@@ -49,13 +51,22 @@ int main(int argc, char** argv) {
   const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
   std::printf("udpm (3 processes) beside memq (1 process), unpaced, log off, best of %d%s\n", runs,
               duration_s > 0 ? (", first " + std::to_string(static_cast<int>(duration_s)) + " s").c_str() : "");
+  std::vector<int> spins;
+  for (const char* p = argc > 3 ? argv[3] : "0"; *p;) {
+    char* end = nullptr;
+    spins.push_back(static_cast<int>(std::strtol(p, &end, 10)));
+    p = *end == ',' ? end + 1 : end;
+    if (end == p && *p) break;
+  }
   for (const char* scenario : {"fig6_8.yaml", "chain_fig7_34.yaml"}) {
     const Best m = measure(scenario, "memq", duration_s, runs);
-    const Best u = measure(scenario, "udpm", duration_s, runs);
-    std::printf("  %-19s memq %8.0fx real time (%6.2f us/frame) | udpm %6.0fx real time (%7.1f us/frame) | udpm/memq %.3f | summaries %s\n",
-                scenario, m.sim_s / m.wall_s, 1e6 * m.wall_s / static_cast<double>(m.frames), u.sim_s / u.wall_s,
-                1e6 * u.wall_s / static_cast<double>(u.frames), (u.sim_s / u.wall_s) / (m.sim_s / m.wall_s),
-                m.summary == u.summary ? "identical" : "DIFFER");
+    for (int spin : spins) {
+      const Best u = measure(scenario, "udpm", duration_s, runs, spin);
+      std::printf("  %-19s memq %8.0fx real time (%6.2f us/frame) | udpm spin %4d us %6.0fx real time (%7.1f us/frame) | udpm/memq %.3f | summaries %s\n",
+                  scenario, m.sim_s / m.wall_s, 1e6 * m.wall_s / static_cast<double>(m.frames), spin, u.sim_s / u.wall_s,
+                  1e6 * u.wall_s / static_cast<double>(u.frames), (u.sim_s / u.wall_s) / (m.sim_s / m.wall_s),
+                  m.summary == u.summary ? "identical" : "DIFFER");
+    }
   }
   return 0;
 }
