@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lgc/programs/terminal_phase_config.hpp"
+#include "lgc/programs/arithmetic_choice.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 #include "sim/core/config.hpp"
 
@@ -90,7 +91,7 @@ struct MidcourseExecConfig {
 struct RendezvousConfig {
   // flight: ScaledNavigator<FlightArith> (the covariance square root W in the LGC's DP, CSM Kepler
   // and CALCGA in fixed point). reference: the same source on RefArith (double, no cycle cost).
-  std::string arithmetic = "flight";
+  Arithmetic arithmetic = Arithmetic::flight;
   double mark_interval_s = 60.0;  // R-446 Fig. 7.27: marks every 60 s
   double first_mark_s = 60.0;     // first mark cycle after P20 starts (the slew and the lock-on)
   int priority = 26;              // Luminary's rendezvous navigation (lgc/exec/job.hpp)
@@ -121,7 +122,6 @@ struct RendezvousConfig {
   template <class A>
   void visit(A& a) {
     a.field("arithmetic", arithmetic, "flight (fixed-point W) or reference (double) [-]");
-    a.check(arithmetic == "flight" || arithmetic == "reference", "must be flight or reference");
     a.field("mark_interval_s", mark_interval_s, "time between mark cycles [s]");
     a.check(mark_interval_s >= 10.0 && mark_interval_s <= 162.0, "must be within 10..162 s (one Waitlist call)");
     a.field("first_mark_s", first_mark_s, "first mark cycle after P20 starts [s]");

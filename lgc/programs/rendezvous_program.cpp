@@ -159,7 +159,7 @@ class P20 final : public RendezvousProgram, private P20Links {
 }  // namespace
 
 std::unique_ptr<RendezvousProgram> make_rendezvous_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
-  if (cfg.rendezvous.arithmetic == "reference") return std::make_unique<P20<fx::RefArith>>(c, servicer, cfg);
+  if (cfg.rendezvous.arithmetic == Arithmetic::reference) return std::make_unique<P20<fx::RefArith>>(c, servicer, cfg);
   return std::make_unique<P20<fx::FlightArith>>(c, servicer, cfg);
 }
 

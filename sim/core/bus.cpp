@@ -186,18 +186,18 @@ void Bus::publish_raw(const std::string& channel, const void* data, int size) {
   if (!inj) {
     q.udpm->queue(channel, q.out.data(), n);
   } else {
-    const std::string& k = inj->kind;
-    ++q.injected[channel][k];
-    if (k == "duplicate") {
+    const InjectedFault k = inj->kind;
+    ++q.injected[channel][std::string(cfg::name_of(k))];
+    if (k == InjectedFault::duplicate) {
       q.udpm->queue(channel, q.out.data(), n);
       q.udpm->queue(channel, q.out.data(), n);
-    } else if (k == "delay") {
+    } else if (k == InjectedFault::delay) {
       q.delayed.push_back({channel, q.out, frame + inj->delay_frames});
-    } else if (k == "corrupt") {
+    } else if (k == InjectedFault::corrupt) {
       const std::size_t b = inj->byte >= 0 ? static_cast<std::size_t>(inj->byte) : static_cast<std::size_t>(size / 2);
       if (b < static_cast<std::size_t>(size)) q.out[b] ^= 0x5A;
       q.udpm->queue(channel, q.out.data(), n);
-    } else if (k == "reorder") {
+    } else if (k == InjectedFault::reorder) {
       q.reorder_held = Impl::Held{channel, q.out, frame};
     }  // drop: never sent
   }

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/config.hpp"
+
 namespace bus {
 
 enum class Fault : int { undecodable, foreign, corrupt, stale, out_of_range, duplicate, lost, reordered, kCount };
@@ -68,18 +70,19 @@ class FaultCounts {
 
 // One injected fault: on messages published on `channel` (an exact name) at frames
 // frame, frame + every, ... (count of them), do `kind`.
+// What an injected fault does to a message (FaultInjection::kind).
+enum class InjectedFault : std::int8_t { drop, duplicate, delay, corrupt, reorder };
+constexpr auto enum_names(InjectedFault) { return cfg::names("drop", "duplicate", "delay", "corrupt", "reorder"); }
+
 struct FaultInjection {
   std::string channel;
-  std::string kind;  // drop | duplicate | delay | corrupt | reorder
+  InjectedFault kind = InjectedFault::drop;
   std::int64_t frame = 0;
   std::int64_t count = 1;
   std::int64_t every = 1;
   std::int64_t delay_frames = 1;  // delay: sent after the marker of frame + delay_frames
   std::int64_t byte = -1;         // corrupt: payload byte flipped (-1: the middle one)
 
-  static bool is_kind(const std::string& k) {
-    return k == "drop" || k == "duplicate" || k == "delay" || k == "corrupt" || k == "reorder";
-  }
   bool applies(const std::string& ch, std::int64_t f) const {
     if (ch != channel || f < frame) return false;
     const std::int64_t d = f - frame;
@@ -91,7 +94,6 @@ struct FaultInjection {
     a.field("channel", channel, "channel name the fault acts on (exact)");
     a.check(!channel.empty(), "must name a channel");
     a.field("kind", kind, "drop | duplicate | delay | corrupt | reorder");
-    a.check(is_kind(kind), "unknown fault kind '" + kind + "' (drop|duplicate|delay|corrupt|reorder)");
     a.field("frame", frame, "first frame it acts on [-]");
     a.check(frame >= 0, "must not be negative");
     a.field("count", count, "number of messages it acts on [-]");

@@ -141,7 +141,7 @@ TEST(BusFaults, StaleAndOutOfRangeGroupsAreDropped) {
 
 TEST(BusFaults, InjectedDropIsCountedLost) {
   Pair p;
-  p.a.set_injections({{"CLOCK1", "drop", 1}});
+  p.a.set_injections({{"CLOCK1", bus::InjectedFault::drop, 1}});
   p.step(0, 2);
   p.step(1, 2);
   ASSERT_TRUE(p.take(0));
@@ -153,7 +153,7 @@ TEST(BusFaults, InjectedDropIsCountedLost) {
 
 TEST(BusFaults, InjectedDuplicateIsDeliveredOnce) {
   Pair p;
-  p.a.set_injections({{"CLOCK0", "duplicate", 0}});
+  p.a.set_injections({{"CLOCK0", bus::InjectedFault::duplicate, 0}});
   p.step(0, 2);
   ASSERT_TRUE(p.take(0));
   EXPECT_EQ(p.got.size(), 2u);
@@ -162,7 +162,7 @@ TEST(BusFaults, InjectedDuplicateIsDeliveredOnce) {
 
 TEST(BusFaults, InjectedCorruptionIsDetectedByTheCrc) {
   Pair p;
-  p.a.set_injections({{"CLOCK0", "corrupt", 0}});
+  p.a.set_injections({{"CLOCK0", bus::InjectedFault::corrupt, 0}});
   p.step(0, 2);
   ASSERT_TRUE(p.take(0));
   EXPECT_EQ(p.got.size(), 1u);
@@ -174,7 +174,7 @@ TEST(BusFaults, InjectedReorderIsPutBackInOrder) {
   Pair p;
   std::vector<std::string> order;
   p.b.subscribe_raw("CLOCK.*", [&](const std::string& ch, const std::uint8_t*, int) { order.push_back(ch); });
-  p.a.set_injections({{"CLOCK0", "reorder", 0}});
+  p.a.set_injections({{"CLOCK0", bus::InjectedFault::reorder, 0}});
   p.step(0, 3);
   ASSERT_TRUE(p.take(0));
   EXPECT_EQ(order, (std::vector<std::string>{"CLOCK0", "CLOCK1", "CLOCK2"}));
@@ -183,7 +183,7 @@ TEST(BusFaults, InjectedReorderIsPutBackInOrder) {
 
 TEST(BusFaults, InjectedDelayIsLostThenStale) {
   Pair p;
-  bus::FaultInjection d{"CLOCK0", "delay", 0};
+  bus::FaultInjection d{"CLOCK0", bus::InjectedFault::delay, 0};
   d.delay_frames = 1;
   p.a.set_injections({d});
   p.step(0, 1);
