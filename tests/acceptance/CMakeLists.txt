@@ -111,3 +111,12 @@ add_test(NAME "R-446 checks: ${lgcb_n_rep} reproduced, ${lgcb_n_dis} disagreemen
          COMMAND r446_registry_count ${lgcb_n_rep} ${lgcb_n_dis})
 set_tests_properties("R-446 checks: ${lgcb_n_rep} reproduced, ${lgcb_n_dis} disagreements (guarded)" PROPERTIES LABELS acceptance)
 # ---- end the R-446 registry's count ----
+
+# ---- the R-446 report (tools/lgc-report) on a subset: its pages exist, link only plots that exist,
+# and its counts are the registry's count above (the N and M of that test's name) ----
+add_test(NAME "R-446 report (tools/lgc-report r446, a subset)"
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_subset
+                 ${lgcb_n_rep} ${lgcb_n_dis})
+set_tests_properties("R-446 report (tools/lgc-report r446, a subset)" PROPERTIES LABELS acceptance TIMEOUT 600)
+# ---- end the R-446 report ----
