@@ -929,7 +929,7 @@ def plot_checks(title, cs, path):
 
 
 def previous_times(out):
-    """Each test binary's wall time in the last report written to out (report.json), if any."""
+    """Each test binary's and bench run's wall time in the last report written to out (report.json)."""
     try:
         with open(os.path.join(out, "report.json")) as f:
             return {k: float(v) for k, v in json.load(f).get("binaries", {}).items()}
@@ -990,24 +990,42 @@ def main(argv=None):
     progress.message(f"lgc-report: {len(binaries)} acceptance binaries ({sum(n_tests.values())} tests), "
                      f"{n_runs} bench runs, {args.jobs} at a time")
 
-    # Longest first, so that the cores end together: by the last report's times where there is one,
-    # else the Monte Carlo binaries first, then by the number of tests.
     last = last_times
-    order = sorted(binaries, key=lambda b: (-last.get(os.path.basename(b), -1), "montecarlo" not in b, -n_tests[b]))
+    order = binaries
     test_runs = []
     run_results = []
+    # One queue, longest first (the last report's times, else a guess), so that the cores end together.
+    jobs = []
+    for b in order:
+        est = last.get(os.path.basename(b), 300.0 if "montecarlo" in b else 2.0 + 0.5 * n_tests[b])
+        jobs.append((est, "test", b, (run_test_binary, b, raw, results_path, progress)))
+    if n_runs:
+        sys.path.insert(0, HERE)
+        os.environ.setdefault("MPLBACKEND", "Agg")
+    for name, scen, ch, cap in runs:
+        jobs.append((last.get(name, 15.0), "run", (name, scen, ch, cap), (run_bench, build, name, scen, runs_dir,
+                                                                          plots_dir)))
+    for name, scen, fig in maps:
+        jobs.append((last.get(name, 3.0), "map", (name, scen, fig), (run_aimpoint_map, build, name, scen, fig,
+                                                                     plots_dir)))
+    for name, scen, nr, fig, cap in mcs:
+        jobs.append((last.get(name, 120.0), "montecarlo", (name, scen, fig, cap),
+                     (run_montecarlo, build, name, scen, nr, fig, runs_dir, plots_dir)))
+    jobs.sort(key=lambda j: -j[0])
+    run_started = {}
+
+    def timed(key, fn, *a):
+        t0 = time.monotonic()
+        try:
+            return fn(*a)
+        finally:
+            run_started[key] = time.monotonic() - t0
+
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futs = {pool.submit(run_test_binary, b, raw, results_path, progress): ("test", b) for b in order}
-        if n_runs:
-            sys.path.insert(0, HERE)
-            os.environ.setdefault("MPLBACKEND", "Agg")
-            for name, scen, ch, cap in runs:
-                futs[pool.submit(run_bench, build, name, scen, runs_dir, plots_dir)] = ("run", (name, scen, ch, cap))
-            for name, scen, fig in maps:
-                futs[pool.submit(run_aimpoint_map, build, name, scen, fig, plots_dir)] = ("map", (name, scen, fig))
-            for name, scen, nr, fig, cap in mcs:
-                futs[pool.submit(run_montecarlo, build, name, scen, nr, fig, runs_dir, plots_dir)] = (
-                    "montecarlo", (name, scen, fig, cap))
+        futs = {}
+        for est, kind, what, call in jobs:
+            key = what if kind == "test" else what[0]
+            futs[pool.submit(timed, key, *call)] = (kind, what)
         for fut in concurrent.futures.as_completed(futs):
             kind, what = futs[fut]
             if kind == "test":
@@ -1107,7 +1125,8 @@ def main(argv=None):
                      "disagreements": sum(1 for c in checks if c["listed"] == "disagreement")},
         "counts": n, "tests": {"run": len(tests), "failed": sum(t["status"] == "FAILED" for t in tests)},
         "pages": ["index.md"] + [f"ch{c}.md" for c in chapters],
-        "binaries": {r["binary"]: round(r["time_s"], 1) for r in test_runs},
+        "binaries": dict({r["binary"]: round(r["time_s"], 1) for r in test_runs},
+                         **{r["name"]: round(run_started.get(r["name"], 0.0), 1) for r in run_results}),
         "checks": [{k: v for k, v in c.items() if k != "sort"} for c in checks],
         "runs": [{k: v for k, v in r.items() if k != "summary"} for r in run_results],
     }
