@@ -91,6 +91,22 @@ class Progress:
         self.t0 = time.monotonic()
         self.lock = threading.Lock()
         self.current = {}
+        # A tick keeps the clock moving through long tests: the bar every second on a terminal, a
+        # "running" line every minute otherwise.
+        self.stop = threading.Event()
+        if not quiet:
+            threading.Thread(target=self._tick, daemon=True).start()
+
+    def _tick(self):
+        period = 1.0 if self.tty else 60.0
+        while not self.stop.wait(period):
+            with self.lock:
+                if self.tty:
+                    self.stream.write(self._bar())
+                elif self.current:
+                    self.stream.write(f"[{self.done}/{self.total} {self._elapsed()}] running: "
+                                      f"{', '.join(sorted(self.current.values()))}\n")
+                self.stream.flush()
 
     def _elapsed(self):
         s = int(time.monotonic() - self.t0)
@@ -145,6 +161,7 @@ class Progress:
             self.stream.flush()
 
     def close(self):
+        self.stop.set()
         with self.lock:
             if self.tty and not self.quiet:
                 self.stream.write("\r\x1b[K")
@@ -1014,7 +1031,9 @@ def main(argv=None):
     jobs.sort(key=lambda j: -j[0])
     run_started = {}
 
-    def timed(key, fn, *a):
+    def timed(key, label, fn, *a):
+        if label:
+            progress.start(key, label)
         t0 = time.monotonic()
         try:
             return fn(*a)
@@ -1025,7 +1044,7 @@ def main(argv=None):
         futs = {}
         for est, kind, what, call in jobs:
             key = what if kind == "test" else what[0]
-            futs[pool.submit(timed, key, *call)] = (kind, what)
+            futs[pool.submit(timed, key, None if kind == "test" else f"{kind} {what[0]}", *call)] = (kind, what)
         for fut in concurrent.futures.as_completed(futs):
             kind, what = futs[fut]
             if kind == "test":
