@@ -980,6 +980,10 @@ def main(argv=None):
     t_start = time.monotonic()
     out = os.path.abspath(args.out)
     build = os.path.abspath(args.build)
+    # The generated Python LCM types (for reading run.lcmlog) of the build the report runs.
+    types = os.path.join(build, "lcmtypes", "python")
+    if os.path.isdir(types):
+        sys.path.insert(0, types)
     raw = os.path.join(out, "raw")
     plots_dir = os.path.join(out, "plots")
     runs_dir = os.path.join(out, "runs")
