@@ -39,3 +39,10 @@ target_compile_definitions(test_udpm PRIVATE
   LGCB_BENCH_EXE="$<TARGET_FILE:lgc-bench>")
 add_dependencies(test_udpm lgc-bench)
 gtest_discover_tests(test_udpm WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# The descent prototype (tools/proto/descent_proto.py, docs/descent-guidance.md), the double
+# second method the landing guidance will be tested against: its guidance algebra meets its
+# boundary conditions and T_go is a root of the jerk cubic.
+add_test(NAME descent_prototype_selftest
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/descent_proto.py --selftest)
+set_tests_properties(descent_prototype_selftest PROPERTIES PASS_REGULAR_EXPRESSION ": ok")
