@@ -38,9 +38,15 @@ inline const char* fault_name(Fault f) {
   return kNames[static_cast<int>(f)];
 }
 
+// How far behind the others a sink's process (one that only records: the main process of a udpm
+// run, with the summary and the logger) may run: the others wait for its step of frame k - 2
+// before they go on from frame k (sim/core/lockstep.cpp).
+constexpr std::int64_t kSinkLagFrames = 2;
 // A trailer frame more than this ahead of the receiver's cursor for its publisher is out of
-// range: the lockstep never lets a process run more than one frame ahead of another.
-constexpr std::int64_t kMaxFramesAhead = 2;
+// range. A process delivers a sink's group kSinkLagFrames behind its own frame, and the sink's
+// process may finish the frame the receiver is on before the receiver reaches the sink's place
+// in it: one more frame; and one of slack.
+constexpr std::int64_t kMaxFramesAhead = kSinkLagFrames + 2;
 
 class FaultCounts {
  public:

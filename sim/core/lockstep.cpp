@@ -233,9 +233,11 @@ LockstepStats run_framed(bus::Bus& bus, const std::vector<Component*>& component
     for (int i = 0; i < n && !stop; ++i) {
       Component* c = components[static_cast<std::size_t>(i)];
       if (c->remote()) {
-        if (c->sink()) continue;
+        // A sink's process is waited for bus::kSinkLagFrames behind (its groups are empty markers).
+        const std::int64_t fg = c->sink() ? f - bus::kSinkLagFrames : f;
+        if (fg < 0) continue;
         waiting_for = "component '" + std::string(c->name()) + "' of process '" + static_cast<Remote*>(c)->process() + "'";
-        while (!bus.group_ready(f, i)) {
+        while (!bus.group_ready(fg, i)) {
           // Another process ended the run before this frame: stop where it did.
           if (bus.end_frame() >= 0 && bus.end_frame() < f) {
             stop = true;
@@ -245,16 +247,17 @@ LockstepStats run_framed(bus::Bus& bus, const std::vector<Component*>& component
         }
         if (stop) break;
         bus.set_frame(f, opt.frame_ns);
-        bus.deliver_group(f, i);
+        bus.deliver_group(fg, i);
       } else {
         bus.set_frame(f, opt.frame_ns);
         if (!c->ready(f)) ++unready[static_cast<std::size_t>(i)];
-        // A sink's steps are not waited for elsewhere: no stamp of its own, no marker.
-        bus.begin_step(f, c->sink() ? bus::kNoPublisher : i);
+        // Every step is stamped and ends with its marker, a sink's too (empty): the others pace
+        // themselves on a sink's markers bus::kSinkLagFrames behind.
+        bus.begin_step(f, i);
         const auto s0 = clock::now();
         c->step(f);
         t_step += std::chrono::duration<double>(clock::now() - s0).count();
-        if (!c->sink()) bus.end_step();
+        bus.end_step();
         bus.begin_step(f, bus::kNoPublisher);
         bus.deliver();
         last_progress = clock::now();

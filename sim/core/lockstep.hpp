@@ -29,7 +29,8 @@ class Component {
   // A component of another process of the run, holding its place in the lockstep order
   // (sim::Remote): its messages arrive over the bus as groups, one per frame.
   virtual bool remote() const { return false; }
-  // Publishes nothing ever (a recorder): other processes need not wait for its steps.
+  // Publishes nothing ever (a recorder): other processes wait for its steps only
+  // bus::kSinkLagFrames behind their own, so it works beside them, off the frame's critical path.
   virtual bool sink() const { return false; }
 };
 

@@ -136,34 +136,37 @@ class Faults : public ::testing::Test {
 };
 json* Faults::clean_ = nullptr;
 
-// A lost PIPA message is lost counts: the LGC's navigation moves off the clean run's.
+// A lost PIPA message is lost counts: the LGC's navigation moves off the clean run's. LEM_IMU
+// goes from the truth's process (where the sensors run) to two readers, the LGC and the main
+// process's logger: each counts what it lost, so every count is 2 for one injected fault.
 TEST_F(Faults, DropOnLemImuIsLostCounts) {
   const json s = run_ok(kAscent + " " + url(7812) + fault("LEM_IMU", "drop"), "faults_drop");
-  EXPECT_EQ(counted(s, "LEM_IMU").value("lost", 0), 1) << s["bus"].dump();
+  EXPECT_EQ(counted(s, "LEM_IMU").value("lost", 0), 2) << s["bus"].dump();
   EXPECT_EQ(s["bus"]["injected"]["LEM_IMU"]["drop"], 1);
   EXPECT_EQ(s["bus"]["steps_without_input"]["LEM_LGC"], 1);
   EXPECT_EQ(s["end_reason"], "duration");
   EXPECT_NE(s["lem_lgc"].dump(), (*clean_)["lem_lgc"].dump());
   // A corrupted or a delayed message is the same loss: bytes for bytes the same run.
   const json c = run_ok(kAscent + " " + url(7813) + fault("LEM_IMU", "corrupt"), "faults_corrupt");
-  EXPECT_EQ(counted(c, "LEM_IMU").value("corrupt", 0), 1) << c["bus"].dump();
+  EXPECT_EQ(counted(c, "LEM_IMU").value("corrupt", 0), 2) << c["bus"].dump();
   EXPECT_EQ(counted(c, "LEM_IMU").value("lost", 0), 0);
   EXPECT_EQ(c["lem_lgc"].dump(), s["lem_lgc"].dump());
   EXPECT_EQ(c["vehicles"].dump(), s["vehicles"].dump());
   const json d = run_ok(kAscent + " " + url(7814) + fault("LEM_IMU", "delay", ", delay_frames: 3"), "faults_delay");
-  EXPECT_EQ(counted(d, "LEM_IMU").value("lost", 0), 1) << d["bus"].dump();
-  EXPECT_EQ(counted(d, "LEM_IMU").value("stale", 0), 1) << d["bus"].dump();
+  EXPECT_EQ(counted(d, "LEM_IMU").value("lost", 0), 2) << d["bus"].dump();
+  EXPECT_EQ(counted(d, "LEM_IMU").value("stale", 0), 2) << d["bus"].dump();
   EXPECT_EQ(d["lem_lgc"].dump(), s["lem_lgc"].dump());
 }
 
 // A duplicate is recognised by its (frame, publisher, sequence) and a reordered pair put back:
 // the run is the clean one. LEM_EFFECTORS (from the LGC) is read by the truth and by the main
-// process's logger: each counts the duplicates; LEM_IMU (from main) only by the LGC.
+// process's logger: each counts the duplicates; so is LEM_IMU (from the truth's process, where
+// the sensors run) by the LGC and the logger.
 TEST_F(Faults, DuplicateAndReorderCostNothing) {
   const json u = run_ok(kAscent + " " + url(7815) + fault("LEM_EFFECTORS", "duplicate", ", count: 100"), "faults_dup");
   EXPECT_EQ(counted(u, "LEM_EFFECTORS").value("duplicate", 0), 200) << u["bus"].dump();
   const json r = run_ok(kAscent + " " + url(7816) + fault("LEM_IMU", "reorder", ", count: 50, every: 7"), "faults_reorder");
-  EXPECT_EQ(counted(r, "LEM_IMU").value("reordered", 0), 50) << r["bus"].dump();
+  EXPECT_EQ(counted(r, "LEM_IMU").value("reordered", 0), 100) << r["bus"].dump();
   EXPECT_EQ(u["bus"]["dropped_total"], 200);  // the second copies
   EXPECT_EQ(r["bus"]["dropped_total"], 0);    // put back in order, nothing dropped
   for (const json* s : {&u, &r}) {

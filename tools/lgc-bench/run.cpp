@@ -10,6 +10,7 @@
 #include <random>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -144,23 +145,55 @@ void refuse_live_url(bus::Bus& b, const std::string& url) {
                              " of its messages in 60 ms): set bus.udpm_url to another port");
 }
 
-// Every vehicle's sensors, built from the scenario's vehicle list (Scenario::vehicles()), in the
-// order their outputs feed each other: all IMUs and rendezvous radars before the CDUs (which read
-// the gimbals and the RR antenna in the same frame), then the AOTs and the landing radars.
+// Every vehicle's sensors, from the scenario's vehicle list (Scenario::vehicles()), in the order
+// their outputs feed each other: all IMUs and rendezvous radars before the CDUs (which read the
+// gimbals and the RR antenna in the same frame), then the AOTs and the landing radars. Each unit
+// is its component's name and how to build it, so that a udpm run's main process can hold its
+// place in the order without building it (the truth's process does).
+struct HardwareUnit {
+  std::string name;
+  std::function<std::unique_ptr<sim::Component>(bus::Bus&)> make;
+};
+std::vector<HardwareUnit> hardware_units(const Scenario& sc) {
+  std::vector<HardwareUnit> hw;
+  using V = VehicleUnits;
+  const std::uint64_t seed = sc.seed;
+  const auto vehicles = sc.vehicles();
+  for (const V& v : vehicles)
+    if (V::fitted(v.imu))
+      hw.push_back({std::string(v.prefix) + "_IMU", [v, seed](bus::Bus& b) -> std::unique_ptr<sim::Component> {
+                      return std::make_unique<imu::ImuComponent>(b, *v.imu, seed, v.prefix);
+                    }});
+  for (const V& v : vehicles)
+    if (V::fitted(v.rr))
+      hw.push_back({std::string(v.prefix) + "_RR", [v, seed](bus::Bus& b) -> std::unique_ptr<sim::Component> {
+                      return std::make_unique<radar::RrComponent>(b, *v.rr, seed, v.prefix, v.target);
+                    }});
+  for (const V& v : vehicles)
+    if (V::fitted(v.cdu))
+      hw.push_back({std::string(v.prefix) + "_CDU", [v, seed](bus::Bus& b) -> std::unique_ptr<sim::Component> {
+                      return std::make_unique<cdu::CduComponent>(b, *v.cdu, v.prefix, V::fitted(v.rr), seed);
+                    }});
+  for (const V& v : vehicles)
+    if (V::fitted(v.aot))
+      hw.push_back({std::string(v.prefix) + "_AOT", [v, seed](bus::Bus& b) -> std::unique_ptr<sim::Component> {
+                      return std::make_unique<imu::AotComponent>(b, *v.aot, seed, v.prefix);
+                    }});
+  for (const V& v : vehicles)
+    if (V::fitted(v.lr))
+      hw.push_back({std::string(v.prefix) + "_LR", [v, seed](bus::Bus& b) -> std::unique_ptr<sim::Component> {
+                      return std::make_unique<radar::LrComponent>(b, *v.lr, seed, v.prefix);
+                    }});
+  return hw;
+}
+
 std::vector<std::unique_ptr<sim::Component>> make_hardware(bus::Bus& b, const Scenario& sc) {
   std::vector<std::unique_ptr<sim::Component>> hw;
-  const auto vehicles = sc.vehicles();
-  using V = VehicleUnits;
-  for (const V& v : vehicles)
-    if (V::fitted(v.imu)) hw.push_back(std::make_unique<imu::ImuComponent>(b, *v.imu, sc.seed, v.prefix));
-  for (const V& v : vehicles)
-    if (V::fitted(v.rr)) hw.push_back(std::make_unique<radar::RrComponent>(b, *v.rr, sc.seed, v.prefix, v.target));
-  for (const V& v : vehicles)
-    if (V::fitted(v.cdu)) hw.push_back(std::make_unique<cdu::CduComponent>(b, *v.cdu, v.prefix, V::fitted(v.rr), sc.seed));
-  for (const V& v : vehicles)
-    if (V::fitted(v.aot)) hw.push_back(std::make_unique<imu::AotComponent>(b, *v.aot, sc.seed, v.prefix));
-  for (const V& v : vehicles)
-    if (V::fitted(v.lr)) hw.push_back(std::make_unique<radar::LrComponent>(b, *v.lr, sc.seed, v.prefix));
+  for (const HardwareUnit& u : hardware_units(sc)) {
+    hw.push_back(u.make(b));
+    if (hw.back()->name() != u.name)
+      throw std::logic_error("hardware unit '" + u.name + "' builds a component named '" + std::string(hw.back()->name()) + "'");
+  }
   return hw;
 }
 
@@ -231,8 +264,18 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     truth = std::make_unique<sim::TruthComponent>(b, sc.sim, sc.seed, sc.frame_ns(), sc.frames(), sc.commanded_channels());
     components.push_back(truth.get());
   }
-  std::vector<std::unique_ptr<sim::Component>> hardware = make_hardware(b, sc);
-  if (!multi_process) computers = make_computers(b, sc);
+  // The sensors run with the truth: in a udpm run they are the truth's process's (a frame is then
+  // two process-to-process hops, truth and sensors -> computer -> truth, not three).
+  std::vector<std::unique_ptr<sim::Component>> hardware;
+  if (multi_process) {
+    for (const HardwareUnit& u : hardware_units(sc)) {
+      remotes.push_back(std::make_unique<sim::Remote>(u.name, "truth"));
+      components.push_back(remotes.back().get());
+    }
+  } else {
+    hardware = make_hardware(b, sc);
+    computers = make_computers(b, sc);
+  }
   for (auto& h : hardware) components.push_back(h.get());
   for (auto& c : computers) components.push_back(c.get());
   // A udpm run's computers are processes of their own, named by their scenario keys (lgc, cmc),
@@ -371,10 +414,14 @@ void run_node(const NodeArgs& args, Scenario& sc) {
   bus::Bus b(sc.bus.url());
   std::unique_ptr<sim::TruthComponent> truth;
   std::unique_ptr<lgc::LgcComponent> computer;
-  sim::Component* mine = nullptr;
+  std::vector<std::unique_ptr<sim::Component>> hardware;
+  std::vector<sim::Component*> mine;  // this process's components, in their order
   if (args.node == "truth") {
+    // The truth and every sensor (run_scenario puts them in this process).
     truth = std::make_unique<sim::TruthComponent>(b, sc.sim, sc.seed, sc.frame_ns(), sc.frames(), sc.commanded_channels());
-    mine = truth.get();
+    mine.push_back(truth.get());
+    hardware = make_hardware(b, sc);
+    for (auto& h : hardware) mine.push_back(h.get());
   } else {
     // A vehicle's computer, named by its key (lgc: the LEM's, cmc: the CSM's).
     std::string known = "truth";
@@ -384,9 +431,10 @@ void run_node(const NodeArgs& args, Scenario& sc) {
       if (args.node == v.computer_key) computer = make_computer(b, sc, v);
     }
     if (!computer) throw std::runtime_error("unknown node '" + args.node + "' (known: " + known + ")");
-    mine = computer.get();
+    mine.push_back(computer.get());
   }
-  // The run's lockstep order, this process's component in its place.
+  // The run's lockstep order, this process's components in their places.
+  std::size_t next_mine = 0;
   std::vector<std::unique_ptr<sim::Remote>> remotes;
   std::vector<sim::Component*> components;
   std::istringstream in(plan);
@@ -395,13 +443,17 @@ void run_node(const NodeArgs& args, Scenario& sc) {
     if (a == std::string::npos || c == std::string::npos) throw std::runtime_error("node " + args.node + ": bad plan line '" + line + "'");
     const std::string name = line.substr(0, a), proc = line.substr(a + 1, c - a - 1);
     if (proc == args.node) {
-      if (name != mine->name()) throw std::runtime_error("node " + args.node + ": the plan names '" + name + "', this process hosts '" + std::string(mine->name()) + "'");
-      components.push_back(mine);
+      if (next_mine >= mine.size() || name != mine[next_mine]->name())
+        throw std::runtime_error("node " + args.node + ": the plan names '" + name + "', this process hosts '" +
+                                 (next_mine < mine.size() ? std::string(mine[next_mine]->name()) : std::string("nothing more")) + "'");
+      components.push_back(mine[next_mine++]);
     } else {
       remotes.push_back(std::make_unique<sim::Remote>(name, proc, line.substr(c + 1) == "1"));
       components.push_back(remotes.back().get());
     }
   }
+  if (next_mine != mine.size())
+    throw std::runtime_error("node " + args.node + ": the plan leaves out '" + std::string(mine[next_mine]->name()) + "'");
   b.set_identity({args.run_id, node_id(plan, args.node)}, static_cast<int>(components.size()), sc.frames());
   b.set_injections(sc.bus.faults);
   sim::LockstepOptions lo;
