@@ -2,7 +2,8 @@
 //   lgc-bench run SCENARIO [--out DIR] [--set key.path=value]... [--seed N]
 //                          [--transport memq|lcm-memq|udpm] [--realtime X] [--quiet]
 //   lgc-bench scenario show SCENARIO [--set key.path=value]...
-//   lgc-bench montecarlo SCENARIO --runs N [--jobs J] [--out DIR] [--set ...]
+//   lgc-bench montecarlo SCENARIO --runs N [--jobs J] [--out DIR] [--set ...] [--quiet]
+//                                 [--seeds | --aggregate [--failed K,...]]
 //   lgc-bench node NAME --scenario FILE --run-id HEX --plan FILE --report FILE
 //                                            (internal: one process of a udpm run)
 #include <unistd.h>
@@ -75,6 +76,8 @@ int main(int argc, char** argv) {
   std::string seed, realtime;
   bool quiet = false;
   int runs = 10, jobs = 2;
+  bool mc_seeds = false, mc_aggregate = false;
+  std::vector<int> mc_failed;
 
   auto* run = app.add_subcommand("run", "run a scenario");
   run->add_option("scenario", scenario_path, "scenario YAML file")->required();
@@ -97,6 +100,12 @@ int main(int argc, char** argv) {
   mc->add_option("--jobs", jobs, "concurrent runs")->check(CLI::PositiveNumber);
   mc->add_option("--out", out_dir, "output directory")->default_val("out/montecarlo");
   mc->add_option("--set", sets, "override a scenario field: key.path=value");
+  mc->add_flag("--quiet", quiet, "no progress on stderr");
+  auto* mc_seeds_opt = mc->add_flag("--seeds", mc_seeds, "print the runs' seeds as JSON and run nothing (tools/lgc-mc)");
+  mc->add_flag("--aggregate", mc_aggregate, "run nothing: build montecarlo.json from the run directories under --out")
+      ->excludes(mc_seeds_opt);
+  mc->add_option("--failed", mc_failed, "with --aggregate: runs that failed (their directories are not read)")
+      ->delimiter(',');
 
   auto* node = app.add_subcommand("node", "internal: one process of a multi-process run");
   node->add_option("name", node_name)->required();
@@ -137,9 +146,22 @@ int main(int argc, char** argv) {
       mo.runs = runs;
       mo.jobs = jobs;
       mo.out_dir = out_dir;
-      mo.progress = isatty(STDERR_FILENO);
+      mo.progress = !quiet;
+      mo.progress_tty = isatty(STDERR_FILENO);
       mo.self_exe = self_exe(argv[0]);
-      const int failed = bench::run_montecarlo(mo);
+      if (mc_seeds) {
+        const bench::Scenario base = bench::load_scenario(scenario_path, sets);
+        nlohmann::ordered_json j;
+        j["scenario"] = base.name;
+        j["base_seed"] = base.seed;
+        j["runs"] = runs;
+        j["seeds"] = nlohmann::ordered_json::array();
+        for (int k = 0; k < runs; ++k) j["seeds"].push_back(bench::montecarlo_seed(base.seed, k));
+        std::cout << j.dump() << "\n";
+        return 0;
+      }
+      const int failed = mc_aggregate ? bench::aggregate_montecarlo(mo, std::set<int>(mc_failed.begin(), mc_failed.end()))
+                                      : bench::run_montecarlo(mo);
       std::printf("montecarlo: %d runs, %d failed; statistics in %s/montecarlo.json\n", runs, failed, out_dir.c_str());
       return failed == 0 ? 0 : 1;
     } else if (*node) {

@@ -69,6 +69,18 @@ nlohmann::ordered_json spread(const std::vector<double>& v) {
 
 }  // namespace
 
+nlohmann::ordered_json midcourse_inputs(const nlohmann::ordered_json& summary) {
+  nlohmann::ordered_json in = nlohmann::ordered_json::object();
+  if (!summary.contains("lem_rendezvous")) return in;
+  const auto& r = summary["lem_rendezvous"];
+  nlohmann::ordered_json keep = nlohmann::ordered_json::object();
+  for (const char* k : {"corrections", "final_miss_ft", "sigma_position_ft", "position_error_ft", "sigma_velocity_fps",
+                        "velocity_error_fps"})
+    if (r.contains(k)) keep[k] = r[k];
+  in["lem_rendezvous"] = keep;
+  return in;
+}
+
 nlohmann::ordered_json midcourse_statistics(const std::vector<nlohmann::ordered_json>& summaries) {
   std::vector<Run> runs;
   for (const auto& s : summaries) {

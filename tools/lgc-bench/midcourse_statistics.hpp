@@ -18,4 +18,8 @@ namespace bench {
 // Empty (null) when no run flew midcourse corrections.
 nlohmann::ordered_json midcourse_statistics(const std::vector<nlohmann::ordered_json>& summaries);
 
+// The part of one summary that midcourse_statistics reads (a few numbers per run instead of the
+// whole summary): midcourse_statistics of these gives the same result as of the summaries.
+nlohmann::ordered_json midcourse_inputs(const nlohmann::ordered_json& summary);
+
 }  // namespace bench

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "sim/core/random.hpp"
+#include "tools/lgc-bench/campaign_progress.hpp"
 #include "tools/lgc-bench/midcourse_statistics.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
@@ -61,11 +62,26 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
-nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_json>& summaries) {
-  std::map<std::string, std::vector<double>> fields;
-  for (const auto& s : summaries) collect_numeric(s, "", fields);
+void SummaryStatistics::add(const nlohmann::ordered_json& summary) { collect_numeric(summary, "", fields_); }
+
+void SummaryStatistics::merge(const SummaryStatistics& other) {
+  for (const auto& [name, xs] : other.fields_) {
+    auto& mine = fields_[name];
+    mine.insert(mine.end(), xs.begin(), xs.end());
+  }
+}
+
+std::size_t SummaryStatistics::values() const {
+  std::size_t n = 0;
+  for (const auto& [name, xs] : fields_) n += xs.size();
+  return n;
+}
+
+nlohmann::ordered_json SummaryStatistics::result() const {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (auto& [name, xs] : fields) {
+  std::vector<double> xs;
+  for (const auto& [name, values] : fields_) {
+    xs = values;
     const double n = static_cast<double>(xs.size());
     double mean = 0;
     for (double x : xs) mean += x;
@@ -87,15 +103,28 @@ nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_j
   return out;
 }
 
+nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_json>& summaries) {
+  SummaryStatistics st;
+  for (const auto& s : summaries) st.add(s);
+  return st.result();
+}
+
+std::string montecarlo_run_dir(const std::string& out_dir, int run) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run_%04d", run);
+  return (fs::path(out_dir) / name).string();
+}
+
 int run_montecarlo(const MonteCarloOptions& opt) {
   Scenario base = load_scenario(opt.scenario_path, opt.sets);  // bad input fails here, once
   fs::create_directories(opt.out_dir);
   fs::remove(fs::path(opt.out_dir) / "montecarlo.json");
-  auto run_dir = [&](int k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "run_%04d", k);
-    return (fs::path(opt.out_dir) / name).string();
-  };
+  auto run_dir = [&](int k) { return montecarlo_run_dir(opt.out_dir, k); };
+  CampaignProgress progress(!opt.progress ? CampaignProgress::Mode::off
+                            : opt.progress_tty ? CampaignProgress::Mode::bar
+                                               : CampaignProgress::Mode::lines,
+                            opt.runs);
+  progress.update(0, 0);
 
   // Each run is a child process: its memory is returned when it exits, so a campaign's memory
   // does not grow with the number of runs.
@@ -110,7 +139,7 @@ int run_montecarlo(const MonteCarloOptions& opt) {
     running.erase(pid);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed.push_back(k);
     ++finished;
-    if (opt.progress) std::fprintf(stderr, "\r  montecarlo: %d of %d runs done, %zu failed ", finished, opt.runs, failed.size());
+    progress.update(finished, static_cast<int>(failed.size()));
   };
   while (next < opt.runs || !running.empty()) {
     while (next < opt.runs && static_cast<int>(running.size()) < opt.jobs) {
@@ -142,20 +171,34 @@ int run_montecarlo(const MonteCarloOptions& opt) {
     }
     reap_one();
   }
-  if (opt.progress) std::fprintf(stderr, "\n");
+  progress.finish(finished, static_cast<int>(failed.size()));
+  return aggregate_montecarlo(opt, std::set<int>(failed.begin(), failed.end()));
+}
 
-  std::vector<nlohmann::ordered_json> summaries;
+int aggregate_montecarlo(const MonteCarloOptions& opt, const std::set<int>& failed) {
+  const Scenario base = load_scenario(opt.scenario_path, opt.sets);
+  // One summary at a time: the statistics keep one double per numeric leaf and run, and the
+  // midcourse statistics only the few fields they read (midcourse_inputs).
+  SummaryStatistics statistics;
+  std::vector<nlohmann::ordered_json> midcourse;
+  int n_failed = 0;
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (int k = 0; k < opt.runs; ++k) {
+    const std::string dir = montecarlo_run_dir(opt.out_dir, k);
+    const fs::path summary = fs::path(dir) / "summary.json";
     nlohmann::ordered_json r;
     r["run"] = k;
     r["seed"] = montecarlo_seed(base.seed, k);
-    r["dir"] = run_dir(k);
-    const bool ok = std::find(failed.begin(), failed.end(), k) == failed.end();
+    r["dir"] = dir;
+    const bool ok = failed.count(k) == 0 && fs::exists(summary);
     r["ok"] = ok;
     if (ok) {
-      std::ifstream in(fs::path(run_dir(k)) / "summary.json");
-      summaries.push_back(nlohmann::ordered_json::parse(in));
+      std::ifstream in(summary);
+      const auto s = nlohmann::ordered_json::parse(in);
+      statistics.add(s);
+      midcourse.push_back(midcourse_inputs(s));
+    } else {
+      ++n_failed;
     }
     runs.push_back(r);
   }
@@ -163,15 +206,16 @@ int run_montecarlo(const MonteCarloOptions& opt) {
   mc["scenario"] = base.name;
   mc["base_seed"] = base.seed;
   mc["runs"] = opt.runs;
-  mc["failed"] = failed.size();
+  mc["failed"] = n_failed;
   mc["rerun"] = "lgc-bench run " + opt.scenario_path + " --seed SEED  (SEED from runs[k].seed)";
-  mc["statistics"] = aggregate_summaries(summaries);
-  if (auto m = midcourse_statistics(summaries); !m.is_null()) mc["lem_rendezvous_midcourse"] = m;
+  mc["statistics"] = statistics.result();
+  if (auto m = midcourse_statistics(midcourse); !m.is_null()) mc["lem_rendezvous_midcourse"] = m;
   mc["run_list"] = runs;
+  fs::create_directories(opt.out_dir);
   const std::string path = (fs::path(opt.out_dir) / "montecarlo.json").string();
   std::ofstream(path + ".partial") << mc.dump(2) << "\n";
   fs::rename(path + ".partial", path);
-  return static_cast<int>(failed.size());
+  return n_failed;
 }
 
 }  // namespace bench
