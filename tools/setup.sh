@@ -23,13 +23,19 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-# Python tools (log readers, plots) use PyPI's lcm in a venv of the project's own.
+# Python tools (log readers, plots) use PyPI's lcm in a venv of the project's own; the Monte Carlo
+# driver over a Dask cluster (tools/lgc-mc) uses dask.distributed, pinned: every machine of a
+# cluster needs the same version (docs/montecarlo.md).
 venv="$here/.venv"
+dask_version=2026.8.0
 if [ ! -x "$venv/bin/python" ]; then
   python3 -m venv "$venv"
 fi
 if ! "$venv/bin/python" -c 'import lcm, numpy, yaml, matplotlib' 2>/dev/null; then
   "$venv/bin/pip" install -q --disable-pip-version-check lcm numpy pyyaml matplotlib
+fi
+if ! "$venv/bin/python" -c "import distributed, sys; sys.exit(distributed.__version__ != '$dask_version')" 2>/dev/null; then
+  "$venv/bin/pip" install -q --disable-pip-version-check "dask[distributed]==$dask_version"
 fi
 
 # udpm on a host with no network needs a multicast route on loopback (root only).
