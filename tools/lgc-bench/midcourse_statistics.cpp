@@ -69,39 +69,41 @@ nlohmann::ordered_json spread(const std::vector<double>& v) {
 
 }  // namespace
 
-nlohmann::ordered_json midcourse_inputs(const nlohmann::ordered_json& summary) {
-  nlohmann::ordered_json in = nlohmann::ordered_json::object();
-  if (!summary.contains("lem_rendezvous")) return in;
-  const auto& r = summary["lem_rendezvous"];
-  nlohmann::ordered_json keep = nlohmann::ordered_json::object();
-  for (const char* k : {"corrections", "final_miss_ft", "sigma_position_ft", "position_error_ft", "sigma_velocity_fps",
-                        "velocity_error_fps"})
-    if (r.contains(k)) keep[k] = r[k];
-  in["lem_rendezvous"] = keep;
-  return in;
-}
+struct MidcourseStatistics::Runs {
+  std::vector<Run> runs;
+};
+
+MidcourseStatistics::MidcourseStatistics() : runs_(std::make_unique<Runs>()) {}
+MidcourseStatistics::~MidcourseStatistics() = default;
 
 nlohmann::ordered_json midcourse_statistics(const std::vector<nlohmann::ordered_json>& summaries) {
-  std::vector<Run> runs;
-  for (const auto& s : summaries) {
-    if (!s.contains("lem_rendezvous") || !s["lem_rendezvous"].contains("corrections")) continue;
-    const auto& r = s["lem_rendezvous"];
-    Run run;
-    for (const auto& c : r["corrections"]) {
-      run.t_decision_s.push_back(c[0].get<double>());
-      run.t_ignition_s.push_back(c[1].get<double>());
-      run.kind.push_back(c[2].get<std::string>());
-      run.dv_cmd_fps.push_back(c[3].get<double>());
-      run.total_cmd_fps += c[3].get<double>();
-      run.total_meas_fps += c[4].get<double>();
-    }
-    if (r.contains("final_miss_ft")) run.miss_ft = r["final_miss_ft"].get<double>();
-    if (r.contains("sigma_position_ft") && r["sigma_position_ft"].get<double>() > 0) {
-      run.pos_ratio = r["position_error_ft"].get<double>() / r["sigma_position_ft"].get<double>();
-      run.vel_ratio = r["velocity_error_fps"].get<double>() / r["sigma_velocity_fps"].get<double>();
-    }
-    runs.push_back(std::move(run));
+  MidcourseStatistics st;
+  for (const auto& s : summaries) st.add(s);
+  return st.result();
+}
+
+void MidcourseStatistics::add(const nlohmann::ordered_json& s) {
+  if (!s.contains("lem_rendezvous") || !s["lem_rendezvous"].contains("corrections")) return;
+  const auto& r = s["lem_rendezvous"];
+  Run run;
+  for (const auto& c : r["corrections"]) {
+    run.t_decision_s.push_back(c[0].get<double>());
+    run.t_ignition_s.push_back(c[1].get<double>());
+    run.kind.push_back(c[2].get<std::string>());
+    run.dv_cmd_fps.push_back(c[3].get<double>());
+    run.total_cmd_fps += c[3].get<double>();
+    run.total_meas_fps += c[4].get<double>();
   }
+  if (r.contains("final_miss_ft")) run.miss_ft = r["final_miss_ft"].get<double>();
+  if (r.contains("sigma_position_ft") && r["sigma_position_ft"].get<double>() > 0) {
+    run.pos_ratio = r["position_error_ft"].get<double>() / r["sigma_position_ft"].get<double>();
+    run.vel_ratio = r["velocity_error_fps"].get<double>() / r["sigma_velocity_fps"].get<double>();
+  }
+  runs_->runs.push_back(std::move(run));
+}
+
+nlohmann::ordered_json MidcourseStatistics::result() const {
+  const std::vector<Run>& runs = runs_->runs;
   if (runs.empty()) return nullptr;
 
   std::map<std::size_t, int> counts;

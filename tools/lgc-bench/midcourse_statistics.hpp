@@ -9,6 +9,7 @@
 //  - the per-run total (commanded and PIPA-measured): mean with its 95 % interval, quantiles;
 //  - the final miss (lem_rendezvous.final_miss_ft) and the navigation at the last mark against
 //    the filter's own sigma (rms of error / sigma).
+#include <memory>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,8 +19,19 @@ namespace bench {
 // Empty (null) when no run flew midcourse corrections.
 nlohmann::ordered_json midcourse_statistics(const std::vector<nlohmann::ordered_json>& summaries);
 
-// The part of one summary that midcourse_statistics reads (a few numbers per run instead of the
-// whole summary): midcourse_statistics of these gives the same result as of the summaries.
-nlohmann::ordered_json midcourse_inputs(const nlohmann::ordered_json& summary);
+// The same statistics fed one summary at a time, keeping only the few numbers per run that they
+// read (the corrections, the final miss, the last mark's errors and sigmas): a campaign's
+// aggregation need not hold its summaries.
+class MidcourseStatistics {
+ public:
+  MidcourseStatistics();
+  ~MidcourseStatistics();
+  void add(const nlohmann::ordered_json& summary);
+  nlohmann::ordered_json result() const;  // null when no run flew midcourse corrections
+
+ private:
+  struct Runs;
+  std::unique_ptr<Runs> runs_;
+};
 
 }  // namespace bench

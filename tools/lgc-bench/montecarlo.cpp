@@ -178,9 +178,9 @@ int run_montecarlo(const MonteCarloOptions& opt) {
 int aggregate_montecarlo(const MonteCarloOptions& opt, const std::set<int>& failed) {
   const Scenario base = load_scenario(opt.scenario_path, opt.sets);
   // One summary at a time: the statistics keep one double per numeric leaf and run, and the
-  // midcourse statistics only the few fields they read (midcourse_inputs).
+  // midcourse statistics only the few numbers per run they read.
   SummaryStatistics statistics;
-  std::vector<nlohmann::ordered_json> midcourse;
+  MidcourseStatistics midcourse;
   int n_failed = 0;
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (int k = 0; k < opt.runs; ++k) {
@@ -196,7 +196,7 @@ int aggregate_montecarlo(const MonteCarloOptions& opt, const std::set<int>& fail
       std::ifstream in(summary);
       const auto s = nlohmann::ordered_json::parse(in);
       statistics.add(s);
-      midcourse.push_back(midcourse_inputs(s));
+      midcourse.add(s);
     } else {
       ++n_failed;
     }
@@ -209,7 +209,7 @@ int aggregate_montecarlo(const MonteCarloOptions& opt, const std::set<int>& fail
   mc["failed"] = n_failed;
   mc["rerun"] = "lgc-bench run " + opt.scenario_path + " --seed SEED  (SEED from runs[k].seed)";
   mc["statistics"] = statistics.result();
-  if (auto m = midcourse_statistics(midcourse); !m.is_null()) mc["lem_rendezvous_midcourse"] = m;
+  if (auto m = midcourse.result(); !m.is_null()) mc["lem_rendezvous_midcourse"] = m;
   mc["run_list"] = runs;
   fs::create_directories(opt.out_dir);
   const std::string path = (fs::path(opt.out_dir) / "montecarlo.json").string();
