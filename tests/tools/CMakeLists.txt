@@ -2,7 +2,7 @@ if(NOT TARGET lgcb_runner)
   return()
 endif()
 # The bench runner: scenarios, determinism, transports, bad input, the command line.
-add_executable(test_runner test_scenario.cpp test_runner.cpp test_cli.cpp test_two_computers.cpp test_bad_input.cpp)
+add_executable(test_runner test_scenario.cpp test_runner.cpp test_cli.cpp test_two_computers.cpp test_bad_input.cpp test_montecarlo_stats.cpp)
 target_link_libraries(test_runner PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
 target_compile_definitions(test_runner PRIVATE
   LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -46,3 +46,10 @@ gtest_discover_tests(test_udpm WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DIS
 add_test(NAME descent_prototype_selftest
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/descent_proto.py --selftest)
 set_tests_properties(descent_prototype_selftest PROPERTIES PASS_REGULAR_EXPRESSION ": ok")
+
+# tools/lgc-mc on Dask (a LocalCluster of two workers; a dask scheduler with two workers):
+# montecarlo.json identical to the local pool's, gathered to the client and in a shared
+# directory, a failed run retried once then reported (skipped without dask.distributed).
+add_test(NAME lgc_mc_dask_matches_local_pool
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mc_dask_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(lgc_mc_dask_matches_local_pool PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 PROCESSORS 2)
