@@ -168,6 +168,7 @@ def main(argv):
     ap.add_argument("--out", default="out/montecarlo", help="output directory (on the client; shared with --shared-dir)")
     ap.add_argument("--set", dest="sets", action="append", default=[], help="override a scenario field: key.path=value")
     ap.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://HOST:8786 (default: a LocalCluster)")
+    ap.add_argument("--connect-timeout", default="30s", help="how long to wait for the scheduler (default 30s)")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster only: worker processes (default 2)")
     ap.add_argument("--shared-dir", action="store_true",
                     help="workers write DIR/run_NNNN themselves (DIR must be the same path on every machine); "
@@ -208,7 +209,11 @@ def main(argv):
 
     cluster = None
     if a.scheduler:
-        client = Client(a.scheduler)
+        try:
+            client = Client(a.scheduler, timeout=a.connect_timeout)
+        except OSError as e:
+            sys.stderr.write("lgc-mc: cannot reach the Dask scheduler at %s: %s\n" % (a.scheduler, e))
+            return 1
     else:
         cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
@@ -285,4 +290,8 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except KeyboardInterrupt:
+        sys.stderr.write("\nlgc-mc: interrupted; no montecarlo.json written\n")
+        sys.exit(130)
