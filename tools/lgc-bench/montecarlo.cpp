@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -42,7 +43,7 @@ std::string udpm_url_for_run(const std::string& url, int run) {
 
 namespace {
 
-void collect_numeric(const nlohmann::ordered_json& j, const std::string& path, std::map<std::string, std::vector<double>>& out) {
+void collect_numeric(const nlohmann::ordered_json& j, const std::string& path, std::map<std::string, std::deque<double>>& out) {
   if (j.is_number() && !j.is_boolean()) {
     out[path].push_back(j.get<double>());
   } else if (j.is_object()) {
@@ -81,7 +82,7 @@ nlohmann::ordered_json SummaryStatistics::result() const {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   std::vector<double> xs;
   for (const auto& [name, values] : fields_) {
-    xs = values;
+    xs.assign(values.begin(), values.end());
     const double n = static_cast<double>(xs.size());
     double mean = 0;
     for (double x : xs) mean += x;

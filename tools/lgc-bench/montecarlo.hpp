@@ -5,6 +5,7 @@
 // aggregation, aggregate_montecarlo(), which the local pool and the Dask driver (tools/lgc-mc,
 // through `lgc-bench montecarlo --aggregate`) share: the same runs give the same bytes.
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <set>
 #include <string>
@@ -35,7 +36,8 @@ std::string montecarlo_run_dir(const std::string& out_dir, int run);
 
 // Mean, standard deviation and percentiles of every numeric leaf of the runs' summaries, fed one
 // summary at a time: what it keeps is one double per numeric leaf per run (not the parsed
-// summaries), and the statistics are exact (the same bytes as from all summaries at once).
+// summaries; in deques, so without a vector's growth slack), and the statistics are exact (the
+// same bytes as from all summaries at once).
 class SummaryStatistics {
  public:
   void add(const nlohmann::ordered_json& summary);
@@ -45,7 +47,7 @@ class SummaryStatistics {
   std::size_t values() const;  // doubles held
 
  private:
-  std::map<std::string, std::vector<double>> fields_;
+  std::map<std::string, std::deque<double>> fields_;
 };
 
 nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_json>& summaries);
