@@ -25,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RUN_FILES = ("summary.json", "run.lcmlog", "scenario.resolved.yaml")  # what `lgc-bench run` writes
@@ -192,7 +193,8 @@ def main(argv):
     p = subprocess.run(cmd, stdout=subprocess.PIPE)
     if p.returncode != 0:
         return p.returncode
-    seeds = json.loads(p.stdout)["seeds"]
+    plan = json.loads(p.stdout)
+    seeds, run_sets = plan["seeds"], plan["run_sets"]  # run_sets[k]: run k's own --sets (its udpm port)
 
     worker_bench = a.worker_bench or os.path.abspath(a.bench)
     worker_scenario = a.worker_scenario or os.path.abspath(a.scenario)
@@ -222,11 +224,13 @@ def main(argv):
     t0 = time.monotonic()
     done, failed, errors = 0, {}, {}
 
+    campaign = uuid.uuid4().hex[:12]  # two campaigns on one scheduler must not share task keys
+
     def submit(k, attempt):
-        # pure=False and a key per attempt: a retry is a new task, not the cached failure.
-        return client.submit(run_on_worker, k, seeds[k], attempt, worker_bench, worker_scenario, a.sets,
+        # pure=False and a key per campaign, run and attempt: a retry is a new task, not the cached failure.
+        return client.submit(run_on_worker, k, seeds[k], attempt, worker_bench, worker_scenario, a.sets + run_sets[k],
                              out_abs if a.shared_dir else None, a.run_timeout,
-                             key="lgc-mc-run-%04d-attempt-%d" % (k, attempt), pure=False)
+                             key="lgc-mc-%s-run-%04d-attempt-%d" % (campaign, k, attempt), pure=False)
 
     try:
         futures, first = {}, []

@@ -156,7 +156,11 @@ int main(int argc, char** argv) {
         j["base_seed"] = base.seed;
         j["runs"] = runs;
         j["seeds"] = nlohmann::ordered_json::array();
-        for (int k = 0; k < runs; ++k) j["seeds"].push_back(bench::montecarlo_seed(base.seed, k));
+        j["run_sets"] = nlohmann::ordered_json::array();
+        for (int k = 0; k < runs; ++k) {
+          j["seeds"].push_back(bench::montecarlo_seed(base.seed, k));
+          j["run_sets"].push_back(bench::montecarlo_run_sets(base, k));
+        }
         std::cout << j.dump() << "\n";
         return 0;
       }

@@ -110,6 +110,11 @@ nlohmann::ordered_json aggregate_summaries(const std::vector<nlohmann::ordered_j
   return st.result();
 }
 
+std::vector<std::string> montecarlo_run_sets(const Scenario& base, int run) {
+  if (base.bus.transport == Transport::udpm) return {"bus.udpm_url=" + udpm_url_for_run(base.bus.udpm_url, run)};
+  return {};
+}
+
 std::string montecarlo_run_dir(const std::string& out_dir, int run) {
   char name[32];
   std::snprintf(name, sizeof name, "run_%04d", run);

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/lgc-bench/scenario.hpp"
+
 namespace bench {
 
 struct MonteCarloOptions {
@@ -30,6 +32,10 @@ std::uint64_t montecarlo_seed(std::uint64_t base_seed, int run);
 
 // Run k's udpm URL: the base URL's port + 1 + k (wrapping within 1024..65534).
 std::string udpm_url_for_run(const std::string& url, int run);
+
+// What run k changes in the scenario besides its seed, as --set arguments of `lgc-bench run`
+// (its udpm port, on udpm): what the pool applies to run k, for a driver running it elsewhere.
+std::vector<std::string> montecarlo_run_sets(const Scenario& base, int run);
 
 // DIR/run_NNNN, as written in montecarlo.json's run_list.
 std::string montecarlo_run_dir(const std::string& out_dir, int run);
