@@ -204,10 +204,21 @@ TEST(BadInput, EmptyFilesAndExtraDocumentsRefused) {
   expect_file_refused("", "(top level): the file holds no scenario");
   expect_file_refused("---\n", "(top level): the file holds no scenario");
   expect_file_refused("# only a comment\n", "(top level): the file holds no scenario");
-  expect_file_refused("name: a\n---\nname: b\n", "(top level): a second YAML document at line 3");
+  expect_file_refused("name: a\n---\nname: b\n", "(top level): a second YAML document from line 2");
   expect_file_refused("name: a\n---\n", "(top level): a second YAML document");
+  expect_file_refused("name: a\n...\nname: b\n", "(top level): a second YAML document from line 3");
+  // One document, marked or not, is one.
+  EXPECT_EQ(parse("--- {name: a}\n").name, "a");
+  EXPECT_EQ(parse("%YAML 1.2\n---\nname: a\n...\n").name, "a");
   // Every default is one explicit `{}` away.
   EXPECT_EQ(parse("{}").name, "unnamed");
+}
+
+TEST(BadInput, StrayCommaRefusedNotLoopedOn) {
+  // fuzz_scenario (tools/fuzz.sh campaign, 2026-12-22): a file of a stray ',' made yaml-cpp 0.7's
+  // LoadAll allocate without end (2 GB in 26 s). The loader no longer calls it.
+  expect_file_refused(",\n", "(top level): not valid YAML: its text reads as no value");
+  expect_file_refused(", {t_s: 2}\nlog: {}\n", "(top level): not valid YAML");
 }
 
 TEST(BadInput, ComplexKeyRefusedNamingTheFile) {

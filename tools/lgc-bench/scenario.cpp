@@ -9,25 +9,63 @@ namespace bench {
 
 namespace {
 
+// The line (1-based) at which a second YAML document starts, or 0 if the text holds one. The
+// documents are told apart by their markers ('---' or '...' at the start of a line, then a blank,
+// a comment or the end of the line), not by YAML::LoadAll: yaml-cpp 0.7 (Debian 12's) never
+// returns from LoadAll on some malformed text, allocating until the memory is gone (a stray ','
+// at the top level: jbeder/yaml-cpp issue 1040, fixed upstream after 0.7; found by fuzz_scenario).
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int n = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto is_marker = [&line](const char* m) {
+      return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '#');
+    };
+    const auto has_content = [](const std::string& t) {
+      const auto i = t.find_first_not_of(" \t");
+      return i != std::string::npos && t[i] != '#';
+    };
+    if (is_marker("---")) {
+      if (content || ended) return n;
+      content = has_content(line.substr(3));
+    } else if (is_marker("...")) {
+      ended = content || ended;
+    } else if (!content && !ended && line.rfind('%', 0) == 0) {
+      continue;  // a directive before the document
+    } else if (has_content(line)) {
+      if (ended) return n;
+      content = true;
+    }
+  }
+  return 0;
+}
+
 // The file as one YAML document holding a mapping. An empty file (or a bare `---`) is refused,
 // not read as every default: a truncated or mistyped path must not run an unnamed scenario.
 // A second document is refused too, since only the first would be read.
 YAML::Node read_document(const std::string& yaml_text, const std::string& file_name) {
-  std::vector<YAML::Node> docs;
+  if (const int line = second_document_line(yaml_text))
+    throw cfg::Error(file_name, "", "a second YAML document from line " + std::to_string(line) + " (a '---' or '...' line ends the first): a scenario file holds one");
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(yaml_text);
+    doc = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw cfg::Error(file_name, "", std::string("not valid YAML: ") + e.what());
   }
-  if (docs.size() > 1) {
-    const int line = docs[1].Mark().line;  // -1 for an empty document
-    throw cfg::Error(file_name, "", "a second YAML document" + (line >= 0 ? " at line " + std::to_string(line + 1) : std::string()) +
-                                        " (after '---'): a scenario file holds one");
-  }
-  if (docs.empty() || !docs[0] || docs[0].IsNull())
+  if (!doc || doc.IsNull()) {
+    std::istringstream in(yaml_text);
+    for (std::string line; std::getline(in, line);) {
+      const auto i = line.find_first_not_of(" \t\r");
+      if (i != std::string::npos && line[i] != '#' && line.rfind("---", 0) != 0 && line.rfind("...", 0) != 0)
+        throw cfg::Error(file_name, "", "not valid YAML: its text reads as no value (a stray ',' or other token outside any collection?)");
+    }
     throw cfg::Error(file_name, "", "the file holds no scenario (write {} for every default)");
-  if (!docs[0].IsMap()) throw cfg::Error(file_name, "", "a scenario is a mapping of keys");
-  return docs[0];
+  }
+  if (!doc.IsMap()) throw cfg::Error(file_name, "", "a scenario is a mapping of keys");
+  return doc;
 }
 
 // YAML is UTF-8 text. yaml-cpp passes any byte through, so the loader checks every string it
