@@ -149,6 +149,31 @@ struct EngineConfig {
   }
 };
 
+// The LEM's descent engine (DPS), throttleable (docs/descent-guidance.md section 4): R-446 8.3.2
+// gives the full thrust (10,500 lb) and Isp (301 s); the 10 % floor (1,050 lb) is issue 14's and
+// Luminary THROTTLE's "10% - 94%"; the 0.2 s first-order lag of the thrust behind a throttle change
+// is ours (Luminary's THROTLAG compensates such a lag). The effector command's descent_throttle is
+// a fraction of thrust_max_lbf, clamped to [thrust_min_lbf, thrust_max_lbf] (the throttle's stops;
+// sim/truth/throttle_lag.hpp).
+struct DescentEngineConfig {
+  double thrust_max_lbf = 10500.0;
+  double thrust_min_lbf = 1050.0;
+  double isp_s = 301.0;
+  double throttle_lag_s = 0.2;
+  template <class A> void visit(A& a) {
+    a.field("thrust_max_lbf", thrust_max_lbf, "vacuum thrust at full throttle [lbf] (R-446 8.3.2: 10,500)");
+    a.check(thrust_max_lbf > 0.0, "must be positive");
+    a.field("thrust_min_lbf", thrust_min_lbf, "lowest throttle setting [lbf] (10 %: 1,050)");
+    a.check(thrust_min_lbf > 0.0 && thrust_min_lbf <= thrust_max_lbf,
+            "must be within 0 .. thrust_max_lbf (positive, not above the full thrust)");
+    a.field("isp_s", isp_s, "vacuum specific impulse at every throttle setting [s] (R-446 8.3.2: 301)");
+    a.check(isp_s > 0.0, "must be positive");
+    a.field("throttle_lag_s", throttle_lag_s,
+            "time constant of the thrust's first-order lag behind a throttle change [s]");
+    a.check(throttle_lag_s >= 0.0 && throttle_lag_s <= 10.0, "must be within 0 .. 10 s");
+  }
+};
+
 struct RcsConfig {
   double jet_thrust_lbf = 100.0;  // LEM RCS jet, 100 lbf class
   double isp_s = 270.0;
@@ -216,7 +241,7 @@ struct LemConfig {
   StateInit state;
   LemMassConfig mass;
   EngineConfig ascent{3500.0, 306.0, 1.0};    // R-446 Sec. 6.3: 3500 lb, Isp 306 s
-  EngineConfig descent{10500.0, 301.0, 0.1};  // public LM DPS figures, 10-100 % throttle
+  DescentEngineConfig descent;                // R-446 8.3.2's DPS, throttleable (above)
   RcsConfig rcs;
   AttitudeConfig attitude;
   double thrust_termination_sigma_fps = 0.5;  // R-446 Fig. 6.17 item 8

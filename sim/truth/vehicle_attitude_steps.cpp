@@ -26,8 +26,9 @@ using namespace vehicle_detail;
 // tests/sim/test_attitude.cpp holds it against the exact restart.
 
 bool VehicleTruth::defer_small_step(const Quaterniond& q_now, const Quaterniond& q_cmd) {
+  // Not during a throttle transient: the closed form below needs a constant thrust and flow.
   if (!defer_small_steps_ || burn_method_ == BurnMethod::adams || phase_ != Phase::flight || !thrusting_ ||
-      slew_.turning(now_s_) || !attitude_cmd_valid_)
+      slew_.turning(now_s_) || !attitude_cmd_valid_ || lag_.active())
     return false;
   // Only what would be a step anyway (Slew::toward), and only for kDeferMax_s.
   Quaterniond dq = q_cmd.normalized() * q_now.conjugate();  // MCI-frame rotation

@@ -50,7 +50,15 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
   if (which == Vehicle::lem) {
     const LemConfig& c = config.lem;
     engines_[static_cast<int>(Engine::ascent)] = engine(c.ascent, kAscentTank);
-    engines_[static_cast<int>(Engine::descent)] = engine(c.descent, kDescentTank);
+    {
+      EngineModel& d = engines_[static_cast<int>(Engine::descent)];
+      d.present = true;
+      d.thrust_n = units::lbf_to_n(c.descent.thrust_max_lbf);
+      d.mdot_kgps = d.thrust_n / exhaust_velocity_mps(c.descent.isp_s);
+      d.min_throttle = c.descent.thrust_min_lbf / c.descent.thrust_max_lbf;
+      d.tank = kDescentTank;
+      lag_.tau_s = c.descent.throttle_lag_s;
+    }
     has_rcs_ = true;
     rcs_jet_thrust_n_ = units::lbf_to_n(c.rcs.jet_thrust_lbf);
     rcs_jet_mdot_kgps_ = rcs_jet_thrust_n_ / exhaust_velocity_mps(c.rcs.isp_s);
@@ -146,7 +154,7 @@ StateVector VehicleTruth::surface_state(double t_s, Quaterniond* q_mci) const {
   StateVector y;
   set_vec(y, 0, r);
   set_vec(y, 3, v);
-  y[6] = mass_seg_kg_ - mdot_kgps_ * (t_s - t_seg_s_);
+  y[6] = mass_seg_kg_ - mdot_kgps_ * (t_s - t_seg_s_) - lag_drawn_kg(t_s - t_seg_s_);
   set_vec(y, 7, dvs);
   if (q_mci) *q_mci = Quaterniond(ch, 0.0, 0.0, sh) * q_fixed_;
   return y;
@@ -175,14 +183,17 @@ void VehicleTruth::rhs(double t_s, const double* y, double* ydot) const {
   const double rn = r.norm();
   const Vector3d g = (-moon_.mu_m3ps2 / (rn * rn * rn)) * r;  // point-mass lunar gravity
   Vector3d a_ng = Vector3d::Zero();
-  if (thrusting_) a_ng = (slew_.at(t_s) * force_body_n_) / y[6];
+  // The descent engine's lag excess (throttle_lag.hpp) adds along +X, and its flow with it.
+  const double excess_n = lag_.excess_at(t_s - t_seg_s_);
+  if (thrusting_) a_ng = (slew_.at(t_s) * (force_body_n_ + Vector3d(excess_n, 0.0, 0.0))) / y[6];
   ydot[0] = y[3];
   ydot[1] = y[4];
   ydot[2] = y[5];
   ydot[3] = g.x() + a_ng.x();
   ydot[4] = g.y() + a_ng.y();
   ydot[5] = g.z() + a_ng.z();
-  ydot[6] = -mdot_kgps_;
+  const EngineModel& d = engines_[static_cast<int>(Engine::descent)];
+  ydot[6] = -(mdot_kgps_ + (excess_n != 0.0 ? excess_n * d.mdot_kgps / d.thrust_n : 0.0));
   ydot[7] = a_ng.x();
   ydot[8] = a_ng.y();
   ydot[9] = a_ng.z();
@@ -205,15 +216,22 @@ void VehicleTruth::root_functions(double, const double* y, double* g) const {
 
 // ---- segments ----------------------------------------------------------------------------
 
+double VehicleTruth::lag_drawn_kg(double dt) const {
+  if (!lag_.active()) return 0.0;
+  const EngineModel& d = engines_[static_cast<int>(Engine::descent)];
+  return lag_.excess_impulse(dt) * d.mdot_kgps / d.thrust_n;
+}
+
 void VehicleTruth::settle_tanks(double t_s) {
   const double dt = t_s - t_seg_s_;
+  const double lagged_kg = lag_drawn_kg(dt);
   for (int k = 0; k < kTanks; ++k) {
     if (tank_rate_[k] <= 0.0) continue;
-    tank_kg_[k] = (t_s >= tank_empty_s_[k] - kTimeSlack_s)
-                      ? 0.0
-                      : std::max(0.0, tank_kg_[k] - tank_rate_[k] * dt);
+    const double drawn = tank_rate_[k] * dt + (k == kDescentTank ? lagged_kg : 0.0);
+    tank_kg_[k] = (t_s >= tank_empty_s_[k] - kTimeSlack_s) ? 0.0 : std::max(0.0, tank_kg_[k] - drawn);
   }
-  mass_seg_kg_ -= mdot_kgps_ * dt;
+  mass_seg_kg_ -= mdot_kgps_ * dt + lagged_kg;
+  lag_.excess_n = lag_.excess_at(dt);
   t_seg_s_ = t_s;
 }
 
@@ -224,14 +242,42 @@ double VehicleTruth::liftoff_time_s() const {
   const double rn = r_fixed_m_.norm();
   const Vector3d up_body = q_fixed_.conjugate() * (r_fixed_m_ / rn);
   const double f_up = force_body_n_.dot(up_body);
-  if (f_up <= 0.0) return kInf;
+  if (f_up <= 0.0 && !lag_.active()) return kInf;
   const double w = moon_.rotation_rate_radps;
   const double rho2 = r_fixed_m_.x() * r_fixed_m_.x() + r_fixed_m_.y() * r_fixed_m_.y();
   const double g_eff = moon_.mu_m3ps2 / (rn * rn) - w * w * rho2 / rn;
+  if (lag_.active()) return lagged_liftoff_time_s(f_up, lag_.excess_n * up_body.x(), g_eff);
   const double m_crit = f_up / g_eff;
   if (mass_seg_kg_ < m_crit) return t_seg_s_;
   if (mdot_kgps_ <= 0.0) return kInf;
   return t_seg_s_ + (mass_seg_kg_ - m_crit) / mdot_kgps_;
+}
+
+// Lift-off during a throttle transient: the first root of h(s) = F_up(s) - m(s) g_eff within the
+// transient (F_up and m as throttle_lag.hpp gives them), by a scan and bisection to 1e-12 s. None
+// in the window: the settle event ends the transient and the closed form takes over.
+double VehicleTruth::lagged_liftoff_time_s(double f_up_c, double f_up_excess, double g_eff) const {
+  const double tau = lag_.tau_s;
+  const auto h = [&](double s) {
+    const double m = mass_seg_kg_ - mdot_kgps_ * s - lag_drawn_kg(s);
+    return f_up_c + f_up_excess * std::exp(-s / tau) - m * g_eff;
+  };
+  if (h(0.0) >= 0.0) return t_seg_s_;
+  const int n = 256;
+  const double window = lag_.settle_s();
+  double a = 0.0;
+  for (int i = 1; i <= n; ++i) {
+    double b = window * i / n;
+    if (h(b) >= 0.0) {
+      for (int k = 0; k < 80 && b - a > 1e-12; ++k) {
+        const double mid = 0.5 * (a + b);
+        (h(mid) >= 0.0 ? b : a) = mid;
+      }
+      return t_seg_s_ + b;
+    }
+    a = b;
+  }
+  return kInf;
 }
 
 double VehicleTruth::perilune_radius_m(const StateVector& y) const {
@@ -251,6 +297,13 @@ void VehicleTruth::begin_segment(const StateVector& y) {
     defer_active_ = false;
   }
   q_deferred_ = Quaterniond::Identity();
+  // The descent thrust now, from the last segment (settle_tanks brought its excess to now): the
+  // lag starts from it. An engine lighting up starts at its setting (ignition is an event).
+  const int kD = static_cast<int>(Engine::descent);
+  const EngineModel& dps = engines_[kD];
+  const double descent_was_n =
+      engine_on_[kD] ? dps.thrust_n * throttle_ + lag_.excess_at(now_s_ - t_seg_s_) : 0.0;
+  lag_.excess_n = 0.0;
   t_seg_s_ = now_s_;
   force_body_n_.setZero();
   tank_rate_.fill(0.0);
@@ -265,7 +318,11 @@ void VehicleTruth::begin_segment(const StateVector& y) {
     const double throttle =
         (e == static_cast<int>(Engine::descent)) ? std::clamp(throttle_cmd_, m.min_throttle, 1.0)
                                                  : 1.0;
-    if (e == static_cast<int>(Engine::descent)) throttle_ = throttle;
+    if (e == kD) {
+      throttle_ = throttle;
+      const double excess = descent_was_n > 0.0 && lag_.tau_s > 0.0 ? descent_was_n - m.thrust_n * throttle : 0.0;
+      lag_.excess_n = std::abs(excess) > 1e-12 * m.thrust_n ? excess : 0.0;  // settled: snap
+    }
     // Engine thrust acts along body +X, the LEM (and CSM SPS) thrust axis.
     force_body_n_.x() += m.thrust_n * throttle;
     main_thrust_n_ += m.thrust_n * throttle;
@@ -291,8 +348,13 @@ void VehicleTruth::begin_segment(const StateVector& y) {
   for (int k = 0; k < kTanks; ++k) {
     mdot_kgps_ += tank_rate_[k];
     tank_empty_s_[k] = tank_rate_[k] > 0.0 ? now_s_ + tank_kg_[k] / tank_rate_[k] : kInf;
+    if (k == kDescentTank && lag_.active())
+      tank_empty_s_[k] = now_s_ + lagged_depletion_s(tank_kg_[k], tank_rate_[k],
+                                                     lag_.excess_n * dps.mdot_kgps / dps.thrust_n, lag_.tau_s);
     next_event_s_ = std::min(next_event_s_, tank_empty_s_[k]);
   }
+  // The throttle transient's end: the excess is snapped to 0 there (throttle_lag.hpp).
+  if (lag_.active()) next_event_s_ = std::min(next_event_s_, now_s_ + lag_.settle_s());
   thrusting_ = mdot_kgps_ > 0.0;
   mass_seg_kg_ = y[6];
   if (phase_ == Phase::surface) {
@@ -424,6 +486,7 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
       rcs_on_ = 0;
       thrusting_ = false;
       main_thrust_n_ = 0.0;
+      lag_.excess_n = 0.0;
       events.add(event(EventKind::impact, Engine::ascent, vec(frozen_, 3).norm()));
       break;
     }
@@ -459,7 +522,7 @@ void VehicleTruth::fill(lgcb::truth_state_t& out) const {
   else if (phase_ == Phase::flight)
     w = slew_.omega_body_radps(now_s_);
   for (int i = 0; i < 3; ++i) out.omega_body_radps[i] = w[i];
-  out.thrust_n = main_thrust_n_;
+  out.thrust_n = main_thrust_n_ + lag_.excess_at(now_s_ - t_seg_s_);
   out.rcs_jets_on = static_cast<std::int32_t>(rcs_on_);
   out.phase = static_cast<std::int8_t>(phase_);
   out.ascent_engine_on = engine_on_[static_cast<int>(Engine::ascent)];

@@ -4,7 +4,10 @@
 //
 // Between two events every force in the body frame and every propellant flow is constant, so a
 // "segment" is integrated by CVODE without discontinuities; mass falls linearly within it, so
-// tank depletion and lift-off times are known in closed form and set as CVODE stop times.
+// tank depletion and lift-off times are known in closed form and set as CVODE stop times. The
+// one exception is the descent engine's throttle lag (throttle_lag.hpp): after a throttle change
+// its thrust and flow decay exponentially to the new setting, still smooth within the segment,
+// with the depletion and lift-off times solved for, until the settle event ends the transient.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -21,6 +24,7 @@
 #include "sim/truth/moon.hpp"
 #include "sim/core/random.hpp"
 #include "sim/truth/sim_config.hpp"
+#include "sim/truth/throttle_lag.hpp"
 #include "sim/core/time.hpp"
 
 namespace sim {
@@ -48,7 +52,7 @@ class VehicleTruth final : public OdeSystem {
     bool present = false;
     double thrust_n = 0.0;
     double mdot_kgps = 0.0;  // at full throttle
-    double min_throttle = 1.0;
+    double min_throttle = 1.0;  // the throttle's lower stop, a fraction of thrust_n
     int tank = kAscentTank;
   };
   struct Pending {
@@ -75,6 +79,9 @@ class VehicleTruth final : public OdeSystem {
   StateVector integrator_state() const;
   StateVector with_deferred(StateVector y) const;
   double liftoff_time_s() const;
+  double lagged_liftoff_time_s(double f_up_c, double f_up_excess, double g_eff) const;
+  // Propellant the descent engine's lag excess draws over dt from the segment's start (kg).
+  double lag_drawn_kg(double dt) const;
   double perilune_radius_m(const StateVector& y) const;
   Eigen::Vector3d misaligned_rcs(const Eigen::Vector3d& f_body_n) const;
   Event event(EventKind kind, Engine engine, double value = 0.0) const;
@@ -108,6 +115,7 @@ class VehicleTruth final : public OdeSystem {
   // Effective state of the current segment.
   std::array<bool, kMainEngines> engine_on_{};
   double throttle_ = 1.0;
+  ThrottleLag lag_;  // the descent thrust's excess over its setting at t_seg_s_
   std::uint32_t rcs_on_ = 0;
   bool staged_ = false;
   Phase phase_ = Phase::flight;

@@ -3,6 +3,7 @@
 add_executable(test_sim
   test_two_body.cpp
   test_propulsion.cpp
+  test_descent_engine.cpp
   test_events.cpp
   test_config.cpp
   test_attitude.cpp

@@ -71,8 +71,8 @@ TEST(Config, OtherBadValuesNameTheirFields) {
   };
   EXPECT_EQ(load_error("profile: flat\n"), "s.yaml: profile: must be one of r446, modern");
   EXPECT_EQ(load_error("lem: {initial: hovering}\n"), "s.yaml: lem.initial: must be one of on_surface, orbit, state");
-  cfg.lem.descent.min_throttle = 0.0;
-  EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.descent.min_throttle:")) << error_of(cfg);
+  cfg.lem.descent.thrust_min_lbf = 0.0;
+  EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.descent.thrust_min_lbf:")) << error_of(cfg);
   cfg = sim::SimConfig{};
   cfg.csm.attitude.q_body_to_mci = {2.0, 0.0, 0.0, 0.0};
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.csm.attitude.q_body_to_mci: must be a unit"))

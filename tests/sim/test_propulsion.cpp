@@ -153,10 +153,11 @@ TEST(Propulsion, DescentThrottleScalesThrustAndFlow) {
   const lgcb::truth_state_t s1 = truth(sim, sim::Vehicle::lem);
   EXPECT_NEAR(s1.thrust_n, 0.4 * 10500.0 * kLbf, 1e-6);
   EXPECT_NEAR(s0.mass_kg - s1.mass_kg, 0.4 * 10500.0 * kLbf / (301.0 * kG0) * 10.0, 1e-6);
-  // Below the 10 % floor the throttle is held at 10 %.
+  // Below the 10 % floor the throttle is held at 10 % (reached through the 0.2 s lag, whose
+  // transient is over after 28 time constants: test_descent_engine.cpp).
   on.descent_throttle = 0.02;
   sim.command(sim::Vehicle::lem, on);
-  sim.advance_to(sim::from_seconds(11.0));
+  sim.advance_to(sim::from_seconds(16.0));
   EXPECT_NEAR(truth(sim, sim::Vehicle::lem).thrust_n, 0.1 * 10500.0 * kLbf, 1e-6);
 }
 
