@@ -48,6 +48,10 @@ endif()
 lgcb_lgc_tests(ascent lgcb::lgc_guidance lgcb::ground)
 # ---- end powered ascent guidance ----
 
+# ---- landing guidance's law (lgcb::lgc_guidance, issue 14; the prototype's table) ----
+lgcb_lgc_tests(landing lgcb::lgc_guidance)
+# ---- end landing guidance ----
+
 # ---- LGC node (lgcb::lgc_node): LgcComponent, SERVICER, downlink; the integration tests need
 # the truth component (lgcb::runner) and the sensor bus components ----
 if(TARGET lgcb::lgc_node AND TARGET lgcb::runner AND TARGET lgcb::imu_bus AND TARGET lgcb::cdu_bus)
