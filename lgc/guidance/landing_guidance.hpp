@@ -117,17 +117,31 @@ struct LandingGuidance {
 
   // D4 (QUADGUID): the commanded total acceleration, r''(-T) of the quartic position profile
   //     ACG = AD - 6 (VD + VG)/T + 12 (RD - RG)/T^2,
-  // evaluated as Luminary nests it, ACG = AD + 6 [2 (RD - RG)/T - (VD + VG)]/T, so every
-  // intermediate is a velocity (B10) and only the last quotient is an acceleration (B-4).
+  // evaluated as Luminary nests it, with T/8 (TTF/8's B14) as the divisor:
+  //     ACG = AD + (3/4) [ (1/4)(RD - RG)/(T/8) - (VD + VG) ] / (T/8),
+  // so every intermediate is a velocity (B10) and only the last quotient an acceleration (B-4).
+  // Dividing by T/8 rather than T keeps the dividend (1/4)(RD - RG) at B24 (an LSB of 1/16 m)
+  // where (RD - RG)/T at B10 would need it at B27 (1/2 m): 8 times the precision, free in flight
+  // (T/8 and (1/4) x are the same fractions at scales 3 and 2 lower).
   // LEADTIME = 0 (the bench's target sets; docs/descent-guidance.md D4 gives the lead form).
   static Acc acceleration(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t) {
-    const auto two = A::template q<2>(2.0);
-    const auto six = A::template q<3>(6.0);
+    Q<14, fx::dim::Cs> t8;
+    if constexpr (A::kFlight) {
+      t8 = fx::reinterpret<14, fx::dim::Cs>(t);
+    } else {
+      t8 = t / 8.0;
+    }
+    const auto three_quarters = A::template q<0>(0.75);
     Acc out;
     for (int i = 0; i < 3; ++i) {
-      const auto dr = mul<25>(two, tg.r[i] - rg_[i]);                       // 2 (RD - RG), m
-      const auto inner = div<10>(dr, t) - (tg.v[i] + vg_[i]);              // m/cs
-      out[i] = tg.a[i] + div<-4>(mul<13>(six, inner), t);                  // m/cs^2
+      Q<22, fx::dim::M> dr4;  // (1/4)(RD - RG)
+      if constexpr (A::kFlight) {
+        dr4 = fx::reinterpret<22, fx::dim::M>(tg.r[i] - rg_[i]);
+      } else {
+        dr4 = (tg.r[i] - rg_[i]) / 4.0;
+      }
+      const auto inner = div<10>(dr4, t8) - (tg.v[i] + vg_[i]);           // m/cs
+      out[i] = tg.a[i] + div<-4>(mul<10>(three_quarters, inner), t8);     // m/cs^2
     }
     return out;
   }
