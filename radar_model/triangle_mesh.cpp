@@ -16,7 +16,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   const aiMatrix4x4 xf = parent * node->mTransformation;
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
     const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
-    if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    if (!(m->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON))) continue;
     const auto base = static_cast<std::uint32_t>(out.vertices.size());
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
       const aiVector3D p = xf * m->mVertices[v];
@@ -27,14 +27,13 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines
-      std::array<std::uint32_t, 3> t{};
-      for (int k = 0; k < 3; ++k) {
+      if (face.mNumIndices < 3) continue;  // points and lines
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= m->mNumVertices)
           throw MeshError(path, "face " + std::to_string(f) + " indexes a missing vertex");
-        t[k] = base + face.mIndices[k];
-      }
-      out.triangles.push_back(t);
+      // A polygon as a fan from its first corner (a triangle is one fan of one).
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
+        out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], xf, out, path);
@@ -49,8 +48,12 @@ TriangleMesh load_mesh(const std::string& path) {
   // per face corner, and vertices that differ only in normal would otherwise stay separate.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                                           aiComponent_COLORS | aiComponent_TEXCOORDS);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // No aiProcess_Triangulate: Debian's assimp 5.2 is built with its asserts on, and its
+  // triangulation abort()s the process on some malformed faces (found by fuzz_terrain: "ai_assert
+  // failure in TriangulateProcess.cpp(238)"); polygons are cut into fans in collect() instead.
+  // ValidateDataStructure refuses a scene whose faces index past its vertices, with a message.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
   if (!scene) {
     const std::string why = importer.GetErrorString();
     throw MeshError(path, "cannot read mesh: " + (why.empty() ? std::string("unknown importer error") : why));

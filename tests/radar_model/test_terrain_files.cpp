@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "lr_test_util.hpp"
 #include "radar_model/terrain.hpp"
+#include "radar_model/triangle_mesh.hpp"
 #include "sim/core/random.hpp"
 
 using namespace radar;
@@ -97,4 +100,32 @@ TEST(TerrainFiles, MalformedFilesNameTheFileAndTheReason) {
   std::printf("  reasons: stl '%s'\n           ply '%s'\n           obj '%s'\n           glb '%s'\n", r_stl.c_str(),
               r_ply.c_str(), r_obj.c_str(), r_glb.c_str());
   std::filesystem::remove_all(dir);
+}
+
+// fuzz_terrain (tools/fuzz.sh campaign, 2026-12-22): a malformed binary PLY made Debian's
+// assimp abort() the process in its triangulation ("ai_assert failure in TriangulateProcess.cpp").
+// The loader cuts polygons itself now: the file loads or is refused, the process lives.
+TEST(TerrainFiles, FuzzFoundPlyNoLongerAbortsTheProcess) {
+  std::ifstream in(std::string(LGCB_SOURCE_DIR) + "/tests/fuzz/corpus/terrain/regress-ply-triangulate-abort", std::ios::binary);
+  ASSERT_TRUE(in);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto path = std::filesystem::temp_directory_path() / "lgcb_fuzz_regress.ply";
+  std::ofstream(path, std::ios::binary) << bytes.substr(1);  // the fuzz input's first byte picks the format
+  try {
+    const radar::TriangleMesh m = radar::load_mesh(path.string());
+    EXPECT_FALSE(m.triangles.empty());
+  } catch (const radar::MeshError& e) {
+    std::printf("  refused: %s\n", e.what());
+  }
+  std::filesystem::remove(path);
+}
+
+// Polygons are cut into fans from their first corner: a quad is two triangles, a pentagon three.
+TEST(TerrainFiles, PolygonsAreCutIntoFans) {
+  const auto path = std::filesystem::temp_directory_path() / "lgcb_polygons.obj";
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\nv 3 1 0\nv 2.5 2 0\nv 2 1 0\n"
+                         "f 1 2 3 4\nf 5 6 7 8 9\n";
+  const radar::TriangleMesh m = radar::load_mesh(path.string());
+  ASSERT_EQ(m.triangles.size(), 5u);
+  std::filesystem::remove(path);
 }
