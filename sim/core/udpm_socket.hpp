@@ -5,7 +5,7 @@
 //   u32 magic "LC02", u32 sequence number, channel NUL, payload
 // (LCM's fragmented LC03 messages are never sent; a received one is not a bench message).
 // liblcm's udpm provider costs two thread hand-offs and a pipe write per message; in a lockstep
-// where every frame is three process-to-process hops, that was most of a udpm run's time.
+// where every frame is two or three process-to-process hops, that was most of a udpm run's time.
 #include <cstdint>
 #include <functional>
 #include <string>
