@@ -10,6 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(LGCB_WERROR "Treat project warnings as errors" OFF)
+# The allocation-counting tests replace operator new/malloc, which a sanitizer's runtime owns:
+# tools/sanitize.sh builds without them (they run in the normal build).
+option(LGCB_NO_ALLOC_TESTS "Build the tests that count heap allocations (off under sanitizers)" ON)
 
 # Project code is warning-free under these; generated and third-party headers are SYSTEM.
 add_library(lgcb_warnings INTERFACE)

@@ -35,10 +35,9 @@ case "$kind" in
     ;;
   *) echo "usage: tools/sanitize.sh [asan|tsan] [ctest args...]" >&2; exit 2 ;;
 esac
-if [ ! -f "$dir/build.ninja" ]; then
-  cmake -S "$here" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
-    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
-    -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" >/dev/null
-fi
+# The allocation-counting tests replace the allocator the sanitizer owns: left out here.
+cmake -S "$here" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DLGCB_NO_ALLOC_TESTS=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" >/dev/null
 cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
 ctest --test-dir "$dir" --output-on-failure -j "$jobs" "${tests[@]}" "$@"

@@ -4,9 +4,11 @@ target_include_directories(test_cdu PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu_mode
 gtest_discover_tests(test_cdu)
 
 # Replaces global operator new: its own executable.
-add_executable(test_sensors_no_alloc test_no_alloc.cpp)
-target_link_libraries(test_sensors_no_alloc PRIVATE lgcb::cdu lgcb::imu GTest::gtest_main lgcb_warnings)
-gtest_discover_tests(test_sensors_no_alloc)
+if(LGCB_NO_ALLOC_TESTS)
+  add_executable(test_sensors_no_alloc test_no_alloc.cpp)
+  target_link_libraries(test_sensors_no_alloc PRIVATE lgcb::cdu lgcb::imu GTest::gtest_main lgcb_warnings)
+  gtest_discover_tests(test_sensors_no_alloc)
+endif()
 
 # Through the bus with the truth simulation (needs the runner library, which holds
 # sim::TruthComponent).

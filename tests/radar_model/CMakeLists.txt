@@ -21,7 +21,9 @@ if(TARGET lgcb::runner)
 endif()
 
 # Replaces global operator new: its own executable.
-add_executable(test_radar_no_alloc test_radar_no_alloc.cpp)
-target_link_libraries(test_radar_no_alloc PRIVATE lgcb::radar GTest::gtest_main lgcb_warnings)
-target_compile_definitions(test_radar_no_alloc PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_radar_no_alloc)
+if(LGCB_NO_ALLOC_TESTS)
+  add_executable(test_radar_no_alloc test_radar_no_alloc.cpp)
+  target_link_libraries(test_radar_no_alloc PRIVATE lgcb::radar GTest::gtest_main lgcb_warnings)
+  target_compile_definitions(test_radar_no_alloc PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_radar_no_alloc)
+endif()

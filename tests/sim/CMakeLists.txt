@@ -12,9 +12,11 @@ target_link_libraries(test_sim PRIVATE lgcb::truth lgcb::config GTest::gtest_mai
 gtest_discover_tests(test_sim)
 
 # Interposes malloc to count allocations: its own executable.
-add_executable(test_sim_no_alloc test_no_alloc.cpp)
-target_link_libraries(test_sim_no_alloc PRIVATE lgcb::truth GTest::gtest_main lgcb_warnings)
-gtest_discover_tests(test_sim_no_alloc)
+if(LGCB_NO_ALLOC_TESTS)
+  add_executable(test_sim_no_alloc test_no_alloc.cpp)
+  target_link_libraries(test_sim_no_alloc PRIVATE lgcb::truth GTest::gtest_main lgcb_warnings)
+  gtest_discover_tests(test_sim_no_alloc)
+endif()
 add_subdirectory(core)
 
 # The bus's framed (udpm) delivery and its fault counting, two buses in one process.

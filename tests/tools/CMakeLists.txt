@@ -16,10 +16,12 @@ add_test(NAME spy_decodes_live_run_and_replay
 set_tests_properties(spy_decodes_live_run_and_replay PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Interposes malloc: its own executable.
-add_executable(test_runner_no_alloc test_runner_no_alloc.cpp)
-target_link_libraries(test_runner_no_alloc PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
-target_compile_definitions(test_runner_no_alloc PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_runner_no_alloc WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+if(LGCB_NO_ALLOC_TESTS)
+  add_executable(test_runner_no_alloc test_runner_no_alloc.cpp)
+  target_link_libraries(test_runner_no_alloc PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
+  target_compile_definitions(test_runner_no_alloc PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_runner_no_alloc WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
 
 # The Python log reader decodes every channel with the generated Python types.
 add_test(NAME python_log_reader_decodes_every_channel
