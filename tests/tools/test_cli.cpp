@@ -1,6 +1,8 @@
 // The lgc-bench command line as a user meets it: exit codes, error messages, transports.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "tests/tools/bench_cli.hpp"
 
 #include <cstdio>
@@ -93,7 +95,10 @@ TEST(Cli, UdpmMultiProcessSummaryEqualsMemq) {
   const Result a = bench("run " + scen("engines.yaml") + " --set duration_s=30 --out tr_memq --quiet");
   ASSERT_EQ(a.code, 0) << a.output;
   const Result b = bench("run " + scen("engines.yaml") + " --set duration_s=30 --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7711?ttl=0' --out tr_udpm --quiet");
-  if (b.code != 0 && b.output.find("multicast") != std::string::npos) GTEST_SKIP() << "no multicast route: " << b.output;
+  // Waits for the loopback multicast route, which tools/setup.sh adds as root: as root (CI) a
+  // missing route is a failure, not a skip.
+  if (b.code != 0 && b.output.find("multicast") != std::string::npos && geteuid() != 0)
+    GTEST_SKIP() << "no multicast route and not root (tools/setup.sh adds it as root): " << b.output;
   ASSERT_EQ(b.code, 0) << b.output;
   // The summaries agree except the transport named in the resolved scenario (not in the summary).
   EXPECT_EQ(read_file("tr_memq/summary.json"), read_file("tr_udpm/summary.json"));
@@ -133,7 +138,10 @@ TEST(Cli, LgcInItsOwnProcessGivesTheSameSummary) {
   ASSERT_EQ(a.code, 0) << a.output;
   const Result b = bench("run " + scen("default.yaml") + args +
                          " --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7712?ttl=0' --out lgc_udpm");
-  if (b.code != 0 && b.output.find("multicast") != std::string::npos) GTEST_SKIP() << "no multicast route: " << b.output;
+  // Waits for the loopback multicast route, which tools/setup.sh adds as root: as root (CI) a
+  // missing route is a failure, not a skip.
+  if (b.code != 0 && b.output.find("multicast") != std::string::npos && geteuid() != 0)
+    GTEST_SKIP() << "no multicast route and not root (tools/setup.sh adds it as root): " << b.output;
   ASSERT_EQ(b.code, 0) << b.output;
   const std::string sa = read_file("lgc_memq/summary.json");
   EXPECT_NE(sa.find("\"lem_lgc\""), std::string::npos);
