@@ -170,14 +170,6 @@ struct Scenario {
     }
     return out;
   }
-  // The processes of a multi-process (udpm) run besides "main": the truth, and each vehicle's
-  // computer if fitted, named by its key (lgc, cmc).
-  std::vector<std::string> node_processes() const {
-    std::vector<std::string> out = {"truth"};
-    for (const VehicleUnits& v : vehicles())
-      if (v.has_computer()) out.emplace_back(v.computer_key);
-    return out;
-  }
 
   sim::time_ns frame_ns() const { return static_cast<sim::time_ns>(frame_ms * 1e6); }
   std::int64_t frames() const {
