@@ -13,6 +13,7 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program_config.hpp"
 #include "lgc/programs/ascent_config.hpp"
+#include "lgc/programs/landing_config.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "sim/core/config.hpp"
@@ -132,6 +133,7 @@ struct LgcConfig {
   // cause) at each of these sim times; the programs' restart groups must carry them through.
   std::vector<double> gojam_at_s;
   programs::AimpointProgramConfig aimpoint;  // the prelaunch aim point search (programs has aimpoint)
+  programs::LandingConfig landing;  // the powered landing's pad load (programs has p63)
 
   template <class A>
   void visit(A& a) {
@@ -155,6 +157,7 @@ struct LgcConfig {
       ascending = ascending && gojam_at_s[i] >= 0.0 && (i == 0 || gojam_at_s[i] > gojam_at_s[i - 1]);
     a.check(ascending, "must be non-negative and ascending");
     a.child("aimpoint", aimpoint);
+    a.child("landing", landing);
   }
 };
 
