@@ -20,11 +20,12 @@ struct Drive {
   io::Counter counter;
   io::ChannelBit enable;
 };
-inline constexpr std::uint16_t kDriveMask = 077000;  // channel 14 bits 10-15
+inline constexpr std::uint16_t kDriveMask = 077010;  // channel 14 bits 10-15 and 4 (THRUST)
 inline constexpr Drive kDrives[] = {
     {io::Counter::kCduXCmd, io::chan::kDriveCduX}, {io::Counter::kCduYCmd, io::chan::kDriveCduY},
     {io::Counter::kCduZCmd, io::chan::kDriveCduZ}, {io::Counter::kOptYCmd, io::chan::kDriveOptY},
     {io::Counter::kOptXCmd, io::chan::kDriveOptX}, {io::Counter::kGyroCmd, io::chan::kGyroActivity},
+    {io::Counter::kThrust, io::chan::kDriveThrust},
 };
 
 // Restores erasable after a body runs, whatever way it leaves (see Erasable's journal).

@@ -123,8 +123,15 @@ struct LandingGuidance {
   // Dividing by T/8 rather than T keeps the dividend (1/4)(RD - RG) at B24 (an LSB of 1/16 m)
   // where (RD - RG)/T at B10 would need it at B27 (1/2 m): 8 times the precision, free in flight
   // (T/8 and (1/4) x are the same fractions at scales 3 and 2 lower).
-  // LEADTIME = 0 (the bench's target sets; docs/descent-guidance.md D4 gives the lead form).
-  static Acc acceleration(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t) {
+  //
+  // LEADTIME (negative, Luminary's pad load) evaluates the same profile |LEADTIME| later, at
+  // u = -(T + LEADTIME), to cover the delay from the navigation's epoch to the thrust's response
+  // (docs/descent-guidance.md D4). With q = (T + LEADTIME)/T the second derivative there is
+  //     ACG = c_a AD + (3/4) [ c_r (1/4)(RD - RG)/(T/8) - (c_v VD + c_g VG) ] / (T/8),
+  //     c_a = 6q^2 - 6q + 1,  c_r = 3q^2 - 2q,  c_v = 4q^2 - 3q,  c_g = 2q^2 - q,
+  // which is the form above at q = 1. Luminary's QUADGUID keeps T + LEADTIME >= 0 (q >= 0).
+  static Acc acceleration(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t, Time lead = Time{}) {
+    if (lead < Time{} || lead > Time{}) return acceleration_lead(rg_, vg_, tg, t, lead);
     Q<14, fx::dim::Cs> t8;
     if constexpr (A::kFlight) {
       t8 = fx::reinterpret<14, fx::dim::Cs>(t);
@@ -142,6 +149,40 @@ struct LandingGuidance {
       }
       const auto inner = div<10>(dr4, t8) - (tg.v[i] + vg_[i]);           // m/cs
       out[i] = tg.a[i] + div<-4>(mul<10>(three_quarters, inner), t8);     // m/cs^2
+    }
+    return out;
+  }
+
+  static Acc acceleration_lead(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t, Time lead) {
+    Q<14, fx::dim::Cs> t8;
+    if constexpr (A::kFlight) {
+      t8 = fx::reinterpret<14, fx::dim::Cs>(t);
+    } else {
+      t8 = t / 8.0;
+    }
+    Time tl = t + lead;
+    if (tl < Time{}) tl = Time{};
+    const Q<1> q = div<1>(tl, t);  // in [0, 1]
+    // The coefficients in nested form, so that no intermediate leaves B2 for q in [0, 1]:
+    // c_a = 6 q (q - 1) + 1, c_r = q (3q - 2), c_v = q (4q - 3), c_g = q (2q - 1).
+    const Q<2> q_2 = fx::rescale<2>(q);
+    const Q<2> one = A::template q<2>(1.0);
+    const Q<2> c_a = mul<2>(A::template q<3>(6.0), mul<1>(q, q_2 - one)) + one;
+    const Q<2> c_r = mul<2>(q, mul<2>(A::template q<2>(3.0), q) - A::template q<2>(2.0));
+    const Q<2> c_v = mul<2>(q, mul<2>(A::template q<3>(4.0), q) - A::template q<2>(3.0));
+    const Q<2> c_g = mul<2>(q, mul<2>(A::template q<2>(2.0), q) - one);
+    const auto three_quarters = A::template q<0>(0.75);
+    Acc out;
+    for (int i = 0; i < 3; ++i) {
+      Q<22, fx::dim::M> dr4;  // (1/4)(RD - RG)
+      if constexpr (A::kFlight) {
+        dr4 = fx::reinterpret<22, fx::dim::M>(tg.r[i] - rg_[i]);
+      } else {
+        dr4 = (tg.r[i] - rg_[i]) / 4.0;
+      }
+      const auto pos = mul<10>(c_r, div<10>(dr4, t8));
+      const auto vel = mul<10>(c_v, tg.v[i]) + mul<10>(c_g, vg_[i]);
+      out[i] = mul<-4>(c_a, tg.a[i]) + div<-4>(mul<10>(three_quarters, pos - vel), t8);
     }
     return out;
   }

@@ -1,4 +1,5 @@
 #include "lgc/io/bus_adapter.hpp"
+#include <algorithm>
 
 #include <lgcb/cdu_drive_t.hpp>
 #include <lgcb/effector_cmd_t.hpp>
@@ -103,6 +104,11 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   e.ascent_engine_on = on && cfg_.ascent_stage;
   e.descent_engine_on = on && !cfg_.ascent_stage;
   e.descent_throttle = cfg_.descent_throttle;
+  if (cfg_.auto_throttle) {
+    thrust_pulses_ += computer_.take_drive_pulses(Counter::kThrust);
+    const double lbf = cfg_.throttle_manual_lbf + static_cast<double>(thrust_pulses_) * cfg_.thrust_pulse_lbf;
+    e.descent_throttle = std::clamp(lbf / cfg_.throttle_full_lbf, 0.0, 1.0);  // the throttle's stops
+  }
   e.rcs_jets = static_cast<std::int32_t>(ch.read(05) & 0377) | static_cast<std::int32_t>((ch.read(06) & 0377) << 8);
   // The attitude loop is outside the LGC here: the truth slews to the attitude the CDU drive
   // commands (cdu_actuation_t), at the vehicle's rate limit.

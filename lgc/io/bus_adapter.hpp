@@ -10,6 +10,8 @@
 //        FRAME_CLOCK    frame_clock_t  the frame to run
 //   out  <V>_CDU_DRIVE  cdu_drive_t    drive-counter pulses sent this frame, channel 12 enables
 //        <V>_EFFECTORS  effector_cmd_t engine on/off (channel 11) and RCS jets (channels 5, 6),
+//                                      the descent throttle (auto_throttle: the THRUST counter's
+//                                      pulses summed by the DECA over the manual setting),
 //                                      only if publish_effectors (else a sequencer owns them),
 //                                      with the attitude command of the latest
 //                                      <V>_CDU_ACTUATION (the CDU error-counter drive: the
@@ -54,6 +56,13 @@ struct BusAdapterConfig {
   bool publish_effectors = false;   // the LGC commands engines and jets on <V>_EFFECTORS
   bool ascent_stage = false;        // which LEM engine channel 11's engine-on bit fires
   double descent_throttle = 1.0;    // fraction of full thrust while the descent engine is on
+  // The DECA (descent engine control assembly): with auto_throttle the THRUST counter's pulses
+  // (channel 14 bit 4) move the throttle up from the crew's manual setting, and descent_throttle
+  // above is not used. Luminary THROTTLE: FEXTRA = 4096 pulses = 5.13309e4 N, 2.8173 lbf a pulse.
+  bool auto_throttle = false;
+  double throttle_manual_lbf = 1050.0;   // the manual throttle's setting the pulses add to (10 %)
+  double throttle_full_lbf = 10500.0;    // full thrust: the throttle fraction's denominator
+  double thrust_pulse_lbf = 5.13309e4 / 4096.0 / 4.4482216152605;
   bool publish_rr_cmd = false;      // the LGC commands the rendezvous radar on <V>_RR_CMD
 
   template <class A>
@@ -65,6 +74,13 @@ struct BusAdapterConfig {
     a.field("ascent_stage", ascent_stage, "engine-on fires the ascent engine (else descent)");
     a.field("descent_throttle", descent_throttle, "descent throttle while on [fraction of full]");
     a.check(descent_throttle >= 0.1 && descent_throttle <= 1.0, "must be within 0.1..1.0");
+    a.field("auto_throttle", auto_throttle, "the LGC's THRUST pulses set the descent throttle (the DECA) [-]");
+    a.field("throttle_manual_lbf", throttle_manual_lbf, "manual throttle setting the THRUST pulses add to [lbf]");
+    a.field("throttle_full_lbf", throttle_full_lbf, "full descent thrust (the throttle fraction's 1) [lbf]");
+    a.check(throttle_manual_lbf > 0.0 && throttle_manual_lbf < throttle_full_lbf,
+            "must satisfy 0 < throttle_manual_lbf < throttle_full_lbf (a throttle range in order)");
+    a.field("thrust_pulse_lbf", thrust_pulse_lbf, "thrust change of one THRUST pulse [lbf]");
+    a.check(thrust_pulse_lbf > 0.1 && thrust_pulse_lbf < 100.0, "must be within 0.1..100 lbf");
     a.field("publish_rr_cmd", publish_rr_cmd, "the LGC publishes the RR command (mode, designation, reads)");
   }
 };
@@ -90,6 +106,7 @@ class BusAdapter : public sim::Component {
   sim::Latest<lgcb::cdu_actuation_t> actuation_;
   std::int64_t cdu_applied_ = -1;
   std::int64_t imu_applied_ = -1;
+  std::int64_t thrust_pulses_ = 0;  // the DECA's count above the manual setting
   // RR command state: the designation last valid, the read request counter and its quantity.
   double rr_shaft_cmd_rad_ = 0.0, rr_trunnion_cmd_rad_ = 0.0;
   bool rr_activity_ = false;

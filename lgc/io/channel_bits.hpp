@@ -72,6 +72,9 @@ inline constexpr ChannelBit kDriveCduZ{014, 13};
 inline constexpr ChannelBit kDriveOptY{014, 12};  // RR trunnion (CDUT)
 inline constexpr ChannelBit kDriveOptX{014, 11};  // RR shaft (CDUS)
 inline constexpr ChannelBit kGyroActivity{014, 10};
+// Send the THRUST counter's pulses to the descent engine's DECA (Luminary THROTTLE sets it with
+// each throttle increment; the DECA adds them to the throttle command).
+inline constexpr ChannelBit kDriveThrust{014, 4};
 
 // Channel 30 (active low): aborts and IMU status.
 inline constexpr ChannelBit kAbortWithDescent{030, 1, true};

@@ -13,7 +13,7 @@ constexpr CounterInfo kInfo[kCounterCount] = {
     {addr::kOptY, "OPTY"},       {addr::kPipaX, "PIPAX"},     {addr::kPipaY, "PIPAY"},
     {addr::kPipaZ, "PIPAZ"},     {addr::kCduXCmd, "CDUXCMD"}, {addr::kCduYCmd, "CDUYCMD"},
     {addr::kCduZCmd, "CDUZCMD"}, {addr::kOptXCmd, "OPTXCMD"}, {addr::kOptYCmd, "OPTYCMD"},
-    {addr::kGyroCmd, "GYROCMD"},
+    {addr::kGyroCmd, "GYROCMD"},  {addr::kThrust, "THRUST"},
 };
 }  // namespace
 

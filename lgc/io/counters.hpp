@@ -20,8 +20,9 @@ enum class Counter : std::uint8_t {
   kCduX, kCduY, kCduZ, kOptX, kOptY,
   kPipaX, kPipaY, kPipaZ,
   kCduXCmd, kCduYCmd, kCduZCmd, kOptXCmd, kOptYCmd, kGyroCmd,
+  kThrust,  // the descent engine's throttle command (Luminary THROTTLE: PIF pulses to the DECA)
 };
-inline constexpr int kCounterCount = 19;
+inline constexpr int kCounterCount = 20;
 
 addr::address_t counter_address(Counter c);
 const char* counter_name(Counter c);

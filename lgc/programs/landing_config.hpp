@@ -52,6 +52,7 @@ struct LandingConfig {
   double thrust_min_lbf = 1050.0;      // the throttle's lower stop the LGC assumes (10 %)
   LandingTargetsConfig braking;        // P63 (braking phase) to the high gate
   LandingTargetsConfig approach;       // P64 (approach phase) to the low gate (the hover point)
+  double lead_time_s = 0.0;            // LEADTIME: the profile is evaluated this much later (negative)
   double tau_vert_s = 5.0;             // P65: velocity nulling time constant (TAUVERT)
   double hover_speed_fps = 1.0;        // P65: the hover is reached below this speed
   double hover_s = 60.0;               // R-446 Ch. 8: "after 60 sec hover"
@@ -78,6 +79,8 @@ struct LandingConfig {
             "must satisfy 0 < thrust_min_lbf < thrust_max_lbf <= 20,000 lbf (a throttle range in order)");
     a.child("braking", braking);
     a.child("approach", approach);
+    a.field("lead_time_s", lead_time_s, "LEADTIME: the guidance aims |lead_time_s| ahead of the pass's epoch (negative) [s]");
+    a.check(lead_time_s <= 0.0 && lead_time_s >= -5.0, "must be within -5..0 s");
     a.field("tau_vert_s", tau_vert_s, "P65 velocity-nulling time constant [s]");
     a.check(tau_vert_s >= 1.0 && tau_vert_s <= 30.0, "must be within 1..30 s");
     a.field("hover_speed_fps", hover_speed_fps, "speed below which the hover is reached [fps]");

@@ -5,6 +5,7 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
+#include "lgc/programs/landing_program.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_start.hpp"
 #include "lgc/programs/servicer.hpp"
@@ -19,6 +20,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"p12",       "ascent",      Hw::effectors | Hw::ascent_engine,      "servicer", 12,         &start_ascent},
   {"p20",       "rendezvous",  Hw::effectors | Hw::rr,                 "servicer", 20,         &start_rendezvous},
   {"aimpoint",  "aimpoint",    Hw::none,                               "servicer", 0,          &start_aimpoint},
+  {"p63",       "landing",     Hw::effectors | Hw::auto_throttle,      "servicer", 63,         &start_landing},
 };
 // clang-format on
 
@@ -36,6 +38,7 @@ constexpr HwName kHw[] = {
     {Hw::ascent_engine, "the ascent engine", "ascent_stage", ""},
     {Hw::rr, "the rendezvous radar", "publish_rr_cmd", "rr"},
     {Hw::lr, "the landing radar", "", "lr"},
+    {Hw::auto_throttle, "the descent engine's throttle on the THRUST counter", "auto_throttle", ""},
 };
 
 bool wired(const io::BusAdapterConfig& bus, Hw bit) {
@@ -45,6 +48,7 @@ bool wired(const io::BusAdapterConfig& bus, Hw bit) {
     case Hw::effectors: return bus.publish_effectors;
     case Hw::ascent_engine: return bus.ascent_stage;
     case Hw::rr: return bus.publish_rr_cmd;
+    case Hw::auto_throttle: return bus.auto_throttle && !bus.ascent_stage;
     default: return true;  // no bus key: the vehicle check decides
   }
 }

@@ -87,3 +87,40 @@ TEST(LandingGuidanceFlight, CommandedAccelerationAgreesWithinItsScales) {
   std::printf("D4 flight vs prototype: worst %.3e m/s^2, at most %.2f of the scales' bound\n", worst,
               worst_ratio);
 }
+
+// The lead form on the flight words against its double instance (the same source): the
+// difference stays within a few LSBs of the B-4 result per term (the coefficients at B2 carry
+// 26 bits; the dividend path is the plain D4's).
+TEST(LandingGuidanceFlight, LeadTimeAgreesWithTheDoubleInstance) {
+  using R = fx::RefArith;
+  using LR = lgc::guidance::LandingGuidance<R>;
+  double worst = 0.0;
+  for (const Pass& p : kPasses) {
+    const LG::Targets tg = targets(p);
+    const LR::Targets tr{{{p.rd[0], p.rd[1], p.rd[2]}},
+                         {{p.vd[0] * kVel, p.vd[1] * kVel, p.vd[2] * kVel}},
+                         {{p.ad[0] * kAcc, p.ad[1] * kAcc, p.ad[2] * kAcc}},
+                         p.jd_z * kJerk};
+    const double T = p.tgo_s * kTime, L = -1.0 * kTime;
+    fx::ovfind = false;
+    const auto acg = LG::acceleration(F::v<24, fx::dim::M>(p.rg[0], p.rg[1], p.rg[2]),
+                                      F::v<10, fx::dim::MPerCs>(p.vg[0] * kVel, p.vg[1] * kVel, p.vg[2] * kVel),
+                                      tg, F::q<17, fx::dim::Cs>(T), F::q<17, fx::dim::Cs>(L));
+    EXPECT_FALSE(fx::bov()) << p.name;
+    const auto ref = LR::acceleration({{p.rg[0], p.rg[1], p.rg[2]}}, {{p.vg[0] * kVel, p.vg[1] * kVel, p.vg[2] * kVel}},
+                                      tr, T, L);
+    for (int i = 0; i < 3; ++i) {
+      // The plain D4's bound (the test above) scaled by the coefficients (|c| <= 1), plus the
+      // coefficients' own rounding (1 LSB of B2 each, times the terms they multiply).
+      const double t8 = T / 8.0;
+      const double dr = std::abs(p.rd[i] - p.rg[i]) / 4.0, dv = (std::abs(p.vd[i]) + std::abs(p.vg[i])) * kVel;
+      const double d_inner = (kLr / 4 + kLr / 2) / t8 + 3 * kLv;
+      const double d_coef = 4 * lsb(2) * (dr / t8 + dv);
+      const double bound = 2 * kLa + (0.75 * (d_inner + d_coef) + kLv / 2) / t8 + lsb(2) * std::abs(p.ad[i] * kAcc);
+      const double err = std::abs(F::value(acg[i]) - ref[i]);
+      worst = std::max(worst, err / bound);
+      EXPECT_LE(err, bound) << p.name << " axis " << i;
+    }
+  }
+  std::printf("D4 with LEADTIME, flight vs double: at most %.2f of the scales' bound\n", worst);
+}

@@ -196,3 +196,42 @@ TEST(LandingGuidance, LimitKeepsVerticalAndCutsBraking) {
   const V push = LG::limit(V{{1e-4, 0.0, 6e-4}}, 4e-4);  // a forward push is not the limit's
   EXPECT_EQ(push[2], 6e-4);
 }
+
+namespace {
+
+// The quartic position profile through the pass's boundary conditions, solved here on its own:
+// r(u) = RD + VD u + AD u^2/2 + J u^3/6 + S u^4/24 with r(-T) = RG and r'(-T) = VG gives two
+// linear equations in J and S; r''(u) = AD + J u + S u^2/2.
+double profile_accel(double rg, double vg, double rd, double vd, double ad, double T, double u) {
+  // Unknowns J, S:  -T^3/6 J + T^4/24 S = RG - RD + VD T - AD T^2/2
+  //                  T^2/2 J - T^3/6  S = VG - VD + AD T
+  const double a11 = -T * T * T / 6, a12 = T * T * T * T / 24, b1 = rg - rd + vd * T - ad * T * T / 2;
+  const double a21 = T * T / 2, a22 = -T * T * T / 6, b2 = vg - vd + ad * T;
+  const double det = a11 * a22 - a12 * a21;
+  const double J = (b1 * a22 - a12 * b2) / det, S = (a11 * b2 - b1 * a21) / det;
+  return ad + J * u + S * u * u / 2;
+}
+
+}  // namespace
+
+// LEADTIME (Luminary QUADGUID's lead): the commanded acceleration is the profile's at
+// u = -(T + LEADTIME), |LEADTIME| later than the pass's epoch. Checked against the quartic solved
+// independently, for the prototype's passes and leads of -0.5, -1 and -2.2 s; and at LEADTIME = 0
+// it is the plain D4.
+TEST(LandingGuidance, LeadTimeEvaluatesTheProfileLater) {
+  double worst = 0.0;
+  for (const Pass& p : kPasses) {
+    LG::Targets tg{vec(p.rd), vec(p.vd, kVel), vec(p.ad, kAcc), p.jd_z * kJerk};
+    const double T = p.tgo_s * kTime;
+    for (double lead_s : {-0.5, -1.0, -2.2}) {
+      const double L = lead_s * kTime;
+      const V acg = LG::acceleration(vec(p.rg), vec(p.vg, kVel), tg, T, L);
+      for (int i = 0; i < 3; ++i) {
+        const double want = profile_accel(p.rg[i], p.vg[i] * kVel, p.rd[i], p.vd[i] * kVel, p.ad[i] * kAcc, T, -(T + L));
+        worst = std::max(worst, std::abs(acg[i] - want) / kAcc);
+        EXPECT_NEAR(acg[i] / kAcc, want / kAcc, 1e-9) << p.name << " lead " << lead_s << " axis " << i;
+      }
+    }
+  }
+  std::printf("D4 with LEADTIME against the quartic: worst %.3e m/s^2\n", worst);
+}

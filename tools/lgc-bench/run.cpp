@@ -22,6 +22,7 @@
 #include "lgc/lgc_component.hpp"
 #include "radar_model/radar_components.hpp"
 #include "sim/core/random.hpp"
+#include "sim/truth/initial_state.hpp"
 #include "sim/truth/truth_component.hpp"
 #include "tools/ground/scenario_load.hpp"
 #include "tools/lgc-bench/bus_report.hpp"
@@ -212,6 +213,19 @@ AscentJudge ascent_judge(const Scenario& sc) {
   return j;
 }
 
+// The landing is judged when the LGC flies P63 (summary.json `lem_landing`).
+LandingJudge landing_judge(const Scenario& sc) {
+  LandingJudge j;
+  const auto& p = sc.lem.lgc.programs;
+  j.enabled = sc.lem.lgc.enabled && std::find(p.begin(), p.end(), "p63") != p.end();
+  if (!j.enabled) return j;
+  j.t_ignition_s = sc.lem.lgc.landing.t_ignition_s;
+  j.hover_speed_fps = sc.lem.lgc.landing.hover_speed_fps;
+  const Eigen::Vector3d site = sim::site_position_fixed_m(sc.sim.lem.site, sim::moon_profile(sc.sim.profile));
+  j.site_fixed_m = {site.x(), site.y(), site.z()};
+  return j;
+}
+
 // One vehicle's computer on its vehicle's channels, with its pre-launch load filled from the
 // scenario when asked (only the LEM's may ask: csm.cmc's check refuses it, and the LEM's check
 // makes sure it has an IMU).
@@ -244,6 +258,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
 
   RunResult result;
   SummaryRecorder summary(b, sim::moon_profile(sc.sim.profile), sc.sim.lem.enabled, sc.sim.csm.enabled, ascent_judge(sc));
+  summary.judge_landing(landing_judge(sc));
   std::unique_ptr<BusLogger> logger;
   if (out.enabled() && sc.log.enabled) logger = std::make_unique<BusLogger>(b, out.partial("run.lcmlog"), sc.log, sc.frame_ns());
 

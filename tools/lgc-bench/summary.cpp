@@ -16,6 +16,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
   b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(lem_, m);
     ascent_.on_lem(m);
+    landing_.on_lem(m);
     rendezvous_.on_lem(m);
     terminal_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
@@ -76,6 +77,7 @@ nlohmann::ordered_json ComputerReport::json() const {
 void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
   lem_lgc_.on_downlink(m);
   ascent_.on_downlink(m);
+  landing_.on_downlink(m);
   rendezvous_.on_downlink(m);
   terminal_.on_downlink(m);
 }
@@ -108,6 +110,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   }
   j["vehicles"] = vehicles;
   if (ascent_.enabled()) j["lem_ascent"] = ascent_.json();
+  if (landing_.enabled()) j["lem_landing"] = landing_.json();
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();
     if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();

@@ -16,6 +16,7 @@
 #include "sim/core/lockstep.hpp"
 #include "sim/truth/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
+#include "tools/lgc-bench/landing_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
 #include "tools/lgc-bench/terminal_report.hpp"
 
@@ -46,6 +47,8 @@ class SummaryRecorder final : public sim::Component {
   void step(std::int64_t) override {}
   bool sink() const override { return true; }  // publishes nothing
   bool impact_seen() const { return impact_; }
+  // Judge the powered landing (summary.json `lem_landing`), when the LGC flies P63.
+  void judge_landing(const LandingJudge& j) { landing_ = LandingReport(j, moon_); }
   // The summary, keys with their unit as a suffix (R-446 units: ft, fps, lb, s).
   nlohmann::ordered_json summary() const;
 
@@ -70,6 +73,7 @@ class SummaryRecorder final : public sim::Component {
   std::array<Past, kPast> lem_past_{};
   bool impact_ = false;
   AscentReport ascent_;
+  LandingReport landing_{{}, {}};
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
   ComputerReport lem_lgc_;  // LEM_DOWNLINK

@@ -44,12 +44,17 @@ TEST(ProgramRegistry, EveryEntryIsFoundByItsNameAndConfiguredByAChildOfTheLoad) 
       EXPECT_NE(dump.find("\n" + std::string(e.config_key) + ":"), std::string::npos) << e.name;
     }
   }
-  EXPECT_EQ(lgc::programs::find_program("p63"), nullptr);
+  EXPECT_EQ(lgc::programs::find_program("p70"), nullptr);
 }
 
 TEST(ProgramRegistry, AnUnknownProgramIsRefusedWithTheKnownOnes) {
-  EXPECT_EQ(load_error("programs: [servicer, p63]\n"),
-            "scenario.yaml: lem.lgc.programs: unknown program 'p63' (known: servicer, p12, p20, aimpoint)");
+  EXPECT_EQ(load_error("programs: [servicer, p70]\n"),
+            "scenario.yaml: lem.lgc.programs: unknown program 'p70' (known: servicer, p12, p20, aimpoint, p63)");
+}
+
+TEST(ProgramRegistry, TheLandingNeedsTheThrottleOnTheThrustCounter) {
+  EXPECT_EQ(load_error("programs: [servicer, p63]\nbus: {publish_effectors: true}\n"),
+            "scenario.yaml: lem.lgc.bus: p63 needs the descent engine's throttle on the THRUST counter: set bus.auto_throttle");
 }
 
 TEST(ProgramRegistry, AProgramListedBeforeTheOneItRunsInOrTwiceIsRefused) {
