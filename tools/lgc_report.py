@@ -43,6 +43,7 @@ CHAPTERS = {
     5: "Surface and prelaunch operations",
     6: "Launch and powered ascent phase",
     7: "Rendezvous phase",
+    8: "Primary G&N controlled abort maneuvers (the descent they start from)",
 }
 
 # The bench runs the report plots, and the R-446 figures each serves.
@@ -532,7 +533,8 @@ def figure_from_title(title):
 
 # A test binary with no registry check belongs to the chapter its name says.
 BINARY_CHAPTERS = [(r"(fig|table)(\d+)_\d+", None), (r"^test_(aimpoint|lgc_aimpoint|surface)", 5),
-                   (r"^test_(ascent|lgc_ascent)", 6), (r"^test_(rndz|lgc_rendezvous|lgc_chain|lgc_rr|lgc_terminal)", 7)]
+                   (r"^test_(ascent|lgc_ascent)", 6), (r"^test_(rndz|lgc_rendezvous|lgc_chain|lgc_rr|lgc_terminal)", 7),
+                   (r"^test_lgc_landing", 8)]
 
 
 def chapter_of_binary(binary):

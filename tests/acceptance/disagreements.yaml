@@ -740,3 +740,31 @@ reproduced:
     r446: "Table 5.2, case 6, position RSS at the end of the first tracking sector"
   - id: table5_2.case6.pos_overhead
     r446: "Table 5.2, case 6, position RSS overhead at launch"
+  - id: fig8_4.hover_s.lgc
+    r446: "Fig. 8.4, time the hover is reached (the LGC flies P63-P66)"
+  - id: fig8_4.altitude_150s.lgc
+    r446: "Fig. 8.4, altitude at 150 s (the LGC flies P63-P66)"
+  - id: fig8_4.range_150s.lgc
+    r446: "Fig. 8.4, range from the ignition point at 150 s (the LGC flies P63-P66)"
+  - id: fig8_4.altitude_300s.lgc
+    r446: "Fig. 8.4, altitude at 300 s (the LGC flies P63-P66)"
+  - id: fig8_4.range_300s.lgc
+    r446: "Fig. 8.4, range at 300 s (the LGC flies P63-P66)"
+  - id: fig8_4.altitude_hover.lgc
+    r446: "Fig. 8.4, altitude at the hover (the LGC flies P63-P66)"
+  - id: fig8_4.range_hover.lgc
+    r446: "Fig. 8.4, range at the hover (the LGC flies P63-P66)"
+  - id: fig8_12.hover_s.lgc
+    r446: "Fig. 8.12, time the hover is reached (the LGC flies P63-P66)"
+  - id: fig8_12.altitude_150s.lgc
+    r446: "Fig. 8.12, altitude at 150 s (the LGC flies P63-P66)"
+  - id: fig8_12.range_150s.lgc
+    r446: "Fig. 8.12, range from the ignition point at 150 s (the LGC flies P63-P66)"
+  - id: fig8_12.altitude_300s.lgc
+    r446: "Fig. 8.12, altitude at 300 s (the LGC flies P63-P66)"
+  - id: fig8_12.range_300s.lgc
+    r446: "Fig. 8.12, range at 300 s (the LGC flies P63-P66)"
+  - id: fig8_12.altitude_hover.lgc
+    r446: "Fig. 8.12, altitude at the hover (the LGC flies P63-P66)"
+  - id: fig8_12.range_hover.lgc
+    r446: "Fig. 8.12, range at the hover (the LGC flies P63-P66)"

@@ -38,6 +38,8 @@ LandingReport::Sample LandingReport::sample(const lgcb::truth_state_t& m) const 
   const Vector3d i0(ignition_fixed_->data());
   s.range_nm = moon_.radius_m * std::atan2(f.cross(i0).norm(), f.dot(i0)) / sim::units::kNmToM;
   s.v_h_fps = (v_rel - h_dot * up).norm() * kFtPerM;
+  const Vector3d site = Vector3d(judge_.site_fixed_m.data()).normalized();
+  s.from_site_ft = moon_.radius_m * std::atan2(f.cross(site).norm(), f.dot(site)) * kFtPerM;
   s.h_dot_fps = h_dot * kFtPerM;
   s.thrust_lbf = m.thrust_n / sim::units::kLbfToN;
   s.weight_lb = m.mass_kg / sim::units::kLbToKg;
@@ -94,7 +96,7 @@ nlohmann::ordered_json LandingReport::json() const {
   const auto row = [](const Sample& s) {
     return nlohmann::ordered_json{{"t_from_ignition_s", s.t_s}, {"altitude_ft", s.h_ft},   {"range_nm", s.range_nm},
                                   {"v_horizontal_fps", s.v_h_fps}, {"h_dot_fps", s.h_dot_fps}, {"thrust_lbf", s.thrust_lbf},
-                                  {"weight_lb", s.weight_lb}};
+                                  {"weight_lb", s.weight_lb}, {"from_site_ft", s.from_site_ft}};
   };
   nlohmann::ordered_json ph = nlohmann::ordered_json::array();
   for (const auto& [p, t] : phases_)

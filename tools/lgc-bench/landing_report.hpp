@@ -40,6 +40,7 @@ class LandingReport {
   struct Sample {
     double t_s = 0;  // from TIG
     double h_ft = 0, range_nm = 0, v_h_fps = 0, h_dot_fps = 0, thrust_lbf = 0, weight_lb = 0;
+    double from_site_ft = 0;  // horizontal distance from the site (the arc between the Moon-fixed points)
   };
   Sample sample(const lgcb::truth_state_t& m) const;
   LandingJudge judge_;
