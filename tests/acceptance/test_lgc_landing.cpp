@@ -129,7 +129,7 @@ namespace {
 // cycles stolen by the counter increments) during the landing. Reported, not faked: the bench's
 // landing costs the MCTs its jobs count, and whether 1201/1202 appear follows from them. In 1969
 // the LGC ran the DAP, the displays and the LR reads besides the guidance; the bench's landing
-// charges the guidance, SERVICER and the counters only (docs/descent-guidance.md section 14).
+// charges the guidance, SERVICER and the counters only (docs/lgc-landing.md).
 TEST(LgcLanding, HohmannUnderTheApollo11CduFlood) {
   const auto base = fly("landing_hohmann.yaml");
   const auto s = fly("landing_hohmann.yaml", {"lem.cdu.rr_flood_fault=true"});
