@@ -162,6 +162,7 @@ class P63 final : public LandingProgram {
     if (!(site_r > 1.5e6 && site_r < 2.0e6))
       throw std::invalid_argument("lgc.load.site_fixed_m: the landing site (RLS) must lie on the Moon (|RLS| "
                                   "within 1.5e6..2.0e6 m); got " + std::to_string(site_r) + " m");
+    check_reach(cfg, site_r);
     Erasable& e = c_.erasable();
     write_dp(e, *x_.tig, std::round(cfg_.t_ignition_s * 100.0));
     write_dp(e, *x_.mass, cfg_.mass_ignition_lb * sim::units::kLbToKg);
@@ -175,6 +176,27 @@ class P63 final : public LandingProgram {
     f_min_ = A::template q<3, DimForce>(lbf_to_force(cfg_.thrust_min_lbf));
     pulse_ = A::template q<-8, DimForce>(kThrustPulseN * kNewtonToForce);
     ve_ = A::template q<5, dim::MPerCs>(cfg_.isp_s * sim::units::kG0Mps2 / 100.0);
+  }
+
+  // The site must lie near the plane of the LEM's orbit (the ground's check of the pad load, in
+  // double): the braking phase turns the velocity by the cross-range only at the cost of the
+  // braking, and the quadratic guidance has no solution far out of plane. The limit: 1.5 deg of
+  // central angle, 45 km (our choice: ten times the cross-range the R-446 landings need, 0).
+  static void check_reach(const LgcConfig& cfg, double site_r) {
+    if (cfg.load.lem_initial != LemLoad::orbit) return;
+    const auto& r = cfg.load.lem.r_mci_m;
+    const auto& v = cfg.load.lem.v_mci_mps;
+    const double h[3] = {r[1] * v[2] - r[2] * v[1], r[2] * v[0] - r[0] * v[2], r[0] * v[1] - r[1] * v[0]};
+    const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    if (!(hn > 0.0)) return;
+    // The site at TIG (the Moon-fixed frame equals MCI at t = 0).
+    const double a = cfg.moon.rotation_rate_radps * cfg.landing.t_ignition_s;
+    const auto& s = cfg.load.site_fixed_m;
+    const double site[3] = {std::cos(a) * s[0] - std::sin(a) * s[1], std::sin(a) * s[0] + std::cos(a) * s[1], s[2]};
+    const double out_of_plane_deg = std::asin(std::clamp((h[0] * site[0] + h[1] * site[1] + h[2] * site[2]) / (hn * site_r), -1.0, 1.0)) * 180.0 / 3.14159265358979;
+    if (std::abs(out_of_plane_deg) > 1.5)
+      throw std::invalid_argument("lgc.load.site_fixed_m: the landing site is " + std::to_string(out_of_plane_deg) +
+                                  " deg out of the LEM's orbit plane at TIG; P63 reaches 1.5 deg (45 km) of cross-range at most");
   }
 
   static double lbf_to_force(double lbf) { return lbf * sim::units::kLbfToN * kNewtonToForce; }

@@ -146,3 +146,30 @@ TEST(LgcLanding, HohmannUnderTheApollo11CduFlood) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string load_or_run_error(const std::vector<std::string>& sets) {
+  try {
+    fly("landing_hohmann.yaml", sets);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Bad input: a site out of reach and a throttle range out of order are refused before the run,
+// naming the key.
+TEST(LgcLanding, UnreachableSiteAndThrottleRangeOutOfOrderAreRefused) {
+  const std::string site = load_or_run_error({"lem.lgc.load.site_fixed_m=[1691170.7, 316067.4, 116067.4]"});
+  EXPECT_NE(site.find("lgc.load.site_fixed_m: the landing site is 3.8"), std::string::npos) << site;
+  const std::string thr = load_or_run_error({"lem.lgc.landing.thrust_min_lbf=12000"});
+  EXPECT_NE(thr.find("lem.lgc.landing.thrust_min_lbf"), std::string::npos) << thr;
+  EXPECT_NE(thr.find("a throttle range in order"), std::string::npos) << thr;
+  const std::string deca = load_or_run_error({"lem.lgc.bus.throttle_manual_lbf=11000"});
+  EXPECT_NE(deca.find("lem.lgc.bus.throttle_full_lbf: must satisfy 0 < throttle_manual_lbf"), std::string::npos) << deca;
+  const std::string truth = load_or_run_error({"sim.lem.descent.thrust_min_lbf=11000"});
+  EXPECT_NE(truth.find("sim.lem.descent.thrust_min_lbf"), std::string::npos) << truth;
+}
+
+}  // namespace
