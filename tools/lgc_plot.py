@@ -130,6 +130,56 @@ def plot_ascent(summary, lem, out_dir):
     return path
 
 
+def plot_landing(summary, resolved, lem, out_dir):
+    """R-446 Figs. 8.4/8.12 form: altitude against the range from the ignition point, and the
+    altitude, thrust and horizontal speed against time from TIG (truth; the LGC's phases marked)."""
+    l = summary["lem_landing"]
+    t, r, v, _, thrust = as_arrays(lem)
+    tig = l["t_ignition_s"]
+    sel = t >= tig - 1e-6
+    if sel.sum() < 3:
+        return None
+    t, r, v, thrust = t[sel], r[sel], v[sel], thrust[sel]
+    w = float(find_key(resolved, "rotation_rate_radps") or 2.6616995e-6)
+    # Moon-fixed positions (the fixed frame equals MCI at t = 0), their arc from the first.
+    a = -w * t
+    fixed = np.stack([np.cos(a) * r[:, 0] - np.sin(a) * r[:, 1], np.sin(a) * r[:, 0] + np.cos(a) * r[:, 1], r[:, 2]], axis=1)
+    u = fixed / np.linalg.norm(fixed, axis=1)[:, None]
+    rng_nm = reference_radius_m(summary) * np.arccos(np.clip(u @ u[0], -1, 1)) / 1852.0
+    alt_ft = (np.linalg.norm(r, axis=1) - reference_radius_m(summary)) / FT
+    vrel = v - np.cross(np.array([0.0, 0.0, w]), r)
+    up = r / np.linalg.norm(r, axis=1)[:, None]
+    vh_fps = np.linalg.norm(vrel - np.sum(vrel * up, axis=1)[:, None] * up, axis=1) / FT
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 8))
+    ax1.plot(rng_nm, alt_ft / 1000.0, color="k")
+    ax1.set_xlabel("range from the ignition point [nm]")
+    ax1.set_ylabel("altitude [1000 ft]")
+    ax1.set_title(f"{summary['scenario']}: powered landing (R-446 Figs. 8.4/8.12 form; truth)")
+    ax1.grid(True, alpha=0.3)
+    te = t - tig
+    ax2.plot(te, alt_ft / 1000.0, color="k", label="altitude [1000 ft]")
+    ax2.plot(te, thrust / 4448.2216 , color="tab:red", label="thrust [1000 lbf]")
+    ax2.plot(te, vh_fps / 1000.0, color="tab:blue", label="horizontal speed [1000 fps]")
+    for ph in l.get("lgc_phases", []):
+        if ph["phase"] in ("braking", "approach", "vertical", "hover", "descent"):
+            ax2.axvline(ph["t_from_ignition_s"], color="gray", lw=0.6, ls="--")
+            ax2.text(ph["t_from_ignition_s"], 50.5, ph["phase"], rotation=90, fontsize=7,
+                     va="top", color="gray")
+    ax2.set_xlabel("time from ignition [s]")
+    ax2.legend(fontsize=8, loc="center left")
+    ax2.grid(True, alpha=0.3)
+    hv = l.get("hover_reached")
+    if hv:
+        ax1.text(0.02, 0.05, f"hover at {hv['t_from_ignition_s']:.1f} s, {hv['altitude_ft']:.0f} ft, {hv['range_nm']:.2f} nm",
+                 transform=ax1.transAxes, fontsize=9)
+    path = os.path.join(out_dir, "landing.png")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"landing: {len(t)} samples, range {rng_nm[-1]:.2f} nm, altitude {alt_ft[-1]:.0f} ft at the end")
+    return path
+
+
 def range_and_rate(lem, csm):
     tl, rl, vl, _, _ = as_arrays(lem)
     tc, rc, vc, _, _ = as_arrays(csm)
@@ -237,6 +287,8 @@ def main(argv=None):
     written = []
     if "lem_ascent" in summary and lem:
         written.append(plot_ascent(summary, lem, out_dir))
+    if "lem_landing" in summary and lem:
+        written.append(plot_landing(summary, resolved, lem, out_dir))
     rv = summary.get("lem_rendezvous", {})
     if rv and lem and csm:
         written.append(plot_relative(summary, lem, csm, out_dir))
@@ -246,7 +298,7 @@ def main(argv=None):
     for w in written:
         print(w)
     if not written:
-        print(f"{args.run_dir}: nothing to plot (no powered ascent or rendezvous in this run)", file=sys.stderr)
+        print(f"{args.run_dir}: nothing to plot (no powered ascent, landing or rendezvous in this run)", file=sys.stderr)
     return 0
 
 

@@ -57,6 +57,10 @@ RUNS = [
      "Fig. 7.34 form, the whole rendezvous flown by the LGC (P12, then P20)"),
     ("terminal_fig7_45", "scenarios/r446/terminal_fig7_45.yaml", "Fig. 7.45",
      "Fig. 7.45 case 1 form, P20's terminal phase flown by the LGC"),
+    ("landing_hohmann", "scenarios/r446/landing_hohmann.yaml", "Fig. 8.4",
+     "Figs. 8.4 form, the LGC flying P63-P66 from perilune"),
+    ("landing_equal_period", "scenarios/r446/landing_equal_period.yaml", "Fig. 8.12",
+     "Fig. 8.12 form, the LGC flying P63-P66 from perilune"),
 ]
 # Monte Carlo campaigns drawn as histograms and error ellipses (lgc-bench montecarlo, one core).
 MONTECARLO = [
