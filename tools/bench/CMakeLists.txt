@@ -41,6 +41,12 @@ target_link_libraries(bench_chain PRIVATE lgcb::runner lgcb_warnings)
 target_compile_definitions(bench_chain PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_chain ----
 
+# ---- bench_descent: the powered landing against 2000x real time (issue 14, Speed) ----
+add_executable(bench_descent bench_descent.cpp)
+target_link_libraries(bench_descent PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_descent PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_descent ----
+
 # ---- bench_rendezvous_montecarlo: the 200-run standard ascent rendezvous Monte Carlo, wall time
 # against issue 6's 2 minutes on 2 cores ----
 add_executable(bench_rendezvous_montecarlo bench_rendezvous_montecarlo.cpp)
