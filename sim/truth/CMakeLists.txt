@@ -13,6 +13,7 @@ add_library(lgcb_truth
   vehicle_truth.cpp
   vehicle_commands.cpp
   vehicle_attitude_steps.cpp
+  vehicle_touchdown.cpp
   truth_sim.cpp)
 target_include_directories(lgcb_truth PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_truth

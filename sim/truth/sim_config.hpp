@@ -232,6 +232,29 @@ struct LemMassConfig {
   }
 };
 
+// A LEM reaching the surface in flight (sim/truth/vehicle_touchdown.cpp): a landing when its
+// velocity relative to the rotating surface is within both limits, else an impact (a crash,
+// the run ends). The limits are the LM landing gear's design figures, about 10 fps vertical and
+// 4 fps horizontal (public LM gear design figures, from general knowledge; R-446 gives none).
+// The engine stop is the crew's: they stopped the descent engine at the contact light, modelled
+// in the truth as a cut-off engine_stop_delay_s after contact that no later command undoes.
+struct TouchdownConfig {
+  double max_vertical_fps = 10.0;
+  double max_horizontal_fps = 4.0;
+  double engine_stop_delay_s = 0.0;
+  template <class A> void visit(A& a) {
+    a.field("max_vertical_fps", max_vertical_fps,
+            "highest sink rate at contact that is a landing, relative to the surface [ft/s] (LM gear: ~10)");
+    a.check(max_vertical_fps >= 0.0, "must not be negative");
+    a.field("max_horizontal_fps", max_horizontal_fps,
+            "highest horizontal speed at contact that is a landing, relative to the surface [ft/s] (LM gear: ~4)");
+    a.check(max_horizontal_fps >= 0.0, "must not be negative");
+    a.field("engine_stop_delay_s", engine_stop_delay_s,
+            "the crew's descent engine stop after contact [s]");
+    a.check(engine_stop_delay_s >= 0.0 && engine_stop_delay_s <= 10.0, "must be within 0 .. 10 s");
+  }
+};
+
 struct LemConfig {
   bool enabled = true;
   LemInitial initial = LemInitial::on_surface;
@@ -244,6 +267,7 @@ struct LemConfig {
   DescentEngineConfig descent;                // R-446 8.3.2's DPS, throttleable (above)
   RcsConfig rcs;
   AttitudeConfig attitude;
+  TouchdownConfig touchdown;
   double thrust_termination_sigma_fps = 0.5;  // R-446 Fig. 6.17 item 8
   template <class A> void visit(A& a) {
     a.field("enabled", enabled, "the scenario has a LEM [-]");
@@ -257,6 +281,7 @@ struct LemConfig {
     a.child("descent", descent);
     a.child("rcs", rcs);
     a.child("attitude", attitude);
+    a.child("touchdown", touchdown);
     a.field("thrust_termination_sigma_fps", thrust_termination_sigma_fps,
             "1-sigma impulse along the thrust axis at commanded main-engine cutoff [ft/s]");
     a.check(thrust_termination_sigma_fps >= 0.0, "must not be negative");

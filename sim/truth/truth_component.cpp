@@ -30,6 +30,26 @@ void TruthComponent::step(std::int64_t frame) {
   clock_.frame = frame;
   clock_.last = frame + 1 == frames_;
   bus_.publish("FRAME_CLOCK", clock_);
+  // The landing before the truth of its frame: a monitor reading both sees the record first.
+  if (sim_.has(Vehicle::lem) && sim_.touchdown_revision(Vehicle::lem) != touchdown_sent_) {
+    const Touchdown& td = *sim_.touchdown(Vehicle::lem);
+    lgcb::touchdown_t m{};
+    m.t_ns = t;
+    m.frame = frame;
+    m.contact_t_ns = td.t_ns;
+    for (std::size_t i = 0; i < 3; ++i) {
+      m.r_mci_m[i] = td.r_mci_m[i];
+      m.v_mci_mps[i] = td.v_mci_mps[i];
+    }
+    m.vertical_mps = td.vertical_mps;
+    m.horizontal_mps = td.horizontal_mps;
+    m.engine_stopped = td.engine_stopped;
+    m.engine_stop_t_ns = td.engine_stop_t_ns;
+    m.mass_kg = td.mass_kg;
+    m.descent_propellant_kg = td.descent_propellant_kg;
+    bus_.publish("LEM_TOUCHDOWN", m);
+    touchdown_sent_ = sim_.touchdown_revision(Vehicle::lem);
+  }
   for (const auto& [v, ch] : {std::pair{Vehicle::lem, "LEM_TRUTH"}, std::pair{Vehicle::csm, "CSM_TRUTH"}}) {
     if (!sim_.has(v)) continue;
     sim_.fill_truth(v, truth_);

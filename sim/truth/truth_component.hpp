@@ -1,12 +1,14 @@
 #pragma once
 // The truth simulation on the bus, and the frame master: at frame k it applies the effector
-// commands of frame k-1, integrates to t_k, and publishes FRAME_CLOCK and each vehicle's truth.
+// commands of frame k-1, integrates to t_k, and publishes FRAME_CLOCK and each vehicle's truth,
+// and LEM_TOUCHDOWN in a frame where the LEM's landing record changed.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/frame_clock_t.hpp"
+#include "lgcb/touchdown_t.hpp"
 #include "lgcb/truth_state_t.hpp"
 #include "sim/core/lockstep.hpp"
 #include "sim/truth/truth_sim.hpp"
@@ -37,6 +39,7 @@ class TruthComponent final : public Component {
   lgcb::frame_clock_t clock_{};
   lgcb::truth_state_t truth_{};
   bool impact_ = false;
+  int touchdown_sent_ = 0;  // the landing record's revision last published
 };
 
 }  // namespace sim

@@ -52,6 +52,10 @@ void TruthSim::fill_truth(Vehicle vehicle, lgcb::truth_state_t& out) const {
   get(vehicle).fill(out);
 }
 
+const Touchdown* TruthSim::touchdown(Vehicle vehicle) const { return get(vehicle).touchdown(); }
+
+int TruthSim::touchdown_revision(Vehicle vehicle) const { return get(vehicle).touchdown_revision(); }
+
 long TruthSim::integrator_steps(Vehicle vehicle) const { return get(vehicle).steps(); }
 
 long TruthSim::integrator_resets(Vehicle vehicle) const { return get(vehicle).resets(); }

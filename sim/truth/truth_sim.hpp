@@ -36,6 +36,10 @@ class TruthSim {
   time_ns now() const { return now_; }
   bool has(Vehicle vehicle) const;
   const MoonProfile& moon() const { return moon_; }
+  // The vehicle's landing (nullptr before one); its revision grows at each update (contact, the
+  // crew's engine stop), so a publisher can tell a new record from one already sent.
+  const Touchdown* touchdown(Vehicle vehicle) const;
+  int touchdown_revision(Vehicle vehicle) const;
   // Internal CVODE steps taken so far by a vehicle's integrator (for benchmarks).
   long integrator_steps(Vehicle vehicle) const;
   // Integrator restarts so far (CVodeInit/CVodeReInit: each begins again at order 1).

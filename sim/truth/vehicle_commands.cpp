@@ -83,7 +83,8 @@ void VehicleTruth::apply(const lgcb::effector_cmd_t& cmd, AdvanceResult& events)
     changed = true;
     const EngineModel& m = engines_[ue];
     if (want[ue]) {
-      if (m.present && tank_kg_[m.tank] > 0.0 && !(e == static_cast<int>(Engine::descent) && staged_))
+      if (m.present && tank_kg_[m.tank] > 0.0 &&
+          !(e == static_cast<int>(Engine::descent) && (staged_ || descent_stopped_)))
         events.add(event(EventKind::engine_on, static_cast<Engine>(e)));
     } else if (engine_on_[ue]) {
       // R-446 Fig. 6.17 item 8: thrust-termination uncertainty, an impulse along the thrust

@@ -74,6 +74,9 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     impact_radius_m_ = moon.radius_m + units::ft_to_m(c.site.altitude_ft);
     rate_limit_radps_ = units::deg_to_rad(c.attitude.rate_limit_dps);
     cutoff_sigma_mps_ = units::ft_to_m(c.thrust_termination_sigma_fps);
+    max_sink_mps_ = units::ft_to_m(c.touchdown.max_vertical_fps);
+    max_horizontal_mps_ = units::ft_to_m(c.touchdown.max_horizontal_fps);
+    engine_stop_delay_s_ = c.touchdown.engine_stop_delay_s;
     q0 = from_wxyz(c.attitude.q_body_to_mci.data());
     in_orbit = c.initial == LemInitial::orbit;
     state_init = &c.state;
@@ -237,6 +240,9 @@ void VehicleTruth::settle_tanks(double t_s) {
 
 double VehicleTruth::liftoff_time_s() const {
   if (phase_ != Phase::surface || !thrusting_) return kInf;
+  // Just landed, the engine still burning until the crew's stop: the LEM stays down (a thrust
+  // near the weight, as at the end of a descent, would otherwise lift it off again at once).
+  if (std::isfinite(engine_stop_s_)) return kInf;
   // Lift-off when the thrust along the local vertical exceeds the weight less the centripetal
   // relief: F_up / m > mu / r^2 - w^2 (x^2 + y^2) / r. Mass falls linearly in the segment.
   const double rn = r_fixed_m_.norm();
@@ -312,7 +318,7 @@ void VehicleTruth::begin_segment(const StateVector& y) {
     const EngineModel& m = engines_[static_cast<std::size_t>(e)];
     const bool on = engine_cmd_[static_cast<std::size_t>(e)] && m.present &&
                     tank_kg_[m.tank] > 0.0 &&
-                    !(e == static_cast<int>(Engine::descent) && staged_);
+                    !(e == static_cast<int>(Engine::descent) && (staged_ || descent_stopped_));
     engine_on_[static_cast<std::size_t>(e)] = on;
     if (!on) continue;
     const double throttle =
@@ -358,7 +364,7 @@ void VehicleTruth::begin_segment(const StateVector& y) {
   thrusting_ = mdot_kgps_ > 0.0;
   mass_seg_kg_ = y[6];
   if (phase_ == Phase::surface) {
-    next_event_s_ = std::min(next_event_s_, liftoff_time_s());
+    next_event_s_ = std::min({next_event_s_, liftoff_time_s(), engine_stop_s_});
   } else if (phase_ == Phase::flight) {
     // The end of a slew is a kink in the thrust direction: stop on it. One ending within the
     // slack is over (a stop time a few ulps ahead cannot be stepped to).
@@ -406,6 +412,7 @@ void VehicleTruth::handle_internal_events(AdvanceResult& events) {
   }
   if (rcs_on_ && tank_kg_[kRcsTank] <= 0.0)
     events.add(event(EventKind::propellant_depleted, Engine::rcs));
+  if (engine_stop_s_ <= now_s_ + kTimeSlack_s) crew_engine_stop(events);
   begin_segment(state_now());
   if (phase_ == Phase::surface && liftoff_time_s() <= now_s_ + kTimeSlack_s) lift_off(events);
 }
@@ -476,19 +483,15 @@ void VehicleTruth::advance_segmented(time_ns t_end, AdvanceResult& events) {
       continue;
     }
     if (status == CvodeIntegrator::Status::root) {
-      // Reached the surface in flight: the run ends here, cleanly, at the exact crossing.
-      frozen_ = state_now();
-      slew_ = Slew::hold(attitude(now_s_), now_s_);
-      q_deferred_ = Quaterniond::Identity();
-      defer_active_ = false;
-      phase_ = Phase::impacted;
-      engine_on_.fill(false);
-      rcs_on_ = 0;
-      thrusting_ = false;
-      main_thrust_n_ = 0.0;
-      lag_.excess_n = 0.0;
-      events.add(event(EventKind::impact, Engine::ascent, vec(frozen_, 3).norm()));
-      break;
+      // Reached the surface in flight, at the exact crossing: a landing goes on at rest there
+      // (vehicle_touchdown.cpp), anything else is the impact that ends the run.
+      const StateVector y = state_now();
+      if (!lands(y)) {
+        impact(events);
+        break;
+      }
+      touch_down(y, events);
+      continue;
     }
     handle_internal_events(events);
     // A stop time that rounding put within a few ulps before the frame end is the frame end:

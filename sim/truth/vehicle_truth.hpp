@@ -40,6 +40,10 @@ class VehicleTruth final : public OdeSystem {
   void fill(lgcb::truth_state_t& out) const;
   long steps() const { return integrator_.steps() + burn_integrator_.steps(); }
   long resets() const { return integrator_.resets() + burn_integrator_.resets(); }
+  // The landing, if there was one (nullptr before); revision() grows at each update of it (the
+  // contact, then the crew's engine stop if that comes later).
+  const Touchdown* touchdown() const { return touchdown_revision_ > 0 ? &touchdown_ : nullptr; }
+  int touchdown_revision() const { return touchdown_revision_; }
 
   void rhs(double t_s, const double* y, double* ydot) const override;
   void root_functions(double t_s, const double* y, double* g) const override;
@@ -68,6 +72,13 @@ class VehicleTruth final : public OdeSystem {
   void settle_tanks(double t_s);
   void handle_internal_events(AdvanceResult& events);
   void lift_off(AdvanceResult& events);
+  // Contact with the surface in flight (vehicle_touchdown.cpp): a landing within the gear's
+  // limits puts the LEM at rest at the contact point; anything else is the impact.
+  bool lands(const StateVector& y) const;
+  void touch_down(const StateVector& y, AdvanceResult& events);
+  void impact(AdvanceResult& events);
+  // The crew's engine stop after a landing: the descent engine off for good (a latch).
+  void crew_engine_stop(AdvanceResult& events);
   StateVector state_now() const;
   // The surface rest state at t_s; also the attitude (body -> MCI) if q_mci is given.
   StateVector surface_state(double t_s, Eigen::Quaterniond* q_mci = nullptr) const;
@@ -104,6 +115,14 @@ class VehicleTruth final : public OdeSystem {
   double rcs_jet_thrust_n_ = 0.0;
   double rcs_jet_mdot_kgps_ = 0.0;
   double descent_dry_kg_ = 0.0;
+  // Landing (TouchdownConfig), in SI.
+  double max_sink_mps_ = 0.0;
+  double max_horizontal_mps_ = 0.0;
+  double engine_stop_delay_s_ = 0.0;
+  bool descent_stopped_ = false;  // the crew's engine stop: no command relights the descent engine
+  double engine_stop_s_ = std::numeric_limits<double>::infinity();  // pending engine stop
+  Touchdown touchdown_{};
+  int touchdown_revision_ = 0;
 
   // Commanded state (what the effector command asks for).
   std::array<bool, kMainEngines> engine_cmd_{};
