@@ -33,7 +33,7 @@ const std::vector<std::string> kChannels = {
     "FRAME_CLOCK",    "FRAME_ACK",      "LEM_TRUTH",     "CSM_TRUTH",      "LEM_EFFECTORS", "CSM_EFFECTORS",
     "LEM_IMU",        "LEM_IMU_GIMBAL", "LEM_IMU_CMD",   "LEM_CDU",        "LEM_CDU_DRIVE", "LEM_CDU_ACTUATION",
     "LEM_RR_DATA",    "LEM_RR_CMD",     "LEM_RR_ANTENNA", "CSM_RR_DATA",   "CSM_RR_CMD",    "CSM_RR_ANTENNA",
-    "LEM_LR_DATA",    "LEM_LR_CMD",     "LEM_AOT_MARK",  "LEM_AOT_REQUEST", "LEM_DOWNLINK",
+    "LEM_LR_DATA",    "LEM_LR_CMD",     "LEM_AOT_MARK",  "LEM_AOT_REQUEST", "LEM_DOWNLINK",  "LEM_TOUCHDOWN",
 };
 
 bench::Scenario& scenario() {

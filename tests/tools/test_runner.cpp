@@ -93,6 +93,40 @@ TEST(Runner, SurfaceImpactEndsTheRunCleanly) {
   EXPECT_LT(r.stats.frames, 200 * 100);
 }
 
+TEST(Runner, TouchdownIsInTheSummaryAndTheRunGoesOn) {
+  // A LEM 5 ft above the default site (lat 0, lon 23.5 deg), turning with the Moon and sinking at
+  // 3 fps: it lands at about sqrt(v0^2 + 2 g h) on the site, and rests there to the end.
+  const auto moon = sim::moon_profile("r446");
+  const double h = sim::units::ft_to_m(5.0), v0 = sim::units::ft_to_m(3.0);
+  const double r0 = moon.radius_m + h, w = moon.rotation_rate_radps;
+  const double c = std::cos(23.5 * M_PI / 180.0), s = std::sin(23.5 * M_PI / 180.0);
+  char r_set[128], v_set[128];
+  std::snprintf(r_set, sizeof r_set, "sim.lem.state.r_mci_m=[%.17g, %.17g, 0]", r0 * c, r0 * s);
+  std::snprintf(v_set, sizeof v_set, "sim.lem.state.v_mci_mps=[%.17g, %.17g, 0]", -v0 * c - w * r0 * s,
+                -v0 * s + w * r0 * c);
+  auto sc = scenario("default.yaml", {"duration_s=10", "sim.lem.initial=state", r_set, v_set});
+  auto r = run(sc, "touchdown_run");
+  EXPECT_EQ(r.summary["end_reason"], "duration");
+  EXPECT_EQ(r.summary["vehicles"]["lem"]["final"]["phase"], "surface");
+  ASSERT_TRUE(r.summary.contains("lem_touchdown")) << r.summary.dump(2);
+  const auto& td = r.summary["lem_touchdown"];
+  std::printf("lem_touchdown: %s\n", td.dump().c_str());
+  // Energy in the rotating frame (the LEM starts at rest in it but for the sink): gravity's
+  // potential less the centrifugal one, w^2 rho^2 / 2 (8.7e-6 m/s over these 5 ft).
+  const double R = moon.radius_m;
+  const double v_fps = sim::units::m_to_ft(
+      std::sqrt(v0 * v0 + 2.0 * moon.mu_m3ps2 * (1.0 / R - 1.0 / r0) - w * w * (r0 * r0 - R * R)));
+  EXPECT_NEAR(td["vertical_fps"].get<double>(), -v_fps, 1e-5);
+  EXPECT_LT(td["horizontal_fps"].get<double>(), 1e-3);
+  EXPECT_NEAR(td["latitude_deg"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(td["longitude_deg"].get<double>(), 23.5, 1e-6);
+  EXPECT_LT(td["distance_ft"].get<double>(), 0.01);
+  EXPECT_FALSE(td.contains("downrange_ft"));  // a vertical descent has no track
+  EXPECT_EQ(td["engine_stop_t_s"].get<double>(), td["t_s"].get<double>());
+  EXPECT_NEAR(td["descent_propellant_lb"].get<double>(), sc.sim.lem.mass.descent_propellant_lb, 1e-9);
+  EXPECT_NEAR(td["mass_lb"].get<double>(), r.summary["vehicles"]["lem"]["final"]["mass_lb"].get<double>(), 1e-9);
+}
+
 TEST(Runner, FailedRunLeavesNoSummary) {
   // A sequence that commands a CSM in a scenario without one fails inside the run.
   auto sc = scenario("engines.yaml", {"duration_s=100", "sim.csm.enabled=false"});

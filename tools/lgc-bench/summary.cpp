@@ -11,8 +11,9 @@ namespace bench {
 using sim::units::kg_to_lb;
 using sim::units::m_to_ft;
 
-SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent)
-    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm), ascent_(ascent, moon_) {
+SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent,
+                                 sim::SurfaceSite lem_site)
+    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm), ascent_(ascent, moon_), touchdown_(moon_, lem_site) {
   b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(lem_, m);
     ascent_.on_lem(m);
@@ -27,6 +28,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     ascent_.on_csm(m);
     terminal_.on_csm(m);
   });
+  b.subscribe<lgcb::touchdown_t>("LEM_TOUCHDOWN", [this](const lgcb::touchdown_t& m) { touchdown_.on_touchdown(m); });
   b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { on_downlink(m); });
   b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { csm_cmc_.on_downlink(m); });
 }
@@ -108,6 +110,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   }
   j["vehicles"] = vehicles;
   if (ascent_.enabled()) j["lem_ascent"] = ascent_.json();
+  if (touchdown_.enabled()) j["lem_touchdown"] = touchdown_.json();
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();
     if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();

@@ -18,6 +18,7 @@
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
 #include "tools/lgc-bench/terminal_report.hpp"
+#include "tools/lgc-bench/touchdown_report.hpp"
 
 namespace bench {
 
@@ -40,7 +41,9 @@ class ComputerReport {
 // so in a multi-process run the main node does not finish before the last truth is in.
 class SummaryRecorder final : public sim::Component {
  public:
-  SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent = {});
+  // lem_site: sim.lem.site, the landing site a touchdown is measured from.
+  SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent = {},
+                  sim::SurfaceSite lem_site = {});
   std::string_view name() const override { return "summary"; }
   bool ready(std::int64_t frame) const override;
   void step(std::int64_t) override {}
@@ -72,6 +75,7 @@ class SummaryRecorder final : public sim::Component {
   AscentReport ascent_;
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
+  TouchdownReport touchdown_;    // the LEM's landing (lem_touchdown), truth only
   ComputerReport lem_lgc_;  // LEM_DOWNLINK
   ComputerReport csm_cmc_;  // CSM_DOWNLINK (the CSM's computer slot)
 };
