@@ -127,6 +127,32 @@ TEST(Runner, TouchdownIsInTheSummaryAndTheRunGoesOn) {
   EXPECT_NEAR(td["mass_lb"].get<double>(), r.summary["vehicles"]["lem"]["final"]["mass_lb"].get<double>(), 1e-9);
 }
 
+TEST(Runner, TouchdownMissIsSplitAlongTheTrack) {
+  // From 5 ft above the site, sinking at 3 fps and drifting east at 2 fps over the surface: the
+  // contact lies u t east of the site (the arc to 1e-6), downrange, on the track.
+  const auto moon = sim::moon_profile("r446");
+  const double h = sim::units::ft_to_m(5.0), v0 = sim::units::ft_to_m(3.0), u = sim::units::ft_to_m(2.0);
+  const double r0 = moon.radius_m + h, w = moon.rotation_rate_radps;
+  const double c = std::cos(23.5 * M_PI / 180.0), s = std::sin(23.5 * M_PI / 180.0);
+  const double east = w * r0 + u;  // inertial eastward speed
+  char r_set[128], v_set[128];
+  std::snprintf(r_set, sizeof r_set, "sim.lem.state.r_mci_m=[%.17g, %.17g, 0]", r0 * c, r0 * s);
+  std::snprintf(v_set, sizeof v_set, "sim.lem.state.v_mci_mps=[%.17g, %.17g, 0]", -v0 * c - east * s,
+                -v0 * s + east * c);
+  auto r = run(scenario("default.yaml", {"duration_s=3", "sim.lem.initial=state", r_set, v_set}), "");
+  ASSERT_TRUE(r.summary.contains("lem_touchdown"));
+  const auto& td = r.summary["lem_touchdown"];
+  std::printf("lem_touchdown: %s\n", td.dump().c_str());
+  // The ground track's speed at the site radius is u R / r0 (the same angular rate).
+  const double miss_ft = sim::units::m_to_ft(u * moon.radius_m / r0 * td["t_s"].get<double>());
+  EXPECT_NEAR(td["horizontal_fps"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(td["east_ft"].get<double>(), miss_ft, 1e-3);
+  EXPECT_NEAR(td["north_ft"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(td["distance_ft"].get<double>(), miss_ft, 1e-3);
+  EXPECT_NEAR(td["downrange_ft"].get<double>(), miss_ft, 1e-3);
+  EXPECT_NEAR(td["crossrange_ft"].get<double>(), 0.0, 1e-6);
+}
+
 TEST(Runner, FailedRunLeavesNoSummary) {
   // A sequence that commands a CSM in a scenario without one fails inside the run.
   auto sc = scenario("engines.yaml", {"duration_s=100", "sim.csm.enabled=false"});
