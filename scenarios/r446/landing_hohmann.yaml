@@ -5,7 +5,7 @@
 name: r446_landing_hohmann
 description: "R-446 Fig. 8.4 (Hohmann): P63-P66 in the LGC from perilune to touchdown"
 seed: 1
-duration_s: 680.0
+duration_s: 640.0
 log: {periodic_every_n_frames: 100}
 sim:
   profile: r446

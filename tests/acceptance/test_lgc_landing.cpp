@@ -34,17 +34,19 @@ const nlohmann::ordered_json& at(const nlohmann::ordered_json& landing, double t
   throw std::runtime_error("no timeline row at " + std::to_string(t_s) + " s");
 }
 
-// The touchdown, from the last truth sample (the run ends at contact, or the LEM rests after it).
-void touchdown(const char* name, const nlohmann::ordered_json& l) {
-  const auto& last = l["last"];
-  const double vz = last["h_dot_fps"], vh = last["v_horizontal_fps"], miss = last["from_site_ft"],
-               h = last["altitude_ft"];
+// The touchdown: the truth's contact (summary lem_touchdown: the LEM lands within the gear's
+// limits, the crew stops the engine, the LEM rests on the surface).
+void touchdown(const char* name, const nlohmann::ordered_json& s) {
+  ASSERT_TRUE(s.contains("lem_touchdown")) << name << ": no touchdown (end: " << s.value("end_reason", "") << ")";
+  const auto& td = s["lem_touchdown"];
+  const auto& l = s["lem_landing"];
+  const double vz = td["vertical_fps"], vh = td["horizontal_fps"], miss = td["distance_ft"];
   std::printf("%s touchdown: %.2f s from TIG, vertical %.2f fps, horizontal %.2f fps, %.0f ft from the site, "
-              "%.0f lb; LGC duty mean %.1f%% max %.1f%%, low-gate altitude error %+.1f ft\n",
-              name, last["t_from_ignition_s"].get<double>(), vz, vh, miss, last["weight_lb"].get<double>(),
-              100 * l["lgc_duty_mean"].get<double>(), 100 * l["lgc_duty_max"].get<double>(),
-              l["low_gate_altitude_error_ft"].get<double>());
-  EXPECT_LT(std::abs(h), 1.0) << name << ": did not reach the surface";
+              "%.0f lb, %.0f lb of descent propellant left; LGC duty mean %.1f%% max %.1f%%, low-gate altitude "
+              "error %+.1f ft\n",
+              name, td["t_s"].get<double>() - l["t_ignition_s"].get<double>(), vz, vh, miss, td["mass_lb"].get<double>(),
+              td["descent_propellant_lb"].get<double>(), 100 * l["lgc_duty_mean"].get<double>(),
+              100 * l["lgc_duty_max"].get<double>(), l["low_gate_altitude_error_ft"].get<double>());
   EXPECT_GT(vz, -5.0) << name;
   EXPECT_LT(vh, 2.0) << name;
   EXPECT_LT(miss, 1000.0) << name;
@@ -74,7 +76,7 @@ void check_timeline(const char* name, const std::string& id, const nlohmann::ord
   r446::check(id + ".altitude_hover.lgc", hv["altitude_ft"], x.h_hover_ft, 50.0);
   r446::check(id + ".range_hover.lgc", hv["range_nm"], x.r_hover_nm, 5.0);
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u) << name;
-  touchdown(name, l);
+  touchdown(name, s);
 }
 
 // R-446 Fig. 8.4: 150 s at 43,200 ft and 132 nm; 300 s at 19,880 ft and 205 nm; the hover at
@@ -95,15 +97,18 @@ TEST(LgcLanding, EqualPeriodFig8_12) {
 // differences are printed for the notes.
 TEST(LgcLanding, FixedPointAgainstDoubleTouchdown) {
   for (const char* file : {"landing_hohmann.yaml", "landing_equal_period.yaml"}) {
-    const auto f = fly(file)["lem_landing"];
-    const auto r = fly(file, {"lem.lgc.landing.arithmetic=reference"})["lem_landing"];
-    touchdown((std::string(file) + " flight").c_str(), f);
-    touchdown((std::string(file) + " reference").c_str(), r);
+    const auto fs = fly(file);
+    const auto rs = fly(file, {"lem.lgc.landing.arithmetic=reference"});
+    touchdown((std::string(file) + " flight").c_str(), fs);
+    touchdown((std::string(file) + " reference").c_str(), rs);
+    const auto &f = fs["lem_touchdown"], &r = rs["lem_touchdown"];
     std::printf("%s: flight - double: hover %+.2f s, touchdown %+.2f s, %+.1f ft from the site, vertical %+.3f fps\n",
-                file, f["hover_reached"]["t_from_ignition_s"].get<double>() - r["hover_reached"]["t_from_ignition_s"].get<double>(),
-                f["last"]["t_from_ignition_s"].get<double>() - r["last"]["t_from_ignition_s"].get<double>(),
-                f["last"]["from_site_ft"].get<double>() - r["last"]["from_site_ft"].get<double>(),
-                f["last"]["h_dot_fps"].get<double>() - r["last"]["h_dot_fps"].get<double>());
+                file,
+                fs["lem_landing"]["hover_reached"]["t_from_ignition_s"].get<double>() -
+                    rs["lem_landing"]["hover_reached"]["t_from_ignition_s"].get<double>(),
+                f["t_s"].get<double>() - r["t_s"].get<double>(),
+                f["distance_ft"].get<double>() - r["distance_ft"].get<double>(),
+                f["vertical_fps"].get<double>() - r["vertical_fps"].get<double>());
   }
 }
 
@@ -118,7 +123,7 @@ TEST(LgcLanding, HohmannSurvivesRestarts) {
   const double hover = l["hover_reached"]["t_from_ignition_s"];
   std::printf("with 4 GOJAMs: hover at %.1f s (R-446 459)\n", hover);
   EXPECT_NEAR(hover, 459.0, 10.0);
-  touchdown("Fig. 8.4 with GOJAMs", l);
+  touchdown("Fig. 8.4 with GOJAMs", s);
 }
 
 }  // namespace
@@ -142,7 +147,7 @@ TEST(LgcLanding, HohmannUnderTheApollo11CduFlood) {
               100 * base["lem_landing"]["lgc_duty_max"].get<double>(), s["lem_lgc"]["alarms"].size(),
               s["lem_lgc"]["restarts_software"].get<int>());
   EXPECT_GT(s["lem_lgc"]["stolen_mean"].get<double>(), base["lem_lgc"]["stolen_mean"].get<double>() + 0.05);
-  touchdown("Fig. 8.4 under the CDU flood", l);
+  touchdown("Fig. 8.4 under the CDU flood", s);
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ print(f"""# R-446 {title}: the powered landing flown by the LGC from perilune to
 name: r446_landing_{kind}
 description: "R-446 {title}: P63-P66 in the LGC from perilune to touchdown"
 seed: 1
-duration_s: {TIG+640:.1f}
+duration_s: {TIG+600:.1f}
 log: {{periodic_every_n_frames: 100}}
 sim:
   profile: r446
