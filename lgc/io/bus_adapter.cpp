@@ -15,6 +15,10 @@
 #include <lgcb/lr_data_t.hpp>
 #define LGCB_HAVE_LR_DATA 1
 #endif
+#if __has_include(<lgcb/lr_cmd_t.hpp>)
+#include <lgcb/lr_cmd_t.hpp>
+#define LGCB_HAVE_LR_CMD 1
+#endif
 
 namespace lgc::io {
 namespace {
@@ -94,6 +98,7 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   d.rr_error_counts[1] = computer_.take_drive_pulses(Counter::kOptYCmd);
   bus_.publish(cfg_.vehicle + "_CDU_DRIVE", d);
   if (cfg_.publish_rr_cmd) publish_rr_cmd(clock);
+  if (cfg_.publish_lr_cmd) publish_lr_cmd(clock);
 
   if (!cfg_.publish_effectors) return;
   lgcb::effector_cmd_t e{};
@@ -144,6 +149,34 @@ void BusAdapter::publish_rr_cmd([[maybe_unused]] const lgcb::frame_clock_t& cloc
   c.read_quantity = rr_read_quantity_;
   c.read_seq = rr_read_seq_;
   bus_.publish(cfg_.vehicle + "_RR_CMD", c);
+#endif
+}
+
+void BusAdapter::publish_lr_cmd([[maybe_unused]] const lgcb::frame_clock_t& clock) {
+#ifdef LGCB_HAVE_LR_CMD
+  Channels& ch = computer_.channels();
+  // As for the RR: a read starts on the activity bit's rising edge, for the LR quantity the
+  // select bits name (an RR code starts no LR reading). The edge is this adapter's own view of
+  // the bit, so an RR read and an LR read never share one.
+  const bool activity = ch.test(chan::kRadarActivity);
+  const int select = ch.read(chan::kChan13) & chan::kRadarSelectMask;
+  if (activity && !lr_activity_ && select >= chan::kRadarSelectLrAltitude && select <= chan::kRadarSelectLrVz) {
+    ++lr_read_seq_;
+    lr_read_quantity_ = static_cast<std::int8_t>(1 + select - chan::kRadarSelectLrAltitude);
+  }
+  lr_activity_ = activity;
+  const std::int8_t position = ch.test(chan::kLrPosition2Command) ? 2 : 1;
+  // The bench's LR takes the position at once and reports it only with a reading: the discretes
+  // follow the command (bus_adapter.hpp).
+  ch.set_input(chan::kLrPosition1, position == 1);
+  ch.set_input(chan::kLrPosition2, position == 2);
+  lgcb::lr_cmd_t c{};
+  c.t_ns = clock.t_ns;
+  c.power_on = true;
+  c.antenna_position = position;
+  c.read_quantity = lr_read_quantity_;
+  c.read_seq = lr_read_seq_;
+  bus_.publish(cfg_.vehicle + "_LR_CMD", c);
 #endif
 }
 

@@ -29,6 +29,21 @@
 //                                        <V>_RR_DATA as RNRAD + RADARUPT (above).
 //        <V>_RR_ANTENNA rr_antenna_t   only if publish_rr_cmd: its data_good discrete -> channel 33
 //                                      RR data good every frame (nothing else of it is read)
+//        <V>_LR_CMD     lr_cmd_t       only if publish_lr_cmd (else nothing commands the LR), from
+//                                      the LGC's own outputs each frame:
+//                                        power_on: always (the LR's power is the crew's switch;
+//                                        the LGC has no discrete for it).
+//                                        antenna_position: 2 while channel 12 bit 13 (LR
+//                                        position 2 command) is set, else 1. The bench's LR moves
+//                                        at once (docs/sensors-radar.md) and sends no status
+//                                        between readings, so the adapter also sets channel 33's
+//                                        LR position 1 / position 2 discretes from it each frame
+//                                        (each lr_data_t sets them again from the radar's report).
+//                                        read: each rising edge of channel 13 radar activity with
+//                                        an LR select code (chan::kRadarSelectLrAltitude, LrVx,
+//                                        LrVy, LrVz) starts one reading: a new read_seq, its
+//                                        read_quantity 1 altitude, 2 VX, 3 VY, 4 VZ. Its
+//                                        lr_data_t answer comes back on <V>_LR_DATA (above).
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.
@@ -55,6 +70,7 @@ struct BusAdapterConfig {
   bool ascent_stage = false;        // which LEM engine channel 11's engine-on bit fires
   double descent_throttle = 1.0;    // fraction of full thrust while the descent engine is on
   bool publish_rr_cmd = false;      // the LGC commands the rendezvous radar on <V>_RR_CMD
+  bool publish_lr_cmd = false;      // the LGC commands the landing radar on <V>_LR_CMD
 
   template <class A>
   void visit(A& a) {
@@ -66,6 +82,7 @@ struct BusAdapterConfig {
     a.field("descent_throttle", descent_throttle, "descent throttle while on [fraction of full]");
     a.check(descent_throttle >= 0.1 && descent_throttle <= 1.0, "must be within 0.1..1.0");
     a.field("publish_rr_cmd", publish_rr_cmd, "the LGC publishes the RR command (mode, designation, reads)");
+    a.field("publish_lr_cmd", publish_lr_cmd, "the LGC publishes the LR command (antenna position, reads)");
   }
 };
 
@@ -79,6 +96,7 @@ class BusAdapter : public sim::Component {
  private:
   void publish_outputs(const lgcb::frame_clock_t& clock);
   void publish_rr_cmd(const lgcb::frame_clock_t& clock);
+  void publish_lr_cmd(const lgcb::frame_clock_t& clock);
 
   bus::Bus& bus_;
   Computer& computer_;
@@ -95,6 +113,10 @@ class BusAdapter : public sim::Component {
   bool rr_activity_ = false;
   std::int32_t rr_read_seq_ = 0;
   std::int8_t rr_read_quantity_ = 0;
+  // LR command state: the read request counter and its quantity (lr_cmd_t's codes).
+  bool lr_activity_ = false;
+  std::int32_t lr_read_seq_ = 0;
+  std::int8_t lr_read_quantity_ = 0;
 };
 
 }  // namespace lgc::io

@@ -60,6 +60,13 @@ inline constexpr std::uint16_t kRadarSelectMask = 07;
 // select codes are not in our sources).
 inline constexpr int kRadarSelectRrRange = 1;
 inline constexpr int kRadarSelectRrRangeRate = 2;
+// The LR select codes: our choice too, continuing the order of the channel's description above
+// (LR altitude, then velocity X, Y, Z). The bus adapter maps them onto lr_cmd_t.read_quantity
+// (1 altitude, 2 VX, 3 VY, 4 VZ).
+inline constexpr int kRadarSelectLrAltitude = 3;
+inline constexpr int kRadarSelectLrVx = 4;
+inline constexpr int kRadarSelectLrVy = 5;
+inline constexpr int kRadarSelectLrVz = 6;
 inline constexpr ChannelBit kRadarActivity{013, 4};
 inline constexpr ChannelBit kTestAlarms{013, 10};
 inline constexpr ChannelBit kEnableStandby{013, 11};

@@ -38,7 +38,7 @@ enum class Hw : std::uint32_t {
   effectors = 1u << 2,      // engine and jet commands on <V>_EFFECTORS: bus.publish_effectors
   ascent_engine = 1u << 3,  // channel 11's engine-on bit fires the ascent engine: bus.ascent_stage
   rr = 1u << 4,             // the rendezvous radar on <V>_RR_CMD: bus.publish_rr_cmd; the vehicle's rr
-  lr = 1u << 5,             // the landing radar: the vehicle's lr
+  lr = 1u << 5,             // the landing radar on <V>_LR_CMD: bus.publish_lr_cmd; the vehicle's lr
 };
 constexpr Hw operator|(Hw a, Hw b) { return static_cast<Hw>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b)); }
 constexpr bool has(Hw set, Hw bit) { return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(bit)) != 0; }

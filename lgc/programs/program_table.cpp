@@ -6,6 +6,7 @@
 #include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
 #include "lgc/programs/program_registry.hpp"
+#include "lgc/programs/r12_program.hpp"
 #include "lgc/programs/rendezvous_start.hpp"
 #include "lgc/programs/servicer.hpp"
 
@@ -19,6 +20,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"p12",       "ascent",      Hw::effectors | Hw::ascent_engine,      "servicer", 12,         &start_ascent},
   {"p20",       "rendezvous",  Hw::effectors | Hw::rr,                 "servicer", 20,         &start_rendezvous},
   {"aimpoint",  "aimpoint",    Hw::none,                               "servicer", 0,          &start_aimpoint},
+  {"r12",       "lr_update",   Hw::lr,                                 "servicer", 0,          &start_r12},
 };
 // clang-format on
 
@@ -35,7 +37,7 @@ constexpr HwName kHw[] = {
     {Hw::effectors, "the engine and jet commands", "publish_effectors", ""},
     {Hw::ascent_engine, "the ascent engine", "ascent_stage", ""},
     {Hw::rr, "the rendezvous radar", "publish_rr_cmd", "rr"},
-    {Hw::lr, "the landing radar", "", "lr"},
+    {Hw::lr, "the landing radar", "publish_lr_cmd", "lr"},
 };
 
 bool wired(const io::BusAdapterConfig& bus, Hw bit) {
@@ -45,6 +47,7 @@ bool wired(const io::BusAdapterConfig& bus, Hw bit) {
     case Hw::effectors: return bus.publish_effectors;
     case Hw::ascent_engine: return bus.ascent_stage;
     case Hw::rr: return bus.publish_rr_cmd;
+    case Hw::lr: return bus.publish_lr_cmd;
     default: return true;  // no bus key: the vehicle check decides
   }
 }

@@ -216,7 +216,8 @@ Step Servicer::navigation(Context& ctx) {
     in.omega_rev = ld<-27, dim::RevPerCs>(e, *lunrotr_);
     in.omega_rad = ld<-25, DimPerCs>(e, *lunrot_);
   }
-  const CycleOutputs<F> out = servicer_cycle<F>(in);
+  CycleOutputs<F> out = servicer_cycle<F>(in);
+  if (update_ && !out.on_surface) update_(ctx, in, out.s);
 
   // The thrust axis at the reading, from the CDUs (2^15 counts per revolution = 2^13 LSB of B0).
   const auto cdu_angle = [&](int i) {

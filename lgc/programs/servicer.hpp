@@ -40,6 +40,7 @@
 #include "lgc/lgc_config.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/servicer_avg.hpp"
+#include "lgc/programs/servicer_cycle.hpp"
 
 namespace lgc::programs {
 
@@ -65,6 +66,13 @@ struct NavReadout {
 // continue with guidance step k.
 using GuidanceFn = std::function<Step(Context& ctx, int step)>;
 
+// An update of the navigated state from a sensor, run in the SERVICER job between the navigation
+// and the guidance (Luminary's MUNRETRN -> POSUPDAT / VELUPDAT, R12's landing-radar update): it
+// sees the cycle's inputs (the state navigation started from, at t0, and the interval t0..t1) and
+// may change the new state `s` (at t1) before it is stored in RN, VN, GDT/2. In the flight
+// arithmetic, its cost charged to the same job step.
+using UpdateFn = std::function<void(Context& ctx, const CycleInputs<fx::FlightArith>& in, NavState<fx::FlightArith>& s)>;
+
 class Servicer {
  public:
   // Allocates the erasable above and loads it from the configuration (the pre-launch load).
@@ -75,6 +83,9 @@ class Servicer {
   // Installs (or, with an empty function, removes) the guidance run after each navigation.
   // Restart group 2 phase 2 re-enters it at its step 0 after a restart.
   void set_guidance(GuidanceFn fn) { guidance_ = std::move(fn); }
+  // Installs (or, with an empty function, removes) the update run after each navigation, before
+  // the guidance. Not run on the surface. The double instance (reference_shadow) is not updated.
+  void set_update(UpdateFn fn) { update_ = std::move(fn); }
 
   NavReadout state() const;                       // from erasable (RN, VN, PIPTIME)
   std::optional<NavReadout> reference() const;    // the double instance, if enabled
@@ -99,6 +110,7 @@ class Servicer {
   double omega_rad_double_ = 0;
   int cycles_ = 0;
   GuidanceFn guidance_;
+  UpdateFn update_;
   // Erasable variables (registry references stay valid).
   const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;

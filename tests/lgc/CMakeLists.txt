@@ -81,5 +81,14 @@ endif()
 lgcb_lgc_tests(rndz lgcb::lgc_rendezvous)
 # ---- end rendezvous navigation ----
 
+# ---- R12, the landing radar's update in the LGC (lgcb::lgc_node; issue 14 item 4) ----
+# The closed loop (test_lrnav_closed_loop) flies the truth, the IMU, the CDUs and the LR model with
+# the LGC, as the node tests do.
+if(TARGET lgcb::lgc_node AND TARGET lgcb::runner AND TARGET lgcb::imu_bus AND TARGET lgcb::cdu_bus AND TARGET lgcb::radar_bus)
+  lgcb_lgc_tests(lrnav lgcb::lgc_node lgcb::runner lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus)
+  target_compile_definitions(test_lrnav_closed_loop PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+# ---- end R12 ----
+
 # ---- lgc/programs: the program registry ----
 add_subdirectory(programs)

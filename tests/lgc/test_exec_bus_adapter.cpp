@@ -4,6 +4,7 @@
 
 #include <lgcb/cdu_drive_t.hpp>
 #include <lgcb/effector_cmd_t.hpp>
+#include <lgcb/lr_cmd_t.hpp>
 #include <lgcb/rr_cmd_t.hpp>
 #include <lgcb/rr_data_t.hpp>
 
@@ -160,10 +161,78 @@ TEST(ExecBusAdapter, RrCommandFromChannelsAndTheCduDesignation) {
   EXPECT_EQ(cmds[9].read_seq, 2);
 }
 
+// publish_lr_cmd: the LR command each frame from channel 12 bit 13 (antenna position) and channel
+// 13's LR select codes with the radar-activity rising edge (docs in lgc/io/bus_adapter.hpp).
+TEST(ExecBusAdapter, LrCommandFromChannels) {
+  bus::Bus b{"memq://"};
+  Computer c{test::hand_config()};
+  io::BusAdapterConfig cfg;
+  cfg.publish_lr_cmd = true;
+  io::BusAdapter adapter{b, c, cfg};
+  std::vector<lgcb::lr_cmd_t> cmds;
+  int rr = 0;
+  b.subscribe<lgcb::lr_cmd_t>("LEM_LR_CMD", [&](const lgcb::lr_cmd_t& m) { cmds.push_back(m); });
+  b.subscribe<lgcb::rr_cmd_t>("LEM_RR_CMD", [&](const lgcb::rr_cmd_t&) { ++rr; });
+  const auto frame = [&](std::int64_t k) {
+    lgcb::frame_clock_t clk{};
+    clk.t_ns = k * kFrame;
+    clk.frame = k;
+    clk.frame_ns = static_cast<std::int32_t>(kFrame);
+    b.publish("FRAME_CLOCK", clk);
+    lgcb::cdu_pulses_t p{};
+    p.t_ns = clk.t_ns;
+    p.frame = k;
+    b.publish("LEM_CDU", p);
+    b.deliver();
+    adapter.step(k);
+    b.deliver();
+  };
+  const auto set13 = [&](int select, bool activity) {
+    c.channels().write_masked(013, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),
+                              static_cast<std::uint16_t>(select | (activity ? io::chan::kRadarActivity.mask() : 0)), 0);
+  };
+  frame(0);
+  ASSERT_EQ(cmds.size(), 1u);
+  EXPECT_TRUE(cmds[0].power_on);
+  EXPECT_EQ(cmds[0].antenna_position, 1);
+  EXPECT_EQ(cmds[0].read_seq, 0);
+  EXPECT_EQ(cmds[0].t_ns, 0);
+  EXPECT_TRUE(c.channels().test(io::chan::kLrPosition1));  // the position discretes follow
+  EXPECT_FALSE(c.channels().test(io::chan::kLrPosition2));
+  set13(io::chan::kRadarSelectLrAltitude, true);
+  frame(1);
+  frame(2);  // the bit still up: the same reading
+  EXPECT_EQ(cmds[1].read_seq, 1);
+  EXPECT_EQ(cmds[1].read_quantity, 1);
+  EXPECT_EQ(cmds[2].read_seq, 1);
+  EXPECT_EQ(cmds[1].t_ns, kFrame);
+  const int codes[3] = {io::chan::kRadarSelectLrVx, io::chan::kRadarSelectLrVy, io::chan::kRadarSelectLrVz};
+  for (int i = 0; i < 3; ++i) {
+    set13(codes[i], false);
+    frame(3 + 2 * i);
+    set13(codes[i], true);
+    frame(4 + 2 * i);
+    EXPECT_EQ(cmds.back().read_seq, 2 + i);
+    EXPECT_EQ(cmds.back().read_quantity, 2 + i);  // VX 2, VY 3, VZ 4
+  }
+  set13(0, false);
+  frame(9);
+  set13(io::chan::kRadarSelectRrRange, true);  // an RR select: no LR reading
+  frame(10);
+  EXPECT_EQ(cmds.back().read_seq, 4);
+  c.channels().write_masked(012, io::chan::kLrPosition2Command.mask(), io::chan::kLrPosition2Command.mask(), 0);
+  frame(11);
+  EXPECT_EQ(cmds.back().antenna_position, 2);
+  EXPECT_TRUE(c.channels().test(io::chan::kLrPosition2));
+  EXPECT_FALSE(c.channels().test(io::chan::kLrPosition1));
+  EXPECT_EQ(rr, 0);  // publish_rr_cmd is off
+}
+
 TEST(ExecBusAdapter, NoRrCommandUnlessAsked) {
   Bench s;
   int n = 0;
   s.b.subscribe<lgcb::rr_cmd_t>("LEM_RR_CMD", [&](const lgcb::rr_cmd_t&) { ++n; });
+  s.b.subscribe<lgcb::lr_cmd_t>("LEM_LR_CMD", [&](const lgcb::lr_cmd_t&) { ++n; });
   s.frame(0, 0, 0);
   s.frame(1, 0, 0);
   EXPECT_EQ(n, 0);

@@ -49,7 +49,7 @@ TEST(ProgramRegistry, EveryEntryIsFoundByItsNameAndConfiguredByAChildOfTheLoad) 
 
 TEST(ProgramRegistry, AnUnknownProgramIsRefusedWithTheKnownOnes) {
   EXPECT_EQ(load_error("programs: [servicer, p63]\n"),
-            "scenario.yaml: lem.lgc.programs: unknown program 'p63' (known: servicer, p12, p20, aimpoint)");
+            "scenario.yaml: lem.lgc.programs: unknown program 'p63' (known: servicer, p12, p20, aimpoint, r12)");
 }
 
 TEST(ProgramRegistry, AProgramListedBeforeTheOneItRunsInOrTwiceIsRefused) {
@@ -69,6 +69,9 @@ TEST(ProgramRegistry, AProgramWhoseHardwareIsNotWiredIsRefused) {
             "scenario.yaml: lem.lgc.bus: p12 needs the ascent engine: set bus.ascent_stage");
   EXPECT_EQ(load_error("programs: [servicer, p20]\nbus: {publish_effectors: true}\n"),
             "scenario.yaml: lem.lgc.bus: p20 needs the rendezvous radar: set bus.publish_rr_cmd");
+  EXPECT_EQ(load_error("programs: [servicer, r12]\n"),
+            "scenario.yaml: lem.lgc.bus: r12 needs the landing radar: set bus.publish_lr_cmd");
+  EXPECT_EQ(load_error("programs: [servicer, r12]\nbus: {publish_lr_cmd: true}\n"), "");
   EXPECT_EQ(load_error("programs: [servicer]\nbus: {require_imu: false}\n"),
             "scenario.yaml: lem.lgc.bus: servicer needs the IMU's PIPA pulses: set bus.require_imu");
   EXPECT_EQ(load_error("programs: [servicer, p12]\nbus: {publish_effectors: true, ascent_stage: true}\n"), "");

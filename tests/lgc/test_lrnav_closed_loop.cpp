@@ -1,0 +1,113 @@
+// The landing radar in the loop: truth sim + IMU + CDU (perfect) + the LR model (perfect noise,
+// rays against the Moon's sphere: the site and its mesh are a quarter of the Moon away) + the LGC
+// running SERVICER and R12, in one lockstep node on memq://. The LGC is loaded with its altitude
+// 100 m too high; it sees only the PIPAs, the CDUs and the LR's words.
+//
+// The LEM coasts in a circular orbit 2 nm up (12,152 ft: below READLR's 35,000 ft; 5,500 fps: above
+// READVEL's 2,000 fps, so altitude readings only) with body +X radial at t = 0. Expected:
+//   - each accepted reading moves the altitude error e by -WH (1 - H/LRHMAX) e = -0.35 x 0.65 e,
+//     so after the first readings (STILBADH discards two) e shrinks by 0.77 a pass: 100 m falls
+//     below 0.01 m in 35 passes;
+//   - what it converges to is the LR's altitude, not the sphere's: the altimeter beam (44 deg off
+//     the vertical at t = 0 in position 1) meets the curving sphere farther out than a flat ground
+//     would, so h_measured = s cos(theta) exceeds h by about (h tan theta)^2 / (2 R), 3.4 m here.
+//     The test computes that bias exactly for the attitude at the end and bounds the navigated
+//     altitude against truth + bias by 1.5 m: the LR word's quantum (1.079 ft x cos theta = 0.24 m),
+//     the reading taken up to 10 ms from PIPTIME (|hdot| < 0.1 m/s here: 1 mm), the lag of the
+//     weighted average behind the bias changing as the attitude turns from the vertical (0.3 m/s
+//     of hdot-equivalent at most: 0.3 x 2 s / 0.23 = 2.6 m ... bounded at the end below 1 m, since
+//     the bias's rate at 100 s is 0.05 m/s), and the fixed point (0.1 m).
+//   - with R12 bypassed the error stays 100 m (the coast keeps it: 0.3 m over 100 s).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "node_harness.hpp"
+#include "lgc/programs/lr_beams.hpp"
+#include "lgc/programs/r12_program.hpp"
+#include "radar_model/radar_components.hpp"
+
+namespace {
+
+struct Result {
+  double nav_alt_err_m = 0;  // |R_lgc| - |R_truth| at the end
+  double bias_m = 0;         // the LR's altitude minus the sphere's, at the end (exact)
+  lgc::programs::LrCounts counts;
+  int alarms = 0;
+};
+
+constexpr double kRMoon = 1741.6e3;
+
+Result run(bool lr_enabled, double duration_s) {
+  node_test::RunOptions o;
+  o.sim.lem.orbit.altitude_nm = 2.0;
+  node_test::load_orbit(o);
+  o.lgc.programs = {"servicer", "r12"};
+  o.lgc.bus.publish_lr_cmd = true;
+  o.lgc.lr_update.enabled = lr_enabled;
+  o.lgc.load.site_fixed_m = {0.0, kRMoon, 0.0};  // |RLS|: the LR's sphere
+  const Eigen::Vector3d r0(o.lgc.load.lem.r_mci_m[0], o.lgc.load.lem.r_mci_m[1], o.lgc.load.lem.r_mci_m[2]);
+  const Eigen::Vector3d r_wrong = r0 * ((r0.norm() + 100.0) / r0.norm());
+  for (int i = 0; i < 3; ++i) o.lgc.load.lem.r_mci_m[static_cast<std::size_t>(i)] = r_wrong[i];
+  // Body +X along MCI +x, where the orbit starts (node 0, phase 0).
+  o.sim.lem.attitude.q_body_to_mci = {1, 0, 0, 0};
+
+  bus::Bus b("memq://");
+  const std::int64_t frames = static_cast<std::int64_t>(std::llround(duration_s * 100.0)) + 1;
+  sim::TruthComponent truth(b, o.sim, o.seed, sim::kDefaultFrameNs, frames, {"LEM_EFFECTORS"});
+  imu::ImuComponent imu_c(b, imu::ImuConfig::perfect(), o.seed);
+  cdu::CduComponent cdu_c(b, cdu::CduConfig{});
+  radar::LrConfig lr;
+  lr.terrain_file = std::string(LGCB_SOURCE_DIR) + "/scenarios/terrain/flat.obj";
+  lr.site.latitude_deg = 0.0;
+  lr.site.longitude_deg = 90.0;
+  lr.site.radius_m = kRMoon;
+  radar::LrComponent lr_c(b, lr, o.seed);
+  lgc::LgcComponent lgc_c(b, o.lgc);
+  Eigen::Vector3d r_truth, r_lgc;
+  Eigen::Quaterniond q_truth;
+  b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [&](const lgcb::truth_state_t& m) {
+    r_truth = node_test::vec(m.r_mci_m);
+    q_truth = Eigen::Quaterniond(m.q_body_to_mci[0], m.q_body_to_mci[1], m.q_body_to_mci[2], m.q_body_to_mci[3]);
+  });
+  Result res;
+  double t_last = -1;
+  sim::LockstepOptions opt;
+  opt.frames = frames;
+  opt.on_frame_done = [&](std::int64_t) {
+    const lgc::programs::NavReadout s = lgc_c.servicer()->state();
+    if (s.t_s == t_last) return;  // a new SERVICER state (|r| changes < 1 mm in the job's latency)
+    t_last = s.t_s;
+    res.nav_alt_err_m = node_test::vec(s.r_mci_m).norm() - r_truth.norm();
+    // The exact bias of the LR's altitude at this attitude: the beam's ray to the sphere.
+    const auto& h = lgc::programs::kLrBeams[0].hbeam;
+    const Eigen::Vector3d beam = q_truth * Eigen::Vector3d(h[0], h[1], h[2]).normalized();
+    const double r = r_truth.norm(), c = -beam.dot(r_truth / r);
+    const double slant = r * c - std::sqrt(kRMoon * kRMoon - r * r * (1 - c * c));
+    res.bias_m = slant * c - (r - kRMoon);
+  };
+  sim::run_lockstep(b, {&truth, &imu_c, &cdu_c, &lr_c, &lgc_c}, opt);
+  res.counts = lgc_c.program<lgc::programs::R12>()->counts();
+  res.alarms = lgc_c.computer().telemetry().alarm_count;
+  return res;
+}
+
+TEST(LrnavClosedLoop, APerturbedAltitudeConvergesToTheLandingRadarsOnFlatGround) {
+  const Result on = run(true, 100.0);
+  std::printf("LR on: altitude error %.3f m, LR bias %.3f m; readings %d, accepted %d, bad %d, rejected %d; "
+              "DELTAH %.3f m\n",
+              on.nav_alt_err_m, on.bias_m, on.counts.h_read, on.counts.h_accepted, on.counts.h_bad,
+              on.counts.h_rejected, on.counts.deltah_m);
+  EXPECT_EQ(on.alarms, 0);
+  EXPECT_GE(on.counts.h_accepted, 40);
+  EXPECT_EQ(on.counts.h_rejected, 0);
+  EXPECT_GT(on.bias_m, 2.0);  // the sphere's curvature under a slanted beam (header)
+  EXPECT_NEAR(on.nav_alt_err_m, on.bias_m, 1.5);
+  const Result off = run(false, 100.0);
+  std::printf("LR bypassed: altitude error %.3f m; readings %d\n", off.nav_alt_err_m, off.counts.h_read);
+  EXPECT_EQ(off.counts.h_read, 0);
+  EXPECT_NEAR(off.nav_alt_err_m, 100.0, 1.0);
+}
+
+}  // namespace
