@@ -5,19 +5,18 @@
 //
 // The LEM coasts in a circular orbit 2 nm up (12,152 ft: below READLR's 35,000 ft; 5,500 fps: above
 // READVEL's 2,000 fps, so altitude readings only) with body +X radial at t = 0. Expected:
-//   - each accepted reading moves the altitude error e by -WH (1 - H/LRHMAX) e = -0.35 x 0.65 e,
-//     so after the first readings (STILBADH discards two) e shrinks by 0.77 a pass: 100 m falls
-//     below 0.01 m in 35 passes;
-//   - what it converges to is the LR's altitude, not the sphere's: the altimeter beam (44 deg off
-//     the vertical at t = 0 in position 1) meets the curving sphere farther out than a flat ground
-//     would, so h_measured = s cos(theta) exceeds h by about (h tan theta)^2 / (2 R), 3.4 m here.
-//     The test computes that bias exactly for the attitude at the end and bounds the navigated
-//     altitude against truth + bias by 1.5 m: the LR word's quantum (1.079 ft x cos theta = 0.24 m),
-//     the reading taken up to 10 ms from PIPTIME (|hdot| < 0.1 m/s here: 1 mm), the lag of the
-//     weighted average behind the bias changing as the attitude turns from the vertical (0.3 m/s
-//     of hdot-equivalent at most: 0.3 x 2 s / 0.23 = 2.6 m ... bounded at the end below 1 m, since
-//     the bias's rate at 100 s is 0.05 m/s), and the fixed point (0.1 m).
-//   - with R12 bypassed the error stays 100 m (the coast keeps it: 0.3 m over 100 s).
+//   - each accepted reading moves the altitude error e by -WH (1 - H/LRHMAX) (e - b) = -0.35 x 0.65
+//     (e - b), b the LR's own error: e - b shrinks by 0.77 a pass, so 100 m is below 0.01 m after
+//     35 passes (the first usable reading is the fourth: READLR's pass, then STILBADH's two);
+//   - b is not 0: the altimeter beam (44 deg off the vertical in position 1) meets the curving
+//     sphere farther out than flat ground would, so h_measured = s cos(theta) exceeds h by about
+//     (h tan theta)^2 / (2 R), 3.7 m here; the test computes it exactly from the truth's attitude
+//     and position at the end. The navigated altitude converges to truth + b within: the word's
+//     quantum (1.079 ft of slant, 0.24 m of altitude at cos theta = 0.71: +-0.12 m), the lag of
+//     the weighted average behind b (b changes 1e-4 m/s as the attitude turns: lag b' 2 s (1 - w)
+//     / w < 1 mm), the reading 0-10 ms from PIPTIME (|hdot| < 0.1 m/s in this orbit: 1 mm), the
+//     fixed point (0.1 m, test_lrnav_update's bound). Bound: 0.3 m.
+//   - with R12 bypassed the error stays 100 m (the coast moves it 0.02 m in 100 s).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -33,6 +32,7 @@ namespace {
 struct Result {
   double nav_alt_err_m = 0;  // |R_lgc| - |R_truth| at the end
   double bias_m = 0;         // the LR's altitude minus the sphere's, at the end (exact)
+  double bias_rate_mps = 0;  // its change over the last pass, per second
   lgc::programs::LrCounts counts;
   int alarms = 0;
 };
@@ -65,6 +65,7 @@ Result run(bool lr_enabled, double duration_s) {
   lr.site.radius_m = kRMoon;
   radar::LrComponent lr_c(b, lr, o.seed);
   lgc::LgcComponent lgc_c(b, o.lgc);
+  node_test::ScriptedEffectors coast(b, 1e9, 1e9, o.sim.lem.attitude.q_body_to_mci);  // engine off, attitude held
   Eigen::Vector3d r_truth, r_lgc;
   Eigen::Quaterniond q_truth;
   b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [&](const lgcb::truth_state_t& m) {
@@ -85,9 +86,11 @@ Result run(bool lr_enabled, double duration_s) {
     const Eigen::Vector3d beam = q_truth * Eigen::Vector3d(h[0], h[1], h[2]).normalized();
     const double r = r_truth.norm(), c = -beam.dot(r_truth / r);
     const double slant = r * c - std::sqrt(kRMoon * kRMoon - r * r * (1 - c * c));
-    res.bias_m = slant * c - (r - kRMoon);
+    const double bias = slant * c - (r - kRMoon);
+    res.bias_rate_mps = (bias - res.bias_m) / 2.0;
+    res.bias_m = bias;
   };
-  sim::run_lockstep(b, {&truth, &imu_c, &cdu_c, &lr_c, &lgc_c}, opt);
+  sim::run_lockstep(b, {&truth, &imu_c, &cdu_c, &lr_c, &lgc_c, &coast}, opt);
   res.counts = lgc_c.program<lgc::programs::R12>()->counts();
   res.alarms = lgc_c.computer().telemetry().alarm_count;
   return res;
@@ -95,19 +98,20 @@ Result run(bool lr_enabled, double duration_s) {
 
 TEST(LrnavClosedLoop, APerturbedAltitudeConvergesToTheLandingRadarsOnFlatGround) {
   const Result on = run(true, 100.0);
-  std::printf("LR on: altitude error %.3f m, LR bias %.3f m; readings %d, accepted %d, bad %d, rejected %d; "
+  std::printf("LR on: altitude error %.3f m, LR bias %.3f m (changing %.4f m/s); readings %d, accepted %d, bad %d, rejected %d; "
               "DELTAH %.3f m\n",
-              on.nav_alt_err_m, on.bias_m, on.counts.h_read, on.counts.h_accepted, on.counts.h_bad,
+              on.nav_alt_err_m, on.bias_m, on.bias_rate_mps, on.counts.h_read, on.counts.h_accepted, on.counts.h_bad,
               on.counts.h_rejected, on.counts.deltah_m);
   EXPECT_EQ(on.alarms, 0);
   EXPECT_GE(on.counts.h_accepted, 40);
   EXPECT_EQ(on.counts.h_rejected, 0);
-  EXPECT_GT(on.bias_m, 2.0);  // the sphere's curvature under a slanted beam (header)
-  EXPECT_NEAR(on.nav_alt_err_m, on.bias_m, 1.5);
+  EXPECT_GT(on.bias_m, 3.0);  // the sphere's curvature under a slanted beam (header)
+  EXPECT_LT(std::fabs(on.bias_rate_mps), 1e-3);
+  EXPECT_NEAR(on.nav_alt_err_m, on.bias_m, 0.3);
   const Result off = run(false, 100.0);
   std::printf("LR bypassed: altitude error %.3f m; readings %d\n", off.nav_alt_err_m, off.counts.h_read);
   EXPECT_EQ(off.counts.h_read, 0);
-  EXPECT_NEAR(off.nav_alt_err_m, 100.0, 1.0);
+  EXPECT_NEAR(off.nav_alt_err_m, 100.0, 0.1);
 }
 
 }  // namespace
