@@ -31,6 +31,21 @@
 //                                        <V>_RR_DATA as RNRAD + RADARUPT (above).
 //        <V>_RR_ANTENNA rr_antenna_t   only if publish_rr_cmd: its data_good discrete -> channel 33
 //                                      RR data good every frame (nothing else of it is read)
+//        <V>_LR_CMD     lr_cmd_t       only if publish_lr_cmd (else nothing commands the LR), from
+//                                      the LGC's own outputs each frame:
+//                                        power_on: always (the LR's power is the crew's switch;
+//                                        the LGC has no discrete for it).
+//                                        antenna_position: 2 while channel 12 bit 13 (LR
+//                                        position 2 command) is set, else 1. The bench's LR moves
+//                                        at once (docs/sensors-radar.md) and sends no status
+//                                        between readings, so the adapter also sets channel 33's
+//                                        LR position 1 / position 2 discretes from it each frame
+//                                        (each lr_data_t sets them again from the radar's report).
+//                                        read: each rising edge of channel 13 radar activity with
+//                                        an LR select code (chan::kRadarSelectLrAltitude, LrVx,
+//                                        LrVy, LrVz) starts one reading: a new read_seq, its
+//                                        read_quantity 1 altitude, 2 VX, 3 VY, 4 VZ. Its
+//                                        lr_data_t answer comes back on <V>_LR_DATA (above).
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.
@@ -64,6 +79,7 @@ struct BusAdapterConfig {
   double throttle_full_lbf = 10500.0;    // full thrust: the throttle fraction's denominator
   double thrust_pulse_lbf = 5.13309e4 / 4096.0 / 4.4482216152605;
   bool publish_rr_cmd = false;      // the LGC commands the rendezvous radar on <V>_RR_CMD
+  bool publish_lr_cmd = false;      // the LGC commands the landing radar on <V>_LR_CMD
 
   template <class A>
   void visit(A& a) {
@@ -82,6 +98,7 @@ struct BusAdapterConfig {
     a.field("thrust_pulse_lbf", thrust_pulse_lbf, "thrust change of one THRUST pulse [lbf]");
     a.check(thrust_pulse_lbf > 0.1 && thrust_pulse_lbf < 100.0, "must be within 0.1..100 lbf");
     a.field("publish_rr_cmd", publish_rr_cmd, "the LGC publishes the RR command (mode, designation, reads)");
+    a.field("publish_lr_cmd", publish_lr_cmd, "the LGC publishes the LR command (antenna position, reads)");
   }
 };
 
@@ -95,6 +112,7 @@ class BusAdapter : public sim::Component {
  private:
   void publish_outputs(const lgcb::frame_clock_t& clock);
   void publish_rr_cmd(const lgcb::frame_clock_t& clock);
+  void publish_lr_cmd(const lgcb::frame_clock_t& clock);
 
   bus::Bus& bus_;
   Computer& computer_;
@@ -112,6 +130,10 @@ class BusAdapter : public sim::Component {
   bool rr_activity_ = false;
   std::int32_t rr_read_seq_ = 0;
   std::int8_t rr_read_quantity_ = 0;
+  // LR command state: the read request counter and its quantity (lr_cmd_t's codes).
+  bool lr_activity_ = false;
+  std::int32_t lr_read_seq_ = 0;
+  std::int8_t lr_read_quantity_ = 0;
 };
 
 }  // namespace lgc::io
