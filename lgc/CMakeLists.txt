@@ -63,6 +63,7 @@ add_library(lgcb_lgc_node STATIC
   programs/rendezvous_start.cpp
   programs/servicer.cpp
   programs/ascent_program.cpp
+  programs/doi_program.cpp
   programs/rendezvous_program.cpp
   programs/terminal_phase.cpp)
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)

@@ -13,6 +13,7 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program_config.hpp"
 #include "lgc/programs/ascent_config.hpp"
+#include "lgc/programs/doi_config.hpp"
 #include "lgc/programs/landing_config.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
@@ -134,11 +135,12 @@ struct LgcConfig {
   std::vector<double> gojam_at_s;
   programs::AimpointProgramConfig aimpoint;  // the prelaunch aim point search (programs has aimpoint)
   programs::LandingConfig landing;  // the powered landing's pad load (programs has p63)
+  programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, p20 [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20 [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -158,6 +160,7 @@ struct LgcConfig {
     a.check(ascending, "must be non-negative and ascending");
     a.child("aimpoint", aimpoint);
     a.child("landing", landing);
+    a.child("doi", doi);
   }
 };
 

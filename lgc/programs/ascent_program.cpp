@@ -91,8 +91,8 @@ class P12 final : public AscentProgram {
   template <int B, class D = dim::None>
   using V = typename A::template V<B, D>;
 
-  P12(Computer& c, Servicer& s, const LgcConfig& cfg)
-      : c_(c), servicer_(s), cfg_(cfg.ascent), liftoff_s_(cfg.servicer.liftoff_s), x_(c.registry()),
+  P12(Computer& c, Servicer& s, const LgcConfig& cfg, const AscentBurn& burn)
+      : c_(c), servicer_(s), cfg_(burn.guidance), liftoff_s_(burn.t_ignition_s), burn_(burn), x_(c.registry()),
         core_{make_core(cfg)}, pending_{core_} {
     load(cfg);
     pending_ = core_;
@@ -198,14 +198,22 @@ class P12 final : public AscentProgram {
 
   // The pre-launch load (the ground's work: no cycles charged).
   void load(const LgcConfig& cfg) {
-    if (liftoff_s_ < 0) throw std::invalid_argument("lgc.servicer.liftoff_s: P12 needs the ignition time");
+    if (liftoff_s_ < 0) throw std::invalid_argument(burn_.ignition_key + ": " + burn_.program + " needs the ignition time");
     if (cfg_.targeting == AscentTargeting::intercept && !(cfg_.t_arrival_s > cfg_.t_ignition_nominal_s + 60.0 &&
                                            cfg_.t_arrival_s < cfg_.t_ignition_nominal_s + 5200.0))
       throw std::invalid_argument("lgc.ascent.t_arrival_s: intercept needs a time of arrival 60..5200 s after "
                                   "t_ignition_nominal_s (write it, or enable ascent_case)");
     if (liftoff_s_ < cfg.servicer.start_s)
-      throw std::invalid_argument("lgc.servicer.liftoff_s: must not precede lgc.servicer.start_s");
+      throw std::invalid_argument(burn_.ignition_key + ": must not precede lgc.servicer.start_s");
     Erasable& e = c_.erasable();
+    if (burn_.in_flight) {
+      // A burn lit in flight (the DOI): TLIFTOFF is the LGC's one ignition time, read by SERVICER
+      // only on the surface, so the load puts this burn's TIG there and the ignition task, the
+      // restart and the steering clock below read it as they do for a lift-off.
+      if (cfg.load.lem_initial != LemLoad::orbit)
+        throw std::invalid_argument("lgc.load.lem_initial: " + burn_.program + " is lit in flight: the LEM must be loaded in orbit");
+      write_dp(e, *x_.tliftoff, std::round(liftoff_s_ * 100.0));
+    }
     write_dp(e, *x_.tignom, std::round(cfg_.t_ignition_nominal_s * 100.0));
     write_dp(e, *x_.tarrive, std::round(cfg_.t_arrival_s * 100.0));
     for (int i = 0; i < 3; ++i) {
@@ -362,6 +370,7 @@ class P12 final : public AscentProgram {
   Servicer& servicer_;
   AscentConfig cfg_;
   double liftoff_s_;
+  AscentBurn burn_;
   AscentErasable x_;
   Core core_;
   Core pending_;
@@ -370,15 +379,24 @@ class P12 final : public AscentProgram {
 
 }  // namespace
 
-std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
-  if (cfg.ascent.arithmetic == Arithmetic::reference) return std::make_unique<P12<fx::RefArith>>(c, servicer, cfg);
-  return std::make_unique<P12<fx::FlightArith>>(c, servicer, cfg);
+AscentBurn lift_off_burn(const LgcConfig& cfg) {
+  return AscentBurn{cfg.ascent, cfg.servicer.liftoff_s, "lgc.servicer.liftoff_s", "P12", false};
 }
 
-std::unique_ptr<Started> start_ascent(StartContext& ctx) {
+std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg,
+                                                   const AscentBurn& burn) {
+  if (burn.guidance.arithmetic == Arithmetic::reference) return std::make_unique<P12<fx::RefArith>>(c, servicer, cfg, burn);
+  return std::make_unique<P12<fx::FlightArith>>(c, servicer, cfg, burn);
+}
+
+std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
+  return make_ascent_program(c, servicer, cfg, lift_off_burn(cfg));
+}
+
+std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name) {
   Servicer* servicer = ctx.started.find<Servicer>();
-  if (!servicer) throw std::invalid_argument("p12 runs in servicer: list servicer before p12");
-  std::unique_ptr<AscentProgram> p = make_ascent_program(ctx.computer, *servicer, ctx.cfg);
+  if (!servicer) throw std::invalid_argument(std::string(name) + " runs in servicer: list servicer before " + name);
+  std::unique_ptr<AscentProgram> p = make_ascent_program(ctx.computer, *servicer, ctx.cfg, burn);
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();
   downlink::List& list = ctx.downlink;
@@ -393,5 +411,7 @@ std::unique_ptr<Started> start_ascent(StartContext& ctx) {
   list.add(reg, {"ASCFLAG", "ASCFLAG", 0, false, 1.0, "-"});
   return hold(std::move(p));
 }
+
+std::unique_ptr<Started> start_ascent(StartContext& ctx) { return start_e_guidance_burn(ctx, lift_off_burn(ctx.cfg), "p12"); }
 
 }  // namespace lgc::programs

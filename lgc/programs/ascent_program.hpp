@@ -27,6 +27,7 @@
 // is held in the program object at the same scales, committed at each step's completion so a
 // restart re-enters from the last completed cycle.
 #include <memory>
+#include <string>
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/lgc_config.hpp"
@@ -49,9 +50,28 @@ class AscentProgram {
   virtual AscentReadout readout() const = 0;
 };
 
-// Allocates P12's erasable and loads its targets from cfg.ascent. Throws std::invalid_argument
-// when the load cannot be flown (no lift-off time, targets outside the scales).
+// One E-guidance burn as P12 flies it: the targets and constants, the ignition time and the key
+// that holds it (for the error naming it), and where it is lit. A lift-off (P12) starts on the
+// surface at lgc.servicer.liftoff_s; a burn in flight (the DOI, R-446 6.1) is lit from orbit, its
+// TIG loaded into TLIFTOFF, the LGC's ignition time (SERVICER reads it only on the surface).
+struct AscentBurn {
+  AscentConfig guidance;
+  double t_ignition_s = -1.0;
+  std::string ignition_key;  // "lgc.servicer.liftoff_s", "lgc.doi.t_ignition_s"
+  std::string program;       // "P12", "DOI"
+  bool in_flight = false;
+};
+
+// Allocates P12's erasable and loads its targets from cfg.ascent (the lift-off) or from `burn`.
+// Throws std::invalid_argument when the load cannot be flown (no ignition time, targets outside
+// the scales, a burn in flight on a LEM loaded on the surface).
 std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg);
+std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servicer, const LgcConfig& cfg,
+                                                   const AscentBurn& burn);
+
+// P12's start for any E-guidance burn: inside the SERVICER listed before it, started, its words
+// on the downlink. `name` is the program's name in the list (for the error).
+std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name);
 
 // The registry's start (program_table.cpp): P12 inside the SERVICER listed before it, started,
 // its words (TGO, TCUTOFF, RDOTD, VTHETAD, VEEST, UNFC, CDUD, ASCFLAG) on the downlink.

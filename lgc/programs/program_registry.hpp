@@ -39,6 +39,7 @@ enum class Hw : std::uint32_t {
   ascent_engine = 1u << 3,  // channel 11's engine-on bit fires the ascent engine: bus.ascent_stage
   rr = 1u << 4,             // the rendezvous radar on <V>_RR_CMD: bus.publish_rr_cmd; the vehicle's rr
   lr = 1u << 5,             // the landing radar: the vehicle's lr
+  descent_engine = 1u << 6,  // channel 11's engine-on bit fires the descent engine: bus.ascent_stage false
 };
 constexpr Hw operator|(Hw a, Hw b) { return static_cast<Hw>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b)); }
 constexpr bool has(Hw set, Hw bit) { return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(bit)) != 0; }

@@ -5,6 +5,7 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
+#include "lgc/programs/doi_program.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_start.hpp"
 #include "lgc/programs/servicer.hpp"
@@ -17,6 +18,7 @@ constexpr ProgramEntry kPrograms[] = {
   // name       config child   needs                                   runs in     major mode  start
   {"servicer",  "servicer",    Hw::imu | Hw::cdu,                      "",         0,          &start_servicer},
   {"p12",       "ascent",      Hw::effectors | Hw::ascent_engine,      "servicer", 12,         &start_ascent},
+  {"doi",       "doi",         Hw::effectors | Hw::descent_engine,     "servicer", 40,         &start_doi},
   {"p20",       "rendezvous",  Hw::effectors | Hw::rr,                 "servicer", 20,         &start_rendezvous},
   {"aimpoint",  "aimpoint",    Hw::none,                               "servicer", 0,          &start_aimpoint},
 };
@@ -34,6 +36,7 @@ constexpr HwName kHw[] = {
     {Hw::cdu, "the CDU angle counters", "require_cdu", "cdu"},
     {Hw::effectors, "the engine and jet commands", "publish_effectors", ""},
     {Hw::ascent_engine, "the ascent engine", "ascent_stage", ""},
+    {Hw::descent_engine, "the descent engine", "ascent_stage false", ""},
     {Hw::rr, "the rendezvous radar", "publish_rr_cmd", "rr"},
     {Hw::lr, "the landing radar", "", "lr"},
 };
@@ -44,6 +47,7 @@ bool wired(const io::BusAdapterConfig& bus, Hw bit) {
     case Hw::cdu: return bus.require_cdu;
     case Hw::effectors: return bus.publish_effectors;
     case Hw::ascent_engine: return bus.ascent_stage;
+    case Hw::descent_engine: return !bus.ascent_stage;
     case Hw::rr: return bus.publish_rr_cmd;
     default: return true;  // no bus key: the vehicle check decides
   }

@@ -740,3 +740,7 @@ reproduced:
     r446: "Table 5.2, case 6, position RSS at the end of the first tracking sector"
   - id: table5_2.case6.pos_overhead
     r446: "Table 5.2, case 6, position RSS overhead at launch"
+  - id: descent_hohmann.h_perilune.lgc
+    r446: "Ch. 8 (8.2, 8.3.1), Hohmann descent orbit, 50,000 ft perilune after the LGC's DOI"
+  - id: descent_equal_period.h_perilune.lgc
+    r446: "Ch. 8 (8.2, 8.4), equal-period descent orbit, 50,000 ft perilune after the LGC's DOI"

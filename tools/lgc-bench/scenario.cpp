@@ -95,6 +95,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
   } catch (const std::invalid_argument& e) {
     throw cfg::Error(file_name, "ascent_case", e.what());
   }
+  try {
+    ground::apply_descent_case(sc.descent_case, sc.sim, sc.lem.lgc, sc.lem.imu.initial_q_sm_to_mci);
+  } catch (const std::invalid_argument& e) {
+    // The message starts with the key it names: a sim key the case reads, or a case field.
+    const std::string msg = e.what();
+    const auto colon = msg.find(": ");
+    if (colon == std::string::npos) throw cfg::Error(file_name, "descent_case", msg);
+    const std::string key = msg.substr(0, colon);
+    throw cfg::Error(file_name, key.rfind("sim.", 0) == 0 ? key : "descent_case." + key, msg.substr(colon + 2));
+  }
   // Cross-field checks that need the lunar profile (an orbit below the surface, ...).
   try {
     sim::validate(sc.sim, "sim");

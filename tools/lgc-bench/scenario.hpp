@@ -14,6 +14,7 @@
 #include "sim/truth/moon.hpp"
 #include "sim/truth/sim_config.hpp"
 #include "tools/ground/ascent_case_section.hpp"
+#include "tools/ground/descent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 #include "tools/lgc-bench/channel_pattern.hpp"
 
@@ -116,6 +117,7 @@ struct Scenario {
   CsmAvionics csm;
   std::vector<SequenceStep> sequence;
   ground::AscentCaseSection ascent_case;  // applied after reading (tools/ground/ascent_case_section.hpp)
+  ground::DescentCaseSection descent_case;  // applied after reading (tools/ground/descent_case_section.hpp)
 
   template <class A>
   void visit(A& a) {
@@ -132,6 +134,8 @@ struct Scenario {
     a.child("bus", bus);
     a.child("log", log);
     a.child("ascent_case", ascent_case);
+    a.child("descent_case", descent_case);
+    a.check_struct(!(ascent_case.enabled && descent_case.enabled), "ascent_case and descent_case: enable one");
     a.child("sim", sim);
     a.child("lem", lem);
     a.check_struct(!lem.rr.enabled || sim.csm.enabled, "lem.rr tracks the CSM: the scenario has no CSM");

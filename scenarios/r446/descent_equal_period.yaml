@@ -1,0 +1,33 @@
+# R-446 Vol. II Ch. 8, the descent: Equal-period descent (R-446 8.2, 8.4): the DOI at r = a, 94.03
+# deg before perilune, 372.0 fps turning the velocity 4.03 deg down, 31 s at full thrust; coast
+# 1,760.2 s to the 50,000 ft perilune (5,670.9 fps), the CSM 8.06 deg behind (docs/descent-
+# guidance.md section 5).
+#
+# Flown by the emulated LGC: SERVICER navigates from the IMU's PIPA pulses and CDU angles; the DOI
+# is P12's E guidance (R-446 6.1: "the ascent guidance equations could be used for the LEM Hohmann
+# descent injection maneuver if no engine throttling is performed"), free altitude, fixed targets
+# rdot_D, v_theta_D, on the descent engine at full thrust, cut off from the Waitlist; then SERVICER
+# navigates the coast. `descent_case` builds the CSM orbit, the separated LEM with it at the DOI
+# attitude, the site (section 7's range downrange of perilune at the hover time, with the Moon's
+# rotation), the mass split (R-446 8.3.2), the landing REFSMMAT, lem.lgc.doi and lem.lgc.landing
+# (TIG at perilune, W0, ZOOMTIME, the section 7 targets): tools/ground/descent_case_section.hpp.
+# The run ends a little past perilune; tests/acceptance/test_lgc_doi.cpp checks the perilune.
+# p63 will be added to the program list when the powered landing lands (programs [servicer, doi,
+# p63]; with it the duration grows to the touchdown, about 570 s past perilune).
+name: r446_descent_equal_period
+description: "R-446 Ch. 8: equal_period descent-orbit injection flown by the LGC, coast to the 50,000 ft perilune"
+seed: 1
+duration_s: 1840.0
+descent_case: {enabled: true, kind: equal_period, start: doi, doi_ignition_s: 20.0}
+log: {periodic_every_n_frames: 100}
+sim:
+  profile: r446
+  lem:
+    thrust_termination_sigma_fps: 0.0   # the guidance's own cutoff only (no Fig. 6.17 dispersion)
+lem:
+  imu: {enabled: true, preset: perfect}
+  cdu: {enabled: true}
+  lgc:
+    enabled: true
+    programs: [servicer, doi]
+    bus: {require_imu: true, publish_effectors: true, ascent_stage: false}
