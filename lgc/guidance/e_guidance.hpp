@@ -48,6 +48,11 @@ struct EGuidanceParams {
   double cutoff_s = 4.0;          // T_go below this: schedule the cutoff at t + T_go (field notes)
   int first_passes = 4;           // passes through the T_go loop on the first cycle (Fig. 6.6)
   int slope_min_samples = 10;     // 1/a_T samples before the filter's slope (-1/v_e) is estimated
+  // T_go from the speed to be gained, T = tau (1 - e^(-|v_g| / v_e)) (App. B's rocket equation),
+  // v_g = (r'_D - r', (h_D - h) / r_D, -y'), instead of Eq. 6.57's angular momentum alone. For a
+  // burn that is not mostly horizontal (the equal-period DOI: 372 fps down, 13 fps back) h hardly
+  // changes, and Eq. 6.57 read T_go = 3 s at the start of a 31 s burn. Off for the ascent.
+  bool t_go_from_speed = false;
 };
 
 template <class A>
@@ -164,7 +169,17 @@ class EGuidance {
       const Q<1> one = A::template q<1>(1.0);
       int passes = 1;
       Time t_try;
-      if (!t_go_valid_) {
+      if (p_.t_go_from_speed) {
+        Vel vg;
+        vg[0] = tg.rdot_d - geo.rdot;
+        // The horizontal part from the angular momentum to gain, (h_D - h) / r_D: descending, the
+        // LEM's v_theta grows by itself (h is kept), 4.8 fps over the equal-period burn.
+        vg[1] = div<7>(fx::rescale<25>(h_d - h), r_d);
+        vg[2] = -geo.ydot;
+        const auto xs = div<0>(fx::abval(vg), v_e_);
+        t_try = mul<17>(tau_, one - exp_neg<A>(limit(xs, Q<0>{}, A::template q<0>(0.99))));
+        passes = 0;
+      } else if (!t_go_valid_) {
         // First cycle: h_c = 0 (Eq. 6.40 with h_c,1 = 0), then several passes (Fig. 6.6).
         k_hc_ = one;
         t_try = mul<17>(tau_, one - mul<1>(e0, k_hc_));

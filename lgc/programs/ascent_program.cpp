@@ -188,6 +188,7 @@ class P12 final : public AscentProgram {
     p.ve_nominal_mps = cfg_.ve_nominal_mps;
     p.freeze_s = cfg_.freeze_s;
     p.cutoff_s = cfg_.cutoff_s;
+    p.t_go_from_speed = burn_.t_go_from_speed;
     const auto& a = cfg_.r_aim_mci_m;
     const double tof_cs = std::round((cfg_.t_arrival_s - cfg_.t_ignition_nominal_s) * 100.0);
     return Core{G(p),

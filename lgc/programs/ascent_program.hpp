@@ -60,6 +60,7 @@ struct AscentBurn {
   std::string ignition_key;  // "lgc.servicer.liftoff_s", "lgc.doi.t_ignition_s"
   std::string program;       // "P12", "DOI"
   bool in_flight = false;
+  bool t_go_from_speed = false;  // EGuidanceParams::t_go_from_speed (the DOI)
 };
 
 // Allocates P12's erasable and loads its targets from cfg.ascent (the lift-off) or from `burn`.

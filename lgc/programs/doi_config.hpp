@@ -23,7 +23,11 @@ struct DoiConfig {
   double vtheta_d_fps = 5187.9;  // horizontal velocity after the burn, along the motion (v_theta_D)
   std::array<double, 3> n_orbit{0.0, 0.0, 1.0};  // unit normal of the orbit plane, r x v sense
   double r_injection_m = 1741.6e3 + 80.0 * sim::units::kNmToM;  // the first T_go pass's r_D
-  double freeze_s = 10.0;   // c1, c2 frozen below this T_go (6.2.2)
+  // c1, c2 frozen below this T_go (6.2.2). The ascent's 10 s guards radius control's 1/T_go^2;
+  // free altitude's c1 = (r'_D - r') / T_go has none, and over a frozen 10 s of the almost radial
+  // equal-period burn sin(alpha) = c1 / a_T drifts as the LEM lightens, which turns the small
+  // horizontal part: perilune +2,500 ft, 6 s early, against +0 ft, -0.1 s frozen only at cutoff_s.
+  double freeze_s = 4.0;
   double cutoff_s = 4.0;    // cutoff put on the Waitlist once T_go falls below this
   double ve_nominal_mps = 301.0 * sim::units::kG0Mps2;  // the DPS (R-446 8.3.2): 1/a_T filter prior
 

@@ -27,7 +27,8 @@ AscentBurn doi_burn(const LgcConfig& cfg) {
   g.freeze_s = d.freeze_s;
   g.cutoff_s = d.cutoff_s;
   g.ve_nominal_mps = d.ve_nominal_mps;
-  return AscentBurn{g, d.t_ignition_s, "lgc.doi.t_ignition_s", "DOI", true};
+  // T_go from the speed to be gained (e_guidance.hpp): the equal-period burn is almost radial.
+  return AscentBurn{g, d.t_ignition_s, "lgc.doi.t_ignition_s", "DOI", true, true};
 }
 
 std::unique_ptr<Started> start_doi(StartContext& ctx) {

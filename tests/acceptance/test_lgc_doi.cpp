@@ -59,6 +59,20 @@ Section5 section5(bool hohmann) {
   return s;
 }
 
+// r' and v_theta on the descent orbit dt_s after perilune (Kepler's equation by Newton).
+Section5 on_descent_orbit(bool hohmann, double dt_s) {
+  const double rc = kR + 80.0 * kNm, rp = kR + 50000.0 * kFt;
+  const double a = hohmann ? 0.5 * (rc + rp) : rc, e = 1.0 - rp / a;
+  const double n = std::sqrt(kMu / (a * a * a)), m = n * dt_s;
+  double big_e = m;
+  for (int i = 0; i < 50; ++i) big_e -= (big_e - e * std::sin(big_e) - m) / (1.0 - e * std::cos(big_e));
+  const double r = a * (1.0 - e * std::cos(big_e));
+  Section5 s{};
+  s.rdot_fps = std::sqrt(kMu * a) * e * std::sin(big_e) / r / kFt;         // r' = sqrt(mu a) e sin E / r
+  s.vtheta_fps = std::sqrt(kMu * a * (1.0 - e * e)) / r / kFt;             // h / r
+  return s;
+}
+
 struct Perilune {
   double altitude_ft, t_s, speed_fps;
   double dir[3];  // unit vector to the perilune
@@ -90,15 +104,18 @@ void fly_and_check(const char* name, const std::string& file, bool hohmann) {
   const Section5 x = section5(hohmann);
   bench::Scenario sc = load(file);
   const auto& doi = sc.lem.lgc.doi;
-  // The ground's targets are the geometry's (0.01 fps: both are double).
-  EXPECT_NEAR(doi.rdot_d_fps, x.rdot_fps, 0.01) << name;
-  EXPECT_NEAR(doi.vtheta_d_fps, x.vtheta_fps, 0.01) << name;
-  // and section 5's table (printed to 0.1 fps).
-  EXPECT_NEAR(doi.vtheta_d_fps, hohmann ? 5187.9 : 5272.1, 0.05) << name;
-  EXPECT_NEAR(doi.rdot_d_fps, hohmann ? 0.0 : -371.7, 0.05) << name;
-  // TIG at perilune = DOI TIG + half the finite burn (7.6 s, 31 s: section 5) + the coast.
+  // Section 5's table (printed to 0.1 fps) from the geometry.
+  EXPECT_NEAR(x.vtheta_fps, hohmann ? 5187.9 : 5272.1, 0.05) << name;
+  EXPECT_NEAR(x.rdot_fps, hohmann ? 0.0 : -371.7, 0.05) << name;
+  // TIG at perilune = DOI TIG + half the finite burn (7.6 s, 30.6 s: section 5) + the coast.
   const double half_burn = sc.lem.lgc.landing.t_ignition_s - doi.t_ignition_s - x.coast_s;
-  EXPECT_NEAR(half_burn, hohmann ? 3.8 : 15.5, 0.3) << name;
+  EXPECT_NEAR(half_burn, hohmann ? 3.80 : 15.32, 0.05) << name;
+  // The ground's targets: the descent orbit half a burn past the injection point (0.01 fps: both double).
+  const Section5 bo = on_descent_orbit(hohmann, -x.coast_s + half_burn);
+  EXPECT_NEAR(doi.rdot_d_fps, bo.rdot_fps, 0.01) << name;
+  EXPECT_NEAR(doi.vtheta_d_fps, bo.vtheta_fps, 0.01) << name;
+  std::printf("%s: targets at cutoff rdot_D %.2f fps, v_theta_D %.2f fps (impulsive %.2f, %.2f)\n", name,
+              doi.rdot_d_fps, doi.vtheta_d_fps, x.rdot_fps, x.vtheta_fps);
 
   bench::RunOptions opt;
   const bench::RunResult r = bench::run_scenario(sc, opt);
@@ -153,6 +170,16 @@ TEST(DescentCase, UnknownKindNamesTheKey) {
     ADD_FAILURE() << "an unknown kind was accepted";
   } catch (const cfg::Error& e) {
     EXPECT_EQ(e.key_path(), "descent_case.kind") << e.what();
+  }
+}
+
+TEST(DescentCase, DoiOnTheAscentEngineNamesTheKey) {
+  try {
+    load("descent_hohmann.yaml", {"lem.lgc.bus.ascent_stage=true"});
+    ADD_FAILURE() << "doi on the ascent engine was accepted";
+  } catch (const cfg::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("doi needs the descent engine: set bus.ascent_stage false"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -113,6 +113,12 @@ DescentCase make_descent_case(const DescentCaseSpec& s) {
   const double used = m0 * -std::expm1(-c.dv_mps / ve);
   c.burn_s = used * ve / (s.dps_thrust_lbf * kLbfToN);
   c.doi_propellant_lb = used / kLbToKg;
+  {
+    const PlanarState bo = ellipse_state_from_perilune(c.a_m, c.e, mu, -c.coast_s + 0.5 * c.burn_s);
+    const double rm = std::hypot(bo.r_m[0], bo.r_m[1]);
+    c.rdot_cutoff_mps = (bo.r_m[0] * bo.v_mps[0] + bo.r_m[1] * bo.v_mps[1]) / rm;
+    c.vtheta_cutoff_mps = (bo.r_m[0] * bo.v_mps[1] - bo.r_m[1] * bo.v_mps[0]) / rm;
+  }
 
   double csm_angle_t0 = 0.0;
   if (s.start == DescentStart::doi) {

@@ -52,8 +52,13 @@ struct DescentCase {
   double r_csm_m = 0, v_csm_mps = 0, n_csm_radps = 0;
   double r_perilune_m = 0, a_m = 0, e = 0;
   double r_injection_m = 0;             // where the DOI happens (r_c)
-  double rdot_injection_mps = 0;        // the descent orbit's radial rate just after the DOI
-  double vtheta_injection_mps = 0;      // and its horizontal velocity (the E guidance's targets)
+  double rdot_injection_mps = 0;        // the descent orbit's radial rate at the (impulsive) injection
+  double vtheta_injection_mps = 0;      // and its horizontal velocity (section 5's numbers)
+  // The E guidance's targets: the descent orbit's r' and v_theta where the finite burn ends, half a
+  // burn past the injection point (the burn is centred on it, so the orbit after cutoff is the
+  // impulsive one). Targeting the injection point's values at the cutoff instead puts the Hohmann
+  // apolune at the cutoff and the perilune half a burn (3.8 s) late.
+  double rdot_cutoff_mps = 0, vtheta_cutoff_mps = 0;
   double dv_mps = 0;                    // impulsive DOI
   double injection_angle_deg = 0;       // central angle of the injection before perilune
   double coast_s = 0;                   // injection -> perilune (Kepler)

@@ -109,8 +109,8 @@ void apply_descent_case(const DescentCaseSection& c, sim::SimConfig& sim, lgc::L
 
   if (c.start == DescentStart::doi) {
     lgc.doi.t_ignition_s = k.t_doi_ignition_s;
-    lgc.doi.rdot_d_fps = k.rdot_injection_mps / kFtToM;
-    lgc.doi.vtheta_d_fps = k.vtheta_injection_mps / kFtToM;
+    lgc.doi.rdot_d_fps = k.rdot_cutoff_mps / kFtToM;
+    lgc.doi.vtheta_d_fps = k.vtheta_cutoff_mps / kFtToM;
     lgc.doi.n_orbit = {0.0, 0.0, 1.0};
     lgc.doi.r_injection_m = k.r_injection_m;
     lgc.doi.ve_nominal_mps = sim.lem.descent.isp_s * sim::units::kG0Mps2;

@@ -13,8 +13,8 @@
 //   sim.lem.mass: R-446 8.3.2's split: the ascent stage 8,835 lb (its dry weight = 8,835 less the
 //            ascent and RCS propellant the scenario gives), descent dry + unusable 2,165 lb (the
 //            11,000 lb staging weight), descent propellant to make the LEM weigh W0 (section 8);
-//   lem.lgc.doi (start doi): TIG, the targets rdot_D, v_theta_D of the descent orbit at the
-//            injection point, the orbit normal, r_D;
+//   lem.lgc.doi (start doi): TIG, the targets rdot_D, v_theta_D (the descent orbit's where the
+//            burn, centred on the injection point, ends: descent_case.hpp), the orbit normal, r_D;
 //   lem.lgc.landing: t_ignition_s (the perilune), mass_ignition_lb (W0), zoom_s and the braking /
 //            approach targets of section 7;
 //   lem.lgc.load.site_fixed_m (RLS): the site, Moon-fixed;
