@@ -49,7 +49,7 @@ TEST(ProgramRegistry, EveryEntryIsFoundByItsNameAndConfiguredByAChildOfTheLoad) 
 
 TEST(ProgramRegistry, AnUnknownProgramIsRefusedWithTheKnownOnes) {
   EXPECT_EQ(load_error("programs: [servicer, p63]\n"),
-            "scenario.yaml: lem.lgc.programs: unknown program 'p63' (known: servicer, p12, p20, aimpoint)");
+            "scenario.yaml: lem.lgc.programs: unknown program 'p63' (known: servicer, p12, doi, p20, aimpoint)");
 }
 
 TEST(ProgramRegistry, AProgramListedBeforeTheOneItRunsInOrTwiceIsRefused) {
