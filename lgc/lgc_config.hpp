@@ -13,6 +13,7 @@
 #include "lgc/io/bus_adapter.hpp"
 #include "lgc/programs/aimpoint_program_config.hpp"
 #include "lgc/programs/ascent_config.hpp"
+#include "lgc/programs/doi_config.hpp"
 #include "lgc/programs/landing_config.hpp"
 #include "lgc/programs/lr_update_config.hpp"
 #include "lgc/programs/program_registry.hpp"
@@ -136,11 +137,12 @@ struct LgcConfig {
   programs::AimpointProgramConfig aimpoint;  // the prelaunch aim point search (programs has aimpoint)
   programs::LandingConfig landing;  // the powered landing's pad load (programs has p63)
   programs::LrUpdateConfig lr_update;  // R12's landing-radar weights (programs has r12)
+  programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, p20, aimpoint, r12 [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12 [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -161,6 +163,7 @@ struct LgcConfig {
     a.child("aimpoint", aimpoint);
     a.child("landing", landing);
     a.child("lr_update", lr_update);
+    a.child("doi", doi);
   }
 };
 

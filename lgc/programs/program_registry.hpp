@@ -40,6 +40,7 @@ enum class Hw : std::uint32_t {
   rr = 1u << 4,             // the rendezvous radar on <V>_RR_CMD: bus.publish_rr_cmd; the vehicle's rr
   lr = 1u << 5,             // the landing radar on <V>_LR_CMD: bus.publish_lr_cmd; the vehicle's lr
   auto_throttle = 1u << 6,  // the THRUST counter drives the descent engine's throttle: bus.auto_throttle
+  descent_engine = 1u << 7,  // channel 11's engine-on bit fires the descent engine: bus.ascent_stage false
 };
 constexpr Hw operator|(Hw a, Hw b) { return static_cast<Hw>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b)); }
 constexpr bool has(Hw set, Hw bit) { return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(bit)) != 0; }

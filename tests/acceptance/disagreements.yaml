@@ -768,3 +768,7 @@ reproduced:
     r446: "Fig. 8.12, altitude at the hover (the LGC flies P63-P66)"
   - id: fig8_12.range_hover.lgc
     r446: "Fig. 8.12, range at the hover (the LGC flies P63-P66)"
+  - id: descent_hohmann.h_perilune.lgc
+    r446: "Ch. 8 (8.2, 8.3.1), Hohmann descent orbit, 50,000 ft perilune after the LGC's DOI"
+  - id: descent_equal_period.h_perilune.lgc
+    r446: "Ch. 8 (8.2, 8.4), equal-period descent orbit, 50,000 ft perilune after the LGC's DOI"
