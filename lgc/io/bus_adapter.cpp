@@ -111,6 +111,9 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   e.descent_throttle = cfg_.descent_throttle;
   if (cfg_.auto_throttle) {
     thrust_pulses_ += computer_.take_drive_pulses(Counter::kThrust);
+    if (ch.test(chan::kDriveThrust)) auto_engaged_ = true;
+  }
+  if (auto_engaged_) {
     const double lbf = cfg_.throttle_manual_lbf + static_cast<double>(thrust_pulses_) * cfg_.thrust_pulse_lbf;
     e.descent_throttle = std::clamp(lbf / cfg_.throttle_full_lbf, 0.0, 1.0);  // the throttle's stops
   }

@@ -71,9 +71,11 @@ struct BusAdapterConfig {
   bool publish_effectors = false;   // the LGC commands engines and jets on <V>_EFFECTORS
   bool ascent_stage = false;        // which LEM engine channel 11's engine-on bit fires
   double descent_throttle = 1.0;    // fraction of full thrust while the descent engine is on
-  // The DECA (descent engine control assembly): with auto_throttle the THRUST counter's pulses
-  // (channel 14 bit 4) move the throttle up from the crew's manual setting, and descent_throttle
-  // above is not used. Luminary THROTTLE: FEXTRA = 4096 pulses = 5.13309e4 N, 2.8173 lbf a pulse.
+  // The DECA (descent engine control assembly): with auto_throttle, from the first frame the LGC
+  // enables the THRUST drive (channel 14 bit 4: P63's ignition, the throttle switched to AUTO),
+  // the THRUST counter's pulses move the throttle up from the crew's manual setting
+  // throttle_manual_lbf; before that descent_throttle holds (a DOI before the landing burns at
+  // it). Luminary THROTTLE: FEXTRA = 4096 pulses = 5.13309e4 N, 2.8173 lbf a pulse.
   bool auto_throttle = false;
   double throttle_manual_lbf = 1050.0;   // the manual throttle's setting the pulses add to (10 %)
   double throttle_full_lbf = 10500.0;    // full thrust: the throttle fraction's denominator
@@ -125,6 +127,7 @@ class BusAdapter : public sim::Component {
   std::int64_t cdu_applied_ = -1;
   std::int64_t imu_applied_ = -1;
   std::int64_t thrust_pulses_ = 0;  // the DECA's count above the manual setting
+  bool auto_engaged_ = false;       // the LGC has driven the THRUST counter (the throttle in AUTO)
   // RR command state: the designation last valid, the read request counter and its quantity.
   double rr_shaft_cmd_rad_ = 0.0, rr_trunnion_cmd_rad_ = 0.0;
   bool rr_activity_ = false;

@@ -12,6 +12,7 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/r12_program.hpp"
 #include "lgc/programs/servicer_avg.hpp"
 #include "sim/core/units.hpp"
 
@@ -103,15 +104,18 @@ class P63 final : public LandingProgram {
   using Mass = Q<16, dim::Kg>;
   using Clock = Q<28, dim::Cs>;
 
-  P63(Computer& c, Servicer& s, const LgcConfig& cfg)
-      : c_(c), servicer_(s), cfg_(cfg.landing), period_cs_(cfg.servicer.period_cs), x_(c.registry()), steer_(c) {
+  P63(Computer& c, Servicer& s, const LgcConfig& cfg, R12* r12)
+      : c_(c), servicer_(s), r12_(r12), cfg_(cfg.landing), period_cs_(cfg.servicer.period_cs), x_(c.registry()), steer_(c) {
     load(cfg);
   }
 
   void start() override {
-    const double t_pre_s = std::max(cfg_.t_ignition_s - kPreIgnitionS, 0.0);
-    c_.schedule_task_at(sim::from_seconds(t_pre_s), "P63START", [this](Context& ctx) { take_guidance(ctx); });
-    c_.schedule_task_at(sim::from_seconds(cfg_.t_ignition_s), "DPSIGN", [this](Context& ctx) { ignite(ctx); });
+    // The Waitlist reaches 162.5 s ahead: the first task arms the two at their times (LONGCALL).
+    const sim::time_ns t_pre = sim::from_seconds(std::max(cfg_.t_ignition_s - kPreIgnitionS, 0.0));
+    c_.schedule_task_at(std::min(t_pre, kLongCallHop), "P63ARM", [this, t_pre](Context& ctx) {
+      long_call(ctx, t_pre, "P63START", [this](Context& c2) { take_guidance(c2); });
+      long_call(ctx, sim::from_seconds(cfg_.t_ignition_s), "DPSIGN", [this](Context& c2) { ignite(c2); });
+    });
     c_.restart_table().define_job(kGroupLanding, 1,
                                   JobSpec{"P63RSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
     c_.phase_change(kGroupLanding, 1);
@@ -213,6 +217,17 @@ class P63 final : public LandingProgram {
 
   // ---- tasks -------------------------------------------------------------------------------------
 
+  // LONGCALL (Luminary): a task at t, however far ahead, in hops the Waitlist can hold.
+  static constexpr sim::time_ns kLongCallHop = 160 * sim::kNsPerSecond;
+  void long_call(Context& ctx, sim::time_ns t, const char* name, TaskFn fn) {
+    if (t - ctx.time() > kLongCallHop) {
+      ctx.waitlist_at(ctx.time() + kLongCallHop, "LONGCALL",
+                      [this, t, name, fn](Context& c2) { long_call(c2, t, name, fn); });
+    } else {
+      ctx.waitlist_at(t, name, std::move(fn));
+    }
+  }
+
   // TIG - 30 s: LUNLAND becomes SERVICER's guidance (the attitude maneuver first).
   void take_guidance(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
@@ -241,10 +256,10 @@ class P63 final : public LandingProgram {
     const sim::time_ns tig = std::max(ctx.time(), ns_of_cs(read_dp(e, *x_.tig)));
     if (!(f & kFlagGuidance)) {
       const sim::time_ns pre = std::max(ctx.time(), tig - sim::from_seconds(kPreIgnitionS));
-      ctx.waitlist_at(pre, "P63START", [this](Context& c2) { take_guidance(c2); });
+      long_call(ctx, pre, "P63START", [this](Context& c2) { take_guidance(c2); });
     }
     if (!(f & kFlagIgnited)) {
-      ctx.waitlist_at(tig, "DPSIGN", [this](Context& c2) { ignite(c2); });
+      long_call(ctx, tig, "DPSIGN", [this](Context& c2) { ignite(c2); });
     } else {
       // A GOJAM dropped channels 11-14: the burn and the throttle drive go on.
       ctx.set_channel(io::chan::kEngineOff, false);
@@ -345,8 +360,12 @@ class P63 final : public LandingProgram {
           if (k.phase == LandingPhase::braking) {
             enter(k, LandingPhase::approach, t_nav);
             k.cg = LG::frame(site.r, r, v_rel10);
+            // High gate: the landing radar's antenna to position 2 (Luminary HIGATJOB).
+            if (r12_) r12_->high_gate(ctx);
           } else {
             enter(k, LandingPhase::vertical, t_nav);
+            // P65-P67: the LR velocity updates take their final weight (LRWVFF).
+            if (r12_) r12_->set_final_phases(ctx, true);
           }
         }
       }
@@ -506,6 +525,7 @@ class P63 final : public LandingProgram {
 
   Computer& c_;
   Servicer& servicer_;
+  R12* r12_;  // the landing radar's reading and update, when r12 is listed before p63 (else none)
   LandingConfig cfg_;
   int period_cs_;
   LandingErasable x_;
@@ -522,15 +542,15 @@ class P63 final : public LandingProgram {
 
 }  // namespace
 
-std::unique_ptr<LandingProgram> make_landing_program(Computer& c, Servicer& servicer, const LgcConfig& cfg) {
-  if (cfg.landing.arithmetic == Arithmetic::reference) return std::make_unique<P63<fx::RefArith>>(c, servicer, cfg);
-  return std::make_unique<P63<fx::FlightArith>>(c, servicer, cfg);
+std::unique_ptr<LandingProgram> make_landing_program(Computer& c, Servicer& servicer, const LgcConfig& cfg, R12* r12) {
+  if (cfg.landing.arithmetic == Arithmetic::reference) return std::make_unique<P63<fx::RefArith>>(c, servicer, cfg, r12);
+  return std::make_unique<P63<fx::FlightArith>>(c, servicer, cfg, r12);
 }
 
 std::unique_ptr<Started> start_landing(StartContext& ctx) {
   Servicer* servicer = ctx.started.find<Servicer>();
   if (!servicer) throw std::invalid_argument("p63 runs in servicer: list servicer before p63");
-  std::unique_ptr<LandingProgram> p = make_landing_program(ctx.computer, *servicer, ctx.cfg);
+  std::unique_ptr<LandingProgram> p = make_landing_program(ctx.computer, *servicer, ctx.cfg, ctx.started.find<R12>());
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();
   downlink::List& list = ctx.downlink;

@@ -76,7 +76,10 @@ class LandingProgram {
 
 // Allocates the erasable and loads the pad load cfg.landing. Throws std::invalid_argument when it
 // cannot be flown (no TIG, TIG before SERVICER starts, no site).
-std::unique_ptr<LandingProgram> make_landing_program(Computer& c, Servicer& servicer, const LgcConfig& cfg);
+// `r12`: the landing radar's program, told of the high gate and of P65 (may be null).
+class R12;
+std::unique_ptr<LandingProgram> make_landing_program(Computer& c, Servicer& servicer, const LgcConfig& cfg,
+                                                     R12* r12 = nullptr);
 
 // The registry's start (program_table.cpp): inside the SERVICER listed before it; its words on
 // the downlink.

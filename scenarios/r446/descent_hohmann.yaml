@@ -10,13 +10,14 @@
 # attitude, the site (section 7's range downrange of perilune at the hover time, with the Moon's
 # rotation), the mass split (R-446 8.3.2), the landing REFSMMAT, lem.lgc.doi and lem.lgc.landing
 # (TIG at perilune, W0, ZOOMTIME, the section 7 targets): tools/ground/descent_case_section.hpp.
-# The run ends a little past perilune; tests/acceptance/test_lgc_doi.cpp checks the perilune.
-# p63 will be added to the program list when the powered landing lands (programs [servicer, doi,
-# p63]; with it the duration grows to the touchdown, about 570 s past perilune).
+# Then P63-P66 land from perilune (docs/lgc-landing.md; LEADTIME -0.5 s as in landing_*.yaml) with
+# R12 reading the landing radar over the flat terrain and updating SERVICER's state; the run ends
+# about 30-50 s after the touchdown. tests/acceptance/test_lgc_doi.cpp checks the perilune (the
+# run cut before TIG), test_lgc_landing.cpp the landing's Fig. 8.4 / 8.12 points from the DOI.
 name: r446_descent_hohmann
 description: "R-446 Ch. 8: hohmann descent-orbit injection flown by the LGC, coast to the 50,000 ft perilune"
 seed: 1
-duration_s: 3560.0
+duration_s: 4120.0
 descent_case: {enabled: true, kind: hohmann, start: doi, doi_ignition_s: 20.0}
 log: {periodic_every_n_frames: 100}
 sim:
@@ -26,7 +27,9 @@ sim:
 lem:
   imu: {enabled: true, preset: perfect}
   cdu: {enabled: true}
+  lr: {enabled: true}
   lgc:
     enabled: true
-    programs: [servicer, doi]
-    bus: {require_imu: true, publish_effectors: true, ascent_stage: false}
+    programs: [servicer, doi, r12, p63]
+    bus: {require_imu: true, publish_effectors: true, ascent_stage: false, auto_throttle: true, publish_lr_cmd: true}
+    landing: {lead_time_s: -0.5}

@@ -772,3 +772,31 @@ reproduced:
     r446: "Ch. 8 (8.2, 8.3.1), Hohmann descent orbit, 50,000 ft perilune after the LGC's DOI"
   - id: descent_equal_period.h_perilune.lgc
     r446: "Ch. 8 (8.2, 8.4), equal-period descent orbit, 50,000 ft perilune after the LGC's DOI"
+  - id: fig8_4.from_doi.hover_s.lgc
+    r446: "Fig. 8.4, time the hover is reached (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.altitude_150s.lgc
+    r446: "Fig. 8.4, altitude at 150 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.range_150s.lgc
+    r446: "Fig. 8.4, range from the ignition point at 150 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.altitude_300s.lgc
+    r446: "Fig. 8.4, altitude at 300 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.range_300s.lgc
+    r446: "Fig. 8.4, range at 300 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.altitude_hover.lgc
+    r446: "Fig. 8.4, altitude at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.from_doi.range_hover.lgc
+    r446: "Fig. 8.4, range at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.hover_s.lgc
+    r446: "Fig. 8.12, time the hover is reached (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.altitude_150s.lgc
+    r446: "Fig. 8.12, altitude at 150 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.range_150s.lgc
+    r446: "Fig. 8.12, range from the ignition point at 150 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.altitude_300s.lgc
+    r446: "Fig. 8.12, altitude at 300 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.range_300s.lgc
+    r446: "Fig. 8.12, range at 300 s (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.altitude_hover.lgc
+    r446: "Fig. 8.12, altitude at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_12.from_doi.range_hover.lgc
+    r446: "Fig. 8.12, range at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"

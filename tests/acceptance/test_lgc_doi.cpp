@@ -103,6 +103,8 @@ Perilune perilune_of(const double r[3], const double v[3], double t) {
 void fly_and_check(const char* name, const std::string& file, bool hohmann) {
   const Section5 x = section5(hohmann);
   bench::Scenario sc = load(file);
+  // The scenario goes on to land; the perilune is judged on the coast, before P63 starts (TIG - 30 s).
+  sc.duration_s = sc.lem.lgc.landing.t_ignition_s - 31.0;
   const auto& doi = sc.lem.lgc.doi;
   // Section 5's table (printed to 0.1 fps) from the geometry.
   EXPECT_NEAR(x.vtheta_fps, hohmann ? 5187.9 : 5272.1, 0.05) << name;

@@ -178,3 +178,38 @@ TEST(LgcLanding, UnreachableSiteAndThrottleRangeOutOfOrderAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// The whole descent (scenarios/r446/descent_*.yaml): separation in the CSM's orbit, the DOI flown
+// by the LGC (program doi), the coast with SERVICER navigating, then P63-P66 with R12 reading the
+// landing radar over the flat terrain. The same Fig. 8.4 / 8.12 points, from the LGC's own TIG.
+TEST(LgcLanding, HohmannFromTheDoiFig8_4) {
+  check_timeline("Fig. 8.4 from the DOI", "fig8_4.from_doi", fly("descent_hohmann.yaml"),
+                 {459.0, 43200.0, 132.0, 19880.0, 205.0, 200.0, 226.0});
+}
+TEST(LgcLanding, EqualPeriodFromTheDoiFig8_12) {
+  check_timeline("Fig. 8.12 from the DOI", "fig8_12.from_doi", fly("descent_equal_period.yaml"),
+                 {447.0, 42174.0, 116.0, 17537.0, 180.0, 200.0, 193.0});
+}
+
+// The landing radar must matter: from perilune with R-446 Fig. 6.17's IMU errors, the LGC's
+// altitude error at the low gate with R12 incorporating the LR, and with the LR read but not
+// incorporated. Bound with the LR: the altimeter's own error there (0.5 % + 2 ft at ~220 ft of
+// slant range: 2.3 ft, 1 sigma) times a few; without it the IMU's error stands.
+TEST(LgcLanding, TheLandingRadarMattersAtTheLowGate) {
+  const std::string lon = "lem.lr.site.longitude_deg=13.821599834";  // landing_hohmann.yaml's site
+  double err[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    const auto s = fly("landing_hohmann.yaml",
+                       {"lem.imu.preset=r446_fig6_17", "lem.lgc.programs=[servicer, r12, p63]",
+                        "lem.lgc.bus.publish_lr_cmd=true", "lem.lr.enabled=true", lon,
+                        std::string("lem.lgc.lr_update.enabled=") + (on ? "true" : "false")});
+    err[on] = s["lem_landing"]["low_gate_altitude_error_ft"].get<double>();
+  }
+  std::printf("low-gate altitude error (IMU Fig. 6.17): LR incorporated %+.1f ft, LR off %+.1f ft\n", err[1], err[0]);
+  EXPECT_LT(std::abs(err[1]), 10.0);
+  EXPECT_GT(std::abs(err[0]), 10.0 * std::abs(err[1]));
+}
+
+}  // namespace

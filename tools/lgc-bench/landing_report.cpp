@@ -56,8 +56,23 @@ void LandingReport::on_lem(const lgcb::truth_state_t& m) {
     ignition_fixed_ = std::array<double, 3>{u.x(), u.y(), u.z()};
   }
   const Sample s = sample(m);
-  if (s.t_s + 1e-9 >= next_sample_s_) {
-    timeline_.push_back(s);
+  // The timeline at exact times from TIG: linear between the two truth samples around each (TIG
+  // need not fall on a frame boundary; a frame is 10 ms).
+  while (s.t_s + 1e-9 >= next_sample_s_) {
+    Sample row = s;
+    if (last_ && s.t_s > last_->t_s && next_sample_s_ > last_->t_s) {
+      const double f = (next_sample_s_ - last_->t_s) / (s.t_s - last_->t_s);
+      const auto lerp = [f](double a, double b) { return a + f * (b - a); };
+      row.t_s = next_sample_s_;
+      row.h_ft = lerp(last_->h_ft, s.h_ft);
+      row.range_nm = lerp(last_->range_nm, s.range_nm);
+      row.v_h_fps = lerp(last_->v_h_fps, s.v_h_fps);
+      row.h_dot_fps = lerp(last_->h_dot_fps, s.h_dot_fps);
+      row.thrust_lbf = lerp(last_->thrust_lbf, s.thrust_lbf);
+      row.weight_lb = lerp(last_->weight_lb, s.weight_lb);
+      row.from_site_ft = lerp(last_->from_site_ft, s.from_site_ft);
+    }
+    timeline_.push_back(row);
     next_sample_s_ += judge_.every_s;
   }
   const Vector3d site(judge_.site_fixed_m.data());

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/core/units.hpp"
+#include "sim/truth/moon.hpp"
+
 namespace bench {
 
 namespace {
@@ -104,6 +107,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
     if (colon == std::string::npos) throw cfg::Error(file_name, "descent_case", msg);
     const std::string key = msg.substr(0, colon);
     throw cfg::Error(file_name, key.rfind("sim.", 0) == 0 ? key : "descent_case." + key, msg.substr(colon + 2));
+  }
+  // The descent case places the site: the landing radar's terrain is laid out about the same point.
+  if (sc.descent_case.enabled) {
+    sc.lem.lr.site.latitude_deg = sc.sim.lem.site.latitude_deg;
+    sc.lem.lr.site.longitude_deg = sc.sim.lem.site.longitude_deg;
+    sc.lem.lr.site.radius_m = sim::moon_profile(sc.sim.profile).radius_m + sc.sim.lem.site.altitude_ft * sim::units::kFtToM;
   }
   // Cross-field checks that need the lunar profile (an orbit below the surface, ...).
   try {
