@@ -13,6 +13,7 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/long_call.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs {
@@ -100,7 +101,7 @@ class P12 final : public AscentProgram {
 
   void start() override {
     // R-446 6.3: the engine is lit at the ignition time the program was given.
-    c_.schedule_task_at(sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) { ignite(ctx); });
+    long_call(c_, sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) { ignite(ctx); });
     // Restart group 3: a restart clears the Waitlist (and a GOJAM channels 11-14), so P12
     // re-establishes its ignition, its burn and its cutoff from ASCFLAG, TLIFTOFF and TCUTOFF.
     c_.restart_table().define_job(kGroupAscent, 1,
@@ -135,7 +136,7 @@ class P12 final : public AscentProgram {
       return std::max(ctx.time(), static_cast<sim::time_ns>(std::llround(read_dp(e, v) * 1e7)));
     };
     if (!(f & kFlagIgnition)) {
-      ctx.waitlist_at(at(*x_.tliftoff), "IGNITION", [this](Context& c2) { ignite(c2); });
+      long_call(ctx, at(*x_.tliftoff), "IGNITION", [this](Context& c2) { ignite(c2); });
     } else if (!(f & kFlagEngineOff)) {
       // A GOJAM turned the engine off with channel 11: the burn goes on.
       ctx.set_channel(io::chan::kEngineOff, false);

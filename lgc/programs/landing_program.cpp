@@ -12,6 +12,7 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/long_call.hpp"
 #include "lgc/programs/r12_program.hpp"
 #include "lgc/programs/servicer_avg.hpp"
 #include "sim/core/units.hpp"
@@ -110,12 +111,10 @@ class P63 final : public LandingProgram {
   }
 
   void start() override {
-    // The Waitlist reaches 162.5 s ahead: the first task arms the two at their times (LONGCALL).
+    // The Waitlist reaches 162.5 s ahead: TIG an hour after the DOI is reached by LONGCALL hops.
     const sim::time_ns t_pre = sim::from_seconds(std::max(cfg_.t_ignition_s - kPreIgnitionS, 0.0));
-    c_.schedule_task_at(std::min(t_pre, kLongCallHop), "P63ARM", [this, t_pre](Context& ctx) {
-      long_call(ctx, t_pre, "P63START", [this](Context& c2) { take_guidance(c2); });
-      long_call(ctx, sim::from_seconds(cfg_.t_ignition_s), "DPSIGN", [this](Context& c2) { ignite(c2); });
-    });
+    long_call(c_, t_pre, "P63START", [this](Context& c2) { take_guidance(c2); });
+    long_call(c_, sim::from_seconds(cfg_.t_ignition_s), "DPSIGN", [this](Context& c2) { ignite(c2); });
     c_.restart_table().define_job(kGroupLanding, 1,
                                   JobSpec{"P63RSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
     c_.phase_change(kGroupLanding, 1);
@@ -217,16 +216,6 @@ class P63 final : public LandingProgram {
 
   // ---- tasks -------------------------------------------------------------------------------------
 
-  // LONGCALL (Luminary): a task at t, however far ahead, in hops the Waitlist can hold.
-  static constexpr sim::time_ns kLongCallHop = 160 * sim::kNsPerSecond;
-  void long_call(Context& ctx, sim::time_ns t, const char* name, TaskFn fn) {
-    if (t - ctx.time() > kLongCallHop) {
-      ctx.waitlist_at(ctx.time() + kLongCallHop, "LONGCALL",
-                      [this, t, name, fn](Context& c2) { long_call(c2, t, name, fn); });
-    } else {
-      ctx.waitlist_at(t, name, std::move(fn));
-    }
-  }
 
   // TIG - 30 s: LUNLAND becomes SERVICER's guidance (the attitude maneuver first).
   void take_guidance(Context& ctx) {

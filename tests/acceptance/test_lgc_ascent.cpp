@@ -176,3 +176,13 @@ TEST(LgcAscent, ParkingOrbitAndEmergencyLaunchTargets) {
 }
 
 }  // namespace
+
+// A lift-off more than the Waitlist's 162.5 s after power-up: P12 arms its ignition by LONGCALL
+// hops (lgc/programs/long_call.hpp). Before, the Waitlist clamped the delay and the engine lit at
+// 162.49 s with SERVICER still on the surface. The burn is Fig. 6.8's (R-446: 421 s).
+TEST(LgcAscent, LateLiftOffIsReachedByLongcall) {
+  const auto s = fly("fig6_8.yaml", {"ascent_case.ignition_s=400", "duration_s=900"});
+  const auto& a = s["lem_ascent"];
+  EXPECT_NEAR(a["ignition_t_s"].get<double>(), 400.0, 0.011);
+  EXPECT_NEAR(a["burn_s"].get<double>(), 421.0, 3.0);
+}
