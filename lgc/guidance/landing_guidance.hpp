@@ -132,34 +132,36 @@ struct LandingGuidance {
   // which is the form above at q = 1. Luminary's QUADGUID keeps T + LEADTIME >= 0 (q >= 0).
   static Acc acceleration(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t, Time lead = Time{}) {
     if (lead < Time{} || lead > Time{}) return acceleration_lead(rg_, vg_, tg, t, lead);
-    Q<14, fx::dim::Cs> t8;
-    if constexpr (A::kFlight) {
-      t8 = fx::reinterpret<14, fx::dim::Cs>(t);
-    } else {
-      t8 = t / 8.0;
-    }
+    const Q<14, fx::dim::Cs> t8 = eighth(t);
     const auto three_quarters = A::template q<0>(0.75);
     Acc out;
     for (int i = 0; i < 3; ++i) {
-      Q<22, fx::dim::M> dr4;  // (1/4)(RD - RG)
-      if constexpr (A::kFlight) {
-        dr4 = fx::reinterpret<22, fx::dim::M>(tg.r[i] - rg_[i]);
-      } else {
-        dr4 = (tg.r[i] - rg_[i]) / 4.0;
-      }
+      const Q<22, fx::dim::M> dr4 = quarter(tg.r[i] - rg_[i]);  // (1/4)(RD - RG)
       const auto inner = div<10>(dr4, t8) - (tg.v[i] + vg_[i]);           // m/cs
       out[i] = tg.a[i] + div<-4>(mul<10>(three_quarters, inner), t8);     // m/cs^2
     }
     return out;
   }
 
-  static Acc acceleration_lead(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t, Time lead) {
-    Q<14, fx::dim::Cs> t8;
+ private:
+  // T/8 and (1/4) x: the same words read at scales 3 and 2 lower (free in flight).
+  static Q<14, fx::dim::Cs> eighth(Time t) {
     if constexpr (A::kFlight) {
-      t8 = fx::reinterpret<14, fx::dim::Cs>(t);
+      return fx::reinterpret<14, fx::dim::Cs>(t);
     } else {
-      t8 = t / 8.0;
+      return t / 8.0;
     }
+  }
+  static Q<22, fx::dim::M> quarter(Q<24, fx::dim::M> x) {
+    if constexpr (A::kFlight) {
+      return fx::reinterpret<22, fx::dim::M>(x);
+    } else {
+      return x / 4.0;
+    }
+  }
+
+  static Acc acceleration_lead(const Pos& rg_, const Vel& vg_, const Targets& tg, Time t, Time lead) {
+    const Q<14, fx::dim::Cs> t8 = eighth(t);
     Time tl = t + lead;
     if (tl < Time{}) tl = Time{};
     const Q<1> q = div<1>(tl, t);  // in [0, 1]
@@ -174,12 +176,7 @@ struct LandingGuidance {
     const auto three_quarters = A::template q<0>(0.75);
     Acc out;
     for (int i = 0; i < 3; ++i) {
-      Q<22, fx::dim::M> dr4;  // (1/4)(RD - RG)
-      if constexpr (A::kFlight) {
-        dr4 = fx::reinterpret<22, fx::dim::M>(tg.r[i] - rg_[i]);
-      } else {
-        dr4 = (tg.r[i] - rg_[i]) / 4.0;
-      }
+      const Q<22, fx::dim::M> dr4 = quarter(tg.r[i] - rg_[i]);  // (1/4)(RD - RG)
       const auto pos = mul<10>(c_r, div<10>(dr4, t8));
       const auto vel = mul<10>(c_v, tg.v[i]) + mul<10>(c_g, vg_[i]);
       out[i] = mul<-4>(c_a, tg.a[i]) + div<-4>(mul<10>(three_quarters, pos - vel), t8);
@@ -187,6 +184,7 @@ struct LandingGuidance {
     return out;
   }
 
+ public:
   // D5 (AFCCALC): the thrust acceleration AFC = ACG - g_G, g_G = CG g(R), in the guidance frame.
   static Acc thrust_acceleration(const Acc& acg, const Frame& cg, const Acc& g_sm) {
     return acg - fx::rescale<-4>(fx::mxv(cg, g_sm));

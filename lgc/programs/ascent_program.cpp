@@ -12,6 +12,7 @@
 #include "lgc/io/counters.hpp"
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/long_call.hpp"
 #include "sim/core/units.hpp"
@@ -73,16 +74,6 @@ struct AscentErasable {
 
 int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
 
-// A gimbal angle (fraction of a revolution) as CDU counts, 2^15 per revolution.
-template <class A>
-std::int32_t counts_of(typename A::template Q<0, dim::Rev> a) {
-  if constexpr (A::kFlight) {
-    const std::int32_t lsb = a.lsbs();  // 2^-28 rev
-    return static_cast<std::int32_t>((lsb + (lsb >= 0 ? 4096 : -4096)) / 8192);
-  } else {
-    return static_cast<std::int32_t>(std::lround(a * 32768.0));
-  }
-}
 template <class A>
 class P12 final : public AscentProgram {
  public:
@@ -323,36 +314,13 @@ class P12 final : public AscentProgram {
     if (rise_over && have_guidance) {
       putv<A>(e, *x_.unfc, o.u_thrust);
       const GimbalCommand<A> g = calcga<A>(o.u_thrust, k.tg.n_plane, refsmmat);
-      const std::int32_t want[3] = {counts_of<A>(g.outer), counts_of<A>(g.inner), counts_of<A>(g.middle)};
-      if (!(f & kFlagSteering)) {
-        // Enabling the error counters makes the CDUs' present readings the commanded angles.
-        ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
-        // CDUC holds the driven-to angles in the counters' own form (cdu_angles.hpp).
-        for (int i = 0; i < 3; ++i)
-          put_cdu(e, static_cast<addr::address_t>(x_.cduc->address + i),
-                  get_cdu(e, static_cast<addr::address_t>(addr::kCduX + i)));
-        f |= kFlagSteering;
-      }
-      for (int i = 0; i < 3; ++i) {
-        const auto cduc = static_cast<addr::address_t>(x_.cduc->address + i);
-        const std::int32_t w = wrap_counts(want[i]);
-        drive_[i] = wrap_counts(w - get_cdu(e, cduc));
-        put_cdu(e, cduc, w);
-        // CDUD is the display copy (SP, for the downlink), within a count of 180 deg.
-        e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(w));
-      }
-      // The counts go into CDUXCMD..CDUZCMD when the step completes (read-modify-write of a
-      // counter the drive is emptying, as under INHINT).
-      ctx.at_completion([this](sim::time_ns) {
-        Erasable& m = c_.erasable();
-        for (int i = 0; i < 3; ++i) {
-          const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
-          m.write(a, sp_raw(sp_value(m.read(a)) + drive_[i]));
-        }
-      });
-      ctx.set_channel(io::chan::kDriveCduX, true);
-      ctx.set_channel(io::chan::kDriveCduY, true);
-      ctx.set_channel(io::chan::kDriveCduZ, true);
+      bool engaged = (f & kFlagSteering) != 0;
+      steer_.drive(ctx, g, engaged);
+      if (engaged) f |= kFlagSteering;
+      // CDUD is the display copy (SP, for the downlink), within a count of 180 deg.
+      const std::int32_t want[3] = {cdu_counts_of<A>(g.outer), cdu_counts_of<A>(g.inner), cdu_counts_of<A>(g.middle)};
+      for (int i = 0; i < 3; ++i)
+        e.write(static_cast<addr::address_t>(x_.cdud->address + i), sp_raw(wrap_counts(want[i])));
     }
     if (o.cutoff_due && !(f & kFlagCutoff)) {
       // The Waitlist cuts the engine at the exact T_go (to its centisecond).
@@ -376,7 +344,7 @@ class P12 final : public AscentProgram {
   AscentErasable x_;
   Core core_;
   Core pending_;
-  std::int32_t drive_[3] = {0, 0, 0};
+  CduSteering<A> steer_{c_};
 };
 
 }  // namespace

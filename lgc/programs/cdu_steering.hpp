@@ -1,10 +1,10 @@
 #pragma once
 // Attitude steering through the IMU CDU error counters, for a program that commands a thrust
-// direction each guidance pass (the landing; P12 has its own copy of the same logic): CALCGA's
-// gimbal angles (calcga.hpp) become counts, and the difference from the angles already driven to
-// (CDUC, in the counters' own form, cdu_angles.hpp) goes into CDUXCMD..CDUZCMD when the step
-// completes (read-modify-write of a counter the drive is emptying, as under INHINT). The truth
-// slews the LEM to the attitude at which the gimbals read the commanded angles, at its rate limit.
+// direction each guidance pass (P12, P63): CALCGA's gimbal angles (calcga.hpp) become counts, and
+// the difference from the angles already driven to (CDUC, in the counters' own form,
+// cdu_angles.hpp) goes into CDUXCMD..CDUZCMD when the step completes (read-modify-write of a
+// counter the drive is emptying, as under INHINT). The truth slews the LEM to the attitude at
+// which the gimbals read the commanded angles, at its rate limit.
 //
 //   CDUC   x3   2^15/rev   angles the error counters have been driven to (found or allocated:
 //                           one set per computer, shared with any program that steers before)
