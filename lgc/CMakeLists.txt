@@ -65,6 +65,7 @@ add_library(lgcb_lgc_node STATIC
   programs/ascent_program.cpp
   programs/landing_program.cpp
   programs/doi_program.cpp
+  programs/abort_program.cpp
   programs/rendezvous_program.cpp
   programs/terminal_phase.cpp
   programs/r12_program.cpp)

@@ -18,6 +18,7 @@
 #include "lgc/programs/lr_update_config.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
+#include "lgc/programs/abort_config.hpp"
 #include "sim/core/config.hpp"
 
 namespace lgc {
@@ -138,11 +139,12 @@ struct LgcConfig {
   programs::LandingConfig landing;  // the powered landing's pad load (programs has p63)
   programs::LrUpdateConfig lr_update;  // R12's landing-radar weights (programs has r12)
   programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
+  programs::AbortConfig abort;  // P70/P71's pad load: the time-of-arrival polynomial (programs has abort)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12 [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -164,6 +166,7 @@ struct LgcConfig {
     a.child("landing", landing);
     a.child("lr_update", lr_update);
     a.child("doi", doi);
+    a.child("abort", abort);
   }
 };
 

@@ -23,7 +23,9 @@ class AscentIntercept {
   // starting value is not critical"). Returns the Lambert status.
   orbit::Status update(typename G::Clock t, typename G::Targets& tg) {
     if (!have_prediction_) return orbit::Status::bad_input;
-    const auto t_ff = fx::rescale<28>(tof_ - t_bo_);  // Eq. 6.71 (t_bo = t + T_go)
+    // Eq. 6.71 (t_bo = t + T_go), formed at B28: an abort's free fall (~5,700 s) is longer than
+    // the guidance clock's B19 cs reaches, though each time on that clock fits it.
+    const auto t_ff = fx::rescale<28>(tof_) - fx::rescale<28>(t_bo_);
     orbit::LambertOptions<A> opt;
     opt.transfer = orbit::Transfer::by_normal;
     opt.has_normal = true;

@@ -16,6 +16,7 @@
 #include <lgcb/lr_data_t.hpp>
 #define LGCB_HAVE_LR_DATA 1
 #endif
+#include <lgcb/panel_t.hpp>
 #if __has_include(<lgcb/lr_cmd_t.hpp>)
 #include <lgcb/lr_cmd_t.hpp>
 #define LGCB_HAVE_LR_CMD 1
@@ -58,7 +59,23 @@ BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
     computer_.radar_word(static_cast<std::uint16_t>(m.word));
   });
 #endif
+  // The crew's abort pushbuttons (lgcb::panel_t). They latch in; ABORT STAGE also fires the
+  // staging sequence: the pyros separate the stages and the engine-on command goes to the ascent
+  // engine from then on (the LM's abort stage wiring, outside the LGC).
+  // Out until pressed (channel 30 is active low: a bit left at 0 would read as a press).
+  computer_.channels().set_input(chan::kAbortWithDescent, false);
+  computer_.channels().set_input(chan::kAbortWithAscent, false);
+  bus_.subscribe<lgcb::panel_t>(cfg_.vehicle + "_PANEL", [this](const lgcb::panel_t& m) {
+    Channels& ch = computer_.channels();
+    if (m.abort) ch.set_input(chan::kAbortWithDescent, true);
+    if (m.abort_stage) {
+      ch.set_input(chan::kAbortWithAscent, true);
+      staged_ = true;
+    }
+  });
 }
+
+bool BusAdapter::engine_is_ascent() const { return cfg_.ascent_stage || staged_; }
 
 bool BusAdapter::ready(std::int64_t frame) const {
   return clock_.has(frame) && (!cfg_.require_cdu || cdu_.has(frame)) && (!cfg_.require_imu || imu_.has(frame));
@@ -106,8 +123,9 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   e.t_ns = clock.t_ns;
   e.frame = clock.frame;
   const bool on = ch.test(chan::kEngineOn) && !ch.test(chan::kEngineOff);
-  e.ascent_engine_on = on && cfg_.ascent_stage;
-  e.descent_engine_on = on && !cfg_.ascent_stage;
+  e.ascent_engine_on = on && engine_is_ascent();
+  e.descent_engine_on = on && !engine_is_ascent();
+  e.stage = staged_;
   e.descent_throttle = cfg_.descent_throttle;
   if (cfg_.auto_throttle) {
     thrust_pulses_ += computer_.take_drive_pulses(Counter::kThrust);

@@ -113,6 +113,7 @@ class BusAdapter : public sim::Component {
 
  private:
   void publish_outputs(const lgcb::frame_clock_t& clock);
+  bool engine_is_ascent() const;  // where channel 11's engine-on goes: the ascent stage alone, or staged
   void publish_rr_cmd(const lgcb::frame_clock_t& clock);
   void publish_lr_cmd(const lgcb::frame_clock_t& clock);
 
@@ -128,6 +129,7 @@ class BusAdapter : public sim::Component {
   std::int64_t imu_applied_ = -1;
   std::int64_t thrust_pulses_ = 0;  // the DECA's count above the manual setting
   bool auto_engaged_ = false;       // the LGC has driven the THRUST counter (the throttle in AUTO)
+  bool staged_ = false;             // the crew pressed ABORT STAGE: the stages are separated
   // RR command state: the designation last valid, the read request counter and its quantity.
   double rr_shaft_cmd_rad_ = 0.0, rr_trunnion_cmd_rad_ = 0.0;
   bool rr_activity_ = false;

@@ -13,6 +13,7 @@
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/cdu_steering.hpp"
+#include "lgc/programs/e_guidance_nav.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/long_call.hpp"
 #include "sim/core/units.hpp"
@@ -269,29 +270,9 @@ class P12 final : public AscentProgram {
     Core& k = pending_;
     mct::charge(kBookkeepingMct);
     const auto piptime = get<A, 28, dim::Cs>(e, *x_.piptime);
-    typename G::Nav nav;
-    nav.t = guidance_clock(e);
-    nav.r = getv<A, 24, dim::M>(e, *x_.rn);
-    nav.v = getv<A, 7, dim::MPerCs>(e, *x_.vn);
-    nav.dt = fx::rescale<17>(piptime - k.last_piptime);
-    // The PIPA counts the navigation just used (1 pulse = 1 cm/s = 1e-4 m/cs), stable member ->
-    // reference axes (REFSMMAT transposed). Not DELV: under a heavy load READACCS can have taken
-    // the next reading before this step runs (seen at a 47% RR CDU flood: the filter read a
-    // mismatched cycle and cut the engine off at 32 s).
-    typename A::template M<1> refsmmat;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) refsmmat.a[i][j] = get<A, 1>(e, *x_.refsmmat, 3 * i + j);
-    V<1, dim::MPerCs> dv_sm;
-    for (int i = 0; i < 3; ++i) {
-      const std::int32_t n = sp_value(e.read(static_cast<addr::address_t>(x_.delv->address + i)));
-      if constexpr (A::kFlight) {
-        dv_sm[i] = fx::rescale<1>(fx::Q<14>::from_lsb(static_cast<std::int64_t>(n) << 14) *
-                                  A::template q<-13, dim::MPerCs>(1e-4));
-      } else {
-        dv_sm[i] = n * 1e-4;
-      }
-    }
-    nav.dv = fx::rescale<1>(fx::vxm(dv_sm, refsmmat));
+    const typename A::template M<1> refsmmat = read_refsmmat<A>(e, *x_.refsmmat);
+    typename G::Nav nav =
+        read_e_guidance_nav<A>(e, {x_.rn, x_.vn, x_.delv}, guidance_clock(e), piptime, k.last_piptime, refsmmat);
     // A cycle in which the thrust axis turned (the pitch-over) reads the chord of the turn: keep
     // it out of the 1/a_T filter (docs/lgc-ascent.md), as the first, partly unpowered, cycle.
     const auto ux = getv<A, 1>(e, *x_.unitx);

@@ -40,7 +40,7 @@ using DimForce = fx::Dim<1, -2, 0, 1>;  // kg m/cs^2 (10^4 N)
 // listed with the landing) also uses 4.
 constexpr int kGroupLanding = 4;
 constexpr int kRestartPriority = 30;
-constexpr int kFlagIgnited = 1, kFlagSteering = 2, kFlagGuidance = 4;
+constexpr int kFlagIgnited = 1, kFlagSteering = 2, kFlagGuidance = 4, kFlagEnded = 8;
 constexpr double kPreIgnitionS = 30.0;  // the attitude maneuver to the ignition attitude starts here
 constexpr int kAlarmNoTgo = 1406;       // Luminary: TTF/8CL found no root
 constexpr int kAlarmOverflow = 1410;    // Luminary: overflow in the guidance pass
@@ -140,7 +140,15 @@ class P63 final : public LandingProgram {
     return r;
   }
 
+  void end(Context& ctx) override {
+    Erasable& e = ctx.erasable();
+    e.write(x_.landflag->address, sp_raw(read_flags(e, *x_.landflag) | kFlagEnded));
+    ctx.phase_change(kGroupLanding, 0);
+  }
+
  private:
+  bool ended(const Erasable& e) const { return (read_flags(e, *x_.landflag) & kFlagEnded) != 0; }
+
   // The pass's working state, committed at completion (see the header).
   struct Core {
     LandingPhase phase = LandingPhase::idle;
@@ -221,6 +229,7 @@ class P63 final : public LandingProgram {
   void take_guidance(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
     Erasable& e = ctx.erasable();
+    if (ended(e)) return;
     e.write(x_.landflag->address, sp_raw(read_flags(e, *x_.landflag) | kFlagGuidance));
     ctx.at_completion([this](sim::time_ns) { servicer_.set_guidance([this](Context& c2, int) { return pass(c2); }); });
   }
@@ -228,6 +237,7 @@ class P63 final : public LandingProgram {
   // TIG: the descent engine lights at the manual minimum; the DECA's pulses are enabled.
   void ignite(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
+    if (ended(ctx.erasable())) return;
     ctx.set_channel(io::chan::kEngineOff, false);
     ctx.set_channel(io::chan::kEngineOn, true);
     ctx.set_channel(io::chan::kDriveThrust, true);
@@ -242,6 +252,7 @@ class P63 final : public LandingProgram {
     mct::charge(kBookkeepingMct);
     Erasable& e = ctx.erasable();
     int f = read_flags(e, *x_.landflag);
+    if (f & kFlagEnded) return Step::done();
     const sim::time_ns tig = std::max(ctx.time(), ns_of_cs(read_dp(e, *x_.tig)));
     if (!(f & kFlagGuidance)) {
       const sim::time_ns pre = std::max(ctx.time(), tig - sim::from_seconds(kPreIgnitionS));
@@ -272,6 +283,7 @@ class P63 final : public LandingProgram {
 
   Step pass(Context& ctx) {
     Erasable& e = ctx.erasable();
+    if (ended(e)) return Step::done();
     pending_ = core_;
     Core& k = pending_;
     mct::charge(kBookkeepingMct);

@@ -26,7 +26,7 @@
 //   FCOLD      DP     B3 kg m/cs^2  the thrust the DECA has been commanded to (FC quantised to pulses)
 //   UNFC       DP x3  B1            commanded thrust direction, reference axes (shared with P12)
 //   THOVER     DP     B28 cs        the time the hover was reached
-//   LANDFLAG   SP     B14           1 ignited, 2 steering engaged
+//   LANDFLAG   SP     B14           1 ignited, 2 steering engaged, 4 guidance taken, 8 ended (abort)
 // The pass's working state (the frame, T, the phase) is also held in the program object at the
 // same scales and committed at the pass's completion, so a restart re-enters from the last
 // completed pass without applying TTFINCR twice (Luminary: FASTCHNG before each commit).
@@ -72,6 +72,9 @@ class LandingProgram {
   virtual ~LandingProgram() = default;
   virtual void start() = 0;
   virtual LandingReadout readout() const = 0;
+  // An abort (P70/P71) ends the landing: from this step on P63's tasks, its SERVICER pass and its
+  // restart group do nothing more (LANDFLAG bit 8; Luminary's abort cleared -PHASE4 for the same).
+  virtual void end(Context& ctx) = 0;
 };
 
 // Allocates the erasable and loads the pad load cfg.landing. Throws std::invalid_argument when it

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lgc/io/bus_adapter.hpp"
+#include "lgc/programs/abort_program.hpp"
 #include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
 #include "lgc/programs/landing_program.hpp"
@@ -25,6 +26,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"aimpoint",  "aimpoint",    Hw::none,                               "servicer", 0,          &start_aimpoint},
   {"p63",       "landing",     Hw::effectors | Hw::auto_throttle,      "servicer", 63,         &start_landing},
   {"r12",       "lr_update",   Hw::lr,                                 "servicer", 0,          &start_r12},
+  {"abort",     "abort",       Hw::effectors,                          "servicer", 0,          &start_abort},
 };
 // clang-format on
 

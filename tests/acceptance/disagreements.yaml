@@ -563,6 +563,110 @@ disagreements:
     arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
     cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
     docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: fig8_4.case2.dh_ft
+    r446: "Fig. 8.4 case2, Delta h, the altitude loss after the abort"
+    units: "ft"
+    r446_value: 850
+    measured: 1881.8678
+    difference: 1031.8678  # measured - r446_value; the check: check |ours - R-446| <= 1000
+    band: 0.00188
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The altitude loss comes from the reorientation at the abort: the thrust turned from the braking attitude to the preselected 45 deg at 10 deg/s with the engine at full thrust, then the E guidance. R-446 does not tabulate its reorientation (attitude profile, hold time); the bench holds the preselected attitude for 12 s (R-446 8.3.2's '10 to 12 seconds'). Not explained yet: not chased."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_4.case2.t_t_s
+    r446: "Fig. 8.4 case2, t_T, landing and abort time to injection"
+    units: "s"
+    r446_value: 304
+    measured: 272.63
+    difference: -31.37  # measured - r446_value; the check: check |ours - R-446| <= 30
+    band: 0.000273
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_4.case3.dh_ft
+    r446: "Fig. 8.4 case3, Delta h, the altitude loss after the abort"
+    units: "ft"
+    r446_value: 4000
+    measured: 2472.095808
+    difference: -1527.904192  # measured - r446_value; the check: check |ours - R-446| <= 1000
+    band: 0.00247
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The altitude loss comes from the reorientation at the abort: the thrust turned from the braking attitude to the preselected 45 deg at 10 deg/s with the engine at full thrust, then the E guidance. R-446 does not tabulate its reorientation (attitude profile, hold time); the bench holds the preselected attitude for 12 s (R-446 8.3.2's '10 to 12 seconds'). Not explained yet: not chased."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_4.case3.theta_f_deg
+    r446: "Fig. 8.4 case3, theta_f, the CSM ahead of the LEM at injection"
+    units: "deg"
+    r446_value: -2.43
+    measured: -3.649687412
+    difference: -1.219687412  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 3.65e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The phase at injection follows t_T and theta_T."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_5.t354_staged.theta_f_deg
+    r446: "Fig. 8.5 t354_staged, theta_f, the CSM ahead of the LEM at injection"
+    units: "deg"
+    r446_value: 1.3
+    measured: 0.1105682171
+    difference: -1.189431783  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The phase at injection follows t_T and theta_T."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_5.t150.t_t_s
+    r446: "Fig. 8.5 t150, t_T, landing and abort time to injection"
+    units: "s"
+    r446_value: 292
+    measured: 259.54
+    difference: -32.46  # measured - r446_value; the check: check |ours - R-446| <= 30
+    band: 0.00026
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_5.t354.t_stage_s
+    r446: "Fig. 8.5 t354, t_stage, the staging time"
+    units: "s"
+    r446_value: 548
+    measured: 513.92
+    difference: -34.08  # measured - r446_value; the check: check |ours - R-446| <= 30
+    band: 0.000514
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The descent engine reaches 11,000 lb earlier than R-446's: the landing's propellant use to the abort differs (the bench's landing uses R-446's masses, docs/lgc-landing.md)."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_5.t459.t_stage_s
+    r446: "Fig. 8.5 t459, t_stage, the staging time"
+    units: "s"
+    r446_value: 603
+    measured: 549.02
+    difference: -53.98  # measured - r446_value; the check: check |ours - R-446| <= 30
+    band: 0.000549
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
+    cause: "The descent engine reaches 11,000 lb earlier than R-446's: the landing's propellant use to the abort differs (the bench's landing uses R-446's masses, docs/lgc-landing.md)."
+    docs: "docs/lgc-abort.md#figures"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
@@ -800,3 +904,63 @@ reproduced:
     r446: "Fig. 8.12, altitude at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
   - id: fig8_12.from_doi.range_hover.lgc
     r446: "Fig. 8.12, range at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_4.case2.theta_t_deg
+    r446: "Fig. 8.4 case2, theta_T, the central angle from ignition to injection"
+  - id: fig8_4.case2.theta_f_deg
+    r446: "Fig. 8.4 case2, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_4.case3.theta_t_deg
+    r446: "Fig. 8.4 case3, theta_T, the central angle from ignition to injection"
+  - id: fig8_4.case3.t_t_s
+    r446: "Fig. 8.4 case3, t_T, landing and abort time to injection"
+  - id: fig8_4.case4.dh_ft
+    r446: "Fig. 8.4 case4, Delta h, the altitude loss after the abort"
+  - id: fig8_4.case4.theta_t_deg
+    r446: "Fig. 8.4 case4, theta_T, the central angle from ignition to injection"
+  - id: fig8_4.case4.t_t_s
+    r446: "Fig. 8.4 case4, t_T, landing and abort time to injection"
+  - id: fig8_4.case4.theta_f_deg
+    r446: "Fig. 8.4 case4, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_4.case5.dh_ft
+    r446: "Fig. 8.4 case5, Delta h, the altitude loss after the abort"
+  - id: fig8_4.case5.theta_t_deg
+    r446: "Fig. 8.4 case5, theta_T, the central angle from ignition to injection"
+  - id: fig8_4.case5.t_t_s
+    r446: "Fig. 8.4 case5, t_T, landing and abort time to injection"
+  - id: fig8_4.case5.theta_f_deg
+    r446: "Fig. 8.4 case5, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_5.t354_staged.dh_ft
+    r446: "Fig. 8.5 t354_staged, Delta h, the altitude loss after the abort"
+  - id: fig8_5.t354_staged.theta_t_deg
+    r446: "Fig. 8.5 t354_staged, theta_T, the central angle from ignition to injection"
+  - id: fig8_5.t354_staged.t_t_s
+    r446: "Fig. 8.5 t354_staged, t_T, landing and abort time to injection"
+  - id: fig8_5.t150.dh_ft
+    r446: "Fig. 8.5 t150, Delta h, the altitude loss after the abort"
+  - id: fig8_5.t150.theta_t_deg
+    r446: "Fig. 8.5 t150, theta_T, the central angle from ignition to injection"
+  - id: fig8_5.t150.theta_f_deg
+    r446: "Fig. 8.5 t150, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_5.t250.dh_ft
+    r446: "Fig. 8.5 t250, Delta h, the altitude loss after the abort"
+  - id: fig8_5.t250.theta_t_deg
+    r446: "Fig. 8.5 t250, theta_T, the central angle from ignition to injection"
+  - id: fig8_5.t250.t_t_s
+    r446: "Fig. 8.5 t250, t_T, landing and abort time to injection"
+  - id: fig8_5.t250.theta_f_deg
+    r446: "Fig. 8.5 t250, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_5.t354.dh_ft
+    r446: "Fig. 8.5 t354, Delta h, the altitude loss after the abort"
+  - id: fig8_5.t354.theta_t_deg
+    r446: "Fig. 8.5 t354, theta_T, the central angle from ignition to injection"
+  - id: fig8_5.t354.t_t_s
+    r446: "Fig. 8.5 t354, t_T, landing and abort time to injection"
+  - id: fig8_5.t354.theta_f_deg
+    r446: "Fig. 8.5 t354, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_5.t459.dh_ft
+    r446: "Fig. 8.5 t459, Delta h, the altitude loss after the abort"
+  - id: fig8_5.t459.theta_t_deg
+    r446: "Fig. 8.5 t459, theta_T, the central angle from ignition to injection"
+  - id: fig8_5.t459.t_t_s
+    r446: "Fig. 8.5 t459, t_T, landing and abort time to injection"
+  - id: fig8_5.t459.theta_f_deg
+    r446: "Fig. 8.5 t459, theta_f, the CSM ahead of the LEM at injection"

@@ -31,6 +31,13 @@ S6 rk4(const S6& s, double h, double mu) {
 
 }  // namespace
 
+S6 coast_state(const S6& s0, double mu, double dt_s, double step_s) {
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(dt_s) / step_s)));
+  S6 s = s0;
+  for (int i = 0; i < n; ++i) s = rk4(s, dt_s / n, mu);
+  return s;
+}
+
 CoastApproach coast_closest_approach(const S6& a0, const S6& b0, double mu, double span_s, double step_s) {
   S6 a = a0, b = b0;
   double best = 1e300, t_best = 0;

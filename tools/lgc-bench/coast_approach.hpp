@@ -13,6 +13,9 @@ struct CoastApproach {
   double dt_s = 0;    // time of it after the given states
 };
 
+// A state (r, v; MCI, SI) coasted dt_s on two-body gravity by RK4 steps of at most step_s.
+std::array<double, 6> coast_state(const std::array<double, 6>& s, double mu_m3ps2, double dt_s, double step_s);
+
 // r, v of each vehicle (MCI, SI); search window [0, span_s] sampled every step_s.
 CoastApproach coast_closest_approach(const std::array<double, 6>& a, const std::array<double, 6>& b, double mu_m3ps2,
                                      double span_s, double step_s);

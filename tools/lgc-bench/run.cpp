@@ -28,6 +28,7 @@
 #include "tools/lgc-bench/bus_report.hpp"
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/nodes.hpp"
+#include "tools/lgc-bench/crew.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
 
@@ -259,6 +260,13 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   RunResult result;
   SummaryRecorder summary(b, sim::moon_profile(sc.sim.profile), sc.sim.lem.enabled, sc.sim.csm.enabled, ascent_judge(sc), sc.sim.lem.site);
   summary.judge_landing(landing_judge(sc));
+  {
+    const auto& p = sc.lem.lgc.programs;
+    AbortJudge aj;
+    aj.enabled = sc.lem.lgc.enabled && std::find(p.begin(), p.end(), "abort") != p.end();
+    aj.t_ignition_s = sc.lem.lgc.landing.t_ignition_s;
+    summary.judge_abort(aj);
+  }
   std::unique_ptr<BusLogger> logger;
   if (out.enabled() && sc.log.enabled) logger = std::make_unique<BusLogger>(b, out.partial("run.lcmlog"), sc.log, sc.frame_ns());
 
@@ -302,6 +310,12 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
       components.push_back(remotes.back().get());
     }
   if (sequencer) components.push_back(&*sequencer);
+  std::optional<Crew> crew;
+  if (!sc.crew.empty()) {
+    const sim::MoonProfile moon = sim::moon_profile(sc.sim.profile);
+    crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm());
+    components.push_back(&*crew);
+  }
   components.push_back(&summary);
 
   // The node processes: the run's identity, the lockstep order, and a report file each for

@@ -17,6 +17,7 @@
 #include "tools/ground/descent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 #include "tools/lgc-bench/channel_pattern.hpp"
+#include "tools/lgc-bench/crew_config.hpp"
 
 namespace bench {
 
@@ -116,6 +117,7 @@ struct Scenario {
   LemAvionics lem;
   CsmAvionics csm;
   std::vector<SequenceStep> sequence;
+  std::vector<CrewAction> crew;  // the LEM crew's abort pushbuttons (crew_config.hpp)
   ground::AscentCaseSection ascent_case;  // applied after reading (tools/ground/ascent_case_section.hpp)
   ground::DescentCaseSection descent_case;  // applied after reading (tools/ground/descent_case_section.hpp)
 
@@ -159,6 +161,8 @@ struct Scenario {
     for (const auto& st : sequence)
       a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.lgc.enabled && lem.lgc.bus.publish_effectors),
                      "the sequence and lem.lgc both command the LEM's effectors");
+    a.list("crew", crew);  // the LEM crew's abort actions (crew_config.hpp)
+    a.check_struct(crew.empty() || sim.lem.enabled, "crew: the crew is the LEM's: the scenario has no LEM");
   }
 
   // Every vehicle's units, LEM first: the runner builds the components from this list alone.

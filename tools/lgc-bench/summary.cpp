@@ -18,6 +18,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     on_truth(lem_, m);
     ascent_.on_lem(m);
     landing_.on_lem(m);
+    abort_.on_lem(m);
     rendezvous_.on_lem(m);
     terminal_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
@@ -27,6 +28,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
   b.subscribe<lgcb::truth_state_t>("CSM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(csm_, m);
     ascent_.on_csm(m);
+    abort_.on_csm(m);
     terminal_.on_csm(m);
   });
   b.subscribe<lgcb::touchdown_t>("LEM_TOUCHDOWN", [this](const lgcb::touchdown_t& m) { touchdown_.on_touchdown(m); });
@@ -80,6 +82,7 @@ void SummaryRecorder::on_downlink(const lgcb::lgc_downlink_t& m) {
   lem_lgc_.on_downlink(m);
   ascent_.on_downlink(m);
   landing_.on_downlink(m);
+  abort_.on_downlink(m);
   rendezvous_.on_downlink(m);
   terminal_.on_downlink(m);
 }
@@ -113,6 +116,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   j["vehicles"] = vehicles;
   if (ascent_.enabled()) j["lem_ascent"] = ascent_.json();
   if (landing_.enabled()) j["lem_landing"] = landing_.json();
+  if (abort_.enabled()) j["lem_abort"] = abort_.json();
   if (touchdown_.enabled()) j["lem_touchdown"] = touchdown_.json();
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();

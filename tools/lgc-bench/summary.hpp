@@ -16,6 +16,7 @@
 #include "sim/core/lockstep.hpp"
 #include "sim/truth/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
+#include "tools/lgc-bench/abort_report.hpp"
 #include "tools/lgc-bench/landing_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
 #include "tools/lgc-bench/terminal_report.hpp"
@@ -52,6 +53,8 @@ class SummaryRecorder final : public sim::Component {
   bool impact_seen() const { return impact_; }
   // Judge the powered landing (summary.json `lem_landing`), when the LGC flies P63.
   void judge_landing(const LandingJudge& j) { landing_ = LandingReport(j, moon_); }
+  // Judge an abort (summary.json `lem_abort`), when the LGC carries the abort programs.
+  void judge_abort(const AbortJudge& j) { abort_ = AbortReport(j, moon_); }
   // The summary, keys with their unit as a suffix (R-446 units: ft, fps, lb, s).
   nlohmann::ordered_json summary() const;
 
@@ -77,6 +80,7 @@ class SummaryRecorder final : public sim::Component {
   bool impact_ = false;
   AscentReport ascent_;
   LandingReport landing_{{}, {}};
+  AbortReport abort_{{}, {}};
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
   TouchdownReport touchdown_;    // the LEM's landing (lem_touchdown), truth only

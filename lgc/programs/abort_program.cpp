@@ -1,0 +1,482 @@
+#include "lgc/programs/abort_program.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "lgc/downlink/downlink_list.hpp"
+#include "lgc/erasable/layout.hpp"
+#include "lgc/guidance/ascent_intercept.hpp"
+#include "lgc/guidance/ascent_targets.hpp"
+#include "lgc/io/channel_bits.hpp"
+#include "lgc/orbit/orbit.hpp"
+#include "lgc/programs/ascent_program.hpp"
+#include "lgc/programs/calcga.hpp"
+#include "lgc/programs/cdu_steering.hpp"
+#include "lgc/programs/e_guidance_nav.hpp"
+#include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/landing_program.hpp"
+#include "lgc/programs/long_call.hpp"
+#include "lgc/programs/r12_program.hpp"
+
+namespace lgc::programs {
+namespace {
+
+namespace lg = lgc::guidance;
+namespace dim = fx::dim;
+namespace fl = abort_flag;
+using guidance::div;
+using guidance::mul;
+
+constexpr int kGroupAbort = 5;        // SERVICER 1 and 2, P12 3, P63 4
+constexpr int kRestartPriority = 30;  // re-establish the burn before anything else runs
+constexpr int kAbortJobPriority = 32;
+constexpr int kSampleCs = 50;         // channel 30 sampled every 0.5 s (ours; R10/R11's place)
+constexpr double kClockLeadS = 1000.0;  // TGUIDABT = the abort + this (the header)
+constexpr int kLandingDescentPhase = 7;  // LandingPhase::descent, P66 (WCHPHASE)
+// THROTUP: the THRUST counter moved far enough up that the DECA sits at its stop (Luminary: BIT13).
+constexpr int kThrottleUpPulses = 4096;
+// Flag tests, the channel reads and the erasable moves around the equations: about 60 basic
+// instructions for the abort job's setup, 15 for a sampling, 60 for a guidance cycle's own.
+constexpr mct_t kSetupMct = 60 * fx::cost_basis::kTwo;
+constexpr mct_t kSampleMct = 15 * fx::cost_basis::kTwo;
+constexpr mct_t kBookkeepingMct = 60 * fx::cost_basis::kTwo;
+
+struct AbortErasable {
+  const ErasableVar *abtflag, *tabort, *tstage, *tguid, *tarrive, *raim, *unplane, *rcsm, *vcsm, *tcsm;
+  const ErasableVar *tgo, *tcutoff, *veest, *rdotd, *vthetad, *unfc, *unitxold;
+  // SERVICER's.
+  const ErasableVar *piptime, *rn, *vn, *delvnav, *unitx, *refsmmat, *modreg;
+  // P63's, when it is listed (else null): its TIG, phase and height above the site.
+  const ErasableVar *land_tig = nullptr, *wchphase = nullptr, *rgu = nullptr;
+
+  explicit AbortErasable(ErasableRegistry& reg) {
+    abtflag = &reg.allocate("ABTFLAG", 1, 14, "");
+    tabort = &reg.allocate("TABORT", 2, 28, "cs");
+    tstage = &reg.allocate("TSTAGE", 2, 28, "cs");
+    tguid = &reg.allocate("TGUIDABT", 2, 28, "cs");
+    tarrive = &reg.allocate("TARRABT", 2, 28, "cs");
+    raim = &reg.allocate("RAIMABT", 6, 24, "m");
+    unplane = &reg.allocate("UNPLABT", 6, 1, "");
+    rcsm = &reg.allocate("RCSMABT", 6, 27, "m");
+    vcsm = &reg.allocate("VCSMABT", 6, 7, "m/cs");
+    tcsm = &reg.allocate("TCSMABT", 2, 28, "cs");
+    const auto shared = [&](const char* n, int words, int scale, const char* unit) {
+      const ErasableVar* v = reg.find(n);
+      return v ? v : &reg.allocate(n, words, scale, unit);
+    };
+    tgo = shared("TGO", 2, 17, "cs");
+    tcutoff = shared("TCUTOFF", 2, 28, "cs");
+    veest = shared("VEEST", 2, 6, "m/cs");
+    rdotd = shared("RDOTD", 2, 7, "m/cs");
+    vthetad = shared("VTHETAD", 2, 7, "m/cs");
+    unfc = shared("UNFC", 6, 1, "");
+    unitxold = shared("UNITXOLD", 6, 1, "");
+    const auto need = [&](const char* n) {
+      const ErasableVar* v = reg.find(n);
+      if (v == nullptr) throw std::logic_error(std::string("the abort needs ") + n);
+      return v;
+    };
+    piptime = need("PIPTIME");
+    rn = need("RN");
+    vn = need("VN");
+    delvnav = need("DELVNAV");
+    unitx = need("UNITX");
+    refsmmat = need("REFSMMAT");
+    modreg = need("MODREG");
+    land_tig = reg.find("TIG");
+    wchphase = reg.find("WCHPHASE");
+    rgu = reg.find("RGU");
+  }
+};
+
+int read_flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
+void write_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
+sim::time_ns ns_of_cs(double cs) { return static_cast<sim::time_ns>(std::llround(cs * 1e7)); }
+
+template <class A>
+class Abort final : public AbortProgram {
+ public:
+  using G = lg::EGuidance<A>;
+  template <int B, class D = dim::None>
+  using Q = typename A::template Q<B, D>;
+  template <int B, class D = dim::None>
+  using V = typename A::template V<B, D>;
+  using Clock = Q<28, dim::Cs>;
+
+  Abort(Computer& c, Servicer& s, const LgcConfig& cfg, LandingProgram* landing, R12* r12)
+      : c_(c), servicer_(s), landing_(landing), r12_(r12), cfg_(cfg.abort), mu_(cfg.moon.mu_m3ps2),
+        landed_stage_(cfg.bus.ascent_stage), x_(c.registry()), core_(make_core(false)), pending_(core_), steer_(c) {
+    load(cfg);
+  }
+
+  void start() override {
+    long_call(c_, sim::from_seconds(cfg_.arm_s), "R10R11", [this](Context& ctx) { sample(ctx); });
+    c_.restart_table().define_job(kGroupAbort, 1,
+                                  JobSpec{"ABTRSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
+    c_.phase_change(kGroupAbort, 1);
+  }
+
+  AbortReadout readout() const override {
+    const Erasable& e = c_.erasable();
+    AbortReadout r;
+    r.flags = read_flags(e, *x_.abtflag);
+    r.major_mode = (r.flags & fl::kP71) ? 71 : (r.flags & fl::kP70) ? 70 : 0;
+    if (r.major_mode) r.t_abort_s = read_dp(e, *x_.tabort) / 100.0;
+    if (r.flags & fl::kP70 && r.flags & fl::kP71) r.t_stage_s = read_dp(e, *x_.tstage) / 100.0;
+    r.t_arrival_s = read_dp(e, *x_.tarrive) / 100.0;
+    if (r.flags & fl::kCutoff) r.t_cutoff_s = read_dp(e, *x_.tcutoff) / 100.0;
+    r.t_go_s = read_dp(e, *x_.tgo) / 100.0;
+    for (int i = 0; i < 3; ++i) r.r_aim_mci_m[i] = read_dp(e, *x_.raim, i);
+    r.cycles = core_.cycles;
+    r.lambert_failures = core_.lambert_failures;
+    return r;
+  }
+
+ private:
+  struct Core {
+    G guid;
+    lg::AscentIntercept<A> intercept;
+    typename G::Targets tg;
+    Clock last_piptime{};
+    int cycles = 0;           // guidance cycles since the abort
+    int filter_cycles = 0;    // cycles since the 1/a_T filter (re)started
+    int lambert_failures = 0;
+  };
+
+  Core make_core(bool ascent_engine) const {
+    lg::EGuidanceParams p;
+    p.mu_m3ps2 = mu_;
+    p.ve_nominal_mps = ascent_engine ? cfg_.ve_ascent_mps : cfg_.ve_descent_mps;
+    p.freeze_s = cfg_.freeze_s;
+    p.cutoff_s = cfg_.cutoff_s;
+    return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0};
+  }
+
+  // The pad load (the ground's work: no cycles charged): the stored CSM state.
+  void load(const LgcConfig& cfg) {
+    Erasable& e = c_.erasable();
+    write_sp(e, *x_.abtflag, 0.0);
+    write_dp(e, *x_.tcutoff, -1.0);
+    const StateVectorLoad& csm = cfg.load.csm;
+    for (int i = 0; i < 3; ++i) {
+      write_dp(e, *x_.rcsm, csm.r_mci_m[i], i);
+      write_dp(e, *x_.vcsm, csm.v_mci_mps[i] / 100.0, i);
+    }
+    write_dp(e, *x_.tcsm, std::round(csm.epoch_s * 100.0));
+    have_csm_ = csm.r_mci_m[0] != 0.0 || csm.r_mci_m[1] != 0.0 || csm.r_mci_m[2] != 0.0;
+  }
+
+  // ---- R10/R11's abort check: a task every 0.5 s -------------------------------------------------
+  void sample(Context& ctx) {
+    mct::charge(kSampleMct);
+    Erasable& e = ctx.erasable();
+    int f = read_flags(e, *x_.abtflag);
+    const bool stage = ctx.channels().test(io::chan::kAbortWithAscent);
+    const bool abort = ctx.channels().test(io::chan::kAbortWithDescent);
+    if (stage && !(f & (fl::kP71 | fl::kRefused71 | fl::kRequested71))) {
+      f |= fl::kRequested71;
+      ctx.novac("P71", kAbortJobPriority, [this](Context& c2) { return abort_job(c2, 71); });
+    } else if (abort && !(f & (fl::kP70 | fl::kP71 | fl::kRefused70 | fl::kRequested70 | fl::kRequested71))) {
+      f |= fl::kRequested70;
+      ctx.novac("P70", kAbortJobPriority, [this](Context& c2) { return abort_job(c2, 70); });
+    }
+    write_flags(e, *x_.abtflag, f);
+    ctx.waitlist(kSampleCs, "R10R11", [this](Context& c2) { sample(c2); });
+  }
+
+  // The LGC's own judgement that it has landed: P66 and its height above the site under the limit.
+  bool landed(const Erasable& e) const {
+    if (!x_.wchphase || !x_.rgu) return false;
+    return sp_value(e.read(x_.wchphase->address)) == kLandingDescentPhase &&
+           get<A, 24, dim::M>(e, *x_.rgu, 0) < A::template q<24, dim::M>(cfg_.landed_height_ft * sim::units::kFtToM);
+  }
+
+  // ---- the abort job ------------------------------------------------------------------------------
+  Step abort_job(Context& ctx, int mode) {
+    mct::charge(kSetupMct);
+    Erasable& e = ctx.erasable();
+    int f = read_flags(e, *x_.abtflag);
+    f &= ~(mode == 70 ? fl::kRequested70 : fl::kRequested71);
+    const int refused = mode == 70 ? fl::kRefused70 : fl::kRefused71;
+    if (!(f & (fl::kP70 | fl::kP71)) && landed(e)) {
+      ctx.alarm(abort_alarm::kLanded);
+      write_flags(e, *x_.abtflag, f | refused);
+      return Step::done();
+    }
+    if (mode == 70 && landed_stage_) {
+      ctx.alarm(abort_alarm::kNoDescentStage);
+      write_flags(e, *x_.abtflag, f | refused);
+      return Step::done();
+    }
+    const Clock now = A::template q<28, dim::Cs>(std::round(sim::to_seconds(ctx.time()) * 100.0));
+    write_sp(e, *x_.modreg, static_cast<double>(mode));
+    if (mode == 71 && (f & fl::kP70)) {
+      // Staging in P70: the same aim point, the filter started again on the ascent engine.
+      put<A>(e, *x_.tstage, now);
+      write_flags(e, *x_.abtflag, f | fl::kP71 | fl::kRestartFilter);
+      return Step::done();
+    }
+    f |= mode == 70 ? fl::kP70 : fl::kP71;
+    put<A>(e, *x_.tabort, now);
+    if (mode == 71) put<A>(e, *x_.tstage, now);
+    put<A>(e, *x_.tguid, now + A::template q<28, dim::Cs>(kClockLeadS * 100.0));
+    const bool burning = ctx.channels().test(io::chan::kEngineOn) && !ctx.channels().test(io::chan::kEngineOff);
+    if (landing_) landing_->end(ctx);
+    if (r12_) r12_->set_bypass(ctx, true);
+    if (burning) {
+      light(ctx, mode == 70);
+    } else {
+      f |= fl::kIgnitionPending;
+    }
+    pending_ = make_core(mode == 71);
+    f = target(ctx, e, now, f);
+    f |= fl::kTargeted;
+    write_flags(e, *x_.abtflag, f);
+    ctx.at_completion([this](sim::time_ns) {
+      core_ = pending_;
+      servicer_.set_guidance([this](Context& c2, int step) { return step == 0 ? targeting(c2) : guidance(c2); });
+    });
+    return Step::done();
+  }
+
+  // The engine on; with the descent engine the THRUST counter to the DECA's stop (THROTUP).
+  void light(Context& ctx, bool descent) {
+    ctx.set_channel(io::chan::kEngineOff, false);
+    ctx.set_channel(io::chan::kEngineOn, true);
+    if (!descent) return;
+    ctx.at_completion([this](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      m.write(addr::kThrust, sp_raw(sp_value(m.read(addr::kThrust)) + kThrottleUpPulses));
+    });
+    ctx.set_channel(io::chan::kDriveThrust, true);
+  }
+
+  // R-446 8.3.2: t_A from the polynomial, the CSM advanced to it; else a parking orbit.
+  int target(Context& ctx, Erasable& e, Clock now, int f) {
+    Core& k = pending_;
+    const auto r_now = getv<A, 24, dim::M>(e, *x_.rn);
+    const auto v_now = getv<A, 7, dim::MPerCs>(e, *x_.vn);
+    const V<1> n_lem = fx::unit(fx::cross(r_now, v_now));
+    k.tg.mode = lg::AscentMode::radius_control;
+    k.tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
+    const Clock tguid = get<A, 28, dim::Cs>(e, *x_.tguid);
+    bool aim = have_csm_ && cfg_.has_polynomial() && x_.land_tig != nullptr;
+    if (!have_csm_) ctx.alarm(abort_alarm::kNoCsmState);
+    Clock t_arrive{};
+    if (aim) {
+      const Clock t_abort = now - get<A, 28, dim::Cs>(e, *x_.land_tig);
+      const auto span = A::template q<28, dim::Cs>(cfg_.toa_span_s * 100.0);
+      aim = !(t_abort < Clock{}) && !(span < t_abort);
+      if (aim) {
+        // Horner in x = t / span (B1), the coefficients in cs at B20.
+        const Q<1> xq = div<1>(t_abort, span);
+        const auto c = [&](int i) { return A::template q<20, dim::Cs>(cfg_.toa_poly_s[i] * 100.0); };
+        Q<20, dim::Cs> p = c(3);
+        for (int i = 2; i >= 0; --i) p = c(i) + mul<20>(xq, p);
+        t_arrive = get<A, 28, dim::Cs>(e, *x_.land_tig) + fx::rescale<28>(p);
+        const auto tof = t_arrive - tguid;
+        aim = A::template q<28, dim::Cs>(60.0 * 100.0) < tof && tof < A::template q<28, dim::Cs>(5200.0 * 100.0);
+      }
+    }
+    if (aim) {
+      const auto rc = getv<A, 27, dim::M>(e, *x_.rcsm);
+      const auto vc = getv<A, 7, dim::MPerCs>(e, *x_.vcsm);
+      const auto kep = lgc::orbit::kepler<A>(rc, vc, t_arrive - get<A, 28, dim::Cs>(e, *x_.tcsm), lgc::orbit::mu_m3ps2<A>(mu_));
+      aim = kep.status == lgc::orbit::Status::ok;
+      if (aim) {
+        const V<24, dim::M> r_aim = fx::rescale<24>(kep.r);
+        const V<1> n_csm = fx::unit(fx::cross(rc, vc));
+        putv<A>(e, *x_.raim, r_aim);
+        putv<A>(e, *x_.unplane, n_csm);
+        put<A>(e, *x_.tarrive, t_arrive);
+        k.tg.n_plane = n_csm;
+        k.intercept = lg::AscentIntercept<A>(r_aim, fx::rescale<19>(t_arrive - tguid), lgc::orbit::mu_m3ps2<A>(mu_));
+        // R-446 6.2.5: "the starting value is not critical": here and 400 s on.
+        k.intercept.predict(r_now, fx::rescale<19>(now - tguid) + A::template q<19, dim::Cs>(400.0 * 100.0));
+        return f;
+      }
+    }
+    // The parking orbit at the burnout radius, in the LEM's own plane (R-446 6.2.1).
+    putv<A>(e, *x_.unplane, n_lem);
+    k.tg = lg::parking_orbit_targets<A>(k.tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(mu_ * 1e-4), n_lem);
+    return f | fl::kParking;
+  }
+
+  // ---- the guidance in the SERVICER job -------------------------------------------------------
+  bool flying(const Erasable& e) const {
+    const int f = read_flags(e, *x_.abtflag);
+    return (f & fl::kTargeted) && !(f & fl::kEngineOff);
+  }
+
+  Q<19, dim::Cs> guidance_clock(const Erasable& e) const {
+    return fx::rescale<19>(get<A, 28, dim::Cs>(e, *x_.piptime) - get<A, 28, dim::Cs>(e, *x_.tguid));
+  }
+
+  // Step 0: Eqs. 6.70-6.71, the targets for this cycle from Lambert.
+  Step targeting(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    if (!flying(e)) return Step::done();
+    pending_ = core_;
+    if (!(read_flags(e, *x_.abtflag) & fl::kParking) &&
+        pending_.intercept.update(guidance_clock(e), pending_.tg) != lgc::orbit::Status::ok)
+      ++pending_.lambert_failures;
+    put<A>(e, *x_.rdotd, pending_.tg.rdot_d);
+    put<A>(e, *x_.vthetad, pending_.tg.vtheta_d);
+    ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
+    return Step::next(1);
+  }
+
+  // Step 1: the E guidance cycle, the attitude and the cutoff.
+  Step guidance(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    pending_ = core_;
+    Core& k = pending_;
+    mct::charge(kBookkeepingMct);
+    int f = read_flags(e, *x_.abtflag);
+    if (f & fl::kRestartFilter) {
+      // Staged: the ascent engine's thrust and Isp, measured afresh (the aim point kept).
+      Core fresh = make_core(true);
+      fresh.intercept = k.intercept;
+      fresh.tg = k.tg;
+      fresh.last_piptime = k.last_piptime;
+      fresh.cycles = k.cycles;
+      fresh.lambert_failures = k.lambert_failures;
+      k = fresh;
+      f &= ~fl::kRestartFilter;
+    }
+    const Clock piptime = get<A, 28, dim::Cs>(e, *x_.piptime);
+    const typename A::template M<1> refsmmat = read_refsmmat<A>(e, *x_.refsmmat);
+    typename G::Nav nav =
+        read_e_guidance_nav<A>(e, {x_.rn, x_.vn, x_.delvnav}, guidance_clock(e), piptime, k.last_piptime, refsmmat);
+    // The filter takes a cycle only when the thrust was steady through it: not the cycle of the
+    // abort or the staging (the throttle moved, the engines changed), not a cycle in which the
+    // thrust axis turned (the reorientation reads the chord of the turn, as P12's pitch-over).
+    const auto ux = getv<A, 1>(e, *x_.unitx);
+    const auto cos_turn = fx::rescale<1>(fx::dot(ux, getv<A, 1>(e, *x_.unitxold)));
+    nav.thrusting_whole_cycle = k.filter_cycles > 0 && !(f & fl::kIgnitionPending) &&
+                                cos_turn > A::template q<1>(std::cos(3.14159265358979 / 180.0));
+    const typename G::Output o = k.guid.step(nav, k.tg);
+    k.last_piptime = piptime;
+    ++k.cycles;
+    ++k.filter_cycles;
+    const bool have_guidance = o.t_go > Q<17, dim::Cs>{};
+    if (have_guidance) k.intercept.predict(o.r_bo, nav.t + fx::rescale<19>(o.t_go));
+    putv<A>(e, *x_.unitxold, ux);
+    put<A>(e, *x_.tgo, o.t_go);
+    put<A>(e, *x_.veest, o.v_e);
+
+    // R-446 8.3.2: the preselected attitude while the LEM turns, then the E guidance's.
+    const bool hold = piptime - get<A, 28, dim::Cs>(e, *x_.tabort) <
+                      A::template q<28, dim::Cs>(cfg_.preselected_hold_s * 100.0);
+    const V<1> pre = preselected(nav.r, nav.v);
+    const V<1> u = (hold || !have_guidance) ? pre : o.u_thrust;
+    if ((f & fl::kIgnitionPending) &&
+        fx::rescale<1>(fx::dot(ux, pre)) > A::template q<1>(std::cos(10.0 * 3.14159265358979 / 180.0))) {
+      light(ctx, !(f & fl::kP71));
+      f &= ~fl::kIgnitionPending;
+      k.filter_cycles = -1;  // the next cycle is lit part of the way only
+    }
+    putv<A>(e, *x_.unfc, u);
+    bool engaged = (f & fl::kSteering) != 0;
+    steer_.drive(ctx, calcga<A>(u, k.tg.n_plane, refsmmat), engaged);
+    if (engaged) f |= fl::kSteering;
+    if (have_guidance && o.cutoff_due && !(f & fl::kCutoff)) {
+      const Clock t_cut = get<A, 28, dim::Cs>(e, *x_.tguid) + fx::rescale<28>(o.t_cutoff);
+      put<A>(e, *x_.tcutoff, t_cut);
+      ctx.waitlist_at(ns_of_cs(A::value(t_cut)), "ENGINOFF", [this](Context& c2) { cut_off(c2); });
+      f |= fl::kCutoff;
+    }
+    write_flags(e, *x_.abtflag, f);
+    ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
+    return Step::done();
+  }
+
+  // 45 deg (preselected_pitch_deg) above the local horizontal, forward along the motion.
+  V<1> preselected(const V<24, dim::M>& r, const V<7, dim::MPerCs>& v) const {
+    const V<1> rhat = fx::unit(r);
+    const V<1> n = fx::unit(fx::cross(r, v));
+    const V<1> that = fx::unit(fx::rescale<1>(fx::cross(n, rhat)));
+    const double p = cfg_.preselected_pitch_deg * 3.14159265358979 / 180.0;
+    const Q<1> cp = A::template q<1>(std::cos(p)), sp = A::template q<1>(std::sin(p));
+    return fx::unit(fx::rescale<1>(that * cp + rhat * sp));
+  }
+
+  void cut_off(Context& ctx) {
+    mct::charge(10 * fx::cost_basis::kTwo);
+    ctx.set_channel(io::chan::kEngineOn, false);
+    ctx.set_channel(io::chan::kEngineOff, true);
+    Erasable& e = ctx.erasable();
+    write_flags(e, *x_.abtflag, read_flags(e, *x_.abtflag) | fl::kEngineOff);
+  }
+
+  // The restart job of group 5.
+  Step restart(Context& ctx) {
+    mct::charge(kBookkeepingMct);
+    Erasable& e = ctx.erasable();
+    int f = read_flags(e, *x_.abtflag);
+    const sim::time_ns arm = sim::from_seconds(cfg_.arm_s);
+    long_call(ctx, std::max(ctx.time() + kSampleCs * (sim::kNsPerSecond / 100), arm), "R10R11", [this](Context& c2) { sample(c2); });
+    // An abort job lost before it completed: requested again (the sampling sees the discrete).
+    f &= ~(fl::kRequested70 | fl::kRequested71);
+    if ((f & fl::kTargeted) && !(f & fl::kEngineOff) && !(f & fl::kIgnitionPending)) {
+      light(ctx, !(f & fl::kP71));
+      if (f & fl::kCutoff)
+        ctx.waitlist_at(std::max(ctx.time(), ns_of_cs(read_dp(e, *x_.tcutoff))), "ENGINOFF",
+                        [this](Context& c2) { cut_off(c2); });
+    }
+    if (!ctx.channels().test(io::chan::kEnableImuErrorCounters) && (f & fl::kSteering)) {
+      CduSteering<A>::reset_after_restart(e);
+      f &= ~fl::kSteering;
+    }
+    write_flags(e, *x_.abtflag, f);
+    return Step::done();
+  }
+
+  Computer& c_;
+  Servicer& servicer_;
+  LandingProgram* landing_;
+  R12* r12_;
+  AbortConfig cfg_;
+  double mu_;
+  bool landed_stage_;  // loaded as the ascent stage alone: no descent engine to abort with
+  bool have_csm_ = false;
+  AbortErasable x_;
+  Core core_;
+  Core pending_;
+  CduSteering<A> steer_;
+};
+
+}  // namespace
+
+std::unique_ptr<AbortProgram> make_abort_program(Computer& c, Servicer& servicer, const LgcConfig& cfg,
+                                                 LandingProgram* landing, R12* r12) {
+  if (cfg.abort.arithmetic == Arithmetic::reference)
+    return std::make_unique<Abort<fx::RefArith>>(c, servicer, cfg, landing, r12);
+  return std::make_unique<Abort<fx::FlightArith>>(c, servicer, cfg, landing, r12);
+}
+
+std::unique_ptr<Started> start_abort(StartContext& ctx) {
+  Servicer* servicer = ctx.started.find<Servicer>();
+  if (!servicer) throw std::invalid_argument("abort runs in servicer: list servicer before abort");
+  if (ctx.started.find<AscentProgram>())
+    throw std::invalid_argument("lgc.programs: abort and p12 (or doi) share the E guidance's erasable: list one");
+  std::unique_ptr<AbortProgram> p =
+      make_abort_program(ctx.computer, *servicer, ctx.cfg, ctx.started.find<LandingProgram>(), ctx.started.find<R12>());
+  p->start();
+  const ErasableRegistry& reg = ctx.computer.registry();
+  downlink::List& list = ctx.downlink;
+  list.add(reg, {"ABTFLAG", "ABTFLAG", 0, false, 1.0, "-"});
+  list.add(reg, {"TABORT", "TABORT", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"TARRABT", "TARRABT", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"TGO", "TGO", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"TCUTOFF", "TCUTOFF", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"VEEST", "VEEST", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"RDOTD", "RDOTD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"VTHETAD", "VTHETAD", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add_vector(reg, "UNFC", 1.0, "-");
+  return hold(std::move(p));
+}
+
+}  // namespace lgc::programs

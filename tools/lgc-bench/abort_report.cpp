@@ -1,0 +1,132 @@
+#include "tools/lgc-bench/abort_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "sim/core/time.hpp"
+#include "sim/core/units.hpp"
+#include "tools/lgc-bench/coast_approach.hpp"
+
+namespace bench {
+namespace {
+
+using Eigen::Vector3d;
+using sim::units::m_to_ft;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+Vector3d r_of(const lgcb::truth_state_t& s) { return {s.r_mci_m[0], s.r_mci_m[1], s.r_mci_m[2]}; }
+Vector3d v_of(const lgcb::truth_state_t& s) { return {s.v_mci_mps[0], s.v_mci_mps[1], s.v_mci_mps[2]}; }
+std::array<double, 6> s6(const Vector3d& r, const Vector3d& v) { return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()}; }
+
+double angle_deg(const Vector3d& a, const Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) / kDeg;
+}
+// The angle from a to b about n, in (-180, 180].
+double signed_angle_deg(const Vector3d& a, const Vector3d& b, const Vector3d& n) {
+  return std::atan2(n.normalized().dot(a.cross(b)), a.dot(b)) / kDeg;
+}
+// The Moon-fixed direction below a position at t (the Moon-fixed frame equals MCI at t = 0).
+Vector3d fixed_dir(const Vector3d& r, double t_s, double w) {
+  const double a = -w * t_s;
+  return Vector3d(std::cos(a) * r.x() - std::sin(a) * r.y(), std::sin(a) * r.x() + std::cos(a) * r.y(), r.z()).normalized();
+}
+
+}  // namespace
+
+void AbortReport::on_lem(const lgcb::truth_state_t& m) {
+  if (!judge_.enabled) return;
+  ring_[ring_n_++ % kRing] = m;
+  last_lem_ = m;
+  const double t_s = sim::to_seconds(m.t_ns);
+  if (!at_tig_ && t_s >= judge_.t_ignition_s) at_tig_ = m;
+  if (!at_abort_) return;
+  if (!injection_) h_min_ft_ = std::min(h_min_ft_, m_to_ft(r_of(m).norm() - moon_.radius_m));
+  if (m.staged && t_stage_s_ < 0) t_stage_s_ = t_s;
+  if (!injection_ && t_cutoff_s_ > 0 && t_s >= t_cutoff_s_ && m.thrust_n == 0.0) {
+    injection_ = m;
+    if (csm_) csm_at_injection_ = csm_;
+  }
+}
+
+void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
+  if (!judge_.enabled) return;
+  for (int i = 0; i < d.n_values; ++i) {
+    const std::string& n = d.names[static_cast<std::size_t>(i)];
+    const double x = d.values[static_cast<std::size_t>(i)];
+    if (n == "ABTFLAG") major_mode_ = (static_cast<int>(x) & 2) ? 71 : (static_cast<int>(x) & 1) ? 70 : 0;
+    if (n == "TABORT") t_abort_s_ = x;
+    if (n == "TARRABT") t_arrive_s_ = x;
+    if (n == "TCUTOFF" && x > 0) t_cutoff_s_ = x;
+  }
+  if (major_mode_ && !at_abort_ && t_abort_s_ > 0) {
+    // The truth at TABORT, from the ring (the newest state not after it).
+    const std::int64_t t_ns = sim::from_seconds(t_abort_s_);
+    for (std::size_t k = 0; k < std::min(ring_n_, kRing); ++k) {
+      const lgcb::truth_state_t& s = ring_[(ring_n_ - 1 - k) % kRing];
+      if (s.t_ns <= t_ns) {
+        at_abort_ = s;
+        h_min_ft_ = m_to_ft(r_of(s).norm() - moon_.radius_m);
+        break;
+      }
+    }
+  }
+}
+
+nlohmann::ordered_json AbortReport::json() const {
+  nlohmann::ordered_json j;
+  j["major_mode"] = major_mode_;
+  if (!at_abort_ || !at_tig_) {
+    j["aborted"] = false;
+    return j;
+  }
+  const double tig = judge_.t_ignition_s, w = moon_.rotation_rate_radps, mu = moon_.mu_m3ps2;
+  const Vector3d r_tig = r_of(*at_tig_), r_ab = r_of(*at_abort_);
+  j["aborted"] = true;
+  j["t_abort_s"] = t_abort_s_ - tig;
+  j["h_abort_ft"] = m_to_ft(r_ab.norm() - moon_.radius_m);
+  j["r_abort_nm"] = angle_deg(fixed_dir(r_tig, sim::to_seconds(at_tig_->t_ns), w),
+                              fixed_dir(r_ab, sim::to_seconds(at_abort_->t_ns), w)) * kDeg * moon_.radius_m / sim::units::kNmToM;
+  j["altitude_loss_ft"] = j["h_abort_ft"].get<double>() - h_min_ft_;
+  if (t_stage_s_ >= 0) j["staging_s"] = t_stage_s_ - tig;
+  j["cut_off"] = injection_.has_value();
+  if (!injection_) return j;
+  const lgcb::truth_state_t& s = *injection_;
+  const Vector3d r = r_of(s), v = v_of(s), h = r.cross(v);
+  const Vector3d e = v.cross(h) / mu - r.normalized();
+  const double p = h.squaredNorm() / mu, r_peri = p / (1 + e.norm());
+  const double a = 1.0 / (2.0 / r.norm() - v.squaredNorm() / mu);
+  j["injection_s"] = sim::to_seconds(s.t_ns) - tig;
+  j["theta_t_deg"] = angle_deg(r_tig, r);
+  j["v_co_fps"] = m_to_ft(v.norm());
+  j["injection_altitude_ft"] = m_to_ft(r.norm() - moon_.radius_m);
+  j["injection_flight_path_deg"] = std::asin(v.dot(r.normalized()) / v.norm()) / kDeg;
+  j["perilune_altitude_ft"] = m_to_ft(r_peri - moon_.radius_m);
+  j["apolune_altitude_ft"] = a > 0 ? m_to_ft(2 * a - r_peri - moon_.radius_m) : -1.0;
+  j["mass_lb"] = sim::units::kg_to_lb(s.mass_kg);
+  if (!csm_at_injection_) return j;
+  const Vector3d rc = r_of(*csm_at_injection_), vc = v_of(*csm_at_injection_), nc = rc.cross(vc);
+  j["theta_f_deg"] = signed_angle_deg(r, rc, nc);
+  if (major_mode_ == 0 || t_arrive_s_ <= sim::to_seconds(s.t_ns)) return j;
+  // Both coasted to the LGC's time of arrival.
+  const double dt = t_arrive_s_ - sim::to_seconds(s.t_ns);
+  const auto lem_a = coast_state(s6(r, v), mu, dt, 1.0);
+  const auto csm_a = coast_state(s6(rc, vc), mu, dt, 1.0);
+  const Vector3d rl(lem_a[0], lem_a[1], lem_a[2]), vl(lem_a[3], lem_a[4], lem_a[5]);
+  const Vector3d rca(csm_a[0], csm_a[1], csm_a[2]), vca(csm_a[3], csm_a[4], csm_a[5]);
+  auto around = [&](const Vector3d& from, const Vector3d& to) {
+    double x = signed_angle_deg(from, to, nc);
+    return x < 0 ? x + 360.0 : x;
+  };
+  j["t_arrival_s"] = t_arrive_s_ - tig;
+  j["free_fall_s"] = dt;
+  j["phi_deg"] = around(r_ab, rca);
+  j["phi_free_fall_deg"] = around(r, rca);
+  j["delta_v2_fps"] = m_to_ft((vca - vl).norm());
+  j["miss_at_arrival_ft"] = m_to_ft((rca - rl).norm());
+  return j;
+}
+
+}  // namespace bench

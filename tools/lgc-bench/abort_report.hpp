@@ -1,0 +1,57 @@
+#pragma once
+// An abort from the landing judged from the truth, for summary.json's `lem_abort` (R-446 Figs.
+// 8.3-8.6, 8.12 quantities). Times are from the landing's TIG, as R-446's are:
+//   t_abort_s (t_1), h_abort_ft (h_1), r_abort_nm (R_1: the arc on the lunar sphere between the
+//   Moon-fixed points below the LEM at TIG and at the abort); altitude_loss_ft (Delta h: h_1 less
+//   the lowest altitude after the abort); staging_s (t_stage); injection at the engine's cutoff
+//   after the abort: injection_s (t_T), theta_t_deg (theta_T: the inertial central angle from the
+//   LEM at TIG to the injection point), theta_f_deg (theta_f: the CSM's angle ahead of the LEM about
+//   the CSM's orbit normal, negative behind), v_co_fps (V_co), the injection altitude, flight-path
+//   angle, perilune and apolune of the conic; and, with the LGC's time of arrival (TARRABT on the
+//   downlink), both vehicles coasted to t_A: phi_deg (the powered and free-fall central angle,
+//   abort point to the CSM at t_A), phi_free_fall_deg, free_fall_s, delta_v2_fps (their relative
+//   speed at t_A: the terminal rendezvous's impulsive Delta V) and miss_at_arrival_ft.
+#include <array>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "lgcb/lgc_downlink_t.hpp"
+#include "lgcb/truth_state_t.hpp"
+#include "sim/truth/moon.hpp"
+
+namespace bench {
+
+struct AbortJudge {
+  bool enabled = false;
+  double t_ignition_s = 0;  // the landing's TIG
+};
+
+class AbortReport {
+ public:
+  AbortReport(AbortJudge j, sim::MoonProfile moon) : judge_(j), moon_(std::move(moon)) {}
+  void on_lem(const lgcb::truth_state_t& m);
+  void on_csm(const lgcb::truth_state_t& m) { csm_ = m; }
+  void on_downlink(const lgcb::lgc_downlink_t& d);
+  bool enabled() const { return judge_.enabled; }
+  nlohmann::ordered_json json() const;
+
+ private:
+  AbortJudge judge_;
+  sim::MoonProfile moon_;
+  std::optional<lgcb::truth_state_t> at_tig_, at_abort_, injection_, csm_at_injection_, csm_;
+  std::optional<lgcb::truth_state_t> last_lem_;
+  double t_abort_s_ = -1;   // the LGC's TABORT (downlink)
+  double t_cutoff_s_ = -1;  // the LGC's TCUTOFF once scheduled (downlink)
+  // The last 4 s of the LEM's truth, every frame: the state at TABORT is found here when the
+  // downlink reports it (at most one downlink period, 1 s, later).
+  static constexpr std::size_t kRing = 400;
+  std::array<lgcb::truth_state_t, kRing> ring_{};
+  std::size_t ring_n_ = 0;
+  double t_arrive_s_ = 0;   // TARRABT
+  int major_mode_ = 0;
+  double h_min_ft_ = 1e30;
+  double t_stage_s_ = -1;
+};
+
+}  // namespace bench

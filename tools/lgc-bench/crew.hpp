@@ -1,0 +1,46 @@
+#pragma once
+// The LEM crew at the abort pushbuttons (crew_config.hpp): watches the LEM's truth for each
+// action's cue, presses the button delay_s later, and publishes the buttons every frame on
+// LEM_PANEL (lgcb::panel_t) from the first frame. Placed after the computers in the lockstep
+// order, so the LGC reads a press one frame (10 ms) after the frame it was made in, as it reads
+// every discrete: at its next sampling.
+#include <string>
+#include <vector>
+
+#include "lgcb/frame_clock_t.hpp"
+#include "lgcb/panel_t.hpp"
+#include "lgcb/truth_state_t.hpp"
+#include "sim/core/lockstep.hpp"
+#include "sim/truth/moon.hpp"
+#include "tools/lgc-bench/crew_config.hpp"
+
+namespace bench {
+
+class Crew final : public sim::Component {
+ public:
+  // `site_radius_m`: the landing site's distance from the Moon's centre (the hover cue's datum).
+  Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m);
+  std::string_view name() const override { return "crew"; }
+  bool ready(std::int64_t frame) const override { return clock_.has(frame) && lem_.has(frame); }
+  void step(std::int64_t frame) override;
+
+ private:
+  struct Pending {
+    CrewAction action;
+    double press_at_s = -1.0;  // set when the cue is seen
+    bool pressed = false;
+  };
+  bool cue_seen(const CrewAction& a, const lgcb::truth_state_t& s, double t_s) const;
+
+  bus::Bus& bus_;
+  sim::Latest<lgcb::frame_clock_t> clock_;
+  sim::Latest<lgcb::truth_state_t> lem_;
+  std::vector<Pending> pending_;
+  sim::MoonProfile moon_;
+  double site_radius_m_;
+  bool descent_was_on_ = false;
+  bool descent_out_ = false;  // the descent engine stopped while firing (latched)
+  lgcb::panel_t panel_{};
+};
+
+}  // namespace bench
