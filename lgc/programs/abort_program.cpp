@@ -143,15 +143,20 @@ class Abort final : public AbortProgram {
     int cycles = 0;           // guidance cycles since the abort
     int filter_cycles = 0;    // cycles since the 1/a_T filter (re)started
     int lambert_failures = 0;
+    V<1> u_ignition{};        // a coast abort's first thrust direction: along the Delta V required
+    bool coast = false;       // the engine was off at the abort
   };
 
-  Core make_core(bool ascent_engine) const {
+  Core make_core(bool ascent_engine, bool coast = false) const {
     lg::EGuidanceParams p;
+    // From the coast the burn gains speed mostly along the track and changes little angular
+    // momentum per second of T_go: T_go from the speed to be gained, as the DOI's.
+    p.t_go_from_speed = coast;
     p.mu_m3ps2 = mu_;
     p.ve_nominal_mps = ascent_engine ? cfg_.ve_ascent_mps : cfg_.ve_descent_mps;
     p.freeze_s = cfg_.freeze_s;
     p.cutoff_s = cfg_.cutoff_s;
-    return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0};
+    return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0, {}, coast};
   }
 
   // The pad load (the ground's work: no cycles charged): the stored CSM state.
@@ -177,10 +182,10 @@ class Abort final : public AbortProgram {
     const bool abort = ctx.channels().test(io::chan::kAbortWithDescent);
     if (stage && !(f & (fl::kP71 | fl::kRefused71 | fl::kRequested71))) {
       f |= fl::kRequested71;
-      ctx.novac("P71", kAbortJobPriority, [this](Context& c2) { return abort_job(c2, 71); });
+      ctx.novac("P71", kAbortJobPriority, [this](Context& c2) { return c2.step() == 0 ? abort_job(c2, 71) : abort_targeting(c2, 71); });
     } else if (abort && !(f & (fl::kP70 | fl::kP71 | fl::kRefused70 | fl::kRequested70 | fl::kRequested71))) {
       f |= fl::kRequested70;
-      ctx.novac("P70", kAbortJobPriority, [this](Context& c2) { return abort_job(c2, 70); });
+      ctx.novac("P70", kAbortJobPriority, [this](Context& c2) { return c2.step() == 0 ? abort_job(c2, 70) : abort_targeting(c2, 70); });
     }
     write_flags(e, *x_.abtflag, f);
     ctx.waitlist(kSampleCs, "R10R11", [this](Context& c2) { sample(c2); });
@@ -230,8 +235,22 @@ class Abort final : public AbortProgram {
     } else {
       f |= fl::kIgnitionPending;
     }
-    pending_ = make_core(mode == 71);
-    f = target(ctx, e, now, f);
+    write_flags(e, *x_.abtflag, f);
+    // A step's writes are released when its computation completes: the ending of P63 and the
+    // engine come first, in a short step, before the targeting's conics (~0.4 s of MCTs), so that
+    // no task of P63's (its ignition at TIG) runs in between on the words as they were.
+    return Step::next(1);
+  }
+
+  // Step 1 of the abort job: the targeting, then the guidance installed in SERVICER.
+  Step abort_targeting(Context& ctx, int mode) {
+    mct::charge(kSetupMct);
+    Erasable& e = ctx.erasable();
+    int f = read_flags(e, *x_.abtflag);
+    const bool coast = (f & fl::kIgnitionPending) != 0;
+    pending_ = make_core(mode == 71, coast);
+    pending_.coast = coast;
+    f = target(ctx, e, get<A, 28, dim::Cs>(e, *x_.tabort), f);
     f |= fl::kTargeted;
     write_flags(e, *x_.abtflag, f);
     ctx.at_completion([this](sim::time_ns) {
@@ -266,8 +285,11 @@ class Abort final : public AbortProgram {
     if (!have_csm_) ctx.alarm(abort_alarm::kNoCsmState);
     Clock t_arrive{};
     if (aim) {
-      const Clock t_abort = now - get<A, 28, dim::Cs>(e, *x_.land_tig);
+      Clock t_abort = now - get<A, 28, dim::Cs>(e, *x_.land_tig);
       const auto span = A::template q<28, dim::Cs>(cfg_.toa_span_s * 100.0);
+      // An abort in the last minute before TIG takes the polynomial's value at TIG (the LEM is
+      // all but at the ignition point); earlier ones are coast aborts, not this scheme's.
+      if (t_abort < Clock{} && A::template q<28, dim::Cs>(-60.0 * 100.0) < t_abort) t_abort = Clock{};
       aim = !(t_abort < Clock{}) && !(span < t_abort);
       if (aim) {
         // Horner in x = t / span (B1), the coefficients in cs at B20.
@@ -293,13 +315,28 @@ class Abort final : public AbortProgram {
         put<A>(e, *x_.tarrive, t_arrive);
         k.tg.n_plane = n_csm;
         k.intercept = lg::AscentIntercept<A>(r_aim, fx::rescale<19>(t_arrive - tguid), lgc::orbit::mu_m3ps2<A>(mu_));
-        // R-446 6.2.5: "the starting value is not critical": here and 400 s on.
-        k.intercept.predict(r_now, fx::rescale<19>(now - tguid) + A::template q<19, dim::Cs>(400.0 * 100.0));
+        // R-446 6.2.5: "the starting value is not critical": here, and 400 s on (30 s from the
+        // coast: the turn and a short burn).
+        k.intercept.predict(r_now, fx::rescale<19>(now - tguid) + A::template q<19, dim::Cs>((k.coast ? 30.0 : 400.0) * 100.0));
+        if (k.coast) {
+          // From the coast the burn is short (R-446 Fig. 8.4 case 1: 11 s): free altitude (6.2.4)
+          // rather than radius control, whose 1/T_go^2 steers up and down over so short a burn,
+          // and the first thrust along the impulsive Delta V to the aim point (Lambert from here).
+          k.tg.mode = lg::AscentMode::free_altitude;
+          lgc::orbit::LambertOptions<A> opt;
+          opt.transfer = lgc::orbit::Transfer::by_normal;
+          opt.has_normal = true;
+          opt.normal = n_csm;
+          const auto l = lgc::orbit::lambert<A>(fx::rescale<27>(r_now), kep.r, t_arrive - now, lgc::orbit::mu_m3ps2<A>(mu_), opt);
+          k.u_ignition = l.status == lgc::orbit::Status::ok ? fx::unit(l.v1 - v_now) : preselected(r_now, v_now);
+        }
         return f;
       }
     }
-    // The parking orbit at the burnout radius, in the LEM's own plane (R-446 6.2.1).
+    // The parking orbit at the burnout radius, in the LEM's own plane (R-446 6.2.1); from the
+    // coast the first thrust along the motion.
     putv<A>(e, *x_.unplane, n_lem);
+    if (k.coast) k.u_ignition = fx::unit(v_now);
     k.tg = lg::parking_orbit_targets<A>(k.tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(mu_ * 1e-4), n_lem);
     return f | fl::kParking;
   }
@@ -337,7 +374,7 @@ class Abort final : public AbortProgram {
     int f = read_flags(e, *x_.abtflag);
     if (f & fl::kRestartFilter) {
       // Staged: the ascent engine's thrust and Isp, measured afresh (the aim point kept).
-      Core fresh = make_core(true);
+      Core fresh = make_core(true, k.coast);
       fresh.intercept = k.intercept;
       fresh.tg = k.tg;
       fresh.last_piptime = k.last_piptime;
@@ -370,7 +407,7 @@ class Abort final : public AbortProgram {
     // R-446 8.3.2: the preselected attitude while the LEM turns, then the E guidance's.
     const bool hold = piptime - get<A, 28, dim::Cs>(e, *x_.tabort) <
                       A::template q<28, dim::Cs>(cfg_.preselected_hold_s * 100.0);
-    const V<1> pre = preselected(nav.r, nav.v);
+    const V<1> pre = k.coast ? k.u_ignition : preselected(nav.r, nav.v);
     const V<1> u = (hold || !have_guidance) ? pre : o.u_thrust;
     if ((f & fl::kIgnitionPending) &&
         fx::rescale<1>(fx::dot(ux, pre)) > A::template q<1>(std::cos(10.0 * 3.14159265358979 / 180.0))) {
@@ -418,8 +455,14 @@ class Abort final : public AbortProgram {
     int f = read_flags(e, *x_.abtflag);
     const sim::time_ns arm = sim::from_seconds(cfg_.arm_s);
     long_call(ctx, std::max(ctx.time() + kSampleCs * (sim::kNsPerSecond / 100), arm), "R10R11", [this](Context& c2) { sample(c2); });
-    // An abort job lost before it completed: requested again (the sampling sees the discrete).
+    // An abort job lost before its first step completed: requested again (the sampling sees the
+    // discrete); lost after it, before the targeting completed: its step 1 again.
     f &= ~(fl::kRequested70 | fl::kRequested71);
+    if ((f & (fl::kP70 | fl::kP71)) && !(f & fl::kTargeted)) {
+      const int mode = (f & fl::kP71) ? 71 : 70;
+      ctx.novac(mode == 71 ? "P71" : "P70", kAbortJobPriority,
+                [this, mode](Context& c2) { return abort_targeting(c2, mode); }, 1);
+    }
     if ((f & fl::kTargeted) && !(f & fl::kEngineOff) && !(f & fl::kIgnitionPending)) {
       light(ctx, !(f & fl::kP71));
       if (f & fl::kCutoff)

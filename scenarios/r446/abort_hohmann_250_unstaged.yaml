@@ -1,7 +1,7 @@
-# R-446 Figs. 8.4-8.6: abort at 250 s of the Hohmann landing, the descent stage used until 11,000 lb, flown by P70/P71.
+# R-446 Figs. 8.4-8.6: abort at 250 s of the hohmann landing, the descent stage used until 11,000 lb, flown by P70/P71.
 # Written by tools/proto/abort_scenarios.py (its docstring); the landing is landing_hohmann.yaml's.
 name: r446_abort_hohmann_250_unstaged
-description: "R-446 Fig. 8.4-8.6: abort at TIG + 250 s, the descent stage used until 11,000 lb"
+description: "R-446 Figs. 8.4-8.6: abort at TIG + 250 s, the descent stage used until 11,000 lb"
 seed: 1
 duration_s: 710.0
 log: {periodic_every_n_frames: 100}
@@ -35,6 +35,7 @@ lem:
     abort:
       toa_poly_s: [5694.042, 861.360, 907.992, -1995.658]
       toa_span_s: 440.0
+      r_burnout_m: 1756840.0000
 crew:
   - {button: abort, at_s: 290.0}
   - {button: abort_stage, cue: weight_below, weight_lb: 11001.0}

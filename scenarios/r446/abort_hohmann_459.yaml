@@ -1,7 +1,7 @@
-# R-446 Figs. 8.4-8.6: abort at 459 s of the Hohmann landing, staged at the abort, flown by P70/P71.
+# R-446 Figs. 8.4-8.6: abort at 459 s of the hohmann landing, staged at the abort, flown by P70/P71.
 # Written by tools/proto/abort_scenarios.py (its docstring); the landing is landing_hohmann.yaml's.
 name: r446_abort_hohmann_459
-description: "R-446 Fig. 8.4-8.6: abort at TIG + 459 s, staged at the abort"
+description: "R-446 Figs. 8.4-8.6: abort at TIG + 459 s, staged at the abort"
 seed: 1
 duration_s: 919.0
 log: {periodic_every_n_frames: 100}
@@ -35,5 +35,6 @@ lem:
     abort:
       toa_poly_s: [5694.042, 861.360, 907.992, -1995.658]
       toa_span_s: 440.0
+      r_burnout_m: 1756840.0000
 crew:
   - {button: abort_stage, at_s: 499.0}

@@ -645,8 +645,8 @@ disagreements:
     r446: "Fig. 8.5 t354, t_stage, the staging time"
     units: "s"
     r446_value: 548
-    measured: 513.92
-    difference: -34.08  # measured - r446_value; the check: check |ours - R-446| <= 30
+    measured: 513.87
+    difference: -34.13  # measured - r446_value; the check: check |ours - R-446| <= 30
     band: 0.000514
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
@@ -658,8 +658,8 @@ disagreements:
     r446: "Fig. 8.5 t459, t_stage, the staging time"
     units: "s"
     r446_value: 603
-    measured: 549.02
-    difference: -53.98  # measured - r446_value; the check: check |ours - R-446| <= 30
+    measured: 549
+    difference: -54  # measured - r446_value; the check: check |ours - R-446| <= 30
     band: 0.000549
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
@@ -964,3 +964,43 @@ reproduced:
     r446: "Fig. 8.5 t459, t_T, landing and abort time to injection"
   - id: fig8_5.t459.theta_f_deg
     r446: "Fig. 8.5 t459, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_4.case1.dh_ft
+    r446: "Fig. 8.4 case1, Delta h, the altitude loss after the abort"
+  - id: fig8_4.case1.theta_t_deg
+    r446: "Fig. 8.4 case1, theta_T, the central angle from ignition to injection"
+  - id: fig8_4.case1.t_t_s
+    r446: "Fig. 8.4 case1, t_T, landing and abort time to injection"
+  - id: fig8_4.case1.theta_f_deg
+    r446: "Fig. 8.4 case1, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_12.case2.dh_ft
+    r446: "Fig. 8.12 case2, Delta h, the altitude loss after the abort"
+  - id: fig8_12.case2.theta_t_deg
+    r446: "Fig. 8.12 case2, theta_T, the central angle from ignition to injection"
+  - id: fig8_12.case2.t_t_s
+    r446: "Fig. 8.12 case2, t_T, landing and abort time to injection"
+  - id: fig8_12.case2.theta_f_deg
+    r446: "Fig. 8.12 case2, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_12.case3.dh_ft
+    r446: "Fig. 8.12 case3, Delta h, the altitude loss after the abort"
+  - id: fig8_12.case3.theta_t_deg
+    r446: "Fig. 8.12 case3, theta_T, the central angle from ignition to injection"
+  - id: fig8_12.case3.t_t_s
+    r446: "Fig. 8.12 case3, t_T, landing and abort time to injection"
+  - id: fig8_12.case3.theta_f_deg
+    r446: "Fig. 8.12 case3, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_12.case4.dh_ft
+    r446: "Fig. 8.12 case4, Delta h, the altitude loss after the abort"
+  - id: fig8_12.case4.theta_t_deg
+    r446: "Fig. 8.12 case4, theta_T, the central angle from ignition to injection"
+  - id: fig8_12.case4.t_t_s
+    r446: "Fig. 8.12 case4, t_T, landing and abort time to injection"
+  - id: fig8_12.case4.theta_f_deg
+    r446: "Fig. 8.12 case4, theta_f, the CSM ahead of the LEM at injection"
+  - id: fig8_12.case5.dh_ft
+    r446: "Fig. 8.12 case5, Delta h, the altitude loss after the abort"
+  - id: fig8_12.case5.theta_t_deg
+    r446: "Fig. 8.12 case5, theta_T, the central angle from ignition to injection"
+  - id: fig8_12.case5.t_t_s
+    r446: "Fig. 8.12 case5, t_T, landing and abort time to injection"
+  - id: fig8_12.case5.theta_f_deg
+    r446: "Fig. 8.12 case5, theta_f, the CSM ahead of the LEM at injection"

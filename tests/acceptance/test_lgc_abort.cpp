@@ -1,4 +1,4 @@
-// R-446 Figs. 8.4 and 8.5 flown on the bench: aborts from the Hohmann landing (landing_hohmann.yaml,
+// R-446 Figs. 8.4, 8.5 and 8.12 flown on the bench: aborts from the Hohmann (and equal-period) landing (landing_hohmann.yaml,
 // P63 in the LGC) by P70/P71 (lgc/programs/abort_program.cpp) with R-446 8.3.2's precomputed aim
 // point (the pad's time-of-arrival polynomial, tools/proto/abort_polynomial.py), the crew's
 // pushbuttons through channel 30 (scenarios/r446/abort_hohmann_*.yaml). Truth: R-446's tables,
@@ -8,8 +8,8 @@
 // altitude loss depends on the reorientation R-446 does not tabulate; a tenth of the landing's
 // altitude change over 150 s).
 //
-// Not here: the abort at 0 s (at perilune; its injection is not yet right: see docs/lgc-abort.md),
-// Fig. 8.6's free-fall columns (printed, not judged: the polynomial is ours), equal-period aborts.
+// Not here: Fig. 8.6's free-fall columns (printed, not judged: the polynomial is ours), Fig. 8.3
+// (the aim point search in flight).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,7 +39,7 @@ struct Row {
   bool ends_on_ascent = true;  // false: the descent engine flies the whole abort (R-446's "-")
 };
 
-void judge(const Row& r) {
+void judge(const Row& r, double burnout_ft = 50000.0) {
   const nlohmann::ordered_json s = fly(r.file);
   const auto& a = s["lem_abort"];
   ASSERT_TRUE(a["aborted"].get<bool>()) << r.file;
@@ -54,13 +54,15 @@ void judge(const Row& r) {
   r446::check(id + ".t_t_s", a["injection_s"], r.t_t_s, 30.0);
   r446::check(id + ".theta_f_deg", a["theta_f_deg"], r.theta_f_deg, 1.0);
   if (r.t_stage_s > 0) r446::check(id + ".t_stage_s", a["staging_s"], r.t_stage_s, 30.0);
-  // The burnout at R-446's 50,000 ft (8.3.1), above the 30,000 ft minimum perilune.
-  EXPECT_NEAR(a["injection_altitude_ft"].get<double>(), 50000.0, 500.0) << r.file;
+  // The burnout at R-446's 50,000 ft (8.3.1; 60,000 ft from the equal-period landing, 8.4.1),
+  // above the 30,000 ft minimum perilune.
+  EXPECT_NEAR(a["injection_altitude_ft"].get<double>(), burnout_ft, 500.0) << r.file;
   EXPECT_GT(a["perilune_altitude_ft"].get<double>(), 30000.0) << r.file;
 }
 
 // R-446 Fig. 8.4 (LEM staged at the abort): cases 2-5.
 TEST(LgcAbort, Fig8_4StagedAborts) {
+  judge({"abort_hohmann_0.yaml", "fig8_4.case1", 0, 0.6, 11, -9.5, -1});
   judge({"abort_hohmann_150.yaml", "fig8_4.case2", 850, 15.1, 304, -9.64, -1});
   judge({"abort_hohmann_300.yaml", "fig8_4.case3", 4000, 21.7, 585, -2.43, -1});
   judge({"abort_hohmann_459.yaml", "fig8_4.case4", 0, 22.2, 810, 8.04, -1});
@@ -75,6 +77,15 @@ TEST(LgcAbort, Fig8_5StagingEffects) {
   judge({"abort_hohmann_250_unstaged.yaml", "fig8_5.t250", 2100, 18.8, 444, -6.57, -1, false});
   judge({"abort_hohmann_354_unstaged.yaml", "fig8_5.t354", 1300, 21.1, 600, -1.17, 548});
   judge({"abort_hohmann_459_unstaged.yaml", "fig8_5.t459", 0, 22.9, 762, 4.9, 603});
+}
+
+// R-446 Fig. 8.12 (the equal-period landing, staged at the abort; burnout at 60,000 ft, 8.4.1):
+// cases 2-5. Case 1 (at perilune, t_T 0) is the equal-period orbit's own abort: no burn.
+TEST(LgcAbort, Fig8_12EqualPeriodAborts) {
+  judge({"abort_equal_period_150.yaml", "fig8_12.case2", 1015, 14.2, 306, -7.0, -1}, 60000.0);
+  judge({"abort_equal_period_300.yaml", "fig8_12.case3", 4207, 20.2, 596, 1.1, -1}, 60000.0);
+  judge({"abort_equal_period_447.yaml", "fig8_12.case4", 0, 20.0, 800, 10.9, -1}, 60000.0);
+  judge({"abort_equal_period_507.yaml", "fig8_12.case5", 0, 20.0, 860, 13.9, -1}, 60000.0);
 }
 
 // An abort after touchdown is refused with the program alarm: that is a launch (P12).

@@ -83,7 +83,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("landing", help="the reference landing scenario (flown by the bench's P63)")
     ap.add_argument("--burnout-ft", type=float, default=50000.0)
-    ap.add_argument("--span-s", type=float, default=520.0, help="the polynomial's last abort time")
+    ap.add_argument("--span-s", type=float, default=520.0, help="the last abort time tried (the polynomial ends earlier where no rendezvous exists)")
     ap.add_argument("--step-s", type=int, default=20)
     ap.add_argument("--bench", default="build/bin/lgc-bench")
     args = ap.parse_args()
@@ -111,18 +111,25 @@ def main():
         # The CSM's angle from the ignition point at the injection (circular, inertial).
         csm_theta = ang(r0, rc0) + n_c * t_inj
         lead = csm_theta - theta_inj
-        ff, nu, v1 = aim(r_inj, lead, r_csm)
+        try:
+            ff, nu, v1 = aim(r_inj, lead, r_csm)
+        except RuntimeError:
+            # R-446 8.3.2: "the time of arrival polynomial can only be carried to a point in time
+            # at which acceptable injection phasing angles ... exist": the span ends here.
+            print("# no rendezvous from %d s on: the polynomial ends at %d s" % (t, ts[-1]), file=sys.stderr)
+            break
         t_a = t_inj + ff
         ts.append(t)
         tas.append(t_a)
         print("%6d %8.1f %8.2f %8.2f %8.1f %7.1f %8.1f %8.1f" % (t, t_inj, math.degrees(theta_inj), math.degrees(lead),
                                                                 v1 / FT, math.degrees(nu), ff, t_a), file=sys.stderr)
-    x = np.array(ts) / args.span_s
+    span = float(ts[-1])
+    x = np.array(ts) / span
     c = np.polynomial.polynomial.polyfit(x, np.array(tas), 3)
     fit = np.polynomial.polynomial.polyval(x, c)
     print("# cubic fit: worst residual %.1f s" % np.max(np.abs(fit - np.array(tas))), file=sys.stderr)
     print("toa_poly_s: [%s]" % ", ".join("%.3f" % v for v in c))
-    print("toa_span_s: %.1f" % args.span_s)
+    print("toa_span_s: %.1f" % span)
 
 
 if __name__ == "__main__":
