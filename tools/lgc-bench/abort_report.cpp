@@ -61,6 +61,31 @@ void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     if (n == "TARRABT") t_arrive_s_ = x;
     if (n == "TCUTOFF" && x > 0) t_cutoff_s_ = x;
   }
+  if (injection_ && !nav_error_) {
+    double piptime_s = -1, rn[3] = {0, 0, 0}, vn[3] = {0, 0, 0};
+    int found = 0;
+    for (int i = 0; i < d.n_values; ++i) {
+      const std::string& n = d.names[static_cast<std::size_t>(i)];
+      const double x = d.values[static_cast<std::size_t>(i)];
+      if (n == "PIPTIME") piptime_s = x, ++found;
+      for (int k = 0; k < 3; ++k) {
+        if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * sim::units::kFtToM, ++found;
+        if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * sim::units::kFtToM, ++found;
+      }
+    }
+    const std::int64_t t_nav = sim::from_seconds(piptime_s);
+    if (found == 7 && t_nav >= injection_->t_ns) {
+      for (std::size_t k = 0; k < std::min(ring_n_, kRing); ++k) {
+        const lgcb::truth_state_t& s = ring_[(ring_n_ - 1 - k) % kRing];
+        if (s.t_ns != t_nav) continue;
+        const Vector3d r = r_of(s), v = v_of(s);
+        const Vector3d up = r.normalized(), track = r.cross(v).normalized(), range = track.cross(up);
+        const Vector3d dr = Vector3d(rn[0], rn[1], rn[2]) - r, dv = Vector3d(vn[0], vn[1], vn[2]) - v;
+        nav_error_ = std::array<double, 6>{dr.dot(range), dr.dot(up), dr.dot(track), dv.dot(range), dv.dot(up), dv.dot(track)};
+        break;
+      }
+    }
+  }
   if (major_mode_ && !at_abort_ && t_abort_s_ > 0) {
     // The truth at TABORT, from the ring (the newest state not after it).
     const std::int64_t t_ns = sim::from_seconds(t_abort_s_);
@@ -106,6 +131,12 @@ nlohmann::ordered_json AbortReport::json() const {
   j["perilune_altitude_ft"] = m_to_ft(r_peri - moon_.radius_m);
   j["apolune_altitude_ft"] = a > 0 ? m_to_ft(2 * a - r_peri - moon_.radius_m) : -1.0;
   j["mass_lb"] = sim::units::kg_to_lb(s.mass_kg);
+  if (nav_error_) {
+    const auto& n = *nav_error_;
+    j["nav_error_at_injection"] = {{"range_ft", m_to_ft(n[0])},      {"altitude_ft", m_to_ft(n[1])},
+                                   {"track_ft", m_to_ft(n[2])},      {"range_rate_fps", m_to_ft(n[3])},
+                                   {"altitude_rate_fps", m_to_ft(n[4])}, {"track_rate_fps", m_to_ft(n[5])}};
+  }
   if (!csm_at_injection_) return j;
   const Vector3d rc = r_of(*csm_at_injection_), vc = v_of(*csm_at_injection_), nc = rc.cross(vc);
   j["theta_f_deg"] = signed_angle_deg(r, rc, nc);

@@ -10,7 +10,11 @@
 //   angle, perilune and apolune of the conic; and, with the LGC's time of arrival (TARRABT on the
 //   downlink), both vehicles coasted to t_A: phi_deg (the powered and free-fall central angle,
 //   abort point to the CSM at t_A), phi_free_fall_deg, free_fall_s, delta_v2_fps (their relative
-//   speed at t_A: the terminal rendezvous's impulsive Delta V) and miss_at_arrival_ft.
+//   speed at t_A: the terminal rendezvous's impulsive Delta V) and miss_at_arrival_ft; and the
+//   LGC's navigation error at injection (nav_error_at_injection: its RN, VN of the first SERVICER
+//   cycle after the cutoff against the truth at that PIPTIME, on the injection's local axes:
+//   range along the motion, altitude up, track along the orbit normal; R-446 Figs. 8.7-8.10's
+//   error volumes are these components' spread).
 #include <array>
 #include <optional>
 
@@ -41,6 +45,7 @@ class AbortReport {
   sim::MoonProfile moon_;
   std::optional<lgcb::truth_state_t> at_tig_, at_abort_, injection_, csm_at_injection_, csm_;
   std::optional<lgcb::truth_state_t> last_lem_;
+  std::optional<std::array<double, 6>> nav_error_;  // range, altitude, track [m], then [m/s]
   double t_abort_s_ = -1;   // the LGC's TABORT (downlink)
   double t_cutoff_s_ = -1;  // the LGC's TCUTOFF once scheduled (downlink)
   // The last 4 s of the LEM's truth, every frame: the state at TABORT is found here when the
