@@ -173,6 +173,32 @@ disagreements:
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
     docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig7_23.no_midcourse_mean_dv
+    r446: "Fig. 7.23 (D-8), average Delta-V at 25 nm without midcourse corrections (74 fps)"
+    units: "fps"
+    r446_value: 74
+    measured: 51.90407125
+    difference: -22.0959  # measured - r446_value; the check: check |ours - R-446| <= 7.4
+    band: 14.81
+    noise: monte carlo
+    band_why: "twice the sampling error of a mean over 200 runs, 2 sd / sqrt(200), sd from the run's rms 116.9 and mean 51.9 fps"
+    run: "test_rndz_mid_abort RndzMidAbortFig7_23.NoMidcourseCorrectionAverage74fps; 200 draws, fig8_18_abort_d8.yaml with monte_carlo_sets and midcourse.ratio=0; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Without midcourse corrections the 25 nm correction of D-8 averages 51.9 fps over 200 draws (rms 116.9, a long tail) against R-446's 74. D-8 meets the CSM radius 0.08 nm below its apolune, so the approach is nearly tangential and the Delta-V at 25 nm is very sensitive to the error; the same D-8 factor as the first SVC correction (Fig. 7.40 item 4) is not seen here. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_23.row1.t1_s
+    r446: "Fig. 7.23 (D-8), 0.33% Rdot 1 mr, time of the first correction (840 s)"
+    units: "s"
+    r446_value: 840
+    measured: 1020
+    difference: 180  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 60
+    noise: monte carlo
+    band_why: "the median of SVC times over 200 runs lies on the 60 s mark grid; a redraw moves it by at most one mark"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_SVC; 200 draws, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %); recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
   - id: fig7_30_7_32.total_dv.mean_rank
     r446: "Figs. 7.30/7.32, cases 1-2 and 4-14, total Delta-V: mean rank of R-446's value in our ensembles"
     units: "rank (0..1)"
@@ -303,6 +329,422 @@ disagreements:
     arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
     cause: "The small last (25 nm) corrections come out 0.4-1.0 fps above R-446's 2.4-6.6 fps in items 1-2 while the earlier ones and the totals agree. Sensitive to the angle-bias estimation (item 1 TC 10/25 without bias uncertainty: 3.8 fps, R-446's value) and to where 25 nm falls (final at 26 nm: 4.3 fps; our 25 nm point is 15 s later than R-446's). Not traced further."
     docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+  - id: fig7_40.item4.tc10_below_svc
+    r446: "Fig. 7.40 / 7.5.3, item 4 (D-8): TC 10/25 total rms below SVC's (1 = holds)"
+    units: "count"
+    r446_value: 1
+    measured: 0
+    difference: -1  # measured - r446_value; the check: check |ours - R-446| <= 0
+    band: 0
+    noise: deterministic
+    band_why: "a count (or a yes/no) from seeded runs: integers use band 0"
+    run: "test_rndz_mid_fig7_40 RndzMidFig7_40Conclusions.AbortsFixedTimeAgainstSvc; 200 draws per logic as the Items rows; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_SVC.rms1
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, rms of correction 1"
+    units: "fps"
+    r446_value: 27.1
+    measured: 16.41917872
+    difference: -10.6808  # measured - r446_value; the check: check |ours - R-446| <= 4.065
+    band: 1.64192
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_SVC.t2_min
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, time of SVC correction 2"
+    units: "min"
+    r446_value: 31
+    measured: 34
+    difference: 3  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1
+    noise: monte carlo
+    band_why: "the median of SVC times over 200 runs lies on the 60 s mark grid; a redraw moves it by at most one mark"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_SVC.total_rms
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, total rms Delta-V"
+    units: "fps"
+    r446_value: 35.3
+    measured: 24.98250742
+    difference: -10.3175  # measured - r446_value; the check: check |ours - R-446| <= 3.53
+    band: 2.49825
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_10_25_40.rms1
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 10/25/40, rms of correction 1"
+    units: "fps"
+    r446_value: 21.5
+    measured: 11.64773411
+    difference: -9.85227  # measured - r446_value; the check: check |ours - R-446| <= 3.225
+    band: 1.16477
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_10_25_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_10_25_40.rms2
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 10/25/40, rms of correction 2"
+    units: "fps"
+    r446_value: 6.9
+    measured: 8.682598894
+    difference: 1.7826  # measured - r446_value; the check: check |ours - R-446| <= 1.035
+    band: 0.86826
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_10_25_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_10_25_40.rms3
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 10/25/40, rms of correction 3"
+    units: "fps"
+    r446_value: 4.2
+    measured: 4.945822767
+    difference: 0.745823  # measured - r446_value; the check: check |ours - R-446| <= 0.63
+    band: 0.494582
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_10_25_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_10_25_40.rms4
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 10/25/40, rms of correction 4"
+    units: "fps"
+    r446_value: 0.2
+    measured: 0.5411106208
+    difference: 0.341111  # measured - r446_value; the check: check |ours - R-446| <= 0.03
+    band: 0.0541111
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_10_25_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_10_25_40.total_rms
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 10/25/40, total rms Delta-V"
+    units: "fps"
+    r446_value: 32.8
+    measured: 25.81726639
+    difference: -6.98273  # measured - r446_value; the check: check |ours - R-446| <= 3.28
+    band: 2.58173
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_10_25_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_5_20_40.rms1
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, rms of correction 1"
+    units: "fps"
+    r446_value: 1.5
+    measured: 9.204750548
+    difference: 7.70475  # measured - r446_value; the check: check |ours - R-446| <= 0.225
+    band: 0.920475
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_5_20_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_5_20_40.rms2
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, rms of correction 2"
+    units: "fps"
+    r446_value: 14.6
+    measured: 10.67593573
+    difference: -3.92406  # measured - r446_value; the check: check |ours - R-446| <= 2.19
+    band: 1.06759
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_5_20_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_5_20_40.rms4
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, rms of correction 4"
+    units: "fps"
+    r446_value: 0.2
+    measured: 0.5426226767
+    difference: 0.342623  # measured - r446_value; the check: check |ours - R-446| <= 0.03
+    band: 0.0542623
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_5_20_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item4_TC_5_20_40.total_rms
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, total rms Delta-V"
+    units: "fps"
+    r446_value: 35.8
+    measured: 27.30361369
+    difference: -8.49639  # measured - r446_value; the check: check |ours - R-446| <= 3.58
+    band: 2.73036
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_5_20_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 5 fps in all). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.rms1
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, rms of correction 1"
+    units: "fps"
+    r446_value: 10.2
+    measured: 20.39155314
+    difference: 10.1916  # measured - r446_value; the check: check |ours - R-446| <= 1.53
+    band: 2.03916
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.rms2
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, rms of correction 2"
+    units: "fps"
+    r446_value: 1.7
+    measured: 5.540272634
+    difference: 3.84027  # measured - r446_value; the check: check |ours - R-446| <= 0.255
+    band: 0.554027
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.rms3
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, rms of correction 3"
+    units: "fps"
+    r446_value: 1.4
+    measured: 2.587381156
+    difference: 1.18738  # measured - r446_value; the check: check |ours - R-446| <= 0.21
+    band: 0.258738
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.rms4
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, rms of correction 4"
+    units: "fps"
+    r446_value: 0.3
+    measured: 2.257475581
+    difference: 1.95748  # measured - r446_value; the check: check |ours - R-446| <= 0.045
+    band: 0.225748
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.t1_min
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, time of SVC correction 1"
+    units: "min"
+    r446_value: 25
+    measured: 28
+    difference: 3  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1
+    noise: monte carlo
+    band_why: "the median of SVC times over 200 runs lies on the 60 s mark grid; a redraw moves it by at most one mark"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.t2_min
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, time of SVC correction 2"
+    units: "min"
+    r446_value: 43
+    measured: 47
+    difference: 4  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1
+    noise: monte carlo
+    band_why: "the median of SVC times over 200 runs lies on the 60 s mark grid; a redraw moves it by at most one mark"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.t3_min
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, time of SVC correction 3"
+    units: "min"
+    r446_value: 71
+    measured: 63
+    difference: -8  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1
+    noise: monte carlo
+    band_why: "the median of SVC times over 200 runs lies on the 60 s mark grid; a redraw moves it by at most one mark"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_SVC.total_rms
+    r446: "Fig. 7.40, item 5 (abort D-2) SVC, total rms Delta-V"
+    units: "fps"
+    r446_value: 13.6
+    measured: 30.77668251
+    difference: 17.1767  # measured - r446_value; the check: check |ours - R-446| <= 1.36
+    band: 3.07767
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_SVC; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.rms1
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, rms of correction 1"
+    units: "fps"
+    r446_value: 5.7
+    measured: 15.09275103
+    difference: 9.39275  # measured - r446_value; the check: check |ours - R-446| <= 0.855
+    band: 1.50928
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.rms2
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, rms of correction 2"
+    units: "fps"
+    r446_value: 5.7
+    measured: 7.27971747
+    difference: 1.57972  # measured - r446_value; the check: check |ours - R-446| <= 0.855
+    band: 0.727972
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.rms3
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, rms of correction 3"
+    units: "fps"
+    r446_value: 1.5
+    measured: 4.880856804
+    difference: 3.38086  # measured - r446_value; the check: check |ours - R-446| <= 0.225
+    band: 0.488086
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.rms4
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, rms of correction 4"
+    units: "fps"
+    r446_value: 0.6
+    measured: 3.837485737
+    difference: 3.23749  # measured - r446_value; the check: check |ours - R-446| <= 0.09
+    band: 0.383749
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.rms5
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, rms of correction 5"
+    units: "fps"
+    r446_value: 1.2
+    measured: 3.103483882
+    difference: 1.90348  # measured - r446_value; the check: check |ours - R-446| <= 0.18
+    band: 0.310348
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_10_25_40_60.total_rms
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 10/25/40/60, total rms Delta-V"
+    units: "fps"
+    r446_value: 14.7
+    measured: 34.19429492
+    difference: 19.4943  # measured - r446_value; the check: check |ours - R-446| <= 1.47
+    band: 3.41943
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_10_25_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_5_20_40_60.rms1
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, rms of correction 1"
+    units: "fps"
+    r446_value: 2.5
+    measured: 9.417841207
+    difference: 6.91784  # measured - r446_value; the check: check |ours - R-446| <= 0.375
+    band: 0.941784
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_5_20_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_5_20_40_60.rms3
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, rms of correction 3"
+    units: "fps"
+    r446_value: 2.8
+    measured: 7.163841126
+    difference: 4.36384  # measured - r446_value; the check: check |ours - R-446| <= 0.42
+    band: 0.716384
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_5_20_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_5_20_40_60.rms4
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, rms of correction 4"
+    units: "fps"
+    r446_value: 0.5
+    measured: 3.872818774
+    difference: 3.37282  # measured - r446_value; the check: check |ours - R-446| <= 0.075
+    band: 0.387282
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_5_20_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_5_20_40_60.rms5
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, rms of correction 5"
+    units: "fps"
+    r446_value: 1.2
+    measured: 3.099763046
+    difference: 1.89976  # measured - r446_value; the check: check |ours - R-446| <= 0.18
+    band: 0.309976
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_5_20_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig7_40.item5_TC_5_20_40_60.total_rms
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, total rms Delta-V"
+    units: "fps"
+    r446_value: 16.5
+    measured: 33.56720031
+    difference: 17.0672  # measured - r446_value; the check: check |ours - R-446| <= 1.65
+    band: 3.35672
+    noise: monte carlo
+    band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
+    run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item5_TC_5_20_40_60; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_17_abort_d2.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "R-446's D-2 numbers that scale with the injection errors are about half ours, while its geometry numbers agree (closing velocity 336 against our 343 fps, first correction at 219 against 220 nm). Our required Delta-V (sqrt(DELU + DELV)) grows from 11 fps at 2 min to 18 fps at 10 min, not Fig. 7.41's 'extremely flat ... buildup'; R-446's 5-min and 10-min corrections (2.5, 5.7 fps) are a third of ours (9.4, 15.1). Sec. 7.5.3 says Fig. 7.41 (D-2) used 'the initial covariance matrix associated with this particular trajectory' (Fig. 8.13's, withheld from our copy); we draw and filter with Fig. 7.27's. Fig. 8.7's sigmas without correlations give 29.7 fps (ours 30.8), Fig. 7.27 without cross terms 29.3: the shape of the matrix does not close the gap; halving the errors and the prior gives 18.1. Not traced further."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
   - id: fig7_43.aim_shift_literal
     r446: "Fig. 7.43 / 7.6.2, aim point 'shifted a total of 22.4 degrees', read as the angle to the last aim point"
     units: "deg"
@@ -355,6 +797,136 @@ disagreements:
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
     cause: "A kinematic 10 deg/s slew (the truth simulation's rate limit) turns 90 deg in 9 s, plus the wait for the next 2 s guidance cycle; R-446's 15 s implies a slower turn or a settling time it does not state."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
+  - id: fig8_17.corrections
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), number of midcourse corrections (3)"
+    units: "count"
+    r446_value: 3
+    measured: 4
+    difference: 1  # measured - r446_value; the check: check |ours - R-446| <= 0
+    band: 0
+    noise: deterministic
+    band_why: "a count (or a yes/no) from seeded runs: integers use band 0"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D2; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_17_abort_d2.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.17's injection errors are not in our copy ('similar to those in Fig. 8.13 when a positive sign is chosen for all components'; Fig. 8.13's numbers withheld); we use Fig. 8.7's 1-sigma values (the 150 s abort of the Hohmann landing), all positive, on the local axes of the ascent cases. They give an uncorrected miss of 24.2 nm against R-446's 12.2 and a first correction of 32 fps, so the total is 40 fps against 17.3 (Fig. 7.27's errors give 21.4 nm and 38 fps). The count: R-446's three corrections end at 105 nm, so its count leaves out the 25 nm correction; ours has three SVC corrections too, the third at 79 nm (63 min), plus the 25 nm one. The geometry agrees: first correction at 220 nm against 219. Same D-2 factor of about 2 as Fig. 7.40 item 5."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_17.first_range
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), range of the first correction (219 nm)"
+    units: "nm"
+    r446_value: 219
+    measured: 220.2622173
+    difference: 1.26222  # measured - r446_value; the check: check |ours - R-446| <= 0.8052487483
+    band: 0.805
+    noise: monte carlo
+    band_why: "the median range at an SVC correction moves with its time, which a redraw moves by at most one mark: the range closed in 60 s there"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D2; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_17_abort_d2.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.17's injection errors are not in our copy ('similar to those in Fig. 8.13 when a positive sign is chosen for all components'; Fig. 8.13's numbers withheld); we use Fig. 8.7's 1-sigma values (the 150 s abort of the Hohmann landing), all positive, on the local axes of the ascent cases. They give an uncorrected miss of 24.2 nm against R-446's 12.2 and a first correction of 32 fps, so the total is 40 fps against 17.3 (Fig. 7.27's errors give 21.4 nm and 38 fps). The count: R-446's three corrections end at 105 nm, so its count leaves out the 25 nm correction; ours has three SVC corrections too, the third at 79 nm (63 min), plus the 25 nm one. The geometry agrees: first correction at 220 nm against 219. Same D-2 factor of about 2 as Fig. 7.40 item 5."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_17.last_range
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), range of the third correction (105 nm)"
+    units: "nm"
+    r446_value: 105
+    measured: 79.3810254
+    difference: -25.619  # measured - r446_value; the check: check |ours - R-446| <= 5.035791595
+    band: 5.036
+    noise: monte carlo
+    band_why: "the median range at an SVC correction moves with its time, which a redraw moves by at most one mark: the range closed in 60 s there"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D2; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_17_abort_d2.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.17's injection errors are not in our copy ('similar to those in Fig. 8.13 when a positive sign is chosen for all components'; Fig. 8.13's numbers withheld); we use Fig. 8.7's 1-sigma values (the 150 s abort of the Hohmann landing), all positive, on the local axes of the ascent cases. They give an uncorrected miss of 24.2 nm against R-446's 12.2 and a first correction of 32 fps, so the total is 40 fps against 17.3 (Fig. 7.27's errors give 21.4 nm and 38 fps). The count: R-446's three corrections end at 105 nm, so its count leaves out the 25 nm correction; ours has three SVC corrections too, the third at 79 nm (63 min), plus the 25 nm one. The geometry agrees: first correction at 220 nm against 219. Same D-2 factor of about 2 as Fig. 7.40 item 5."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_17.total_dv
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), total midcourse Delta-V (17.3 fps)"
+    units: "fps"
+    r446_value: 17.3
+    measured: 39.96984619
+    difference: 22.6698  # measured - r446_value; the check: check R-446 inside our interval 35.46115209 .. 46.04553084
+    band: 0.677
+    noise: monte carlo
+    band_why: "twice the sampling error of a median of 100 runs, 1.2533 sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D2; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_17_abort_d2.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.17's injection errors are not in our copy ('similar to those in Fig. 8.13 when a positive sign is chosen for all components'; Fig. 8.13's numbers withheld); we use Fig. 8.7's 1-sigma values (the 150 s abort of the Hohmann landing), all positive, on the local axes of the ascent cases. They give an uncorrected miss of 24.2 nm against R-446's 12.2 and a first correction of 32 fps, so the total is 40 fps against 17.3 (Fig. 7.27's errors give 21.4 nm and 38 fps). The count: R-446's three corrections end at 105 nm, so its count leaves out the 25 nm correction; ours has three SVC corrections too, the third at 79 nm (63 min), plus the 25 nm one. The geometry agrees: first correction at 220 nm against 219. Same D-2 factor of about 2 as Fig. 7.40 item 5."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_17.uncorrected_miss
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), uncorrected closest approach (12.2 nm)"
+    units: "nm"
+    r446_value: 12.2
+    measured: 24.21376182
+    difference: 12.0138  # measured - r446_value; the check: check |ours - R-446| <= 1.22
+    band: 2.4e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D2; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_17_abort_d2.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.17's injection errors are not in our copy ('similar to those in Fig. 8.13 when a positive sign is chosen for all components'; Fig. 8.13's numbers withheld); we use Fig. 8.7's 1-sigma values (the 150 s abort of the Hohmann landing), all positive, on the local axes of the ascent cases. They give an uncorrected miss of 24.2 nm against R-446's 12.2 and a first correction of 32 fps, so the total is 40 fps against 17.3 (Fig. 7.27's errors give 21.4 nm and 38 fps). The count: R-446's three corrections end at 105 nm, so its count leaves out the 25 nm correction; ours has three SVC corrections too, the third at 79 nm (63 min), plus the 25 nm one. The geometry agrees: first correction at 220 nm against 219. Same D-2 factor of about 2 as Fig. 7.40 item 5."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_18.corrections
+    r446: "Sec. 8.5 / Fig. 8.18 (D-8), number of midcourse corrections (4)"
+    units: "count"
+    r446_value: 4
+    measured: 3
+    difference: -1  # measured - r446_value; the check: check |ours - R-446| <= 0
+    band: 0
+    noise: deterministic
+    band_why: "a count (or a yes/no) from seeded runs: integers use band 0"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D8; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_18_abort_d8.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_18.first_range
+    r446: "Sec. 8.5 / Fig. 8.18 (D-8), range of the first correction (125 nm)"
+    units: "nm"
+    r446_value: 125
+    measured: 117.1780156
+    difference: -7.82198  # measured - r446_value; the check: check |ours - R-446| <= 5.805827206
+    band: 5.806
+    noise: monte carlo
+    band_why: "the median range at an SVC correction moves with its time, which a redraw moves by at most one mark: the range closed in 60 s there"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D8; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_18_abort_d8.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_18.projection_total_dv
+    r446: "Sec. 8.5 (D-8), total with the 7.5.2 projection (40 fps)"
+    units: "fps"
+    r446_value: 40
+    measured: 30.28006008
+    difference: -9.71994  # measured - r446_value; the check: check R-446 inside our interval 26.74237986 .. 35.02353314
+    band: 0.53
+    noise: monte carlo
+    band_why: "twice the sampling error of a median of 100 runs, 1.2533 sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92"
+    run: "test_rndz_mid_abort RndzMidAbortSingle.D8ProjectionReducesTo40fps; 100 draws of radar noise and pointing, fig8_18_abort_d8.yaml with midcourse.band_policy=project; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_18.total_dv
+    r446: "Sec. 8.5 / Fig. 8.18 (D-8), total midcourse Delta-V (48.4 fps)"
+    units: "fps"
+    r446_value: 48.4
+    measured: 30.28006008
+    difference: -18.1199  # measured - r446_value; the check: check R-446 inside our interval 26.74237986 .. 35.02353314
+    band: 0.53
+    noise: monte carlo
+    band_why: "twice the sampling error of a median of 100 runs, 1.2533 sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D8; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_18_abort_d8.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
+  - id: fig8_18.uncorrected_miss
+    r446: "Sec. 8.5 / Fig. 8.18 (D-8), uncorrected closest approach (10.8 nm)"
+    units: "nm"
+    r446_value: 10.8
+    measured: 4.072809972
+    difference: -6.72719  # measured - r446_value; the check: check |ours - R-446| <= 1.08
+    band: 4.1e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_rndz_mid_abort Fig8_17_8_18/RndzMidAbortSingle.Trajectory/D8; 100 draws of radar noise and pointing with the file's fixed injection errors, fig8_18_abort_d8.yaml; recorded 2026-12-23 at main 897dbbc + this change"
+    arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
+    cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
+    docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
   - id: table5_2.case1.pos1
     r446: "Table 5.2, case 1, position RSS at the end of the first tracking sector"
     units: "ft"
@@ -800,3 +1372,47 @@ reproduced:
     r446: "Fig. 8.12, altitude at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
   - id: fig8_12.from_doi.range_hover.lgc
     r446: "Fig. 8.12, range at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig7_23.row1.final_s
+    r446: "Fig. 7.23 (D-8), 0.33% Rdot 1 mr, time of the 25 nm correction (2520 s)"
+  - id: fig7_40.item4_SVC.rms2
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, rms of correction 2"
+  - id: fig7_40.item4_SVC.rms3
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, rms of correction 3"
+  - id: fig7_40.item4_SVC.t1_min
+    r446: "Fig. 7.40, item 4 (abort D-8) SVC, time of SVC correction 1"
+  - id: fig7_40.item4_TC_5_20_40.rms3
+    r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, rms of correction 3"
+  - id: fig7_40.item5.tc10_not_below_svc
+    r446: "Fig. 7.40 / 7.5.3, item 5 (D-2): TC 10/25 improvement 'not noted' (1 = TC not below SVC)"
+  - id: fig7_40.item5_TC_5_20_40_60.rms2
+    r446: "Fig. 7.40, item 5 (abort D-2) TC 5/20/40/60, rms of correction 2"
+  - id: fig8_17.closing_velocity_5nm
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), closing velocity at the terminal phase (336 fps)"
+  - id: fig8_17.final_miss_below_500ft
+    r446: "Sec. 8.5 / Fig. 8.17 (D-2), miss below 500 ft"
+  - id: fig8_18.closing_velocity_5nm_below_100
+    r446: "Sec. 8.5 / Fig. 8.18 (D-8), closing velocity below 100 fps at the terminal phase"
+  - id: fig8_6.abort150_staged.dv2
+    r446: "Fig. 8.6, abort at 150 s (staged), Delta V2"
+  - id: fig8_6.abort150_staged.hper
+    r446: "Fig. 8.6, abort at 150 s (staged), h_per"
+  - id: fig8_6.abort150_staged.v1
+    r446: "Fig. 8.6, abort at 150 s (staged), V1"
+  - id: fig8_6.abort250_staged.dv2
+    r446: "Fig. 8.6, abort at 250 s (staged), Delta V2"
+  - id: fig8_6.abort250_staged.hper
+    r446: "Fig. 8.6, abort at 250 s (staged), h_per"
+  - id: fig8_6.abort250_staged.v1
+    r446: "Fig. 8.6, abort at 250 s (staged), V1"
+  - id: fig8_6.abort354_staged.dv2
+    r446: "Fig. 8.6, abort at 354 s (staged), Delta V2"
+  - id: fig8_6.abort354_staged.hper
+    r446: "Fig. 8.6, abort at 354 s (staged), h_per"
+  - id: fig8_6.abort354_staged.v1
+    r446: "Fig. 8.6, abort at 354 s (staged), V1"
+  - id: fig8_6.abort459_staged.dv2
+    r446: "Fig. 8.6, abort at 459 s (staged), Delta V2"
+  - id: fig8_6.abort459_staged.hper
+    r446: "Fig. 8.6, abort at 459 s (staged), h_per"
+  - id: fig8_6.abort459_staged.v1
+    r446: "Fig. 8.6, abort at 459 s (staged), V1"

@@ -26,7 +26,7 @@ TEST(RndzMidFiles, EveryCaseFileLoads) {
     EXPECT_NO_THROW(make_geometry(c.geometry, c.mu.lgc_mu_m3ps2)) << f.path();
     ++n;
   }
-  EXPECT_EQ(n, 14);  // Fig. 7.30 cases 1-9, Fig. 7.32 cases 10-14
+  EXPECT_EQ(n, 16);  // Fig. 7.30 cases 1-9, Fig. 7.32 cases 10-14, Figs. 8.17/8.18 (aborts D-2, D-8)
 }
 
 // The dumped case reloads to the same dump (every field is named once by the visitor).
