@@ -10,15 +10,27 @@
 //          180 +/- 20 deg band (R-446's dagger: 17 min);
 //  item 4: abort D-8 (Fig. 8.18; fig8_18_abort_d8.yaml): from the hover, 50,000 ft, CSM 12.4 deg
 //          ahead, phi 206 deg, I = 0; the two-point injection state of test_rndz_mid_abort.hpp
-//          (5577.11 fps, -0.798 deg, T_A 3964 s). In the band for its first 14 min;
+//          (5577.11 fps, -0.798 deg, T_A 3964 s). In the band from 2 to 14 min;
 //  item 5: abort D-2 (Fig. 8.17; fig8_17_abort_d2.yaml): after 150 s of the landing from the
 //          equal-period descent, 60,000 ft, LEM 7 deg ahead, phi 237 deg, I = 0 (5641.15 fps,
-//          +1.316 deg, T_A 4996 s). In the band from 11 to 25 min.
+//          +1.316 deg, T_A 4996 s). In the band from 11 to 24 min.
 // Items 4-5 use Fig. 7.27's (E_LEM)_0 for the draws and the filter, as items 1-3 (8.5: D-2 was
 // flown with "the standard LEM ascent injection matrix", with "negligible difference" from its own;
 // D-8 with all of Fig. 7.27 but the injection errors).
 //
-//@@TABLE@@
+// Items 4-5 side by side (min / rms fps per correction, the last at 25 nm; total rms; bench: 200
+// draws; docs/lgc-rendezvous.md, "The aborts D-8 and D-2"):
+//  item logic        R-446                                    bench                                     total
+//  4    SVC          17+/27.1 31/5.8 2.4 (Fig. 7.23: 840 s)   17/16.4 34/6.3 2.2                        35.3 / 25.0
+//  4    TC 5/20/40   1.5 [15.0?] 14.6 6 0.2                   9.2 10.7 6.9 0.5                          35.8 / 27.3
+//  4    TC 10/25/40  21.5 6.9 4.2 0.2                         11.6 8.7 4.9 0.5                        (32.8) / 25.8
+//  5    SVC          25+/10.2 43/1.7 71/1.4 0.3               28/20.4 47/5.5 63/2.6 2.3                 13.6 / 30.8
+//  5    TC 5/20/..   2.5 9.5 2.8 0.5 1.2                      9.4 10.0 7.2 3.9 3.1                      16.5 / 33.6
+//  5    TC 10/25/..  5.7 5.7 1.5 0.6 1.2                      15.1 7.3 4.9 3.8 3.1                    (14.7) / 34.2
+// The counts of corrections agree in every row; most values do not. The checks that fail are
+// registered, guarded disagreements (tests/acceptance/disagreements.yaml, fig7_40.item4_* and
+// item5_*), with their cause: D-2 comes out about twice R-446's in everything that scales with the
+// injection errors, and D-8's first correction is small.
 //
 // Checks (same reasoning as test_rndz_mid_fig7_22): R-446's "total rms Delta-V" within 10%;
 // items 1 and 2 per-correction rms within 15% and SVC times within 60 s; item 3's delayed first
