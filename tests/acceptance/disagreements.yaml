@@ -897,7 +897,7 @@ disagreements:
     band: 0.53
     noise: monte carlo
     band_why: "twice the sampling error of a median of 100 runs, 1.2533 sd / sqrt(100), sd = (q97.5 - q2.5) / 3.92"
-    run: "test_rndz_mid_abort RndzMidAbortSingle.D8ProjectionReducesTo40fps; 100 draws of radar noise and pointing, fig8_18_abort_d8.yaml with midcourse.band_policy=project; recorded 2026-12-23 at main 897dbbc + this change"
+    run: "test_rndz_mid_abort RndzMidAbortProjection.D8ReducesTo40fps; 100 draws of radar noise and pointing, fig8_18_abort_d8.yaml with midcourse.band_policy=project; recorded 2026-12-23 at main 897dbbc + this change"
     arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
     cause: "Fig. 8.18's injection errors are not in our copy ('as listed'; Fig. 8.9, the hover abort, has no numbers either). We use Fig. 7.27's standard errors, all positive (8.3.3: hover-abort injection errors 'only slightly larger than those of the ascent injection'). They give an uncorrected miss of 4.1 nm against R-446's 10.8, and two SVC corrections plus the 25 nm one (30.3 fps) against four (48.4). Fig. 8.8's errors (the 300 s abort) give 8.4 nm and 42.5 fps [37.8, 46.6]. The first correction comes at 17 min (1020 s, set by the ratio, not the band) at 117 nm; R-446's 125 nm is at about 15.5 min on our geometry. With the projection (7.5.2) nothing changes, because our first correction is not held by the band; R-446's was (8.5), so its projection saved 8 fps."
     docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"

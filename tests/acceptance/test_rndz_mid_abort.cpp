@@ -200,7 +200,7 @@ INSTANTIATE_TEST_SUITE_P(Fig8_17_8_18, RndzMidAbortSingle, ::testing::ValuesIn(k
 // trajectories of this type has been presented in Section 7.5 [the projection of R-hat into the
 // original plane inside the band]. This technique can essentially reduce the Delta V requirement
 // from 48.4 ft/sec to 40 ft/sec." R-446's 40 fps inside our 95 % with the projection.
-TEST(RndzMidAbortSingle, D8ProjectionReducesTo40fps) {
+TEST(RndzMidAbortProjection, D8ReducesTo40fps) {
   const Ensemble& held = ensemble(kAbortD8);
   const Ensemble& proj = ensemble(kAbortD8, {"midcourse.band_policy=project"});
   const auto dv = proj.total_dv_fps();
