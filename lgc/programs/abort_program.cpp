@@ -17,7 +17,6 @@
 #include "lgc/programs/e_guidance_nav.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/landing_program.hpp"
-#include "lgc/programs/long_call.hpp"
 #include "lgc/programs/r12_program.hpp"
 
 namespace lgc::programs {
@@ -29,7 +28,9 @@ namespace fl = abort_flag;
 using guidance::div;
 using guidance::mul;
 
-constexpr int kGroupAbort = 5;        // SERVICER 1 and 2, P12 3, P63 4
+// Restart group 4, phase 3: P63's group, which the abort ends (Luminary's P70/P71 took over group
+// 4 the same way: "SET UP 4.3SPOT FOR GOABORT"); P20 has 5 and 6, P12 (and P20's terminal phase) 3.
+constexpr int kGroupAbort = 4, kPhaseAbort = 3;
 constexpr int kRestartPriority = 30;  // re-establish the burn before anything else runs
 constexpr int kAbortJobPriority = 32;
 constexpr int kSampleCs = 50;         // channel 30 sampled every 0.5 s (ours; R10/R11's place)
@@ -59,9 +60,6 @@ struct AbortErasable {
     tarrive = &reg.allocate("TARRABT", 2, 28, "cs");
     raim = &reg.allocate("RAIMABT", 6, 24, "m");
     unplane = &reg.allocate("UNPLABT", 6, 1, "");
-    rcsm = &reg.allocate("RCSMABT", 6, 27, "m");
-    vcsm = &reg.allocate("VCSMABT", 6, 7, "m/cs");
-    tcsm = &reg.allocate("TCSMABT", 2, 28, "cs");
     const auto shared = [&](const char* n, int words, int scale, const char* unit) {
       const ErasableVar* v = reg.find(n);
       return v ? v : &reg.allocate(n, words, scale, unit);
@@ -85,6 +83,9 @@ struct AbortErasable {
     unitx = need("UNITX");
     refsmmat = need("REFSMMAT");
     modreg = need("MODREG");
+    rcsm = need("RCSM");  // the CSM's state vector the load gave SERVICER: its ephemeris
+    vcsm = need("VCSM");
+    tcsm = need("TCSM");
     land_tig = reg.find("TIG");
     wchphase = reg.find("WCHPHASE");
     rgu = reg.find("RGU");
@@ -92,7 +93,6 @@ struct AbortErasable {
 };
 
 int read_flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
-void write_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
 sim::time_ns ns_of_cs(double cs) { return static_cast<sim::time_ns>(std::llround(cs * 1e7)); }
 
 template <class A>
@@ -107,15 +107,16 @@ class Abort final : public AbortProgram {
 
   Abort(Computer& c, Servicer& s, const LgcConfig& cfg, LandingProgram* landing, R12* r12)
       : c_(c), servicer_(s), landing_(landing), r12_(r12), cfg_(cfg.abort), mu_(cfg.moon.mu_m3ps2),
+        period_cs_(cfg.servicer.period_cs),
         landed_stage_(cfg.bus.ascent_stage), x_(c.registry()), core_(make_core(false)), pending_(core_), steer_(c) {
     load(cfg);
   }
 
   void start() override {
-    long_call(c_, sim::from_seconds(cfg_.arm_s), "R10R11", [this](Context& ctx) { sample(ctx); });
-    c_.restart_table().define_job(kGroupAbort, 1,
+    // The sampling rides on READACCS: at it and every 0.5 s after it within the cycle.
+    servicer_.add_cycle_task([this](Context& ctx) { sample_in_cycle(ctx, 0); });
+    c_.restart_table().define_job(kGroupAbort, kPhaseAbort,
                                   JobSpec{"ABTRSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
-    c_.phase_change(kGroupAbort, 1);
   }
 
   AbortReadout readout() const override {
@@ -159,25 +160,28 @@ class Abort final : public AbortProgram {
     return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0, {}, coast};
   }
 
-  // The pad load (the ground's work: no cycles charged): the stored CSM state.
+  // The pad load (the ground's work: no cycles charged). The CSM's state is SERVICER's (RCSM,
+  // VCSM, TCSM, from the load's `csm`); none loaded (all zero) is alarm 1632 at an abort.
   void load(const LgcConfig& cfg) {
     Erasable& e = c_.erasable();
     write_sp(e, *x_.abtflag, 0.0);
     write_dp(e, *x_.tcutoff, -1.0);
     const StateVectorLoad& csm = cfg.load.csm;
-    for (int i = 0; i < 3; ++i) {
-      write_dp(e, *x_.rcsm, csm.r_mci_m[i], i);
-      write_dp(e, *x_.vcsm, csm.v_mci_mps[i] / 100.0, i);
-    }
-    write_dp(e, *x_.tcsm, std::round(csm.epoch_s * 100.0));
     have_csm_ = csm.r_mci_m[0] != 0.0 || csm.r_mci_m[1] != 0.0 || csm.r_mci_m[2] != 0.0;
   }
 
   // ---- R10/R11's abort check: a task every 0.5 s -------------------------------------------------
+  void sample_in_cycle(Context& ctx, int k) {
+    if (ctx.time() >= sim::from_seconds(cfg_.arm_s)) sample(ctx);
+    if ((k + 1) * kSampleCs < period_cs_)
+      ctx.waitlist(kSampleCs, "R10R11", [this, k](Context& c2) { sample_in_cycle(c2, k + 1); });
+  }
+
   void sample(Context& ctx) {
     mct::charge(kSampleMct);
     Erasable& e = ctx.erasable();
     int f = read_flags(e, *x_.abtflag);
+    const int f0 = f;
     const bool stage = ctx.channels().test(io::chan::kAbortWithAscent);
     const bool abort = ctx.channels().test(io::chan::kAbortWithDescent);
     if (stage && !(f & (fl::kP71 | fl::kRefused71 | fl::kRequested71))) {
@@ -187,8 +191,20 @@ class Abort final : public AbortProgram {
       f |= fl::kRequested70;
       ctx.novac("P70", kAbortJobPriority, [this](Context& c2) { return c2.step() == 0 ? abort_job(c2, 70) : abort_targeting(c2, 70); });
     }
-    write_flags(e, *x_.abtflag, f);
-    ctx.waitlist(kSampleCs, "R10R11", [this](Context& c2) { sample(c2); });
+    commit_flags(ctx, f0, f);
+  }
+
+  // ABTFLAG is changed by jobs (the abort job, SERVICER's guidance) and tasks (the sampling, the
+  // cutoff), and a step's writes are released when it completes: a task's bit set while a job's
+  // step runs would be lost under that step's whole-word write. So each step hands over only the
+  // bits it changed, merged into the word as it is at the release.
+  void commit_flags(Context& ctx, int before, int after) {
+    const int set = after & ~before, clear = before & ~after;
+    if (set == 0 && clear == 0) return;
+    ctx.at_completion([this, set, clear](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      m.write(x_.abtflag->address, sp_raw((read_flags(m, *x_.abtflag) | set) & ~clear));
+    });
   }
 
   // The LGC's own judgement that it has landed: P66 and its height above the site under the limit.
@@ -203,16 +219,17 @@ class Abort final : public AbortProgram {
     mct::charge(kSetupMct);
     Erasable& e = ctx.erasable();
     int f = read_flags(e, *x_.abtflag);
+    const int f0 = f;
     f &= ~(mode == 70 ? fl::kRequested70 : fl::kRequested71);
     const int refused = mode == 70 ? fl::kRefused70 : fl::kRefused71;
     if (!(f & (fl::kP70 | fl::kP71)) && landed(e)) {
       ctx.alarm(abort_alarm::kLanded);
-      write_flags(e, *x_.abtflag, f | refused);
+      commit_flags(ctx, f0, f | refused);
       return Step::done();
     }
     if (mode == 70 && landed_stage_) {
       ctx.alarm(abort_alarm::kNoDescentStage);
-      write_flags(e, *x_.abtflag, f | refused);
+      commit_flags(ctx, f0, f | refused);
       return Step::done();
     }
     const Clock now = A::template q<28, dim::Cs>(std::round(sim::to_seconds(ctx.time()) * 100.0));
@@ -220,7 +237,7 @@ class Abort final : public AbortProgram {
     if (mode == 71 && (f & fl::kP70)) {
       // Staging in P70: the same aim point, the filter started again on the ascent engine.
       put<A>(e, *x_.tstage, now);
-      write_flags(e, *x_.abtflag, f | fl::kP71 | fl::kRestartFilter);
+      commit_flags(ctx, f0, f | fl::kP71 | fl::kRestartFilter);
       return Step::done();
     }
     f |= mode == 70 ? fl::kP70 : fl::kP71;
@@ -229,13 +246,14 @@ class Abort final : public AbortProgram {
     put<A>(e, *x_.tguid, now + A::template q<28, dim::Cs>(kClockLeadS * 100.0));
     const bool burning = ctx.channels().test(io::chan::kEngineOn) && !ctx.channels().test(io::chan::kEngineOff);
     if (landing_) landing_->end(ctx);
+    ctx.phase_change(kGroupAbort, kPhaseAbort);
     if (r12_) r12_->set_bypass(ctx, true);
     if (burning) {
       light(ctx, mode == 70);
     } else {
       f |= fl::kIgnitionPending;
     }
-    write_flags(e, *x_.abtflag, f);
+    commit_flags(ctx, f0, f);
     // A step's writes are released when its computation completes: the ending of P63 and the
     // engine come first, in a short step, before the targeting's conics (~0.4 s of MCTs), so that
     // no task of P63's (its ignition at TIG) runs in between on the words as they were.
@@ -247,12 +265,13 @@ class Abort final : public AbortProgram {
     mct::charge(kSetupMct);
     Erasable& e = ctx.erasable();
     int f = read_flags(e, *x_.abtflag);
+    const int f0 = f;
     const bool coast = (f & fl::kIgnitionPending) != 0;
     pending_ = make_core(mode == 71, coast);
     pending_.coast = coast;
     f = target(ctx, e, get<A, 28, dim::Cs>(e, *x_.tabort), f);
     f |= fl::kTargeted;
-    write_flags(e, *x_.abtflag, f);
+    commit_flags(ctx, f0, f);
     ctx.at_completion([this](sim::time_ns) {
       core_ = pending_;
       servicer_.set_guidance([this](Context& c2, int step) { return step == 0 ? targeting(c2) : guidance(c2); });
@@ -304,7 +323,7 @@ class Abort final : public AbortProgram {
     }
     if (aim) {
       const auto rc = getv<A, 27, dim::M>(e, *x_.rcsm);
-      const auto vc = getv<A, 7, dim::MPerCs>(e, *x_.vcsm);
+      const auto vc = fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *x_.vcsm));
       const auto kep = lgc::orbit::kepler<A>(rc, vc, t_arrive - get<A, 28, dim::Cs>(e, *x_.tcsm), lgc::orbit::mu_m3ps2<A>(mu_));
       aim = kep.status == lgc::orbit::Status::ok;
       if (aim) {
@@ -372,6 +391,7 @@ class Abort final : public AbortProgram {
     Core& k = pending_;
     mct::charge(kBookkeepingMct);
     int f = read_flags(e, *x_.abtflag);
+    const int f0 = f;
     if (f & fl::kRestartFilter) {
       // Staged: the ascent engine's thrust and Isp, measured afresh (the aim point kept).
       Core fresh = make_core(true, k.coast);
@@ -425,7 +445,7 @@ class Abort final : public AbortProgram {
       ctx.waitlist_at(ns_of_cs(A::value(t_cut)), "ENGINOFF", [this](Context& c2) { cut_off(c2); });
       f |= fl::kCutoff;
     }
-    write_flags(e, *x_.abtflag, f);
+    commit_flags(ctx, f0, f);
     ctx.at_completion([this](sim::time_ns) { core_ = pending_; });
     return Step::done();
   }
@@ -445,7 +465,8 @@ class Abort final : public AbortProgram {
     ctx.set_channel(io::chan::kEngineOn, false);
     ctx.set_channel(io::chan::kEngineOff, true);
     Erasable& e = ctx.erasable();
-    write_flags(e, *x_.abtflag, read_flags(e, *x_.abtflag) | fl::kEngineOff);
+    const int f0 = read_flags(e, *x_.abtflag);
+    commit_flags(ctx, f0, f0 | fl::kEngineOff);
   }
 
   // The restart job of group 5.
@@ -453,8 +474,7 @@ class Abort final : public AbortProgram {
     mct::charge(kBookkeepingMct);
     Erasable& e = ctx.erasable();
     int f = read_flags(e, *x_.abtflag);
-    const sim::time_ns arm = sim::from_seconds(cfg_.arm_s);
-    long_call(ctx, std::max(ctx.time() + kSampleCs * (sim::kNsPerSecond / 100), arm), "R10R11", [this](Context& c2) { sample(c2); });
+    const int f0 = f;
     // An abort job lost before its first step completed: requested again (the sampling sees the
     // discrete); lost after it, before the targeting completed: its step 1 again.
     f &= ~(fl::kRequested70 | fl::kRequested71);
@@ -473,7 +493,7 @@ class Abort final : public AbortProgram {
       CduSteering<A>::reset_after_restart(e);
       f &= ~fl::kSteering;
     }
-    write_flags(e, *x_.abtflag, f);
+    commit_flags(ctx, f0, f);
     return Step::done();
   }
 
@@ -483,6 +503,7 @@ class Abort final : public AbortProgram {
   R12* r12_;
   AbortConfig cfg_;
   double mu_;
+  int period_cs_;  // SERVICER's cycle: the sampling's span after each READACCS
   bool landed_stage_;  // loaded as the ascent stage alone: no descent engine to abort with
   bool have_csm_ = false;
   AbortErasable x_;
@@ -503,8 +524,10 @@ std::unique_ptr<AbortProgram> make_abort_program(Computer& c, Servicer& servicer
 std::unique_ptr<Started> start_abort(StartContext& ctx) {
   Servicer* servicer = ctx.started.find<Servicer>();
   if (!servicer) throw std::invalid_argument("abort runs in servicer: list servicer before abort");
-  if (ctx.started.find<AscentProgram>())
-    throw std::invalid_argument("lgc.programs: abort and p12 (or doi) share the E guidance's erasable: list one");
+  // The DOI before a landing shares the E guidance's words (TGO, TCUTOFF, VEEST ...) one after the
+  // other; P12 is a lift-off: an abort from the surface is a launch (abort_alarm::kLanded).
+  if (std::find(ctx.cfg.programs.begin(), ctx.cfg.programs.end(), "p12") != ctx.cfg.programs.end())
+    throw std::invalid_argument("lgc.programs: abort and p12 share the E guidance's erasable, and a lift-off is not an abort: list one");
   std::unique_ptr<AbortProgram> p =
       make_abort_program(ctx.computer, *servicer, ctx.cfg, ctx.started.find<LandingProgram>(), ctx.started.find<R12>());
   p->start();

@@ -3,8 +3,9 @@
 // R-446's targeting): program `abort` (program_table.cpp), configured by `lem.lgc.abort`
 // (abort_config.hpp), listed after servicer and, when it aborts a landing, after p63 and r12.
 //
-// A Waitlist task samples channel 30 every 0.5 s from arm_s (Luminary: R10/R11's check of the
-// LETABORT flag and the ABORT / ABORT STAGE discretes). ABORT starts P70 (the descent engine),
+// Channel 30 is sampled at each READACCS and every 0.5 s after it within SERVICER's cycle, from
+// arm_s (Luminary: R10/R11's check of the LETABORT flag and the ABORT / ABORT STAGE discretes,
+// riding on SERVICER's passes; Servicer::add_cycle_task). ABORT starts P70 (the descent engine),
 // ABORT STAGE P71 (the ascent engine; the crew's staging is the vehicle's, the LGC only sees the
 // discrete), also from P70 (the weight at 11,000 lb: R-446 8.3.2). The abort job:
 //   - refuses, with a program alarm, an abort after the LGC judged itself landed (P66, below
@@ -24,8 +25,10 @@
 // At staging (P71 from P70) the E guidance's 1/a_T filter starts again on the ascent engine with
 // its Isp as the prior, on the same aim point (Luminary's P71 re-entered P12INIT).
 //
-// Restart group 5: a restart re-arms the sampling, re-lights the engine and its throttle, puts
-// the cutoff back on the Waitlist and re-runs an abort job that had not completed.
+// Restart group 4 phase 3 (P63's group, taken over at the abort, as Luminary's "4.3SPOT"): a
+// restart re-lights the engine and its throttle, puts the cutoff back on the Waitlist and re-runs
+// an abort job that had not completed; the sampling comes back with READACCS. P20, listed after
+// abort, starts at the abort's cutoff (ABTFLAG's engine-off bit) on its time of arrival TARRABT.
 //
 // Erasable (besides SERVICER's; TGO, TCUTOFF, VEEST, RDOTD, VTHETAD and UNFC are P12's names,
 // shared: abort and p12 are not listed together):
@@ -35,7 +38,7 @@
 //                                  ~5,800 s to the aim point fits the clock's B19 cs (5,243 s)
 //   TARRABT    DP     B28 cs       t_A, the time of arrival at the aim point
 //   RAIMABT    DP x3  B24 m        the aim point; UNPLABT DP x3 B1 the target plane's normal
-//   RCSMABT    DP x3  B27 m        the stored CSM state (its ephemeris), VCSMABT B7 m/cs, TCSMABT B28 cs
+// and SERVICER's RCSM, VCSM, TCSM: the stored CSM state the aim point is advanced from.
 #include <memory>
 
 #include "lgc/exec/computer.hpp"

@@ -84,6 +84,11 @@ class MidcourseCorrection {
       tc.r_ref0_mci_m = {r[0], r[1], r[2]};
       tc.v_ref0_mci_mps = {v[0], v[1], v[2]};
     }
+    if (tc.arrival == ArrivalSource::abort) {
+      const ErasableVar* tarr = p_.computer().registry().find("TARRABT");
+      if (tarr == nullptr) throw std::runtime_error("P20 midcourse: target.arrival abort needs the abort program listed before p20");
+      tc.t_arrival_s = read_dp(e, *tarr) / 100.0;
+    }
     if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
     mc_.r_aim = tc.aim_point == AimPointSource::given ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
                                         : p_.csm_at(e, tc.t_arrival_s * 100.0).first;

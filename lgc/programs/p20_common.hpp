@@ -129,6 +129,7 @@ inline void set_jet_mask(Context& ctx, int m) {
 struct ServicerWords {
   const ErasableVar *piptime, *rn, *vn, *rlem, *vlem, *tlem, *rcsm, *vcsm, *tcsm, *refsmmat, *delvnav;
   const ErasableVar *ascflag = nullptr, *p12_cduc = nullptr;
+  const ErasableVar *abtflag = nullptr;  // the abort's (P70/P71), when it is listed before P20
 
   explicit ServicerWords(const ErasableRegistry& reg) {
     const auto need = [&](const char* n) {
@@ -148,6 +149,7 @@ struct ServicerWords {
     refsmmat = need("REFSMMAT");
     delvnav = need("DELVNAV");
     ascflag = reg.find("ASCFLAG");
+    abtflag = reg.find("ABTFLAG");
     p12_cduc = reg.find("CDUC");
   }
 };

@@ -15,6 +15,10 @@ namespace lgc::programs {
 // Where the midcourse target's original reference trajectory comes from (target.reference).
 enum class ReferenceSource : std::int8_t { given, at_start };
 constexpr auto enum_names(ReferenceSource) { return cfg::names("given", "at_start"); }
+// Where T_A comes from (target.arrival): as loaded, or the abort's (P70/P71's TARRABT, the time of
+// arrival it flew the injection to).
+enum class ArrivalSource : std::int8_t { given, abort };
+constexpr auto enum_names(ArrivalSource) { return cfg::names("given", "abort"); }
 // Where the aim point R_CM(T_A) comes from (target.aim_point).
 enum class AimPointSource : std::int8_t { csm_ephemeris, given };
 constexpr auto enum_names(AimPointSource) { return cfg::names("csm_ephemeris", "given"); }
@@ -33,6 +37,7 @@ struct MidcourseTargetConfig {
   std::array<double, 3> r_ref0_mci_m{0, 0, 0};  // (R_LEM)_0, nominal injection position
   std::array<double, 3> v_ref0_mci_mps{0, 0, 0};  // (V_LEM)_0
   double t_arrival_s = 0.0;                    // T_A (LGC time)
+  ArrivalSource arrival = ArrivalSource::given;  // abort: T_A is the abort's TARRABT at P20's start
   // csm_ephemeris: R_CM(T_A) from the LGC's CSM state (RCSM, VCSM at TCSM) by its Kepler at P20's
   // start; given: r_aim_mci_m as loaded.
   AimPointSource aim_point = AimPointSource::csm_ephemeris;
@@ -46,6 +51,7 @@ struct MidcourseTargetConfig {
     a.field("v_ref0_mci_mps", v_ref0_mci_mps, "(V_LEM)_0: nominal injection velocity, MCI [m/s]");
     a.field("t_arrival_s", t_arrival_s, "T_A, the arrival time at the aim point [s]");
     a.check(t_arrival_s >= t_injection_s, "must not be before t_injection_s");
+    a.field("arrival", arrival, "given (t_arrival_s as loaded) | abort (the abort program's time of arrival, TARRABT) [-]");
     a.field("aim_point", aim_point, "csm_ephemeris (R_CM(T_A) from the CSM state) | given [-]");
     a.field("r_aim_mci_m", r_aim_mci_m, "R_CM(T_A) when aim_point is given, MCI [m]");
   }

@@ -1,4 +1,5 @@
 #include "lgc/programs/rendezvous_program.hpp"
+#include "lgc/programs/abort_program.hpp"
 
 #include "lgc/programs/mark_cycle.hpp"
 #include "lgc/programs/midcourse_correction.hpp"
@@ -48,8 +49,8 @@ class P20 final : public RendezvousProgram, private P20Links {
     if (term_.enabled())
       c.restart_table().define_job(kGroupTerminal, kPhaseTerminal,
                                    JobSpec{"P20TRRST", kRestartPriority, false, [this](Context& ctx) { return term_.restart(ctx); }, 0});
-    if (common_.sv.ascflag != nullptr) {
-      // After P12: the first SERVICER cycle that finds the engine off starts P20.
+    if (common_.sv.ascflag != nullptr || common_.sv.abtflag != nullptr) {
+      // After P12 (or the abort): the first SERVICER cycle that finds the engine off starts P20.
       c.schedule_task_at(sim::from_seconds(start_s_ + 2.0), "P20WAIT", [this](Context& ctx) { wait_engine_off(ctx); });
     } else {
       c.schedule_task_at(sim::from_seconds(start_s_), "P20START", [this](Context& ctx) { begin(ctx); });
@@ -91,7 +92,11 @@ class P20 final : public RendezvousProgram, private P20Links {
 
   void wait_engine_off(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
-    if (flags(ctx.erasable(), *common_.sv.ascflag) & kAscEngineOff) {
+    // With the abort listed, its cutoff (a DOI before it sets P12's ASCFLAG too).
+    const bool off = common_.sv.abtflag != nullptr
+                         ? (flags(ctx.erasable(), *common_.sv.abtflag) & abort_flag::kEngineOff) != 0
+                         : (flags(ctx.erasable(), *common_.sv.ascflag) & kAscEngineOff) != 0;
+    if (off) {
       begin(ctx);
       return;
     }
@@ -121,7 +126,7 @@ class P20 final : public RendezvousProgram, private P20Links {
     Erasable& e = ctx.erasable();
     int f = flags(e, *common_.rrflag);
     if (!(f & P20Bits::kStarted)) {
-      if (common_.sv.ascflag != nullptr)
+      if (common_.sv.ascflag != nullptr || common_.sv.abtflag != nullptr)
         ctx.waitlist(200, "P20WAIT", [this](Context& c2) { wait_engine_off(c2); });
       else
         ctx.waitlist(1, "P20START", [this](Context& c2) { begin(c2); });

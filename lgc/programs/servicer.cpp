@@ -169,6 +169,7 @@ void Servicer::readaccs(Context& ctx) {
   ctx.phase_change(kGroupServicer, 1);
   ctx.findvac("SERVICER", kServicerPriority, [this](Context& c) { return servicer_job(c); });
   ctx.waitlist(period_cs_, "READACCS", [this](Context& c) { readaccs(c); });
+  for (const TaskFn& t : cycle_tasks_) t(ctx);
 }
 
 Step Servicer::servicer_job(Context& ctx) { return ctx.step() == 0 ? navigation(ctx) : guidance_step(ctx); }

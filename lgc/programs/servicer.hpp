@@ -35,6 +35,7 @@
 // runs over the rest of the interval; SURFFLAG is cleared.
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/lgc_config.hpp"
@@ -86,6 +87,9 @@ class Servicer {
   // Installs (or, with an empty function, removes) the update run after each navigation, before
   // the guidance. Not run on the surface. The double instance (reference_shadow) is not updated.
   void set_update(UpdateFn fn) { update_ = std::move(fn); }
+  // Adds work to READACCS's task, every cycle (Luminary's R10/R11 abort check rode on SERVICER's
+  // passes the same way): re-established with READACCS by a restart, with no group of its own.
+  void add_cycle_task(TaskFn fn) { cycle_tasks_.push_back(std::move(fn)); }
 
   NavReadout state() const;                       // from erasable (RN, VN, PIPTIME)
   std::optional<NavReadout> reference() const;    // the double instance, if enabled
@@ -111,6 +115,7 @@ class Servicer {
   int cycles_ = 0;
   GuidanceFn guidance_;
   UpdateFn update_;
+  std::vector<TaskFn> cycle_tasks_;
   // Erasable variables (registry references stay valid).
   const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;

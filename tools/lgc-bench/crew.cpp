@@ -6,14 +6,17 @@
 
 namespace bench {
 
-Crew::Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m)
-    : bus_(b), clock_(b, "FRAME_CLOCK"), lem_(b, "LEM_TRUTH"), moon_(moon), site_radius_m_(site_radius_m) {
+Crew::Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m,
+           double landing_tig_s)
+    : bus_(b), clock_(b, "FRAME_CLOCK"), lem_(b, "LEM_TRUTH"), moon_(moon), site_radius_m_(site_radius_m),
+      landing_tig_s_(landing_tig_s) {
   for (const CrewAction& a : actions) pending_.push_back({a});
 }
 
 bool Crew::cue_seen(const CrewAction& a, const lgcb::truth_state_t& s, double t_s) const {
   switch (a.cue) {
     case CrewCue::time: return t_s >= a.at_s;
+    case CrewCue::landing_ignition: return t_s >= landing_tig_s_;
     case CrewCue::weight_below: return s.mass_kg <= a.weight_lb * sim::units::kLbToKg;
     case CrewCue::descent_engine_out: return descent_out_;
     case CrewCue::hover: {

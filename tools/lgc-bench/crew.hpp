@@ -19,7 +19,9 @@ namespace bench {
 class Crew final : public sim::Component {
  public:
   // `site_radius_m`: the landing site's distance from the Moon's centre (the hover cue's datum).
-  Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m);
+  // `landing_tig_s`: the landing's TIG on the crew's pad (cue landing_ignition).
+  Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m,
+       double landing_tig_s);
   std::string_view name() const override { return "crew"; }
   bool ready(std::int64_t frame) const override { return clock_.has(frame) && lem_.has(frame); }
   void step(std::int64_t frame) override;
@@ -38,6 +40,7 @@ class Crew final : public sim::Component {
   std::vector<Pending> pending_;
   sim::MoonProfile moon_;
   double site_radius_m_;
+  double landing_tig_s_;
   bool descent_was_on_ = false;
   bool descent_out_ = false;  // the descent engine stopped while firing (latched)
   lgcb::panel_t panel_{};

@@ -6,6 +6,8 @@
 //
 //   cue                 the crew presses `delay_s` after
 //   time                sim time at_s
+//   landing_ignition    the landing's TIG, from the crew's pad (lem.lgc.landing.t_ignition_s, which the
+//                       descent_case fills): an abort "at 300 s" of R-446 is cue landing_ignition, delay_s 300
 //   weight_below        the LEM's weight falls to weight_lb (R-446 8.3.2: "Descent engine is shut off
 //                       and the stage jettisoned immediately ... when the LEM weight reaches 11,000 pounds")
 //   hover               the LEM's speed relative to the surface falls below hover_speed_fps under
@@ -21,8 +23,10 @@ namespace bench {
 
 enum class CrewButton : std::int8_t { abort, abort_stage };
 constexpr auto enum_names(CrewButton) { return cfg::names("abort", "abort_stage"); }
-enum class CrewCue : std::int8_t { time, weight_below, hover, descent_engine_out };
-constexpr auto enum_names(CrewCue) { return cfg::names("time", "weight_below", "hover", "descent_engine_out"); }
+enum class CrewCue : std::int8_t { time, weight_below, hover, descent_engine_out, landing_ignition };
+constexpr auto enum_names(CrewCue) {
+  return cfg::names("time", "weight_below", "hover", "descent_engine_out", "landing_ignition");
+}
 
 struct CrewAction {
   CrewButton button = CrewButton::abort;
@@ -36,7 +40,7 @@ struct CrewAction {
   template <class A>
   void visit(A& a) {
     a.field("button", button, "abort (P70, the descent engine) | abort_stage (stage, P71) [-]");
-    a.field("cue", cue, "time | weight_below | hover | descent_engine_out [-]");
+    a.field("cue", cue, "time | weight_below | hover | descent_engine_out | landing_ignition [-]");
     a.field("at_s", at_s, "cue time: the sim time to press [s]");
     a.check(at_s >= 0.0, "must not be negative");
     a.field("weight_lb", weight_lb, "cue weight_below: the LEM weight to press at [lb] (R-446 8.3.2: 11,000)");

@@ -313,7 +313,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   std::optional<Crew> crew;
   if (!sc.crew.empty()) {
     const sim::MoonProfile moon = sim::moon_profile(sc.sim.profile);
-    crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm());
+    crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm(), sc.lem.lgc.landing.t_ignition_s);
     components.push_back(&*crew);
   }
   components.push_back(&summary);
