@@ -62,10 +62,15 @@ void perilune_and_gamma(const Constants<A>& k, const typename Scaled<A>::Pos& r,
 
 // Fig. 5.6 for one trial: the CSM is already at the aim point (r_aim, v_csm_aim) at t_A after
 // injection. long_way: the transfer covers more than 180 deg about n_csm.
+// v_before: the LEM's velocity V'_LEM at the injection point before the burn, for an injection
+// from orbit (Fig. 5.6 "is general in the sense that the procedure could be used ... when the LEM
+// is in a parking orbit"; the coast aborts of R-446 8.2): then Delta V1 = |V1 - V'_LEM|. Null for
+// the surface launch (V'_LEM = 0, Delta V1 = |V1|, Sec. 5.4).
 template <class A>
 Candidate<A> evaluate_candidate(const Constants<A>& k, const typename Scaled<A>::Pos& r_injection,
                                 const typename Scaled<A>::Unit& n_csm, const typename Scaled<A>::Pos& r_aim,
-                                const typename Scaled<A>::Vel& v_csm_aim, typename Scaled<A>::Time t_a) {
+                                const typename Scaled<A>::Vel& v_csm_aim, typename Scaled<A>::Time t_a,
+                                const typename Scaled<A>::Vel* v_before = nullptr) {
   using O = OrbitCalls<A>;
   Candidate<A> c;
   c.t_a = t_a;
@@ -82,8 +87,8 @@ Candidate<A> evaluate_candidate(const Constants<A>& k, const typename Scaled<A>:
   c.solved = true;
   c.v_lem_aim = arrive.v;
   c.aim_miss = fx::abval(arrive.r - r_aim);
-  // Surface launch: V'_LEM = 0, so Delta V1 = V1 (Sec. 5.4).
-  c.dv1 = fx::abval(c.v1);
+  // Surface launch: V'_LEM = 0, so Delta V1 = V1 (Sec. 5.4); from orbit Delta V1 = V1 - V'_LEM.
+  c.dv1 = v_before == nullptr ? fx::abval(c.v1) : fx::abval(c.v1 - *v_before);
   c.dv2 = fx::abval(c.v_lem_aim - v_csm_aim);
   c.dvt = c.dv1 + c.dv2;
   perilune_and_gamma<A>(k, r_injection, c.v1, c);

@@ -77,4 +77,66 @@ X bisect_edge(Trial&& trial, X x_good, X x_bad, X tol, Candidate<A>& good, Candi
   return x_good;
 }
 
+// The sequencer's walk in t_A at a fixed injection (R-446 Sec. 5.4 with Fig. 5.7: "the sequencer
+// changes the t_A ... until both criteria are satisfied ... then continues to change the t_A until
+// a minimum Delta V_T condition is found"; the vertical lines of Fig. 5.7, which R-446 8.2 reuses
+// for the abort aim point). From t_start, t_A moves by `step` (either sign): the first trial
+// passing both checks is Point 2; the walk goes on until Delta V_T rises (Point 3: golden section
+// to `tol` between the trials either side of the best), or until the trials leave the acceptable
+// zone while Delta V_T still falls (the minimum is the zone's edge, bisected: `constrained`), or
+// until a trial leaves the band searched (`in_band`) or t_A reaches zero (the best so far,
+// `constrained`). A trial whose conic routines failed is stepped over. `found` is false when no
+// trial passed both checks.
+template <class A>
+struct WalkOutcome {
+  bool found = false;
+  bool constrained = false;
+  Candidate<A> aim;
+};
+
+template <class A, class X, class Trial, class InBand>
+WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X step, X tol) {
+  WalkOutcome<A> out;
+  const X zero{};
+  X t_a = t_start;
+  bool have_best = false;
+  Candidate<A> best, before_best;
+  auto golden = [&](X a, X b) { return golden_section<A>(trial, a, b, tol, best, true); };
+  auto edge = [&](Candidate<A> good, Candidate<A> bad) {
+    bisect_edge<A>(trial, good.t_a, bad.t_a, tol, good, bad);
+    return good;
+  };
+  for (int i = 0; i < 720; ++i, t_a = t_a + step) {
+    if (t_a <= zero) break;
+    const Candidate<A> c = trial(t_a);
+    if (!in_band(c)) break;
+    if (!c.solved) continue;  // a conic routine failed here: step over it, not out of the zone
+    if (c.ok()) {
+      if (!have_best || c.dvt < best.dvt) {
+        before_best = have_best ? best : c;
+        best = c;
+        have_best = true;
+      } else {  // Delta V_T rose: the minimum lies between before_best and c
+        out.aim = golden(before_best.t_a, c.t_a);
+        out.found = true;
+        return out;
+      }
+    } else if (have_best) {
+      if (c.dvt > best.dvt) {  // left the zone after Delta V_T rose: the minimum is inside
+        out.aim = golden(before_best.t_a, c.t_a);
+      } else {  // left the zone while Delta V_T still fell: the minimum is on its edge
+        out.constrained = true;
+        out.aim = edge(best, c);
+      }
+      out.found = true;
+      return out;
+    }
+  }
+  if (!have_best) return out;
+  out.found = true;
+  out.constrained = true;  // still falling at the band edge
+  out.aim = best;
+  return out;
+}
+
 }  // namespace lgc::targeting

@@ -98,57 +98,21 @@ class Sequencer {
     Time t_a = fx::rescale<S::kT>(fx::rescale<1>(scale_angle<A>(phi_start) - out.theta0_nominal) / csm.omega);
     Time step = fx::rescale<S::kT>(fx::rescale<1>(scale_angle<A>(cfg_.phi_step_deg)) / csm.omega);
     if (family_ == Family::above) step = -step;  // above 180: t_A is lowered; below: raised
-    const auto zero = A::template q<S::kT, dim::Cs>(0.0);
-    bool have_best = false;
-    Candidate<A> best, before_best;
-    for (int i = 0; i < 720; ++i, t_a = t_a + step) {
-      if (t_a <= zero) break;
-      const Candidate<A> c = trial(csm, t_a);
-      if (!in_band(c)) break;
-      if (!c.solved) continue;  // a conic routine failed here: step over it, not out of the zone
-      if (c.ok()) {
-        if (!have_best || c.dvt < best.dvt) {
-          before_best = have_best ? best : c;
-          best = c;
-          have_best = true;
-        } else {  // Delta V_T rose: the minimum lies between before_best and c
-          out.aim = golden(csm, before_best.t_a, c.t_a, best);
-          return finish_stage1(out);
-        }
-      } else if (have_best) {
-        if (c.dvt > best.dvt) {  // left the zone after Delta V_T rose: the minimum is inside
-          out.aim = golden(csm, before_best.t_a, c.t_a, best);
-        } else {  // left the zone while Delta V_T still fell: the minimum is on its edge
-          out.constrained = true;
-          out.aim = edge(csm, best, c);
-        }
-        return finish_stage1(out);
-      }
-    }
-    if (!have_best) {
+    const auto tol = A::template q<S::kT, dim::Cs>(cfg_.t_a_tolerance_s * 100.0);
+    const WalkOutcome<A> w = walk_to_minimum<A>([&](Time t) { return trial(csm, t); },
+                                                [&](const Candidate<A>& c) { return in_band(c); }, t_a, step, tol);
+    if (!w.found) {
       fail(out, "no trial passed both checks between the first aim point and the 180-deg band");
       return false;
     }
-    out.constrained = true;  // still falling at the band edge
-    out.aim = best;
+    out.constrained = w.constrained;
+    out.aim = w.aim;
     return finish_stage1(out);
   }
 
   bool finish_stage1(SequencerOutcome<A>& out) {
     out.t_arrival = out.csm_nominal.t1 + out.aim.t_a;
     return true;
-  }
-
-  Candidate<A> golden(const CsmAtInjection<A>& csm, Time a, Time b, Candidate<A> best) {
-    const auto tol = A::template q<S::kT, dim::Cs>(cfg_.t_a_tolerance_s * 100.0);
-    return golden_section<A>([&](Time t) { return trial(csm, t); }, a, b, tol, best, true);
-  }
-
-  // Bisection in t_A between an acceptable trial and a rejected one: the last acceptable.
-  Candidate<A> edge(const CsmAtInjection<A>& csm, Candidate<A> good, Candidate<A> bad) {
-    const auto tol = A::template q<S::kT, dim::Cs>(cfg_.t_a_tolerance_s * 100.0);
-    bisect_edge<A>([&](Time t) { return trial(csm, t); }, good.t_a, bad.t_a, tol, good, bad);
-    return good;
   }
 
   // Stage 2: the aim point and arrival time held; theta_0 moves the CSM (and t_1) only.
