@@ -86,7 +86,10 @@ X bisect_edge(Trial&& trial, X x_good, X x_bad, X tol, Candidate<A>& good, Candi
 // zone while Delta V_T still falls (the minimum is the zone's edge, bisected: `constrained`), or
 // until a trial leaves the band searched (`in_band`) or t_A reaches zero (the best so far,
 // `constrained`). A trial whose conic routines failed is stepped over. `found` is false when no
-// trial passed both checks.
+// trial passed both checks. `rise_margin` (null: none, the Ch. 5 sequencer): a trial whose Delta V_T
+// is above the best by no more than the margin is a flat step, not a rise, and the walk goes on (on
+// a flat Delta V_T curve the fixed-point noise between neighbouring trials otherwise ends the walk
+// on a spurious rise); the golden section then brackets every trial since the one before the best.
 template <class A>
 struct WalkOutcome {
   bool found = false;
@@ -95,7 +98,8 @@ struct WalkOutcome {
 };
 
 template <class A, class X, class Trial, class InBand>
-WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X step, X tol) {
+WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X step, X tol,
+                               const typename Scaled<A>::Spd* rise_margin = nullptr) {
   WalkOutcome<A> out;
   const X zero{};
   X t_a = t_start;
@@ -116,6 +120,8 @@ WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X ste
         before_best = have_best ? best : c;
         best = c;
         have_best = true;
+      } else if (rise_margin != nullptr && c.dvt <= best.dvt + *rise_margin) {
+        continue;  // flat within the margin: not a rise
       } else {  // Delta V_T rose: the minimum lies between before_best and c
         out.aim = golden(before_best.t_a, c.t_a);
         out.found = true;

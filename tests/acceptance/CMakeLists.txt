@@ -35,6 +35,17 @@ foreach(src ${LGCB_ACCEPT_AIMPOINT_TESTS})
 endforeach()
 # ---- end prelaunch aim point ----
 
+# ---- abort aim point during the descent coast (R-446 8.2, Fig. 8.2; lgcb::lgc_targeting, the case
+# from lgcb::ground) ----
+file(GLOB LGCB_ACCEPT_ABORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_abort_*.cpp)
+foreach(src ${LGCB_ACCEPT_ABORT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::ground lgcb_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end abort aim point ----
+
 # ---- powered ascent flown by the LGC on the bench (P12 on lgcb::runner) ----
 file(GLOB LGCB_ACCEPT_LGC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_lgc_*.cpp)
 foreach(src ${LGCB_ACCEPT_LGC_TESTS})

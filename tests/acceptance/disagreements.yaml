@@ -563,6 +563,58 @@ disagreements:
     arithmetic: "double harness (covariance recursion of lgc::rendezvous SurfaceNavigator, site error a consider parameter)"
     cause: "The table's initial CSM sigmas read as uncorrelated leave its 27.9 fps Y (radial) velocity to 146 s of tracking: 4.8 fps left with angles, 18-27 fps with range or range rate only. R-446's initial covariance was orbit-propagated (5.3.2) and its correlations are not printed; with corr(X, Ydot) = -0.99 case 6 gives 11,040 ft / 10.5 fps against 11,030 / 9.9."
     docs: "docs/lgc-rendezvous.md#surface-tracking"
+  - id: fig8_2.row1.phi2.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, abort trajectory central angle phi_2 (double)"
+    units: "deg"
+    r446_value: 292
+    measured: 186
+    difference: -106.0000  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.00019
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_abort_fig8_2 AbortFig8_2.TableRowsReference; tools/ground/abort_case (Fig. 8.2 geometry, profile r446), AbortAimConfig defaults; recorded at branch abortaim"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance)"
+    cause: "Delta V_T is flat along the vertical line: R-446's own phi_2 lies on our trajectory family (there our Delta V1, Delta V2 and h_per are within 1.0 fps and 0.17 nm of R-446's in every row, test TrajectoryAtR446Phi2), so the trajectory computation, the phase angle (theta_0 within 0.04 deg) and the rendezvous point agree; only where the search stops differs. Here Delta V_T falls monotonically from 340 deg to the 185 deg end of the above-180 range (146.6 fps at 303 deg, 145.5 at R-446's 292, 142.5 at 186: 0.02-0.07 fps per degree), so the minimum is on the range's end (status constrained); R-446's 292 deg costs 3.0 fps more (its 'near optimum'). Minimising Delta V1 alone gives 340 deg, further away. No reading found that stops at 292 deg for this row and at the minimum for rows 3-6."
+    docs: "docs/lgc-abort-targeting.md#fig-82-side-by-side"
+  - id: fig8_2.row2.phi2.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, abort trajectory central angle phi_2 (double)"
+    units: "deg"
+    r446_value: 295
+    measured: 302.3111629
+    difference: +7.3112  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.0003
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_abort_fig8_2 AbortFig8_2.TableRowsReference; tools/ground/abort_case (Fig. 8.2 geometry, profile r446), AbortAimConfig defaults; recorded at branch abortaim"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance)"
+    cause: "Delta V_T is flat along the vertical line: R-446's own phi_2 lies on our trajectory family (there our Delta V1, Delta V2 and h_per are within 1.0 fps and 0.17 nm of R-446's in every row, test TrajectoryAtR446Phi2), so the trajectory computation, the phase angle (theta_0 within 0.04 deg) and the rendezvous point agree; only where the search stops differs. Here the free minimum (238.4 fps at 302 deg) is 0.6 fps below R-446's 295 deg (239.0 fps); Delta V_T stays within 0.6 fps over 295-305 deg, so a few tenths of a fps (R-446's lunar constants, its search's tolerance) move the minimum by 7 deg; Delta V1, Delta V2 and h_per agree within the tolerances. Minimising Delta V1 alone gives 330 deg."
+    docs: "docs/lgc-abort-targeting.md#fig-82-side-by-side"
+  - id: fig8_2.row1.phi2.flight
+    r446: "Fig. 8.2, phi_1 28.9 deg, abort trajectory central angle phi_2 (flight fixed point)"
+    units: "deg"
+    r446_value: 292
+    measured: 185.0336105
+    difference: -106.9664  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.00019
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_abort_fig8_2 AbortFig8_2.TableRowsFlight; tools/ground/abort_case (Fig. 8.2 geometry, profile r446), AbortAimConfig defaults; recorded at branch abortaim"
+    arithmetic: "flight fixed point (lgc/targeting abort_aimpoint, FlightArith, charging MCTs; not on the bench)"
+    cause: "Delta V_T is flat along the vertical line: R-446's own phi_2 lies on our trajectory family (there our Delta V1, Delta V2 and h_per are within 1.0 fps and 0.17 nm of R-446's in every row, test TrajectoryAtR446Phi2), so the trajectory computation, the phase angle (theta_0 within 0.04 deg) and the rendezvous point agree; only where the search stops differs. Here Delta V_T falls monotonically from 340 deg to the 185 deg end of the above-180 range (146.6 fps at 303 deg, 145.5 at R-446's 292, 142.5 at 186: 0.02-0.07 fps per degree), so the minimum is on the range's end (status constrained); R-446's 292 deg costs 3.0 fps more (its 'near optimum'). Minimising Delta V1 alone gives 340 deg, further away. No reading found that stops at 292 deg for this row and at the minimum for rows 3-6."
+    docs: "docs/lgc-abort-targeting.md#fig-82-side-by-side"
+  - id: fig8_2.row2.phi2.flight
+    r446: "Fig. 8.2, phi_1 58.4 deg, abort trajectory central angle phi_2 (flight fixed point)"
+    units: "deg"
+    r446_value: 295
+    measured: 301.5529865
+    difference: +6.5530  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.0003
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_abort_fig8_2 AbortFig8_2.TableRowsFlight; tools/ground/abort_case (Fig. 8.2 geometry, profile r446), AbortAimConfig defaults; recorded at branch abortaim"
+    arithmetic: "flight fixed point (lgc/targeting abort_aimpoint, FlightArith, charging MCTs; not on the bench)"
+    cause: "Delta V_T is flat along the vertical line: R-446's own phi_2 lies on our trajectory family (there our Delta V1, Delta V2 and h_per are within 1.0 fps and 0.17 nm of R-446's in every row, test TrajectoryAtR446Phi2), so the trajectory computation, the phase angle (theta_0 within 0.04 deg) and the rendezvous point agree; only where the search stops differs. Here the free minimum (238.4 fps at 302 deg) is 0.6 fps below R-446's 295 deg (239.0 fps); Delta V_T stays within 0.6 fps over 295-305 deg, so a few tenths of a fps (R-446's lunar constants, its search's tolerance) move the minimum by 7 deg; Delta V1, Delta V2 and h_per agree within the tolerances. Minimising Delta V1 alone gives 330 deg."
+    docs: "docs/lgc-abort-targeting.md#fig-82-side-by-side"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
@@ -800,3 +852,139 @@ reproduced:
     r446: "Fig. 8.12, altitude at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
   - id: fig8_12.from_doi.range_hover.lgc
     r446: "Fig. 8.12, range at the hover (the LGC flies the DOI, the coast and P63-P66 with the LR)"
+  - id: fig8_2.row1.theta0
+    r446: "Fig. 8.2, phi_1 28.9 deg, phase angle theta_0 at B"
+  - id: fig8_2.row2.theta0
+    r446: "Fig. 8.2, phi_1 58.4 deg, phase angle theta_0 at B"
+  - id: fig8_2.row3.theta0
+    r446: "Fig. 8.2, phi_1 88.9 deg, phase angle theta_0 at B"
+  - id: fig8_2.row4.theta0
+    r446: "Fig. 8.2, phi_1 120.5 deg, phase angle theta_0 at B"
+  - id: fig8_2.row5.theta0
+    r446: "Fig. 8.2, phi_1 153.3 deg, phase angle theta_0 at B"
+  - id: fig8_2.row6.theta0
+    r446: "Fig. 8.2, phi_1 175.5 deg, phase angle theta_0 at B"
+  - id: fig8_2.row1.dv1.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V1 (double)"
+  - id: fig8_2.row1.dv2.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V2 (double)"
+  - id: fig8_2.row1.h_per.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row2.dv1.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V1 (double)"
+  - id: fig8_2.row2.dv2.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V2 (double)"
+  - id: fig8_2.row2.h_per.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row3.phi2.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, abort trajectory central angle phi_2 (double)"
+  - id: fig8_2.row3.dv1.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V1 (double)"
+  - id: fig8_2.row3.dv2.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V2 (double)"
+  - id: fig8_2.row3.h_per.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row4.phi2.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, abort trajectory central angle phi_2 (double)"
+  - id: fig8_2.row4.dv1.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V1 (double)"
+  - id: fig8_2.row4.dv2.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V2 (double)"
+  - id: fig8_2.row4.h_per.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row5.phi2.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, abort trajectory central angle phi_2 (double)"
+  - id: fig8_2.row5.dv1.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V1 (double)"
+  - id: fig8_2.row5.dv2.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V2 (double)"
+  - id: fig8_2.row5.h_per.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row6.phi2.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, abort trajectory central angle phi_2 (double)"
+  - id: fig8_2.row6.dv1.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V1 (double)"
+  - id: fig8_2.row6.dv2.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V2 (double)"
+  - id: fig8_2.row6.h_per.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude h_per (double)"
+  - id: fig8_2.row1.dv1.flight
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row1.dv2.flight
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row1.h_per.flight
+    r446: "Fig. 8.2, phi_1 28.9 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row2.dv1.flight
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row2.dv2.flight
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row2.h_per.flight
+    r446: "Fig. 8.2, phi_1 58.4 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row3.phi2.flight
+    r446: "Fig. 8.2, phi_1 88.9 deg, abort trajectory central angle phi_2 (flight fixed point)"
+  - id: fig8_2.row3.dv1.flight
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row3.dv2.flight
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row3.h_per.flight
+    r446: "Fig. 8.2, phi_1 88.9 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row4.phi2.flight
+    r446: "Fig. 8.2, phi_1 120.5 deg, abort trajectory central angle phi_2 (flight fixed point)"
+  - id: fig8_2.row4.dv1.flight
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row4.dv2.flight
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row4.h_per.flight
+    r446: "Fig. 8.2, phi_1 120.5 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row5.phi2.flight
+    r446: "Fig. 8.2, phi_1 153.3 deg, abort trajectory central angle phi_2 (flight fixed point)"
+  - id: fig8_2.row5.dv1.flight
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row5.dv2.flight
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row5.h_per.flight
+    r446: "Fig. 8.2, phi_1 153.3 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row6.phi2.flight
+    r446: "Fig. 8.2, phi_1 175.5 deg, abort trajectory central angle phi_2 (flight fixed point)"
+  - id: fig8_2.row6.dv1.flight
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V1 (flight fixed point)"
+  - id: fig8_2.row6.dv2.flight
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V2 (flight fixed point)"
+  - id: fig8_2.row6.h_per.flight
+    r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude h_per (flight fixed point)"
+  - id: fig8_2.row1.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row1.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row1.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 28.9 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row2.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row2.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row2.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 58.4 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row3.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row3.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row3.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 88.9 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row4.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row4.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row4.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 120.5 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row5.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row5.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row5.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 153.3 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row6.at_r446_phi2.dv1.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V1 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row6.at_r446_phi2.dv2.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, Delta V2 (our trajectory at R-446's phi_2)"
+  - id: fig8_2.row6.at_r446_phi2.h_per.ref
+    r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"

@@ -7,6 +7,7 @@ add_library(lgcb_ground STATIC
   ascent_case_section.cpp
   descent_case.cpp
   descent_case_section.cpp
+  abort_case.cpp
   scenario_load.cpp
   aimpoint_scenario.cpp)
 target_include_directories(lgcb_ground PUBLIC ${PROJECT_SOURCE_DIR})
