@@ -44,6 +44,12 @@ foreach(src ${LGCB_ACCEPT_ABORT_TESTS})
   target_link_libraries(${name} PRIVATE lgcb::ground lgcb_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
+# test_abort_fig8_2 also drives `lgc-calc abortaim` end to end.
+if(TARGET test_abort_fig8_2 AND TARGET lgc-calc)
+  target_compile_definitions(test_abort_fig8_2 PRIVATE LGC_CALC_EXE="$<TARGET_FILE:lgc-calc>")
+  target_link_libraries(test_abort_fig8_2 PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_abort_fig8_2 lgc-calc)
+endif()
 # ---- end abort aim point ----
 
 # ---- powered ascent flown by the LGC on the bench (P12 on lgcb::runner) ----

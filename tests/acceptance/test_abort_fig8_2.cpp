@@ -12,6 +12,15 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#ifdef LGC_CALC_EXE
+#include <nlohmann/json.hpp>
+#endif
 
 #include "lgc/targeting/abort_aimpoint.hpp"
 #include "sim/core/units.hpp"
@@ -311,5 +320,59 @@ TEST(AbortFig8_2, SearchCostInMct) {
                 static_cast<double>(total) / trials);
   }
 }
+
+#ifdef LGC_CALC_EXE
+// `lgc-calc abortaim` end to end: the Fig. 8.2 case through the executable gives the library's
+// numbers (the same code: equal to the last bit, JSON carries round-trip doubles), the flight run
+// its MCT count; a misspelt key is refused naming it (exit 2).
+struct CalcRun {
+  int code = -1;
+  nlohmann::json out;
+  std::string err;
+};
+CalcRun calc(const std::string& args, const std::string& in) {
+  const auto dir = std::filesystem::temp_directory_path() / ("lgc_calc_abort_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "in.json") << in;
+  const std::string cmd = std::string(LGC_CALC_EXE) + " abortaim " + args + " < " + (dir / "in.json").string() +
+                          " > " + (dir / "out.json").string() + " 2> " + (dir / "err.txt").string();
+  const int status = std::system(cmd.c_str());
+  CalcRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::stringstream s;
+    s << std::ifstream(p).rdbuf();
+    return s.str();
+  };
+  const std::string out = slurp(dir / "out.json");
+  if (!out.empty()) r.out = nlohmann::json::parse(out);
+  r.err = slurp(dir / "err.txt");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+TEST(AbortFig8_2, LgcCalcAbortaimIsTheLibrary) {
+  const RowRun& r = runs()[3];  // phi_1 = 120.5 deg
+  for (const bool flight : {false, true}) {
+    const CalcRun c = calc(flight ? "--arith flight" : "--arith reference", R"({"fig8_2": {"phi1_deg": 120.5}})");
+    ASSERT_EQ(c.code, 0) << c.err;
+    const lt::AbortAimResult& a = flight ? r.flight : r.ref;
+    EXPECT_EQ(c.out["status"], a.status);
+    EXPECT_DOUBLE_EQ(c.out["phi2_deg"].get<double>(), a.phi2_deg);
+    EXPECT_DOUBLE_EQ(c.out["t_arrival_s"].get<double>(), a.t_arrival_s);
+    EXPECT_DOUBLE_EQ(c.out["dv1_fps"].get<double>(), a.dv1_fps);
+    EXPECT_DOUBLE_EQ(c.out["dv2_fps"].get<double>(), a.dv2_fps);
+    EXPECT_DOUBLE_EQ(c.out["perilune_ft"].get<double>(), a.perilune_ft);
+    EXPECT_DOUBLE_EQ(c.out["case"]["theta0_fig8_2_deg"].get<double>(), r.c.theta0_fig8_2_deg);
+    if (flight) {
+      EXPECT_EQ(c.out["mct"].get<long long>(), static_cast<long long>(r.mct));
+    }
+  }
+  const CalcRun bad = calc("", R"({"fig8_2": {"phi1_deg": 120.5}, "abort": {"perilune_min_fts": 1}})");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("abort.perilune_min_fts"), std::string::npos) << bad.err;
+  EXPECT_TRUE(bad.out.is_null());
+}
+#endif
 
 }  // namespace
