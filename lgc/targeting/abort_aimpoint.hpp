@@ -136,7 +136,6 @@ template <class A>
 AbortAimOutcome<A> find_abort_aimpoint(const AbortAimProblem<A>& p) {
   using S = Scaled<A>;
   using Time = typename S::Time;
-  using Angle = typename S::Angle;
   using O = OrbitCalls<A>;
   AbortAimOutcome<A> out;
   // The CSM at t1 from its navigated state (Fig. 5.6's Kepler routine), once; each trial then
@@ -146,8 +145,6 @@ AbortAimOutcome<A> find_abort_aimpoint(const AbortAimProblem<A>& p) {
     out.status = AbortAimStatus::csm_kepler_failed;
     return out;
   }
-  const Angle half = A::template q<0, dim::Rev>(0.5);
-  const Angle zero_rev = A::template q<0, dim::Rev>(0.0);
   out.n = orbit_normal<A>(csm.r, csm.v);
   out.omega = angular_rate<A>(csm.r, csm.v);
   out.theta0 = separation_angle<A>(project_into_plane<A>(fx::unit(p.r1), out.n), csm.r, out.n);
@@ -158,21 +155,29 @@ AbortAimOutcome<A> find_abort_aimpoint(const AbortAimProblem<A>& p) {
     // Kepler failed: not solved, but the walk keeps its place (phi from the CSM's rate).
     Candidate<A> c;
     c.t_a = t_a;
-    c.phi = out.theta0 + fx::rescale<0>(out.omega * fx::rescale<20>(t_a));  // B-19 * B20 = B1 -> B0 rev
-    if (c.phi < zero_rev) c.phi = (c.phi + half) + half;
+    // theta_0 + omega t_A at B1 (up to 1.5 rev of travel), reduced into [0, 1) rev.
+    const auto one = A::template q<1, dim::Rev>(1.0);
+    auto phi = fx::rescale<1>(out.theta0) + out.omega * fx::rescale<20>(t_a);  // B-19 * B20 = B1 rev
+    if (!(phi < one)) phi = phi - one;
+    if (phi < A::template q<1, dim::Rev>(0.0)) phi = phi + one;
+    c.phi = fx::rescale<0>(phi);
     return c;
   };
   const bool down = p.phi_stop < p.phi_start;
   auto in_band = [&](const Candidate<A>& c) { return down ? c.phi > p.phi_stop : c.phi < p.phi_stop; };
-  // Point 1: the CSM must travel phi_start - theta_0 (taken in [0, 1) rev) in t_A.
-  Angle travel = p.phi_start - out.theta0;
-  if (travel < zero_rev) travel = (travel + half) + half;
-  const Time t_start = fx::rescale<S::kT>(fx::rescale<1>(travel) / out.omega);  // B1 rev / B-19 = B20 cs
+  // Point 1: the CSM must travel phi_start - theta_0 in t_A. Formed in time, not as an angle: with
+  // the LEM far ahead (theta_0 < phi_start - 1 rev) the travel exceeds a revolution, which an angle
+  // in revolutions cannot hold; a travel of zero or less takes one more CSM period.
+  const Time t_phi = fx::rescale<S::kT>(fx::rescale<1>(p.phi_start) / out.omega);  // B1 rev / B-19 = B20 cs
+  const Time t_lead = fx::rescale<S::kT>(fx::rescale<1>(out.theta0) / out.omega);
+  Time t_start = t_phi - t_lead;
+  if (t_start <= Time{}) t_start = t_start + fx::rescale<S::kT>(A::template q<1, dim::Rev>(1.0) / out.omega);
   Time step = fx::rescale<S::kT>(fx::rescale<1>(p.phi_step) / out.omega);
   if (down) step = -step;
   const WalkOutcome<A> w = walk_to_minimum<A>(trial, in_band, t_start, step, p.tol, &p.rise_margin);
   if (!w.found) return out;
-  out.status = w.constrained ? AbortAimStatus::constrained : AbortAimStatus::ok;
+  // On a limit, at the range's far end, or rising from phi_start (the minimum may lie beyond it).
+  out.status = w.constrained || w.at_start ? AbortAimStatus::constrained : AbortAimStatus::ok;
   out.aim = w.aim;
   out.dv1 = w.aim.v1 - p.v_before;
   return out;
@@ -202,8 +207,9 @@ AbortAimProblem<A> scale_abort_problem(const AbortAimInputs& in, const AbortAimC
 // What the abort aim point reports, in R-446 units (keys with the unit as suffix) and SI vectors.
 struct AbortAimResult {
   std::string arithmetic;           // "flight" | "reference"
-  std::string status;               // ok | constrained (the minimum is on a limit or the range's
-                                    // end) | no_acceptable_trial | csm_kepler_failed
+  std::string status;               // ok | constrained (the minimum is on a limit, at the range's
+                                    // far end, or rising from phi_start: it may lie beyond the
+                                    // range) | no_acceptable_trial | csm_kepler_failed
   bool found = false;               // an aim point passing both checks (ok or constrained)
   int trials = 0;
   double t1_s = 0.0;                // injection (burn) time

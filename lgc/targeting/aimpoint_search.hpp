@@ -94,6 +94,7 @@ template <class A>
 struct WalkOutcome {
   bool found = false;
   bool constrained = false;
+  bool at_start = false;  // Delta V_T rose from the walk's first trial: the minimum may lie before it
   Candidate<A> aim;
 };
 
@@ -104,6 +105,7 @@ WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X ste
   const X zero{};
   X t_a = t_start;
   bool have_best = false;
+  int best_at = -1;  // the walk's step at which `best` was found
   Candidate<A> best, before_best;
   auto golden = [&](X a, X b) { return golden_section<A>(trial, a, b, tol, best, true); };
   auto edge = [&](Candidate<A> good, Candidate<A> bad) {
@@ -119,11 +121,13 @@ WalkOutcome<A> walk_to_minimum(Trial&& trial, InBand&& in_band, X t_start, X ste
       if (!have_best || c.dvt < best.dvt) {
         before_best = have_best ? best : c;
         best = c;
+        best_at = i;
         have_best = true;
       } else if (rise_margin != nullptr && c.dvt <= best.dvt + *rise_margin) {
         continue;  // flat within the margin: not a rise
       } else {  // Delta V_T rose: the minimum lies between before_best and c
         out.aim = golden(before_best.t_a, c.t_a);
+        out.at_start = best_at == 0;
         out.found = true;
         return out;
       }

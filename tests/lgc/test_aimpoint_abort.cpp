@@ -111,4 +111,27 @@ TEST(AbortAimpoint, TrialOnTheLemsOwnCoastMatchesTheConic) {
   }
 }
 
+// The LEM 30 deg ahead of the CSM on its circle: Point 1 (phi 340 deg from the LEM) is 370 deg of
+// CSM travel away, more than a revolution (formed in time, not as an angle, which would wrap). Both
+// arithmetics find the same aim point: Delta V_T within 0.1 fps, as on Fig. 8.2. Delta V_T rises
+// from phi_start here, so the minimum may lie beyond the range: constrained.
+TEST(AbortAimpoint, LemFarAheadNeedsMoreThanOneRevolutionOfCsmTravel) {
+  lt::AbortAimInputs in = co_orbiting();
+  const double lead = 30.0 * kPi / 180.0, v = std::sqrt(kMu / kRc);
+  in.r_lem_mci_m = {kRc * std::cos(lead), kRc * std::sin(lead), 0.0};
+  in.v_lem_mci_mps = {-v * std::sin(lead), v * std::cos(lead), 0.0};
+  const lt::AbortAimResult ref = lt::abort_aimpoint(in, lt::AbortAimConfig{}, lt::Arithmetic::reference);
+  const lt::AbortAimResult fl = lt::abort_aimpoint(in, lt::AbortAimConfig{}, lt::Arithmetic::flight);
+  std::printf("LEM 30 deg ahead: reference %s phi2 %.2f t_A %.1f s dVT %.3f; flight %s phi2 %.2f t_A %.1f s dVT %.3f\n",
+              ref.status.c_str(), ref.phi2_deg, ref.t_a_s, ref.dvt_fps, fl.status.c_str(), fl.phi2_deg, fl.t_a_s,
+              fl.dvt_fps);
+  ASSERT_TRUE(ref.found && fl.found);
+  EXPECT_NEAR(ref.theta0_deg, -30.0, 1e-9);
+  EXPECT_EQ(ref.status, "constrained");
+  EXPECT_EQ(fl.status, ref.status);
+  EXPECT_NEAR(fl.dvt_fps, ref.dvt_fps, 0.1);
+  // The CSM's travel to the aim point is phi_2 + 30 deg (the circle: travel = n t_A).
+  EXPECT_NEAR(ref.t_a_s * std::sqrt(kMu / (kRc * kRc * kRc)) * 180.0 / kPi, ref.phi2_deg + 30.0, 1e-6);
+}
+
 }  // namespace
