@@ -11,6 +11,7 @@ add_library(lgcb_radar
   triangle_mesh.cpp
   bvh.cpp
   terrain.cpp
+  terrain_coverage.cpp
   lr_geometry.cpp
   landing_radar.cpp
   messages.cpp)

@@ -22,7 +22,7 @@ FaultChannel channel_of(LrQuantity q) {
 }  // namespace
 
 LandingRadar::LandingRadar(const LrConfig& config, std::uint64_t seed, std::string_view name)
-    : LandingRadar(config, Terrain::load(config.terrain_file, config.site.radius_m), seed, name) {}
+    : LandingRadar(config, Terrain::load_shared(config.terrain_file, config.site.radius_m), seed, name) {}
 
 LandingRadar::LandingRadar(const LrConfig& config, std::shared_ptr<const Terrain> terrain, std::uint64_t seed,
                            std::string_view name)

@@ -21,7 +21,12 @@ struct TerrainHit {
 class Terrain {
  public:
   Terrain(const TriangleMesh& mesh, double sphere_radius_m);
+  // Loads the mesh (MeshError on a bad file).
   static std::shared_ptr<const Terrain> load(const std::string& path, double sphere_radius_m);
+  // The same, but the last terrain loaded this way is shared with the next caller asking for the
+  // same file (canonical path, size, modification time) and radius: the scenario's coverage
+  // check and the radar read the mesh once (terrain.cpp says why).
+  static std::shared_ptr<const Terrain> load_shared(const std::string& path, double sphere_radius_m);
 
   // Closest surface along o + t d (d unit), t in (0, max_range_m].
   TerrainHit cast(const Eigen::Vector3d& o_enu, const Eigen::Vector3d& d_enu, double max_range_m) const;

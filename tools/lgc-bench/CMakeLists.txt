@@ -8,6 +8,9 @@ add_library(lgcb_runner STATIC scenario.cpp ascent_report.cpp landing_report.cpp
 target_include_directories(lgcb_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_runner PUBLIC lgcb::ground lgcb::truth lgcb::truth_component lgcb::bus lgcb::config lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus lgcb::lgc_node nlohmann_json::nlohmann_json PRIVATE lgcb_warnings)
 target_compile_definitions(lgcb_runner PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Data built with the tree (the cratered track mesh, tools/terrain/CMakeLists.txt) is looked up
+# in the build tree too; on scenario.cpp alone so the other sources keep their objects.
+set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS LGCB_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_library(lgcb::runner ALIAS lgcb_runner)
 
 add_executable(lgc-bench main.cpp)

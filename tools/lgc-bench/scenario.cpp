@@ -1,10 +1,12 @@
 #include "tools/lgc-bench/scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "radar_model/terrain_coverage.hpp"
 #include "sim/core/units.hpp"
 #include "sim/truth/moon.hpp"
 
@@ -129,14 +131,59 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
 namespace {
 
 // A relative data path (a terrain mesh) is taken from the working directory if it is there,
-// else from the source tree, where the shipped ones live (scenarios/terrain/...).
+// else from the source tree, where the shipped ones live (scenarios/terrain/...), else from the
+// build tree, where the ones built with the tree live (terrain/cratered_track.ply).
 void resolve_data_path(std::string& p, const std::string& file, const std::string& key) {
   namespace fs = std::filesystem;
   if (p.empty() || fs::path(p).is_absolute() || fs::exists(p)) return;
   const fs::path in_tree = fs::path(LGCB_SOURCE_DIR) / p;
-  if (!fs::exists(in_tree))
-    throw cfg::Error(file, key, "no file '" + p + "' here or in the source tree (" + in_tree.string() + ")");
-  p = in_tree.string();
+  const fs::path in_build = fs::path(LGCB_BINARY_DIR) / p;
+  if (fs::exists(in_tree)) {
+    p = in_tree.string();
+  } else if (fs::exists(in_build)) {
+    p = in_build.string();
+  } else {
+    throw cfg::Error(file, key, "no file '" + p + "' here, in the source tree (" + in_tree.string() + ") or in the build tree (" + in_build.string() + ")");
+  }
+}
+
+// The landing radar's mesh must lie under the landing site (sim.lem.site, placed in the radar's
+// ENU frame, which is laid out about lem.lr.site) and kLrSiteMarginM about it: beyond the mesh
+// the radar sees the reference sphere, so a mesh about the wrong point, a small one or a radar
+// site that is not the landing site would fly the landing on a sphere without a word. The mesh
+// is read here once; the radar shares it (radar::Terrain::load_shared).
+//
+// 1 km: the LEM touches down within 1,000 ft (305 m) of the site (issue 14), and from the low
+// gate (the approach's end, P65) on, the beams meet the ground within a few hundred metres of the
+// site (docs/lgc-landing.md, "Cratered terrain"), so the LGC's last LR updates fall on the mesh.
+// The shipped meshes cover 3 km about the site. A test that reads the LR further out (the
+// braking phase) needs a mesh along the track (tools/terrain: --extent-m).
+constexpr double kLrSiteMarginM = 1000.0;
+
+void check_terrain_covers_site(const Scenario& sc, const std::string& file) {
+  const radar::LrConfig& lr = sc.lem.lr;
+  std::shared_ptr<const radar::Terrain> terrain;
+  try {
+    terrain = radar::Terrain::load_shared(lr.terrain_file, lr.site.radius_m);
+  } catch (const radar::MeshError& e) {
+    throw cfg::Error(file, "lem.lr.terrain_file", e.what());
+  }
+  const radar::SiteFrame frame(lr.site, lr.moon);
+  radar::SiteConfig landing = lr.site;
+  landing.latitude_deg = sc.sim.lem.site.latitude_deg;
+  landing.longitude_deg = sc.sim.lem.site.longitude_deg;
+  const Eigen::Vector3d p = frame.enu_from_fixed() * (radar::SiteFrame(landing, lr.moon).origin_fixed_m() - frame.origin_fixed_m());
+  const auto miss = radar::first_uncovered(*terrain, p.head<2>(), kLrSiteMarginM);
+  if (!miss) return;
+  char at[320];
+  std::snprintf(at, sizeof at,
+                "the mesh covers %s about lem.lr.site (%.6f, %.6f deg), but the landing site sim.lem.site (%.6f, %.6f "
+                "deg) is at x %.0f m, y %.0f m in it, and the mesh must lie under it and %.0f m about it: none "
+                "under x %.0f m, y %.0f m (beyond the mesh the radar sees the reference sphere)",
+                radar::extent_text(*terrain).c_str(), lr.site.latitude_deg, lr.site.longitude_deg,
+                sc.sim.lem.site.latitude_deg, sc.sim.lem.site.longitude_deg, p.x(), p.y(), kLrSiteMarginM, miss->x(),
+                miss->y());
+  throw cfg::Error(file, "lem.lr.terrain_file", at);
 }
 
 }  // namespace
@@ -147,7 +194,10 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   std::stringstream ss;
   ss << in.rdbuf();
   Scenario sc = parse_scenario(ss.str(), path, sets);
-  if (sc.lem.lr.enabled) resolve_data_path(sc.lem.lr.terrain_file, path, "lem.lr.terrain_file");
+  if (sc.lem.lr.enabled) {
+    resolve_data_path(sc.lem.lr.terrain_file, path, "lem.lr.terrain_file");
+    check_terrain_covers_site(sc, path);
+  }
   return sc;
 }
 

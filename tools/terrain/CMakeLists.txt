@@ -4,3 +4,20 @@ target_include_directories(lgcb_terrain_gen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_terrain_gen PUBLIC lgcb::time PRIVATE lgcb_warnings)
 add_executable(lgcb-terrain main.cpp)
 target_link_libraries(lgcb-terrain PRIVATE lgcb_terrain_gen lgcb_warnings)
+
+# The cratered strip along the Hohmann descent's ground track (scenarios/r446/descent_cratered.yaml,
+# terrain_file terrain/cratered_track.ply, found in the build tree: tools/lgc-bench/scenario.cpp).
+# Too large to ship (some 8 MB), so built with the tree, seeded like every other source. The
+# extent: from 150 km uprange (west) of the site, where the beams first meet the ground within the
+# LR's range (docs/lgc-landing.md, "Cratered terrain"), to 6 km beyond it, 5 km either side of the
+# track (the velocity beams' 20.38 deg cone spreads them sideways); the reference sphere's radius
+# (R-446 profile, the site at altitude 0), so the strip lies on it 150 km out (a plane would be
+# 6.5 km above); 0.83 craters per km^2 as the shipped 6 km mesh (30); cells of 87 m (--cells 450).
+set(LGCB_TERRAIN_TRACK ${PROJECT_BINARY_DIR}/terrain/cratered_track)
+add_custom_command(OUTPUT ${LGCB_TERRAIN_TRACK}.ply
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/terrain
+  COMMAND lgcb-terrain cratered ${LGCB_TERRAIN_TRACK} --extent-m -150000,6000,-5000,5000 --sphere-radius-m 1741600
+          --cells 450 --craters 1300 --seed 1 --formats ply
+  DEPENDS lgcb-terrain
+  COMMENT "lgcb-terrain: the cratered strip along the descent's track")
+add_custom_target(lgcb_terrain_track ALL DEPENDS ${LGCB_TERRAIN_TRACK}.ply)

@@ -1,6 +1,9 @@
 #include "tools/terrain/terrain_gen.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim/core/random.hpp"
 
@@ -13,22 +16,36 @@ double crater_height(const Crater& c, double x, double y) {
 }
 
 namespace {
+// The sphere of radius r through the origin about (0, 0, -r), below the tangent plane.
+double sphere_z(double r, double x, double y) {
+  if (r <= 0.0) return 0.0;
+  const double s = r * r - x * x - y * y;
+  if (s <= 0.0) throw std::invalid_argument("terrain extent reaches beyond the sphere of radius " + std::to_string(r) + " m");
+  return std::sqrt(s) - r;
+}
+
 template <class H>
 Mesh grid(const GridSpec& g, H height) {
   Mesh m;
-  const int n = g.cells;
-  const double step = g.size_m / n, half = 0.5 * g.size_m;
-  m.vertices.reserve(static_cast<std::size_t>(n + 1) * (n + 1));
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      const double x = -half + i * step, y = -half + j * step;
-      m.vertices.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(height(x, y))});
+  const double w = g.x1() - g.x0(), h = g.y1() - g.y0();
+  // The square: cells per side as given (the shipped meshes). A rectangle: square cells of
+  // sqrt(w h) / cells, so its triangle count is about the square's.
+  const double cell = g.rectangle() ? std::sqrt(w * h) / g.cells : g.size_m / g.cells;
+  const int nx = g.rectangle() ? std::max(1, static_cast<int>(std::lround(w / cell))) : g.cells;
+  const int ny = g.rectangle() ? std::max(1, static_cast<int>(std::lround(h / cell))) : g.cells;
+  const double dx = w / nx, dy = h / ny;
+  m.vertices.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1));
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      const double x = g.x0() + i * dx, y = g.y0() + j * dy;
+      const double z = height(x, y) + sphere_z(g.sphere_radius_m, x, y);
+      m.vertices.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
     }
   }
-  m.triangles.reserve(2 * static_cast<std::size_t>(n) * n);
-  const auto id = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
+  m.triangles.reserve(2 * static_cast<std::size_t>(nx) * ny);
+  const auto id = [nx](int i, int j) { return static_cast<std::uint32_t>(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
       m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
@@ -44,11 +61,10 @@ Mesh make_flat(const GridSpec& g) {
 std::vector<Crater> make_craters(const GridSpec& g, std::uint64_t seed, int n) {
   sim::Rng rng(seed, "terrain.craters");
   std::vector<Crater> out;
-  const double half = 0.5 * g.size_m;
   for (int k = 0; k < n; ++k) {
     Crater c{};
-    c.x_m = rng.uniform(-half, half);
-    c.y_m = rng.uniform(-half, half);
+    c.x_m = rng.uniform(g.x0(), g.x1());
+    c.y_m = rng.uniform(g.y0(), g.y1());
     c.radius_m = rng.uniform(80.0, 600.0);
     c.depth_m = 0.2 * c.radius_m;
     c.rim_m = 0.04 * c.radius_m;

@@ -1,6 +1,8 @@
 #pragma once
 // Terrain meshes for the landing radar: a regular grid in the landing site's east-north-up
-// frame (metres, x east, y north, z up, centred on the site), flat or with seeded craters.
+// frame (metres, x east, y north, z up), flat or with seeded craters: a square centred on the
+// site, or a rectangle placed about it (a strip along the descent's ground track, so the landing
+// radar sees the mesh from where it first reads), optionally bent onto the reference sphere.
 // Vertices are rounded to float32 here, so every file format (all of which store float32)
 // holds exactly the same terrain.
 #include <array>
@@ -26,7 +28,22 @@ double crater_height(const Crater& c, double x_m, double y_m);
 
 struct GridSpec {
   double size_m = 6000.0;  // square side, centred on the site
-  int cells = 96;          // cells per side: 2 cells^2 triangles
+  int cells = 96;          // a square's cells per side: 2 cells^2 triangles (a rectangle: about as many)
+  // A rectangle instead of the square when x_max_m > x_min_m: east from x_min_m to x_max_m, north
+  // from y_min_m to y_max_m, square cells of side sqrt(area) / cells, so `cells` sets the
+  // triangle count (about 2 cells^2) whatever the extent.
+  double x_min_m = 0.0, x_max_m = 0.0, y_min_m = 0.0, y_max_m = 0.0;
+  // > 0: the grid follows the sphere of this radius through the site about (0, 0, -R) (the
+  // landing radar's reference sphere), heights added along ENU z. 0: the tangent plane. A plane
+  // lies d^2 / 2R above the sphere: 2.6 m at 3 km (the shipped 6 km meshes) but 5 km at 130 km,
+  // where a strip along the track starts.
+  double sphere_radius_m = 0.0;
+
+  bool rectangle() const { return x_max_m > x_min_m; }
+  double x0() const { return rectangle() ? x_min_m : -0.5 * size_m; }
+  double x1() const { return rectangle() ? x_max_m : 0.5 * size_m; }
+  double y0() const { return rectangle() ? y_min_m : -0.5 * size_m; }
+  double y1() const { return rectangle() ? y_max_m : 0.5 * size_m; }
 };
 
 Mesh make_flat(const GridSpec& g);
