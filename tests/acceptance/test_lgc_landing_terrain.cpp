@@ -83,7 +83,13 @@ Flown fly_with_lr_log(bench::Scenario& sc) {
       const radar::LrBeams beams = truth_lr.beams(radar::from_truth(it->second));
       if (!altitude) {
         ++f.velocity_readings;
-        for (int i = 0; i < 3; ++i) f.velocity_beams_off_mesh += beams.hits[i].on_mesh ? 0 : 1;
+        for (int i = 0; i < 3; ++i) {
+          if (beams.hits[i].on_mesh) continue;
+          ++f.velocity_beams_off_mesh;
+          const Eigen::Vector3d p = beams.origin_enu + beams.hits[i].range_m * beams.beams_enu[i];
+          std::printf("velocity beam %d off the mesh at %.2f s: LEM at (%.0f, %.0f, %.0f) m, ground at (%.0f, %.0f) m\n", i,
+                      m.t_sample_ns * 1e-9, beams.origin_enu.x(), beams.origin_enu.y(), beams.origin_enu.z(), p.x(), p.y());
+        }
         return;
       }
       const radar::TerrainHit& hit = beams.hits[3];

@@ -43,7 +43,7 @@ target_compile_definitions(bench_chain PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE
 
 # ---- bench_descent: the powered landing against 2000x real time (issue 14, Speed) ----
 add_executable(bench_descent bench_descent.cpp)
-target_link_libraries(bench_descent PRIVATE lgcb::runner lgcb_warnings)
+target_link_libraries(bench_descent PRIVATE lgcb::runner lgcb_terrain_gen lgcb_warnings)
 target_compile_definitions(bench_descent PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_descent ----
 

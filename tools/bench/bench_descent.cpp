@@ -3,8 +3,15 @@
 // models, the truth with the throttled descent engine), as simulated seconds per wall second
 // against the 2000x target, best of N runs, with the log on (the scenario's setting) and off,
 // and with any extra `--set` the caller gives (e.g. the landing radar on a terrain mesh).
+// Then the whole descent from separation to touchdown (issue 14's speed case: "2000x real time
+// or more with the LR on cratered terrain (1M-triangle mesh)"): descent_hohmann.yaml (the LR on
+// the flat 6 km mesh) beside descent_cratered.yaml on a million-triangle cratered strip along the
+// track, generated into a temporary directory with the strip's extent (tools/terrain/
+// CMakeLists.txt) at --cells 708. The ratios are sim time over the lockstep's wall time; loading
+// the mesh (assimp and the BVH, before the run) is printed apart.
 // Prints, never asserts (docs/CONVENTIONS.md). Usage: bench_descent [runs] [key=value ...]
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,8 +19,10 @@
 #include <utility>
 #include <vector>
 
+#include "radar_model/terrain.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
+#include "tools/terrain/terrain_gen.hpp"
 
 namespace {
 
@@ -40,6 +49,39 @@ Best measure(const std::string& file, const std::vector<std::string>& sets, int 
   return b;
 }
 
+void print_ratio(const char* name, const Best& b, double target) {
+  const double ratio = b.sim_s / b.wall_s;
+  std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target\n", name, b.sim_s, b.wall_s,
+              ratio, ratio / target);
+}
+
+// The million-triangle strip: descent_cratered.yaml's terrain (tools/terrain/CMakeLists.txt:
+// the same extent, sphere, craters, pad and seed) at --cells 708.
+std::string write_million_triangle_strip(const std::filesystem::path& dir) {
+  namespace terrain = bench::terrain;
+  terrain::GridSpec g;
+  g.x_min_m = -150000.0;
+  g.x_max_m = 15000.0;
+  g.y_min_m = -5000.0;
+  g.y_max_m = 5000.0;
+  g.sphere_radius_m = 1741600.0;
+  g.pad_radius_m = 500.0;
+  g.cells = 708;
+  const auto t0 = std::chrono::steady_clock::now();
+  const terrain::Mesh m = terrain::make_cratered(g, terrain::make_craters(g, 1, 1375));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cratered_track_1m.ply").string();
+  terrain::write_mesh(m, path);
+  const double gen_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto t = radar::Terrain::load(path, g.sphere_radius_m);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::printf("  the 1M-triangle strip: %zu triangles, generated and written in %.1f s; loaded (assimp) and its BVH "
+              "built in %.2f s, outside the ratios\n",
+              t->bvh().triangle_count(), gen_s, load_s);
+  return path;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,11 +95,23 @@ int main(int argc, char** argv) {
                                      {"log off", {"log.enabled=false"}}}) {
       std::vector<std::string> all = sets;
       all.insert(all.end(), extra.begin(), extra.end());
-      const Best b = measure(file, all, runs);
-      const double ratio = b.sim_s / b.wall_s;
-      std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target\n", name, b.sim_s,
-                  b.wall_s, ratio, ratio / kTarget);
+      print_ratio(name, measure(file, all, runs), kTarget);
     }
   }
+  std::printf("the whole descent, separation to touchdown (DOI, coast, P63-P66 with R12 and the LR), best of %d, "
+              "target %.0fx real time\n", runs, kTarget);
+  const auto dir = std::filesystem::temp_directory_path() / "lgcb_bench_descent_terrain";
+  const std::string strip = write_million_triangle_strip(dir);
+  for (const auto& [name, sets] : {std::pair<const char*, std::vector<std::string>>{"log on ", {}},
+                                   {"log off", {"log.enabled=false"}}}) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), extra.begin(), extra.end());
+    print_ratio((std::string("flat 6 km mesh (128 triangles), ") + name).c_str(),
+                measure("descent_hohmann.yaml", all, runs), kTarget);
+    all.push_back("lem.lr.terrain_file=" + strip);
+    print_ratio((std::string("cratered strip, 1M triangles,     ") + name).c_str(),
+                measure("descent_cratered.yaml", all, runs), kTarget);
+  }
+  std::filesystem::remove_all(dir);
   return 0;
 }

@@ -1,8 +1,9 @@
 // lgcb-terrain: writes the landing-radar terrains.
 //   lgcb-terrain flat|cratered OUT_BASENAME [--size-m 6000] [--cells 96] [--seed 1] [--craters 30]
-//                [--extent-m XMIN,XMAX,YMIN,YMAX] [--sphere-radius-m R] [--formats obj,ply,stl,glb]
+//                [--extent-m XMIN,XMAX,YMIN,YMAX] [--sphere-radius-m R] [--pad-m P] [--formats obj,ply,stl,glb]
 // --extent-m: a rectangle in the site's ENU frame instead of the --size-m square (square cells,
-// about 2 cells^2 triangles); --sphere-radius-m: bend the grid onto the reference sphere.
+// about 2 cells^2 triangles); --sphere-radius-m: bend the grid onto the reference sphere;
+// --pad-m: no craters within P of the site, faded in up to 2 P (terrain_gen.hpp says why).
 // writes OUT_BASENAME.<format> for each format. scenarios/terrain/ holds the shipped ones:
 //   lgcb-terrain flat scenarios/terrain/flat --cells 8
 //   lgcb-terrain cratered scenarios/terrain/cratered
@@ -19,7 +20,7 @@ using namespace bench::terrain;
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: %s flat|cratered OUT_BASENAME [--size-m M] [--cells N] [--seed S] "
-                         "[--craters K] [--extent-m XMIN,XMAX,YMIN,YMAX] [--sphere-radius-m R] [--formats obj,ply,stl,glb]\n", argv[0]);
+                         "[--craters K] [--extent-m XMIN,XMAX,YMIN,YMAX] [--sphere-radius-m R] [--pad-m P] [--formats obj,ply,stl,glb]\n", argv[0]);
     return 2;
   }
   const std::string kind = argv[1], base = argv[2];
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     else if (k == "--craters") craters = std::atoi(v.c_str());
     else if (k == "--formats") formats = v;
     else if (k == "--sphere-radius-m") g.sphere_radius_m = std::atof(v.c_str());
+    else if (k == "--pad-m") g.pad_radius_m = std::atof(v.c_str());
     else if (k == "--extent-m") {
       if (std::sscanf(v.c_str(), "%lf,%lf,%lf,%lf", &g.x_min_m, &g.x_max_m, &g.y_min_m, &g.y_max_m) != 4 ||
           !(g.x_max_m > g.x_min_m) || !(g.y_max_m > g.y_min_m)) {
@@ -51,8 +53,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kind must be flat or cratered, not '%s'\n", kind.c_str());
     return 2;
   }
-  if (g.cells < 1 || !(g.size_m > 0) || !(g.sphere_radius_m >= 0)) {
-    std::fprintf(stderr, "--cells must be >= 1, --size-m positive and --sphere-radius-m not negative\n");
+  if (g.cells < 1 || !(g.size_m > 0) || !(g.sphere_radius_m >= 0) || !(g.pad_radius_m >= 0)) {
+    std::fprintf(stderr, "--cells must be >= 1, --size-m positive, --sphere-radius-m and --pad-m not negative\n");
     return 2;
   }
   try {

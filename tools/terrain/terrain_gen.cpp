@@ -75,9 +75,15 @@ std::vector<Crater> make_craters(const GridSpec& g, std::uint64_t seed, int n) {
 
 Mesh make_cratered(const GridSpec& g, const std::vector<Crater>& craters) {
   return grid(g, [&](double x, double y) {
+    double w = 1.0;
+    if (g.pad_radius_m > 0.0) {
+      const double u = std::clamp(std::hypot(x, y) / g.pad_radius_m - 1.0, 0.0, 1.0);
+      w = u * u * (3.0 - 2.0 * u);
+      if (w == 0.0) return 0.0;
+    }
     double h = 0.0;
     for (const Crater& c : craters) h += crater_height(c, x, y);
-    return h;
+    return w * h;
   });
 }
 

@@ -38,6 +38,11 @@ struct GridSpec {
   // lies d^2 / 2R above the sphere: 2.6 m at 3 km (the shipped 6 km meshes) but 5 km at 130 km,
   // where a strip along the track starts.
   double sphere_radius_m = 0.0;
+  // > 0: a level pad about the site: the craters' heights are faded out inside 2 pad_radius_m
+  // (none inside pad_radius_m, smoothstep between), so the terrain where the LEM touches down is
+  // the reference surface the truth lands on (docs/sim.md, "Touchdown": the truth's surface is
+  // the sphere, not the mesh). 0: craters everywhere.
+  double pad_radius_m = 0.0;
 
   bool rectangle() const { return x_max_m > x_min_m; }
   double x0() const { return rectangle() ? x_min_m : -0.5 * size_m; }
