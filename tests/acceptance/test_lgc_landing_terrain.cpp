@@ -20,6 +20,7 @@
 // (tests/radar_model: flat mesh h / -d_z, cratered mesh against a brute-force cast).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -49,7 +50,7 @@ struct AltitudeSample {
   double slant_truth_ft, slant_lr_ft;  // the beam's range to the terrain: truth, and the LR's word
   double cos_vertical;                 // -beam . up at the LEM: slant -> height
   double sigma_ft;                     // the model's 1 sigma for this reading, with the rounding
-  double ground_x_m;                   // where the beam met the terrain, site ENU east
+  double ground_x_m, ground_y_m;       // where the beam met the terrain, site ENU east, north
   bool on_mesh;
 };
 
@@ -103,7 +104,9 @@ Flown fly_with_lr_log(bench::Scenario& sc) {
       s.cos_vertical = -beams.beams_enu[3].dot(up);
       const double sig = std::hypot(noise.altitude_noise_frac * s.slant_truth_ft, noise.altitude_noise_floor_ft);
       s.sigma_ft = std::sqrt(sig * sig + q_ft * q_ft / 12.0);
-      s.ground_x_m = (beams.origin_enu + hit.range_m * beams.beams_enu[3]).x();
+      const Eigen::Vector3d ground = beams.origin_enu + hit.range_m * beams.beams_enu[3];
+      s.ground_x_m = ground.x();
+      s.ground_y_m = ground.y();
       s.on_mesh = hit.on_mesh;
       f.alt.push_back(s);
     });
@@ -158,6 +161,10 @@ TEST(LgcLandingTerrain, CrateredLrAltitudeBiasAndNoiseAsModelled) {
               "%.0f ft) to %.1f s; %zu off the mesh\n",
               f.alt.size(), f.alt.front().t_s, x_first * 1e-3, f.alt.front().slant_truth_ft, f.alt.back().t_s, off_mesh);
   EXPECT_EQ(off_mesh, 0u) << "the scenario's mesh does not cover the track under the LR's range";
+  double near_site_m = 0;  // the farthest the altimeter met the ground from the site below 300 ft of slant
+  for (const auto& a : f.alt)
+    if (a.slant_truth_ft < 300.0) near_site_m = std::max(near_site_m, std::hypot(a.ground_x_m, a.ground_y_m));
+  std::printf("below 300 ft of slant range the altimeter met the ground within %.0f m of the site\n", near_site_m);
   std::printf("%zu data-good velocity readings, %zu of their beams off the mesh\n", f.velocity_readings,
               f.velocity_beams_off_mesh);
   EXPECT_GT(f.velocity_readings, 0u);
@@ -201,11 +208,32 @@ TEST(LgcLandingTerrain, CrateredLrAltitudeBiasAndNoiseAsModelled) {
 // The LR failed (descent_lr_failed.yaml: the radar never locks, every reading data-not-good, so
 // R12 incorporates nothing): the LGC's altitude error at the low gate must be larger than with
 // the LR (descent_hohmann.yaml, the same descent).
+// The readings the LR answered (LEM_LR_DATA) and how many of them were data good.
+struct LrCount {
+  int readings = 0, good = 0;
+};
+nlohmann::ordered_json fly_counting(const std::string& file, LrCount& n) {
+  bench::Scenario sc = scenario(file);
+  bench::RunOptions opt;
+  opt.on_bus = [&n](bus::Bus& b) {
+    b.subscribe<lgcb::lr_data_t>("LEM_LR_DATA", [&n](const lgcb::lr_data_t& m) {
+      ++n.readings;
+      n.good += (m.range_data_good || m.velocity_data_good) ? 1 : 0;
+    });
+  };
+  return bench::run_scenario(sc, opt).summary;
+}
+
 TEST(LgcLandingTerrain, LowGateAltitudeErrorIsLargerWithTheLrFailed) {
-  bench::Scenario with = scenario("descent_hohmann.yaml");
-  bench::Scenario failed = scenario("descent_lr_failed.yaml");
-  const auto s_with = bench::run_scenario(with, {}).summary;
-  const auto s_failed = bench::run_scenario(failed, {}).summary;
+  LrCount n_with, n_failed;
+  const auto s_with = fly_counting("descent_hohmann.yaml", n_with);
+  const auto s_failed = fly_counting("descent_lr_failed.yaml", n_failed);
+  std::printf("LR readings: %d (%d data good) on, %d (%d data good) failed\n", n_with.readings, n_with.good,
+              n_failed.readings, n_failed.good);
+  // The failed radar is read as often (R12 asks all the same) and never answers data good.
+  EXPECT_GT(n_with.good, 0);
+  EXPECT_GT(n_failed.readings, 0);
+  EXPECT_EQ(n_failed.good, 0);
   print_touchdown("LR on", s_with);
   print_touchdown("LR failed", s_failed);
   const double e_with = s_with["lem_landing"]["low_gate_altitude_error_ft"];

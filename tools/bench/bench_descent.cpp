@@ -7,12 +7,14 @@
 // or more with the LR on cratered terrain (1M-triangle mesh)"): descent_hohmann.yaml (the LR on
 // the flat 6 km mesh) beside descent_cratered.yaml on a million-triangle cratered strip along the
 // track, generated into a temporary directory with the strip's extent (tools/terrain/
-// CMakeLists.txt) at --cells 708. The ratios are sim time over the lockstep's wall time; loading
-// the mesh (assimp and the BVH, before the run) is printed apart.
+// CMakeLists.txt) at --cells 708. The ratios are sim time over the lockstep's wall time, best of
+// N, and beside it over the run's CPU time (the whole run_scenario: on a busy shared host the
+// fairer figure); loading the mesh (assimp and the BVH, before the run) is printed apart.
 // Prints, never asserts (docs/CONVENTIONS.md). Usage: bench_descent [runs] [key=value ...]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -27,8 +29,16 @@
 namespace {
 
 struct Best {
-  double sim_s = 0, wall_s = 1e30;
+  double sim_s = 0, wall_s = 1e30, cpu_s = 1e30;
 };
+
+// The process's CPU time (all its threads): on a shared host the wall clock counts the other
+// users' time too, the CPU time only this run's.
+double cpu_now_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Best measure(const std::string& file, const std::vector<std::string>& sets, int runs) {
   const std::string path = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file;
@@ -39,7 +49,9 @@ Best measure(const std::string& file, const std::vector<std::string>& sets, int 
     bench::Scenario sc = bench::load_scenario(path, sets);
     bench::RunOptions opt;
     opt.out_dir = out.string();
+    const double cpu0 = cpu_now_s();
     const bench::RunResult r = bench::run_scenario(sc, opt);
+    b.cpu_s = std::min(b.cpu_s, cpu_now_s() - cpu0);
     if (r.stats.wall_s < b.wall_s) {
       b.wall_s = r.stats.wall_s;
       b.sim_s = r.stats.sim_s;
@@ -51,8 +63,8 @@ Best measure(const std::string& file, const std::vector<std::string>& sets, int 
 
 void print_ratio(const char* name, const Best& b, double target) {
   const double ratio = b.sim_s / b.wall_s;
-  std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target\n", name, b.sim_s, b.wall_s,
-              ratio, ratio / target);
+  std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target (CPU %.3f s: %.0fx)\n", name,
+              b.sim_s, b.wall_s, ratio, ratio / target, b.cpu_s, b.sim_s / b.cpu_s);
 }
 
 // The million-triangle strip: descent_cratered.yaml's terrain (tools/terrain/CMakeLists.txt:

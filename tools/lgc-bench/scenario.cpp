@@ -153,11 +153,12 @@ void resolve_data_path(std::string& p, const std::string& file, const std::strin
 // site that is not the landing site would fly the landing on a sphere without a word. The mesh
 // is read here once; the radar shares it (radar::Terrain::load_shared).
 //
-// 1 km: the LEM touches down within 1,000 ft (305 m) of the site (issue 14), and from the low
-// gate (the approach's end, P65) on, the beams meet the ground within a few hundred metres of the
-// site (docs/lgc-landing.md, "Cratered terrain"), so the LGC's last LR updates fall on the mesh.
-// The shipped meshes cover 3 km about the site. A test that reads the LR further out (the
-// braking phase) needs a mesh along the track (tools/terrain: --extent-m).
+// 1 km: the LEM touches down within 1,000 ft (305 m) of the site (issue 14), and below 300 ft of
+// slant range the altimeter meets the ground within 123 m of the site (descent_cratered, 360 ft
+// from it at touchdown: tests/acceptance/test_lgc_landing_terrain.cpp), so with 1 km the LGC's
+// last LR updates fall on the mesh even for a landing at the tolerance's edge. The shipped meshes
+// cover 3 km about the site. A scenario that reads the LR further out (the braking phase) needs a
+// mesh along the track (lgcb-terrain --extent-m; descent_cratered's test checks every reading).
 constexpr double kLrSiteMarginM = 1000.0;
 
 void check_terrain_covers_site(const Scenario& sc, const std::string& file) {
