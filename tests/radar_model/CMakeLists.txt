@@ -12,6 +12,12 @@ target_link_libraries(test_radar_model PRIVATE lgcb::radar lgcb::config GTest::g
 target_compile_definitions(test_radar_model PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_radar_model DISCOVERY_TIMEOUT 60)
 
+# The terrain generator's strip options and the coverage check (tools/terrain, terrain_coverage.hpp).
+add_executable(test_terrain_gen test_terrain_gen.cpp)
+target_link_libraries(test_terrain_gen PRIVATE lgcb::radar lgcb_terrain_gen GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_terrain_gen PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_terrain_gen DISCOVERY_TIMEOUT 60)
+
 # Through the bus with the truth simulation (sim::TruthComponent lives in the runner library).
 if(TARGET lgcb::runner)
   add_executable(test_radar_bus test_radar_bus.cpp)
