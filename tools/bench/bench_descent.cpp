@@ -3,23 +3,42 @@
 // models, the truth with the throttled descent engine), as simulated seconds per wall second
 // against the 2000x target, best of N runs, with the log on (the scenario's setting) and off,
 // and with any extra `--set` the caller gives (e.g. the landing radar on a terrain mesh).
+// Then the whole descent from separation to touchdown (issue 14's speed case: "2000x real time
+// or more with the LR on cratered terrain (1M-triangle mesh)"): descent_hohmann.yaml (the LR on
+// the flat 6 km mesh) beside descent_cratered.yaml on a million-triangle cratered strip along the
+// track, generated into a temporary directory with the strip's extent (tools/terrain/
+// CMakeLists.txt) at --cells 708. The ratios are sim time over the lockstep's wall time, best of
+// N, and beside it over the run's CPU time (the whole run_scenario: on a busy shared host the
+// fairer figure); loading the mesh (assimp and the BVH, before the run) is printed apart.
 // Prints, never asserts (docs/CONVENTIONS.md). Usage: bench_descent [runs] [key=value ...]
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "radar_model/terrain.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
+#include "tools/terrain/terrain_gen.hpp"
 
 namespace {
 
 struct Best {
-  double sim_s = 0, wall_s = 1e30;
+  double sim_s = 0, wall_s = 1e30, cpu_s = 1e30;
 };
+
+// The process's CPU time (all its threads): on a shared host the wall clock counts the other
+// users' time too, the CPU time only this run's.
+double cpu_now_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Best measure(const std::string& file, const std::vector<std::string>& sets, int runs) {
   const std::string path = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file;
@@ -30,7 +49,9 @@ Best measure(const std::string& file, const std::vector<std::string>& sets, int 
     bench::Scenario sc = bench::load_scenario(path, sets);
     bench::RunOptions opt;
     opt.out_dir = out.string();
+    const double cpu0 = cpu_now_s();
     const bench::RunResult r = bench::run_scenario(sc, opt);
+    b.cpu_s = std::min(b.cpu_s, cpu_now_s() - cpu0);
     if (r.stats.wall_s < b.wall_s) {
       b.wall_s = r.stats.wall_s;
       b.sim_s = r.stats.sim_s;
@@ -38,6 +59,39 @@ Best measure(const std::string& file, const std::vector<std::string>& sets, int 
   }
   std::filesystem::remove_all(out);
   return b;
+}
+
+void print_ratio(const char* name, const Best& b, double target) {
+  const double ratio = b.sim_s / b.wall_s;
+  std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target (CPU %.3f s: %.0fx)\n", name,
+              b.sim_s, b.wall_s, ratio, ratio / target, b.cpu_s, b.sim_s / b.cpu_s);
+}
+
+// The million-triangle strip: descent_cratered.yaml's terrain (tools/terrain/CMakeLists.txt:
+// the same extent, sphere, craters, pad and seed) at --cells 708.
+std::string write_million_triangle_strip(const std::filesystem::path& dir) {
+  namespace terrain = bench::terrain;
+  terrain::GridSpec g;
+  g.x_min_m = -150000.0;
+  g.x_max_m = 15000.0;
+  g.y_min_m = -5000.0;
+  g.y_max_m = 5000.0;
+  g.sphere_radius_m = 1741600.0;
+  g.pad_radius_m = 500.0;
+  g.cells = 708;
+  const auto t0 = std::chrono::steady_clock::now();
+  const terrain::Mesh m = terrain::make_cratered(g, terrain::make_craters(g, 1, 1375));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cratered_track_1m.ply").string();
+  terrain::write_mesh(m, path);
+  const double gen_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto t = radar::Terrain::load(path, g.sphere_radius_m);
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::printf("  the 1M-triangle strip: %zu triangles, generated and written in %.1f s; loaded (assimp) and its BVH "
+              "built in %.2f s, outside the ratios\n",
+              t->bvh().triangle_count(), gen_s, load_s);
+  return path;
 }
 
 }  // namespace
@@ -53,11 +107,23 @@ int main(int argc, char** argv) {
                                      {"log off", {"log.enabled=false"}}}) {
       std::vector<std::string> all = sets;
       all.insert(all.end(), extra.begin(), extra.end());
-      const Best b = measure(file, all, runs);
-      const double ratio = b.sim_s / b.wall_s;
-      std::printf("  %s: %.0f s simulated in %.3f s wall: %.0fx real time, %.2f of the target\n", name, b.sim_s,
-                  b.wall_s, ratio, ratio / kTarget);
+      print_ratio(name, measure(file, all, runs), kTarget);
     }
   }
+  std::printf("the whole descent, separation to touchdown (DOI, coast, P63-P66 with R12 and the LR), best of %d, "
+              "target %.0fx real time\n", runs, kTarget);
+  const auto dir = std::filesystem::temp_directory_path() / "lgcb_bench_descent_terrain";
+  const std::string strip = write_million_triangle_strip(dir);
+  for (const auto& [name, sets] : {std::pair<const char*, std::vector<std::string>>{"log on ", {}},
+                                   {"log off", {"log.enabled=false"}}}) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), extra.begin(), extra.end());
+    print_ratio((std::string("flat 6 km mesh (128 triangles), ") + name).c_str(),
+                measure("descent_hohmann.yaml", all, runs), kTarget);
+    all.push_back("lem.lr.terrain_file=" + strip);
+    print_ratio((std::string("cratered strip, 1M triangles,     ") + name).c_str(),
+                measure("descent_cratered.yaml", all, runs), kTarget);
+  }
+  std::filesystem::remove_all(dir);
   return 0;
 }
