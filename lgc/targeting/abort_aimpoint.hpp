@@ -140,7 +140,9 @@ AbortAimOutcome<A> find_abort_aimpoint(const AbortAimProblem<A>& p) {
   AbortAimOutcome<A> out;
   // The CSM at t1 from its navigated state (Fig. 5.6's Kepler routine), once; each trial then
   // advances it by t_A from there, as the Ch. 5 sequencer advances it from t_1.
-  const auto csm = O::kepler(p.r_csm, p.v_csm, p.dt_csm, p.k.mu);
+  // A CSM state at t1 itself is used as it is (Kepler refuses a step of zero length).
+  const bool at_t1 = !(p.dt_csm < Time{}) && !(Time{} < p.dt_csm);
+  const auto csm = at_t1 ? typename O::State{p.r_csm, p.v_csm, true} : O::kepler(p.r_csm, p.v_csm, p.dt_csm, p.k.mu);
   if (!csm.ok) {
     out.status = AbortAimStatus::csm_kepler_failed;
     return out;

@@ -1291,6 +1291,32 @@ disagreements:
     arithmetic: "flight fixed point (lgc/targeting abort_aimpoint, FlightArith, charging MCTs; not on the bench)"
     cause: "Delta V_T is flat along the vertical line: R-446's own phi_2 lies on our trajectory family (there our Delta V1, Delta V2 and h_per are within 1.0 fps and 0.17 nm of R-446's in every row, test TrajectoryAtR446Phi2), so the trajectory computation, the phase angle (theta_0 within 0.04 deg) and the rendezvous point agree; only where the search stops differs. Here the free minimum (238.4 fps at 302 deg) is 0.6 fps below R-446's 295 deg (239.0 fps); Delta V_T stays within 0.6 fps over 295-305 deg, so a few tenths of a fps (R-446's lunar constants, its search's tolerance) move the minimum by 7 deg; Delta V1, Delta V2 and h_per agree within the tolerances. Minimising Delta V1 alone gives 330 deg."
     docs: "docs/lgc-abort-targeting.md#fig-82-side-by-side"
+  - id: fig8_3.t459.phi_deg
+    r446: "Fig. 8.3 abort at 459 s, phi, the abort trajectory central angle"
+    units: "deg"
+    r446_value: 157
+    measured: 165.3858048
+    difference: 8.3858048  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000165
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change"
+    arithmetic: "reference (lgc/targeting abort_aimpoint's double instance) from the truth's burnout state of the LGC-flown abort"
+    cause: "The bench's 459 s abort burns out where its parking-orbit targeting put it (the precomputed polynomial ends at 440 s: docs/lgc-abort.md), 7 s earlier than R-446's t_T 810 s and with its own phasing (theta_f +7.8 deg against +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from the same kind of burnout, agree on every column. Not explained further."
+    docs: "docs/lgc-abort.md#fig-83-the-general-abort-trajectories"
+  - id: fig8_3.t459.h_per_nm
+    r446: "Fig. 8.3 abort at 459 s, the abort trajectory perilune"
+    units: "nm"
+    r446_value: 5.8
+    measured: 7.132939214
+    difference: 1.332939214  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 7.13e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change"
+    arithmetic: "reference (lgc/targeting abort_aimpoint's double instance) from the truth's burnout state of the LGC-flown abort"
+    cause: "The bench's 459 s abort burns out where its parking-orbit targeting put it (the precomputed polynomial ends at 440 s: docs/lgc-abort.md), 7 s earlier than R-446's t_T 810 s and with its own phasing (theta_f +7.8 deg against +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from the same kind of burnout, agree on every column. Not explained further."
+    docs: "docs/lgc-abort.md#fig-83-the-general-abort-trajectories"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
@@ -1808,3 +1834,39 @@ reproduced:
     r446: "Fig. 8.2, phi_1 175.5 deg, Delta V2 (our trajectory at R-446's phi_2)"
   - id: fig8_2.row6.at_r446_phi2.h_per.ref
     r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude h_per (our trajectory at R-446's phi_2)"
+  - id: fig8_3.t0.phi_deg
+    r446: "Fig. 8.3 abort at 0 s, phi, the abort trajectory central angle"
+  - id: fig8_3.t0.v_co_fps
+    r446: "Fig. 8.3 abort at 0 s, required V_co"
+  - id: fig8_3.t0.dv2_fps
+    r446: "Fig. 8.3 abort at 0 s, Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_3.t0.h_per_nm
+    r446: "Fig. 8.3 abort at 0 s, the abort trajectory perilune"
+  - id: fig8_3.t100.phi_deg
+    r446: "Fig. 8.3 abort at 100 s, phi, the abort trajectory central angle"
+  - id: fig8_3.t100.v_co_fps
+    r446: "Fig. 8.3 abort at 100 s, required V_co"
+  - id: fig8_3.t100.dv2_fps
+    r446: "Fig. 8.3 abort at 100 s, Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_3.t100.h_per_nm
+    r446: "Fig. 8.3 abort at 100 s, the abort trajectory perilune"
+  - id: fig8_3.t300.phi_deg
+    r446: "Fig. 8.3 abort at 300 s, phi, the abort trajectory central angle"
+  - id: fig8_3.t300.v_co_fps
+    r446: "Fig. 8.3 abort at 300 s, required V_co"
+  - id: fig8_3.t300.dv2_fps
+    r446: "Fig. 8.3 abort at 300 s, Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_3.t300.h_per_nm
+    r446: "Fig. 8.3 abort at 300 s, the abort trajectory perilune"
+  - id: fig8_3.t459.v_co_fps
+    r446: "Fig. 8.3 abort at 459 s, required V_co"
+  - id: fig8_3.t459.dv2_fps
+    r446: "Fig. 8.3 abort at 459 s, Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_3.t519.phi_deg
+    r446: "Fig. 8.3 abort at 519 s, phi, the abort trajectory central angle"
+  - id: fig8_3.t519.v_co_fps
+    r446: "Fig. 8.3 abort at 519 s, required V_co"
+  - id: fig8_3.t519.dv2_fps
+    r446: "Fig. 8.3 abort at 519 s, Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_3.t519.h_per_nm
+    r446: "Fig. 8.3 abort at 519 s, the abort trajectory perilune"

@@ -62,3 +62,9 @@ if(TARGET lgc-bench)
   add_dependencies(bench_udpm lgc-bench)
 endif()
 # ---- end bench_udpm ----
+
+# ---- bench_abort: the abort chain against 2000x real time (issue 15, Speed) ----
+add_executable(bench_abort bench_abort.cpp)
+target_link_libraries(bench_abort PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_abort PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_abort ----

@@ -137,8 +137,11 @@ nlohmann::ordered_json AbortReport::json() const {
                                    {"track_ft", m_to_ft(n[2])},      {"range_rate_fps", m_to_ft(n[3])},
                                    {"altitude_rate_fps", m_to_ft(n[4])}, {"track_rate_fps", m_to_ft(n[5])}};
   }
+  j["injection_state"] = {{"t_s", sim::to_seconds(s.t_ns)}, {"r_mci_m", {r.x(), r.y(), r.z()}}, {"v_mci_mps", {v.x(), v.y(), v.z()}}};
   if (!csm_at_injection_) return j;
   const Vector3d rc = r_of(*csm_at_injection_), vc = v_of(*csm_at_injection_), nc = rc.cross(vc);
+  j["csm_at_injection"] = {{"t_s", sim::to_seconds(csm_at_injection_->t_ns)}, {"r_mci_m", {rc.x(), rc.y(), rc.z()}},
+                           {"v_mci_mps", {vc.x(), vc.y(), vc.z()}}};
   j["theta_f_deg"] = signed_angle_deg(r, rc, nc);
   if (major_mode_ == 0 || t_arrive_s_ <= sim::to_seconds(s.t_ns)) return j;
   // Both coasted to the LGC's time of arrival.

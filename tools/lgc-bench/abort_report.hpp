@@ -14,7 +14,8 @@
 //   LGC's navigation error at injection (nav_error_at_injection: its RN, VN of the first SERVICER
 //   cycle after the cutoff against the truth at that PIPTIME, on the injection's local axes:
 //   range along the motion, altitude up, track along the orbit normal; R-446 Figs. 8.7-8.10's
-//   error volumes are these components' spread).
+//   error volumes are these components' spread); the truth's states at the injection
+//   (injection_state, csm_at_injection: t_s, r_mci_m, v_mci_mps), for analyses from the burnout point.
 #include <array>
 #include <optional>
 

@@ -22,7 +22,7 @@ import sys
 
 TIG = 40.0
 kind = sys.argv[1]
-STAGED = {"hohmann": [0, 150, 300, 354, 459, 519], "equal_period": [150, 300, 447, 507]}[kind]
+STAGED = {"hohmann": [0, 100, 150, 300, 354, 459, 519], "equal_period": [150, 300, 447, 507]}[kind]
 UNSTAGED = {"hohmann": [150, 250, 354, 459], "equal_period": []}[kind]
 burnout_ft = {"hohmann": 50000.0, "equal_period": 60000.0}[kind]
 fig = {"hohmann": "Figs. 8.4-8.6", "equal_period": "Fig. 8.12"}[kind]
