@@ -1239,6 +1239,162 @@ disagreements:
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The descent engine reaches 11,000 lb earlier than R-446's: the landing's propellant use to the abort differs (the bench's landing uses R-446's masses, docs/lgc-landing.md)."
     docs: "docs/lgc-abort.md#figures"
+  - id: fig8_7.sigma_x.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_x (range), 68 %"
+    units: "ft"
+    r446_value: 3280
+    measured: 353.12
+    difference: -2926.88  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 310 .. 410.2
+    band: 50.2
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 1.2 % of R-446's variance on this axis (353.1 of 3280 ft); the rest, sqrt(R-446^2 - ours^2) = 3261 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_y.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_y (altitude), 68 %"
+    units: "ft"
+    r446_value: 2280
+    measured: 354.96
+    difference: -1925.04  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 311.7 .. 412.3
+    band: 50.5
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 2.4 % of R-446's variance on this axis (355 of 2280 ft); the rest, sqrt(R-446^2 - ours^2) = 2252 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_z.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_z (track), 68 %"
+    units: "ft"
+    r446_value: 1830
+    measured: 362.68
+    difference: -1467.32  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 318.4 .. 421.3
+    band: 51.5
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 3.9 % of R-446's variance on this axis (362.7 of 1830 ft); the rest, sqrt(R-446^2 - ours^2) = 1794 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_xdot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
+    units: "fps"
+    r446_value: 4
+    measured: 2.22
+    difference: -1.78  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.949 .. 2.579
+    band: 0.316
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 30.8 % of R-446's variance on this axis (2.22 of 4 fps); the rest, sqrt(R-446^2 - ours^2) = 3.327 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_ydot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
+    units: "fps"
+    r446_value: 5.9
+    measured: 2.21
+    difference: -3.69  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.94 .. 2.567
+    band: 0.314
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 14.0 % of R-446's variance on this axis (2.21 of 5.9 fps); the rest, sqrt(R-446^2 - ours^2) = 5.47 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_zdot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
+    units: "fps"
+    r446_value: 4.1
+    measured: 2.02
+    difference: -2.08  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.774 .. 2.347
+    band: 0.287
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 24.3 % of R-446's variance on this axis (2.02 of 4.1 fps); the rest, sqrt(R-446^2 - ours^2) = 3.568 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_x.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_x (range), 68 %"
+    units: "ft"
+    r446_value: 3520
+    measured: 1275.2
+    difference: -2244.8  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1120 .. 1481
+    band: 181
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 13.1 % of R-446's variance on this axis (1275 of 3520 ft); the rest, sqrt(R-446^2 - ours^2) = 3281 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_y.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_y (altitude), 68 %"
+    units: "ft"
+    r446_value: 3780
+    measured: 1095.44
+    difference: -2684.56  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 961.8 .. 1273
+    band: 156
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 8.4 % of R-446's variance on this axis (1095 of 3780 ft); the rest, sqrt(R-446^2 - ours^2) = 3618 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_z.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_z (track), 68 %"
+    units: "ft"
+    r446_value: 2830
+    measured: 1544.09
+    difference: -1285.91  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1356 .. 1794
+    band: 219
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 29.8 % of R-446's variance on this axis (1544 of 2830 ft); the rest, sqrt(R-446^2 - ours^2) = 2372 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_xdot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
+    units: "fps"
+    r446_value: 5.1
+    measured: 4.13
+    difference: -0.97  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.626 .. 4.798
+    band: 0.587
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 65.6 % of R-446's variance on this axis (4.13 of 5.1 fps); the rest, sqrt(R-446^2 - ours^2) = 2.992 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_ydot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
+    units: "fps"
+    r446_value: 7.8
+    measured: 4.51
+    difference: -3.29  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.96 .. 5.239
+    band: 0.641
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 33.4 % of R-446's variance on this axis (4.51 of 7.8 fps); the rest, sqrt(R-446^2 - ours^2) = 6.364 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_zdot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
+    units: "fps"
+    r446_value: 5.3
+    measured: 3.86
+    difference: -1.44  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.389 .. 4.484
+    band: 0.549
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 53.0 % of R-446's variance on this axis (3.86 of 5.3 fps); the rest, sqrt(R-446^2 - ours^2) = 3.632 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
