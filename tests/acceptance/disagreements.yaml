@@ -1243,7 +1243,7 @@ disagreements:
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_x (range), 68 %"
     units: "ft"
     r446_value: 3280
-    measured: 353.12
+    measured: 353.1223936
     difference: -2926.88  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 310 .. 410.2
     band: 50.2
     noise: monte carlo
@@ -1256,8 +1256,8 @@ disagreements:
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_y (altitude), 68 %"
     units: "ft"
     r446_value: 2280
-    measured: 354.96
-    difference: -1925.04  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 311.7 .. 412.3
+    measured: 354.9648096
+    difference: -1925.04  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 311.7 .. 412.4
     band: 50.5
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
@@ -1269,7 +1269,7 @@ disagreements:
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_z (track), 68 %"
     units: "ft"
     r446_value: 1830
-    measured: 362.68
+    measured: 362.6767799
     difference: -1467.32  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 318.4 .. 421.3
     band: 51.5
     noise: monte carlo
@@ -1282,46 +1282,46 @@ disagreements:
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
     units: "fps"
     r446_value: 4
-    measured: 2.22
-    difference: -1.78  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.949 .. 2.579
-    band: 0.316
+    measured: 2.219270252
+    difference: -1.78073  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.949 .. 2.578
+    band: 0.315
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 30.8 % of R-446's variance on this axis (2.22 of 4 fps); the rest, sqrt(R-446^2 - ours^2) = 3.327 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 30.8 % of R-446's variance on this axis (2.219 of 4 fps); the rest, sqrt(R-446^2 - ours^2) = 3.328 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
   - id: fig8_7.sigma_ydot.imu_only.lgc
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
     units: "fps"
     r446_value: 5.9
-    measured: 2.21
-    difference: -3.69  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.94 .. 2.567
+    measured: 2.208061964
+    difference: -3.69194  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.939 .. 2.565
     band: 0.314
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 14.0 % of R-446's variance on this axis (2.21 of 5.9 fps); the rest, sqrt(R-446^2 - ours^2) = 5.47 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 14.0 % of R-446's variance on this axis (2.208 of 5.9 fps); the rest, sqrt(R-446^2 - ours^2) = 5.471 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
   - id: fig8_7.sigma_zdot.imu_only.lgc
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
     units: "fps"
     r446_value: 4.1
-    measured: 2.02
-    difference: -2.08  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.774 .. 2.347
+    measured: 2.022549319
+    difference: -2.07745  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.776 .. 2.35
     band: 0.287
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 24.3 % of R-446's variance on this axis (2.02 of 4.1 fps); the rest, sqrt(R-446^2 - ours^2) = 3.568 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 24.3 % of R-446's variance on this axis (2.023 of 4.1 fps); the rest, sqrt(R-446^2 - ours^2) = 3.566 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
   - id: fig8_8.sigma_x.imu_only.lgc
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_x (range), 68 %"
     units: "ft"
     r446_value: 3520
-    measured: 1275.2
+    measured: 1275.197705
     difference: -2244.8  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1120 .. 1481
     band: 181
     noise: monte carlo
@@ -1334,7 +1334,7 @@ disagreements:
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_y (altitude), 68 %"
     units: "ft"
     r446_value: 3780
-    measured: 1095.44
+    measured: 1095.441154
     difference: -2684.56  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 961.8 .. 1273
     band: 156
     noise: monte carlo
@@ -1347,7 +1347,7 @@ disagreements:
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_z (track), 68 %"
     units: "ft"
     r446_value: 2830
-    measured: 1544.09
+    measured: 1544.086604
     difference: -1285.91  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1356 .. 1794
     band: 219
     noise: monte carlo
@@ -1360,40 +1360,40 @@ disagreements:
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
     units: "fps"
     r446_value: 5.1
-    measured: 4.13
-    difference: -0.97  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.626 .. 4.798
-    band: 0.587
+    measured: 4.134402108
+    difference: -0.965598  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.63 .. 4.803
+    band: 0.588
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 65.6 % of R-446's variance on this axis (4.13 of 5.1 fps); the rest, sqrt(R-446^2 - ours^2) = 2.992 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 65.7 % of R-446's variance on this axis (4.134 of 5.1 fps); the rest, sqrt(R-446^2 - ours^2) = 2.986 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
   - id: fig8_8.sigma_ydot.imu_only.lgc
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
     units: "fps"
     r446_value: 7.8
-    measured: 4.51
-    difference: -3.29  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.96 .. 5.239
+    measured: 4.508188289
+    difference: -3.29181  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.958 .. 5.237
     band: 0.641
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 33.4 % of R-446's variance on this axis (4.51 of 7.8 fps); the rest, sqrt(R-446^2 - ours^2) = 6.364 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 33.4 % of R-446's variance on this axis (4.508 of 7.8 fps); the rest, sqrt(R-446^2 - ours^2) = 6.365 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
   - id: fig8_8.sigma_zdot.imu_only.lgc
     r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
     units: "fps"
     r446_value: 5.3
-    measured: 3.86
-    difference: -1.44  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.389 .. 4.484
-    band: 0.549
+    measured: 3.857958362
+    difference: -1.44204  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.387 .. 4.482
+    band: 0.548
     noise: monte carlo
     band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
     run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
-    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 53.0 % of R-446's variance on this axis (3.86 of 5.3 fps); the rest, sqrt(R-446^2 - ours^2) = 3.632 fps, is what the perilune navigation would have to contribute at injection."
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 53.0 % of R-446's variance on this axis (3.858 of 5.3 fps); the rest, sqrt(R-446^2 - ours^2) = 3.634 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
 reproduced:
   - id: fig6_10.dv2.flight
