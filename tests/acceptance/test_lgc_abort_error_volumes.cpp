@@ -38,6 +38,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include <unistd.h>
@@ -90,6 +91,9 @@ double chi2_quantile(double p, double k) {
   }
   return 0.5 * (lo + hi);
 }
+
+// gtest prints the parameter in the test's listing: its name, not its bytes (which hold pointers).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class LgcAbortErrorVolumes : public ::testing::TestWithParam<Case> {};
 
