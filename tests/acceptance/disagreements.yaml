@@ -1317,6 +1317,162 @@ disagreements:
     arithmetic: "reference (lgc/targeting abort_aimpoint's double instance) from the truth's burnout state of the LGC-flown abort"
     cause: "The bench's 459 s abort burns out where its parking-orbit targeting put it (the precomputed polynomial ends at 440 s: docs/lgc-abort.md), 7 s earlier than R-446's t_T 810 s and with its own phasing (theta_f +7.8 deg against +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from the same kind of burnout, agree on every column. Not explained further."
     docs: "docs/lgc-abort.md#fig-83-the-general-abort-trajectories"
+  - id: fig8_7.sigma_x.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_x (range), 68 %"
+    units: "ft"
+    r446_value: 3280
+    measured: 353.1223936
+    difference: -2926.88  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 310 .. 410.2
+    band: 50.2
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 1.2 % of R-446's variance on this axis (353.1 of 3280 ft); the rest, sqrt(R-446^2 - ours^2) = 3261 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_y.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_y (altitude), 68 %"
+    units: "ft"
+    r446_value: 2280
+    measured: 354.9648096
+    difference: -1925.04  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 311.7 .. 412.4
+    band: 50.5
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 2.4 % of R-446's variance on this axis (355 of 2280 ft); the rest, sqrt(R-446^2 - ours^2) = 2252 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_z.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_z (track), 68 %"
+    units: "ft"
+    r446_value: 1830
+    measured: 362.6767799
+    difference: -1467.32  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 318.4 .. 421.3
+    band: 51.5
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 3.9 % of R-446's variance on this axis (362.7 of 1830 ft); the rest, sqrt(R-446^2 - ours^2) = 1794 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_xdot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
+    units: "fps"
+    r446_value: 4
+    measured: 2.219270252
+    difference: -1.78073  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.949 .. 2.578
+    band: 0.315
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 30.8 % of R-446's variance on this axis (2.219 of 4 fps); the rest, sqrt(R-446^2 - ours^2) = 3.328 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_ydot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
+    units: "fps"
+    r446_value: 5.9
+    measured: 2.208061964
+    difference: -3.69194  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.939 .. 2.565
+    band: 0.314
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 14.0 % of R-446's variance on this axis (2.208 of 5.9 fps); the rest, sqrt(R-446^2 - ours^2) = 5.471 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_7.sigma_zdot.imu_only.lgc
+    r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
+    units: "fps"
+    r446_value: 4.1
+    measured: 2.022549319
+    difference: -2.07745  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1.776 .. 2.35
+    band: 0.287
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_150s; 100 runs of scenarios/r446/abort_hohmann_150.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 24.3 % of R-446's variance on this axis (2.023 of 4.1 fps); the rest, sqrt(R-446^2 - ours^2) = 3.566 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_x.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_x (range), 68 %"
+    units: "ft"
+    r446_value: 3520
+    measured: 1275.197705
+    difference: -2244.8  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1120 .. 1481
+    band: 181
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 13.1 % of R-446's variance on this axis (1275 of 3520 ft); the rest, sqrt(R-446^2 - ours^2) = 3281 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_y.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_y (altitude), 68 %"
+    units: "ft"
+    r446_value: 3780
+    measured: 1095.441154
+    difference: -2684.56  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 961.8 .. 1273
+    band: 156
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 8.4 % of R-446's variance on this axis (1095 of 3780 ft); the rest, sqrt(R-446^2 - ours^2) = 3618 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_z.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_z (track), 68 %"
+    units: "ft"
+    r446_value: 2830
+    measured: 1544.086604
+    difference: -1285.91  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 1356 .. 1794
+    band: 219
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 29.8 % of R-446's variance on this axis (1544 of 2830 ft); the rest, sqrt(R-446^2 - ours^2) = 2372 ft, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_xdot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_xdot (range rate), 68 %"
+    units: "fps"
+    r446_value: 5.1
+    measured: 4.134402108
+    difference: -0.965598  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.63 .. 4.803
+    band: 0.588
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 65.7 % of R-446's variance on this axis (4.134 of 5.1 fps); the rest, sqrt(R-446^2 - ours^2) = 2.986 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_ydot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_ydot (altitude rate), 68 %"
+    units: "fps"
+    r446_value: 7.8
+    measured: 4.508188289
+    difference: -3.29181  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.958 .. 5.237
+    band: 0.641
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 33.4 % of R-446's variance on this axis (4.508 of 7.8 fps); the rest, sqrt(R-446^2 - ours^2) = 6.365 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_8.sigma_zdot.imu_only.lgc
+    r446: "Fig. 8.8, error volume at injection of the abort at 300 s (Hohmann, staged), sigma_zdot (track rate), 68 %"
+    units: "fps"
+    r446_value: 5.3
+    measured: 3.857958362
+    difference: -1.44204  # measured - r446_value; the check: R-446 inside our 95 % chi-square interval 3.387 .. 4.482
+    band: 0.548
+    noise: monte carlo
+    band_why: "twice the sampling error of a standard deviation over 100 seeded runs, 2 sd / sqrt(2 (n - 1))"
+    run: "test_lgc_abort_error_volumes Figs8_7to8_10/LgcAbortErrorVolumes.InjectionSigmasFromTheImuErrors/abort_300s; 100 runs of scenarios/r446/abort_hohmann_300.yaml (seed 1, montecarlo_seed) with lem.imu.preset=r446_fig6_17 and the LR through R12; recorded 2026-12-24 at main 39d788a + this change"
+    arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
+    cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 53.0 % of R-446's variance on this axis (3.858 of 5.3 fps); the rest, sqrt(R-446^2 - ours^2) = 3.634 fps, is what the perilune navigation would have to contribute at injection."
+    docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
