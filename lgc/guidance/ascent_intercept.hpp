@@ -23,9 +23,13 @@ class AscentIntercept {
   // starting value is not critical"). Returns the Lambert status.
   orbit::Status update(typename G::Clock t, typename G::Targets& tg) {
     if (!have_prediction_) return orbit::Status::bad_input;
-    // Eq. 6.71 (t_bo = t + T_go), formed at B28: an abort's free fall (~5,700 s) is longer than
-    // the guidance clock's B19 cs reaches, though each time on that clock fits it.
-    const auto t_ff = fx::rescale<28>(tof_) - fx::rescale<28>(t_bo_);
+    // Eq. 6.71 (t_bo = t + T_go). With the predicted burnout at or after the clock's origin the
+    // difference stays inside B19 cs (5,242.8 s) and is formed there, then rescaled. An abort's
+    // clock starts 1,000 s after the abort (abort_program.hpp): its burnout comes before that
+    // origin and its free fall (~5,700 s) is longer than B19 reaches, so with a burnout before the
+    // origin it is formed at B28 from the two times, each rounded to the centisecond first.
+    const auto t_ff = t_bo_ < typename G::Clock{} ? fx::rescale<28>(tof_) - fx::rescale<28>(t_bo_)
+                                                  : fx::rescale<28>(tof_ - t_bo_);
     orbit::LambertOptions<A> opt;
     opt.transfer = orbit::Transfer::by_normal;
     opt.has_normal = true;

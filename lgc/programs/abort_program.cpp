@@ -439,10 +439,12 @@ class Abort final : public AbortProgram {
     bool engaged = (f & fl::kSteering) != 0;
     steer_.drive(ctx, calcga<A>(u, k.tg.n_plane, refsmmat), engaged);
     if (engaged) f |= fl::kSteering;
-    if (have_guidance && o.cutoff_due && !(f & fl::kCutoff)) {
+    // As P12: the cutoff once T_go is under the window, even when a jump of the 1/a_T filter took
+    // T_go through zero between two cycles (then at once: the time is already past).
+    if (o.cutoff_due && !(f & fl::kCutoff)) {
       const Clock t_cut = get<A, 28, dim::Cs>(e, *x_.tguid) + fx::rescale<28>(o.t_cutoff);
       put<A>(e, *x_.tcutoff, t_cut);
-      ctx.waitlist_at(ns_of_cs(A::value(t_cut)), "ENGINOFF", [this](Context& c2) { cut_off(c2); });
+      ctx.waitlist_at(std::max(ctx.time(), ns_of_cs(A::value(t_cut))), "ENGINOFF", [this](Context& c2) { cut_off(c2); });
       f |= fl::kCutoff;
     }
     commit_flags(ctx, f0, f);

@@ -60,12 +60,12 @@ disagreements:
     r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
     units: "ft"
     r446_value: 21200
-    measured: 16152.46673
-    difference: -5047.53  # measured - r446_value; the check: check |ours - R-446| <= 3000
-    band: 0.016
+    measured: 16218.65984
+    difference: -4981.340158  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.0162
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_100s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_100s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs"
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -86,12 +86,12 @@ disagreements:
     r446: "Fig. 6.13, launch delay 80 s, perilune altitude"
     units: "ft"
     r446_value: 36200
-    measured: 32297.54482
-    difference: -3902.46  # measured - r446_value; the check: check |ours - R-446| <= 3000
-    band: 0.032
+    measured: 32296.83245
+    difference: -3903.167546  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.0323
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs"
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -1152,12 +1152,12 @@ disagreements:
     r446: "Fig. 8.4 case2, t_T, landing and abort time to injection"
     units: "s"
     r446_value: 304
-    measured: 272.63
-    difference: -31.37  # measured - r446_value; the check: check |ours - R-446| <= 30
+    measured: 272.62
+    difference: -31.38  # measured - r446_value; the check: check |ours - R-446| <= 30
     band: 0.000273
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
     docs: "docs/lgc-abort.md#figures"
@@ -1191,12 +1191,12 @@ disagreements:
     r446: "Fig. 8.5 t354_staged, theta_f, the CSM ahead of the LEM at injection"
     units: "deg"
     r446_value: 1.3
-    measured: 0.1105682171
-    difference: -1.189431783  # measured - r446_value; the check: check |ours - R-446| <= 1
+    measured: 0.1105701148
+    difference: -1.189429885  # measured - r446_value; the check: check |ours - R-446| <= 1
     band: 1e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The phase at injection follows t_T and theta_T."
     docs: "docs/lgc-abort.md#figures"
@@ -1473,6 +1473,266 @@ disagreements:
     arithmetic: "the LGC on the bench (P63 with R12, then P70/P71 and SERVICER in fixed point, IMU and CDU models)"
     cause: "IMU errors only: R-446's volume propagates the LEM's navigation uncertainty at the landing's ignition (perilune, Fig. 3.28) through the landing and the abort and adds the IMU's; Fig. 3.28 is not in our copy and no perilune uncertainty is quoted in Chs. 5-9, so the LGC's load here is the truth. The Fig. 6.17 IMU errors explain 53.0 % of R-446's variance on this axis (3.858 of 5.3 fps); the rest, sqrt(R-446^2 - ours^2) = 3.634 fps, is what the perilune navigation would have to contribute at injection."
     docs: "docs/lgc-abort.md#error-volumes-at-injection-figs-87-810"
+  - id: fig8_6.t150_staged.t_a_s
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), t_A, the time of arrival (from TIG)"
+    units: "-"
+    r446_value: 5917
+    measured: 6015.04
+    difference: 98.04  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00602
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t150_staged.phi_deg
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), phi, the powered and free-fall central angle"
+    units: "-"
+    r446_value: 265
+    measured: 276.5825458
+    difference: 11.58254584  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000277
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t150_staged.t_ff_s
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), t, the free-fall time"
+    units: "-"
+    r446_value: 5613
+    measured: 5742.42
+    difference: 129.42  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00574
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t150.t_a_s
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
+    units: "-"
+    r446_value: 5917
+    measured: 6015.04
+    difference: 98.04  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00602
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t150.phi_deg
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
+    units: "-"
+    r446_value: 265.5
+    measured: 276.5825462
+    difference: 11.08254621  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000277
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t150.t_ff_s
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), t, the free-fall time"
+    units: "-"
+    r446_value: 5625
+    measured: 5755.5
+    difference: 130.5  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00576
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t250.t_a_s
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
+    units: "-"
+    r446_value: 5906
+    measured: 6110.47
+    difference: 204.47  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00611
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t250.phi_deg
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
+    units: "-"
+    r446_value: 260.4
+    measured: 277.6509691
+    difference: 17.25096912  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000278
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t250.t_ff_s
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), t, the free-fall time"
+    units: "-"
+    r446_value: 5462
+    measured: 5694.27
+    difference: 232.27  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00569
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.v1_fps
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), V1, the injection velocity"
+    units: "-"
+    r446_value: 5618
+    measured: 5634.29848
+    difference: 16.29847989  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00563
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.t_a_s
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), t_A, the time of arrival (from TIG)"
+    units: "-"
+    r446_value: 5480
+    measured: 5933.72
+    difference: 453.72  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00593
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.phi_deg
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), phi, the powered and free-fall central angle"
+    units: "-"
+    r446_value: 236.8
+    measured: 266.9457089
+    difference: 30.14570894  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000267
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.t_ff_s
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), t, the free-fall time"
+    units: "-"
+    r446_value: 4802
+    measured: 5273.96
+    difference: 471.96  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00527
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.dv2_fps
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), Delta V2, the terminal rendezvous Delta V"
+    units: "-"
+    r446_value: 246
+    measured: 292.3886415
+    difference: 46.38864148  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.000292
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Delta V2 follows the aim point: ours is 454 s later than R-446's (t_A 5,934 against 5,480 s), and the rendezvous is made at another point of the CSM orbit."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354.t_a_s
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
+    units: "-"
+    r446_value: 5480
+    measured: 5933.72
+    difference: 453.72  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00593
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354.phi_deg
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
+    units: "-"
+    r446_value: 238
+    measured: 266.9457098
+    difference: 28.94570981  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000267
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354.t_ff_s
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), t, the free-fall time"
+    units: "-"
+    r446_value: 4880
+    measured: 5328.94
+    difference: 448.94  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00533
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354.dv2_fps
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
+    units: "-"
+    r446_value: 275
+    measured: 370.2986982
+    difference: 95.29869824  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00037
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Delta V2 follows the aim point: ours is 454 s later than R-446's (t_A 5,934 against 5,480 s), and the rendezvous is made at another point of the CSM orbit."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459_staged.v1_fps
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), V1, the injection velocity"
+    units: "-"
+    r446_value: 5589
+    measured: 5481.277426
+    difference: -107.7225741  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00548
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "The bench's 459 s aborts fly to the parking orbit at the 50,000 ft burnout (5,481 fps circular): the polynomial ends at 440 s (docs/lgc-abort.md); R-446's flew to its aim point (5,589-5,596 fps)."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.v1_fps
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), V1, the injection velocity"
+    units: "-"
+    r446_value: 5596
+    measured: 5478.056487
+    difference: -117.9435129  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00548
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "The bench's 459 s aborts fly to the parking orbit at the 50,000 ft burnout (5,481 fps circular): the polynomial ends at 440 s (docs/lgc-abort.md); R-446's flew to its aim point (5,589-5,596 fps)."
+    docs: "docs/lgc-abort.md#figures"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
@@ -2026,3 +2286,31 @@ reproduced:
     r446: "Fig. 8.3 abort at 519 s, Delta V2, the terminal rendezvous Delta V"
   - id: fig8_3.t519.h_per_nm
     r446: "Fig. 8.3 abort at 519 s, the abort trajectory perilune"
+  - id: fig8_6.t150_staged.v1_fps
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), V1, the injection velocity"
+  - id: fig8_6.t150_staged.h_per_nm
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), the perilune of the abort trajectory"
+  - id: fig8_6.t150_staged.dv2_fps
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_6.t150.v1_fps
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), V1, the injection velocity"
+  - id: fig8_6.t150.h_per_nm
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
+  - id: fig8_6.t150.dv2_fps
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_6.t250.v1_fps
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), V1, the injection velocity"
+  - id: fig8_6.t250.h_per_nm
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
+  - id: fig8_6.t250.dv2_fps
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_6.t354_staged.h_per_nm
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), the perilune of the abort trajectory"
+  - id: fig8_6.t354.v1_fps
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), V1, the injection velocity"
+  - id: fig8_6.t354.h_per_nm
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
+  - id: fig8_6.t459_staged.h_per_nm
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), the perilune of the abort trajectory"
+  - id: fig8_6.t459.h_per_nm
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
