@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/acceptance/r446_registry.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
@@ -52,8 +53,8 @@ TEST(LgcAbortChain, Hohmann300FromSeparationTo500Ft) {
   EXPECT_GE(r["corrections"].size(), 1u);
   const auto& t = r["terminal"];
   ASSERT_TRUE(t["ended"].get<bool>()) << "the terminal phase never reached 500 ft";
-  // R-446 7.6's schedule ends on the -5 fps line at 500 ft.
-  EXPECT_NEAR(t["truth_range_rate_at_500ft_fps"].get<double>(), -5.0, 1.0);
+  // R-446 7.6's schedule ends on the -5 fps line at 500 ft (+-1 fps, as test_lgc_chain_dock).
+  r446::check("abort_chain_hohmann_300.rdot_500ft_fps", t["truth_range_rate_at_500ft_fps"], -5.0, 1.0);
   EXPECT_NEAR(t["truth_range_at_end_ft"].get<double>(), 500.0, 100.0);
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
 }

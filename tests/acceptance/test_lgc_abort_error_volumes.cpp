@@ -110,7 +110,10 @@ TEST_P(LgcAbortErrorVolumes, InjectionSigmasFromTheImuErrors) {
   // The landing with R12 incorporating the landing radar (the landing as flown; without it the
   // Fig. 6.17 errors put the LGC's altitude 2,000 ft off by the hover, and 45 of 100 LEMs hit the
   // surface before the 459 s abort).
+  // The LR's terrain (its flat mesh) is placed at the landing site of the scenarios (the load
+  // checks that the mesh covers sim.lem.site: tools/lgc-bench/scenario.cpp).
   opt.sets = {"lem.imu.preset=r446_fig6_17", "log.enabled=false", "lem.lr.enabled=true",
+              "lem.lr.site.latitude_deg=0.0", "lem.lr.site.longitude_deg=13.821599834",
               "lem.lgc.programs=[servicer, p63, r12, abort]", "lem.lgc.bus.publish_lr_cmd=true"};
   opt.runs = kRuns;
   opt.jobs = 2;
