@@ -24,41 +24,15 @@
 #include "radar_model/terrain.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
+#include "tools/bench/scenario_speed.hpp"
 #include "tools/terrain/terrain_gen.hpp"
 
 namespace {
 
-struct Best {
-  double sim_s = 0, wall_s = 1e30, cpu_s = 1e30;
-};
-
-// The process's CPU time (all its threads): on a shared host the wall clock counts the other
-// users' time too, the CPU time only this run's.
-double cpu_now_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench_speed::Best;
 
 Best measure(const std::string& file, const std::vector<std::string>& sets, int runs) {
-  const std::string path = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + file;
-  const auto out = std::filesystem::temp_directory_path() / "lgcb_bench_descent";
-  Best b;
-  for (int i = 0; i < runs; ++i) {
-    std::filesystem::remove_all(out);
-    bench::Scenario sc = bench::load_scenario(path, sets);
-    bench::RunOptions opt;
-    opt.out_dir = out.string();
-    const double cpu0 = cpu_now_s();
-    const bench::RunResult r = bench::run_scenario(sc, opt);
-    b.cpu_s = std::min(b.cpu_s, cpu_now_s() - cpu0);
-    if (r.stats.wall_s < b.wall_s) {
-      b.wall_s = r.stats.wall_s;
-      b.sim_s = r.stats.sim_s;
-    }
-  }
-  std::filesystem::remove_all(out);
-  return b;
+  return bench_speed::measure(file, sets, runs, "lgcb_bench_descent");
 }
 
 void print_ratio(const char* name, const Best& b, double target) {

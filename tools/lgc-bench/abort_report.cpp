@@ -9,6 +9,7 @@
 #include "sim/core/time.hpp"
 #include "sim/core/units.hpp"
 #include "tools/lgc-bench/coast_approach.hpp"
+#include "tools/lgc-bench/downlink_nav.hpp"
 
 namespace bench {
 namespace {
@@ -62,19 +63,11 @@ void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     if (n == "TCUTOFF" && x > 0) t_cutoff_s_ = x;
   }
   if (injection_ && !nav_error_) {
-    double piptime_s = -1, rn[3] = {0, 0, 0}, vn[3] = {0, 0, 0};
-    int found = 0;
-    for (int i = 0; i < d.n_values; ++i) {
-      const std::string& n = d.names[static_cast<std::size_t>(i)];
-      const double x = d.values[static_cast<std::size_t>(i)];
-      if (n == "PIPTIME") piptime_s = x, ++found;
-      for (int k = 0; k < 3; ++k) {
-        if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * sim::units::kFtToM, ++found;
-        if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * sim::units::kFtToM, ++found;
-      }
-    }
-    const std::int64_t t_nav = sim::from_seconds(piptime_s);
-    if (found == 7 && t_nav >= injection_->t_ns) {
+    const DownlinkNav nav = downlink_nav(d);
+    const auto& rn = nav.rn_m;
+    const auto& vn = nav.vn_mps;
+    const std::int64_t t_nav = sim::from_seconds(nav.piptime_s);
+    if (nav.complete && t_nav >= injection_->t_ns) {
       for (std::size_t k = 0; k < std::min(ring_n_, kRing); ++k) {
         const lgcb::truth_state_t& s = ring_[(ring_n_ - 1 - k) % kRing];
         if (s.t_ns != t_nav) continue;

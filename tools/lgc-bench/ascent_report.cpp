@@ -1,4 +1,5 @@
 #include "tools/lgc-bench/ascent_report.hpp"
+#include "tools/lgc-bench/downlink_nav.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -56,19 +57,11 @@ void AscentReport::on_downlink(const lgcb::lgc_downlink_t& d) {
 }
 
 void AscentReport::navigation_error(const lgcb::lgc_downlink_t& d) {
-  // Downlink values by name (the list is fixed at setup; the names travel with each message).
-  double piptime_s = -1, rn[3] = {0, 0, 0}, vn[3] = {0, 0, 0};
-  int found = 0;
-  for (int i = 0; i < d.n_values; ++i) {
-    const std::string& n = d.names[static_cast<std::size_t>(i)];
-    const double x = d.values[static_cast<std::size_t>(i)];
-    if (n == "PIPTIME") piptime_s = x, ++found;
-    for (int k = 0; k < 3; ++k) {
-      if (n == std::string("RN.") + "xyz"[k]) rn[k] = x * sim::units::kFtToM, ++found;
-      if (n == std::string("VN.") + "xyz"[k]) vn[k] = x * sim::units::kFtToM, ++found;
-    }
-  }
-  if (found < 7 || piptime_s * 1e9 <= static_cast<double>(injection_->t_ns)) return;  // a reading after cutoff
+  const DownlinkNav nav = downlink_nav(d);
+  const double piptime_s = nav.piptime_s;
+  const auto& rn = nav.rn_m;
+  const auto& vn = nav.vn_mps;
+  if (!nav.complete || piptime_s * 1e9 <= static_cast<double>(injection_->t_ns)) return;  // a reading after cutoff
   const std::int64_t t_nav = sim::from_seconds(piptime_s);
   for (const TruthAt& p : past_) {
     if (p.t_ns != t_nav) continue;
