@@ -41,6 +41,10 @@ struct AbortConfig {
   // The LGC calls itself landed (an abort is then refused: that is a launch, P12) in P66 below
   // this height above the site (Luminary: P68, the landing confirmation).
   double landed_height_ft = 10.0;
+  // R-446 8.2, the equal-period descent's natural abort: an abort in the coast before the landing's
+  // TIG makes no burn; the LEM falls back to the injection point, reached with the CSM at this sim
+  // time (the ground's: the DOI's midpoint plus one period; descent_case fills it). Negative: none.
+  double free_fall_arrival_s = -1.0;
 
   bool has_polynomial() const { return toa_poly_s[0] != 0.0 || toa_poly_s[1] != 0.0 || toa_poly_s[2] != 0.0 || toa_poly_s[3] != 0.0; }
 
@@ -72,6 +76,8 @@ struct AbortConfig {
     a.check(ve_ascent_mps > 1000.0 && ve_ascent_mps < 5000.0, "must be within 1000..5000 m/s");
     a.field("landed_height_ft", landed_height_ft, "in P66 below this height above the site the LGC is landed [ft]");
     a.check(landed_height_ft >= 0.0 && landed_height_ft <= 100.0, "must be within 0..100 ft");
+    a.field("free_fall_arrival_s", free_fall_arrival_s,
+            "equal period: a coast abort makes no burn and meets the CSM at the injection point at this time; < 0 none [s]");
   }
 };
 

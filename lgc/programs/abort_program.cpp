@@ -245,6 +245,16 @@ class Abort final : public AbortProgram {
     if (mode == 71) put<A>(e, *x_.tstage, now);
     put<A>(e, *x_.tguid, now + A::template q<28, dim::Cs>(kClockLeadS * 100.0));
     const bool burning = ctx.channels().test(io::chan::kEngineOn) && !ctx.channels().test(io::chan::kEngineOff);
+    const bool before_tig = x_.land_tig != nullptr && now < get<A, 28, dim::Cs>(e, *x_.land_tig);
+    if (!burning && before_tig && cfg_.free_fall_arrival_s > 0.0) {
+      // R-446 8.2, the equal-period descent's natural abort: no burn; P20 (listed after abort)
+      // starts now, on the time the LEM is back at the injection point with the CSM.
+      if (landing_) landing_->end(ctx);
+      if (r12_) r12_->set_bypass(ctx, true);
+      put<A>(e, *x_.tarrive, A::template q<28, dim::Cs>(std::round(cfg_.free_fall_arrival_s * 100.0)));
+      commit_flags(ctx, f0, f | fl::kFreeFall | fl::kTargeted | fl::kEngineOff);
+      return Step::done();
+    }
     if (landing_) landing_->end(ctx);
     ctx.phase_change(kGroupAbort, kPhaseAbort);
     if (r12_) r12_->set_bypass(ctx, true);

@@ -19,7 +19,9 @@
 //     cycle, Eqs. 6.70-6.71) as SERVICER's guidance; while the LEM turns (preselected_hold_s) the
 //     thrust is held at the preselected attitude, 45 deg above the horizontal along the motion;
 //     the Waitlist cuts the engine at the exact T_go. No vertical rise (R-446 8.3.1).
-// An abort with the engine off (before the landing's ignition, in the coast) lights it only once
+// With `free_fall_arrival_s` (the equal-period descent, R-446 8.2) an abort before the landing's
+// ignition makes no burn at all: P63 ends and P20 starts on the time of the return to the
+// injection point. Otherwise an abort with the engine off (before the ignition) lights it only once
 // the thrust axis is within 10 deg of the preselected attitude: the turn is made first, so the
 // engine does not burn back along the track (ours; Luminary's P70/P71 came from a burning engine).
 // At staging (P71 from P70) the E guidance's 1/a_T filter starts again on the ascent engine with
@@ -51,7 +53,7 @@ namespace lgc::programs {
 namespace abort_flag {
 inline constexpr int kP70 = 1, kP71 = 2, kTargeted = 4, kSteering = 8, kCutoff = 16, kEngineOff = 32, kParking = 64,
                      kRefused70 = 128, kRefused71 = 256, kRestartFilter = 512, kRequested70 = 1024,
-                     kRequested71 = 2048, kIgnitionPending = 4096;
+                     kRequested71 = 2048, kIgnitionPending = 4096, kFreeFall = 8192;
 }
 
 // The program alarms of the abort (the bench's codes: Luminary lit OPERATOR ERROR for an illegal

@@ -78,6 +78,27 @@ TEST(LgcAbortChain, D2EqualPeriod150MidcourseMissUnder500Ft) {
   EXPECT_LT(r["final_miss_ft"].get<double>(), 500.0);
 }
 
+// R-446 8.2, the equal-period descent's natural abort: "the powered landing maneuver would not be
+// initiated and the LEM would be allowed to free fall to the initial injection point ... Small
+// midcourse corrections may be required." The crew's ABORT 295 s before TIG: no burn, P20 from
+// then on to the return to the injection point (descent_case's free_fall_arrival_s); the final
+// miss after the 25 nm correction under R-446 8.5's 500 ft for abort trajectories.
+TEST(LgcAbortChain, EqualPeriodNaturalAbortMakesNoBurn) {
+  const nlohmann::ordered_json s =
+      fly("abort_equal_period_coast.yaml", {"lem.lgc.rendezvous.terminal.enabled=false", "duration_s=7200"});
+  const auto& a = s["lem_abort"];
+  EXPECT_TRUE(a["aborted"].get<bool>());
+  EXPECT_TRUE(a["free_fall"].get<bool>());
+  EXPECT_FALSE(a["cut_off"].get<bool>()) << "the natural abort burned";
+  EXPECT_LT(a["t_abort_s"].get<double>(), 0.0) << "the abort was not in the coast";
+  const auto& r = s["lem_rendezvous"];
+  std::printf("natural abort: %d marks, %zu corrections, %.2f fps, final miss %.0f ft\n", r["marks_taken"].get<int>(),
+              r["corrections"].size(), r["midcourse_total_dv_fps"].get<double>(), r.value("final_miss_ft", -1.0));
+  EXPECT_LT(r["midcourse_total_dv_fps"].get<double>(), 20.0) << "not small corrections";
+  ASSERT_TRUE(r.contains("final_miss_ft"));
+  EXPECT_LT(r["final_miss_ft"].get<double>(), 500.0);
+}
+
 // The abort program in the double instance (P63 and SERVICER on the flight words in both): the
 // injection of the flight instance against the double one's.
 TEST(LgcAbortChain, AbortFixedAgainstDouble) {

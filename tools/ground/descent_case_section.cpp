@@ -114,6 +114,10 @@ void apply_descent_case(const DescentCaseSection& c, sim::SimConfig& sim, lgc::L
     lgc.doi.n_orbit = {0.0, 0.0, 1.0};
     lgc.doi.r_injection_m = k.r_injection_m;
     lgc.doi.ve_nominal_mps = sim.lem.descent.isp_s * sim::units::kG0Mps2;
+    // R-446 8.2: from the equal-period orbit an abort before the landing's ignition makes no burn;
+    // the LEM falls back to the injection point a period after it, where the CSM is then too.
+    if (c.kind == DescentKind::equal_period)
+      lgc.abort.free_fall_arrival_s = k.t_doi_ignition_s + 0.5 * k.burn_s + 2.0 * 3.14159265358979323846 / k.n_csm_radps;
   }
   lgc.landing.t_ignition_s = k.t_perilune_s;
   lgc.landing.mass_ignition_lb = pad.w0_lb;

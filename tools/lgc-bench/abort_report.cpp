@@ -54,14 +54,21 @@ void AbortReport::on_lem(const lgcb::truth_state_t& m) {
 
 void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
   if (!judge_.enabled) return;
+  // TCUTOFF is P12's word, shared: a DOI before the landing leaves its own there. The abort's
+  // cutoff is the one scheduled once ABTFLAG says so (bit 16); a free-fall abort has none.
+  double tcutoff_s = -1;
+  int abtflag = 0;
   for (int i = 0; i < d.n_values; ++i) {
     const std::string& n = d.names[static_cast<std::size_t>(i)];
     const double x = d.values[static_cast<std::size_t>(i)];
+    if (n == "ABTFLAG") abtflag = static_cast<int>(x);
     if (n == "ABTFLAG") major_mode_ = (static_cast<int>(x) & 2) ? 71 : (static_cast<int>(x) & 1) ? 70 : 0;
     if (n == "TABORT") t_abort_s_ = x;
     if (n == "TARRABT") t_arrive_s_ = x;
-    if (n == "TCUTOFF" && x > 0) t_cutoff_s_ = x;
+    if (n == "TCUTOFF" && x > 0) tcutoff_s = x;
   }
+  if ((abtflag & 16) && tcutoff_s > 0) t_cutoff_s_ = tcutoff_s;
+  if (abtflag & 8192) free_fall_ = true;
   if (injection_ && !nav_error_) {
     const DownlinkNav nav = downlink_nav(d);
     const auto& rn = nav.rn_m;
@@ -109,6 +116,7 @@ nlohmann::ordered_json AbortReport::json() const {
                               fixed_dir(r_ab, sim::to_seconds(at_abort_->t_ns), w)) * kDeg * moon_.radius_m / sim::units::kNmToM;
   j["altitude_loss_ft"] = j["h_abort_ft"].get<double>() - h_min_ft_;
   if (t_stage_s_ >= 0) j["staging_s"] = t_stage_s_ - tig;
+  j["free_fall"] = free_fall_;  // R-446 8.2's equal-period abort: no burn
   j["cut_off"] = injection_.has_value();
   if (!injection_) return j;
   const lgcb::truth_state_t& s = *injection_;

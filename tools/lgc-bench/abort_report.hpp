@@ -56,6 +56,7 @@ class AbortReport {
   std::size_t ring_n_ = 0;
   double t_arrive_s_ = 0;   // TARRABT
   int major_mode_ = 0;
+  bool free_fall_ = false;  // ABTFLAG's free-fall bit: the equal-period abort without a burn
   double h_min_ft_ = 1e30;
   double t_stage_s_ = -1;
 };
