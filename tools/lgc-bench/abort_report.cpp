@@ -40,7 +40,6 @@ Vector3d fixed_dir(const Vector3d& r, double t_s, double w) {
 void AbortReport::on_lem(const lgcb::truth_state_t& m) {
   if (!judge_.enabled) return;
   ring_[ring_n_++ % kRing] = m;
-  last_lem_ = m;
   const double t_s = sim::to_seconds(m.t_ns);
   if (!at_tig_ && t_s >= judge_.t_ignition_s) at_tig_ = m;
   if (!at_abort_) return;

@@ -45,7 +45,6 @@ class AbortReport {
   AbortJudge judge_;
   sim::MoonProfile moon_;
   std::optional<lgcb::truth_state_t> at_tig_, at_abort_, injection_, csm_at_injection_, csm_;
-  std::optional<lgcb::truth_state_t> last_lem_;
   std::optional<std::array<double, 6>> nav_error_;  // range, altitude, track [m], then [m/s]
   double t_abort_s_ = -1;   // the LGC's TABORT (downlink)
   double t_cutoff_s_ = -1;  // the LGC's TCUTOFF once scheduled (downlink)
