@@ -254,8 +254,8 @@ class MarkCycle {
     Erasable& e = ctx.erasable();
     const int f = flags(e, *p_.rrflag);
     RadarReading r;
-    r.t_cs = read_dp(e, tradar_);
-    r.word = static_cast<double>(e.read(rdotword_.address) & 077777);
+    r.t_cs = static_cast<std::int32_t>(std::lround(read_dp(e, tradar_)));
+    r.word = static_cast<std::int32_t>(e.read(rdotword_.address) & 077777);
     for (int i = 0; i < 5; ++i) r.cdu[i] = sp_value(e.read(at(markcdu_, i)));
     r.range = (f & kRangeMark) != 0;
     r.high_scale = (f & kRangeHighScale) != 0;

@@ -34,6 +34,7 @@
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/rendezvous/navigator.hpp"
+#include "lgc/rendezvous/word_extrapolation.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs::p20 {
@@ -201,6 +202,38 @@ class P20Common {
     if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
     return {V3(A::value(k.r[0]), A::value(k.r[1]), A::value(k.r[2])),
             V3(A::value(k.v[0]), A::value(k.v[1]), A::value(k.v[2])) * 100.0};
+  }
+  // mu on the conic routines' scale (B30 m^3/cs^2).
+  lo::Mu<A> mu_word() const { return A::template q<30, lo::MuDim>(mu_ * 1e-4); }
+  // The LGC's LEM state at t_cs (TIME3 cs) on the words: SERVICER's RN, VN at PIPTIME, carried
+  // by one Average-G step when the mark is within 4 s of PIPTIME (it is within a SERVICER
+  // period), else by Kepler (whose B27 m output would cost RN's three low bits).
+  std::pair<rv::word::Pos<A>, rv::word::Vel<A>> lem_words(const Erasable& e, std::int32_t t_cs) const {
+    namespace wd = rv::word;
+    auto r = getv<A, 24, fx::dim::M>(e, *sv.rn);
+    auto v = getv<A, 7, fx::dim::MPerCs>(e, *sv.vn);
+    const std::int32_t dt = t_cs - static_cast<std::int32_t>(std::lround(read_dp(e, *sv.piptime)));
+    if (dt == 0) return {r, v};
+    if (std::abs(dt) <= 400) {
+      const auto g0 = wd::gravity<A>(r, mu_word());
+      wd::Gravity<A> g1;
+      wd::state_step<A>(r, v, g0.g, g1, wd::count_word<A, 11, fx::dim::Cs>(dt), mu_word());
+      return {r, v};
+    }
+    const auto k = lo::kepler<A>(fx::rescale<27>(r), v, wd::count_word<A, 28, fx::dim::Cs>(dt), mu_word());
+    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+    return {fx::rescale<24>(k.r), k.v};
+  }
+  // The CSM ephemeris at t_cs on the words: Kepler from RCSM (B27 m), VCSM (B5 m/cs) at TCSM.
+  std::pair<rv::word::Pos<A>, rv::word::Vel<A>> csm_words(const Erasable& e, std::int32_t t_cs) const {
+    namespace wd = rv::word;
+    const auto r = getv<A, 27, fx::dim::M>(e, *sv.rcsm);
+    const auto v = fx::rescale<7>(getv<A, 5, fx::dim::MPerCs>(e, *sv.vcsm));
+    const std::int32_t dt = t_cs - static_cast<std::int32_t>(std::lround(read_dp(e, *sv.tcsm)));
+    if (dt == 0) return {fx::rescale<24>(r), v};
+    const auto k = lo::kepler<A>(r, v, wd::count_word<A, 28, fx::dim::Cs>(dt), mu_word());
+    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+    return {fx::rescale<24>(k.r), k.v};
   }
   // The CSM ephemeris at t_cs (sim centiseconds), from RCSM, VCSM at TCSM.
   std::pair<V3, V3> csm_at(const Erasable& e, double t_cs) const {

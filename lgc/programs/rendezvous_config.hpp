@@ -95,8 +95,9 @@ struct MidcourseExecConfig {
 };
 
 struct RendezvousConfig {
-  // flight: ScaledNavigator<FlightArith> (the covariance square root W in the LGC's DP, CSM Kepler
-  // and CALCGA in fixed point). reference: the same source on RefArith (double, no cycle cost).
+  // flight: WordNavigator<FlightArith> (the navigation on the LGC's words: state, W and its
+  // extrapolation, the mark geometry, Kepler, CALCGA; docs/lgc-rendezvous.md, "P20's navigation on
+  // the words"). reference: the same source on RefArith (double, no cycle cost).
   Arithmetic arithmetic = Arithmetic::flight;
   double mark_interval_s = 60.0;  // R-446 Fig. 7.27: marks every 60 s
   double first_mark_s = 60.0;     // first mark cycle after P20 starts (the slew and the lock-on)
@@ -113,9 +114,6 @@ struct RendezvousConfig {
   std::array<double, 3> e_lem0_position_ft2{6.66e6, 3.28e6, 7.43e6};
   std::array<double, 3> e_lem0_cross_ft_fps{2010.0, 5938.0, 6451.0};
   std::array<double, 3> e_lem0_velocity_fps2{12.25, 42.25, 43.56};
-  // Cycles charged for the parts still in double (the reference trajectory and Phi by RK4, the
-  // b-vectors, the frame): an estimate, about 0.12 s of the LGC per mark cycle.
-  int double_parts_mct = 10000;
   // RR acquisition (lgc/programs/rr_acquisition.hpp): the LEM holds the commanded attitude when
   // its CDUs read it to within this, and the antenna the designation likewise. Our choice: half the
   // 2 deg half beam (R-446 7.4's ~4 deg beam).
@@ -144,11 +142,9 @@ struct RendezvousConfig {
     a.field("e_lem0_position_ft2", e_lem0_position_ft2, "(E_LEM)_0 position variances, local X Y Z [ft^2]");
     a.field("e_lem0_cross_ft_fps", e_lem0_cross_ft_fps, "(E_LEM)_0 position-velocity covariances [ft fps]");
     a.field("e_lem0_velocity_fps2", e_lem0_velocity_fps2, "(E_LEM)_0 velocity variances [fps^2]");
-    a.field("double_parts_mct", double_parts_mct, "cycles charged per mark cycle for the double parts [MCT]");
-    a.check(double_parts_mct >= 0, "must not be negative");
     a.field("rr_held_deg", rr_held_deg, "attitude and antenna held when the CDUs read the commanded angles to within this [deg]");
     a.check(rr_held_deg > 0.0 && rr_held_deg <= 10.0, "must be within 0..10 deg");
-    a.field("twin", twin, "fly a ScaledNavigator<RefArith> twin on the same marks, downlinked as TWDR/TWDV (bench instrument) [-]");
+    a.field("twin", twin, "fly a WordNavigator<RefArith> twin on the same marks, downlinked as TWDR/TWDV (bench instrument) [-]");
     a.child("midcourse", midcourse);
     a.child("terminal", terminal);
   }

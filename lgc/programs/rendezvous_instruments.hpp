@@ -9,10 +9,12 @@
 //    positive definite exactly when this is > 0; a fixed-point W that lost rank (an element
 //    underflowing its DP word, a row rounding into another) would drive it to 0. The correlation
 //    form makes it free of the states' units (m, m/s, rev). Held as log2 (DP, B7).
-//  - The double twin (lem.lgc.rendezvous.twin: true): a ScaledNavigator<RefArith> started from
-//    the same state and (E_LEM)_0 as the flight navigator, extrapolated over the same intervals
-//    and given, at every mark cycle, the same pre-mark state (SERVICER's RN, VN at the mark) and
-//    the same three marks (values, alpha^2, frame, CSM). Its W differs from the flight W only by
+//  - The double twin (lem.lgc.rendezvous.twin: true): the word navigator's RefArith instance
+//    (lgc/rendezvous/word_navigator.hpp, the same template as the flight one) started from the
+//    same words and W_0 as the flight navigator, extrapolated over the same intervals and given,
+//    at every mark cycle, the same pre-mark state (SERVICER's RN, VN at the mark, Kepler'd in
+//    flight) and the same three marks (the measured words, the frame and the CSM as the flight
+//    computed them). Its W differs from the flight W only by
 //    the fixed-point arithmetic accumulated since P20's start, and its post-mark estimate from
 //    the flight's by that and this cycle's rounding. The same marks are what a second run with
 //    `arithmetic: reference` cannot give: there the jobs' cycle cost moves the mark times (the
@@ -26,30 +28,36 @@
 //    s_n, so the weighting vector carries 8u 2^k / s_n = 8u / s; the DDV quotient is truncated
 //    at B4 (16u); dx_s = w_s res_s is formed at B4 (16u). So |d dx_s| <= (8u / s + 16u) |res_s|
 //    + 16u per component, summed over the cycle's three marks and taken to m, m/s by the state
-//    scales (2^13 m, 2^5 m/s). A mark's difference so far reaches the next mark's residual as
-//    b_s . dx_s and its update as |w_s,a| |b_s| . |dx_s|: added. Not counted (second order,
-//    docs/lgc-rendezvous.md): the accumulated W difference's own effect on the gain (TWDW, beside).
+//    groups' scales (2^13 m, 2^-2 m/cs in the midcourse phase). A mark's difference so far reaches the next mark's residual as
+//    b_s . dx_s and its update as |w_s,a| |b_s| . |dx_s|: added. The geometry on the words
+//    (word_geometry.hpp) adds |w_s,a| dq_s (q-hat to 8 LSB of its word) and eps_b |dx_s,a| (b to
+//    2^-21 of itself, the range rate's V_perp / R to 4 x 2^-21 m/cs of V_perp more), the
+//    figures tests/lgc/test_rndz_words.cpp measures. Not counted (second order,
+//    docs/lgc-rendezvous.md): the accumulated W difference's own effect on the gain (TWDW,
+//    beside; W's extrapolation on the words differs from the twin's by a few LSB a minute).
+//    The twin takes the flight's bias estimates with the pre-mark state at each cycle.
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
 #include "lgc/erasable/registry.hpp"
-#include "lgc/rendezvous/scaled_navigator.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
+#include "lgc/rendezvous/word_readout.hpp"
 
 namespace lgc::programs {
 
 class RendezvousInstruments {
   using Ref = lgc::fixed::RefArith;
-  using Nav = lgc::rendezvous::ScaledNavigator<Ref>;
+  using Twin = lgc::rendezvous::word::WordNavigator<Ref>;
   using M9 = lgc::rendezvous::M9<Ref>;
-  using NavState = lgc::rendezvous::NavState<Ref>;
   using Meas = lgc::rendezvous::Meas;
 
  public:
-  static constexpr double kU = 1.0 / (1 << 28);  // the B0 DP LSB
+  static constexpr double kU = 1.0 / (1 << 28);   // the B0 DP LSB
+  static constexpr double kU1 = 1.0 / (1 << 27);  // the B1 DP LSB
 
   explicit RendezvousInstruments(ErasableRegistry& reg)
       : eigmin_(&reg.allocate("EIGMIN", 2, 7, "")), eigmint_(&reg.allocate("EIGMINT", 2, 7, "")),
@@ -69,9 +77,16 @@ class RendezvousInstruments {
     return lmin > 0 ? std::log2(lmin) : -127.0;
   }
 
-  // P20's start: the twin on the flight navigator's initial state and covariance.
-  void begin(bool twin, double mu, const NavState& s0, const M9& e0, double t_cs) {
-    if (twin) twin_.emplace(mu, s0, e0);
+  // P20's start: the twin on the flight navigator's initial words.
+  template <class FlightNav>
+  void begin(bool twin, const FlightNav& flight, double mu_m3pcs2_b30, const lgc::rendezvous::word::InitialW<Ref>& w0,
+             std::int32_t t_cs) {
+    namespace wd = lgc::rendezvous::word;
+    if (twin) {
+      const auto s = wd::state_si(flight);
+      twin_.emplace(mu_m3pcs2_b30, wd::Pos<Ref>{{s.r_lem_m[0], s.r_lem_m[1], s.r_lem_m[2]}},
+                    wd::Vel<Ref>{{s.v_lem_mps[0] / 100, s.v_lem_mps[1] / 100, s.v_lem_mps[2] / 100}}, w0);
+    }
     t_cs_ = t_cs;
   }
   bool twin_on() const { return twin_.has_value(); }
@@ -79,37 +94,51 @@ class RendezvousInstruments {
   // The mark cycle, before the flight navigator's marks: the twin extrapolated to t_cs as the
   // flight navigator was, given the same pre-mark state; dW measured on the extrapolated W.
   template <class FlightNav>
-  void cycle_begin(double t_cs, const NavState& s_before, const FlightNav& flight) {
+  void cycle_begin(std::int32_t t_cs, const lgc::rendezvous::word::Pos<Ref>& r, const lgc::rendezvous::word::Vel<Ref>& v,
+                   const FlightNav& flight) {
     if (!twin_) return;
-    if (t_cs > t_cs_) twin_->extrapolate((t_cs - t_cs_) / 100.0);
+    if (t_cs > t_cs_) twin_->extrapolate(t_cs - t_cs_);
     t_cs_ = t_cs;
-    twin_->set_state(s_before);
+    twin_->set_state(r, v);
+    twin_->set_biases(value(flight.bias_rdot()), value(flight.bias_angle(0)), value(flight.bias_angle(1)));
     dw_ = std::max(0.0, w_difference(flight));
     bound_.fill(0.0);
     fed_ = true;
   }
 
   // One mark, the same as the flight navigator's, on the twin; the cycle's prediction grows by it.
-  void mark(Meas type, double q, double alpha2, const lgc::rendezvous::CsmState<Ref>& cm,
-            const lgc::rendezvous::MeasFrame<Ref>& frame, int slot) {
+  void mark(const lgc::rendezvous::word::Measured<Ref>& q, const lgc::rendezvous::word::Noise<Ref>& n,
+            const lgc::rendezvous::word::Pos<Ref>& r_cm, const lgc::rendezvous::word::Vel<Ref>& v_cm,
+            const lgc::rendezvous::word::Frame<Ref>& f) {
     if (!twin_) return;
-    const lgc::rendezvous::ScaledNavScales sc;
-    const double sq = sc.meas(type);
-    // The next term needs b: the mark's difference so far reaches this residual as b_s . dx_s.
-    const auto g = lgc::rendezvous::geometry<Ref>(type, twin_->state(), cm, frame, slot);
+    // The geometry's part (tests/lgc/test_rndz_words.cpp measures it): q-hat within 8 LSB of its
+    // word; b within 2^-21 of itself (32 LSB of its B1 mantissas), the range rate's position part
+    // within 4 x 2^-21 m/cs of V_perp = |V_CL - u (u . V_CL)| more.
+    double eps_b = 32 * kU1;
+    double dq = 8 * (q.type == Meas::Range ? 1.0 / 16 : q.type == Meas::RangeRate ? 1.0 / (1 << 21) : kU);
+    if (q.type == Meas::RangeRate) {
+      const auto vcl = v_cm - twin_->v();
+      const double vr = lgc::fixed::dot(f.i, vcl);
+      const double vp = lgc::fixed::abval(vcl - f.i * vr);
+      if (vp > 0) eps_b += 4.0 / (1 << 21) / vp;
+    }
+    const auto m = twin_->mark(q, n, r_cm, v_cm, f);
+    dq *= std::ldexp(1.0, -m.eq);
+    // The mark's difference so far reaches this residual as b_s . dx_s, and its update as
+    // |w_s,a| (b_s . dx_s).
     double seen = 0;
-    for (int a = 0; a < 9; ++a) seen += std::fabs(g.b(a, 0) * sc.state(a) / sq) * bound_[static_cast<std::size_t>(a)];
-    const auto m = twin_->mark(type, q, alpha2, cm, frame, slot);
-    const double s = m.s / (sq * sq), res = std::fabs(m.residual / sq);
+    for (int a = 0; a < 9; ++a) seen += std::fabs(m.b(a, 0)) * bound_[static_cast<std::size_t>(a)];
+    const double s = m.s, res = std::fabs(m.residual);
     for (int a = 0; a < 9; ++a)
-      bound_[static_cast<std::size_t>(a)] +=
-          (8 * kU / s + 16 * kU) * res + 16 * kU + std::fabs(m.w(a, 0) * sq / sc.state(a)) * seen;
+      bound_[static_cast<std::size_t>(a)] += (8 * kU / s + 16 * kU) * res + 16 * kU + std::fabs(m.w(a, 0)) * (seen + dq) +
+                                             eps_b * std::fabs(m.w(a, 0) * m.residual);
   }
 
   // After the mark cycle: the flight navigator's covariance and estimate beside the twin's.
   template <class FlightNav>
   void record(Erasable& e, const FlightNav& flight) {
-    const M9 cov = flight.covariance();
+    namespace wd = lgc::rendezvous::word;
+    const M9 cov = wd::covariance_si(flight);
     write_dp(e, *eigmin_, log2_min_correlation_eigenvalue(cov));
     if (!twin_) return;
     if (!fed_) {  // not fed this cycle (the terminal phase): no comparison
@@ -117,15 +146,16 @@ class RendezvousInstruments {
       return;
     }
     fed_ = false;
-    const M9 ct = twin_->covariance();
+    const M9 ct = wd::covariance_si(*twin_);
     write_dp(e, *eigmint_, log2_min_correlation_eigenvalue(ct));
+    const auto st = wd::state_si(*twin_), sf = wd::state_si(flight);
     double dr2 = 0, dv2 = 0, br2 = 0, bv2 = 0;
-    const lgc::rendezvous::ScaledNavScales sc;
+    const auto& sc = twin_->scales();
     for (int i = 0; i < 3; ++i) {
-      dr2 += std::pow(twin_->state().r_lem_m[i] - flight.state().r_lem_m[i], 2);
-      dv2 += std::pow(twin_->state().v_lem_mps[i] - flight.state().v_lem_mps[i], 2);
-      br2 += std::pow(bound_[i] * sc.pos_m, 2);
-      bv2 += std::pow(bound_[3 + i] * sc.vel_mps, 2);
+      dr2 += std::pow(st.r_lem_m[i] - sf.r_lem_m[i], 2);
+      dv2 += std::pow(st.v_lem_mps[i] - sf.v_lem_mps[i], 2);
+      br2 += std::pow(bound_[i] * std::ldexp(1.0, sc.pos), 2);
+      bv2 += std::pow(bound_[3 + i] * std::ldexp(1.0, sc.vel) * 100.0, 2);
     }
     write_dp(e, *twdr_, std::sqrt(dr2));
     write_dp(e, *twdv_, std::sqrt(dv2));
@@ -136,29 +166,33 @@ class RendezvousInstruments {
   }
 
  private:
-  template <class FlightNav>
-  double w_difference(const FlightNav& flight) const {
-    double d = 0;
-    const auto& wf = flight.root_scaled();
-    const auto& wt = twin_->root_scaled();
-    for (int a = 0; a < 9; ++a)
-      for (int c = 0; c < 9; ++c) d = std::max(d, std::fabs(value(wf(a, c)) - wt(a, c)));
-    return d;
-  }
   template <class T>
   static double value(const T& x) {
     if constexpr (std::is_arithmetic_v<T>) {
       return x;
     } else {
-      return lgc::fixed::FlightArith::value(x);
+      return x.to_double();
     }
   }
 
+  // max |W_s(flight) - W_s(twin)| in W's SI units over the scaled LSB of the twin's groups.
+  template <class FlightNav>
+  double w_difference(const FlightNav& flight) const {
+    namespace wd = lgc::rendezvous::word;
+    const M9 wf = wd::root_si(flight), wt = wd::root_si(*twin_);
+    const auto& sc = twin_->scales();
+    double d = 0;
+    for (int a = 0; a < 9; ++a)
+      for (int c = 0; c < 9; ++c)
+        d = std::max(d, std::fabs(wf(a, c) - wt(a, c)) / (std::ldexp(1.0, sc.state(a)) * wd::si_factor(a)));
+    return d;
+  }
+
   const ErasableVar *eigmin_, *eigmint_, *twdr_, *twdv_, *twsigr_, *twdw_, *twbndr_, *twbndv_;
-  std::optional<Nav> twin_;
-  double t_cs_ = 0;    // time of the twin's W
-  double dw_ = 0;      // max |dW_s| at the cycle's start
-  bool fed_ = false;   // the twin took this cycle's marks
+  std::optional<Twin> twin_;
+  std::int32_t t_cs_ = 0;  // time of the twin's W
+  double dw_ = 0;          // max |dW_s| at the cycle's start
+  bool fed_ = false;       // the twin took this cycle's marks
   std::array<double, 9> bound_{};  // this cycle's bound per component, scaled
 };
 

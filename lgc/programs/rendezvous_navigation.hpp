@@ -1,6 +1,8 @@
 #pragma once
 // P20's rendezvous navigation (R-446 Vol. II 7.2.2-7.2.3): the mark cycle's reading
-// (mark_cycle.hpp) incorporated in the rendezvous navigator (lgc/rendezvous ScaledNavigator), the
+// (mark_cycle.hpp) incorporated in the rendezvous navigator on the LGC's words
+// (lgc/rendezvous/word_navigator.hpp: state, W, its extrapolation, the mark geometry and the
+// b-vectors all on the policy's arithmetic, their MCTs the operations' own), the
 // range rate (range in the terminal phase, 7.2.4.2) and the two RR angles one at a time, the
 // angles taken to R-446's beta, theta on measurement axes i along the estimated line of sight, j
 // toward the CSM orbit normal, k = i x j, through the IMU gimbals and REFSMMAT. The state change
@@ -19,8 +21,11 @@
 //   SIGPOS     DP     B24 m        the filter's position sigma sqrt(trace E_rr) after the marks
 //   SIGVEL     DP     B7 m/cs      velocity sigma sqrt(trace E_vv)
 //   EIGMIN, EIGMINT, TW*: the bench instruments' (rendezvous_instruments.hpp)
-// The covariance (W, 9x9) and the bias estimates are the navigator's, held in this object and
-// committed at the completion of the step that changed them (like P12's Core).
+// The covariance (W, 9x9, with its state groups' exponents) and the bias estimates are the
+// navigator's, held in this object and committed at the completion of the step that changed them
+// (like P12's Core). What still leaves the words here, as doubles: the MarkSet for the midcourse
+// decision's shadow navigator (midcourse_correction.hpp), the range handed to the terminal
+// phase's TerminalNav (terminal_nav.hpp) and the bench instruments.
 // Flag bits (RRFLAG, RendezvousNavigation::kBits): 32 a state change waiting for SERVICER.
 // No restart group: a restart leaves the state change whole in erasable (its flag bit stays) and
 // the navigator as the last completed step left it.
@@ -31,15 +36,16 @@
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/rendezvous_instruments.hpp"
-#include "lgc/rendezvous/scaled_navigator.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
+#include "lgc/rendezvous/word_readout.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 
 namespace lgc::programs::p20 {
 
 // A reading of the mark cycle, from its words (TRADAR, RDOTWORD, MARKCDU, RRFLAG's range bits).
 struct RadarReading {
-  double t_cs = 0;                // TRADAR
-  double word = 0;                // RDOTWORD (RNRAD, 15 bits)
+  std::int32_t t_cs = 0;          // TRADAR (TIME3 cs)
+  std::int32_t word = 0;          // RDOTWORD (RNRAD, 15 bits)
   std::int32_t cdu[5] = {0, 0, 0, 0, 0};  // OPTX, OPTY, CDUX, CDUY, CDUZ
   bool range = false, high_scale = false;
 };
@@ -47,7 +53,7 @@ struct RadarReading {
 template <class A>
 class RendezvousNavigation {
  public:
-  using Nav = rv::ScaledNavigator<A>;
+  using Nav = rv::word::WordNavigator<A>;
   static constexpr int kUpdate = 32;
   static constexpr int kBits = kUpdate;
 
@@ -63,7 +69,8 @@ class RendezvousNavigation {
   }
 
   // (E_LEM)_0 (R-446 Fig. 7.27) on the local axes of the LEM state (r, v): X downrange, Y up, Z
-  // along the angular momentum; (E_BIAS)_0 on the bias slots.
+  // along the angular momentum; (E_BIAS)_0 on the bias slots. In double, for the midcourse
+  // decision's shadow navigator (the flight navigator's W_0 is initial_w's load).
   rv::M9<Ref> initial_covariance(const V3& r, const V3& v) const {
     const V3 y = r.normalized();
     const V3 x = (v - y * v.dot(y)).normalized();
@@ -89,12 +96,47 @@ class RendezvousNavigation {
     return e;
   }
 
-  // P20's start: the navigator on SERVICER's state (r, v at t_cs) with (E_LEM)_0.
-  void begin(const V3& r, const V3& v, double t_cs, bool terminal) {
-    core_.t_nav_cs = t_cs;
-    core_.nav.emplace(p_.mu(), rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, initial_covariance(r, v));
+  // W_0's load (word_navigator.hpp's InitialW): per local axis the Cholesky factor of Fig. 7.27's
+  // 2x2 block, scaled to the navigator's initial groups (the erasable load, computed from the
+  // configuration as the ground computes a load).
+  template <class B>
+  rv::word::InitialW<B> initial_w() const {
+    const rv::word::Scales sc;
+    rv::word::InitialW<B> w;
+    const double ft2 = kFtToM * kFtToM;
+    for (int k = 0; k < 3; ++k) {
+      const double pp = cfg_.e_lem0_position_ft2[k] * ft2;          // m^2
+      const double pv = cfg_.e_lem0_cross_ft_fps[k] * ft2 / 100.0;  // m^2/cs
+      const double vv = cfg_.e_lem0_velocity_fps2[k] * ft2 / 1e4;   // m^2/cs^2
+      const double a = std::sqrt(pp), b = pv / a, c = std::sqrt(std::max(0.0, vv - b * b));
+      w.a[k] = B::template q<0>(a / std::ldexp(1.0, sc.pos));
+      w.b[k] = B::template q<0>(b / std::ldexp(1.0, sc.vel));
+      w.c[k] = B::template q<0>(c / std::ldexp(1.0, sc.vel));
+    }
+    w.bias[0] = B::template q<0>(cfg_.range_rate_bias_sd_fps * kFtToM / 100.0 / std::ldexp(1.0, sc.bias[0]));
+    for (int i = 1; i < 3; ++i) w.bias[i] = B::template q<0>(cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi / std::ldexp(1.0, sc.bias[i]));
+    return w;
+  }
+  // The mark noise's load (R-446 Fig. 7.27's alpha^2).
+  template <class B>
+  rv::word::Noise<B> noise() const {
+    rv::word::Noise<B> n;
+    n.range_rate_frac = B::template q<0>(cfg_.range_rate_pct / 100.0);
+    n.range_rate_floor = B::template q<0, fx::dim::MPerCs>(cfg_.range_rate_floor_fps * kFtToM / 100.0);
+    n.angle_sd = B::template q<0, fx::dim::Rev>(cfg_.angle_noise_mr * 1e-3 / kTwoPi);
+    n.range_frac = B::template q<0>(cfg_.terminal.range_pct / 100.0);
+    n.range_floor = B::template q<14, fx::dim::M>(cfg_.terminal.range_floor_ft * kFtToM);
+    return n;
+  }
+
+  // P20's start: the navigator on SERVICER's state (RN, VN at PIPTIME) with W_0.
+  void begin(const Erasable& e, bool terminal) {
+    core_.t_nav_cs = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+    core_.nav.emplace(p_.mu_word(), getv<A, 24, fx::dim::M>(e, *p_.sv.rn), getv<A, 7, fx::dim::MPerCs>(e, *p_.sv.vn),
+                      initial_w<A>());
+    noise_ = noise<A>();
     if (terminal) core_.tnav.emplace(cfg_.terminal.program.nav);
-    inst_.begin(cfg_.twin, p_.mu(), core_.nav->state(), initial_covariance(r, v), core_.t_nav_cs);
+    inst_.begin(cfg_.twin, *core_.nav, p_.mu() * 1e-4, initial_w<Ref>(), core_.t_nav_cs);
     pending_ = core_;
   }
 
@@ -104,77 +146,72 @@ class RendezvousNavigation {
   // The mark cycle's step 2: the marks of this time, one at a time (R-446 7.2.2), and the state
   // change for SERVICER.
   Step incorporate(Context& ctx, const RadarReading& rd) {
+    namespace wd = rv::word;
+    using fx::dim::M;
+    using fx::dim::MPerCs;
     Erasable& e = ctx.erasable();
     const ServicerWords& sv = p_.sv;
-    mct::charge(kBookkeepingMct + cfg_.double_parts_mct);
+    mct::charge(kBookkeepingMct);
     pending_ = core_;
     Core& k = pending_;
     Nav& nav = *k.nav;
-    const double t_mark_cs = rd.t_cs;
-    const auto [rl, vl] = p_.lem_at(e, t_mark_cs);
-    const auto [rc, vc] = p_.csm_at(e, t_mark_cs);
-    if (t_mark_cs > k.t_nav_cs) nav.extrapolate((t_mark_cs - k.t_nav_cs) / 100.0);
+    const std::int32_t t_mark_cs = rd.t_cs;
+    const auto [rl, vl] = p_.lem_words(e, t_mark_cs);
+    const auto [rc, vc] = p_.csm_words(e, t_mark_cs);
+    if (t_mark_cs > k.t_nav_cs) nav.extrapolate(t_mark_cs - k.t_nav_cs);
     k.t_nav_cs = t_mark_cs;
-    rv::NavState<Ref> s = nav.state();
-    s.r_lem_m = to_vec(rl);
-    s.v_lem_mps = to_vec(vl);
-    nav.set_state(s);
-    MarkSet m;
-    m.t_mark_cs = t_mark_cs;
-    m.s_before = s;
+    nav.set_state(rl, vl);
+    const wd::Pos<A> r_cl = rc - rl;
     if (k.tnav) {
       // The terminal phase's navigation changes at their ranges (7.2.4.2), and from the first of
-      // them the W's block scaling (scaled_navigator.hpp), which the short ranges need.
-      k.tnav->update(nav, (rc - rl).norm());
+      // them the W's block scaling (word_navigator.hpp), which the short ranges need.
+      TerminalNavPort port{nav, inflate_pos_, inflate_vel_};
+      k.tnav->update(port, A::value(fx::abval(r_cl)));
       if ((k.tnav->inflated() || k.tnav->terminal()) && !nav.block_scaling()) nav.set_block_scaling(true);
     }
     // Measurement axes: i along the estimated line of sight, j toward the CSM orbit normal, k = i x j.
-    const V3 i_ax = (rc - rl).normalized();
-    const V3 n_csm = rc.cross(vc).normalized();
-    const V3 j_ax = (n_csm - i_ax * n_csm.dot(i_ax)).normalized();
-    const V3 k_ax = i_ax.cross(j_ax);
-    m.frame = rv::MeasFrame<Ref>{to_vec(i_ax), to_vec(j_ax), to_vec(k_ax)};
+    const wd::Frame<A> frame = wd::mark_frame<A>(r_cl, rc, vc);
     // The measured line of sight: RR angles -> nav base (= body) -> SM (the IMU gimbals) ->
-    // reference (REFSMMAT transposed).
-    const double sh = counts_rad(rd.cdu[0]), tr = counts_rad(rd.cdu[1]);
-    const V3 l_nb(std::sin(sh) * std::cos(tr), -std::sin(tr), std::cos(sh) * std::cos(tr));
-    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *sv.refsmmat);
-    const V3 l = refsmmat.transpose() * (body_to_sm(counts_rad(rd.cdu[2]), counts_rad(rd.cdu[3]), counts_rad(rd.cdu[4])) * l_nb);
-    m.beta_rev = std::asin(std::clamp(l.dot(j_ax), -1.0, 1.0)) / kTwoPi;
-    m.theta_rev = std::atan2(-l.dot(k_ax), l.dot(i_ax)) / kTwoPi;
-    m.rdot_mps = (kRdotBiasCounts - rd.word) * kRdotConvFps * kFtToM;
-    const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * m.rdot_mps, cfg_.range_rate_floor_fps * kFtToM);
-    const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
-    m.var_rdot = sd_rdot * sd_rdot;
-    m.var_ang = sd_ang * sd_ang;
-    m.cm = rv::CsmState<Ref>{to_vec(rc), to_vec(vc)};
-    if (inst_.twin_on() && !(k.tnav && (k.tnav->inflated() || k.tnav->terminal()))) {
-      // The double twin (bench instrument): the same marks from the same state, over the midcourse
-      // phase (the terminal phase's inflation, freeze and range marks are not mirrored on it).
-      inst_.cycle_begin(t_mark_cs, m.s_before, nav);
-      inst_.mark(rv::Meas::RangeRate, m.rdot_mps, m.var_rdot, m.cm, m.frame, 0);
-      inst_.mark(rv::Meas::Beta, m.beta_rev, m.var_ang, m.cm, m.frame, 1);
-      inst_.mark(rv::Meas::Theta, m.theta_rev, m.var_ang, m.cm, m.frame, 2);
-    }
+    // reference (REFSMMAT transposed); its angles on the axes (Fig. 7.9).
+    const wd::Angles<A> ang = wd::angles<A>(wd::measured_los<A>(rd.cdu, read_refsmmat_a<A>(e, *sv.refsmmat)), frame);
+    wd::Measured<A> q_rdot, q_beta, q_theta;
+    q_rdot.type = rd.range ? rv::Meas::Range : rv::Meas::RangeRate;
     if (rd.range) {
-      const double range_m = rd.word * (rd.high_scale ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFtToM;
-      const double sd_range = std::hypot(cfg_.terminal.range_pct / 100.0 * range_m, cfg_.terminal.range_floor_ft * kFtToM);
-      k.residual[0] = nav.mark(rv::Meas::Range, range_m, sd_range * sd_range, m.cm, m.frame, -1).residual;
+      // 9.38 ft per bit on the low scale, 8x on the high (docs/sensors-radar.md).
+      const auto per_bit = A::template q<5, M>((rd.high_scale ? kRangeHighFtPerBit : kRangeLowFtPerBit) * kFtToM);
+      q_rdot.range = fx::rescale<24>(wd::count_word<A, 15>(rd.word) * per_bit);
     } else {
-      k.residual[0] = nav.mark(rv::Meas::RangeRate, m.rdot_mps, m.var_rdot, m.cm, m.frame, 0).residual;
+      // Luminary's RDOTBIAS and RDOTCONV: rdot = (17000 - word) x 0.6278 fps.
+      q_rdot.rdot = wd::count_word<A, 15>(kRdotBiasCounts - rd.word) * A::template q<-8, MPerCs>(kRdotConvFps * kFtToM / 100.0);
     }
-    k.residual[1] = nav.mark(rv::Meas::Beta, m.beta_rev, m.var_ang, m.cm, m.frame, 1).residual;
-    k.residual[2] = nav.mark(rv::Meas::Theta, m.theta_rev, m.var_ang, m.cm, m.frame, 2).residual;
-    links_.after_marks(ctx, m, nav.state());
-    const V3 r1 = from_vec(nav.state().r_lem_m), v1 = from_vec(nav.state().v_lem_mps);
-    write_v(e, delrn_, r1 - rl);
-    write_v(e, delvn_, v1 - vl, 0.01);
-    write_dp(e, tmark_, t_mark_cs);
-    write_v(e, rnmark_, r1);
-    write_v(e, vnmark_, v1, 0.01);
-    const rv::M9<Ref> cov = nav.covariance();
-    write_dp(e, sigpos_, std::sqrt(cov(0, 0) + cov(1, 1) + cov(2, 2)));
-    write_dp(e, sigvel_, std::sqrt(cov(3, 3) + cov(4, 4) + cov(5, 5)) / 100.0);
+    q_beta.type = rv::Meas::Beta;
+    q_beta.angle = ang.beta;
+    q_theta.type = rv::Meas::Theta;
+    q_theta.angle = ang.theta;
+    const bool twin = inst_.twin_on() && !(k.tnav && (k.tnav->inflated() || k.tnav->terminal()));
+    if (twin) {
+      // The double twin (bench instrument): the same marks from the same words, over the midcourse
+      // phase (the terminal phase's inflation, freeze and range marks are not mirrored on it).
+      inst_.cycle_begin(t_mark_cs, to_ref(rl), to_ref(vl), nav);
+      const auto nr = noise<Ref>();
+      const auto rcr = to_ref(rc);
+      const auto vcr = to_ref(vc);
+      const wd::Frame<Ref> fr{to_ref(frame.i), to_ref(frame.j), to_ref(frame.k)};
+      inst_.mark(to_ref(q_rdot), nr, rcr, vcr, fr);
+      inst_.mark(to_ref(q_beta), nr, rcr, vcr, fr);
+      inst_.mark(to_ref(q_theta), nr, rcr, vcr, fr);
+    }
+    k.residual[0] = residual_si(nav.mark(q_rdot, noise_, rc, vc, frame), rd.range ? 1.0 : 100.0);
+    k.residual[1] = residual_si(nav.mark(q_beta, noise_, rc, vc, frame), 1.0);
+    k.residual[2] = residual_si(nav.mark(q_theta, noise_, rc, vc, frame), 1.0);
+    links_.after_marks(ctx, mark_set(t_mark_cs, rl, vl, rc, vc, frame, q_rdot, ang), wd::state_si(nav));
+    putv<A>(e, delrn_, nav.r() - rl);
+    putv<A>(e, delvn_, nav.v() - vl);
+    write_dp(e, tmark_, static_cast<double>(t_mark_cs));
+    putv<A>(e, rnmark_, nav.r());
+    putv<A>(e, vnmark_, nav.v());
+    put<A>(e, sigpos_, nav.sigma_pos());
+    put<A>(e, sigvel_, nav.sigma_vel());
     inst_.record(e, nav);
     write_sp(e, markcnt_, read_sp(e, markcnt_) + 1);
     set_flags(e, *p_.rrflag, flags(e, *p_.rrflag) | kUpdate);
@@ -185,19 +222,23 @@ class RendezvousNavigation {
   // In SERVICER's guidance step: the mark cycle's state change, carried from TMARK to PIPTIME on
   // the straight line (2 s at most: the gravity gradient's part is below a millimetre).
   void apply_mark_update(Context& ctx) {
+    using fx::dim::Cs;
+    using fx::dim::M;
+    using fx::dim::MPerCs;
     Erasable& e = ctx.erasable();
     const int f = flags(e, *p_.rrflag);
     if (!(f & kUpdate)) return;
     const ServicerWords& sv = p_.sv;
-    mct::charge(kApplyMct);
-    const double dt_cs = read_dp(e, *sv.piptime) - read_dp(e, tmark_);
-    const V3 dv = read_v(e, delvn_);  // m/cs
-    const V3 r = read_v(e, *sv.rn) + read_v(e, delrn_) + dv * dt_cs;
-    const V3 v = read_v(e, *sv.vn) + dv;
-    write_v(e, *sv.rn, r);
-    write_v(e, *sv.vn, v);
-    write_v(e, *sv.rlem, r);
-    write_v(e, *sv.vlem, v);
+    mct::charge(4 * fx::cost_basis::kTwo);  // the flag's test and clear
+    const auto dt = rv::word::count_word<A, 10, Cs>(
+        static_cast<std::int32_t>(std::lround(read_dp(e, *sv.piptime) - read_dp(e, tmark_))));
+    const auto dv = getv<A, 7, MPerCs>(e, delvn_);
+    const auto r = getv<A, 24, M>(e, *sv.rn) + getv<A, 24, M>(e, delrn_) + fx::rescale<24>(dv * dt);
+    const auto v = getv<A, 7, MPerCs>(e, *sv.vn) + dv;
+    putv<A>(e, *sv.rn, r);
+    putv<A>(e, *sv.vn, v);
+    putv<A>(e, *sv.rlem, fx::rescale<27>(r));
+    putv<A>(e, *sv.vlem, fx::rescale<5>(v));
     set_flags(e, *p_.rrflag, f & ~kUpdate);
   }
 
@@ -210,18 +251,74 @@ class RendezvousNavigation {
   const double* last_residual() const { return core_.residual; }
 
  private:
-  // Luminary's RDOTBIAS and RDOTCONV: word = 17000 - rdot / 0.6278 fps (docs/sensors-radar.md).
-  static constexpr double kRdotBiasCounts = 17000.0, kRdotConvFps = 0.6278;
-  // RR range words (docs/sensors-radar.md): 9.38 ft per bit on the low scale, 8x on the high.
+  static constexpr std::int32_t kRdotBiasCounts = 17000;
+  static constexpr double kRdotConvFps = 0.6278;
   static constexpr double kRangeLowFtPerBit = 9.38, kRangeHighFtPerBit = 75.04;
+
+  // What TerminalNav (terminal_nav.hpp) asks of a navigator, on the words: the inflation factors
+  // are the load's (Factor words, made at P20's start from the configured factors).
+  struct TerminalNavPort {
+    Nav& nav;
+    rv::word::Factor<A>& pos;
+    rv::word::Factor<A>& vel;
+    void inflate(double pos_factor, double vel_factor) {
+      pos = factor(pos_factor);
+      vel = factor(vel_factor);
+      nav.inflate(pos, vel);
+    }
+    void freeze_biases() { nav.freeze_biases(); }
+    static rv::word::Factor<A> factor(double f) {
+      rv::word::Factor<A> w;
+      while (std::ldexp(1.0, w.k) < f) ++w.k;
+      w.frac = A::template q<0>(f / std::ldexp(1.0, w.k) * 0.5);  // in (1/4, 1/2]
+      return w;
+    }
+  };
 
   struct Core {
     std::optional<Nav> nav;
-    double t_nav_cs = 0;  // time of the navigator's state and W
+    std::int32_t t_nav_cs = 0;  // time of the navigator's state and W
     double residual[3] = {0, 0, 0};
     // The terminal phase's navigation changes (bias freeze, E inflation, range marks).
     std::optional<rv::terminal::TerminalNav> tnav;
   };
+
+  template <class T>
+  static fx::Vec3<double> to_ref(const fx::Vec3<T>& v) {
+    return {{A::value(v[0]), A::value(v[1]), A::value(v[2])}};
+  }
+  static rv::word::Measured<Ref> to_ref(const rv::word::Measured<A>& q) {
+    rv::word::Measured<Ref> r;
+    r.type = q.type;
+    r.range = A::value(q.range);
+    r.rdot = A::value(q.rdot);
+    r.angle = A::value(q.angle);
+    return r;
+  }
+  static double residual_si(const rv::word::MarkOut<A>& m, double unit) {
+    return A::value(m.residual) * std::ldexp(1.0, m.eq) * unit;
+  }
+
+  // The marks of this cycle in SI, for the midcourse decision's shadow navigator.
+  MarkSet mark_set(std::int32_t t_cs, const rv::word::Pos<A>& rl, const rv::word::Vel<A>& vl, const rv::word::Pos<A>& rc,
+                   const rv::word::Vel<A>& vc, const rv::word::Frame<A>& f, const rv::word::Measured<A>& q_rdot,
+                   const rv::word::Angles<A>& ang) const {
+    MarkSet m;
+    m.t_mark_cs = t_cs;
+    const auto rl_r = to_ref(rl), vl_r = to_ref(vl), rc_r = to_ref(rc), vc_r = to_ref(vc);
+    m.s_before.r_lem_m = rl_r;
+    m.s_before.v_lem_mps = vl_r * 100.0;
+    m.cm = rv::CsmState<Ref>{rc_r, vc_r * 100.0};
+    m.frame = rv::MeasFrame<Ref>{to_ref(f.i), to_ref(f.j), to_ref(f.k)};
+    m.beta_rev = A::value(ang.beta);
+    m.theta_rev = A::value(ang.theta);
+    m.rdot_mps = A::value(q_rdot.rdot) * 100.0;
+    const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * m.rdot_mps, cfg_.range_rate_floor_fps * kFtToM);
+    const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
+    m.var_rdot = sd_rdot * sd_rdot;
+    m.var_ang = sd_ang * sd_ang;
+    return m;
+  }
 
   const ErasableVar& alloc(const char* n, int words, int scale, const char* unit) {
     return p_.computer().registry().allocate(n, words, scale, unit);
@@ -232,6 +329,8 @@ class RendezvousNavigation {
   const RendezvousConfig& cfg_;
   const ErasableVar &markcnt_, &delrn_, &delvn_, &tmark_, &rnmark_, &vnmark_, &sigpos_, &sigvel_;
   RendezvousInstruments inst_;  // EIGMIN and the double twin (bench instruments, not charged)
+  rv::word::Noise<A> noise_{};
+  rv::word::Factor<A> inflate_pos_{}, inflate_vel_{};
   Core core_;
   Core pending_;
 };

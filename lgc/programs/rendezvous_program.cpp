@@ -69,7 +69,7 @@ class P20 final : public RendezvousProgram, private P20Links {
     r.sigma_pos_m = nav_.sigma_pos_m(e);
     r.sigma_vel_mps = nav_.sigma_vel_mps(e);
     if (const auto* n = nav_.navigator()) {
-      const auto& s = n->state();
+      const auto s = rv::word::state_si(*n);
       r.bias_rdot_mps = s.bias[0];
       r.bias_beta_rev = s.bias[1];
       r.bias_theta_rev = s.bias[2];
@@ -111,7 +111,7 @@ class P20 final : public RendezvousProgram, private P20Links {
     Erasable& e = ctx.erasable();
     set_flags(e, *common_.rrflag, P20Bits::kStarted);
     const V3 r = read_v(e, *common_.sv.rn), v = read_v(e, *common_.sv.vn, 100.0);
-    nav_.begin(r, v, read_dp(e, *common_.sv.piptime), term_.enabled());
+    nav_.begin(e, term_.enabled());
     if (mc_.enabled()) mc_.begin(ctx, r, v, nav_.initial_covariance(r, v));
     servicer_.set_guidance([this](Context& c2, int) { return guidance(c2); });
     mark_.begin(ctx);

@@ -7,8 +7,9 @@
 //                  RR at the CSM (designate, autotrack, spiral search: rr_acquisition.hpp), takes
 //                  the reading at RADARUPT and hands it to the navigation. Restart group 5.
 //   navigation     rendezvous_navigation.hpp: the reading's range rate (range in the terminal
-//                  phase) and RR angles incorporated in the ScaledNavigator; the state change is
-//                  added to SERVICER's state in its guidance step. No restart group (nothing to
+//                  phase) and RR angles incorporated in the word navigator (all on the LGC's
+//                  words, lgc/rendezvous/word_navigator.hpp); the state change is added to
+//                  SERVICER's state in its guidance step. No restart group (nothing to
 //                  re-establish: p20_common.hpp).
 //   midcourse      midcourse_correction.hpp (lem.lgc.rendezvous.midcourse, 7.2.4.1, Fig. 7.12):
 //                  the decision after each cycle's marks on a shadow Navigator<RefArith>, the

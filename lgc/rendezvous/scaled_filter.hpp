@@ -16,6 +16,7 @@
 // Flight element types: W_s, b_s, z, s, alpha_s^2, residual: Q<0>; P_s: Q<1>; weighting vector
 // w_s and the deviation estimate dx_s: Q<4>.
 #include "lgc/rendezvous/nav_types.hpp"
+#include "lgc/rendezvous/word_ops.hpp"
 
 namespace lgc::rendezvous {
 
@@ -26,7 +27,6 @@ template <int B, class D>
 inline fx::Q<B, D> shift_left(fx::Q<B, D> x, int n) {
   return {fx::sl(x.x, n)};
 }
-inline double shift_left(double x, int n) { return x * fx::pow2(n); }
 
 // s = s_n 2^-k with s_n in [1/2, 1): the normalization count k (s > 0).
 template <class A, class T>

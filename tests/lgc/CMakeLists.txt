@@ -34,6 +34,14 @@ foreach(case match:pass scale_mismatch:fail unit_mismatch:fail)
       -DEXPECT=${expect}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/expect_compile.cmake)
 endforeach()
+# P20's flight path names no double (compile/p20_flight_path.cpp says how to add a header); the
+# negative twin proves the poison bites.
+add_test(NAME p20_flight_path_no_double
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/compile/p20_flight_path.cpp
+    -DINC=${PROJECT_SOURCE_DIR} -DEXPECT=pass -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/expect_compile.cmake)
+add_test(NAME p20_flight_path_poison_bites
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/compile/p20_flight_path_double.cpp
+    -DINC=${PROJECT_SOURCE_DIR} -DEXPECT=fail "-DMATCH=attempt to use poisoned" -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/expect_compile.cmake)
 # ---- end fixed point ----
 
 # ---- Executive, Waitlist, erasable, counters (lgcb::lgc_exec) ----
@@ -79,6 +87,10 @@ endif()
 
 # ---- rendezvous navigation and SVC logic (lgcb::lgc_rendezvous; issue 6) ----
 lgcb_lgc_tests(rndz lgcb::lgc_rendezvous)
+# The word navigator's line of sight is checked against Eigen's gimbal matrix.
+if(TARGET test_rndz_words)
+  target_link_libraries(test_rndz_words PRIVATE Eigen3::Eigen)
+endif()
 # ---- end rendezvous navigation ----
 
 # ---- R12, the landing radar's update in the LGC (lgcb::lgc_node; issue 14 item 4) ----

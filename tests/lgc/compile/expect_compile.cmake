@@ -1,5 +1,6 @@
 # Compiles SRC with -fsyntax-only. EXPECT=pass: must compile. EXPECT=fail: must fail, and the
-# diagnostic must be about operator+ / operator- on scaled quantities (not some unrelated error).
+# diagnostic must match MATCH (default: operator+ / operator- on scaled quantities), not some
+# unrelated error.
 execute_process(
   COMMAND ${CXX} -std=c++20 -fsyntax-only -I${INC} ${SRC}
   RESULT_VARIABLE rc
@@ -13,8 +14,11 @@ else()
   if(rc EQUAL 0)
     message(FATAL_ERROR "expected ${SRC} NOT to compile, but it compiled")
   endif()
-  if(NOT err MATCHES "no match for.+operator[+-]")
-    message(FATAL_ERROR "${SRC} failed to compile, but not on the scaled add:\n${err}")
+  if(NOT DEFINED MATCH)
+    set(MATCH "no match for.+operator[+-]")
+  endif()
+  if(NOT err MATCHES "${MATCH}")
+    message(FATAL_ERROR "${SRC} failed to compile, but not on what it tests (${MATCH}):\n${err}")
   endif()
   message(STATUS "rejected as expected")
 endif()
