@@ -146,15 +146,19 @@ class MidcourseCorrection {
     const int f = flags(e, flag_);
     const double piptime = read_dp(e, *p_.sv.piptime);
     if (f & kBurn) {
-      // The acceleration from a whole period of thrust (the first, partial, period reads the
-      // jets' start late by the frame and PIPA lags: 0.2-0.3 s here); until then the estimate
-      // of the last burn, or the configured one.
+      // The acceleration from a whole period of thrust: one that began at or after the jets'
+      // ignition (the first, partial, period reads the jets' start late by the frame and PIPA
+      // lags: 0.2-0.3 s here); until then the estimate of the last burn, or the configured one.
+      // The period is judged by PIPTIME against TIGNMC, not by counting guidance steps: a
+      // guidance step held behind a higher-priority job (the correction's own ignite step, a
+      // mark job) ran after the jets came on, took the period before them for the partial one
+      // and measured the partial one as whole (the chain's final correction read 0.660 m/s^2
+      // for 0.692, and the terminal phase's mass came out 5 % heavy).
       const double period_cs = p_.period_cs();
-      if (mc_.burning_whole_cycle) {
+      if (piptime - period_cs >= read_dp(e, tign_)) {
         mc_.accel_mps2 = dv_sm.norm() * 100.0 / (period_cs / 100.0);
         mc_.accel_measured = true;
       }
-      mc_.burning_whole_cycle = true;
       const double accel = mc_.accel_mps2 * 1e-4;  // m/cs per cs
       const double t_cut = piptime + (mc_.dv_mps.norm() / 100.0 - meas.norm()) / accel;
       // Re-timed only inside the last period before the cutoff (the next reading would be late).
@@ -205,7 +209,6 @@ class MidcourseCorrection {
     std::int32_t last_worst = -100;
     double accel_mps2 = 0;         // the RCS acceleration as last measured
     bool accel_measured = false;   // ... from a whole SERVICER period of thrust
-    bool burning_whole_cycle = false;
     int cut_seq = 0;
     double t_cut_sched_cs = -1;
   };
@@ -350,7 +353,6 @@ class MidcourseCorrection {
     // A burn shorter than a SERVICER period is cut off on the nominal acceleration; longer ones
     // when SERVICER has measured it (one Waitlist task at a time: stale ones pile up otherwise).
     mc_.t_cut_sched_cs = -1;
-    mc_.burning_whole_cycle = false;
     if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFtToM;
     const double t_guess = t_cs + mc_.dv_mps.norm() / mc_.accel_mps2 * 100.0;
     if (t_guess < t_cs + p_.period_cs()) schedule_cutoff(ctx, t_guess);
@@ -381,6 +383,17 @@ class MidcourseCorrection {
     Erasable& e = ctx.erasable();
     mct::charge(mcfg_.double_parts_mct);
     const double t_ign = read_dp(e, tign_);
+    // The burn's mean acceleration, its whole measured change over its jets-on time (TIGNMC to
+    // TCUTMC, ticks; the jets start and stop a frame after their channel writes, so the two ends
+    // cancel): what the terminal phase takes the mass from. A burn shorter than two SERVICER
+    // periods has no whole period of thrust to measure in flight, and without this the terminal
+    // phase fell back on R-446's 4480 lb (a restart that moved SERVICER's phase made the chain's
+    // second correction such a burn).
+    const double burn_cs = read_dp(e, tcut_) - t_ign;
+    if (burn_cs >= 50.0) {
+      mc_.accel_mps2 = dv_meas_mps.norm() / (burn_cs / 100.0);
+      mc_.accel_measured = true;
+    }
     rv::Navigator<Ref>& sh = *mc_.nav;
     if (t_ign > mc_.t_nav_cs) sh.extrapolate((t_ign - mc_.t_nav_cs) / 100.0);
     mc_.t_nav_cs = t_ign;

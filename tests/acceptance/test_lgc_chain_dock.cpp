@@ -176,7 +176,11 @@ namespace {
 // before the third's ignition. The run must come out as the run without restarts does against the double harness and
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1062.0, 1575.85, 2005.0, 3477.8, 3649.0]"});
+  // (Times re-chosen on issue 13's timeline, the navigation on the words: the first correction
+  // ignites at 1063.7 s, the second is decided at 2002.6 s and ignites at 2013.1 s after the
+  // restart, the second thrust period's cutoff task is set by 3477.15 s for 3477.23 s, the third
+  // ignites at 3645.4 s.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1064.6, 1575.85, 2007.0, 3477.15, 3641.0]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -205,13 +209,14 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   // to the first GOJAM and deterministic after): in the first correction's burn, while the second
   // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
   // and the cutoff, and just before the third period's ignition.
-  EXPECT_LT(c[0][1].get<double>(), 1062.0);
-  EXPECT_LT(c[1][0].get<double>(), 2005.0);
-  EXPECT_GT(c[1][1].get<double>(), 2005.0);
+  EXPECT_LT(c[0][1].get<double>(), 1064.6);
+  EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1064.6);  // still burning (2.3 fps^2)
+  EXPECT_LT(c[1][0].get<double>(), 2007.0);
+  EXPECT_GT(c[1][1].get<double>(), 2007.0);
   ASSERT_GE(t["thrust_periods"].size(), 3u);
-  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3477.8, 2.0);
-  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3477.8);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3649.0);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3477.15, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3477.15);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3641.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.
