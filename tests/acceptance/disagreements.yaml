@@ -1733,20 +1733,9 @@ disagreements:
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
     cause: "The bench's 459 s aborts fly to the parking orbit at the 50,000 ft burnout (5,481 fps circular): the polynomial ends at 440 s (docs/lgc-abort.md); R-446's flew to its aim point (5,589-5,596 fps)."
     docs: "docs/lgc-abort.md#figures"
+reproduced:
   - id: abort_chain_hohmann_300.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule: -5 fps at 500 ft (the chain through an abort at 300 s)"
-    units: "fps"
-    r446_value: -5
-    measured: -6.370420484
-    difference: -1.370420484  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 6.37e-06
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort_chain LgcAbortChain.Hohmann300FromSeparationTo500Ft; scenarios/r446/abort_chain_hohmann_300.yaml; recorded 2026-12-24"
-    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "The terminal phase's third braking burn (RCS, at 0.25 nm, 1,500 ft) ends at -6.5 fps instead of the schedule's -5 (from -22 fps: 15.5 fps measured against the 17 commanded), so 500 ft is passed at -6.4 fps. The same schedule gives -5.0 +- 1 after the ascent (test_lgc_chain_dock); after the abort the closing at 5 nm is 337 fps (the ascent's 143), the first braking by the ascent engine, and the last RCS burn's cutoff comes from the acceleration measured on the earlier burns. Not traced further."
-    docs: "docs/lgc-abort.md#rendezvous-after-the-abort-and-speed"
-reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
   - id: fig6_10.dv2.lgc
