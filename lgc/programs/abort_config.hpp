@@ -14,10 +14,48 @@
 #include <cmath>
 
 #include "lgc/programs/arithmetic_choice.hpp"
+#include "lgc/targeting/abort_aimpoint.hpp"
 #include "sim/core/config.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs {
+
+// R-446 8.2: an abort in the coast of a Hohmann descent, earlier than the last minute before the
+// landing's TIG, finds its own aim point: "the CSM and LEM position and velocity vectors ... are
+// then used in the network of Fig. 8.1 in order to determine an appropriate aim point based on
+// Delta V and perilune requirements" (the Ch. 5 walk in t_A at one injection,
+// lgc/targeting/abort_aimpoint.hpp), then "the explicit guidance technique described in Section 6.2
+// is used in order to control the first powered maneuver". The search is a background job (below
+// SERVICER's priority, which pre-empts it) planning an impulsive injection at t1 = the abort +
+// lead_s, predicted from SERVICER's state by Kepler; the engine is lit at t1 (or at the search's
+// end, if later) once the LEM has turned along Delta V1.
+struct CoastAbortSearchConfig {
+  bool enabled = true;
+  // The search's LGC time at a 5 deg walk is 34-49 s with the CPU to itself (docs/lgc-abort-targeting.md:
+  // 2.9-4.2 M MCT); SERVICER's share of the coast comes on top. 90 s leaves room for both.
+  double lead_s = 90.0;
+  int priority = 10;  // below SERVICER's 20
+  double moon_radius_m = 1741.6e3;  // the perilune's reference radius (profile r446)
+  // The walk's step: 5 deg finds Fig. 8.2's free minima within 0.02 fps of the 1 deg walk at a
+  // third of its cost (docs/lgc-abort-targeting.md, "Cost").
+  lgc::targeting::AbortAimConfig aim = [] {
+    lgc::targeting::AbortAimConfig c;
+    c.phi_step_deg = 5.0;
+    return c;
+  }();
+
+  template <class A>
+  void visit(A& a) {
+    a.field("enabled", enabled, "an abort in the Hohmann coast finds its aim point by R-446 8.2's search (else a parking orbit) [-]");
+    a.field("lead_s", lead_s, "the search plans the injection this long after the abort [s]");
+    a.check(lead_s >= 10.0 && lead_s <= 1200.0, "must be within 10..1,200 s");
+    a.field("priority", priority, "the search job's Executive priority (SERVICER's is 20) [-]");
+    a.check(priority >= 1 && priority <= 19, "must be within 1..19 (below SERVICER's 20)");
+    a.field("moon_radius_m", moon_radius_m, "lunar reference radius of the perilune altitude [m]");
+    a.check(moon_radius_m > 1.6e6 && moon_radius_m < 1.9e6, "must be within 1.6e6..1.9e6 m");
+    a.child("aim", aim);
+  }
+};
 
 struct AbortConfig {
   // flight: the LGC's fixed point (every operation charges MCTs); reference: the double instance
@@ -45,6 +83,11 @@ struct AbortConfig {
   // TIG makes no burn; the LEM falls back to the injection point, reached with the CSM at this sim
   // time (the ground's: the DOI's midpoint plus one period; descent_case fills it). Negative: none.
   double free_fall_arrival_s = -1.0;
+  CoastAbortSearchConfig coast_search;
+  // A coast abort's burn, for the burnout predicted until the E guidance has its T_go (R-446 Fig.
+  // 8.4 case 1: 11 s from perilune; Fig. 8.2's 100-145 fps at the descent engine's 10,500 lb on the
+  // ~26,000 lb LEM: 8-11 s).
+  double coast_burn_s = 11.0;
 
   bool has_polynomial() const { return toa_poly_s[0] != 0.0 || toa_poly_s[1] != 0.0 || toa_poly_s[2] != 0.0 || toa_poly_s[3] != 0.0; }
 
@@ -78,6 +121,9 @@ struct AbortConfig {
     a.check(landed_height_ft >= 0.0 && landed_height_ft <= 100.0, "must be within 0..100 ft");
     a.field("free_fall_arrival_s", free_fall_arrival_s,
             "equal period: a coast abort makes no burn and meets the CSM at the injection point at this time; < 0 none [s]");
+    a.child("coast_search", coast_search);
+    a.field("coast_burn_s", coast_burn_s, "a coast abort's expected burn: its burnout predicted this long after ignition [s]");
+    a.check(coast_burn_s >= 1.0 && coast_burn_s <= 60.0, "must be within 1..60 s");
   }
 };
 

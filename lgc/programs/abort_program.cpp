@@ -18,11 +18,13 @@
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/landing_program.hpp"
 #include "lgc/programs/r12_program.hpp"
+#include "lgc/targeting/abort_aimpoint.hpp"
 
 namespace lgc::programs {
 namespace {
 
 namespace lg = lgc::guidance;
+namespace lt = lgc::targeting;
 namespace dim = fx::dim;
 namespace fl = abort_flag;
 using guidance::div;
@@ -36,6 +38,11 @@ constexpr int kAbortJobPriority = 32;
 constexpr int kSampleCs = 50;         // channel 30 sampled every 0.5 s (ours; R10/R11's place)
 constexpr double kClockLeadS = 1000.0;  // TGUIDABT = the abort + this (the header)
 constexpr int kLandingDescentPhase = 7;  // LandingPhase::descent, P66 (WCHPHASE)
+// ABTSRCH, the coast abort's search (R-446 8.2): running, found (the aim point is its), none found
+// (a parking orbit).
+constexpr int kSearchRunning = 1, kSearchFound = 2, kSearchNone = 4;
+// The polynomial's scheme holds from a minute before the landing's TIG (abort_program.hpp).
+constexpr double kPolynomialBeforeTigS = 60.0;
 // THROTUP: the THRUST counter moved far enough up that the DECA sits at its stop (Luminary: BIT13).
 constexpr int kThrottleUpPulses = 4096;
 // Flag tests, the channel reads and the erasable moves around the equations: about 60 basic
@@ -46,6 +53,8 @@ constexpr mct_t kBookkeepingMct = 60 * fx::cost_basis::kTwo;
 
 struct AbortErasable {
   const ErasableVar *abtflag, *tabort, *tstage, *tguid, *tarrive, *raim, *unplane, *rcsm, *vcsm, *tcsm;
+  const ErasableVar *abtsrch, *tigabt;  // the coast abort's search: its state and injection time t1
+  const ErasableVar *dv1abt, *dv2abt;   // ... and its Delta V1, Delta V2 (R-446 Fig. 8.2's columns)
   const ErasableVar *tgo, *tcutoff, *veest, *rdotd, *vthetad, *unfc, *unitxold;
   // SERVICER's.
   const ErasableVar *piptime, *rn, *vn, *delvnav, *unitx, *refsmmat, *modreg;
@@ -60,6 +69,10 @@ struct AbortErasable {
     tarrive = &reg.allocate("TARRABT", 2, 28, "cs");
     raim = &reg.allocate("RAIMABT", 6, 24, "m");
     unplane = &reg.allocate("UNPLABT", 6, 1, "");
+    abtsrch = &reg.allocate("ABTSRCH", 1, 14, "");
+    tigabt = &reg.allocate("TIGABT", 2, 28, "cs");
+    dv1abt = &reg.allocate("DV1ABT", 2, 7, "m/cs");
+    dv2abt = &reg.allocate("DV2ABT", 2, 7, "m/cs");
     const auto shared = [&](const char* n, int words, int scale, const char* unit) {
       const ErasableVar* v = reg.find(n);
       return v ? v : &reg.allocate(n, words, scale, unit);
@@ -132,6 +145,11 @@ class Abort final : public AbortProgram {
     for (int i = 0; i < 3; ++i) r.r_aim_mci_m[i] = read_dp(e, *x_.raim, i);
     r.cycles = core_.cycles;
     r.lambert_failures = core_.lambert_failures;
+    r.search_state = sp_value(e.read(x_.abtsrch->address));
+    if (r.search_state != 0) r.t_injection_s = read_dp(e, *x_.tigabt) / 100.0;
+    r.search_trials = search_trials_;
+    r.search_mct = search_mct_;
+    r.search_done_s = search_done_s_;
     return r;
   }
 
@@ -146,6 +164,7 @@ class Abort final : public AbortProgram {
     int lambert_failures = 0;
     V<1> u_ignition{};        // a coast abort's first thrust direction: along the Delta V required
     bool coast = false;       // the engine was off at the abort
+    Clock t_lit{};            // a coast abort's ignition (PIPTIME of the cycle that lit it)
   };
 
   Core make_core(bool ascent_engine, bool coast = false) const {
@@ -157,7 +176,7 @@ class Abort final : public AbortProgram {
     p.ve_nominal_mps = ascent_engine ? cfg_.ve_ascent_mps : cfg_.ve_descent_mps;
     p.freeze_s = cfg_.freeze_s;
     p.cutoff_s = cfg_.cutoff_s;
-    return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0, {}, coast};
+    return Core{G(p), lg::AscentIntercept<A>({}, {}, lgc::orbit::mu_m3ps2<A>(mu_)), {}, {}, 0, 0, 0, {}, coast, {}};
   }
 
   // The pad load (the ground's work: no cycles charged). The CSM's state is SERVICER's (RCSM,
@@ -277,15 +296,96 @@ class Abort final : public AbortProgram {
     int f = read_flags(e, *x_.abtflag);
     const int f0 = f;
     const bool coast = (f & fl::kIgnitionPending) != 0;
+    const Clock t_abort = get<A, 28, dim::Cs>(e, *x_.tabort);
+    if (coast && searches(e, t_abort)) {
+      // R-446 8.2: the aim point from the search, a background job that SERVICER pre-empts; the
+      // guidance is installed when it completes. A restart before then comes back here (no
+      // kTargeted yet) and starts the search again.
+      write_sp(e, *x_.abtsrch, kSearchRunning);
+      ctx.novac("ABTSRCH", cfg_.coast_search.priority, [this, mode](Context& c2) { return coast_search(c2, mode); });
+      commit_flags(ctx, f0, f);
+      return Step::done();
+    }
     pending_ = make_core(mode == 71, coast);
     pending_.coast = coast;
-    f = target(ctx, e, get<A, 28, dim::Cs>(e, *x_.tabort), f);
+    f = target(ctx, e, t_abort, f);
     f |= fl::kTargeted;
     commit_flags(ctx, f0, f);
+    install_guidance(ctx);
+    return Step::done();
+  }
+
+  void install_guidance(Context& ctx) {
     ctx.at_completion([this](sim::time_ns) {
       core_ = pending_;
       servicer_.set_guidance([this](Context& c2, int step) { return step == 0 ? targeting(c2) : guidance(c2); });
     });
+  }
+
+  // A coast abort outside the polynomial's scheme, with a CSM state to aim at, searches.
+  bool searches(const Erasable& e, Clock t_abort) const {
+    if (!cfg_.coast_search.enabled || !have_csm_) return false;
+    if (x_.land_tig == nullptr) return true;
+    return t_abort - get<A, 28, dim::Cs>(e, *x_.land_tig) < A::template q<28, dim::Cs>(-kPolynomialBeforeTigS * 100.0);
+  }
+
+  // The search job (R-446 8.2 with Figs. 8.1, 5.6 and 5.7; lgc/targeting/abort_aimpoint.hpp): the
+  // LEM predicted by Kepler from SERVICER's state to the injection time t1 = the abort + lead_s,
+  // the stored CSM state, the walk in t_A to the least Delta V_T within the perilune limit. Its
+  // Delta V1 at t1 is the first thrust direction; the E guidance then flies to the aim point.
+  Step coast_search(Context& ctx, int mode) {
+    const mct_t mct_before = mct::current != nullptr ? mct::current->used() : 0;
+    mct::charge(kSetupMct);
+    Erasable& e = ctx.erasable();
+    int f = read_flags(e, *x_.abtflag);
+    const int f0 = f;
+    pending_ = make_core(mode == 71, true);
+    pending_.coast = true;
+    Core& k = pending_;
+    k.tg.mode = lg::AscentMode::radius_control;
+    k.tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
+    const Clock piptime = get<A, 28, dim::Cs>(e, *x_.piptime);
+    const auto r_now = getv<A, 24, dim::M>(e, *x_.rn);
+    const auto v_now = getv<A, 7, dim::MPerCs>(e, *x_.vn);
+    const Clock t1 = get<A, 28, dim::Cs>(e, *x_.tabort) + A::template q<28, dim::Cs>(cfg_.coast_search.lead_s * 100.0);
+    const auto mu = lgc::orbit::mu_m3ps2<A>(mu_);
+    const auto lem = lgc::orbit::kepler<A>(fx::rescale<27>(r_now), v_now, t1 - piptime, mu);
+    bool found = false;
+    int trials = 0;
+    if (lem.status == lgc::orbit::Status::ok) {
+      lt::AbortAimProblem<A> p = lt::scale_abort_limits<A>(cfg_.coast_search.aim, cfg_.coast_search.moon_radius_m, mu_);
+      p.r1 = lem.r;
+      p.v_before = lem.v;
+      p.r_csm = getv<A, 27, dim::M>(e, *x_.rcsm);
+      p.v_csm = fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *x_.vcsm));
+      p.dt_csm = t1 - get<A, 28, dim::Cs>(e, *x_.tcsm);
+      const lt::AbortAimOutcome<A> o = lt::find_abort_aimpoint<A>(p);
+      trials = o.trials;
+      found = o.status == lt::AbortAimStatus::ok || o.status == lt::AbortAimStatus::constrained;
+      if (found) {
+        // The guidance clock's origin halfway between t1 and the arrival: Fig. 8.2's coasts reach
+        // 6,900 s (340 deg of CSM travel), beyond what TGUIDABT's abort + 1,000 s leaves the B19
+        // clock (5,242 s either side of its origin) on either end.
+        put<A>(e, *x_.tguid, t1 + mul<28>(o.aim.t_a, A::template q<0>(0.5)));
+        put<A>(e, *x_.dv1abt, o.aim.dv1);
+        put<A>(e, *x_.dv2abt, o.aim.dv2);
+        const V<1> u_dv1 = fx::unit(o.dv1);
+        found = aim_at(e, k, piptime, t1 + o.aim.t_a, r_now, v_now, &u_dv1);
+        k.tg.r_d = fx::abval(fx::rescale<24>(lem.r));  // the first r_D: the radius at t1 (aim_at)
+      }
+    }
+    put<A>(e, *x_.tigabt, t1);
+    write_sp(e, *x_.abtsrch, found ? kSearchFound : kSearchNone);
+    if (!found) f = park(e, k, r_now, v_now, f);
+    f |= fl::kTargeted;
+    commit_flags(ctx, f0, f);
+    const mct_t used = (mct::current != nullptr ? mct::current->used() : 0) - mct_before;
+    ctx.at_completion([this, trials, used](sim::time_ns t) {
+      search_trials_ = trials;
+      search_mct_ = used;
+      search_done_s_ = sim::to_seconds(t);
+    });
+    install_guidance(ctx);
     return Step::done();
   }
 
@@ -306,10 +406,8 @@ class Abort final : public AbortProgram {
     Core& k = pending_;
     const auto r_now = getv<A, 24, dim::M>(e, *x_.rn);
     const auto v_now = getv<A, 7, dim::MPerCs>(e, *x_.vn);
-    const V<1> n_lem = fx::unit(fx::cross(r_now, v_now));
     k.tg.mode = lg::AscentMode::radius_control;
     k.tg.r_d = A::template q<24, dim::M>(cfg_.r_burnout_m);
-    const Clock tguid = get<A, 28, dim::Cs>(e, *x_.tguid);
     bool aim = have_csm_ && cfg_.has_polynomial() && x_.land_tig != nullptr;
     if (!have_csm_) ctx.alarm(abort_alarm::kNoCsmState);
     Clock t_arrive{};
@@ -317,8 +415,8 @@ class Abort final : public AbortProgram {
       Clock t_abort = now - get<A, 28, dim::Cs>(e, *x_.land_tig);
       const auto span = A::template q<28, dim::Cs>(cfg_.toa_span_s * 100.0);
       // An abort in the last minute before TIG takes the polynomial's value at TIG (the LEM is
-      // all but at the ignition point); earlier ones are coast aborts, not this scheme's.
-      if (t_abort < Clock{} && A::template q<28, dim::Cs>(-60.0 * 100.0) < t_abort) t_abort = Clock{};
+      // all but at the ignition point); earlier ones are coast aborts, the search's (R-446 8.2).
+      if (t_abort < Clock{} && A::template q<28, dim::Cs>(-kPolynomialBeforeTigS * 100.0) < t_abort) t_abort = Clock{};
       aim = !(t_abort < Clock{}) && !(span < t_abort);
       if (aim) {
         // Horner in x = t / span (B1), the coefficients in cs at B20.
@@ -327,45 +425,68 @@ class Abort final : public AbortProgram {
         Q<20, dim::Cs> p = c(3);
         for (int i = 2; i >= 0; --i) p = c(i) + mul<20>(xq, p);
         t_arrive = get<A, 28, dim::Cs>(e, *x_.land_tig) + fx::rescale<28>(p);
-        const auto tof = t_arrive - tguid;
-        aim = A::template q<28, dim::Cs>(60.0 * 100.0) < tof && tof < A::template q<28, dim::Cs>(5200.0 * 100.0);
       }
     }
-    if (aim) {
-      const auto rc = getv<A, 27, dim::M>(e, *x_.rcsm);
-      const auto vc = fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *x_.vcsm));
-      const auto kep = lgc::orbit::kepler<A>(rc, vc, t_arrive - get<A, 28, dim::Cs>(e, *x_.tcsm), lgc::orbit::mu_m3ps2<A>(mu_));
-      aim = kep.status == lgc::orbit::Status::ok;
-      if (aim) {
-        const V<24, dim::M> r_aim = fx::rescale<24>(kep.r);
-        const V<1> n_csm = fx::unit(fx::cross(rc, vc));
-        putv<A>(e, *x_.raim, r_aim);
-        putv<A>(e, *x_.unplane, n_csm);
-        put<A>(e, *x_.tarrive, t_arrive);
-        k.tg.n_plane = n_csm;
-        k.intercept = lg::AscentIntercept<A>(r_aim, fx::rescale<19>(t_arrive - tguid), lgc::orbit::mu_m3ps2<A>(mu_));
-        // R-446 6.2.5: "the starting value is not critical": here, and 400 s on (30 s from the
-        // coast: the turn and a short burn).
-        k.intercept.predict(r_now, fx::rescale<19>(now - tguid) + A::template q<19, dim::Cs>((k.coast ? 30.0 : 400.0) * 100.0));
-        if (k.coast) {
-          // From the coast the burn is short (R-446 Fig. 8.4 case 1: 11 s): free altitude (6.2.4)
-          // rather than radius control, whose 1/T_go^2 steers up and down over so short a burn,
-          // and the first thrust along the impulsive Delta V to the aim point (Lambert from here).
-          k.tg.mode = lg::AscentMode::free_altitude;
-          lgc::orbit::LambertOptions<A> opt;
-          opt.transfer = lgc::orbit::Transfer::by_normal;
-          opt.has_normal = true;
-          opt.normal = n_csm;
-          const auto l = lgc::orbit::lambert<A>(fx::rescale<27>(r_now), kep.r, t_arrive - now, lgc::orbit::mu_m3ps2<A>(mu_), opt);
-          k.u_ignition = l.status == lgc::orbit::Status::ok ? fx::unit(l.v1 - v_now) : preselected(r_now, v_now);
-        }
-        return f;
-      }
+    if (aim && aim_at(e, k, now, t_arrive, r_now, v_now, nullptr)) return f;
+    return park(e, k, r_now, v_now, f);
+  }
+
+  // The aim point R_CM(t_arrive), the stored CSM state advanced by Kepler, and the intercept on it
+  // (R-446 8.3.2 for the polynomial's t_A, 8.2 for the search's). False if t_arrive is out of the
+  // guidance clock's reach or Kepler fails. From the coast, the first thrust along `u_ignition`
+  // (the search's Delta V1) or else along the impulsive Delta V required from here (Lambert).
+  bool aim_at(Erasable& e, Core& k, Clock now, Clock t_arrive, const V<24, dim::M>& r_now,
+              const V<7, dim::MPerCs>& v_now, const V<1>* u_ignition) {
+    const Clock tguid = get<A, 28, dim::Cs>(e, *x_.tguid);
+    const auto tof = t_arrive - tguid;
+    if (!(A::template q<28, dim::Cs>(60.0 * 100.0) < tof && tof < A::template q<28, dim::Cs>(5200.0 * 100.0)))
+      return false;
+    const auto rc = getv<A, 27, dim::M>(e, *x_.rcsm);
+    const auto vc = fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *x_.vcsm));
+    const auto kep = lgc::orbit::kepler<A>(rc, vc, t_arrive - get<A, 28, dim::Cs>(e, *x_.tcsm), lgc::orbit::mu_m3ps2<A>(mu_));
+    if (kep.status != lgc::orbit::Status::ok) return false;
+    const V<24, dim::M> r_aim = fx::rescale<24>(kep.r);
+    const V<1> n_csm = fx::unit(fx::cross(rc, vc));
+    putv<A>(e, *x_.raim, r_aim);
+    putv<A>(e, *x_.unplane, n_csm);
+    put<A>(e, *x_.tarrive, t_arrive);
+    k.tg.n_plane = n_csm;
+    k.intercept = lg::AscentIntercept<A>(r_aim, fx::rescale<19>(t_arrive - tguid), lgc::orbit::mu_m3ps2<A>(mu_));
+    // R-446 6.2.5: "the starting value is not critical": here, and 400 s on (30 s from the
+    // coast: the turn and a short burn).
+    k.intercept.predict(r_now, fx::rescale<19>(now - tguid) + A::template q<19, dim::Cs>((k.coast ? 30.0 : 400.0) * 100.0));
+    if (!k.coast) return true;
+    // From the coast the burn is short (R-446 Fig. 8.4 case 1: 11 s): free altitude (6.2.4)
+    // rather than radius control, whose 1/T_go^2 steers up and down over so short a burn. Its
+    // burnout radius is predicted (Eq. 6.69) once T_go is known; r_D is only the first cycle's,
+    // which places the first burnout prediction and so the first Lambert targets: the present
+    // radius, not the powered abort's 50,000 ft (a coast abort at 150,000 ft aimed its first
+    // targets from 100,000 ft below, and a 12 s burn cut off on them: 27 fps wrong).
+    k.tg.mode = lg::AscentMode::free_altitude;
+    k.tg.r_d = fx::abval(r_now);
+    if (u_ignition != nullptr) {
+      k.u_ignition = *u_ignition;
+      return true;
     }
-    // The parking orbit at the burnout radius, in the LEM's own plane (R-446 6.2.1); from the
-    // coast the first thrust along the motion.
+    lgc::orbit::LambertOptions<A> opt;
+    opt.transfer = lgc::orbit::Transfer::by_normal;
+    opt.has_normal = true;
+    opt.normal = n_csm;
+    const auto l = lgc::orbit::lambert<A>(fx::rescale<27>(r_now), kep.r, t_arrive - now, lgc::orbit::mu_m3ps2<A>(mu_), opt);
+    k.u_ignition = l.status == lgc::orbit::Status::ok ? fx::unit(l.v1 - v_now) : preselected(r_now, v_now);
+    return true;
+  }
+
+  // The parking orbit at the burnout radius, in the LEM's own plane (R-446 6.2.1). From the coast
+  // (no CSM state, or no acceptable aim point) there is no burn: the descent orbit is itself a
+  // parking orbit above R-446's 30,000 ft minimum perilune (8.3.1), and the E guidance cannot fly
+  // one from there (radius control down to the powered abort's 50,000 ft from a coast at
+  // 150,000 ft burned 6,500 fps to the tank's end on an escape; a circular orbit at the present
+  // radius needs a horizontal braking the ascent steering does not make). P63 is ended all the same.
+  int park(Erasable& e, Core& k, const V<24, dim::M>& r_now, const V<7, dim::MPerCs>& v_now, int f) {
+    const V<1> n_lem = fx::unit(fx::cross(r_now, v_now));
     putv<A>(e, *x_.unplane, n_lem);
-    if (k.coast) k.u_ignition = fx::unit(v_now);
+    if (k.coast) return (f | fl::kParking | fl::kEngineOff) & ~fl::kIgnitionPending;
     k.tg = lg::parking_orbit_targets<A>(k.tg.r_d, A::template q<30, lg::gdim::M3PerCs2>(mu_ * 1e-4), n_lem);
     return f | fl::kParking;
   }
@@ -429,7 +550,19 @@ class Abort final : public AbortProgram {
     ++k.cycles;
     ++k.filter_cycles;
     const bool have_guidance = o.t_go > Q<17, dim::Cs>{};
-    if (have_guidance) k.intercept.predict(o.r_bo, nav.t + fx::rescale<19>(o.t_go));
+    if (have_guidance) {
+      k.intercept.predict(o.r_bo, nav.t + fx::rescale<19>(o.t_go));
+    } else if (k.coast) {
+      // R-446 6.2.5's starting value, kept current until the E guidance has a T_go (two thrusting
+      // cycles into the burn, for the 1/a_T filter): the LEM carried along its coast to the
+      // expected burnout, the ignition (t1, or now) plus coast_burn_s. A coast abort's burn is
+      // about that long, shorter than the guidance needs to converge from a stale prediction, so
+      // the first targets must already be the right ones.
+      const Clock t_ign = (f & fl::kIgnitionPending) ? std::max(get<A, 28, dim::Cs>(e, *x_.tigabt), piptime) : k.t_lit;
+      const Clock t_bo = t_ign + A::template q<28, dim::Cs>(cfg_.coast_burn_s * 100.0);
+      const Q<17, dim::Cs> ahead = t_bo < piptime ? Q<17, dim::Cs>{} : fx::rescale<17>(t_bo - piptime);
+      k.intercept.predict(nav.r + fx::rescale<24>(nav.v * ahead), nav.t + fx::rescale<19>(ahead));
+    }
     putv<A>(e, *x_.unitxold, ux);
     put<A>(e, *x_.tgo, o.t_go);
     put<A>(e, *x_.veest, o.v_e);
@@ -438,12 +571,16 @@ class Abort final : public AbortProgram {
     const bool hold = piptime - get<A, 28, dim::Cs>(e, *x_.tabort) <
                       A::template q<28, dim::Cs>(cfg_.preselected_hold_s * 100.0);
     const V<1> pre = k.coast ? k.u_ignition : preselected(nav.r, nav.v);
-    const V<1> u = (hold || !have_guidance) ? pre : o.u_thrust;
-    if ((f & fl::kIgnitionPending) &&
+    // From the coast the LEM turns along the first thrust direction and holds it until it is lit.
+    const bool unlit_coast = k.coast && (f & fl::kIgnitionPending);
+    const V<1> u = (hold || !have_guidance || unlit_coast) ? pre : o.u_thrust;
+    // The search's injection time t1 (TIGABT, zero without a search) is the earliest ignition.
+    if ((f & fl::kIgnitionPending) && !(piptime < get<A, 28, dim::Cs>(e, *x_.tigabt)) &&
         fx::rescale<1>(fx::dot(ux, pre)) > A::template q<1>(std::cos(10.0 * 3.14159265358979 / 180.0))) {
       light(ctx, !(f & fl::kP71));
       f &= ~fl::kIgnitionPending;
       k.filter_cycles = -1;  // the next cycle is lit part of the way only
+      k.t_lit = piptime;
     }
     putv<A>(e, *x_.unfc, u);
     bool engaged = (f & fl::kSteering) != 0;
@@ -519,6 +656,11 @@ class Abort final : public AbortProgram {
   bool landed_stage_;  // loaded as the ascent stage alone: no descent engine to abort with
   bool have_csm_ = false;
   AbortErasable x_;
+  // The last search's count of trials, its MCTs and the time it completed (for the readout: not the
+  // LGC's words).
+  int search_trials_ = 0;
+  mct_t search_mct_ = 0;
+  double search_done_s_ = -1.0;
   Core core_;
   Core pending_;
   CduSteering<A> steer_;
@@ -548,6 +690,10 @@ std::unique_ptr<Started> start_abort(StartContext& ctx) {
   list.add(reg, {"ABTFLAG", "ABTFLAG", 0, false, 1.0, "-"});
   list.add(reg, {"TABORT", "TABORT", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"TARRABT", "TARRABT", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"ABTSRCH", "ABTSRCH", 0, false, 1.0, "-"});
+  list.add(reg, {"TIGABT", "TIGABT", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"DV1ABT", "DV1ABT", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"DV2ABT", "DV2ABT", 0, true, downlink::kFpsPerMPerCs, "fps"});
   list.add(reg, {"TGO", "TGO", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"TCUTOFF", "TCUTOFF", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"VEEST", "VEEST", 0, true, downlink::kFpsPerMPerCs, "fps"});

@@ -19,6 +19,10 @@
 //     cycle, Eqs. 6.70-6.71) as SERVICER's guidance; while the LEM turns (preselected_hold_s) the
 //     thrust is held at the preselected attitude, 45 deg above the horizontal along the motion;
 //     the Waitlist cuts the engine at the exact T_go. No vertical rise (R-446 8.3.1).
+// An abort in the Hohmann coast earlier than a minute before TIG (R-446 8.2) finds its own aim
+// point: a background job ABTSRCH (below SERVICER) runs Figs. 8.1/5.6/5.7's search from SERVICER's
+// state predicted to t1 = the abort + coast_search.lead_s and the stored CSM state; the burn is lit
+// at t1 along the search's Delta V1 and flown by the same E guidance (docs/lgc-abort.md).
 // With `free_fall_arrival_s` (the equal-period descent, R-446 8.2) an abort before the landing's
 // ignition makes no burn at all: P63 ends and P20 starts on the time of the return to the
 // injection point. Otherwise an abort with the engine off (before the ignition) lights it only once
@@ -40,7 +44,11 @@
 //                                  ~5,800 s to the aim point fits the clock's B19 cs (5,243 s)
 //   TARRABT    DP     B28 cs       t_A, the time of arrival at the aim point
 //   RAIMABT    DP x3  B24 m        the aim point; UNPLABT DP x3 B1 the target plane's normal
+//   ABTSRCH    SP     B14          the coast search: 1 running, 2 found, 4 none (parking orbit)
+//   TIGABT     DP     B28 cs       its injection time t1 (the earliest ignition)
+//   DV1ABT     DP     B7 m/cs      its impulsive Delta V1 at t1; DV2ABT DP B7 m/cs its Delta V2 at t_A
 // and SERVICER's RCSM, VCSM, TCSM: the stored CSM state the aim point is advanced from.
+#include <cstdint>
 #include <memory>
 
 #include "lgc/exec/computer.hpp"
@@ -73,6 +81,14 @@ struct AbortReadout {
   bool parking() const { return flags & abort_flag::kParking; }
   bool engine_off() const { return flags & abort_flag::kEngineOff; }
   int cycles = 0, lambert_failures = 0;
+  // The coast abort's search (R-446 8.2): ABTSRCH (1 running, 2 found, 4 none: a parking orbit),
+  // the injection time t1 it planned (TIGABT), and, outside the LGC's words, its trials, its MCTs
+  // and the sim time its job completed.
+  int search_state = 0;
+  double t_injection_s = -1.0;
+  int search_trials = 0;
+  std::int64_t search_mct = 0;
+  double search_done_s = -1.0;
 };
 
 class AbortProgram {

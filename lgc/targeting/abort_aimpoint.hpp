@@ -185,24 +185,32 @@ AbortAimOutcome<A> find_abort_aimpoint(const AbortAimProblem<A>& p) {
   return out;
 }
 
+// The pad's part of the problem (the constants and the search's range, as the ground loads them):
+// everything but the two states, which the LGC has in its own words (abort_program.cpp).
 template <class A>
-AbortAimProblem<A> scale_abort_problem(const AbortAimInputs& in, const AbortAimConfig& cfg) {
+AbortAimProblem<A> scale_abort_limits(const AbortAimConfig& cfg, double moon_radius_m, double mu_m3ps2) {
   using S = Scaled<A>;
   AbortAimProblem<A> p;
-  p.k.mu = A::template q<30, fx::Dim<3, -2>>(in.mu_m3ps2 * 1e-4);  // m^3/s^2 -> m^3/cs^2
-  p.k.moon_radius = A::template q<22, dim::M>(in.moon_radius_m);
+  p.k.mu = A::template q<30, fx::Dim<3, -2>>(mu_m3ps2 * 1e-4);  // m^3/s^2 -> m^3/cs^2
+  p.k.moon_radius = A::template q<22, dim::M>(moon_radius_m);
   p.k.dv_limit = A::template q<S::kV, dim::MPerCs>(cfg.dv_limit_fps * kFtToM * kMpsToMpcs);
   p.k.perilune_min = A::template q<22, dim::M>(cfg.perilune_min_ft * kFtToM);
-  p.r1 = scale_position<A>(in.r_lem_mci_m);
-  p.v_before = scale_velocity<A>(in.v_lem_mci_mps);
-  p.r_csm = scale_position<A>(in.r_csm_mci_m);
-  p.v_csm = scale_velocity<A>(in.v_csm_mci_mps);
-  p.dt_csm = scale_time<A>(in.t1_s - in.t_csm_s);
   p.phi_start = scale_angle<A>(cfg.phi_start_deg);
   p.phi_stop = scale_angle<A>(cfg.phi_stop_deg);
   p.phi_step = scale_angle<A>(cfg.phi_step_deg);
   p.tol = scale_time<A>(cfg.t_a_tolerance_s);
   p.rise_margin = A::template q<S::kV, dim::MPerCs>(cfg.rise_margin_fps * kFtToM * kMpsToMpcs);
+  return p;
+}
+
+template <class A>
+AbortAimProblem<A> scale_abort_problem(const AbortAimInputs& in, const AbortAimConfig& cfg) {
+  AbortAimProblem<A> p = scale_abort_limits<A>(cfg, in.moon_radius_m, in.mu_m3ps2);
+  p.r1 = scale_position<A>(in.r_lem_mci_m);
+  p.v_before = scale_velocity<A>(in.v_lem_mci_mps);
+  p.r_csm = scale_position<A>(in.r_csm_mci_m);
+  p.v_csm = scale_velocity<A>(in.v_csm_mci_mps);
+  p.dt_csm = scale_time<A>(in.t1_s - in.t_csm_s);
   return p;
 }
 

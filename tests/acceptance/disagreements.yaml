@@ -1746,6 +1746,32 @@ disagreements:
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
     cause: "The terminal phase's third braking burn (RCS, at 0.25 nm, 1,500 ft) ends at -6.5 fps instead of the schedule's -5 (from -22 fps: 15.5 fps measured against the 17 commanded), so 500 ft is passed at -6.4 fps. The same schedule gives -5.0 +- 1 after the ascent (test_lgc_chain_dock); after the abort the closing at 5 nm is 337 fps (the ascent's 143), the first braking by the ascent engine, and the last RCS burn's cutoff comes from the acceleration measured on the earlier burns. Not traced further."
     docs: "docs/lgc-abort.md#rendezvous-after-the-abort-and-speed"
+  - id: fig8_2.lgc.row1.phi2
+    r446: "Fig. 8.2, phi_1 28.9 deg, abort trajectory central angle phi_2, flown by P70 in the LGC"
+    units: "deg"
+    r446_value: 292
+    measured: 185.0029758
+    difference: -106.9970  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.00019
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_abort_coast Fig8_2/LgcAbortCoast.Fig8_2RowFlownByP70/row1; scenarios/r446/abort_coast_hohmann_28_9.yaml (seed 1, IMU perfect); recorded 2026-12-24 at main + the coast abort search"
+    arithmetic: "flight fixed point on the bench (P70's search job in the LGC, charging MCTs)"
+    cause: "The LGC's search, on its own navigated states and in fixed point, stops where the library's does (fig8_2.row1.phi2.flight: 185.03 deg): Delta V_T is flat along the vertical line and R-446's phi_2 lies on our trajectory family (test_abort_fig8_2 TrajectoryAtR446Phi2). The flown Delta V1, Delta V2 and perilune of this row reproduce R-446's."
+    docs: "docs/lgc-abort.md#aborts-from-the-hohmann-coast-r-446-82s-search-in-the-lgc"
+  - id: fig8_2.lgc.row2.phi2
+    r446: "Fig. 8.2, phi_1 58.4 deg, abort trajectory central angle phi_2, flown by P70 in the LGC"
+    units: "deg"
+    r446_value: 295
+    measured: 301.7256543
+    difference: 6.7257  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.0003
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_abort_coast Fig8_2/LgcAbortCoast.Fig8_2RowFlownByP70/row2; scenarios/r446/abort_coast_hohmann_58_4.yaml (seed 1, IMU perfect); recorded 2026-12-24 at main + the coast abort search"
+    arithmetic: "flight fixed point on the bench (P70's search job in the LGC, charging MCTs)"
+    cause: "The LGC's search, on its own navigated states and in fixed point, stops where the library's does (fig8_2.row2.phi2.flight: 301.6 deg): Delta V_T is flat along the vertical line and R-446's phi_2 lies on our trajectory family (test_abort_fig8_2 TrajectoryAtR446Phi2). The flown Delta V1, Delta V2 and perilune of this row reproduce R-446's."
+    docs: "docs/lgc-abort.md#aborts-from-the-hohmann-coast-r-446-82s-search-in-the-lgc"
 reproduced:
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
@@ -2327,3 +2353,49 @@ reproduced:
     r446: "Fig. 8.6, abort at 459 s (staged at the abort), the perilune of the abort trajectory"
   - id: fig8_6.t459.h_per_nm
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
+  - id: fig8_2.lgc.row1.dv1
+    r446: "Fig. 8.2, phi_1 28.9 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row1.dv2
+    r446: "Fig. 8.2, phi_1 28.9 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row1.h_per
+    r446: "Fig. 8.2, phi_1 28.9 deg, perilune altitude (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row2.dv1
+    r446: "Fig. 8.2, phi_1 58.4 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row2.dv2
+    r446: "Fig. 8.2, phi_1 58.4 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row2.h_per
+    r446: "Fig. 8.2, phi_1 58.4 deg, perilune altitude (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row3.phi2
+    r446: "Fig. 8.2, phi_1 88.9 deg, abort trajectory central angle phi_2 from B (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row3.dv1
+    r446: "Fig. 8.2, phi_1 88.9 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row3.dv2
+    r446: "Fig. 8.2, phi_1 88.9 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row3.h_per
+    r446: "Fig. 8.2, phi_1 88.9 deg, perilune altitude (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row4.phi2
+    r446: "Fig. 8.2, phi_1 120.5 deg, abort trajectory central angle phi_2 from B (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row4.dv1
+    r446: "Fig. 8.2, phi_1 120.5 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row4.dv2
+    r446: "Fig. 8.2, phi_1 120.5 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row4.h_per
+    r446: "Fig. 8.2, phi_1 120.5 deg, perilune altitude (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row5.phi2
+    r446: "Fig. 8.2, phi_1 153.3 deg, abort trajectory central angle phi_2 from B (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row5.dv1
+    r446: "Fig. 8.2, phi_1 153.3 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row5.dv2
+    r446: "Fig. 8.2, phi_1 153.3 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row5.h_per
+    r446: "Fig. 8.2, phi_1 153.3 deg, perilune altitude (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row6.phi2
+    r446: "Fig. 8.2, phi_1 175.5 deg, abort trajectory central angle phi_2 from B (flown), P70 in the LGC"
+  - id: fig8_2.lgc.row6.dv1
+    r446: "Fig. 8.2, phi_1 175.5 deg, injection Delta V1 (flown burn), P70 in the LGC"
+  - id: fig8_2.lgc.row6.dv2
+    r446: "Fig. 8.2, phi_1 175.5 deg, terminal rendezvous Delta V2 (the LGC's plan), P70 in the LGC"
+  - id: fig8_2.lgc.row6.h_per
+    r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude (flown), P70 in the LGC"
+  - id: abort_chain_hohmann_coast.rdot_500ft_fps
+    r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after a Hohmann coast abort (8.2) and P20"

@@ -59,6 +59,27 @@ TEST(LgcAbortChain, Hohmann300FromSeparationTo500Ft) {
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
 }
 
+// R-446 8.2 end to end: the DOI, an abort in the coast at Fig. 8.2's phi_1 = 120.5 deg staged
+// (P71), the LGC's own aim point search, the burn, P20's corrections and the terminal phase to
+// 500 ft on R-446 7.6's schedule.
+TEST(LgcAbortChain, HohmannCoastAbortSearchedThenTo500Ft) {
+  const nlohmann::ordered_json s = fly("abort_chain_hohmann_coast.yaml");
+  const auto& a = s["lem_abort"];
+  ASSERT_TRUE(a["cut_off"].get<bool>());
+  EXPECT_EQ(a["major_mode"].get<int>(), 71);
+  ASSERT_EQ(a["coast_search"]["state"].get<std::string>(), "found");
+  EXPECT_GT(a["perilune_altitude_ft"].get<double>(), 30000.0);
+  print_rendezvous("abort_chain_hohmann_coast", s);
+  const auto& r = s["lem_rendezvous"];
+  EXPECT_GT(r["marks_taken"].get<int>(), 20) << "P20 did not navigate after the abort";
+  EXPECT_GE(r["corrections"].size(), 1u);
+  const auto& t = r["terminal"];
+  ASSERT_TRUE(t["ended"].get<bool>()) << "the terminal phase never reached 500 ft";
+  r446::check("abort_chain_hohmann_coast.rdot_500ft_fps", t["truth_range_rate_at_500ft_fps"], -5.0, 1.0);
+  EXPECT_NEAR(t["truth_range_at_end_ft"].get<double>(), 500.0, 100.0);
+  EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
+}
+
 // Fig. 8.17's D-2 setting: R-446's midcourse corrections leave "a miss distance of less than 500
 // feet". The coast's closest approach after P20's last correction is that miss.
 TEST(LgcAbortChain, D2EqualPeriod150MidcourseMissUnder500Ft) {

@@ -43,6 +43,10 @@ void AbortReport::on_lem(const lgcb::truth_state_t& m) {
   const double t_s = sim::to_seconds(m.t_ns);
   if (!at_tig_ && t_s >= judge_.t_ignition_s) at_tig_ = m;
   if (!at_abort_) return;
+  if (!at_t1_ && t1_s_ > 0 && t_s >= t1_s_) {
+    at_t1_ = m;
+    csm_at_t1_ = csm_;
+  }
   if (!injection_) h_min_ft_ = std::min(h_min_ft_, m_to_ft(r_of(m).norm() - moon_.radius_m));
   if (m.staged && t_stage_s_ < 0) t_stage_s_ = t_s;
   if (!injection_ && t_cutoff_s_ > 0 && t_s >= t_cutoff_s_ && m.thrust_n == 0.0) {
@@ -65,6 +69,11 @@ void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     if (n == "TABORT") t_abort_s_ = x;
     if (n == "TARRABT") t_arrive_s_ = x;
     if (n == "TCUTOFF" && x > 0) tcutoff_s = x;
+    if (n == "ABTSRCH") search_state_ = static_cast<int>(x);
+    if (n == "ABTSRCH" && static_cast<int>(x) == 2 && t_found_s_ < 0) t_found_s_ = sim::to_seconds(d.t_ns);
+    if (n == "TIGABT" && x > 0) t1_s_ = x;
+    if (n == "DV1ABT") search_dv1_fps_ = x;
+    if (n == "DV2ABT") search_dv2_fps_ = x;
   }
   if ((abtflag & 16) && tcutoff_s > 0) t_cutoff_s_ = tcutoff_s;
   if (abtflag & 8192) free_fall_ = true;
@@ -102,17 +111,35 @@ void AbortReport::on_downlink(const lgcb::lgc_downlink_t& d) {
 nlohmann::ordered_json AbortReport::json() const {
   nlohmann::ordered_json j;
   j["major_mode"] = major_mode_;
-  if (!at_abort_ || !at_tig_) {
+  if (!at_abort_) {
     j["aborted"] = false;
     return j;
   }
   const double tig = judge_.t_ignition_s, w = moon_.rotation_rate_radps, mu = moon_.mu_m3ps2;
-  const Vector3d r_tig = r_of(*at_tig_), r_ab = r_of(*at_abort_);
+  const Vector3d r_ab = r_of(*at_abort_);
   j["aborted"] = true;
   j["t_abort_s"] = t_abort_s_ - tig;
   j["h_abort_ft"] = m_to_ft(r_ab.norm() - moon_.radius_m);
-  j["r_abort_nm"] = angle_deg(fixed_dir(r_tig, sim::to_seconds(at_tig_->t_ns), w),
-                              fixed_dir(r_ab, sim::to_seconds(at_abort_->t_ns), w)) * kDeg * moon_.radius_m / sim::units::kNmToM;
+  // R_1 is from the LEM at TIG: a coast abort's run may end before it.
+  if (at_tig_)
+    j["r_abort_nm"] = angle_deg(fixed_dir(r_of(*at_tig_), sim::to_seconds(at_tig_->t_ns), w),
+                                fixed_dir(r_ab, sim::to_seconds(at_abort_->t_ns), w)) * kDeg * moon_.radius_m / sim::units::kNmToM;
+  if (search_state_ != 0) {
+    // R-446 8.2's search (abort_program.hpp): its state and planned injection time t1.
+    j["coast_search"] = {{"state", search_state_ == 2 ? "found" : search_state_ == 4 ? "none_found" : "running"},
+                         {"t_injection_s", t1_s_ - tig}, {"delta_v1_fps", search_dv1_fps_},
+                         {"delta_v2_fps", search_dv2_fps_}};
+    // The downlink's first report of the aim point found (1 s cadence): the search's duration.
+    if (t_found_s_ > 0) j["coast_search"]["found_after_abort_s"] = t_found_s_ - t_abort_s_;
+    auto state = [](const lgcb::truth_state_t& m) {
+      return nlohmann::ordered_json{{"t_s", sim::to_seconds(m.t_ns)},
+                                    {"r_mci_m", {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]}},
+                                    {"v_mci_mps", {m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2]}}};
+    };
+    // The truth at t1 (Fig. 8.2's point B), for a search from it outside the LGC.
+    if (at_t1_) j["coast_search"]["lem_at_t1"] = state(*at_t1_);
+    if (csm_at_t1_) j["coast_search"]["csm_at_t1"] = state(*csm_at_t1_);
+  }
   j["altitude_loss_ft"] = j["h_abort_ft"].get<double>() - h_min_ft_;
   if (t_stage_s_ >= 0) j["staging_s"] = t_stage_s_ - tig;
   j["free_fall"] = free_fall_;  // R-446 8.2's equal-period abort: no burn
@@ -124,7 +151,13 @@ nlohmann::ordered_json AbortReport::json() const {
   const double p = h.squaredNorm() / mu, r_peri = p / (1 + e.norm());
   const double a = 1.0 / (2.0 / r.norm() - v.squaredNorm() / mu);
   j["injection_s"] = sim::to_seconds(s.t_ns) - tig;
-  j["theta_t_deg"] = angle_deg(r_tig, r);
+  if (at_tig_) j["theta_t_deg"] = angle_deg(r_of(*at_tig_), r);
+  {
+    // Delta V1: the burn's velocity change against the coast it left (the abort's state carried
+    // to the cutoff by Kepler), R-446 Fig. 8.2's column.
+    const auto coast = coast_state(s6(r_ab, v_of(*at_abort_)), mu, sim::to_seconds(s.t_ns - at_abort_->t_ns), 1.0);
+    j["delta_v1_fps"] = m_to_ft((v - Vector3d(coast[3], coast[4], coast[5])).norm());
+  }
   j["v_co_fps"] = m_to_ft(v.norm());
   j["injection_altitude_ft"] = m_to_ft(r.norm() - moon_.radius_m);
   j["injection_flight_path_deg"] = std::asin(v.dot(r.normalized()) / v.norm()) / kDeg;
@@ -158,6 +191,8 @@ nlohmann::ordered_json AbortReport::json() const {
   j["free_fall_s"] = dt;
   j["phi_deg"] = around(r_ab, rca);
   j["phi_free_fall_deg"] = around(r, rca);
+  // Fig. 8.2's phi_2: from the LEM at the search's injection time t1 (point B) to the aim point.
+  if (at_t1_) j["phi_from_t1_deg"] = around(r_of(*at_t1_), rca);
   j["delta_v2_fps"] = m_to_ft((vca - vl).norm());
   j["miss_at_arrival_ft"] = m_to_ft((rca - rl).norm());
   return j;

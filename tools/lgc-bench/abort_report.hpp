@@ -16,6 +16,11 @@
 //   range along the motion, altitude up, track along the orbit normal; R-446 Figs. 8.7-8.10's
 //   error volumes are these components' spread); the truth's states at the injection
 //   (injection_state, csm_at_injection: t_s, r_mci_m, v_mci_mps), for analyses from the burnout point.
+// A coast abort (R-446 8.2, before TIG) adds coast_search (the search's state, its injection
+// time t1, the impulsive Delta V1, Delta V2 it planned, its duration seen on the downlink and the
+// truth's states at t1), delta_v1_fps (the burn against the coast it left: Fig. 8.2's Delta V1) and
+// phi_from_t1_deg (from the LEM at t1, Fig. 8.2's point B, to the CSM at t_A: Fig. 8.2's phi_2);
+// R_1 and theta_T need the LEM at TIG, which a run ending before it does not reach.
 #include <array>
 #include <optional>
 
@@ -58,6 +63,11 @@ class AbortReport {
   bool free_fall_ = false;  // ABTFLAG's free-fall bit: the equal-period abort without a burn
   double h_min_ft_ = 1e30;
   double t_stage_s_ = -1;
+  int search_state_ = 0;  // ABTSRCH: the coast abort's search (R-446 8.2)
+  double t1_s_ = -1;      // TIGABT: the injection time it planned
+  double search_dv1_fps_ = 0, search_dv2_fps_ = 0;  // DV1ABT, DV2ABT: its impulsive Delta V1, Delta V2
+  std::optional<lgcb::truth_state_t> at_t1_, csm_at_t1_;  // the LEM at t1 (Fig. 8.2's point B), the CSM then
+  double t_found_s_ = -1;  // the first downlink with ABTSRCH found
 };
 
 }  // namespace bench
