@@ -60,7 +60,9 @@ foreach(src ${LGCB_ACCEPT_LGC_TESTS})
   target_link_libraries(${name} PRIVATE lgcb::runner lgcb::lgc_guidance lgcb::ground lgcb::truth lgcb_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name MATCHES "montecarlo|error_volumes")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "acceptance;slow" TIMEOUT 900)
+    # One label: gtest_discover_tests splits a list value into separate properties (CMake issue
+    # 17812), so "acceptance;slow" never gave these a `slow` label (the TIMEOUT says they are).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance TIMEOUT 900)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
   endif()
