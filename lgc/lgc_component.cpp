@@ -1,5 +1,7 @@
 #include "lgc/lgc_component.hpp"
 
+#include "lgc/programs/pinball.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -13,15 +15,30 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
   modreg_ = &computer_.registry().allocate("MODREG", 1, 14, "");
   const std::string bad = programs::check_program_list(cfg_.programs);
   if (!bad.empty()) throw std::invalid_argument("programs: " + bad);
+  const auto by_v37 = [&](std::string_view name) {
+    return std::find(cfg_.dsky.v37.begin(), cfg_.dsky.v37.end(), name) != cfg_.dsky.v37.end();
+  };
   for (const auto& name : cfg_.programs) {
     const programs::ProgramEntry& entry = *programs::find_program(name);
+    if (by_v37(name)) {
+      // Started when the crew keys V37 E nn E (lgc.dsky.v37): PINBALL, listed before, takes the
+      // keys and starts it at the release of the job that took the ENTR.
+      programs::Pinball* pinball = programs_.find<programs::Pinball>();
+      if (pinball == nullptr) throw std::invalid_argument("dsky.v37: list pinball before " + name);
+      pinball->add_v37(entry.major_mode, [this, &entry] {
+        programs::StartContext ctx{computer_, cfg_, list_, programs_};
+        programs_.add(entry.start(ctx));
+      });
+      continue;
+    }
     programs::StartContext ctx{computer_, cfg_, list_, programs_};
     programs_.add(entry.start(ctx));
   }
   // The major mode the DSKY shows: of the programs started, the first in the table's order that
-  // has one (P12 before P20: P20 waits for P12's engine off). None: P00.
+  // has one (P12 before P20: P20 waits for P12's engine off). None: P00; a program started by V37
+  // sets it when keyed.
   for (const auto& entry : programs::program_table()) {
-    if (entry.major_mode == 0) continue;
+    if (entry.major_mode == 0 || by_v37(entry.name)) continue;
     if (std::find(cfg_.programs.begin(), cfg_.programs.end(), entry.name) == cfg_.programs.end()) continue;
     write_sp(computer_.erasable(), *modreg_, static_cast<double>(entry.major_mode));
     break;
@@ -83,6 +100,16 @@ void LgcComponent::publish_downlink(const lgcb::frame_clock_t& clock) {
   msg_.core_sets_in_use = t.core_sets_in_use;
   msg_.vac_areas_in_use = t.vac_areas_in_use;
   msg_.waitlist_tasks = t.waitlist_tasks;
+  if (msg_.names.size() != list_.entries().size()) {  // a program started by V37 added its words
+    msg_.n_values = static_cast<std::int32_t>(list_.entries().size());
+    msg_.names.resize(list_.entries().size());
+    msg_.values.resize(list_.entries().size());
+    msg_.units.resize(list_.entries().size());
+    for (std::size_t i = 0; i < list_.entries().size(); ++i) {
+      msg_.names[i] = list_.entries()[i].name;
+      msg_.units[i] = list_.entries()[i].unit;
+    }
+  }
   for (std::size_t i = 0; i < list_.entries().size(); ++i) msg_.values[i] = list_.value(computer_.erasable(), i);
   bus_.publish(ch_downlink_, msg_);
 }

@@ -15,6 +15,7 @@
 #include "lgc/programs/ascent_config.hpp"
 #include "lgc/programs/doi_config.hpp"
 #include "lgc/programs/landing_config.hpp"
+#include "lgc/programs/pinball.hpp"
 #include "lgc/programs/lr_update_config.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
@@ -140,11 +141,12 @@ struct LgcConfig {
   programs::LrUpdateConfig lr_update;  // R12's landing-radar weights (programs has r12)
   programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
   programs::AbortConfig abort;  // P70/P71's pad load: the time-of-arrival polynomial (programs has abort)
+  programs::DskyConfig dsky;  // PINBALL's timing and the programs started by V37 (programs has pinball)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -167,6 +169,8 @@ struct LgcConfig {
     a.child("lr_update", lr_update);
     a.child("doi", doi);
     a.child("abort", abort);
+    a.child("dsky", dsky);
+    a.check(programs::check_v37(programs, dsky.v37).empty(), programs::check_v37(programs, dsky.v37));
   }
 };
 

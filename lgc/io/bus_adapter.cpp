@@ -17,6 +17,8 @@
 #define LGCB_HAVE_LR_DATA 1
 #endif
 #include <lgcb/panel_t.hpp>
+
+#include "lgc/io/dsky_relay.hpp"
 #if __has_include(<lgcb/lr_cmd_t.hpp>)
 #include <lgcb/lr_cmd_t.hpp>
 #define LGCB_HAVE_LR_CMD 1
@@ -73,6 +75,25 @@ BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
       staged_ = true;
     }
   });
+  if (cfg_.dsky) {
+    computer_.channels().set_input(dsky::kProceed, false);  // PRO out until pressed
+    bus_.subscribe<lgcb::dsky_keys_t>(cfg_.vehicle + "_DSKY_KEYS", [this](const lgcb::dsky_keys_t& m) { on_dsky_keys(m); });
+  }
+}
+
+void BusAdapter::on_dsky_keys(const lgcb::dsky_keys_t& m) {
+  // A message is taken whole or not at all: a code no DSKY key sends is not a keystroke.
+  bool ok = m.n_keys >= 0 && m.n_keys <= 16 && static_cast<std::size_t>(m.n_keys) == m.key.size();
+  for (std::size_t i = 0; ok && i < m.key.size(); ++i) ok = dsky::key::valid(m.key[i]);
+  if (!ok) {
+    ++dsky_rejected_;
+    return;
+  }
+  if (m.seq != last_seq_ + 1) ++dsky_seq_faults_;
+  if (m.seq <= last_seq_ && last_seq_ != 0) return;  // a repeat: its keys are already in
+  last_seq_ = m.seq;
+  for (const auto k : m.key) keys_.push_back(static_cast<std::uint16_t>(k));
+  computer_.channels().set_input(dsky::kProceed, m.pro);
 }
 
 bool BusAdapter::engine_is_ascent() const { return cfg_.ascent_stage || staged_; }
@@ -98,8 +119,66 @@ void BusAdapter::step(std::int64_t frame) {
     ch.set_input(chan::kImuOperate, imu_.msg().mode == 3);
     ch.set_input(chan::kImuCage, imu_.msg().mode == 0);
   }
+  if (cfg_.dsky && !keys_.empty()) {
+    // One keystroke a frame: channel 15 holds one code, and KEYRUPT1 reads it.
+    const std::uint16_t k = keys_.front();
+    keys_.pop_front();
+    computer_.key_code(k);
+    ++dsky_keys_delivered_;
+    if (k == dsky::key::kRset) restart_lamp_ = false;
+  }
   computer_.run_frame(clock.t_ns, clock.frame_ns);
   publish_outputs(clock);
+  if (cfg_.dsky) publish_dsky(clock);
+}
+
+void BusAdapter::publish_dsky(const lgcb::frame_clock_t& clock) {
+  const Channels& ch = computer_.channels();
+  bool changed = false;
+  for (const ChannelEvent& ev : ch.events()) {
+    if (ev.channel != chan::kDskyRelay) continue;
+    const int row = dsky::select_of(ev.new_value);
+    if (row < 1 || row > dsky::kRows) continue;  // relays off (select 0)
+    if (relay_[static_cast<std::size_t>(row - 1)] != ev.new_value) changed = true;
+    relay_[static_cast<std::size_t>(row - 1)] = ev.new_value;
+  }
+  if (computer_.restarts().hardware > hw_restarts_seen_) {
+    hw_restarts_seen_ = computer_.restarts().hardware;
+    restart_lamp_ = true;
+  }
+  lgcb::dsky_display_t& d = dsky_msg_;
+  const std::int16_t ch11 = static_cast<std::int16_t>(ch.read(chan::kDsalmout));
+  const bool comp_acty = computer_.duty().last_frame().job > 0;
+  changed = changed || ch11 != d.ch11 || comp_acty != d.comp_acty || restart_lamp_ != d.restart;
+  const sim::time_ns period = static_cast<sim::time_ns>(cfg_.dsky_display_period_s * 1e9 + 0.5);
+  if (!changed && dsky_last_pub_ns_ >= 0 && clock.t_ns < dsky_last_pub_ns_ + period) return;
+  dsky_last_pub_ns_ = clock.t_ns;
+  d.t_ns = clock.t_ns;
+  d.frame = clock.frame;
+  for (int i = 0; i < dsky::kRows; ++i) d.relay[i] = static_cast<std::int16_t>(relay_[static_cast<std::size_t>(i)]);
+  d.ch11 = ch11;
+  const dsky::Decoded x = dsky::decode(relay_);
+  d.prog = x.prog;
+  d.verb = x.verb;
+  d.noun = x.noun;
+  d.r1 = x.r1;
+  d.r2 = x.r2;
+  d.r3 = x.r3;
+  d.flash = ch.test(chan::kVerbNounFlash);
+  d.comp_acty = comp_acty;
+  d.uplink_acty = ch.test(chan::kUplinkActivity);
+  d.temp = ch.test(chan::kTempCaution);
+  d.key_rel = ch.test(chan::kKeyRelease);
+  d.opr_err = ch.test(chan::kOperatorError);
+  d.prog_lamp = x.prog_lamp;
+  d.restart = restart_lamp_;
+  d.stby = false;
+  d.gimbal_lock = x.gimbal_lock;
+  d.no_att = x.no_att;
+  d.tracker = x.tracker;
+  d.alt = x.alt;
+  d.vel = x.vel;
+  bus_.publish(cfg_.vehicle + "_DSKY_DISPLAY", d);
 }
 
 void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {

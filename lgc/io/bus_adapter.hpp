@@ -8,6 +8,12 @@
 //        <V>_RR_DATA    rr_data_t      RNRAD + RADARUPT; channel 33 RR data good / low scale
 //        <V>_LR_DATA    lr_data_t      RNRAD + RADARUPT; channel 33 LR data good / scale
 //        FRAME_CLOCK    frame_clock_t  the frame to run
+//        <V>_DSKY_KEYS  dsky_keys_t    only if dsky: each key code to channel 15 + KEYRUPT1, one a
+//                                      frame (the keyboard's pace), in press order; PRO held ->
+//                                      channel 32 bit 14 (active low). A message with a code the
+//                                      DSKY has no key for, or n_keys outside 0..16, is refused
+//                                      whole and counted (dsky_rejected); a sequence number that
+//                                      repeats or skips is counted (dsky_seq_faults).
 //   out  <V>_CDU_DRIVE  cdu_drive_t    drive-counter pulses sent this frame, channel 12 enables
 //        <V>_EFFECTORS  effector_cmd_t engine on/off (channel 11) and RCS jets (channels 5, 6),
 //                                      the descent throttle (auto_throttle: the THRUST counter's
@@ -31,6 +37,11 @@
 //                                        <V>_RR_DATA as RNRAD + RADARUPT (above).
 //        <V>_RR_ANTENNA rr_antenna_t   only if publish_rr_cmd: its data_good discrete -> channel 33
 //                                      RR data good every frame (nothing else of it is read)
+//        <V>_DSKY_DISPLAY dsky_display_t only if dsky: the last channel-10 word of each relay row,
+//                                      channel 11, the lamps; in a frame where any changed and at
+//                                      dsky_display_period_s. COMP ACTY is the frame's job
+//                                      cycles (the flown Executive lit it out of DUMMYJOB); the
+//                                      RESTART lamp lights at a GOJAM and goes out with RSET.
 //        <V>_LR_CMD     lr_cmd_t       only if publish_lr_cmd (else nothing commands the LR), from
 //                                      the LGC's own outputs each frame:
 //                                        power_on: always (the LR's power is the crew's switch;
@@ -49,12 +60,16 @@
 //
 // The radar messages are compiled in when their generated headers exist (the radar engineer's
 // lcmtypes); they are not frame-periodic, each new read_seq is one word.
+#include <array>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 
 #include <lgcb/cdu_actuation_t.hpp>
 #include <lgcb/cdu_pulses_t.hpp>
+#include <lgcb/dsky_display_t.hpp>
+#include <lgcb/dsky_keys_t.hpp>
 #include <lgcb/frame_clock_t.hpp>
 #include <lgcb/imu_pulses_t.hpp>
 
@@ -82,6 +97,10 @@ struct BusAdapterConfig {
   double thrust_pulse_lbf = 5.13309e4 / 4096.0 / 4.4482216152605;
   bool publish_rr_cmd = false;      // the LGC commands the rendezvous radar on <V>_RR_CMD
   bool publish_lr_cmd = false;      // the LGC commands the landing radar on <V>_LR_CMD
+  // The DSKY: keys in from <V>_DSKY_KEYS (channel 15 + KEYRUPT1, PRO on channel 32 bit 14), the
+  // display out on <V>_DSKY_DISPLAY (channel 10's relay words and channel 11).
+  bool dsky = false;
+  double dsky_display_period_s = 1.0;  // the display is published on a change and at this period
 
   template <class A>
   void visit(A& a) {
@@ -101,6 +120,9 @@ struct BusAdapterConfig {
     a.check(thrust_pulse_lbf > 0.1 && thrust_pulse_lbf < 100.0, "must be within 0.1..100 lbf");
     a.field("publish_rr_cmd", publish_rr_cmd, "the LGC publishes the RR command (mode, designation, reads)");
     a.field("publish_lr_cmd", publish_lr_cmd, "the LGC publishes the LR command (antenna position, reads)");
+    a.field("dsky", dsky, "the DSKY: keys on <V>_DSKY_KEYS, display on <V>_DSKY_DISPLAY [-]");
+    a.field("dsky_display_period_s", dsky_display_period_s, "DSKY display published at least this often [s]");
+    a.check(dsky_display_period_s >= 0.01 && dsky_display_period_s <= 60.0, "must be within 0.01..60 s");
   }
 };
 
@@ -110,12 +132,19 @@ class BusAdapter : public sim::Component {
   std::string_view name() const override { return name_; }
   bool ready(std::int64_t frame) const override;
   void step(std::int64_t frame) override;
+  // DSKY key messages refused (bad code or count), and sequence repeats or gaps.
+  int dsky_rejected() const { return dsky_rejected_; }
+  int dsky_seq_faults() const { return dsky_seq_faults_; }
+  int dsky_keys_delivered() const { return dsky_keys_delivered_; }
+  const lgcb::dsky_display_t& dsky_display() const { return dsky_msg_; }
 
  private:
   void publish_outputs(const lgcb::frame_clock_t& clock);
   bool engine_is_ascent() const;  // where channel 11's engine-on goes: the ascent stage alone, or staged
   void publish_rr_cmd(const lgcb::frame_clock_t& clock);
   void publish_lr_cmd(const lgcb::frame_clock_t& clock);
+  void on_dsky_keys(const lgcb::dsky_keys_t& m);
+  void publish_dsky(const lgcb::frame_clock_t& clock);
 
   bus::Bus& bus_;
   Computer& computer_;
@@ -139,6 +168,15 @@ class BusAdapter : public sim::Component {
   bool lr_activity_ = false;
   std::int32_t lr_read_seq_ = 0;
   std::int8_t lr_read_quantity_ = 0;
+  // DSKY state: keys waiting for the keyboard, the relay rows, what was last published.
+  std::deque<std::uint16_t> keys_;
+  std::int64_t last_seq_ = 0;
+  int dsky_rejected_ = 0, dsky_seq_faults_ = 0, dsky_keys_delivered_ = 0;
+  std::array<std::uint16_t, 12> relay_{};
+  bool restart_lamp_ = false;
+  int hw_restarts_seen_ = 0;
+  sim::time_ns dsky_last_pub_ns_ = -1;
+  lgcb::dsky_display_t dsky_msg_{};
 };
 
 }  // namespace lgc::io

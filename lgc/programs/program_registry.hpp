@@ -41,6 +41,7 @@ enum class Hw : std::uint32_t {
   lr = 1u << 5,             // the landing radar on <V>_LR_CMD: bus.publish_lr_cmd; the vehicle's lr
   auto_throttle = 1u << 6,  // the THRUST counter drives the descent engine's throttle: bus.auto_throttle
   descent_engine = 1u << 7,  // channel 11's engine-on bit fires the descent engine: bus.ascent_stage false
+  dsky = 1u << 8,           // the DSKY's keys and display on <V>_DSKY_KEYS / <V>_DSKY_DISPLAY: bus.dsky
 };
 constexpr Hw operator|(Hw a, Hw b) { return static_cast<Hw>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b)); }
 constexpr bool has(Hw set, Hw bit) { return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(bit)) != 0; }
@@ -113,6 +114,9 @@ std::string check_wiring(const std::vector<std::string>& programs, const io::Bus
 // Why a vehicle carrying `fitted` (and whose LGC is wired as `bus`) cannot fly the list ("" if
 // it can): a program needs a unit the vehicle does not carry, or the computer waits each frame
 // for a unit that is not there. `vehicle_key` ("lem") names the units to enable.
+// Why the programs named in lgc.dsky.v37 cannot wait for V37 ("" if they can): each must be in
+// the list, have a major mode to be keyed by, and PINBALL must be listed to take the keys.
+std::string check_v37(const std::vector<std::string>& programs, const std::vector<std::string>& v37);
 std::string check_fitted(const std::vector<std::string>& programs, const io::BusAdapterConfig& bus, Hw fitted,
                          std::string_view vehicle_key);
 

@@ -7,6 +7,7 @@
 #include "lgc/programs/aimpoint_program.hpp"
 #include "lgc/programs/ascent_program.hpp"
 #include "lgc/programs/landing_program.hpp"
+#include "lgc/programs/pinball.hpp"
 #include "lgc/programs/doi_program.hpp"
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/r12_program.hpp"
@@ -27,6 +28,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"p63",       "landing",     Hw::effectors | Hw::auto_throttle,      "servicer", 63,         &start_landing},
   {"r12",       "lr_update",   Hw::lr,                                 "servicer", 0,          &start_r12},
   {"abort",     "abort",       Hw::effectors,                          "servicer", 0,          &start_abort},
+  {"pinball",   "dsky",        Hw::dsky,                               "",         0,          &start_pinball},
 };
 // clang-format on
 
@@ -46,6 +48,7 @@ constexpr HwName kHw[] = {
     {Hw::rr, "the rendezvous radar", "publish_rr_cmd", "rr"},
     {Hw::lr, "the landing radar", "publish_lr_cmd", "lr"},
     {Hw::auto_throttle, "the descent engine's throttle on the THRUST counter", "auto_throttle", ""},
+    {Hw::dsky, "the DSKY (keys and display)", "dsky", ""},
 };
 
 bool wired(const io::BusAdapterConfig& bus, Hw bit) {
@@ -58,6 +61,7 @@ bool wired(const io::BusAdapterConfig& bus, Hw bit) {
     case Hw::rr: return bus.publish_rr_cmd;
     case Hw::lr: return bus.publish_lr_cmd;
     case Hw::auto_throttle: return bus.auto_throttle && !bus.ascent_stage;
+    case Hw::dsky: return bus.dsky;
     default: return true;  // no bus key: the vehicle check decides
   }
 }
@@ -96,6 +100,19 @@ std::string check_wiring(const std::vector<std::string>& programs, const io::Bus
     for (const auto& h : kHw)
       if (has(e->needs, h.bit) && !wired(bus, h.bit))
         return p + " needs " + h.what + ": set bus." + h.bus_key;
+  }
+  return "";
+}
+
+std::string check_v37(const std::vector<std::string>& programs, const std::vector<std::string>& v37) {
+  if (v37.empty()) return "";
+  if (std::find(programs.begin(), programs.end(), "pinball") == programs.end())
+    return "dsky.v37: programs started by V37 need pinball in programs (the DSKY's keys)";
+  for (const auto& p : v37) {
+    if (std::find(programs.begin(), programs.end(), p) == programs.end())
+      return "dsky.v37: '" + p + "' is not in programs";
+    const ProgramEntry* e = find_program(p);
+    if (e == nullptr || e->major_mode == 0) return "dsky.v37: '" + p + "' has no major mode to key (V37 E nn E)";
   }
   return "";
 }

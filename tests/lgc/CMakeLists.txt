@@ -59,6 +59,11 @@ if(TARGET lgcb::lgc_node AND TARGET lgcb::runner AND TARGET lgcb::imu_bus AND TA
 endif()
 # ---- end LGC node ----
 
+# ---- PINBALL, the DSKY's verbs and nouns (lgcb::lgc_node; issue 17) ----
+if(TARGET lgcb::lgc_node)
+    lgcb_lgc_tests(pinball lgcb::lgc_node)
+endif()
+
 # ---- prelaunch aim point and launch window (lgcb::lgc_targeting, issue 5 item 3) ----
 lgcb_lgc_tests(aimpoint lgcb::lgc_targeting)
 # ---- end prelaunch aim point ----

@@ -1,5 +1,6 @@
 #include "tools/lgc-bench/crew.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/core/units.hpp"
@@ -9,7 +10,7 @@ namespace bench {
 Crew::Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m,
            double landing_tig_s)
     : bus_(b), clock_(b, "FRAME_CLOCK"), lem_(b, "LEM_TRUTH"), moon_(moon), site_radius_m_(site_radius_m),
-      landing_tig_s_(landing_tig_s) {
+      landing_tig_s_(landing_tig_s), dsky_(b, "LEM_DSKY_DISPLAY") {
   for (const CrewAction& a : actions) pending_.push_back({a});
 }
 
@@ -19,6 +20,12 @@ bool Crew::cue_seen(const CrewAction& a, const lgcb::truth_state_t& s, double t_
     case CrewCue::landing_ignition: return t_s >= landing_tig_s_;
     case CrewCue::weight_below: return s.mass_kg <= a.weight_lb * sim::units::kLbToKg;
     case CrewCue::descent_engine_out: return descent_out_;
+    case CrewCue::display: {
+      if (!dsky_.has(0)) return false;
+      const lgcb::dsky_display_t& d = dsky_.msg();
+      const auto two = [](int n) { return std::string{static_cast<char>('0' + n / 10), static_cast<char>('0' + n % 10)}; };
+      return d.verb == two(a.verb) && d.noun == two(a.noun) && (!a.flashing || d.flash);
+    }
     case CrewCue::hover: {
       const double* r = s.r_mci_m;
       const double* v = s.v_mci_mps;
@@ -44,12 +51,63 @@ void Crew::step(std::int64_t frame) {
     if (p.press_at_s < 0.0 && cue_seen(p.action, s, t_s)) p.press_at_s = t_s + p.action.delay_s;
     if (p.press_at_s >= 0.0 && t_s >= p.press_at_s - 1e-9) {
       p.pressed = true;
-      (p.action.button == CrewButton::abort ? panel_.abort : panel_.abort_stage) = true;
+      switch (p.action.button) {
+        case CrewButton::abort: panel_.abort = true; break;
+        case CrewButton::abort_stage: panel_.abort_stage = true; break;
+        case CrewButton::keys: {
+          std::vector<std::int8_t> codes;
+          dsky_key_codes(p.action.keys, codes);  // checked when the scenario was loaded
+          keys_out_.insert(keys_out_.end(), codes.begin(), codes.end());
+          break;
+        }
+        case CrewButton::pro: pro_until_s_ = t_s + p.action.pro_hold_s; break;
+      }
     }
   }
   panel_.t_ns = clock_.msg().t_ns;
   panel_.frame = frame;
   bus_.publish("LEM_PANEL", panel_);
+  const bool pro = t_s < pro_until_s_ - 1e-9;
+  while (!keys_out_.empty() || pro != pro_sent_) {
+    // At most 16 strokes a message (dsky_keys_t); the keyboard takes them one a frame anyway.
+    lgcb::dsky_keys_t k{};
+    k.t_ns = clock_.msg().t_ns;
+    k.frame = frame;
+    k.seq = ++seq_;
+    const std::size_t n = std::min<std::size_t>(keys_out_.size(), 16);
+    k.key.assign(keys_out_.begin(), keys_out_.begin() + static_cast<std::ptrdiff_t>(n));
+    keys_out_.erase(keys_out_.begin(), keys_out_.begin() + static_cast<std::ptrdiff_t>(n));
+    k.n_keys = static_cast<std::int16_t>(n);
+    k.pro = pro;
+    pro_sent_ = pro;
+    bus_.publish("LEM_DSKY_KEYS", k);
+  }
+}
+
+std::string dsky_key_codes(const std::string& keys, std::vector<std::int8_t>& codes) {
+  codes.clear();
+  for (const char ch : keys) {
+    std::int8_t c = 0;
+    switch (ch) {
+      case 'V': c = 17; break;
+      case 'N': c = 31; break;
+      case 'E': c = 28; break;
+      case 'R': c = 18; break;
+      case 'K': c = 25; break;
+      case 'C': c = 30; break;
+      case '+': c = 26; break;
+      case '-': c = 27; break;
+      case '0': c = 16; break;
+      default:
+        if (ch >= '1' && ch <= '9') {
+          c = static_cast<std::int8_t>(ch - '0');
+          break;
+        }
+        return std::string("'") + ch + "' is not a DSKY key (V N E R K C + - 0-9)";
+    }
+    codes.push_back(c);
+  }
+  return "";
 }
 
 }  // namespace bench

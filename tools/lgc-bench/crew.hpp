@@ -1,12 +1,15 @@
 #pragma once
-// The LEM crew at the abort pushbuttons (crew_config.hpp): watches the LEM's truth for each
-// action's cue, presses the button delay_s later, and publishes the buttons every frame on
-// LEM_PANEL (lgcb::panel_t) from the first frame. Placed after the computers in the lockstep
+// The LEM crew at the abort pushbuttons and the DSKY (crew_config.hpp): watches the LEM's truth
+// and the DSKY's display for each action's cue, acts delay_s later, and publishes the buttons
+// every frame on LEM_PANEL (lgcb::panel_t) from the first frame, and the DSKY keys on
+// LEM_DSKY_KEYS (lgcb::dsky_keys_t) in the frames it keys or changes PRO. Placed after the computers in the lockstep
 // order, so the LGC reads a press one frame (10 ms) after the frame it was made in, as it reads
 // every discrete: at its next sampling.
 #include <string>
 #include <vector>
 
+#include "lgcb/dsky_display_t.hpp"
+#include "lgcb/dsky_keys_t.hpp"
 #include "lgcb/frame_clock_t.hpp"
 #include "lgcb/panel_t.hpp"
 #include "lgcb/truth_state_t.hpp"
@@ -44,6 +47,11 @@ class Crew final : public sim::Component {
   bool descent_was_on_ = false;
   bool descent_out_ = false;  // the descent engine stopped while firing (latched)
   lgcb::panel_t panel_{};
+  sim::Latest<lgcb::dsky_display_t> dsky_;
+  std::vector<std::int8_t> keys_out_;  // keyed this frame
+  double pro_until_s_ = -1.0;          // PRO held until then
+  bool pro_sent_ = false;
+  std::int64_t seq_ = 0;
 };
 
 }  // namespace bench

@@ -1,0 +1,167 @@
+// PINBALL on a bare LGC: keys in on channel 15, the display out on channel 10 as relay words.
+// Truths: Luminary 099's RELTAB and noun-table scale-factor classes (the listing), the erasable
+// word a display shows read back in double (read_dp, a second method), the clock's own count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "dsky_support.hpp"
+#include "lgc/erasable/layout.hpp"
+#include "lgc/programs/pinball_display.hpp"
+#include "lgc/programs/pinball_nouns.hpp"
+
+namespace lgc {
+namespace {
+
+using test::Dsky;
+namespace ds = io::dsky;
+namespace pb = programs::pinball;
+
+// Luminary 099 T4RUPT_PROGRAM, RELTAB: relay word code in the upper 4 bits, the digit's relay
+// code in the lower 5, for the digits 0..9 in order.
+constexpr std::uint16_t kReltab[10] = {004025, 010003, 014031, 020033, 024017, 030036, 034034, 040023, 044035, 050037};
+
+TEST(PinballRelay, DigitCodesAreLuminarysReltab) {
+  for (int d = 0; d < 10; ++d) EXPECT_EQ(ds::kDigitCode[d], kReltab[d] & 037) << d;
+  // A relay word round trip: row 7 with R1's + sign, digits 4 and 2.
+  const std::uint16_t w = ds::relay_word(7, static_cast<std::uint16_t>(ds::kBBit | (ds::kDigitCode[4] << 5) | ds::kDigitCode[2]));
+  EXPECT_EQ(w >> 11, 7);
+  EXPECT_EQ(ds::digit_char(ds::c_of(w)), '4');
+  EXPECT_EQ(ds::digit_char(ds::d_of(w)), '2');
+}
+
+// The display after `keys`, given time for DSPOUT to send every row (one a 20 ms T4RUPT).
+ds::Decoded after(Dsky& d, const std::string& keys, double settle_s = 0.5) {
+  d.keys(keys);
+  d.run_s(settle_s);
+  return d.shown();
+}
+
+TEST(Pinball, V06N36ShowsTheClock) {
+  Dsky d;
+  // The mission clock at 1 h 02 min 03.45 s (TIME2/TIME1 as one DP of centiseconds).
+  const std::int64_t t0 = 372345;
+  d.c.erasable().write(addr::kTime2, static_cast<word_t>(t0 >> 14));
+  d.c.erasable().write(addr::kTime1, static_cast<word_t>(t0 & 037777));
+  d.run_s(0.2);
+  const std::int64_t e_frame = d.frame + 6;  // V 0 6 N 3 6 then E
+  const auto s = after(d, "V06N36E");
+  EXPECT_EQ(s.verb, "06");
+  EXPECT_EQ(s.noun, "36");
+  EXPECT_EQ(s.r1, "+00001");
+  EXPECT_EQ(s.r2, "+00002");
+  // R3 is 0SS.ss: the clock when CHARIN formed it, within the frame of the ENTR key.
+  const int shown_cs = std::stoi(s.r3.substr(1));
+  EXPECT_GE(shown_cs, (t0 + e_frame) % 6000);
+  EXPECT_LE(shown_cs, (t0 + e_frame + 2) % 6000);
+  EXPECT_FALSE(d.pin->opr_err());
+}
+
+TEST(Pinball, UnknownVerbOrNounAndStrayKeysLightOprErr) {
+  Dsky d;
+  d.run_s(0.2);
+  after(d, "V07E");
+  EXPECT_TRUE(d.pin->opr_err()) << "V07 is not a verb";
+  after(d, "R");
+  EXPECT_FALSE(d.pin->opr_err()) << "RSET puts it out";
+  after(d, "V06N17E");
+  EXPECT_TRUE(d.pin->opr_err()) << "N17 is a spare noun";
+  after(d, "R5");
+  EXPECT_TRUE(d.pin->opr_err()) << "a digit with no verb or noun to take it";
+  after(d, "RV06N09E");
+  EXPECT_TRUE(d.pin->opr_err()) << "N09 is octal only: a decimal verb alarms";
+  EXPECT_GE(d.pin->counts().opr_errors, 4);
+}
+
+TEST(Pinball, V05N09ShowsTheAlarmCodesAndTheProgLamp) {
+  Dsky d;
+  d.run_s(0.2);
+  d.c.start_job({"ALARMER", 10, false, [](Context& ctx) {
+                   ctx.alarm(1202);
+                   return Step::done();
+                 }});
+  d.run_s(0.5);
+  EXPECT_TRUE(d.shown().prog_lamp);
+  const auto s = after(d, "V05N09E");
+  EXPECT_EQ(s.r1, " 01202");  // octal, no sign
+  EXPECT_EQ(s.r2, " 00000");
+  EXPECT_TRUE(after(d, "R").prog_lamp == false);
+}
+
+// The SF classes of Luminary's noun table (PINBALL_NOUN_TABLES, "SF CONSTANT CODE NUMBER"): the
+// digits after the point and the unit each class shows.
+TEST(PinballNouns, ScalesFollowLuminarysClasses) {
+  const std::map<std::string, std::pair<int, std::string>> luminary = {
+      {"VELOCITY3", {1, "ft/s"}},         // XXXX.X FT/SEC
+      {"POSITION5", {2, "nm"}},           // XXX.XX NAUTICAL MILES
+      {"POSITION4", {1, "nm"}},           // XXXX.X NAUTICAL MILES
+      {"POSITION7", {1, "nm"}},           // XXXX.X NAUT MI
+      {"COMPUTED ALTITUDE", {0, "ft"}},   // XXXXX. FEET
+      {"DP DEGREES (360)", {2, "deg"}},   // XXX.XX DEG
+      {"CDU DEGREES", {2, "deg"}},        // XXX.XX
+  };
+  // Luminary's component classes for the nouns (NNTYPTAB comments).
+  const std::map<int, std::vector<std::string>> classes = {
+      {54, {"POSITION5", "VELOCITY3", "DP DEGREES (360)"}}, {68, {"POSITION7", "MIN/SEC", "COMPUTED ALTITUDE"}},
+      {76, {"VELOCITY3", "VELOCITY3", "POSITION4"}},        {77, {"MIN/SEC", "VELOCITY3"}},
+      {20, {"CDU DEGREES", "CDU DEGREES", "CDU DEGREES"}},  {18, {"CDU DEGREES", "CDU DEGREES", "CDU DEGREES"}},
+      {9, {"OCTAL ONLY", "OCTAL ONLY", "OCTAL ONLY"}},      {36, {"HMS", "HMS", "HMS"}},
+      {33, {"HMS", "HMS", "HMS"}},                          {34, {"HMS", "HMS", "HMS"}},
+      {65, {"HMS", "HMS", "HMS"}},
+  };
+  for (const auto& n : pb::noun_table()) {
+    ASSERT_TRUE(classes.count(n.number)) << "N" << n.number << " is not checked";
+    const auto& want = classes.at(n.number);
+    ASSERT_EQ(static_cast<int>(want.size()), n.components) << "N" << n.number;
+    for (int i = 0; i < n.components; ++i) {
+      EXPECT_EQ(want[static_cast<std::size_t>(i)], n.c[i].sf) << "N" << n.number << " component " << i;
+      const auto it = luminary.find(n.c[i].sf);
+      if (it == luminary.end()) continue;
+      EXPECT_EQ(it->second.first, n.c[i].decimals) << "N" << n.number << " " << n.c[i].sf;
+      EXPECT_EQ(it->second.second, n.c[i].unit) << "N" << n.number << " " << n.c[i].sf;
+    }
+  }
+}
+
+// A signed register's value in its last digit's units ("+05515" XXXX.X -> 5515 tenths).
+int reg_value(const std::string& r) { return (r[0] == '-' ? -1 : 1) * std::stoi(r.substr(1)); }
+
+TEST(PinballNouns, DisplayedValuesAreTheErasableWords) {
+  Dsky d;
+  ErasableRegistry& reg = d.c.registry();
+  Erasable& e = d.c.erasable();
+  // P12's words as the ascent would hold them (the scales of ascent_program.hpp).
+  const auto& vthetad = reg.allocate("VTHETAD", 2, 7, "m/cs");
+  const auto& rdotd = reg.allocate("RDOTD", 2, 7, "m/cs");
+  const auto& tgo = reg.allocate("TGO", 2, 17, "cs");
+  const auto& rn = reg.allocate("RN", 6, 24, "m");
+  const auto& vn = reg.allocate("VN", 6, 7, "m/cs");
+  const auto& unplane = reg.allocate("UNPLANE", 6, 1, "");
+  write_dp(e, vthetad, 16.8101);   // 5515.12 ft/s
+  write_dp(e, rdotd, -0.0389);     // -12.76 ft/s
+  write_dp(e, tgo, 24307.0);       // 4 min 03.07 s
+  const double r[3] = {1.70e6, 3.1e5, -2.7e4}, v[3] = {-3.2, 16.1, 0.21}, u[3] = {0.0, 0.0, 1.0};
+  for (int i = 0; i < 3; ++i) {
+    write_dp(e, rn, r[i], i);
+    write_dp(e, vn, v[i], i);
+    write_dp(e, unplane, u[i] * 0.999999, i);
+  }
+  d.run_s(0.2);
+  auto s = after(d, "V06N76E");
+  EXPECT_FALSE(d.pin->opr_err());
+  const double fps = 100.0 / 0.3048;
+  // Truncated toward zero as DSPDECVN's digits are; within one count for the SF constant's LSB.
+  EXPECT_NEAR(reg_value(s.r1), std::trunc(read_dp(e, vthetad) * fps * 10), 1.0);
+  EXPECT_NEAR(reg_value(s.r2), std::trunc(read_dp(e, rdotd) * fps * 10), 1.0);
+  EXPECT_NEAR(reg_value(s.r3), std::trunc(read_dp(e, *reg.find("XRANGE")) / 1852.0 * 10), 1.0);
+  // XRANGE itself: RN . UNPLANE, the second method in double.
+  EXPECT_NEAR(read_dp(e, *reg.find("XRANGE")), -2.7e4 * 0.999999, 0.5);
+  s = after(d, "V06N77E");
+  EXPECT_EQ(s.r1, "+04 03") << "MMbSS: 24,307 cs is 4 min 03 s";
+  EXPECT_NEAR(reg_value(s.r2), std::trunc(read_dp(e, vn, 2) * fps * 10), 1.0) << "YDOT = VN . UNPLANE";
+}
+
+}  // namespace
+}  // namespace lgc
