@@ -82,9 +82,12 @@ BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
 }
 
 void BusAdapter::on_dsky_keys(const lgcb::dsky_keys_t& m) {
-  // A message is taken whole or not at all: a code no DSKY key sends is not a keystroke.
-  bool ok = m.n_keys >= 0 && m.n_keys <= 16 && static_cast<std::size_t>(m.n_keys) == m.key.size();
-  for (std::size_t i = 0; ok && i < m.key.size(); ++i) ok = dsky::key::valid(m.key[i]);
+  // A message is taken whole or not at all: a code no DSKY key sends is not a keystroke. Only the
+  // first n_keys entries are the message's (LCM's decoder leaves a longer vector from an earlier
+  // message as it was when n_keys is 0).
+  const std::size_t n = m.n_keys >= 0 ? static_cast<std::size_t>(m.n_keys) : 0;
+  bool ok = m.n_keys >= 0 && m.n_keys <= 16 && n <= m.key.size();
+  for (std::size_t i = 0; ok && i < n; ++i) ok = dsky::key::valid(m.key[i]);
   if (!ok) {
     ++dsky_rejected_;
     return;
@@ -92,7 +95,7 @@ void BusAdapter::on_dsky_keys(const lgcb::dsky_keys_t& m) {
   if (m.seq != last_seq_ + 1) ++dsky_seq_faults_;
   if (m.seq <= last_seq_ && last_seq_ != 0) return;  // a repeat: its keys are already in
   last_seq_ = m.seq;
-  for (const auto k : m.key) keys_.push_back(static_cast<std::uint16_t>(k));
+  for (std::size_t i = 0; i < n; ++i) keys_.push_back(static_cast<std::uint16_t>(m.key[i]));
   computer_.channels().set_input(dsky::kProceed, m.pro);
 }
 

@@ -16,6 +16,7 @@
 #include "lgc/programs/e_guidance_nav.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/long_call.hpp"
+#include "lgc/programs/pinball.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs {
@@ -29,6 +30,8 @@ constexpr double kNominalPoweredTimeS = 421.0;  // R-446 Fig. 6.8: the first bur
 constexpr int kGroupAscent = 3;       // SERVICER has 1 and 2, the aim point program 4
 constexpr int kRestartPriority = 30;  // re-establish the burn before anything else runs
 constexpr int kFlagIgnition = 1, kFlagSteering = 2, kFlagCutoff = 4, kFlagEngineOff = 8;
+// The crew's go (V99): given, ignition time passed waiting for it, refused (V34).
+constexpr int kFlagGo = 16, kFlagWaitGo = 32, kFlagNoGo = 64;
 // The steering and cutoff bookkeeping around the E guidance (flag tests, CDU differences, the
 // Waitlist call's own cost is charged by the Context): about 60 basic instructions.
 constexpr mct_t kBookkeepingMct = 60 * fx::cost_basis::kTwo;
@@ -91,9 +94,25 @@ class P12 final : public AscentProgram {
     pending_ = core_;
   }
 
+  void set_go_no_go(std::function<void(Context&)> ask, double lead_s) override {
+    ask_ = std::move(ask);
+    ask_lead_s_ = lead_s;
+  }
+
+  void go(Context& ctx, bool proceed) override {
+    Erasable& e = ctx.erasable();
+    const int f = flags(e, *x_.ascflag);
+    e.write(x_.ascflag->address, sp_raw(f | (proceed ? kFlagGo : kFlagNoGo)));
+    if (proceed && (f & kFlagWaitGo) && !(f & kFlagIgnition)) ignite(ctx);  // TIG has passed: light now
+  }
+
   void start() override {
     // R-446 6.3: the engine is lit at the ignition time the program was given.
     long_call(c_, sim::from_seconds(liftoff_s_), "IGNITION", [this](Context& ctx) { ignite(ctx); });
+    if (ask_) {
+      const sim::time_ns t = std::max<sim::time_ns>(c_.now(), sim::from_seconds(liftoff_s_ - ask_lead_s_));
+      long_call(c_, t, "ENGINASK", [this](Context& ctx) { ask_(ctx); });
+    }
     // Restart group 3: a restart clears the Waitlist (and a GOJAM channels 11-14), so P12
     // re-establishes its ignition, its burn and its cutoff from ASCFLAG, TLIFTOFF and TCUTOFF.
     c_.restart_table().define_job(kGroupAscent, 1,
@@ -104,6 +123,14 @@ class P12 final : public AscentProgram {
 
   void ignite(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
+    if (ask_) {
+      const int f = flags(ctx.erasable(), *x_.ascflag);
+      if (f & kFlagNoGo) return;
+      if (!(f & kFlagGo)) {  // no go yet: the engine waits for the crew
+        ctx.erasable().write(x_.ascflag->address, sp_raw(f | kFlagWaitGo));
+        return;
+      }
+    }
     ctx.set_channel(io::chan::kEngineOff, false);
     ctx.set_channel(io::chan::kEngineOn, true);
     Erasable& e = ctx.erasable();
@@ -129,6 +156,9 @@ class P12 final : public AscentProgram {
     };
     if (!(f & kFlagIgnition)) {
       long_call(ctx, at(*x_.tliftoff), "IGNITION", [this](Context& c2) { ignite(c2); });
+      if (ask_ && !(f & (kFlagGo | kFlagNoGo)))  // the question was lost with the restart: ask again
+        ctx.waitlist_at(std::max(ctx.time() + 10'000'000, at(*x_.tliftoff) - sim::from_seconds(ask_lead_s_)), "ENGINASK",
+                        [this](Context& c2) { ask_(c2); });
     } else if (!(f & kFlagEngineOff)) {
       // A GOJAM turned the engine off with channel 11: the burn goes on.
       ctx.set_channel(io::chan::kEngineOff, false);
@@ -320,6 +350,8 @@ class P12 final : public AscentProgram {
   Computer& c_;
   Servicer& servicer_;
   AscentConfig cfg_;
+  std::function<void(Context&)> ask_;  // the crew's go (set_go_no_go)
+  double ask_lead_s_ = 0.0;
   double liftoff_s_;
   AscentBurn burn_;
   AscentErasable x_;
@@ -344,10 +376,12 @@ std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servic
   return make_ascent_program(c, servicer, cfg, lift_off_burn(cfg));
 }
 
-std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name) {
+std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name,
+                                              const std::function<void(AscentProgram&)>& before_start) {
   Servicer* servicer = ctx.started.find<Servicer>();
   if (!servicer) throw std::invalid_argument(std::string(name) + " runs in servicer: list servicer before " + name);
   std::unique_ptr<AscentProgram> p = make_ascent_program(ctx.computer, *servicer, ctx.cfg, burn);
+  if (before_start) before_start(*p);
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();
   downlink::List& list = ctx.downlink;
@@ -363,6 +397,23 @@ std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBu
   return hold(std::move(p));
 }
 
-std::unique_ptr<Started> start_ascent(StartContext& ctx) { return start_e_guidance_burn(ctx, lift_off_burn(ctx.cfg), "p12"); }
+std::unique_ptr<Started> start_ascent(StartContext& ctx) {
+  // With PINBALL and lgc.dsky.p12_go_no_go, the crew's go: a flashing V99 N33 (TIG) before the
+  // ignition, answered by PRO (go) or V34 (no go).
+  Pinball* pin = ctx.started.find<Pinball>();
+  const double lead_s = ctx.cfg.dsky.go_no_go_lead_s;
+  const bool ask = pin != nullptr && ctx.cfg.dsky.p12_go_no_go;
+  return start_e_guidance_burn(ctx, lift_off_burn(ctx.cfg), "p12", [pin, ask, lead_s](AscentProgram& p) {
+    if (!ask) return;
+    AscentProgram* prog = &p;
+    // The task NOVACs the display job, as P12's GOFLASH runs in a job.
+    p.set_go_no_go([pin, prog](Context& ctx) {
+      ctx.novac("P12GO", 30, [pin, prog](Context& j) {
+        pin->request(j, 99, 33, [prog](Context& c2, Response r) { prog->go(c2, r == Response::proceed); });
+        return Step::done();
+      });
+    }, lead_s);
+  });
+}
 
 }  // namespace lgc::programs

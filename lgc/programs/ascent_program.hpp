@@ -26,6 +26,7 @@
 // The E guidance's own filter and loop state (the 1/a_T line, c1, c2, the burnout prediction)
 // is held in the program object at the same scales, committed at each step's completion so a
 // restart re-enters from the last completed cycle.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -48,6 +49,11 @@ class AscentProgram {
   // Schedules the ignition task and installs the guidance on SERVICER. Call after servicer.start().
   virtual void start() = 0;
   virtual AscentReadout readout() const = 0;
+  // The crew's go for the engine (PINBALL's flashing V99, lgc.dsky.p12_go_no_go): with `ask` set
+  // before start(), it runs lead_s before the ignition time; the engine lights at that time only
+  // after go(ctx, true), or at once on a later go; go(ctx, false) (V34) keeps it off.
+  virtual void set_go_no_go(std::function<void(Context&)> ask, double lead_s) = 0;
+  virtual void go(Context& ctx, bool proceed) = 0;
 };
 
 // One E-guidance burn as P12 flies it: the targets and constants, the ignition time and the key
@@ -72,7 +78,8 @@ std::unique_ptr<AscentProgram> make_ascent_program(Computer& c, Servicer& servic
 
 // P12's start for any E-guidance burn: inside the SERVICER listed before it, started, its words
 // on the downlink. `name` is the program's name in the list (for the error).
-std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name);
+std::unique_ptr<Started> start_e_guidance_burn(StartContext& ctx, const AscentBurn& burn, const char* name,
+                                              const std::function<void(AscentProgram&)>& before_start = {});
 
 // The registry's start (program_table.cpp): P12 inside the SERVICER listed before it, started,
 // its words (TGO, TCUTOFF, RDOTD, VTHETAD, VEEST, UNFC, CDUD, ASCFLAG) on the downlink.

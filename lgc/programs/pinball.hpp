@@ -41,6 +41,8 @@ struct DskyConfig {
   // Programs in lgc.programs that start when the crew keys V37 E nn E instead of at power-up
   // (p12 as 12, p20 as 20: the table's major mode). Empty: all start at power-up.
   std::vector<std::string> v37;
+  bool p12_go_no_go = false;     // P12 asks the crew's go before ignition (flashing V99 N33)
+  double go_no_go_lead_s = 5.0;  // how long before the ignition time it asks
 
   template <class A>
   void visit(A& a) {
@@ -55,6 +57,9 @@ struct DskyConfig {
     a.field("lamp_test_cs", lamp_test_cs, "V35 lamp test duration [cs]");
     a.check(lamp_test_cs >= 10 && lamp_test_cs <= 3000, "must be within 10..3000 cs");
     a.field("v37", v37, "programs started by V37 E nn E instead of at power-up [-]");
+    a.field("p12_go_no_go", p12_go_no_go, "P12 asks for the crew's go (V99 N33, PRO / V34) before ignition [-]");
+    a.field("go_no_go_lead_s", go_no_go_lead_s, "the go is asked this long before the ignition time [s]");
+    a.check(go_no_go_lead_s >= 0.0 && go_no_go_lead_s <= 600.0, "must be within 0..600 s");
   }
 };
 

@@ -102,10 +102,10 @@ TEST(PinballBus, GarbageOnTheKeyChannelIsRefusedAndCounted) {
   m.key = {17, 99, 6};
   m.n_keys = 3;
   w.b.publish("LEM_DSKY_KEYS", m);
-  // A count that disagrees with the keys.
+  // More strokes than the contract's 16 a message.
   m.seq = ++w.seq;
-  m.key = {17};
-  m.n_keys = 5;
+  m.key.assign(17, 17);
+  m.n_keys = 17;
   w.b.publish("LEM_DSKY_KEYS", m);
   // Bytes that are no message at all: the bus's own count (undecodable).
   const char junk[7] = {1, 2, 3, 4, 5, 6, 7};
