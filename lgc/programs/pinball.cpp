@@ -150,13 +150,17 @@ struct Pinball::Impl {
     if (verb == 2 || verb == 3) regs = 1;
     if (verb == 4) regs = 2;
     Register out[3];
+    int shown = 0, missing = 0;
     for (int r = 0; r < 3; ++r) {
       int comp = r;
       if (verb == 2) comp = (r == 0) ? 1 : -1;
       if (verb == 3) comp = (r == 0) ? 2 : -1;
-      if (r >= regs || comp < 0) continue;
-      if (!pinball::format(e, c.registry(), *n, comp, octal, out[r])) return false;
+      if (r >= regs || comp < 0 || n->c[comp].fmt == pinball::Fmt::none) continue;
+      const pinball::Formed f = pinball::format(e, c.registry(), *n, comp, octal, out[r]);
+      if (f == pinball::Formed::refused) return false;
+      ++(f == pinball::Formed::missing ? missing : shown);
     }
+    if (shown == 0 && missing > 0) return false;  // none of its words is in this computer
     put(e, *verbreg, verb);
     put(e, *nounreg, noun);
     show_two(e, ds::kVerb, verb);

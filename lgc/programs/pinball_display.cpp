@@ -128,24 +128,24 @@ std::int64_t display_count(const Erasable& e, const ErasableVar& v, const Compon
   return 0;
 }
 
-bool format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r, bool octal_verb, Register& out) {
+Formed format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r, bool octal_verb, Register& out) {
   out = Register{};
   const Component& c = n.c[r];
-  if (r >= n.components || c.fmt == Fmt::none) return true;  // a spare component: blank
+  if (r >= n.components || c.fmt == Fmt::none) return Formed::ok;  // a spare component: blank
   const ErasableVar* v = find_word(reg, c.word);
-  if (v == nullptr) return false;
+  if (v == nullptr) return Formed::missing;
   mct::charge(kSetupMct);
   if (c.fmt == Fmt::octal) {
-    if (!octal_verb) return false;  // OCTAL ONLY
+    if (!octal_verb) return Formed::refused;  // OCTAL ONLY
     std::int64_t w = display_count(e, *v, c);
     mct::charge(5 * (cb::kThree + cb::kTwo));
     for (int i = 4; i >= 0; --i) {
       out.digit[i] = static_cast<std::int8_t>(w & 07);
       w >>= 3;
     }
-    return true;
+    return Formed::ok;
   }
-  if (octal_verb) return false;  // the bench's other nouns are DEC ONLY (NNTYPTAB bit 4)
+  if (octal_verb) return Formed::refused;  // the bench's other nouns are DEC ONLY (NNTYPTAB bit 4)
   const std::int64_t count = display_count(e, *v, c);
   const std::int64_t m = count < 0 ? -count : count;
   out.sign = count < 0 ? -1 : 1;
@@ -155,7 +155,7 @@ bool format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r
       mct::charge(3 * (cb::kDV + cb::kTwo));
       const std::int64_t part[3] = {m / 360000, (m / 6000) % 60, m % 6000};
       digits_of(part[r], out);
-      return true;
+      return Formed::ok;
     }
     case Fmt::min_sec: {
       // MMbSS, limited to 59b59.
@@ -169,11 +169,11 @@ bool format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r
       out.digit[2] = -1;
       out.digit[3] = t.digit[3];
       out.digit[4] = t.digit[4];
-      return true;
+      return Formed::ok;
     }
     default:
       digits_of(m > kMaxShown ? kMaxShown : m, out);
-      return true;
+      return Formed::ok;
   }
 }
 

@@ -20,10 +20,12 @@ struct Register {
 // The word a component shows ("A|B": the first that is allocated), or null.
 const ErasableVar* find_word(const ErasableRegistry& reg, const char* name);
 
-// Forms register `r` (0..2) of noun `n` from its word; `octal_verb` for V01-V05. False when the
-// word is not allocated in this computer or the noun's class refuses the verb (decimal-only with
-// an octal verb, octal-only with a decimal verb): OPR ERR.
-bool format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r, bool octal_verb, Register& out);
+// Forms register `r` (0..2) of noun `n` from its word; `octal_verb` for V01-V05. `missing`: the
+// word is not allocated in this computer (its program is not running; the register is blank);
+// `refused`: the noun's class refuses the verb (decimal-only with an octal verb, octal-only with a
+// decimal verb): OPR ERR.
+enum class Formed : std::uint8_t { ok, missing, refused };
+Formed format(const Erasable& e, const ErasableRegistry& reg, const Noun& n, int r, bool octal_verb, Register& out);
 
 // The display value of component c as the flown conversion would show it, as a signed whole
 // number of its last digit (XXXX.X ft/s: tenths of ft/s), and in double from the same word

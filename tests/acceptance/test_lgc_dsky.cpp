@@ -121,6 +121,60 @@ TEST(LgcDsky, GoNoGoBeforeIgnitionIsAnsweredByProOrV34) {
   EXPECT_FALSE(r.contains("ignited") && r["ignited"].is_boolean() && r["ignited"].get<bool>()) << "V34 lit the engine";
 }
 
+// The Apollo 11 flood during R-446 Fig. 8.4's landing (scenarios/r446/landing_hohmann.yaml) at the
+// rate that overloads the bench's LGC: the RR CDU counters at 38,000 pulses/s each, 89 % of the
+// cycles (the bench's landing costs less than the flown one's, docs/lgc-landing.md, so it takes
+// more than Apollo 11's 6,400 to overload; at 35,000 the duty is 97 % and nothing alarms, and the
+// starved guidance loses the landing either way). Truth: the Executive's own alarm list in the summary. Each alarm must
+// light the PROG lamp on LEM_DSKY_DISPLAY within a T4RUPT (120 ms) and a DSPOUT (20 ms), rounded
+// to the 10 ms frame; the crew watches N68, reads V05 N09 after the first alarm and puts the lamp
+// out with RSET, so each later alarm lights it again.
+TEST(LgcDsky, Apollo11FloodShowsTheAlarmsOnTheProgLampAndInV05N09) {
+  bench::Scenario sc = bench::load_scenario(
+      std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/landing_hohmann.yaml",
+      {"lem.cdu.rr_flood_fault=true", "lem.cdu.rr_flood_rate_pps=38000", "lem.lgc.programs=[servicer, pinball, p63]",
+       "lem.lgc.bus.dsky=true",
+       "crew=[{button: keys, cue: time, at_s: 2.0, keys: V16N68E}, {button: keys, cue: time, at_s: 40.0, keys: V05N09E},"
+       " {button: keys, cue: time, at_s: 50.0, keys: R}, {button: keys, cue: time, at_s: 100.0, keys: R},"
+       " {button: keys, cue: time, at_s: 150.0, keys: R}, {button: keys, cue: time, at_s: 200.0, keys: R}]"});
+  bench::RunOptions opt;
+  std::vector<lgcb::dsky_display_t> shown;
+  opt.on_bus = [&shown](bus::Bus& b) {
+    b.subscribe<lgcb::dsky_display_t>("LEM_DSKY_DISPLAY", [&shown](const lgcb::dsky_display_t& m) { shown.push_back(m); });
+  };
+  const auto s = bench::run_scenario(sc, opt).summary;
+  const auto& alarms = s["lem_lgc"]["alarms"];
+  ASSERT_GE(alarms.size(), 2u) << "the flood must overload the LGC";
+  // PROG lamp rises.
+  std::vector<double> rises;
+  bool lamp = false;
+  for (const auto& d : shown) {
+    if (d.prog_lamp && !lamp) rises.push_back(d.t_ns * 1e-9);
+    lamp = d.prog_lamp;
+  }
+  int matched = 0;
+  for (const auto& a : alarms) {
+    const double t = a["t_s"].get<double>();
+    for (double r : rises)
+      if (r >= t - 0.01 && r <= t + 0.15) {
+        ++matched;
+        std::printf("alarm %d at %.3f s: PROG lamp on the display channel at %.2f s (+%.3f s)\n", a["code"].get<int>(), t, r,
+                    r - t);
+        break;
+      }
+  }
+  // Every alarm after a RSET relights it; alarms that come while it is lit are in FAILREG only.
+  EXPECT_GE(matched, 3);
+  EXPECT_EQ(matched, static_cast<int>(rises.size())) << "a PROG lamp with no alarm";
+  // V05 N09 at 40 s: the first alarm's code in R1 (octal digits, as the DSKY shows 01201).
+  char want[8];
+  std::snprintf(want, sizeof want, " %05d", alarms[0]["code"].get<int>());
+  bool read = false;
+  for (const auto& d : shown)
+    if (d.t_ns * 1e-9 > 40.5 && d.t_ns * 1e-9 < 49.0 && d.verb == "05" && d.noun == "09" && d.r1 == want) read = true;
+  EXPECT_TRUE(read) << "V05 N09 did not show " << want;
+}
+
 TEST(LgcDsky, BadKeyNamesAreRefusedNamingTheKey) {
   try {
     fly({"lem.lgc.programs=[servicer, pinball, p12]", "lem.lgc.bus.dsky=true",
