@@ -229,8 +229,11 @@ bool prep_n54(Erasable& e, const ErasableRegistry& reg) {
   fx::Vec3<Q<7, dim::MPerCs>> v_c07;
   for (int i = 0; i < 3; ++i) v_c07[i] = rescale<7>(v_c0[i]);
   const auto mu = rescale<30>(ld<36, orbit::MuDim>(e, *mum));
-  const auto k = orbit::kepler<fx::FlightArith>(r_c0, v_c07, dt, mu);
-  if (k.status != orbit::Status::ok) return false;
+  orbit::KeplerResult<fx::FlightArith> k{orbit::Status::ok, r_c0, v_c07, 0};
+  if (dt.lsbs() != 0) {  // the same time: the stored state as it is (P20's csm_at does the same)
+    k = orbit::kepler<fx::FlightArith>(r_c0, v_c07, dt, mu);
+    if (k.status != orbit::Status::ok) return false;
+  }
   const auto r_l = ldv<24, dim::M>(e, *rn);
   const auto v_l = ldv<7, dim::MPerCs>(e, *vn);
   fx::Vec3<Q<27, dim::M>> rel;

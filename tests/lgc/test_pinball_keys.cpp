@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -161,6 +162,49 @@ TEST(PinballNouns, DisplayedValuesAreTheErasableWords) {
   s = after(d, "V06N77E");
   EXPECT_EQ(s.r1, "+04 03") << "MMbSS: 24,307 cs is 4 min 03 s";
   EXPECT_NEAR(reg_value(s.r2), std::trunc(read_dp(e, vn, 2) * fps * 10), 1.0) << "YDOT = VN . UNPLANE";
+}
+
+// N54 from the words P20 keeps: the CSM's stored state at SERVICER's time (Kepler over zero time),
+// range, range rate and the line of sight's elevation, against the same geometry in double.
+TEST(PinballNouns, N54IsTheRangeRangeRateAndThetaOfTheStoredStates) {
+  Dsky d;
+  ErasableRegistry& reg = d.c.registry();
+  Erasable& e = d.c.erasable();
+  const auto& rn = reg.allocate("RN", 6, 24, "m");
+  const auto& vn = reg.allocate("VN", 6, 7, "m/cs");
+  const auto& pt = reg.allocate("PIPTIME", 2, 28, "cs");
+  const auto& rc = reg.allocate("RCSM", 6, 27, "m");
+  const auto& vc = reg.allocate("VCSM", 6, 5, "m/cs");
+  const auto& tc = reg.allocate("TCSM", 2, 28, "cs");
+  const auto& mum = reg.allocate("MUM", 2, 36, "m^3/cs^2");
+  const double r_l[3] = {1.7600e6, 0.0, 0.0}, v_l[3] = {0.0, 16.50, 0.0};      // m, m/cs
+  const double r_c[3] = {1.7700e6, 6.0e4, 1.0e3}, v_c[3] = {-0.55, 16.45, 0.0};  // 60 km ahead, 10 km above
+  for (int i = 0; i < 3; ++i) {
+    write_dp(e, rn, r_l[i], i);
+    write_dp(e, vn, v_l[i], i);
+    write_dp(e, rc, r_c[i], i);
+    write_dp(e, vc, v_c[i], i);
+  }
+  write_dp(e, pt, 1000.0);
+  write_dp(e, tc, 1000.0);
+  write_dp(e, mum, 4.9028e8);
+  d.run_s(0.2);
+  const auto s = after(d, "V06N54E");
+  EXPECT_FALSE(d.pin->opr_err());
+  double rel[3], vrel[3], range = 0;
+  for (int i = 0; i < 3; ++i) {
+    rel[i] = r_c[i] - r_l[i];
+    vrel[i] = (v_c[i] - v_l[i]) * 100.0;  // m/s
+    range += rel[i] * rel[i];
+  }
+  range = std::sqrt(range);
+  const double rdot = (rel[0] * vrel[0] + rel[1] * vrel[1] + rel[2] * vrel[2]) / range;
+  const double el_deg = std::asin(rel[0] / range) * 180.0 / M_PI;  // the LEM's up is +x here
+  std::printf("N54: %s %s %s; double: %.2f nm, %.1f fps, %.2f deg\n", s.r1.c_str(), s.r2.c_str(), s.r3.c_str(),
+              range / 1852.0, rdot / 0.3048, el_deg);
+  EXPECT_NEAR(reg_value(s.r1) / 100.0, range / 1852.0, 0.011);      // XXX.XX nm
+  EXPECT_NEAR(reg_value(s.r2) / 10.0, rdot / 0.3048, 0.11);         // XXXX.X ft/s
+  EXPECT_NEAR(reg_value(s.r3) / 100.0, el_deg, 0.011 + 0.01);       // XXX.XX deg; ARCSIN's error
 }
 
 }  // namespace

@@ -103,7 +103,11 @@ std::string dsky_key_codes(const std::string& keys, std::vector<std::int8_t>& co
           c = static_cast<std::int8_t>(ch - '0');
           break;
         }
-        return std::string("'") + ch + "' is not a DSKY key (V N E R K C + - 0-9)";
+        {
+          std::string why = "'";
+          why.push_back(ch);
+          return why.append("' is not a DSKY key (V N E R K C + - 0-9)");
+        }
     }
     codes.push_back(c);
   }

@@ -48,7 +48,7 @@ struct CrewAction {
   double hover_speed_fps = 1.0;
   double hover_below_ft = 500.0;
   double delay_s = 0.0;
-  std::string keys;         // button keys: the key string
+  std::string keys{};       // button keys: the key string
   double pro_hold_s = 0.3;  // button pro: how long PRO is held
   int verb = 0, noun = 0;   // cue display: the verb and noun shown
   bool flashing = true;     // cue display: only while they flash (the computer asks)
