@@ -7,7 +7,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 debs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libsundials-dev liblcm-dev liblcm-bin liblcm-java libassimp-dev libglib2.0-dev
       libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-      openjdk-17-jdk-headless xvfb libjchart2d-java iproute2 python3-venv)
+      openjdk-17-jdk-headless xvfb libjchart2d-java iproute2 python3-venv
+      chromium fonts-dejavu-core)  # the browser DSKY's test drives Debian's chromium headless (tests/tools/dsky_browser_check.py)
 # The fuzz build (tools/fuzz.sh) needs clang with its libFuzzer and sanitizer runtimes.
 [ -n "${LGCB_WITH_CLANG:-}" ] && debs+=(clang libomp-dev)  # SUNDIALS' CMake config asks for OpenMP
 
@@ -33,6 +34,11 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 if ! "$venv/bin/python" -c 'import lcm, numpy, yaml, matplotlib' 2>/dev/null; then
   "$venv/bin/pip" install -q --disable-pip-version-check lcm numpy pyyaml matplotlib
+fi
+# The browser DSKY's server (tools/lgc-dsky) and its test's DevTools client use websockets, pinned.
+websockets_version=17.4
+if ! "$venv/bin/python" -c "import websockets, sys; sys.exit(websockets.__version__ != '$websockets_version')" 2>/dev/null; then
+  "$venv/bin/pip" install -q --disable-pip-version-check "websockets==$websockets_version"
 fi
 if ! "$venv/bin/python" -c "import distributed, sys; sys.exit(distributed.__version__ != '$dask_version')" 2>/dev/null; then
   "$venv/bin/pip" install -q --disable-pip-version-check "dask[distributed]==$dask_version"
