@@ -55,3 +55,16 @@ set_tests_properties(descent_prototype_selftest PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME lgc_mc_dask_matches_local_pool
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mc_dask_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lgc_mc_dask_matches_local_pool PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 PROCESSORS 2)
+
+# The browser DSKY (tools/lgc-dsky) in Debian's headless chromium: keys on the page reach the
+# computer, its display reaches the page, bad input is refused, the replay is read-only.
+# Screenshots in build/tests/tools/dsky_artifacts/. Against the fake computer
+# (tools/lgc-dsky/fake_lgc.py) until the LGC's side of issue 17 is on the branch.
+add_test(NAME dsky_browser_against_fake
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_browser.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts fake)
+set_tests_properties(dsky_browser_against_fake PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "dsky_browser: ok")
+add_test(NAME dsky_server_refuses_bad_input
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_server_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(dsky_server_refuses_bad_input PROPERTIES
+  ENVIRONMENT "LGCB_PY_TYPES=${CMAKE_BINARY_DIR}/lcmtypes/python" PASS_REGULAR_EXPRESSION "dsky_server: ok")

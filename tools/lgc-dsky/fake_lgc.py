@@ -11,7 +11,7 @@ V16 N62 (velocity, altitude rate, altitude) and ends in P00; P20 shows V06 N54 f
 range rate, theta) from a made-up closing. Each N54 it shows goes to --truth as JSON lines, the
 values before rounding, so a test can judge what a page displayed.
 
-  fake_lgc.py --url udpm://239.255.76.67:PORT?ttl=0 [--rate X] [--truth FILE] [--duration S]
+  fake_lgc.py --url udpm://239.255.76.67:PORT?ttl=0 [--rate X] [--truth FILE] [--log FILE] [--duration S]
 """
 import argparse
 import json
@@ -58,6 +58,8 @@ class FakeLgc:
         self.lc.subscribe("LEM_DSKY_KEYS", self.on_keys)
         self.rate = args.rate
         self.truth = open(args.truth, "w") if args.truth else None
+        # Its display as a bench log holds it: event stamps in sim time, payloads unstamped.
+        self.log = lcm.EventLog(args.log, "w", overwrite=True) if args.log else None
         self.run_id = random.getrandbits(64)
         self.prog, self.verb, self.noun = "00", "  ", "  "
         self.regs = ["      "] * 3
@@ -206,6 +208,8 @@ class FakeLgc:
         m.key_rel, m.opr_err, m.prog_lamp, m.restart, m.stby = self.key_rel, self.opr_err, False, False, False
         m.gimbal_lock = m.no_att = m.tracker = m.alt = m.vel = False
         data = m.encode()
+        if self.log:
+            self.log.write_event(m.t_ns // 1000, "LEM_DSKY_DISPLAY", data)
         self.lc.publish("LEM_DSKY_DISPLAY", stamp.append(data, stamp.Stamp(run_id=self.run_id, frame=frame, node=1,
                                                                             publisher=7, seq=0)))
 
@@ -227,6 +231,8 @@ class FakeLgc:
                 self.t_s = frame * FRAME_NS / 1e9
                 self.programs()
                 self.publish(frame)
+        if self.log:
+            self.log.close()
         print(f"fake_lgc: {json.dumps(self.counts)}", flush=True)
 
 
@@ -235,6 +241,7 @@ def main():
     p.add_argument("--url", required=True)
     p.add_argument("--rate", type=float, default=1.0, help="sim seconds per wall second")
     p.add_argument("--truth", help="write each N54 shown, unrounded, to this file (JSON lines)")
+    p.add_argument("--log", help="log the display messages published to this LCM log (sim-time stamps)")
     p.add_argument("--duration", type=float, default=3600.0, help="stop after this much sim time [s]")
     args = p.parse_args()
     FakeLgc(args).run(args.duration)

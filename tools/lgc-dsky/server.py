@@ -108,6 +108,8 @@ class Server:
 
     async def handler(self, ws):
         self.clients.add(ws)
+        if hasattr(self.source, "on_client"):
+            self.source.on_client()
         try:
             await ws.send(json.dumps(self.status()))
             if self.last_display:

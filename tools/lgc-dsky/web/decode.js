@@ -32,14 +32,15 @@ function bit(word, n) {
 }
 
 // -> {prog, verb, noun, r1, r2, r3 (sign + 5 digits), lamps..., bad_codes}. A 5-bit code that is
-// no digit shows as a blank and is counted in bad_codes.
+// no digit is '?' (as the bus adapter decodes it, lgc/io/dsky_relay.hpp), drawn as a broken digit
+// and counted in bad_codes.
 function decodeDisplay(relay, ch11) {
   const d = { prog: ["", ""], verb: ["", ""], noun: ["", ""], r1: [], r2: [], r3: [], bad_codes: 0 };
   const signs = { r1: { "+": false, "-": false }, r2: { "+": false, "-": false }, r3: { "+": false, "-": false } };
   const digit = (code) => {
     if (code in DIGIT_CODES) return DIGIT_CODES[code];
     d.bad_codes++;
-    return " ";
+    return "?";
   };
   for (let row = 1; row <= 11; row++) {
     const w = relay[row - 1] & 0x7fff;

@@ -11,7 +11,7 @@ const SEGS = {
   d: "6,44 24,44 20,40 10,40", e: "5,25 9,27 9,39 5,43", f: "5,3 9,7 9,19 5,21", g: "6,23 10,21 20,21 24,23 20,25 10,25",
 };
 const LIT = { "0": "abcdef", "1": "bc", "2": "abdeg", "3": "abcdg", "4": "bcfg", "5": "acdfg", "6": "acdefg",
-              "7": "abc", "8": "abcdefg", "9": "abcdfg", " ": "" };
+              "7": "abc", "8": "abcdefg", "9": "abcdfg", " ": "", "?": "adg" };
 const NS = "http://www.w3.org/2000/svg";
 
 function makeDigit(sign) {
