@@ -124,6 +124,7 @@ struct Bus::Impl {
   std::vector<std::string> hellos;
   std::int64_t end_frame = -1;
   std::int64_t foreign_runs = 0;
+  std::map<std::string, std::vector<std::vector<std::uint8_t>>> external;  // accepted channel -> held payloads
   static std::uint64_t key(std::int64_t frame, int publisher) {
     return (static_cast<std::uint64_t>(frame) << 16) | static_cast<std::uint64_t>(publisher);
   }
@@ -380,6 +381,20 @@ int Bus::receive(int timeout_ms) {
         if (s.node == q.id.node) return;  // our own datagram, looped back
         const int payload = size - kStampSize;
         const bool crc_ok = crc32(d, static_cast<std::size_t>(payload)) == s.crc;
+        if (s.publisher == kExternalPublisher) {
+          const auto ext = q.external.find(channel);
+          if (ext == q.external.end()) return;  // for the process of the run that takes it
+          if (!crc_ok) {
+            count_here(channel, Fault::corrupt);
+            return;
+          }
+          if (ext->second.size() >= static_cast<std::size_t>(kMaxExternalHeld)) {
+            count_here(channel, Fault::out_of_range);
+            return;
+          }
+          ext->second.emplace_back(d, d + payload);
+          return;
+        }
         if (s.publisher == kControl) {
           if (channel != kAckChannel) {  // published outside any step: no frame it belongs to
             count_here(channel, Fault::out_of_range);
@@ -489,5 +504,14 @@ bool Bus::hello_from(const std::string& node) const {
 }
 std::int64_t Bus::end_frame() const { return impl_->end_frame; }
 std::int64_t Bus::foreign_runs_seen() const { return impl_->foreign_runs; }
+
+void Bus::accept_external(const std::string& channel) { impl_->external[channel]; }
+
+std::vector<std::vector<std::uint8_t>> Bus::take_external(const std::string& channel) {
+  std::vector<std::vector<std::uint8_t>> out;
+  const auto it = impl_->external.find(channel);
+  if (it != impl_->external.end()) out.swap(it->second);
+  return out;
+}
 
 }  // namespace bus

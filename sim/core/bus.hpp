@@ -48,6 +48,13 @@ class Error : public std::runtime_error {
 // The publisher of what is sent outside any component's step (hello, end).
 constexpr int kNoPublisher = 0xFFFF;
 
+// The publisher a process outside the run's lockstep stamps on what it sends to a channel the run
+// takes from outside (accept_external: the browser DSKY's keys, docs/lgc-dsky.md). No component
+// has this index.
+constexpr int kExternalPublisher = 0xFFFE;
+// At most this many messages from outside are held between two takes; later ones are out of range.
+constexpr int kMaxExternalHeld = 64;
+
 struct Identity {
   std::uint64_t run_id = 0;
   std::uint16_t node = 0;
@@ -153,6 +160,15 @@ class Bus {
   std::int64_t end_frame() const;
   // Bench messages of another run seen on this URL (a live run there).
   std::int64_t foreign_runs_seen() const;
+
+  // --- messages from outside the lockstep (udpm) ---
+  // Datagrams on `channel` stamped with this run's id and publisher kExternalPublisher (CRC good)
+  // are held for take_external: they belong to no frame until a component takes them and
+  // publishes them as its own. A process that does not accept the channel ignores them (they are
+  // for another process of the run).
+  void accept_external(const std::string& channel);
+  // The payloads held for the channel, oldest first; the hold is emptied.
+  std::vector<std::vector<std::uint8_t>> take_external(const std::string& channel);
 
  private:
   struct TypedBase {

@@ -68,3 +68,8 @@ add_test(NAME dsky_server_refuses_bad_input
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_server_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(dsky_server_refuses_bad_input PROPERTIES
   ENVIRONMENT "LGCB_PY_TYPES=${CMAKE_BINARY_DIR}/lcmtypes/python" PASS_REGULAR_EXPRESSION "dsky_server: ok")
+# Keys from outside a paced udpm run (lgc-dsky) reach its lockstep through the gateway and its log.
+add_test(NAME dsky_keys_join_a_live_run
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_gateway_check.py
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/dsky_gateway)
+set_tests_properties(dsky_keys_join_a_live_run PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "dsky_gateway: ok")

@@ -29,6 +29,7 @@
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/nodes.hpp"
 #include "tools/lgc-bench/crew.hpp"
+#include "tools/lgc-bench/dsky_gateway.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
 
@@ -315,6 +316,12 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     const sim::MoonProfile moon = sim::moon_profile(sc.sim.profile);
     crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm(), sc.lem.lgc.landing.t_ignition_s);
     components.push_back(&*crew);
+  }
+  // A paced udpm run takes the LEM's DSKY keys from outside (the browser DSKY, docs/lgc-dsky.md).
+  std::optional<DskyGateway> dsky_gateway;
+  if (multi_process && sc.realtime > 0) {
+    dsky_gateway.emplace(b, "LEM");
+    components.push_back(&*dsky_gateway);
   }
   components.push_back(&summary);
 

@@ -27,7 +27,8 @@ struct LogConfig {
   // are logged whole. A one-hour run at 100 frames/s would otherwise log hundreds of megabytes.
   int periodic_every_n_frames = 10;
   std::vector<std::string> event_channels = {".*_RR_DATA", ".*_LR_DATA", ".*_AOT_MARK", ".*_AOT_REQUEST",
-                                             ".*_CMD", ".*_DRIVE", ".*_DOWNLINK", ".*_EVENTS", ".*_TOUCHDOWN"};
+                                             ".*_CMD", ".*_DRIVE", ".*_DOWNLINK", ".*_EVENTS", ".*_TOUCHDOWN",
+                                             ".*_DSKY_KEYS", ".*_DSKY_DISPLAY"};
 
   template <class A>
   void visit(A& a) {

@@ -11,9 +11,9 @@ import zlib
 SIZE = 32
 MAGIC = 0x4C474342  # "LGCB"
 CONTROL = 0xFFFF
-# The publisher index a process outside the lockstep puts in its stamp (the proposal in
-# docs/lgc-dsky.md, "Joining a live run"): no component has it, so today's bench counts such a
-# message out_of_range and drops it.
+# The publisher index a process outside the lockstep puts in its stamp (bus::kExternalPublisher,
+# docs/lgc-dsky.md, "Joining a live run"): no component has it; a bench that accepts the channel
+# holds the message for its gateway, any other process of the run ignores it.
 EXTERNAL = 0xFFFE
 _FMT = ">QqHHIII"
 

@@ -46,7 +46,7 @@ for (const [id, n, sign] of [["prog", 2, false], ["verb", 2, false], ["noun", 2,
 const LAMPS = ["comp_acty", "uplink_acty", "temp", "key_rel", "opr_err", "prog_lamp", "restart", "stby", "gimbal_lock",
                "no_att", "tracker", "alt", "vel", "prio_disp", "no_dap"];
 // Strings and lamps the bench decodes too: the page's own decoding must give the same.
-const CHECKED = ["prog", "verb", "noun", "r1", "r2", "r3", "flash", "comp_acty", "uplink_acty", "temp", "key_rel",
+const CHECKED = ["prog", "verb", "noun", "r1", "r2", "r3", "flash", "uplink_acty", "temp", "key_rel",
                  "opr_err", "prog_lamp", "gimbal_lock", "no_att", "tracker", "alt", "vel"];
 
 const dsky = { check: { compared: 0, mismatches: 0, bad_codes: 0, first_mismatch: null }, sent: 0, refused: [],
@@ -56,9 +56,12 @@ window.dsky = dsky;
 function render(msg) {
   const d = decodeDisplay(msg.relay, msg.ch11);
   // RESTART and STBY come from no word the computer writes (GOJAM and the standby switch light
-  // them in the DSKY itself): the bench's decoded lamps are the only source.
+  // them in the DSKY itself), and the bench lights COMP ACTY from the frame's Executive duty, not
+  // from channel 11 bit 2 (lgc/io/bus_adapter.cpp): for these three the bench's lamps are the
+  // only source.
   d.restart = msg.decoded.restart;
   d.stby = msg.decoded.stby;
+  d.comp_acty = msg.decoded.comp_acty;
   for (const id of ["prog", "verb", "noun", "r1", "r2", "r3"]) {
     const chars = [...d[id]];
     fields[id].cells.forEach((svg, i) => setDigit(svg, chars[i] ?? " "));
