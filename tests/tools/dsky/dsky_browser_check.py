@@ -81,7 +81,7 @@ class Check:
         self.env = dict(os.environ, LGCB_PY_TYPES=os.path.join(args.build, "lcmtypes", "python"), PYTHONPATH=os.pathsep.join([os.path.join(args.build, "lcmtypes", "python"),
                                                                 os.path.join(args.src, "tools", "lgc-dsky")]))
         self.py = os.path.join(args.src, ".venv", "bin", "python")
-        self.port = random.Random(os.getpid()).randrange(7700, 7900)  # not the bench's default 7667
+        self.port = random.Random(os.getpid()).randrange(7950, 8000)  # clear of the bench default (7667), Monte Carlo (7668..) and test_udpm (77xx, 78xx)
         self.url = f"udpm://239.255.76.67:{self.port}?ttl=0"
         self.keys_pressed = 0
         self.browser = None

@@ -25,7 +25,7 @@ sys.path.insert(0, types)
 from lgcb import dsky_keys_t  # noqa: E402
 
 env = dict(os.environ, LGCB_PY_TYPES=types)
-port = random.Random(os.getpid() + 1).randrange(7900, 8100)
+port = random.Random(os.getpid() + 1).randrange(7900, 7950)  # clear of the bench tests (77xx, 78xx) and dsky_browser (7950..)
 url = f"udpm://239.255.76.67:{port}?ttl=0"
 procs = []
 
