@@ -173,6 +173,8 @@ def main(argv=None):
         p.error(f"--log {args.log}: no such file")
     if not args.url.startswith("udpm://") and not args.log:
         p.error(f"--url {args.url}: a live run's bus is udpm:// (memq runs live inside one process)")
+    if args.bind not in ("127.0.0.1", "localhost", "::1"):
+        print(f"lgc-dsky: serving on {args.bind}: anyone who reaches it can key the computer", file=sys.stderr)
     try:
         server = Server(args)
     except (IOError, OSError, RuntimeError) as e:
