@@ -44,14 +44,7 @@ LgcComponent::LgcComponent(bus::Bus& b, const LgcConfig& cfg)
     break;
   }
   list_.add(computer_.registry(), {"MODREG", "MODREG", 0, false, 1.0, "-"});
-  msg_.n_values = static_cast<std::int32_t>(list_.entries().size());
-  msg_.names.resize(list_.entries().size());
-  msg_.values.resize(list_.entries().size());
-  msg_.units.resize(list_.entries().size());
-  for (std::size_t i = 0; i < list_.entries().size(); ++i) {
-    msg_.names[i] = list_.entries()[i].name;
-    msg_.units[i] = list_.entries()[i].unit;
-  }
+  size_downlink_message();
 }
 
 void LgcComponent::step(std::int64_t frame) {
@@ -100,18 +93,22 @@ void LgcComponent::publish_downlink(const lgcb::frame_clock_t& clock) {
   msg_.core_sets_in_use = t.core_sets_in_use;
   msg_.vac_areas_in_use = t.vac_areas_in_use;
   msg_.waitlist_tasks = t.waitlist_tasks;
-  if (msg_.names.size() != list_.entries().size()) {  // a program started by V37 added its words
-    msg_.n_values = static_cast<std::int32_t>(list_.entries().size());
-    msg_.names.resize(list_.entries().size());
-    msg_.values.resize(list_.entries().size());
-    msg_.units.resize(list_.entries().size());
-    for (std::size_t i = 0; i < list_.entries().size(); ++i) {
-      msg_.names[i] = list_.entries()[i].name;
-      msg_.units[i] = list_.entries()[i].unit;
-    }
-  }
+  if (msg_.names.size() != list_.entries().size()) size_downlink_message();  // a program started by V37 added its words
   for (std::size_t i = 0; i < list_.entries().size(); ++i) msg_.values[i] = list_.value(computer_.erasable(), i);
   bus_.publish(ch_downlink_, msg_);
+}
+
+// The downlink message's name and unit columns from the list (once at power-up, again when a
+// program started later by V37 adds its words).
+void LgcComponent::size_downlink_message() {
+  msg_.n_values = static_cast<std::int32_t>(list_.entries().size());
+  msg_.names.resize(list_.entries().size());
+  msg_.values.resize(list_.entries().size());
+  msg_.units.resize(list_.entries().size());
+  for (std::size_t i = 0; i < list_.entries().size(); ++i) {
+    msg_.names[i] = list_.entries()[i].name;
+    msg_.units[i] = list_.entries()[i].unit;
+  }
 }
 
 }  // namespace lgc

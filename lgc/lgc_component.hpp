@@ -53,6 +53,7 @@ class LgcComponent final : public sim::Component {
 
  private:
   void publish_downlink(const lgcb::frame_clock_t& clock);
+  void size_downlink_message();
 
   bus::Bus& bus_;
   LgcConfig cfg_;
