@@ -32,6 +32,7 @@
 #include "lgc/orbit/kepler.hpp"
 #include "lgc/programs/calcga.hpp"
 #include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "sim/core/units.hpp"
@@ -244,14 +245,17 @@ class P20Common {
   // through the IMU CDU error counters (as P12 steers); `drive` holds the counts until the step
   // completes. A midcourse correction's orientation and the terminal phase's attitude.
   void point_body(Context& ctx, const V3& x_ref, const V3& n_ref, std::int32_t (&drive)[3]) {
+    point_body(ctx, A::template v<1>(x_ref[0], x_ref[1], x_ref[2]), A::template v<1>(n_ref[0], n_ref[1], n_ref[2]), drive);
+  }
+  // The same from the policy's B1 vectors (the terminal phase's attitude, on the flight words).
+  void point_body(Context& ctx, const typename A::template V<1>& x_ref, const typename A::template V<1>& n_ref,
+                  std::int32_t (&drive)[3]) {
     Erasable& e = ctx.erasable();
     const auto refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
-    const GimbalCommand<A> g =
-        calcga<A>(A::template v<1>(x_ref[0], x_ref[1], x_ref[2]), A::template v<1>(n_ref[0], n_ref[1], n_ref[2]), refsmmat);
-    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
+    const GimbalCommand<A> g = calcga<A>(x_ref, n_ref, refsmmat);
+    const std::int32_t want[3] = {cdu_counts_of<A>(g.outer), cdu_counts_of<A>(g.inner), cdu_counts_of<A>(g.middle)};
     take_imu_counters(ctx);
-    for (int i = 0; i < 3; ++i)
-      drive[i] = drive_to(e, at(*cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+    for (int i = 0; i < 3; ++i) drive[i] = drive_to(e, at(*cduc, i), want[i]);
     drive_imu_at_completion(ctx, drive);
     ctx.set_channel(io::chan::kDriveCduX, true);
     ctx.set_channel(io::chan::kDriveCduY, true);

@@ -52,6 +52,7 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
     list.add(reg, {"TRMTCUT", "TRMTCUT", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
     list.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / sim::units::kLbToKg, "lb"});
+    list.add(reg, {"TRMMCT", "TRMMCT", 0, true, 1.0, "MCT"});
   }
   // Instruments: fixed point against double (rendezvous_instruments.hpp)
   list.add(reg, {"EIGMIN", "EIGMIN", 0, true, 1.0, "log2"});

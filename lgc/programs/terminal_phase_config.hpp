@@ -29,9 +29,6 @@ struct TerminalExecConfig {
   // none for range) RSS the low-scale word's quantization, 9.38 ft / sqrt(12).
   double range_pct = 0.33;
   double range_floor_ft = 2.7;
-  // Cycles charged per 2 s guidance cycle for the terminal program's double parts (aim point,
-  // Lambert, the explicit steering): an estimate.
-  int double_parts_mct = 8000;
 
   template <class A>
   void visit(A& a) {
@@ -49,8 +46,6 @@ struct TerminalExecConfig {
     a.check(range_pct >= 0.0, "must not be negative");
     a.field("range_floor_ft", range_floor_ft, "range mark sigma floor, RSS [ft]");
     a.check(range_floor_ft > 0.0, "must be positive (a mark needs a noise variance)");
-    a.field("double_parts_mct", double_parts_mct, "cycles charged per guidance cycle for the double parts [MCT]");
-    a.check(double_parts_mct >= 0, "must not be negative");
   }
 };
 

@@ -12,6 +12,7 @@
 // Restart group 3 at phase 2 (from the phase's start; P12 has phase 1 and frees the group at its
 // cutoff): restart() turns the ascent engine on again (GOJAM reset channel 11) and re-sets the
 // cutoff task; the attitude is driven again by the next guidance cycle.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -34,8 +35,15 @@ struct RcsAcceleration {
 template <class A>
 class TerminalThrusting {
  public:
-  TerminalThrusting(P20Common<A>& p, const RendezvousConfig& cfg) : p_(p), cfg_(cfg) {
-    if (cfg_.terminal.enabled) term_.emplace(cfg_.terminal, p.mu(), p.computer().registry());
+  TerminalThrusting(P20Common<A>& p, const RendezvousConfig& cfg)
+      : p_(p), cfg_(cfg), mu_(lo::mu_m3ps2<A>(p.mu())),
+        lead_(A::template q<17, fx::dim::Cs>(cfg.terminal.lead_s * 100.0)),
+        start_range_(A::template q<24, fx::dim::M>(cfg.terminal.program.nav.start_range_nm * rv::terminal::kNmToM)) {
+    if (cfg_.terminal.enabled) {
+      TerminalExecConfig tc = cfg_.terminal;
+      tc.program.mu_m3ps2 = p.mu();
+      term_.emplace(tc, p.computer().registry());
+    }
   }
 
   bool enabled() const { return term_.has_value(); }
@@ -48,45 +56,62 @@ class TerminalThrusting {
   // the LGC's words, and its commands to the IMU CDUs, the jets and the ascent engine.
   void cycle(Context& ctx, bool midcourse_over, const RcsAcceleration& rcs) {
     if (!term_) return;
+    // The instrument TRMMCT: what this cycle counts, from here to its end.
+    const mct_t mct_before = mct::current != nullptr ? mct::current->used() : 0;
+    struct NoteMct {
+      TerminalThrusting& self;
+      Erasable& e;
+      mct_t before;
+      ~NoteMct() {
+        if (self.term_->started() && mct::current != nullptr) self.term_->note_cycle_mct(e, mct::current->used() - before);
+      }
+    } note{*this, ctx.erasable(), mct_before};
+    namespace dim = fx::dim;
+    using W = rv::terminal::Words<A>;
     Erasable& e = ctx.erasable();
     const ServicerWords& sv = p_.sv;
     mct::charge(10 * fx::cost_basis::kTwo);
-    const double t_cs = read_dp(e, *sv.piptime);
-    const V3 rl = read_v(e, *sv.rn), vl = read_v(e, *sv.vn, 100.0);
-    const auto [rc, vc] = p_.csm_at(e, t_cs);
+    const typename W::Time t = get<A, 28, dim::Cs>(e, *sv.piptime);
+    const typename W::Pos rl = getv<A, 24, dim::M>(e, *sv.rn);
+    const typename W::Vel vl = getv<A, 7, dim::MPerCs>(e, *sv.vn);
+    // The CSM ephemeris at PIPTIME: RCSM, VCSM at TCSM by the LGC's Kepler.
+    const auto kep = lo::kepler<A>(getv<A, 27, dim::M>(e, *sv.rcsm), fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *sv.vcsm)),
+                                   t - get<A, 28, dim::Cs>(e, *sv.tcsm), mu_);
+    if (kep.status != lo::Status::ok) return;  // no ephemeris this cycle: the phase waits
     if (!term_->started()) {
-      const V3 los = rc - rl;
-      const double closing_mps = std::max(-los.dot(vc - vl) / los.norm(), 0.0);
-      if (!midcourse_over ||
-          los.norm() - cfg_.terminal.lead_s * closing_mps > cfg_.terminal.program.nav.start_range_nm * rv::terminal::kNmToM)
-        return;
+      // Start lead_s before the estimated range reaches the start range at the estimated closing
+      // rate (B24 m here: the relative scale B16 holds only the phase's own ranges).
+      if (!midcourse_over) return;
+      const typename W::Pos los = fx::rescale<24>(kep.r) - rl;
+      const auto range = fx::abval(los);                                    // B24 m
+      auto closing = -fx::dot(fx::unit(los), kep.v - vl);                   // B8 m/cs
+      if (closing < decltype(closing){}) closing = decltype(closing){};
+      const auto lead = fx::rescale<24>(lead_ * closing);                   // B25 -> B24 m
+      if (range - lead > start_range_) return;
       p_.take_imu_counters(ctx);
-      term_->begin(e, t_cs, mass_kg(rcs));
+      term_->begin(e, t, mass(rcs));
       ctx.phase_change(kGroupTerminal, kPhaseTerminal);
     }
-    mct::charge(cfg_.terminal.double_parts_mct);
-    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *sv.refsmmat);
-    TerminalCycleIn in;
-    in.t_cs = t_cs;
-    in.r_lem_m = rl;
-    in.v_lem_mps = vl;
-    in.r_cm_m = rc;
-    in.v_cm_mps = vc;
-    in.dv_mps = refsmmat.transpose() * delvnav_sm(e, *sv.delvnav) * 100.0;
-    in.body_to_ref = p_.body_to_ref(e, refsmmat);
-    const TerminalCycleOut out = term_->cycle(e, in);
+    TerminalCycleIn<A> in;
+    in.t = t;
+    in.r_lem = rl;
+    in.v_lem = vl;
+    in.r_cm = kep.r;
+    in.v_cm = kep.v;
+    in.refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
+    in.dv = delvnav_ref(e, in.refsmmat);
+    for (int i = 0; i < 3; ++i) in.cdu[i] = cdu_angle(e, i);
+    const TerminalCycleOut<A> out = term_->cycle(e, in);
     if (out.point) p_.point_body(ctx, out.body_x_ref, out.normal_ref, drive_);
     if (out.ignite) {
       set_jet_mask(ctx, out.jets);
       // The channel writes take effect when this step completes (its cycles run first): that is
       // the ignition.
-      ctx.at_completion([this](sim::time_ns t) {
-        term_->note_ignition(p_.computer().erasable(), std::floor(sim::to_seconds(t) * 100.0));
-      });
+      ctx.at_completion([this](sim::time_ns tn) { term_->note_ignition(p_.computer().erasable(), tn / 10'000'000); });
       ascent_on_ = out.ascent_engine;
       if (out.ascent_engine) ascent_engine_on(ctx);
     }
-    if (out.cutoff) schedule_cutoff(ctx, out.t_cutoff_cs);
+    if (out.cutoff) schedule_cutoff(ctx, rv::terminal::centiseconds(out.t_cutoff));
   }
 
   // Restart group 3, phase 2: a thrust period's engine and cutoff.
@@ -102,23 +127,54 @@ class TerminalThrusting {
     return Step::done();
   }
 
-  const TerminalPhase* phase() const { return term_ ? &*term_ : nullptr; }
+  const TerminalPhase<A>* phase() const { return term_ ? &*term_ : nullptr; }
 
  private:
   // The LEM at 5 nm when nothing better is known (R-446 7.6.2: 4480 lb).
-  static constexpr double kDefaultMassLb = 4480.0;
+  static constexpr auto kDefaultMassLb = 4480.0;
 
   // The LEM mass at 5 nm: configured, or from the midcourse burns' measured acceleration with the
   // jets' rated thrust (m = n F / a), or R-446's 4480 lb.
-  double mass_kg(const RcsAcceleration& rcs) const {
+  typename rv::terminal::Words<A>::Mass mass(const RcsAcceleration& rcs) const {
     const TerminalExecConfig& tc = cfg_.terminal;
-    if (tc.mass_lb > 0) return tc.mass_lb * rv::terminal::kLbToKg;
+    if (tc.mass_lb > 0) return A::template q<16, fx::dim::Kg>(tc.mass_lb * rv::terminal::kLbToKg);
     if (rcs.measured && rcs.accel_mps2 > 0) {
       int n = 0;
       for (int m = rcs.jets; m != 0; m &= m - 1) ++n;
-      return n * tc.program.engines.rcs_jet_thrust_lbf * rv::terminal::kLbfToN / rcs.accel_mps2;
+      // The midcourse room measures a in SI (rendezvous_navigation's side of P20, not yet on the
+      // words); taken here at B-9 m/cs^2 as the terminal phase holds a_T.
+      const auto thrust = A::template q<2, rv::terminal::ThrustDim>(n * tc.program.engines.rcs_jet_thrust_lbf *
+                                                                    rv::terminal::kLbfToN * 1e-4);
+      return lo::detail::div<16>(thrust, A::template q<-9, fx::dim::MPerCs2>(rcs.accel_mps2 * 1e-4));
     }
-    return kDefaultMassLb * rv::terminal::kLbToKg;
+    return A::template q<16, fx::dim::Kg>(kDefaultMassLb * rv::terminal::kLbToKg);
+  }
+
+  // DELVNAV (SERVICER's PIPA counts of the cycle, SM axes, 1 count = 1 cm/s = 1e-4 m/cs) in
+  // reference axes through REFSMMAT^T, B7 m/cs (as e_guidance_nav.hpp reads it, at B1, then B7).
+  typename rv::terminal::Words<A>::Vel delvnav_ref(const Erasable& e, const typename A::template M<1>& refsmmat) const {
+    typename A::template V<1, fx::dim::MPerCs> dv_sm;
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t n = sp_value(e.read(at(*p_.sv.delvnav, i)));
+      if constexpr (A::kFlight) {
+        dv_sm[i] = fx::rescale<1>(fx::Q<14>::from_lsb(static_cast<std::int64_t>(n) << 14) *
+                                  A::template q<-13, fx::dim::MPerCs>(1e-4));
+      } else {
+        dv_sm[i] = n * 1e-4;
+      }
+    }
+    return fx::rescale<7>(fx::vxm(dv_sm, refsmmat));  // B2 -> B7
+  }
+
+  // A CDU counter as an angle (2^15 counts per revolution, B0 rev).
+  static typename A::template Q<0, fx::dim::Rev> cdu_angle(const Erasable& e, int i) {
+    mct::charge(fx::cost_basis::kTwo);
+    const std::int32_t c = wrap_counts(io::cdu_count(e.read(cdu_reg(i))));
+    if constexpr (A::kFlight) {
+      return fx::Angle::from_lsb(static_cast<std::int64_t>(c) * 8192);
+    } else {
+      return c / 32768.0;
+    }
   }
 
   static void ascent_engine_on(Context& ctx) {
@@ -126,11 +182,12 @@ class TerminalThrusting {
     ctx.set_channel(io::chan::kEngineOn, true);
   }
 
-  void schedule_cutoff(Context& ctx, double t_cs) {
+  void schedule_cutoff(Context& ctx, std::int64_t t_cs) {
     const int seq = ++cut_seq_;
     cut_t_cs_ = t_cs;
     cut_pending_ = true;
-    ctx.waitlist_at(not_before_next_tick(ctx, t_cs), "P20TCUT", [this, seq](Context& c2) {
+    const sim::time_ns at_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(t_cs) * 10'000'000);
+    ctx.waitlist_at(at_ns, "P20TCUT", [this, seq](Context& c2) {
       mct::charge(10 * fx::cost_basis::kTwo);
       if (seq == cut_seq_) all_thrust_off(c2);
     });
@@ -148,11 +205,14 @@ class TerminalThrusting {
 
   P20Common<A>& p_;
   const RendezvousConfig& cfg_;
-  std::optional<TerminalPhase> term_;
+  std::optional<TerminalPhase<A>> term_;
+  lo::Mu<A> mu_;
+  typename A::template Q<17, fx::dim::Cs> lead_;
+  typename A::template Q<24, fx::dim::M> start_range_;
   std::int32_t drive_[3] = {0, 0, 0};
   int cut_seq_ = 0;
   // What the restart re-establishes: a thrust period's cutoff and engine.
-  double cut_t_cs_ = 0;
+  std::int64_t cut_t_cs_ = 0;
   bool cut_pending_ = false, ascent_on_ = false;
 };
 

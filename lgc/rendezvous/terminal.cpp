@@ -1,8 +1,7 @@
-// The terminal-phase aim point (R-446 Figs. 7.14, 7.15) in both arithmetic policies: the flight
-// instance on the LGC's scaled double precision, the reference on double (terminal_aimpoint.hpp).
-// The rest of the terminal phase (criteria, engine choice, thrust guidance, the program) is
-// header-only double precision; docs/lgc-rendezvous.md, "Terminal phase", says why.
-#include "lgc/rendezvous/terminal_aimpoint.hpp"
+// The terminal phase (R-446 7.2.4.2, 7.6) compiled once for each arithmetic policy: the flight
+// instance P20 flies (lgc/programs/terminal_phase.cpp) and the reference instance, its twin and the
+// acceptance harness's (terminal_program.hpp).
+#include "lgc/rendezvous/terminal_program.hpp"
 
 namespace lgc::rendezvous::terminal {
 
@@ -13,5 +12,12 @@ template AimPoint<lgc::fixed::FlightArith> terminal_aim_point<lgc::fixed::Flight
 template AimPoint<lgc::fixed::RefArith> terminal_aim_point<lgc::fixed::RefArith>(
     const lo::Pos<lgc::fixed::RefArith>&, const lo::Vel<lgc::fixed::RefArith>&, const lo::Pos<lgc::fixed::RefArith>&,
     const lo::Vel<lgc::fixed::RefArith>&, Speed<lgc::fixed::RefArith>, lo::Mu<lgc::fixed::RefArith>);
+
+template class CriteriaOn<lgc::fixed::FlightArith>;
+template class CriteriaOn<lgc::fixed::RefArith>;
+template class TerminalBurnOn<lgc::fixed::FlightArith>;
+template class TerminalBurnOn<lgc::fixed::RefArith>;
+template class TerminalProgramOn<lgc::fixed::FlightArith>;
+template class TerminalProgramOn<lgc::fixed::RefArith>;
 
 }  // namespace lgc::rendezvous::terminal

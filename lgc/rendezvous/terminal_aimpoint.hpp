@@ -29,19 +29,20 @@ struct AimPoint {
   lo::Vel<A> dv{};        // Delta-V-hat = V_C - V-hat_LEM (Fig. 7.15)
 };
 
-// rdot_d: the desired range rate (negative, closing).
+// At a thrust point with the estimated range R (B16 m, formed by the caller at its relative scale,
+// terminal_scales.hpp) and the desired range rate rdot_d (negative, closing; B1 m/cs).
 template <class A>
-AimPoint<A> terminal_aim_point(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem, const lo::Pos<A>& r_cm,
-                               const lo::Vel<A>& v_cm, Speed<A> rdot_d, lo::Mu<A> mu) {
+AimPoint<A> terminal_aim_point_at(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem, const lo::Pos<A>& r_cm,
+                                  const lo::Vel<A>& v_cm, typename A::template Q<16, lgc::fixed::dim::M> range,
+                                  typename A::template Q<1, lgc::fixed::dim::MPerCs> rdot_d, lo::Mu<A> mu) {
   namespace fx = lgc::fixed;
   AimPoint<A> out;
-  if (!(rdot_d < Speed<A>{})) return out;  // bad_input: Rdot_d must close
-  // T_GO = R / |Rdot_d| with the range at B16 m (terminal ranges, below 35 nm) and the rate at
-  // B-1 m/cs (below 164 fps), so that the dividend keeps its bits: at the interface scales (B27 m
-  // over B7 m/cs) the quotient would carry only the 0.5 m position LSB, 0.1 % of T_GO at 0.25 nm.
-  // The quotient at B17 cs (T_GO < 1310 s), then to the interface's B28.
+  if (!(rdot_d < typename A::template Q<1, lgc::fixed::dim::MPerCs>{})) return out;  // bad_input: Rdot_d must close
+  // T_GO = R / |Rdot_d| with the range at B16 m and the rate at B-1 m/cs (below 164 fps), so that
+  // the dividend keeps its bits: at the interface scales (B27 m over B7 m/cs) the quotient would
+  // carry only the 0.5 m position LSB, 0.1 % of T_GO at 0.25 nm. The quotient at B17 cs
+  // (T_GO < 1310 s), then to the interface's B28.
   lo::detail::overflowed<A>();
-  const auto range = fx::abval(fx::rescale<16>(r_cm - r_lem));
   const auto t17 = lo::detail::div<17>(range, fx::rescale<-1>(-rdot_d));
   if (lo::detail::overflowed<A>()) {
     out.status = lo::Status::out_of_range;
@@ -62,6 +63,22 @@ AimPoint<A> terminal_aim_point(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem,
   out.v_c = l.v1;
   out.dv = l.v1 - v_lem;
   return out;
+}
+
+// The same from the two states alone (the range from the B27 positions, 0.5 m LSB).
+template <class A>
+AimPoint<A> terminal_aim_point(const lo::Pos<A>& r_lem, const lo::Vel<A>& v_lem, const lo::Pos<A>& r_cm,
+                               const lo::Vel<A>& v_cm, Speed<A> rdot_d, lo::Mu<A> mu) {
+  namespace fx = lgc::fixed;
+  lo::detail::overflowed<A>();
+  const auto range = fx::abval(fx::rescale<16>(r_cm - r_lem));
+  const auto rdot_d1 = fx::rescale<1>(rdot_d);
+  if (lo::detail::overflowed<A>()) {
+    AimPoint<A> out;
+    out.status = lo::Status::out_of_range;
+    return out;
+  }
+  return terminal_aim_point_at<A>(r_lem, v_lem, r_cm, v_cm, range, rdot_d1, mu);
 }
 
 // Lambert's V_C from r1 to r2 in t (the burn guidance's burnout targeting, 7.6.1 item 2).

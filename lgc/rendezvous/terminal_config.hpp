@@ -67,6 +67,7 @@ struct CriteriaConfig {
     a.field("a_on_fps2", a_on_fps2, "parabolic engine-on level of (Rdot - Rdot_dock)^2 / 2 (R - R_dock) [fps^2]");
     a.field("a_off_fps2", a_off_fps2, "parabolic engine-off level [fps^2]");
     a.check(a_off_fps2 > 0.0 && a_on_fps2 > a_off_fps2, "need a_on > a_off > 0");
+    a.check(a_on_fps2 <= 1.5, "must be at most 1.5 fps^2 (the criterion's B-13 m/cs^2 word, terminal_criteria.hpp)");
     a.field("min_coast_s", min_coast_s, "parabolic: final thrust period when the next coast would be shorter [s]");
     a.check(min_coast_s >= 0.0, "must not be negative");
     a.field("dock_range_ft", dock_range_ft, "range that ends the phase [ft] (7.6.1: 500)");
@@ -126,6 +127,12 @@ struct BurnConfig {
   double cycle_s = 2.0;     // guidance cycle (the ascent guidance's, docs/lgc-ascent.md)
   int lambert_cycles = 3;   // 7.6.1 item 2: Lambert interrogated in the first few cycles only
   double freeze_s = 4.0;    // 6.2.2: steering not recomputed in the last seconds
+  // The cutoff is set (a Waitlist task at t + T_go) at the first cycle that finds T_go below this,
+  // so that it is set before it is due: the guidance step completes 0.1-1.4 s after PIPTIME in the
+  // LGC (a thrust point's Kepler and Lambert), and a cutoff computed for PIPTIME + 0.1 s by a step
+  // that completes 0.3 s later burns 0.2 s too long (7 fps on the ascent engine). Below freeze_s,
+  // so that the steering is already held and the cutoff time is the count-down's either way.
+  double cutoff_window_s = 3.0;
   double ignition_attitude_deg = 2.0;  // thrust axis within this of the command before ignition
 
   template <class V>
@@ -137,6 +144,9 @@ struct BurnConfig {
     a.check(lambert_cycles >= 1, "must be at least 1");
     a.field("freeze_s", freeze_s, "T_go below which the steering is held [s]");
     a.check(freeze_s >= 0.0, "must not be negative");
+    a.field("cutoff_window_s", cutoff_window_s, "set the cutoff at the first cycle with T_go below this [s]");
+    a.check(cutoff_window_s >= cycle_s && cutoff_window_s <= freeze_s,
+            "must be at least cycle_s (a cutoff inside every cycle) and at most freeze_s (steering held)");
     a.field("ignition_attitude_deg", ignition_attitude_deg, "attitude error allowed at ignition [deg]");
     a.check(ignition_attitude_deg > 0.0, "must be positive");
   }

@@ -16,77 +16,105 @@
 //   Rdot_d = Rdot_dock - sqrt(2 a_off (R - R_dock)),
 // which is the range rate at which the engine-off criterion holds (the impulsive view of 7.2.4.2).
 // The final thrust period goes to Rdot_dock itself: see CriteriaConfig::min_coast_s.
+//
+// CriteriaOn<A> is the criterion on the terminal words (terminal_scales.hpp: range B16 m, range
+// rate B1 m/cs); the braking level is compared as (Rdot - Rdot_dock)^2 >= 2 a_on (R - R_dock), both
+// sides at B3 m^2/cs^2, which needs no division and holds any closing rate the B1 rate holds.
+// Criteria (terminal_reference.hpp) is its reference instance in SI, for the harness and the tests.
 #include <algorithm>
-#include <cmath>
+#include <array>
 
+#include "lgc/orbit/detail.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
+#include "lgc/rendezvous/terminal_scales.hpp"
 
 namespace lgc::rendezvous::terminal {
 
-struct ThrustCall {
-  bool thrust = false;     // a thrust period starts now
-  bool final = false;      // it is the last one (its desired range rate is the docking one)
-  double rdot_d_mps = 0;   // the desired range rate (< 0)
-  int point = -1;          // fixed schedule: index of the schedule point; parabolic: count
+template <class A>
+struct ThrustCallOn {
+  bool thrust = false;  // a thrust period starts now
+  bool final = false;   // it is the last one (its desired range rate is the docking one)
+  typename Words<A>::Rate rdot_d{};  // the desired range rate (< 0), m/cs
+  int point = -1;       // fixed schedule: index of the schedule point; parabolic: count
 };
 
-class Criteria {
+template <class A>
+class CriteriaOn {
  public:
-  explicit Criteria(const CriteriaConfig& c) : c_(c), parabolic_(c.kind == CriteriaKind::parabolic) {}
+  using W = Words<A>;
+  static constexpr int kMaxPoints = 8;
+
+  // The pad load: the criterion's constants on their scales.
+  explicit CriteriaOn(const CriteriaConfig& c)
+      : parabolic_(c.kind == CriteriaKind::parabolic),
+        n_(static_cast<int>(std::min<std::size_t>(c.schedule_range_nm.size(), kMaxPoints))),
+        r_dock_(A::template q<16, fdim::M>(c.dock_range_ft * kFtToM)),
+        rdot_dock_(rate(c.dock_rdot_fps)),
+        skip_(rate(c.skip_margin_fps)),
+        two_a_on_(A::template q<-13, fdim::MPerCs2>(2.0 * c.a_on_fps2 * kFtToM * 1e-4)),
+        two_a_off_(A::template q<-13, fdim::MPerCs2>(2.0 * c.a_off_fps2 * kFtToM * 1e-4)),
+        coast_frac_(A::template q<1>(1.0 - c.a_off_fps2 / c.a_on_fps2)),
+        min_coast_(A::template q<17, fdim::Cs>(c.min_coast_s * 100.0)) {
+    for (int k = 0; k < n_; ++k) {
+      range_[k] = A::template q<16, fdim::M>(c.schedule_range_nm[k] * kNmToM);
+      rdot_[k] = rate(c.schedule_rdot_fps[k]);
+    }
+  }
 
   // Called at each guidance cycle of a coast with the estimated range and range rate. A point
   // that is passed is consumed whether or not it asks for thrust.
-  ThrustCall check(double range_m, double rdot_mps) {
-    ThrustCall call;
-    const double r_dock = c_.dock_range_ft * kFtToM, rdot_dock = c_.dock_rdot_fps * kFtToM;
+  ThrustCallOn<A> check(typename W::Range range, typename W::Rate rdot) {
+    ThrustCallOn<A> call;
     if (!parabolic_) {
-      const int n = static_cast<int>(c_.schedule_range_nm.size());
-      while (next_ < n && range_m <= c_.schedule_range_nm[next_] * kNmToM) {
+      while (next_ < n_ && range <= range_[next_]) {
         const int k = next_++;
-        const double rdot_d = c_.schedule_rdot_fps[k] * kFtToM;
-        if (rdot_mps < rdot_d - c_.skip_margin_fps * kFtToM) {  // closing faster than desired
-          call = {true, k == n - 1, rdot_d, k};
-        }
+        if (rdot < rdot_[k] - skip_) call = {true, k == n_ - 1, rdot_[k], k};  // closing faster than desired
       }
       return call;
     }
-    const double x = range_m - r_dock;
-    if (x <= 0.0 || rdot_mps >= rdot_dock || done_) return call;
-    const double a = (rdot_mps - rdot_dock) * (rdot_mps - rdot_dock) / (2.0 * x);
-    const double a_on = c_.a_on_fps2 * kFtToM, a_off = c_.a_off_fps2 * kFtToM;
-    if (a < a_on) return call;
+    const typename W::Range x = range - r_dock_;
+    if (!(x > typename W::Range{}) || !(rdot < rdot_dock_) || done_) return call;
+    const typename W::Rate d = rdot - rdot_dock_;
+    // a >= a_on  <=>  d^2 >= 2 a_on x (B3 m^2/cs^2 both).
+    if (fx::rescale<3>(d * d) < fx::rescale<3>(two_a_on_ * x)) return call;
     call.thrust = true;
     call.point = count_++;
-    call.rdot_d_mps = engine_off_rdot(x);
-    // After this thrust period the vehicles would close at Rdot_d until a reaches a_on again,
-    // at x_next = x a_off / a_on: the coast from x to x_next at |Rdot_d| (the distance covered
-    // while thrusting is ignored). Too short a coast: this is the final thrust period.
-    const double coast_s = (x - x * a_off / a_on) / -call.rdot_d_mps;
-    if (coast_s < c_.min_coast_s) {
+    call.rdot_d = engine_off_rdot(x);
+    // After this thrust period the vehicles would close at Rdot_d until a reaches a_on again, at
+    // x_next = x a_off / a_on: the coast from x to x_next at |Rdot_d| (the distance covered while
+    // thrusting is ignored). Too short a coast: this is the final thrust period.
+    const typename W::Dt coast = lgc::orbit::detail::div<17>(x * coast_frac_, -call.rdot_d);
+    if (coast < min_coast_) {
       call.final = true;
-      call.rdot_d_mps = rdot_dock;
+      call.rdot_d = rdot_dock_;
       done_ = true;
     }
     return call;
   }
 
-  // The range rate on the engine-off parabola at R - R_dock = x (parabolic criterion).
-  double engine_off_rdot(double x_m) const {
-    return c_.dock_rdot_fps * kFtToM - std::sqrt(2.0 * c_.a_off_fps2 * kFtToM * std::max(x_m, 0.0));
-  }
-  // The braking level (Rdot - Rdot_dock)^2 / 2 (R - R_dock) [m/s^2].
-  double braking_level(double range_m, double rdot_mps) const {
-    const double d = rdot_mps - c_.dock_rdot_fps * kFtToM;
-    return d * d / (2.0 * (range_m - c_.dock_range_ft * kFtToM));
+  // The range rate on the engine-off parabola at R - R_dock = x: Rdot_dock - sqrt(2 a_off x).
+  typename W::Rate engine_off_rdot(typename W::Range x) const {
+    const typename W::Range zero{};
+    const auto s = fx::sqrt(fx::rescale<4>(two_a_off_ * (x < zero ? zero : x)));  // B4 -> B2 m/cs
+    return rdot_dock_ - fx::rescale<1>(s);
   }
   // The phase ends at the docking range (7.6.1).
-  bool at_docking_range(double range_m) const { return range_m <= c_.dock_range_ft * kFtToM; }
+  bool at_docking_range(typename W::Range range) const { return range <= r_dock_; }
   bool parabolic() const { return parabolic_; }
-  const CriteriaConfig& config() const { return c_; }
 
  private:
-  CriteriaConfig c_;
+  template <class T>
+  static typename W::Rate rate(T fps) { return A::template q<1, fdim::MPerCs>(fps * kFtToM * 0.01); }
+
   bool parabolic_;
+  int n_;
+  typename W::Range r_dock_;
+  typename W::Rate rdot_dock_, skip_;
+  typename A::template Q<-13, fdim::MPerCs2> two_a_on_, two_a_off_;
+  typename A::template Q<1> coast_frac_;
+  typename W::Dt min_coast_;
+  std::array<typename W::Range, kMaxPoints> range_{};
+  std::array<typename W::Rate, kMaxPoints> rdot_{};
   int next_ = 0;   // fixed schedule: next point
   int count_ = 0;  // parabolic: thrust periods called
   bool done_ = false;

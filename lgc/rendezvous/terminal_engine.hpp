@@ -15,16 +15,17 @@
 // Case 2 needs no reorientation. "The +Z axis jets" fire along +Z and push -Z: braking thrust points
 // away from the CSM, so the front face (+Z, where the rendezvous radar looks) faces the CSM.
 // (sim/truth/rcs.hpp names jets by their thrust: the same jets are its "+X thrust" and "-Z thrust" jets.)
-#include <cmath>
-#include <string>
-
-#include "lgc/fixed/vector.hpp"
+//
+// ThrusterOn<A> / choose_engines_on<A>: on the terminal words (thrust B2 kg m/cs^2, exhaust
+// velocity B6 m/cs, mass B16 kg; the rocket equation by terminal_series.hpp). ThrusterSpec and
+// choose_engines: the reference instance in SI.
+#include "lgc/orbit/detail.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
+#include "lgc/rendezvous/terminal_scales.hpp"
+#include "lgc/rendezvous/terminal_series.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::rendezvous::terminal {
-
-using V3 = lgc::fixed::Vec3<double>;
 
 enum class ThrusterKind { none, rcs_2z, rcs_4x, ascent };
 
@@ -38,64 +39,64 @@ inline const char* to_string(ThrusterKind k) {
   return "?";
 }
 
-struct ThrusterSpec {
+// The thrust direction of a thruster in body axes: +Z axis jets push -Z, the others +X.
+inline int body_axis_index(ThrusterKind k) { return k == ThrusterKind::rcs_2z ? 2 : 0; }
+inline int body_axis_sign(ThrusterKind k) { return k == ThrusterKind::rcs_2z ? -1 : 1; }
+
+// What the LGC assumes of a thruster (pad load, 7.6.2's thrust and Isp).
+template <class A>
+struct ThrusterOn {
   ThrusterKind kind = ThrusterKind::none;
-  double thrust_n = 0.0;
-  double v_e_mps = 0.0;    // effective exhaust velocity, Isp g0
-  V3 body_axis{{1, 0, 0}};  // direction of its thrust in body axes
+  typename Words<A>::Thrust thrust{};  // kg m/cs^2
+  typename Words<A>::Ve v_e{};         // Isp g0, m/cs
 };
 
-inline ThrusterSpec thruster_spec(ThrusterKind k, const EngineChoiceConfig& c) {
-  ThrusterSpec s;
+template <class A>
+ThrusterOn<A> thruster_on(ThrusterKind k, const EngineChoiceConfig& c) {
+  ThrusterOn<A> s;
   s.kind = k;
-  switch (k) {
-    case ThrusterKind::none: break;
-    case ThrusterKind::rcs_2z:
-      s.thrust_n = 2.0 * c.rcs_jet_thrust_lbf * kLbfToN;
-      s.v_e_mps = c.rcs_isp_s * kG0Mps2;
-      s.body_axis = {{0, 0, -1}};
-      break;
-    case ThrusterKind::rcs_4x:
-      s.thrust_n = 4.0 * c.rcs_jet_thrust_lbf * kLbfToN;
-      s.v_e_mps = c.rcs_isp_s * kG0Mps2;
-      s.body_axis = {{1, 0, 0}};
-      break;
-    case ThrusterKind::ascent:
-      s.thrust_n = c.ascent_thrust_lbf * kLbfToN;
-      s.v_e_mps = c.ascent_isp_s * kG0Mps2;
-      s.body_axis = {{1, 0, 0}};
-      break;
-  }
+  const int jets = k == ThrusterKind::rcs_2z ? 2 : (k == ThrusterKind::rcs_4x ? 4 : 0);
+  const bool ascent = k == ThrusterKind::ascent;
+  s.thrust = A::template q<2, ThrustDim>((ascent ? c.ascent_thrust_lbf : jets * c.rcs_jet_thrust_lbf) * kLbfToN * 1e-4);
+  s.v_e = A::template q<6, fdim::MPerCs>((ascent ? c.ascent_isp_s : c.rcs_isp_s) * kG0Mps2 * 0.01);
   return s;
 }
 
+// m (1 - e^(-dV / v_e)): the propellant a velocity change dV costs (rocket equation).
+template <class A>
+typename Words<A>::Mass propellant_for(typename Words<A>::Mass m, typename Words<A>::Speed dv,
+                                       typename Words<A>::Ve v_e) {
+  const typename Words<A>::Ratio x = lgc::orbit::detail::div<0>(dv, v_e);
+  return m * one_minus_exp_neg<A>(x);
+}
+
 // The engines of one thrust period: `first`, and if `switch_engines` the first stops when the
-// range rate reaches switch_rdot_mps (-capability) and `second` completes the correction.
-struct EnginePlan {
+// range rate reaches switch_rdot (-capability) and `second` completes the correction.
+template <class A>
+struct EnginePlanOn {
   ThrusterKind first = ThrusterKind::rcs_2z;
   bool switch_engines = false;
   ThrusterKind second = ThrusterKind::none;
-  double switch_rdot_mps = 0.0;
+  typename Words<A>::Rate switch_rdot{};
 };
 
-// rdot_mps: estimated range rate at the thrust point; dv_mps: magnitude of the impulsive
-// correction (Fig. 7.15); mass_kg: the LGC's mass estimate; ascent_propellant_kg: what it believes
-// is left in the ascent tanks.
-inline EnginePlan choose_engines(double rdot_mps, double dv_mps, double mass_kg, double ascent_propellant_kg,
-                                 const EngineChoiceConfig& c) {
-  EnginePlan p;
-  const double cap = c.rcs_capability_fps * kFtToM;
-  if (-rdot_mps <= cap) return p;  // within the RCS capability: two +Z axis jets
+// rdot: estimated range rate at the thrust point; dv: magnitude of the impulsive correction
+// (Fig. 7.15); mass: the LGC's mass estimate; ascent_prop: what it believes is left in the ascent
+// tanks; cap: the RCS capability (B1 m/cs); ascent_ve: the ascent engine's exhaust velocity.
+template <class A>
+EnginePlanOn<A> choose_engines_on(typename Words<A>::Rate rdot, typename Words<A>::Speed dv,
+                                  typename Words<A>::Mass mass, typename Words<A>::Mass ascent_prop,
+                                  typename Words<A>::Rate cap, typename Words<A>::Ve ascent_ve,
+                                  const EngineChoiceConfig& c) {
+  EnginePlanOn<A> p;
+  if (!(-rdot > cap)) return p;  // within the RCS capability: two +Z axis jets
   EnginePlanChoice plan = c.high_rate_plan;
-  if (plan == EnginePlanChoice::ascent) {
-    // Case 1 needs the whole correction's propellant (rocket equation).
-    const double need_kg = mass_kg * (1.0 - std::exp(-dv_mps / (c.ascent_isp_s * kG0Mps2)));
-    if (need_kg > ascent_propellant_kg) plan = c.fallback_plan;
-  }
+  // Case 1 needs the whole correction's propellant (rocket equation).
+  if (plan == EnginePlanChoice::ascent && propellant_for<A>(mass, dv, ascent_ve) > ascent_prop) plan = c.fallback_plan;
   p.first = ThrusterKind::ascent;
   if (plan == EnginePlanChoice::ascent) return p;
   p.switch_engines = true;
-  p.switch_rdot_mps = -cap;
+  p.switch_rdot = -cap;
   p.second = plan == EnginePlanChoice::ascent_rcs_x ? ThrusterKind::rcs_4x : ThrusterKind::rcs_2z;
   return p;
 }

@@ -2,14 +2,17 @@
 // The terminal rendezvous phase as the LGC's rendezvous program runs it every guidance cycle
 // (R-446 7.2.4.2, 7.6): coast and track, and at each thrust point of the R-Rdot criterion a new
 // aim point (Figs. 7.14, 7.15), the engine choice (Fig. 7.45), orientation, the thrust period under
-// the explicit guidance (7.6.1), cutoff; the phase ends at the docking range (500 ft). Nothing here
-// knows the truth: the inputs are the navigation estimate, the CM ephemeris, the IMU's sensed
-// velocity change and the attitude; the outputs are what the LGC commands (thruster, thrust
-// direction, engine on, cutoff time). The navigation itself (marks, bias freeze, E inflation) is
-// the caller's, with terminal_nav.hpp.
-#include <algorithm>
+// the explicit guidance (7.6.1) or Delta-V-hat as measured (7.2.4.2), cutoff; the phase ends at the
+// docking range (500 ft). Nothing here knows the truth: the inputs are the navigation estimate, the
+// CM ephemeris, the IMU's sensed velocity change and the attitude; the outputs are what the LGC
+// commands (thruster, thrust direction, engine on, cutoff time). The navigation itself (marks,
+// bias freeze, E inflation) is the caller's, with terminal_nav.hpp.
+//
+// TerminalProgramOn<A> is written once over the arithmetic policy on the terminal words
+// (terminal_scales.hpp); P20 flies TerminalProgramOn<FlightArith> (lgc/programs/terminal_phase.cpp),
+// whose operations count their own MCTs. TerminalProgram (terminal_reference.hpp) is the reference
+// instance with an SI interface: the acceptance harness (tests/acceptance/test_rndz_term_support.hpp).
 #include <array>
-#include <cmath>
 
 #include "lgc/rendezvous/terminal_aimpoint.hpp"
 #include "lgc/rendezvous/terminal_burn.hpp"
@@ -20,193 +23,255 @@ namespace lgc::rendezvous::terminal {
 
 enum class Mode { coast, orienting, thrusting, ended };
 
-struct ProgramInput {
-  double t_s = 0.0;
-  V3 r_lem_m{}, v_lem_mps{};  // navigation estimate at t_s
-  V3 r_cm_m{}, v_cm_mps{};    // CM ephemeris at t_s
-  V3 dv_sensed_mps{};         // IMU: velocity change sensed over the last cycle
-  V3 body_x{{1, 0, 0}}, body_y{{0, 1, 0}}, body_z{{0, 0, 1}};  // body axes in MCI (from the IMU gimbals)
+template <class A>
+struct ProgramInputOn {
+  typename Words<A>::Time t{};                     // TIME (PIPTIME)
+  typename Words<A>::Pos r_lem{};                  // navigation estimate at t (RN)
+  typename Words<A>::Vel v_lem{};                  // (VN)
+  typename Words<A>::OrbitPos r_cm{};              // CM ephemeris at t (Kepler)
+  typename Words<A>::Vel v_cm{};
+  typename Words<A>::Vel dv_sensed{};              // IMU: velocity change sensed over the last cycle
 };
 
-struct ProgramOutput {
+template <class A>
+struct ProgramOutputOn {
   Mode mode = Mode::coast;
-  ThrusterKind thruster = ThrusterKind::none;  // selected (fires while engine_on)
-  V3 thruster_body_axis{{1, 0, 0}};           // its thrust direction in body axes
-  bool attitude_valid = false;                 // point thruster_body_axis along thrust_dir
-  V3 thrust_dir{};                             // MCI
-  bool engine_on = false;                      // fire the thruster from now
-  bool cutoff = false;                         // ... and stop it at t_cutoff_s (inside this cycle)
-  double t_cutoff_s = 0.0;
+  ThrusterKind thruster = ThrusterKind::none;   // selected (fires while engine_on)
+  ThrusterKind axis = ThrusterKind::rcs_4x;     // the thruster whose body axis is to be pointed
+  bool attitude_valid = false;                  // point that axis along thrust_dir
+  typename Words<A>::Unit thrust_dir{};         // reference axes, B1
+  bool engine_on = false;                       // fire the thruster from now
+  bool cutoff = false;                          // ... and stop it at t_cutoff (inside this cycle)
+  typename Words<A>::Time t_cutoff{};
 };
 
 // What the program did, for the downlink and the tests.
-struct ThrustPeriod {
-  int point = -1;              // the criterion's point (schedule index / parabolic count)
+template <class A>
+struct ThrustPeriodOn {
+  int point = -1;  // the criterion's point (schedule index / parabolic count)
   bool final = false;
   ThrusterKind thruster = ThrusterKind::none;
-  double t_call_s = 0.0;       // thrust point reached (aim point computed)
-  double t_ignition_s = 0.0, t_cutoff_s = 0.0;
-  double range_m = 0.0, rdot_mps = 0.0;  // estimated, at the thrust point
-  double rdot_d_mps = 0.0;
-  double dv_impulsive_mps = 0.0;  // |Delta-V-hat| (Fig. 7.15)
-  double dv_sensed_mps = 0.0;     // sum of |sensed dv| while thrusting
-  bool continuation = false;      // second engine of a switched correction (Fig. 7.45 cases 2, 3)
+  typename Words<A>::Time t_call{}, t_ignition{}, t_cutoff{};  // thrust point, ignition, cutoff
+  typename Words<A>::Range range{};                            // estimated, at the thrust point
+  typename Words<A>::Rate rdot{}, rdot_d{};
+  typename Words<A>::Speed dv_impulsive{};  // |Delta-V-hat| (Fig. 7.15)
+  typename Words<A>::Speed dv_sensed{};     // sum of |sensed dv| while thrusting
+  bool cut = false;                         // t_cutoff set
+  bool continuation = false;                // second engine of a switched correction (Fig. 7.45 cases 2, 3)
 };
-struct AimRecord {
-  double t_s = 0.0, t_arrive_s = 0.0;  // TIME and T'_A (Fig. 7.14)
-  V3 r_aim_m{};                        // R_CM(T'_A)
+template <class A>
+struct AimRecordOn {
+  typename Words<A>::Time t{}, t_arrive{};  // TIME and T'_A (Fig. 7.14)
+  typename Words<A>::OrbitPos r_aim{};      // R_CM(T'_A)
 };
 
-class TerminalProgram {
+// The relative state at its own scale (terminal_scales.hpp): the line of sight R_CL = R_CM - R_LEM
+// formed at B24 m and shifted into B16 m, V_CM - V_LEM at B7 shifted into B1 m/cs, the range
+// ABVAL, the range rate Rdot = u_los . (V_CM - V_LEM). ok = false when a shift overflowed: a range
+// beyond 65 km or a relative speed beyond 656 fps, which the phase does not fly.
+template <class A>
+struct RelativeOn {
+  bool ok = false;
+  typename Words<A>::Unit u_los{};
+  typename Words<A>::Range range{};
+  typename Words<A>::Rate rdot{};
+};
+template <class A>
+RelativeOn<A> relative_state(const typename Words<A>::OrbitPos& r_cm, const typename Words<A>::Pos& r_lem,
+                             const typename Words<A>::Vel& v_cm, const typename Words<A>::Vel& v_lem) {
+  RelativeOn<A> rel;
+  lo::detail::overflowed<A>();
+  const typename Words<A>::Los los = fx::rescale<16>(fx::rescale<24>(r_cm) - r_lem);
+  const typename Words<A>::RelVel vrel = fx::rescale<1>(v_cm - v_lem);
+  if (lo::detail::overflowed<A>()) return rel;
+  rel.ok = true;
+  rel.u_los = fx::unit(los);
+  rel.range = fx::abval(los);
+  rel.rdot = fx::rescale<1>(fx::dot(rel.u_los, vrel));  // B2 -> B1
+  return rel;
+}
+
+template <class A>
+class TerminalProgramOn {
  public:
+  using W = Words<A>;
   static constexpr int kMaxRecords = 16;
 
-  TerminalProgram(const TerminalConfig& cfg, double mass_kg)
-      : cfg_(cfg), criteria_(cfg.criteria), burn_(cfg.burn, cfg.mu_m3ps2), mass_kg_(mass_kg),
-        ascent_prop_kg_(cfg.engines.ascent_propellant_lb * kLbToKg) {}
+  // The pad load: the configuration's constants on the terminal words.
+  TerminalProgramOn(const TerminalConfig& cfg, typename W::Mass mass)
+      : cfg_(cfg), mu_(lo::mu_m3ps2<A>(cfg.mu_m3ps2)), criteria_(cfg.criteria), burn_(cfg.burn, mu_),
+        mass_(mass), ascent_prop_(A::template q<16, fdim::Kg>(cfg.engines.ascent_propellant_lb * kLbToKg)),
+        cap_(A::template q<1, fdim::MPerCs>(cfg.engines.rcs_capability_fps * kFtToM * 0.01)),
+        switch_window_(A::template q<17, fdim::Cs>(cfg.burn.cutoff_window_s * 100.0)),
+        cos_ignition_(fx::rescale<2>(fx::cos(A::template q<0, fdim::Rev>(cfg.burn.ignition_attitude_deg / 360.0)))),
+        ascent_(thruster_on<A>(ThrusterKind::ascent, cfg.engines)) {}
 
-  ProgramOutput cycle(const ProgramInput& in) {
-    ProgramOutput out;
-    const V3 los = in.r_cm_m - in.r_lem_m;  // R_CL
-    const double range = fx::abval(los);
-    const double rdot = fx::dot(los, in.v_cm_mps - in.v_lem_mps) / range;
-    const ThrusterSpec active = burn_.thruster();
+  // One guidance cycle. axis_of(kind) gives the thruster's thrust axis in reference axes (B1 unit
+  // vector) at the attitude the IMU reads; it is asked only while orienting.
+  template <class AxisOf>
+  ProgramOutputOn<A> cycle(const ProgramInputOn<A>& in, AxisOf&& axis_of) {
+    ProgramOutputOn<A> out;
+    // The relative state at its own scale (terminal_scales.hpp): the line of sight R_CL at B16 m,
+    // V_CM - V_LEM at B1 m/cs. An overflow is a range beyond 65 km or a rate beyond 656 fps: the
+    // program has nothing to do there.
+    const RelativeOn<A> rel = relative_state<A>(in.r_cm, in.r_lem, in.v_cm, in.v_lem);
+    if (!rel.ok) {
+      out.mode = mode_;
+      return out;
+    }
+    const typename W::Unit u_los = rel.u_los;
+    const typename W::Range range = rel.range;
+    const typename W::Rate rdot = rel.rdot;
     if (mode_ == Mode::thrusting || cutoff_pending_) {
       // The mass estimate follows the sensed velocity of the engine that fired.
-      const double dv = fx::abval(in.dv_sensed_mps);
-      if (active.kind == ThrusterKind::ascent) ascent_prop_kg_ -= mass_kg_ * (1.0 - std::exp(-dv / active.v_e_mps));
-      mass_kg_ *= std::exp(-dv / active.v_e_mps);
-      if (n_thrust_ > 0) thrusts_[n_thrust_ - 1].dv_sensed_mps += dv;
+      const typename W::Speed dv = fx::abval(in.dv_sensed);
+      const typename W::Mass dm = propellant_for<A>(mass_, dv, burn_.thruster().v_e);
+      if (burn_.thruster().kind == ThrusterKind::ascent) ascent_prop_ = ascent_prop_ - dm;
+      mass_ = mass_ - dm;
+      if (n_thrust_ > 0) thrusts_[n_thrust_ - 1].dv_sensed = thrusts_[n_thrust_ - 1].dv_sensed + dv;
+    }
+    if (cutoff_pending_ && in.t < t_cutoff_) {
+      // The cutoff set at an earlier cycle is still ahead (BurnConfig::cutoff_window_s): the
+      // thruster burns on, steering held, to it.
+      out.thruster = burn_.thruster().kind;
+      out.axis = out.thruster;
+      out.attitude_valid = true;
+      out.thrust_dir = last_u_;
+      out.engine_on = true;
+      out.cutoff = true;
+      out.t_cutoff = t_cutoff_;
+      out.mode = mode_;
+      return out;
     }
     if (cutoff_pending_) {
-      // The cutoff was scheduled inside the last cycle: the thrust period is over.
+      // The cutoff has passed: the thrust period is over.
       cutoff_pending_ = false;
-      thrusts_[n_thrust_ - 1].t_cutoff_s = t_cutoff_;
+      thrusts_[n_thrust_ - 1].t_cutoff = t_cutoff_;
+      thrusts_[n_thrust_ - 1].cut = true;
       if (switching_) {
         // Fig. 7.45 cases 2 and 3: the second engine completes the correction "to the desired
         // -100 fps level" (B to D, E to F). Its aim point is redefined from the range it starts
         // at, with the same Rdot_d (Fig. 7.14; 7.2.4.2: "T_GO is redefined at subsequent velocity
         // correction points"), so that it ends at -100 fps however long the first engine and the
-        // reorientation took.
-        // While it turns, the attitude follows the correction to the present aim point; the aim
-        // point itself is redefined at its ignition.
+        // reorientation took. While it turns, the attitude follows the correction to the present
+        // aim point; the aim point itself is redefined at its ignition.
         switching_ = false;
-        begin_orienting(plan_.second, in, true);
+        begin_orienting(plan_.second, true);
       } else {
-        if (current_final_) final_done_ = true;
         mode_ = Mode::coast;
       }
     }
 
-    switch (mode_) {
-      case Mode::ended:
-        break;
-      case Mode::coast: {
-        if (criteria_.at_docking_range(range)) {
-          mode_ = Mode::ended;
-          break;
-        }
-        const ThrustCall call = criteria_.check(range, rdot);
+    if (mode_ == Mode::coast) {
+      if (criteria_.at_docking_range(range)) {
+        mode_ = Mode::ended;
+      } else {
+        const ThrustCallOn<A> call = criteria_.check(range, rdot);
+        bool called = false;
         if (call.thrust) {
-          call_ = call;
-          current_final_ = call.final;
-          const auto ap = aim_point(in, call.rdot_d_mps);
+          const AimPoint<A> ap = aim_point(in, range, call.rdot_d);
           if (ap.status == lo::Status::ok) {
-            target_ = {ap.r_aim_m, in.t_s + ap.t_go_s};
-            if (n_aim_ < kMaxRecords) aims_[n_aim_++] = {in.t_s, target_.t_arrive_s, target_.r_aim_m};
-            plan_ = choose_engines(rdot, fx::abval(ap.dv_mps), mass_kg_, ascent_prop_kg_, cfg_.engines);
-            t_call_ = in.t_s;
+            call_ = call;
+            target_ = {ap.r_aim, in.t + ap.t_go};
+            record_aim(in.t);
+            dv_call_ = fx::abval(ap.dv);
+            plan_ = choose_engines_on<A>(rdot, dv_call_, mass_, ascent_prop_, cap_, ascent_.v_e, cfg_.engines);
+            t_call_ = in.t;
             range_call_ = range;
             rdot_call_ = rdot;
-            dv_call_ = fx::abval(ap.dv_mps);
-            begin_orienting(plan_.first, in, false);
-            break;
+            begin_orienting(plan_.first, false);
+            // This cycle's required velocity is Delta-V-hat itself (the same Lambert: R-hat_LEM
+            // to R_CM(T'_A) in T_GO): no second solution (0.7 s of the LGC's time).
+            dv_now_ = ap.dv;
+            dv_now_valid_ = true;
+            called = true;
           }
         }
-        // Between thrust points: hold the braking attitude of the expected next thruster (the
-        // corrections are "essentially entirely along the line of sight", 7.6.1), so that little
-        // reorientation is left at the thrust point.
-        const ThrusterKind next = -rdot > cfg_.engines.rcs_capability_fps * kFtToM ? ThrusterKind::ascent
-                                                                                : ThrusterKind::rcs_2z;
-        out.thruster = ThrusterKind::none;
-        out.thruster_body_axis = thruster_spec(next, cfg_.engines).body_axis;
-        out.attitude_valid = true;
-        out.thrust_dir = los * (-1.0 / range);
-        break;
+        if (!called) {
+          // Between thrust points: hold the braking attitude of the expected next thruster (the
+          // corrections are "essentially entirely along the line of sight", 7.6.1), so that little
+          // reorientation is left at the thrust point.
+          out.axis = -rdot > cap_ ? ThrusterKind::ascent : ThrusterKind::rcs_2z;
+          out.attitude_valid = true;
+          out.thrust_dir = -u_los;
+        }
       }
-      default:
-        break;
     }
 
     if (mode_ == Mode::orienting) {
       // Required velocity from here to the aim point, for the direction.
-      const V3 dv = required_dv(in);
-      const ThrusterSpec th = thruster_spec(orient_kind_, cfg_.engines);
-      const V3 dir = fx::unit(dv);
-      const V3 axis = body_to_mci(th.body_axis, in);
+      const typename W::Vel dv = dv_now_valid_ ? dv_now_ : required_dv(in);
+      if (dv_now_valid_) dv_valid_ = true;
+      dv_now_valid_ = false;
+      const typename W::Unit dir = dv_valid_ ? fx::unit(dv) : -u_los;  // Lambert failed: keep braking
       out.thruster = orient_kind_;
-      out.thruster_body_axis = th.body_axis;
+      out.axis = orient_kind_;
       out.attitude_valid = true;
       out.thrust_dir = dir;
-      const double err_deg = std::acos(std::clamp(fx::dot(axis, dir), -1.0, 1.0)) * 180.0 / 3.141592653589793;
-      if (err_deg <= cfg_.burn.ignition_attitude_deg) {
+      const typename W::Unit axis = axis_of(orient_kind_);
+      if (dv_valid_ && fx::dot(axis, dir) >= cos_ignition_) {
         // Ignition. A continuation's aim point is redefined now, after the reorientation, from the
         // range it starts at (see the engine switch above).
-        V3 dv_ign = dv;
+        typename W::Vel dv_ign = dv;
         if (orient_continuation_) {
-          const auto ap = aim_point(in, call_.rdot_d_mps);
+          const AimPoint<A> ap = aim_point(in, range, call_.rdot_d);
           if (ap.status == lo::Status::ok) {
-            target_ = {ap.r_aim_m, in.t_s + ap.t_go_s};
-            if (n_aim_ < kMaxRecords) aims_[n_aim_++] = {in.t_s, target_.t_arrive_s, target_.r_aim_m};
-            dv_call_ = fx::abval(ap.dv_mps);
-            dv_ign = ap.dv_mps;
+            target_ = {ap.r_aim, in.t + ap.t_go};
+            record_aim(in.t);
+            dv_call_ = fx::abval(ap.dv);
+            dv_ign = ap.dv;
           }
         }
-        burn_.start(target_, th, mass_kg_, in.t_s, dv_ign, dv_ign + in.v_lem_mps);
+        burn_.start(target_, thruster_on<A>(orient_kind_, cfg_.engines), mass_, in.t, dv_ign, dv_ign + in.v_lem);
         mode_ = Mode::thrusting;
+        burn_started_ = true;
         if (n_thrust_ < kMaxRecords) {
-          ThrustPeriod& p = thrusts_[n_thrust_++];
-          p = ThrustPeriod{};
+          ThrustPeriodOn<A>& p = thrusts_[n_thrust_++];
+          p = ThrustPeriodOn<A>{};
           p.point = call_.point;
           p.final = call_.final;
           p.thruster = orient_kind_;
-          p.t_call_s = t_call_;
-          p.t_ignition_s = in.t_s;
-          p.range_m = range_call_;
-          p.rdot_mps = rdot_call_;
-          p.rdot_d_mps = call_.rdot_d_mps;
-          p.dv_impulsive_mps = dv_call_;
+          p.t_call = t_call_;
+          p.t_ignition = in.t;
+          p.range = range_call_;
+          p.rdot = rdot_call_;
+          p.rdot_d = call_.rdot_d;
+          p.dv_impulsive = dv_call_;
           p.continuation = orient_continuation_;
         }
       }
     }
 
     if (mode_ == Mode::thrusting && !cutoff_pending_) {
-      const bool first_cycle = burn_just_started();
-      const BurnStep s = burn_.step(in.t_s, in.r_lem_m, in.v_lem_mps,
-                                    first_cycle ? V3{} : in.dv_sensed_mps);
-      last_step_ = s;
+      const bool first_cycle = burn_started_;
+      burn_started_ = false;
+      const BurnStepOn<A> s = burn_.step(in.t, in.r_lem, in.v_lem, first_cycle ? typename W::Vel{} : in.dv_sensed);
       out.thruster = burn_.thruster().kind;
-      out.thruster_body_axis = burn_.thruster().body_axis;
+      out.axis = out.thruster;
       out.attitude_valid = true;
       out.thrust_dir = s.u_thrust;
+      last_u_ = s.u_thrust;
       out.engine_on = true;
-      double t_cut = s.cutoff ? s.t_cutoff_s : -1.0;
+      bool cut = s.cutoff;
+      typename W::Time t_cut = s.t_cutoff;
       if (plan_.switch_engines && burn_.thruster().kind == plan_.first) {
         // Fig. 7.45 cases 2, 3: the first engine stops when the closing rate reaches -capability.
         // d(Rdot)/dt = -(a_T u) . los-hat (the thrust changes the LEM velocity only).
-        const double rate = -burn_.thrust_accel_mps2() * fx::dot(s.u_thrust, los) / range;
-        if (rate > 0.0) {
-          const double t_sw = (plan_.switch_rdot_mps - rdot) / rate;
-          if (t_sw <= cfg_.burn.cycle_s && (t_cut < 0.0 || in.t_s + std::max(t_sw, 0.0) < t_cut)) {
-            t_cut = in.t_s + std::max(t_sw, 0.0);
+        const auto rate = -(burn_.thrust_accel() * fx::dot(s.u_thrust, u_los));  // B-7 m/cs^2
+        if (rate > decltype(rate){}) {
+          const typename W::Dt zero{};
+          const typename W::Dt t_sw = std::max(lo::detail::div<17>(plan_.switch_rdot - rdot, rate), zero);
+          const typename W::Time t_at = in.t + fx::rescale<28>(t_sw);
+          if (t_sw <= switch_window_ && (!cut || t_at < t_cut)) {
+            cut = true;
+            t_cut = t_at;
             switching_ = true;
           }
         }
       }
-      if (t_cut >= 0.0) {
+      if (cut) {
         out.cutoff = true;
-        out.t_cutoff_s = t_cut;
+        out.t_cutoff = t_cut;
         t_cutoff_ = t_cut;
         cutoff_pending_ = true;
       }
@@ -218,66 +283,57 @@ class TerminalProgram {
   Mode mode() const { return mode_; }
   bool ended() const { return mode_ == Mode::ended; }
   int thrust_periods() const { return n_thrust_; }
-  const ThrustPeriod& thrust_period(int i) const { return thrusts_[i]; }
+  const ThrustPeriodOn<A>& thrust_period(int i) const { return thrusts_[i]; }
   int aim_points() const { return n_aim_; }
-  const AimRecord& aim_record(int i) const { return aims_[i]; }
-  double mass_kg() const { return mass_kg_; }
-  double ascent_propellant_kg() const { return ascent_prop_kg_; }
-  const BurnStep& last_step() const { return last_step_; }
-  const Criteria& criteria() const { return criteria_; }
+  const AimRecordOn<A>& aim_record(int i) const { return aims_[i]; }
+  typename W::Mass mass() const { return mass_; }
+  typename W::Mass ascent_propellant() const { return ascent_prop_; }
 
  private:
-  struct AimSi {
-    lo::Status status;
-    double t_go_s;
-    V3 r_aim_m, dv_mps;
-  };
-  // Figs. 7.14, 7.15 on the reference arithmetic (SI in, SI out).
-  AimSi aim_point(const ProgramInput& in, double rdot_d_mps) const {
-    using R = fx::RefArith;
-    const auto ap = terminal_aim_point<R>(in.r_lem_m, in.v_lem_mps * 0.01, in.r_cm_m, in.v_cm_mps * 0.01,
-                                          rdot_d_mps * 0.01, lo::mu_m3ps2<R>(cfg_.mu_m3ps2));
-    return {ap.status, ap.t_go * 0.01, ap.r_aim, ap.dv * 100.0};
+  // Figs. 7.14, 7.15 at the range formed here.
+  AimPoint<A> aim_point(const ProgramInputOn<A>& in, typename W::Range range, typename W::Rate rdot_d) const {
+    return terminal_aim_point_at<A>(fx::rescale<27>(in.r_lem), in.v_lem, in.r_cm, in.v_cm, range, rdot_d, mu_);
   }
   // Lambert from the present estimate to the thrust period's aim point, at its T'_A.
-  V3 required_dv(const ProgramInput& in) const {
-    using R = fx::RefArith;
-    const auto l = intercept_velocity<R>(in.r_lem_m, target_.r_aim_m, lo::time_s<R>(target_.t_arrive_s - in.t_s),
-                                         lo::mu_m3ps2<R>(cfg_.mu_m3ps2));
-    if (l.status != lo::Status::ok) return fx::unit(in.r_lem_m - in.r_cm_m);  // keep braking attitude
-    return l.v1 * 100.0 - in.v_lem_mps;
+  typename W::Vel required_dv(const ProgramInputOn<A>& in) {
+    const auto l = intercept_velocity<A>(fx::rescale<27>(in.r_lem), target_.r_aim, target_.t_arrive - in.t, mu_);
+    dv_valid_ = l.status == lo::Status::ok;
+    if (!dv_valid_) return typename W::Vel{};
+    return l.v1 - in.v_lem;
   }
-  static V3 body_to_mci(const V3& b, const ProgramInput& in) {
-    return in.body_x * b[0] + in.body_y * b[1] + in.body_z * b[2];
+  void record_aim(typename W::Time t) {
+    if (n_aim_ < kMaxRecords) aims_[n_aim_++] = {t, target_.t_arrive, target_.r_aim};
   }
-  void begin_orienting(ThrusterKind k, const ProgramInput&, bool continuation) {
+  void begin_orienting(ThrusterKind k, bool continuation) {
     orient_kind_ = k;
     orient_continuation_ = continuation;
     mode_ = Mode::orienting;
-    burn_started_ = true;
-  }
-  bool burn_just_started() {
-    const bool b = burn_started_;
-    burn_started_ = false;
-    return b;
   }
 
   TerminalConfig cfg_;
-  Criteria criteria_;
-  TerminalBurn burn_;
-  double mass_kg_, ascent_prop_kg_;
+  typename W::Mu mu_;
+  CriteriaOn<A> criteria_;
+  TerminalBurnOn<A> burn_;
+  typename W::Mass mass_, ascent_prop_;
+  typename W::Rate cap_;
+  typename W::Dt switch_window_;  // the engine switch is set as a cutoff is (BurnConfig::cutoff_window_s)
+  typename W::Cosine cos_ignition_;
+  ThrusterOn<A> ascent_;
   Mode mode_ = Mode::coast;
-  ThrustCall call_{};
-  EnginePlan plan_{};
-  BurnTarget target_{};
+  ThrustCallOn<A> call_{};
+  EnginePlanOn<A> plan_{};
+  BurnTargetOn<A> target_{};
   ThrusterKind orient_kind_ = ThrusterKind::none;
-  bool orient_continuation_ = false, burn_started_ = false;
-  bool current_final_ = false, final_done_ = false;
+  bool orient_continuation_ = false, burn_started_ = false, dv_valid_ = false, dv_now_valid_ = false;
+  typename W::Vel dv_now_{};
+  typename W::Unit last_u_{};
   bool cutoff_pending_ = false, switching_ = false;
-  double t_cutoff_ = 0.0, t_call_ = 0.0, range_call_ = 0.0, rdot_call_ = 0.0, dv_call_ = 0.0;
-  BurnStep last_step_{};
-  std::array<ThrustPeriod, kMaxRecords> thrusts_{};
-  std::array<AimRecord, kMaxRecords> aims_{};
+  typename W::Time t_cutoff_{}, t_call_{};
+  typename W::Range range_call_{};
+  typename W::Rate rdot_call_{};
+  typename W::Speed dv_call_{};
+  std::array<ThrustPeriodOn<A>, kMaxRecords> thrusts_{};
+  std::array<AimRecordOn<A>, kMaxRecords> aims_{};
   int n_thrust_ = 0, n_aim_ = 0;
 };
 

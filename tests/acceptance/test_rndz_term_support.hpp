@@ -31,7 +31,7 @@
 #include "tools/ground/ascent_case.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
-#include "lgc/rendezvous/terminal_program.hpp"
+#include "lgc/rendezvous/terminal_reference.hpp"
 #include "sim/core/random.hpp"
 #include "sim/truth/rcs.hpp"
 #include "sim/truth/truth_sim.hpp"
@@ -199,6 +199,30 @@ struct RunSetup {
   // (rms angle this), unknown to the LGC.
   double exec_error_mr = 0.0;
   double cutoff_sigma_fps = 0.0;  // sim thrust-termination dispersion of the ascent engine
+  // Fly TerminalProgramOn<FlightArith> beside the reference, open loop on the same inputs rounded
+  // to the LGC's words (RN B24 m, VN B7 m/cs, the CM at B27 m, TIME at B28 cs), and compare.
+  bool flight_twin = false;
+};
+
+// The flight instance against the reference (RunSetup::flight_twin). A cutoff's allowance is the
+// flight aim point's Delta-V-hat error (0.015 m/s, tests/lgc/test_rndz_term_guidance.cpp) over the
+// thruster's a_T, plus 1 cs (the B28 cs time word: the cutoff and TIME rounded).
+struct FlightTwin {
+  int cycles = 0;
+  int mismatches = 0;            // cycles whose mode, engine-on or cutoff decision differed
+  int periods = -1;              // the flight instance's thrust periods
+  double worst_cut_s = 0;        // |t_cutoff flight - reference|, worst
+  double worst_cut_ratio = 0;    // ... over its allowance
+  double worst_dv_fps = 0;       // |sensed Delta-V of a period|, flight - reference
+  std::string first_mismatch;    // what differed, the first time
+  // A decision at a threshold can fall a cycle apart when the reference stands within the words'
+  // allowance of it: a schedule range within 0.5 m (the CM's B27 m word rounds 0.43 m at most, the
+  // LEM's B24 0.05 m), the ignition attitude within 0.02 deg of its limit, T_go within 0.05 s of
+  // the cutoff window. Counted here, not as mismatches; after a thrust point or an ignition a
+  // cycle apart the two programs fly different thrust periods, so the comparison stops there.
+  int straddles = 0;
+  std::string first_straddle;
+  bool stopped = false;
 };
 
 struct Sample {
@@ -222,6 +246,7 @@ struct RunResult {
   double miss_ft = 0, t_closest_s = 0;   // closest approach coasting after the last thrust period
   double dv_total_fps = 0;               // sensed, all thrust periods
   double nav_pos_err_end_ft = 0, nav_vel_err_end_fps = 0;
+  FlightTwin twin;
   double duration_s() const { return t_500ft_s - t_5nm_s; }
   std::vector<Sample> profile;
 };
@@ -264,6 +289,9 @@ inline RunResult run(const RunSetup& su) {
   cfg.engines.ascent_propellant_lb = su.ascent_propellant_lb;
   term::TerminalProgram prog(cfg, su.weight_lb * kLbToKg);
   term::TerminalNav tnav(cfg.nav);
+  using F = lgc::fixed::FlightArith;
+  namespace fdim = lgc::fixed::dim;
+  term::TerminalProgramOn<F> fprog(cfg, F::q<16, fdim::Kg>(su.weight_lb * kLbToKg));
 
   auto to_ns = [](double s) { return static_cast<sim::time_ns>(std::llround(s * 1e9)); };
   auto lem_state = [&](lgcb::truth_state_t& ts) {
@@ -279,7 +307,10 @@ inline RunResult run(const RunSetup& su) {
   };
 
   const double dt = cfg.burn.cycle_s;
-  const double t0 = st.t_5nm_s - (su.perfect_nav ? 20.0 : su.nav_start_before_5nm_s);
+  double t0 = st.t_5nm_s - (su.perfect_nav ? 20.0 : su.nav_start_before_5nm_s);
+  // The flight twin's TIME is a B28 cs word: its cycles fall on whole centiseconds, as PIPTIME's do,
+  // so that the state it is given is the state at its TIME (1650 m/s x 5 ms is 8 m).
+  if (su.flight_twin) t0 = std::round(t0 * 100.0) / 100.0;
   truth.advance_to(to_ns(t0));
   lgcb::truth_state_t ts{};
   S6 lem = lem_state(ts);
@@ -403,7 +434,68 @@ inline RunResult run(const RunSetup& su) {
     in.body_y = v3(c.col(1));
     in.body_z = v3(c.col(2));
     const bool was_ended = prog.ended();
+    const double mass_before_kg = prog.mass_kg();
     const term::ProgramOutput out = prog.cycle(in);
+    if (su.flight_twin && !res.twin.stopped) {
+      term::ProgramInputOn<F> fi;
+      fi.t = F::q<28, fdim::Cs>(std::round(t * 100.0));
+      fi.r_lem = F::v<24, fdim::M>(in.r_lem_m[0], in.r_lem_m[1], in.r_lem_m[2]);
+      fi.v_lem = F::v<7, fdim::MPerCs>(in.v_lem_mps[0] * 0.01, in.v_lem_mps[1] * 0.01, in.v_lem_mps[2] * 0.01);
+      fi.r_cm = F::v<27, fdim::M>(in.r_cm_m[0], in.r_cm_m[1], in.r_cm_m[2]);
+      fi.v_cm = F::v<7, fdim::MPerCs>(in.v_cm_mps[0] * 0.01, in.v_cm_mps[1] * 0.01, in.v_cm_mps[2] * 0.01);
+      fi.dv_sensed = F::v<7, fdim::MPerCs>(in.dv_sensed_mps[0] * 0.01, in.dv_sensed_mps[1] * 0.01, in.dv_sensed_mps[2] * 0.01);
+      const auto fo = fprog.cycle(fi, [&](term::ThrusterKind k) {
+        const term::V3 b = term::body_axis_of(k);
+        const term::V3 a = in.body_x * b[0] + in.body_y * b[1] + in.body_z * b[2];
+        return F::v<1>(a[0], a[1], a[2]);
+      });
+      // The reference's own margins to its thresholds at this cycle.
+      const double range_ref_m = lgc::fixed::abval(in.r_cm_m - in.r_lem_m);
+      double range_margin_m = 1e9;
+      for (double r_nm : cfg.criteria.schedule_range_nm) range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - r_nm * kNmToM));
+      range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - cfg.criteria.dock_range_ft * kFtToM));
+      double ignition_margin_deg = 1e9;
+      if (out.attitude_valid && out.thruster != term::ThrusterKind::none) {
+        const term::V3 b = term::body_axis_of(out.thruster);
+        const term::V3 a = in.body_x * b[0] + in.body_y * b[1] + in.body_z * b[2];
+        const double ang = std::acos(std::clamp(lgc::fixed::dot(a, out.thrust_dir), -1.0, 1.0)) / kDeg;
+        ignition_margin_deg = std::fabs(ang - cfg.burn.ignition_attitude_deg);
+      }
+      const auto window_margin_s = [&](bool cut, double t_cut_s) {
+        return cut ? std::fabs(t_cut_s - t - cfg.burn.cutoff_window_s) : 1e9;
+      };
+      const bool cut_only = fo.mode == out.mode && fo.engine_on == out.engine_on && fo.cutoff != out.cutoff;
+      const bool benign_cut = cut_only && std::min(window_margin_s(out.cutoff, out.t_cutoff_s),
+                                                   window_margin_s(fo.cutoff, fo.t_cutoff.to_double() * 0.01)) < 0.05;
+      ++res.twin.cycles;
+      const bool differ = fo.mode != out.mode || fo.engine_on != out.engine_on || fo.cutoff != out.cutoff;
+      const bool straddle = differ && (benign_cut || range_margin_m < 0.5 || ignition_margin_deg < 0.02);
+      if (straddle) {
+        if (res.twin.straddles++ == 0) {
+          char b[200];
+          std::snprintf(b, sizeof b, "t %.1f s: mode %d/%d engine %d/%d cutoff %d/%d; range margin %.2f m, ignition margin %.3f deg",
+                        t, static_cast<int>(fo.mode), static_cast<int>(out.mode), fo.engine_on, out.engine_on, fo.cutoff,
+                        out.cutoff, range_margin_m, ignition_margin_deg);
+          res.twin.first_straddle = b;
+        }
+        if (!benign_cut) res.twin.stopped = true;
+      } else if (differ) {
+        if (res.twin.mismatches++ == 0) {
+          char b[200];
+          std::snprintf(b, sizeof b, "t %.1f s: mode %d/%d engine %d/%d cutoff %d/%d at %.3f/%.3f s", t, static_cast<int>(fo.mode),
+                        static_cast<int>(out.mode), fo.engine_on, out.engine_on, fo.cutoff, out.cutoff,
+                        fo.t_cutoff.to_double() * 0.01, out.t_cutoff_s);
+          res.twin.first_mismatch = b;
+        }
+      }
+      if (fo.cutoff && out.cutoff) {
+        const term::ThrusterSpec th = term::thruster_spec(out.thruster, cfg.engines);
+        const double allow_s = 0.015 / (th.thrust_n / mass_before_kg) + 0.01;
+        const double d = std::fabs(fo.t_cutoff.to_double() * 0.01 - out.t_cutoff_s);
+        res.twin.worst_cut_s = std::max(res.twin.worst_cut_s, d);
+        res.twin.worst_cut_ratio = std::max(res.twin.worst_cut_ratio, d / allow_s);
+      }
+    }
     if (prog.thrust_periods() > periods_seen) {  // a new thrust period: its IMU execution error
       periods_seen = prog.thrust_periods();
       // Isotropic: each component N(0, sigma / sqrt 2), so the angle between the true and the
@@ -433,17 +525,19 @@ inline RunResult run(const RunSetup& su) {
     thrust_from = thrust_to = -1;
     // The truth integrator needs a cutoff at least a little way from the cycle boundaries (CVODE
     // refuses a stop time within rounding of its start): 1 ms, far below a 2 s cycle.
-    double t_cut = out.cutoff ? std::clamp(out.t_cutoff_s, t + 1e-3, t + dt - 1e-3) : 0.0;
-    const bool fire = out.engine_on && !(out.cutoff && out.t_cutoff_s < t + 1e-3);
+    // A cutoff set ahead of this cycle (BurnConfig::cutoff_window_s) falls in a later one: fire on.
+    const bool cut_now = out.cutoff && out.t_cutoff_s < t + dt - 1e-3;
+    double t_cut = cut_now ? std::clamp(out.t_cutoff_s, t + 1e-3, t + dt - 1e-3) : 0.0;
+    const bool fire = out.engine_on && !(cut_now && out.t_cutoff_s < t + 1e-3);
     if (fire) {
       cmd.ascent_engine_on = out.thruster == term::ThrusterKind::ascent;
       cmd.rcs_jets = jets_for(out.thruster);
       thrust_from = t;
-      thrust_to = out.cutoff ? t_cut : t + dt;
+      thrust_to = cut_now ? t_cut : t + dt;
     }
     engine_on = fire;
     truth.command(sim::Vehicle::lem, cmd);
-    if (out.cutoff && fire) {
+    if (cut_now && fire) {
       lgcb::effector_cmd_t off = cmd;
       off.t_ns = to_ns(t_cut);
       off.ascent_engine_on = false;
@@ -451,7 +545,7 @@ inline RunResult run(const RunSetup& su) {
       truth.command(sim::Vehicle::lem, off);
       const int n = prog.thrust_periods();
       if (n > 0 && prog.thrust_period(n - 1).final) final_cutoff_seen = true;
-    } else if (out.cutoff) {
+    } else if (cut_now) {
       const int n = prog.thrust_periods();
       if (n > 0 && prog.thrust_period(n - 1).final) final_cutoff_seen = true;
     }
@@ -489,6 +583,12 @@ inline RunResult run(const RunSetup& su) {
     res.dv_total_fps += prog.thrust_period(i).dv_sensed_mps / kFtToM;
   }
   for (int i = 0; i < prog.aim_points(); ++i) res.aims.push_back(prog.aim_record(i));
+  if (su.flight_twin && !res.twin.stopped) {
+    res.twin.periods = fprog.thrust_periods();
+    for (int i = 0; i < std::min(fprog.thrust_periods(), prog.thrust_periods()); ++i)
+      res.twin.worst_dv_fps = std::max(res.twin.worst_dv_fps, std::fabs(fprog.thrust_period(i).dv_sensed.to_double() * 100.0 -
+                                                                          prog.thrust_period(i).dv_sensed_mps) / kFtToM);
+  }
   if (!res.aims.empty()) {
     const Vector3d last = ev(res.aims.back().r_aim_m);
     res.aim_shift_deg = std::acos(std::clamp(last.normalized().dot(st.r_aim.normalized()), -1.0, 1.0)) / kDeg;

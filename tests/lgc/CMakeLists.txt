@@ -79,6 +79,11 @@ endif()
 
 # ---- rendezvous navigation and SVC logic (lgcb::lgc_rendezvous; issue 6) ----
 lgcb_lgc_tests(rndz lgcb::lgc_rendezvous)
+# The terminal phase's flight path names no double (compile/p20_terminal_flight_path.cpp, issue 13);
+# the check that the poison bites is p20's negative twin, or: add terminal_reference.hpp after it.
+add_test(NAME p20_terminal_flight_path_no_double
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/compile/p20_terminal_flight_path.cpp
+    -DINC=${PROJECT_SOURCE_DIR} -DEXPECT=pass -P ${CMAKE_CURRENT_SOURCE_DIR}/compile/expect_compile.cmake)
 # ---- end rendezvous navigation ----
 
 # ---- R12, the landing radar's update in the LGC (lgcb::lgc_node; issue 14 item 4) ----

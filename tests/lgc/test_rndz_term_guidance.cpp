@@ -3,10 +3,11 @@
 // a thrust period (7.6.1) flown on a constant-thrust integrator with its own mass flow.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "lgc/rendezvous/terminal_burn.hpp"
+#include "lgc/rendezvous/terminal_reference.hpp"
 #include "test_rndz_truth.hpp"
 #include "sim/core/units.hpp"
 
@@ -108,10 +109,14 @@ struct Flown {
   double t_end, dv_sensed[3];
   int cycles;
 };
-Flown fly(tm::TerminalBurn& burn, S6 s, double t0, double m0, const tm::ThrusterSpec& th) {
+// on_cycle(t, state, sensed dv of the last cycle) is called before each guidance cycle (the
+// flight twin below steps there).
+template <class OnCycle>
+Flown fly(tm::TerminalBurn& burn, S6 s, double t0, double m0, const tm::ThrusterSpec& th, OnCycle&& on_cycle) {
   Flown f{s, t0, {0, 0, 0}, 0};
   double m = m0, t = t0, dv_last[3] = {0, 0, 0};
   for (int k = 0; k < 200; ++k) {
+    on_cycle(t, f.s, dv_last);
     const tm::BurnStep st = burn.step(t, pos(f.s), vel(f.s), tm::V3{{dv_last[0], dv_last[1], dv_last[2]}});
     const double t_stop = st.cutoff ? st.t_cutoff_s : t + 2.0;
     const int n = 40;
@@ -145,6 +150,9 @@ Flown fly(tm::TerminalBurn& burn, S6 s, double t0, double m0, const tm::Thruster
   }
   f.t_end = t;
   return f;
+}
+Flown fly(tm::TerminalBurn& burn, S6 s, double t0, double m0, const tm::ThrusterSpec& th) {
+  return fly(burn, s, t0, m0, th, [](double, const S6&, const double*) {});
 }
 
 // 7.6.1: the explicit equations steer the thrust period so that the LEM "will pass through the aim
@@ -196,6 +204,75 @@ TEST(RndzTermBurn, DeltaVDeliversTheCommandedCorrection) {
   EXPECT_NEAR(lgc::fixed::abval(got - dv) / kFtToM, 0.0, 0.01);
   // Burn time: the rocket equation for |dV|.
   EXPECT_NEAR(f.t_end, 2032.0 * th.v_e_mps / th.thrust_n * (1 - std::exp(-lgc::fixed::abval(dv) / th.v_e_mps)), 0.01);
+}
+
+// The thrust period on the flight words against the reference, open loop on the same states: the
+// reference burn flies the test integrator; before each cycle the flight burn (TerminalBurnOn<F>)
+// gets the same state rounded to SERVICER's words (B24 m, B7 m/cs) and the same sensed velocity at
+// B7, its target rounded to B27 m and its B28 cs time. Allowance for the cutoff: the flight
+// Delta-V-hat / Lambert error (0.015 m/s, RndzTermAimPoint.FlightAgreesWithReference) over a_T,
+// plus the B28 cs time word's 1 cs; for the steering, the same velocity error over the velocity
+// still to be gained, plus 0.005 deg (UNIT's rounding, 2^-27 rad, and the 2^-21 m/cs of V_g).
+TEST(RndzTermBurn, FlightCutoffAgainstReference) {
+  namespace dim = lgc::fixed::dim;
+  const tm::EngineChoiceConfig e;
+  const struct {
+    Case k;
+    tm::ThrusterKind th;
+  } runs[] = {{kCases[0], tm::ThrusterKind::rcs_2z}, {kCases[1], tm::ThrusterKind::rcs_2z},
+              {kCases[2], tm::ThrusterKind::rcs_2z}, {kCases[3], tm::ThrusterKind::ascent}};
+  double worst_cut_over_allow = 0;
+  for (const tm::Steering mode : {tm::Steering::explicit_guidance, tm::Steering::delta_v}) {
+    for (const auto& run : runs) {
+      const Pair p = terminal_pair(run.k.range_nm * kNmToM, run.k.rdot_fps);
+      const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
+                                                run.k.rdot_d_fps * kFtToM * 0.01, lo::mu_m3ps2<R>(kMu));
+      ASSERT_EQ(ap.status, lo::Status::ok);
+      tm::BurnConfig bc;
+      bc.steering = mode;
+      const auto th = tm::thruster_spec(run.th, e);
+      const double m0 = 4480 * 0.45359237;
+      // Both on the time word's T'_A (whole cs): R_CM(T'_A) with a T'_A moved by the rounding
+      // would be another target (the CM moves 16 m/cs).
+      const double t_arrive_cs = std::round(ap.t_go);
+      tm::TerminalBurn burn(bc, kMu);
+      burn.start({ap.r_aim, t_arrive_cs * 0.01}, th, m0, 0.0, ap.dv * 100.0, ap.v_c * 100.0);
+      tm::TerminalBurnOn<F> fb(bc, lo::mu_m3ps2<F>(kMu));
+      const auto vf = [](const tm::V3& v_mpcs) { return F::v<7, dim::MPerCs>(v_mpcs[0], v_mpcs[1], v_mpcs[2]); };
+      fb.start({F::v<27, dim::M>(ap.r_aim[0], ap.r_aim[1], ap.r_aim[2]), F::q<28, dim::Cs>(t_arrive_cs)},
+               tm::thruster_on<F>(run.th, e), F::q<16, dim::Kg>(m0), F::q<28, dim::Cs>(0.0), vf(ap.dv), vf(ap.v_c));
+      double t_cut_f = -1, worst_deg = 0;
+      bool first = true;
+      const Flown f = fly(burn, p.lem, 0.0, m0, th, [&](double t, const S6& st, const double* dv) {
+        const bool was_first = first;
+        first = false;
+        const auto dvs = was_first ? F::v<7, dim::MPerCs>(0, 0, 0) : F::v<7, dim::MPerCs>(dv[0] * 0.01, dv[1] * 0.01, dv[2] * 0.01);
+        const auto s = fb.step(F::q<28, dim::Cs>(std::round(t * 100.0)), F::v<24, dim::M>(st[0], st[1], st[2]),
+                               F::v<7, dim::MPerCs>(st[3] * 0.01, st[4] * 0.01, st[5] * 0.01), dvs);
+        if (s.cutoff && t_cut_f < 0) t_cut_f = s.t_cutoff.to_double() * 0.01;
+        // The reference's direction at this cycle, from its own step on a copy.
+        tm::TerminalBurn copy = burn;
+        const auto r = copy.step(t, pos(st), vel(st), was_first ? tm::V3{} : tm::V3{{dv[0], dv[1], dv[2]}});
+        const tm::V3 uf{{s.u_thrust[0].to_double(), s.u_thrust[1].to_double(), s.u_thrust[2].to_double()}};
+        // Over the velocity still to be gained (a_T T_go): the same velocity error turns the
+        // direction more as the correction nears its end.
+        const double vg_mps = std::max(th.thrust_n / r.mass_kg * r.t_go_s, 0.1);
+        const double allow = std::atan(0.015 / vg_mps) * 180 / M_PI + 0.005;
+        worst_deg = std::max(worst_deg, std::acos(std::min(1.0, lgc::fixed::dot(uf, r.u_thrust))) * 180 / M_PI / allow);
+      });
+      ASSERT_GT(t_cut_f, 0.0);
+      const double a_t = th.thrust_n / m0;
+      const double allow_s = 0.015 / a_t + 0.01;
+      std::printf("%s %s R %.2f nm: cutoff flight %.3f s ref %.3f s (%.4f s, allowance %.4f s); steering worst %.2f of "
+                  "its allowance\n",
+                  mode == tm::Steering::delta_v ? "delta_v " : "explicit", tm::to_string(run.th), run.k.range_nm, t_cut_f,
+                  f.t_end, t_cut_f - f.t_end, allow_s, worst_deg);
+      EXPECT_LE(std::fabs(t_cut_f - f.t_end), allow_s);
+      EXPECT_LE(worst_deg, 1.0);
+      worst_cut_over_allow = std::max(worst_cut_over_allow, std::fabs(t_cut_f - f.t_end) / allow_s);
+    }
+  }
+  std::printf("worst cutoff difference: %.2f of its allowance\n", worst_cut_over_allow);
 }
 
 }  // namespace

@@ -5,8 +5,7 @@
 
 #include <cmath>
 
-#include "lgc/rendezvous/terminal_criteria.hpp"
-#include "lgc/rendezvous/terminal_engine.hpp"
+#include "lgc/rendezvous/terminal_reference.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 #include "test_rndz_case.hpp"
 #include "sim/core/units.hpp"

@@ -109,6 +109,14 @@ void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
         p.cutoff_judged = true;
       }
   }
+  if (!ended_) {
+    duty_sum_ += d.duty_average;
+    duty_max_ = std::max(duty_max_, d.duty_average);
+    const double mct = value(d, "TRMMCT", 0);
+    mct_sum_ += mct;
+    mct_max_ = std::max(mct_max_, mct);
+    ++duty_n_;
+  }
   if ((flag & 8) && !ended_) {
     ended_ = true;
     t_end_s_ = sim::to_seconds(d.t_ns);
@@ -132,6 +140,10 @@ nlohmann::ordered_json TerminalReport::json() const {
   j["truth_range_rate_at_500ft_fps"] = rdot_dock_range_fps_;
   j["truth_5nm_to_500ft_s"] = t_start_range_s_ >= 0 && t_dock_range_s_ >= 0 ? t_dock_range_s_ - t_start_range_s_ : -1.0;
   j["truth_closest_ft"] = closest_ft_;
+  j["lgc_duty_mean_phase"] = duty_n_ ? duty_sum_ / duty_n_ : 0.0;
+  j["lgc_duty_max_phase"] = duty_max_;
+  j["guidance_cycle_mct_mean"] = duty_n_ ? mct_sum_ / duty_n_ : 0.0;
+  j["guidance_cycle_mct_max"] = mct_max_;
   j["truth_t_closest_s"] = t_closest_s_;
   static const char* kNames[] = {"none", "rcs_2z", "rcs_4x", "ascent"};
   nlohmann::ordered_json p = nlohmann::ordered_json::array();

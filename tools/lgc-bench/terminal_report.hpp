@@ -56,6 +56,10 @@ class TerminalReport {
 
   bool seen_ = false, ended_ = false;
   double t_phase_start_s_ = -1, t_end_s_ = -1, range_end_ft_ = 0, rdot_end_fps_ = 0, mass_start_lb_ = 0;
+  // The LGC's load over the phase (start to the docking range), from its downlink: the duty
+  // (running average) and TRMMCT, the MCTs the last guidance cycle of the phase counted.
+  double duty_sum_ = 0, duty_max_ = 0, mct_sum_ = 0, mct_max_ = 0;
+  int duty_n_ = 0;
   std::vector<ThrustPeriod> periods_;
 };
 
