@@ -788,12 +788,12 @@ disagreements:
     r446: "Fig. 7.45, case 3, coast B to E (reorientation 90 deg)"
     units: "s"
     r446_value: 15
-    measured: 11.29197619
-    difference: -3.70802  # measured - r446_value; the check: check |ours - R-446| <= 2
+    measured: 11.28365625
+    difference: -3.71634  # measured - r446_value; the check: check |ours - R-446| <= 2
     band: 1.1e-05
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_45 RndzTermFig745.Case3ReorientationCoastAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_rndz_term_fig7_45 RndzTermFig745.Case3ReorientationCoastAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 (11.29197619, the same at 0db9072); re-recorded 2026-12-24 on branch p20term (issue 13): the ascent engine's stop at -200 fps is now set as a cutoff is, at the first cycle that predicts it within cutoff_window_s (3 s) rather than within the 2 s cycle, so the LGC sets it before it is due; predicted from that earlier cycle's d(Rdot)/dt the stop comes 8 ms earlier and the coast B-E is 0.0083 s shorter"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
     cause: "A kinematic 10 deg/s slew (the truth simulation's rate limit) turns 90 deg in 9 s, plus the wait for the next 2 s guidance cycle; R-446's 15 s implies a slower turn or a settling time it does not state."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
