@@ -1737,12 +1737,12 @@ disagreements:
     r446: "R-446 7.6 terminal schedule: -5 fps at 500 ft (the chain through an abort at 300 s)"
     units: "fps"
     r446_value: -5
-    measured: -6.370420484
-    difference: -1.370420484  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 6.37e-06
+    measured: -6.050142159
+    difference: -1.050142159  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 6.05e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort_chain LgcAbortChain.Hohmann300FromSeparationTo500Ft; scenarios/r446/abort_chain_hohmann_300.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort_chain LgcAbortChain.Hohmann300FromSeparationTo500Ft; scenarios/r446/abort_chain_hohmann_300.yaml; recorded 2026-12-24 (-6.370420484); re-recorded 2026-12-24 on branch p20term (issue 13): the terminal phase flies on the flight words with its MCTs counted (a thrust point's cycle 1.2-1.4 s, ignitions 1.2-2.8 s later) and sets its cutoffs up to 3 s ahead; the same midcourse (96 marks, 8.39 fps), the ascent engine's braking now ends at -119.7 fps (was -123.1), the third braking at -6.2 fps (was -6.5): 500 ft at -6.05 fps"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
     cause: "The terminal phase's third braking burn (RCS, at 0.25 nm, 1,500 ft) ends at -6.5 fps instead of the schedule's -5 (from -22 fps: 15.5 fps measured against the 17 commanded), so 500 ft is passed at -6.4 fps. The same schedule gives -5.0 +- 1 after the ascent (test_lgc_chain_dock); after the abort the closing at 5 nm is 337 fps (the ascent's 143), the first braking by the ascent engine, and the last RCS burn's cutoff comes from the acceleration measured on the earlier burns. Not traced further."
     docs: "docs/lgc-abort.md#rendezvous-after-the-abort-and-speed"
