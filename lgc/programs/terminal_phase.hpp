@@ -58,7 +58,9 @@ struct TerminalCycleOut {
   typename A::template V<1> body_x_ref{}, normal_ref{};
   int jets = 0;                // RCS jets to fire from now on (channels 5, 6)
   bool ascent_engine = false;  // ascent engine on (channel 11)
-  bool ignite = false;         // the thruster above starts now
+  bool ignite = false;         // the thruster above starts now (at the step's completion) ...
+  bool ignite_ahead = false;   // ... or at t_ignition, a later PIPTIME (a Waitlist task)
+  typename rendezvous::terminal::Words<A>::Time t_ignition{};
   bool cutoff = false;         // everything off at t_cutoff (a Waitlist task)
   typename rendezvous::terminal::Words<A>::Time t_cutoff{};
   bool ended = false;          // the docking range was reached this cycle
@@ -195,12 +197,14 @@ TerminalCycleOut<A> TerminalPhase<A>::cycle(Erasable& e, const TerminalCycleIn<A
   // A thruster fires from its ignition to its cutoff; the program repeats a cutoff it set ahead
   // (BurnConfig::cutoff_window_s) until it has passed, and P20 sets it once.
   const bool thrusting = po.engine_on && !(po.cutoff && po.t_cutoff <= in.t);
-  if (thrusting && !firing_) {
+  if (po.ignite_ahead || (thrusting && !firing_)) {
     out.ignite = true;
+    out.ignite_ahead = po.ignite_ahead;
+    out.t_ignition = po.t_ignition;
     firing_ = true;
     cut_set_ = false;
   }
-  if (thrusting) {
+  if (thrusting || po.ignite_ahead) {
     out.jets = jets_for(po.thruster);
     out.ascent_engine = po.thruster == rendezvous::terminal::ThrusterKind::ascent;
   }
@@ -209,7 +213,7 @@ TerminalCycleOut<A> TerminalPhase<A>::cycle(Erasable& e, const TerminalCycleIn<A
     out.t_cutoff = po.t_cutoff;
     cut_set_ = true;
   }
-  if (!thrusting) firing_ = false;
+  if (!thrusting && !po.ignite_ahead) firing_ = false;
 
   int f = kStarted;
   if (po.mode == rendezvous::terminal::Mode::orienting) f |= kOrienting;

@@ -103,7 +103,9 @@ class TerminalThrusting {
     for (int i = 0; i < 3; ++i) in.cdu[i] = cdu_angle(e, i);
     const TerminalCycleOut<A> out = term_->cycle(e, in);
     if (out.point) p_.point_body(ctx, out.body_x_ref, out.normal_ref, drive_);
-    if (out.ignite) {
+    if (out.ignite && out.ignite_ahead) {
+      schedule_ignition(ctx, rv::terminal::centiseconds(out.t_ignition), out.jets, out.ascent_engine);
+    } else if (out.ignite) {
       set_jet_mask(ctx, out.jets);
       // The channel writes take effect when this step completes (its cycles run first): that is
       // the ignition.
@@ -118,7 +120,9 @@ class TerminalThrusting {
   Step restart(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
     if (!started()) return Step::done();
-    if (cut_pending_) {
+    if (ign_pending_) {
+      schedule_ignition(ctx, ign_t_cs_, ign_jets_, ign_ascent_);
+    } else if (cut_pending_) {
       if (ascent_on_) ascent_engine_on(ctx);
       schedule_cutoff(ctx, cut_t_cs_);
     } else if (ascent_on_) {
@@ -182,6 +186,26 @@ class TerminalThrusting {
     ctx.set_channel(io::chan::kEngineOn, true);
   }
 
+  // A thrust point found a cycle ahead (BurnConfig::thrust_point_ahead): the thruster lit at its
+  // PIPTIME by a Waitlist task (P20TIG), or at once if a restart has let that time pass.
+  void schedule_ignition(Context& ctx, std::int64_t t_cs, int jets, bool ascent) {
+    const int seq = ++ign_seq_;
+    ign_t_cs_ = t_cs;
+    ign_jets_ = jets;
+    ign_ascent_ = ascent;
+    ign_pending_ = true;
+    const sim::time_ns at_ns = std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(t_cs) * 10'000'000);
+    ctx.waitlist_at(at_ns, "P20TIG", [this, seq](Context& c2) {
+      mct::charge(10 * fx::cost_basis::kTwo);
+      if (seq != ign_seq_ || !ign_pending_) return;
+      ign_pending_ = false;
+      set_jet_mask(c2, ign_jets_);
+      ascent_on_ = ign_ascent_;
+      if (ign_ascent_) ascent_engine_on(c2);
+      term_->note_ignition(p_.computer().erasable(), c2.time() / 10'000'000);
+    });
+  }
+
   void schedule_cutoff(Context& ctx, std::int64_t t_cs) {
     const int seq = ++cut_seq_;
     cut_t_cs_ = t_cs;
@@ -214,6 +238,10 @@ class TerminalThrusting {
   // What the restart re-establishes: a thrust period's cutoff and engine.
   std::int64_t cut_t_cs_ = 0;
   bool cut_pending_ = false, ascent_on_ = false;
+  // ... and an ignition set ahead, not yet lit.
+  int ign_seq_ = 0, ign_jets_ = 0;
+  std::int64_t ign_t_cs_ = 0;
+  bool ign_pending_ = false, ign_ascent_ = false;
 };
 
 }  // namespace lgc::programs::p20

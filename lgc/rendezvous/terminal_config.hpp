@@ -134,6 +134,13 @@ struct BurnConfig {
   // so that the steering is already held and the cutoff time is the count-down's either way.
   double cutoff_window_s = 3.0;
   double ignition_attitude_deg = 2.0;  // thrust axis within this of the command before ignition
+  // R-446 7.2.4.2 names each thrust point by its range. The LGC's step that finds one completes
+  // 1.2-1.5 s after PIPTIME (the aim point's Kepler and Lambert), and a thruster lit at the step's
+  // completion starts 130-200 ft inside the range. With this on, each coast cycle tests the
+  // criterion on the range predicted at the next PIPTIME (t + cycle_s), the aim point is computed
+  // from both states carried there (Average-G), and the thrust period is lit at that PIPTIME by a
+  // Waitlist task: on the range the schedule names, as a computer without latency would light it.
+  bool thrust_point_ahead = true;
 
   template <class V>
   void visit(V& a) {
@@ -149,6 +156,8 @@ struct BurnConfig {
             "must be at least cycle_s (a cutoff inside every cycle) and at most freeze_s (steering held)");
     a.field("ignition_attitude_deg", ignition_attitude_deg, "attitude error allowed at ignition [deg]");
     a.check(ignition_attitude_deg > 0.0, "must be positive");
+    a.field("thrust_point_ahead", thrust_point_ahead,
+            "find each thrust point a cycle ahead and light it at that PIPTIME (true), or at the step's completion (false)");
   }
 };
 

@@ -18,6 +18,7 @@
 #include "lgc/rendezvous/terminal_burn.hpp"
 #include "lgc/rendezvous/terminal_criteria.hpp"
 #include "lgc/rendezvous/terminal_engine.hpp"
+#include "lgc/rendezvous/word_extrapolation.hpp"
 
 namespace lgc::rendezvous::terminal {
 
@@ -41,6 +42,8 @@ struct ProgramOutputOn {
   bool attitude_valid = false;                  // point that axis along thrust_dir
   typename Words<A>::Unit thrust_dir{};         // reference axes, B1
   bool engine_on = false;                       // fire the thruster from now
+  bool ignite_ahead = false;                    // light the thruster at t_ignition, a later PIPTIME (BurnConfig::thrust_point_ahead)
+  typename Words<A>::Time t_ignition{};
   bool cutoff = false;                          // ... and stop it at t_cutoff (inside this cycle)
   typename Words<A>::Time t_cutoff{};
 };
@@ -104,6 +107,8 @@ class TerminalProgramOn {
         cap_(A::template q<1, fdim::MPerCs>(cfg.engines.rcs_capability_fps * kFtToM * 0.01)),
         switch_window_(A::template q<17, fdim::Cs>(cfg.burn.cutoff_window_s * 100.0)),
         cos_ignition_(fx::rescale<2>(fx::cos(A::template q<0, fdim::Rev>(cfg.burn.ignition_attitude_deg / 360.0)))),
+        ahead_(A::template q<11, fdim::Cs>(cfg.burn.thrust_point_ahead ? cfg.burn.cycle_s * 100.0 : 0.0)),
+        ahead_on_(cfg.burn.thrust_point_ahead),
         ascent_(thruster_on<A>(ThrusterKind::ascent, cfg.engines)) {}
 
   // One guidance cycle. axis_of(kind) gives the thruster's thrust axis in reference axes (B1 unit
@@ -166,23 +171,30 @@ class TerminalProgramOn {
       if (criteria_.at_docking_range(range)) {
         mode_ = Mode::ended;
       } else {
-        const ThrustCallOn<A> call = criteria_.check(range, rdot);
+        // The thrust point a cycle ahead (BurnConfig::thrust_point_ahead): the criterion on the
+        // range at the next PIPTIME, the coast's range rate held over the cycle.
+        const typename W::Range range_at_point = ahead_on_ ? range + fx::rescale<16>(rdot * ahead_) : range;
+        const ThrustCallOn<A> call = criteria_.check(range_at_point, rdot);
         bool called = false;
         if (call.thrust) {
-          const AimPoint<A> ap = aim_point(in, range, call.rdot_d);
+          const ProgramInputOn<A> at = ahead_on_ ? carried_ahead(in) : in;
+          const AimPoint<A> ap = aim_point(at, range_at_point, call.rdot_d);
           if (ap.status == lo::Status::ok) {
             call_ = call;
-            target_ = {ap.r_aim, in.t + ap.t_go};
-            record_aim(in.t);
+            target_ = {ap.r_aim, at.t + ap.t_go};
+            record_aim(at.t);
             dv_call_ = fx::abval(ap.dv);
             plan_ = choose_engines_on<A>(rdot, dv_call_, mass_, ascent_prop_, cap_, ascent_.v_e, cfg_.engines);
-            t_call_ = in.t;
-            range_call_ = range;
+            t_call_ = at.t;
+            range_call_ = range_at_point;
             rdot_call_ = rdot;
             begin_orienting(plan_.first, false);
+            point_ = at;
+            point_ahead_ = ahead_on_;
             // This cycle's required velocity is Delta-V-hat itself (the same Lambert: R-hat_LEM
             // to R_CM(T'_A) in T_GO): no second solution (0.7 s of the LGC's time).
             dv_now_ = ap.dv;
+            dv_now_t_ = at.t;
             dv_now_valid_ = true;
             called = true;
           }
@@ -198,11 +210,20 @@ class TerminalProgramOn {
       }
     }
 
+    bool lit_ahead = false;
     if (mode_ == Mode::orienting) {
-      // Required velocity from here to the aim point, for the direction.
-      const typename W::Vel dv = dv_now_valid_ ? dv_now_ : required_dv(in);
-      if (dv_now_valid_) dv_valid_ = true;
-      dv_now_valid_ = false;
+      // Required velocity from here to the aim point, for the direction; at a thrust point found
+      // ahead, from the states carried to it, where the ignition then is.
+      const ProgramInputOn<A>& at = point_ahead_ ? point_ : in;
+      const bool found_ahead = point_ahead_;
+      point_ahead_ = false;
+      // The thrust point's Delta-V-hat serves the cycle it was solved for: a point found ahead
+      // that the attitude does not let light at once ignites, once turned, on the next cycle's
+      // step without a second Lambert (0.35 s after PIPTIME instead of 1.3 s).
+      const bool reuse = dv_now_valid_ && (found_ahead || !(dv_now_t_ < in.t || in.t < dv_now_t_));
+      const typename W::Vel dv = reuse ? dv_now_ : required_dv(in);
+      if (reuse) dv_valid_ = true;
+      dv_now_valid_ = found_ahead;
       const typename W::Unit dir = dv_valid_ ? fx::unit(dv) : -u_los;  // Lambert failed: keep braking
       out.thruster = orient_kind_;
       out.axis = orient_kind_;
@@ -222,9 +243,18 @@ class TerminalProgramOn {
             dv_ign = ap.dv;
           }
         }
-        burn_.start(target_, thruster_on<A>(orient_kind_, cfg_.engines), mass_, in.t, dv_ign, dv_ign + in.v_lem);
+        burn_.start(target_, thruster_on<A>(orient_kind_, cfg_.engines), mass_, at.t, dv_ign, dv_ign + at.v_lem);
         mode_ = Mode::thrusting;
         burn_started_ = true;
+        t_ignition_ = at.t;
+        dv_now_valid_ = false;
+        if (at.t > in.t) {
+          // Lit by a Waitlist task at the thrust point's PIPTIME; the thrust period's first step
+          // is the next cycle's, at that time.
+          lit_ahead = true;
+          out.ignite_ahead = true;
+          out.t_ignition = at.t;
+        }
         if (n_thrust_ < kMaxRecords) {
           ThrustPeriodOn<A>& p = thrusts_[n_thrust_++];
           p = ThrustPeriodOn<A>{};
@@ -232,7 +262,7 @@ class TerminalProgramOn {
           p.final = call_.final;
           p.thruster = orient_kind_;
           p.t_call = t_call_;
-          p.t_ignition = in.t;
+          p.t_ignition = at.t;
           p.range = range_call_;
           p.rdot = rdot_call_;
           p.rdot_d = call_.rdot_d;
@@ -242,10 +272,13 @@ class TerminalProgramOn {
       }
     }
 
-    if (mode_ == Mode::thrusting && !cutoff_pending_) {
-      const bool first_cycle = burn_started_;
+    if (mode_ == Mode::thrusting && !cutoff_pending_ && !lit_ahead) {
+      // The first step after the ignition leaves out the cycle's sensed velocity when the cycle
+      // ended at or before the ignition (no thrust in it); after a restart that let the lit
+      // thruster run past its first PIPTIME, the step comes later and the cycle holds thrust.
+      const bool no_thrust_sensed = burn_started_ && !(t_ignition_ < in.t);
       burn_started_ = false;
-      const BurnStepOn<A> s = burn_.step(in.t, in.r_lem, in.v_lem, first_cycle ? typename W::Vel{} : in.dv_sensed);
+      const BurnStepOn<A> s = burn_.step(in.t, in.r_lem, in.v_lem, no_thrust_sensed ? typename W::Vel{} : in.dv_sensed);
       out.thruster = burn_.thruster().kind;
       out.axis = out.thruster;
       out.attitude_valid = true;
@@ -294,6 +327,19 @@ class TerminalProgramOn {
   AimPoint<A> aim_point(const ProgramInputOn<A>& in, typename W::Range range, typename W::Rate rdot_d) const {
     return terminal_aim_point_at<A>(fx::rescale<27>(in.r_lem), in.v_lem, in.r_cm, in.v_cm, range, rdot_d, mu_);
   }
+  // Both states carried over the cycle to the next PIPTIME by one Average-G step each (SERVICER's
+  // integrator; in coast, centimetres from the conic over 2 s), the CSM through RN's B24 m.
+  ProgramInputOn<A> carried_ahead(const ProgramInputOn<A>& in) const {
+    ProgramInputOn<A> at = in;
+    at.t = in.t + fx::rescale<28>(ahead_);
+    word::Gravity<A> g1;
+    word::state_step<A>(at.r_lem, at.v_lem, word::gravity<A>(in.r_lem, mu_).g, g1, ahead_, mu_);
+    typename W::Pos r_cm = fx::rescale<24>(in.r_cm);
+    word::state_step<A>(r_cm, at.v_cm, word::gravity<A>(r_cm, mu_).g, g1, ahead_, mu_);
+    at.r_cm = fx::rescale<27>(r_cm);
+    at.dv_sensed = typename W::Vel{};
+    return at;
+  }
   // Lambert from the present estimate to the thrust period's aim point, at its T'_A.
   typename W::Vel required_dv(const ProgramInputOn<A>& in) {
     const auto l = intercept_velocity<A>(fx::rescale<27>(in.r_lem), target_.r_aim, target_.t_arrive - in.t, mu_);
@@ -318,6 +364,10 @@ class TerminalProgramOn {
   typename W::Rate cap_;
   typename W::Dt switch_window_;  // the engine switch is set as a cutoff is (BurnConfig::cutoff_window_s)
   typename W::Cosine cos_ignition_;
+  word::HalfStep<A> ahead_;  // the next PIPTIME's lead (B11 cs: a cycle)
+  bool ahead_on_;
+  ProgramInputOn<A> point_{};  // the thrust point found ahead: both states carried to its PIPTIME
+  bool point_ahead_ = false;
   ThrusterOn<A> ascent_;
   Mode mode_ = Mode::coast;
   ThrustCallOn<A> call_{};
@@ -326,9 +376,10 @@ class TerminalProgramOn {
   ThrusterKind orient_kind_ = ThrusterKind::none;
   bool orient_continuation_ = false, burn_started_ = false, dv_valid_ = false, dv_now_valid_ = false;
   typename W::Vel dv_now_{};
+  typename W::Time dv_now_t_{};  // the time dv_now_ is for
   typename W::Unit last_u_{};
   bool cutoff_pending_ = false, switching_ = false;
-  typename W::Time t_cutoff_{}, t_call_{};
+  typename W::Time t_cutoff_{}, t_call_{}, t_ignition_{};
   typename W::Range range_call_{};
   typename W::Rate rdot_call_{};
   typename W::Speed dv_call_{};

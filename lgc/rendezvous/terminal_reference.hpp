@@ -138,6 +138,8 @@ struct ProgramOutput {
   bool engine_on = false;
   bool cutoff = false;
   double t_cutoff_s = 0.0;
+  bool ignite_ahead = false;  // light the thruster at t_ignition_s, the next cycle's time (BurnConfig::thrust_point_ahead)
+  double t_ignition_s = 0.0;
 };
 
 struct ThrustPeriod {
@@ -183,8 +185,8 @@ class TerminalProgram {
       return in.body_x * b[0] + in.body_y * b[1] + in.body_z * b[2];
     };
     const ProgramOutputOn<R> o = on_.cycle(x, axis_of);
-    return {o.mode, o.thruster, body_axis_of(o.axis), o.attitude_valid, o.thrust_dir, o.engine_on, o.cutoff,
-            o.t_cutoff * 0.01};
+    return {o.mode,   o.thruster,         body_axis_of(o.axis), o.attitude_valid, o.thrust_dir, o.engine_on,
+            o.cutoff, o.t_cutoff * 0.01,  o.ignite_ahead,       o.t_ignition * 0.01};
   }
 
   Mode mode() const { return on_.mode(); }

@@ -762,12 +762,12 @@ disagreements:
     r446: "Fig. 7.43, duration of the terminal phase (5 nm to 500 ft) flown with explicit guidance"
     units: "s"
     r446_value: 671.2
-    measured: 763.7978002
-    difference: 92.5978  # measured - r446_value; the check: check |ours - R-446| <= 20
-    band: 0.00076
+    measured: 763.7999573
+    difference: 92.59995734  # measured - r446_value; the check: check |ours - R-446| <= 20
+    band: 0.000764
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_43 RndzTermFig743.FixedScheduleExplicitGuidance; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_rndz_term_fig7_43 RndzTermFig743.FixedScheduleExplicitGuidance; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); re-recorded 2026-12-24 on p20merge (issue 13): the thrust points found a cycle ahead (BurnConfig::thrust_point_ahead), the aim point from the states carried to the next PIPTIME by Average-G"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation, perfect navigation)"
     cause: "Explicit guidance (7.6.1) arrives at T'_A and leaves each finite burn slower than Rdot_d, so the phase lasts about 90 s longer; R-446's timeline is that of Delta-V-hat applied as measured (7.2.4.2), which test FixedScheduleDeltaV reproduces."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"

@@ -167,20 +167,23 @@ TEST(LgcChainDock, LiftOffTo500ft) {
 
 namespace {
 
-// Restart protection (P20's restart groups 5, 6 and 3, lgc/programs/rendezvous_program.hpp): the same chain with six
+// Restart protection (P20's restart groups 5, 6 and 3, lgc/programs/rendezvous_program.hpp): the same chain with seven
 // GOJAMs, each where a restart loses something P20 must re-establish (the Waitlist and the
 // Executive are cleared, channels 11-14 reset): during P12's burn before P20 starts (its
 // engine-off poll), in a short midcourse burn whose cutoff task was already set, in a mark cycle
 // (the mark job and the radar reading), while the second correction orients (the correction job),
-// in the last 2 s of the second terminal thrust period (its cutoff task already set) and just
-// before the third's ignition. The run must come out as the run without restarts does against the double harness and
+// between the second terminal thrust point's step and its ignition at the next PIPTIME (the
+// ignition task P20TIG already set), in the last 2 s of the second terminal thrust period (its
+// cutoff task already set) and in the coast a few seconds before the third thrust point. The run must come out as the run without restarts does against the double harness and
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
-  // (Times re-chosen on issue 13's timeline, the navigation on the words: the first correction
-  // ignites at 1063.7 s, the second is decided at 2002.6 s and ignites at 2013.1 s after the
-  // restart, the second thrust period's cutoff task is set by 3477.15 s for 3477.23 s, the third
-  // ignites at 3645.4 s.)
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1064.6, 1575.85, 2007.0, 3477.15, 3641.0]"});
+  // (Times re-chosen on issue 13's timeline, the navigation and the terminal phase on the words,
+  // the thrust points found a cycle ahead: the first correction ignites at 1063.7 s, the second
+  // is decided at 2002.6 s and ignites at 2013.1 s after the restart; the second thrust point's
+  // step, at PIPTIME 3405.0 s, completes about 3406.4 s and sets its ignition for 3407.0 s; the
+  // second period's cutoff task is set by about 3475.0 s for 3476.23 s; the third thrust point
+  // is called at 3648.0 s, after the restart at 3644.0 s has moved SERVICER's cycle.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1064.6, 1575.85, 2007.0, 3406.6, 3475.6, 3644.0]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -190,7 +193,7 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   const auto& bt = base["lem_rendezvous"]["terminal"];
   const auto& c = s["lem_rendezvous"]["corrections"];
   const auto& bc = base["lem_rendezvous"]["corrections"];
-  std::printf("with 6 GOJAMs: %d hardware restarts; %zu corrections (base %zu); marks %d (base %d), missed %d\n",
+  std::printf("with 7 GOJAMs: %d hardware restarts; %zu corrections (base %zu); marks %d (base %d), missed %d\n",
               lgc["restarts_hardware"].get<int>(), c.size(), bc.size(), s["lem_rendezvous"]["marks_taken"].get<int>(),
               base["lem_rendezvous"]["marks_taken"].get<int>(), s["lem_rendezvous"]["mark_cycles_missed"].get<int>());
   for (std::size_t k = 0; k < c.size() && k < bc.size(); ++k)
@@ -204,19 +207,22 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
               t["truth_5nm_to_500ft_s"].get<double>(), bt["truth_5nm_to_500ft_s"].get<double>(),
               t["truth_range_rate_at_500ft_fps"].get<double>(), bt["truth_range_rate_at_500ft_fps"].get<double>());
 
-  EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 6);
+  EXPECT_EQ(lgc["restarts_hardware"].get<int>(), 7);
   // The restarts fell where the header says (this run's own timeline, which is the base run's up
   // to the first GOJAM and deterministic after): in the first correction's burn, while the second
   // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
-  // and the cutoff, and just before the third period's ignition.
+  // and the cutoff, and in the coast before the third thrust point. The second period is lit
+  // where it was set for, 3407.0 s, by the ignition task the restart set again.
   EXPECT_LT(c[0][1].get<double>(), 1064.6);
   EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1064.6);  // still burning (2.3 fps^2)
   EXPECT_LT(c[1][0].get<double>(), 2007.0);
   EXPECT_GT(c[1][1].get<double>(), 2007.0);
   ASSERT_GE(t["thrust_periods"].size(), 3u);
-  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3477.15, 2.0);
-  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3477.15);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3641.0);
+  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3407.0, 0.005);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3475.6, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3475.6);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3644.0);
+  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3644.0, 10.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.

@@ -70,6 +70,27 @@ TEST(RndzTermFig743, FixedScheduleDeltaV) {
   EXPECT_NEAR(r.t_500ft_s / 60.0, 57.0, 0.5);
 }
 
+// The thrust points found a cycle ahead (BurnConfig::thrust_point_ahead): each coast cycle tests
+// the criterion on the range it predicts for the next PIPTIME and carries both states there by
+// Average-G for the aim point; the thruster is lit at that PIPTIME. Second method: the truth
+// (CVODE on both vehicles) at the ignition. With perfect navigation the predicted range is the
+// truth's within 1 ft (the coast's range rate held over 2 s: the relative acceleration, about
+// 1e-2 m/s^2 at 5 nm, moves the range by 2 cm), and every ignition is on its call's PIPTIME.
+TEST(RndzTermFig743, ThrustPointsFoundACycleAhead) {
+  const RunResult r = run(fig743("delta_v"));
+  ASSERT_EQ(r.periods.size(), 3u);
+  for (const auto& p : r.periods) {
+    const Sample* at = nullptr;
+    for (const Sample& s : r.profile)
+      if (std::fabs(s.t_s - p.t_ignition_s) < 1e-6) at = &s;
+    ASSERT_NE(at, nullptr) << "no truth sample at the ignition " << p.t_ignition_s;
+    std::printf("thrust point %d: called for %.2f s, lit %.2f s; predicted range %.2f ft, truth %.2f ft\n", p.point,
+                p.t_call_s, p.t_ignition_s, p.range_m / kFtToM, at->range_ft);
+    EXPECT_NEAR(p.t_ignition_s, p.t_call_s, 1e-6);
+    EXPECT_NEAR(p.range_m / kFtToM, at->range_ft, 1.0);
+  }
+}
+
 // R-446's "aim point was shifted a total of 22.4 degrees" read literally, as the angle from
 // R_CM(T_A) to the last R_CM(T'_A): that aim point is T_GO = 0.25 nm / 5 fps = 304 s beyond the
 // last thrust point, about 100 s beyond the 500 ft point where the phase ends, so it lies about

@@ -450,7 +450,11 @@ inline RunResult run(const RunSetup& su) {
         return F::v<1>(a[0], a[1], a[2]);
       });
       // The reference's own margins to its thresholds at this cycle.
-      const double range_ref_m = lgc::fixed::abval(in.r_cm_m - in.r_lem_m);
+      // The criterion's range: the present one, or the one predicted for the next cycle when the
+      // thrust points are found a cycle ahead (BurnConfig::thrust_point_ahead).
+      const term::V3 los_m = in.r_cm_m - in.r_lem_m;
+      const double rdot_ref_mps = lgc::fixed::dot(los_m, in.v_cm_mps - in.v_lem_mps) / lgc::fixed::abval(los_m);
+      const double range_ref_m = lgc::fixed::abval(los_m) + (cfg.burn.thrust_point_ahead ? rdot_ref_mps * dt : 0.0);
       double range_margin_m = 1e9;
       for (double r_nm : cfg.criteria.schedule_range_nm) range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - r_nm * kNmToM));
       range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - cfg.criteria.dock_range_ft * kFtToM));

@@ -31,11 +31,17 @@ std::string read_text(const fs::path& p) {
 }
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
+// Each test is its own process (gtest_discover_tests) in the same directory, two at once under
+// ctest -j2: the files a test writes carry its name, or one test's scenario is another's.
+std::string own(const std::string& stem) {
+  return stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 // A run of `args` into an output folder that holds a finished earlier run (a sentinel
 // summary.json): exit 2, `message` on stderr, and the earlier files untouched.
 void expect_refused(const std::string& args, const std::string& message) {
   SCOPED_TRACE(args);
-  const fs::path out = "refused_out";
+  const fs::path out = own("refused_out");
   fs::remove_all(out);
   fs::create_directories(out);
   write_text(out / "summary.json", "{\"earlier\": true}\n");
@@ -51,8 +57,9 @@ void expect_refused(const std::string& args, const std::string& message) {
 }
 
 void expect_file_refused(const std::string& yaml, const std::string& message) {
-  write_text("bad_input.yaml", yaml);
-  expect_refused("bad_input.yaml", "bad_input.yaml: " + message);
+  const std::string file = own("bad_input") + ".yaml";
+  write_text(file, yaml);
+  expect_refused(file, file + ": " + message);
 }
 
 bench::Scenario parse(const std::string& text, const std::vector<std::string>& sets = {}) {

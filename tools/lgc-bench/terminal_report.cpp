@@ -91,14 +91,19 @@ void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     mass_start_lb_ = value(d, "TRMMASS");
   }
   const int n = static_cast<int>(value(d, "TRMCNT"));
-  while (static_cast<int>(periods_.size()) < n) {
-    ThrustPeriod p;
-    p.t_ignition_s = value(d, "TRMTIG");
-    if (const RangeAt* a = truth_at(p.t_ignition_s)) p.range_ignition_ft = a->range_ft, p.rdot_ignition_fps = a->rdot_fps;
-    periods_.push_back(p);
-  }
+  while (static_cast<int>(periods_.size()) < n) periods_.emplace_back();
   if (n > 0) {
     ThrustPeriod& p = periods_.back();
+    // TRMTIG may lie ahead when the period is counted (a thrust point found a cycle ahead, lit by a
+    // Waitlist task): the truth is read once it has passed.
+    if (!p.ignition_judged) {
+      p.t_ignition_s = value(d, "TRMTIG");
+      if (const RangeAt* a = truth_at(p.t_ignition_s)) {
+        p.range_ignition_ft = a->range_ft;
+        p.rdot_ignition_fps = a->rdot_fps;
+        p.ignition_judged = true;
+      }
+    }
     p.t_cutoff_s = value(d, "TRMTCUT", -1);
     p.dv_fps = value(d, "TRMDV");
     p.thruster = static_cast<int>(value(d, "TRMKIND"));

@@ -29,7 +29,7 @@ class TerminalReport {
     int thruster = 0;  // 1 rcs_2z, 2 rcs_4x, 3 ascent (terminal_engine.hpp)
     // The truth's range and range rate at the ignition and the cutoff.
     double range_ignition_ft = 0, rdot_ignition_fps = 0, range_cutoff_ft = 0, rdot_cutoff_fps = 0;
-    bool cutoff_judged = false;
+    bool ignition_judged = false, cutoff_judged = false;
   };
 
  private:

@@ -17,11 +17,20 @@
 #include "lgc/erasable/registry.hpp"
 #include "lgc/fixed/arith.hpp"
 #include "lgc/orbit/orbit.hpp"
+#include "lgc/guidance/scaled_ops.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/terminal_phase_config.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
+#include "lgc/rendezvous/nav_types.hpp"
 #include "lgc/rendezvous/terminal_word_ops.hpp"
+#include "lgc/rendezvous/word_ops.hpp"
 #include "sim/core/units.hpp"
+// The navigation's Average-G step (the thrust point found a cycle ahead) is on P20's flight path
+// and checked by p20_flight_path_no_double; its exponent fields are named exp, which this list
+// poisons for libm's exp.
+#include "lgc/rendezvous/scaled_filter.hpp"
+#include "lgc/rendezvous/word_extrapolation.hpp"
+#include "lgc/rendezvous/word_geometry.hpp"
 
 #pragma GCC poison double float to_double value frexp ldexp hypot atan2 asin acos fabs pow2 Eigen exp log expm1 log1p
 
