@@ -1,0 +1,528 @@
+// The SVC decision on the LGC's words (lgc/rendezvous/word_cstar.hpp, word_xmatrix.hpp,
+// word_svc.hpp): each piece against svc.hpp's double functions (c_star, extrapolate_x,
+// update_x_after_correction, svc_decide, with transition.hpp's RK4 Phi in 10 s steps), the
+// RefArith instance against them, and the flight instance against its twin on the same words
+// within what the words' LSBs allow.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "lgc/fixed/ovfind.hpp"
+#include "lgc/rendezvous/svc.hpp"
+#include "lgc/rendezvous/transition.hpp"
+#include "lgc/rendezvous/word_cstar.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
+#include "lgc/rendezvous/word_readout.hpp"
+#include "lgc/rendezvous/word_svc.hpp"
+#include "lgc/rendezvous/word_xmatrix.hpp"
+#include "test_rndz_case.hpp"
+
+namespace fx = lgc::fixed;
+namespace dim = fx::dim;
+namespace wd = lgc::rendezvous::word;
+using namespace rndz_case;
+using F = fx::FlightArith;
+
+namespace {
+
+constexpr double kLsb0 = 1.0 / (1 << 28);  // B0 DP LSB
+constexpr double kNmToM = 1852.0;
+const double kMuWord = F::q<30, lgc::orbit::MuDim>(rndz_truth::kMu * 1e-4).to_double() * 1e4;  // the LGC's mu, SI
+
+template <class A>
+wd::Pos<A> pos(const S6& s) {
+  return A::template v<24, dim::M>(s[0], s[1], s[2]);
+}
+template <class A>
+wd::Vel<A> vel(const S6& s) {
+  return A::template v<7, dim::MPerCs>(s[3] / 100, s[4] / 100, s[5] / 100);
+}
+template <class A>
+wd::Mu<A> mu_word() {
+  return A::template q<30, lgc::orbit::MuDim>(kMuWord * 1e-4);
+}
+// The flight words' values: both instances and the double functions see the same numbers.
+S6 rounded(const S6& s) {
+  const auto p = pos<F>(s);
+  const auto v = vel<F>(s);
+  return {p[0].to_double(), p[1].to_double(), p[2].to_double(), v[0].to_double() * 100, v[1].to_double() * 100,
+          v[2].to_double() * 100};
+}
+rv::Vec<R> r_of(const S6& s) { return {{s[0], s[1], s[2]}}; }
+rv::Vec<R> v_of(const S6& s) { return {{s[3], s[4], s[5]}}; }
+
+// The chain's geometry: the CSM in an 80 nm circular orbit; the LEM's original reference
+// trajectory from injection at 60,000 ft (perilune) to the CSM's altitude (apolune), or a
+// circular orbit 60,000 ft below the CSM's.
+const double kRc = rndz_truth::kRMoon + 80 * kNmToM;
+const double kRl = kRc - 60000 * kFtToM;
+S6 lem_transfer0() {
+  const double rp = rndz_truth::kRMoon + 60000 * kFtToM, a = (rp + kRc) / 2;
+  return {rp, 0, 0, 0, std::sqrt(rndz_truth::kMu * (2 / rp - 1 / a)), 0.002 * std::sqrt(rndz_truth::kMu / rp)};
+}
+S6 lem_circular0() { return {kRl, 0, 0, 0, std::sqrt(rndz_truth::kMu / kRl), 0}; }
+
+// SI readouts of the words.
+template <class A>
+double c_si(const wd::CStar<A>& c, int a, int b) {  // 1/s
+  return A::value(c.m(a, b)) * std::ldexp(1.0, c.exp) * 100.0;
+}
+template <class A>
+rv::M3<R> c_si(const wd::CStar<A>& c) {
+  rv::M3<R> m;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) m(a, b) = c_si(c, a, b);
+  return m;
+}
+template <class A>
+rv::M6<R> x_si(const wd::XMat<A>& x) {
+  rv::M6<R> m;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      m(a, b) = A::value(x.x(a, b)) * std::ldexp(1.0, x.e(a) + x.e(b)) * (a >= 3 ? 100.0 : 1.0) * (b >= 3 ? 100.0 : 1.0);
+  return m;
+}
+// A 6x6 SI matrix loaded as X words (the twin's input from the flight's words, or a test X).
+template <class A>
+wd::XMat<A> x_words(const rv::M6<R>& m, int pos, int vel) {
+  wd::XMat<A> x;
+  x.pos = pos;
+  x.vel = vel;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      x.x(a, b) = A::template q<0>(m(a, b) / std::ldexp(1.0, x.e(a) + x.e(b)) / (a >= 3 ? 100.0 : 1.0) / (b >= 3 ? 100.0 : 1.0));
+  return x;
+}
+template <class A>
+wd::XMat<A> twin_of(const wd::XMat<F>& f) {
+  wd::XMat<A> x;
+  x.pos = f.pos;
+  x.vel = f.vel;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) x.x(a, b) = f.x(a, b).to_double();
+  return x;
+}
+template <class T, int N, int M>
+double max_abs(const fx::Mat<T, N, M>& m) {
+  double s = 0;
+  for (int a = 0; a < N; ++a)
+    for (int b = 0; b < M; ++b) s = std::max(s, std::fabs(m(a, b)));
+  return s;
+}
+template <int N, int M>
+double max_diff(const fx::Mat<double, N, M>& x, const fx::Mat<double, N, M>& y) {
+  double s = 0;
+  for (int a = 0; a < N; ++a)
+    for (int b = 0; b < M; ++b) s = std::max(s, std::fabs(x(a, b) - y(a, b)));
+  return s;
+}
+// Relative difference per 3x3 block of a 6x6 (position, cross, velocity blocks differ by orders).
+double block_rel(const rv::M6<R>& x, const rv::M6<R>& y) {
+  double worst = 0;
+  for (int gi = 0; gi < 2; ++gi)
+    for (int gj = 0; gj < 2; ++gj) {
+      double d = 0, n = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          d = std::max(d, std::fabs(x(3 * gi + a, 3 * gj + b) - y(3 * gi + a, 3 * gj + b)));
+          n = std::max(n, std::sqrt(std::fabs(y(3 * gi + a, 3 * gi + a) * y(3 * gj + b, 3 * gj + b))));
+        }
+      worst = std::max(worst, d / n);
+    }
+  return worst;
+}
+
+// W_0 from Fig. 7.27's (E_LEM)_0 (docs/lgc-rendezvous.md "P20's navigation on the words"), the
+// state sigmas times k (k < 1: E_LEM after marks).
+template <class A>
+wd::InitialW<A> initial_w(const wd::Scales& sc, double k) {
+  const double pp[3] = {6.66e6, 3.28e6, 7.43e6}, pv[3] = {2010.0, 5938.0, 6451.0}, vv[3] = {12.25, 42.25, 43.56};
+  const double ft2 = kFtToM * kFtToM;
+  wd::InitialW<A> w;
+  for (int i = 0; i < 3; ++i) {
+    const double a = std::sqrt(pp[i] * ft2), b = pv[i] * ft2 / 100 / a, c = std::sqrt(vv[i] * ft2 / 1e4 - b * b);
+    w.a[i] = A::template q<0>(k * a / std::ldexp(1.0, sc.pos));
+    w.b[i] = A::template q<0>(k * b / std::ldexp(1.0, sc.vel));
+    w.c[i] = A::template q<0>(k * c / std::ldexp(1.0, sc.vel));
+  }
+  for (int i = 1; i < 3; ++i) w.bias[i] = A::template q<0>(5.0 * kRevPerMr / std::ldexp(1.0, sc.bias[i]));
+  return w;
+}
+
+// The flight's C* columns differ from the twin's by the roundings of the RK4 steps: each step
+// rounds a column element in its DMPRs and its final sum (k's weighted 1/6..2/6, the 1/6
+// multiply, the add: at most 2 LSB), and an error made early grows with Phi itself (by at most
+// the columns' largest growth g, measured on the double columns). Allowance per element:
+// n_steps x 2 LSB x g.
+double columns_allowance_lsb(std::int32_t t_go_cs, double growth) {
+  const double n = std::ceil(t_go_cs / static_cast<double>(wd::kMaxStepCs));
+  return n * 2.0 * growth;
+}
+
+}  // namespace
+
+// ---- C* --------------------------------------------------------------------------------------
+
+// The inverse and product alone (the algebra of Fig. 7.13's C* = V* R*^-1 = -Phi_rv^-1 Phi_rr):
+// the RefArith instance on the words' columns against svc.hpp's c_star_from_phi on the Phi those
+// columns are.
+TEST(RndzSvcWords, CStarAlgebraAgainstDouble) {
+  double worst = 0;
+  for (const S6& s0 : {lem_transfer0(), lem_circular0()})
+    for (std::int32_t tgo_s : {3000, 2000, 1000, 300, 100}) {
+      const S6 s = rounded(s0);
+      const auto pc = wd::phi_columns<R>(pos<R>(s), vel<R>(s), tgo_s * 100, mu_word<R>());
+      rv::M6<R> phi;
+      const double c0 = std::ldexp(1.0, wd::kPhiColumnOrder);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          phi(a, b) = pc.rr(a, b) / c0;
+          phi(a, 3 + b) = pc.rv(a, b) * std::ldexp(1.0, pc.d) / c0 / 100.0;  // s
+        }
+      const rv::M3<R> want = rv::c_star_from_phi<R>(phi);
+      const auto got = wd::c_star_from_columns<R>(pc);
+      ASSERT_TRUE(got.ok);
+      worst = std::max(worst, max_diff(c_si(got), want) / max_abs(want));
+    }
+  std::printf("C* from the same columns, twin against c_star_from_phi: %.1e relative\n", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+// The whole C*: the RefArith instance (Average-G reference, RK4 columns in 30 s steps) against
+// svc.hpp's c_star (RK4 on state and Phi in 10 s steps); the flight against the twin on the same
+// words.
+TEST(RndzSvcWords, CStarAgainstDoubleAndFlightAgainstTwin) {
+  double worst_ref = 0, worst_ratio = 0;
+  for (const S6& s0 : {lem_transfer0(), lem_circular0()})
+    for (std::int32_t tgo_s : {3000, 2000, 1000, 300, 100}) {
+      const S6 s = rounded(s0);
+      const rv::M3<R> want = rv::c_star<R>(r_of(s), v_of(s), tgo_s, kMuWord);
+      const auto twin = wd::c_star<R>(pos<R>(s), vel<R>(s), tgo_s * 100, mu_word<R>());
+      (void)fx::bov();
+      const auto flight = wd::c_star<F>(pos<F>(s), vel<F>(s), tgo_s * 100, mu_word<F>());
+      EXPECT_FALSE(fx::bov()) << tgo_s;
+      ASSERT_TRUE(twin.ok && flight.ok);
+      // The method: the Average-G reference drifts from the conic (h^2 error of its 15 s half
+      // steps), which places the gravity gradient; measured against the two-body truth here.
+      const rv::Vec<R> rtruth = r_of(rndz_truth::propagate(s, tgo_s, kMuWord, tgo_s));
+      wd::Pos<R> rr = pos<R>(s);
+      wd::Vel<R> vv = vel<R>(s);
+      rv::WsMat<R> dummy{};
+      wd::extrapolate<R>(rr, vv, dummy, tgo_s * 100, mu_word<R>(), 13, -2);
+      const double drift = fx::abval(rr - rtruth);
+      const double rel_ref = max_diff(c_si(twin), want) / max_abs(want);
+      // Allowance of the method: the gravity gradient's relative error along the arc is
+      // 3 drift / R (G ~ mu / R^3, its axes turning by drift / R); C* integrates it over the arc
+      // with a gain below 1 (C* is dominated by its 1/T part): 3 drift / R, plus the RK4
+      // columns' own truncation (1e-7 of Phi over 3000 s in 30 s steps: (omega h)^4 / 120 a step).
+      const double allow_ref = 3 * drift / kRl + 1e-7;
+      // Flight against twin (one cycle's words): the columns' allowance in relative terms of
+      // their block, through the inverse's condition number, plus the DDVs' 2^-24 (|m| >= 1/8).
+      const auto pt = wd::phi_columns<R>(pos<R>(s), vel<R>(s), tgo_s * 100, mu_word<R>());
+      const double growth = std::max(max_abs(pt.rr), max_abs(pt.rv)) / std::ldexp(1.0, wd::kPhiColumnOrder);
+      rv::M3<R> q;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) q(a, b) = pt.rv(a, b);
+      const rv::M3<R> qi = rv::inverse3<R>(q);
+      const double kappa = 3 * max_abs(q) * max_abs(qi);  // infinity-norm bound
+      const double col_rel = columns_allowance_lsb(tgo_s * 100, growth) * kLsb0 / std::min(max_abs(pt.rr), max_abs(pt.rv));
+      const double allow_fl = 2 * kappa * col_rel + std::ldexp(1.0, -24);
+      const double rel_fl = max_diff(c_si(flight), c_si(twin)) / max_abs(c_si(twin));
+      std::printf("T_A - t %4d s %s: |C*| %.3e 1/s; twin - double %.2e (allowed %.2e: reference drift %.0f m); "
+                  "flight - twin %.2e (allowed %.2e, kappa %.1f)\n",
+                  tgo_s, s0[0] == kRl ? "circular" : "transfer", max_abs(want), rel_ref, allow_ref, drift, rel_fl, allow_fl,
+                  kappa);
+      EXPECT_LT(rel_ref, allow_ref);
+      EXPECT_LT(rel_fl, allow_fl);
+      worst_ref = std::max(worst_ref, rel_ref / allow_ref);
+      worst_ratio = std::max(worst_ratio, rel_fl / allow_fl);
+    }
+  std::printf("C*: worst twin - double %.2f of its allowance, flight - twin %.2f of its allowance\n", worst_ref,
+              worst_ratio);
+}
+
+// ---- X ---------------------------------------------------------------------------------------
+
+
+// X' = Phi X Phi^T over a 60 s mark interval, and again over 50 intervals, against svc.hpp's
+// extrapolate_x with transition.hpp's Phi; the flight one interval against the twin.
+TEST(RndzSvcWords, XExtrapolationAgainstDoubleAndFlightAgainstTwin) {
+  const wd::Scales sc;
+  for (const S6& s0 : {lem_transfer0(), lem_circular0()}) {
+    const S6 s = rounded(s0);
+    wd::WordNavigator<F> nf(mu_word<F>(), pos<F>(s), vel<F>(s), initial_w<F>(sc, 1.0));
+    wd::XMat<F> xf = wd::x_from_w<F>(nf.root_scaled(), nf.scales());
+    wd::XMat<R> xr = twin_of<R>(xf);
+    rv::M6<R> xd = x_si(xr);
+    S6 st = s;
+    double worst_ref = 0, worst_fl = 0, worst_fl_allow = 0;
+    for (int k = 0; k < 50; ++k) {
+      // The state the navigator carries: SERVICER's, here the truth rounded to the words.
+      const S6 sw = rounded(st);
+      const wd::XMat<R> x_in = twin_of<R>(xf);  // the twin takes the flight's words each cycle
+      (void)fx::bov();
+      wd::extrapolate_x<F>(xf, pos<F>(sw), vel<F>(sw), 6000, mu_word<F>());
+      EXPECT_FALSE(fx::bov()) << k;
+      wd::XMat<R> xt = x_in;
+      wd::extrapolate_x<R>(xt, pos<R>(sw), vel<R>(sw), 6000, mu_word<R>());
+      wd::extrapolate_x<R>(xr, pos<R>(sw), vel<R>(sw), 6000, mu_word<R>());
+      const auto p = rv::propagate<R>(r_of(sw), v_of(sw), 60.0, kMuWord, 10.0);
+      xd = rv::extrapolate_x<R>(xd, p.phi);
+      // Flight against twin: two passes of two RK4 steps, each element at most 2 LSB a step
+      // (above) times the columns' growth over 60 s (< 2.5 a pass), the symmetric average's
+      // half LSB, then the NORM's shift (at most 2^2 the other way: the output's LSB is the
+      // unit): (2 x 2 x 2.5 x 2.5 + 0.5) LSB of the output's scale, relative to its group's
+      // diagonal, >= 1/64.
+      const double allow_fl = (2 * 2 * 2.5 * 2.5 + 0.5) * kLsb0 * 64;
+      worst_fl = std::max(worst_fl, block_rel(x_si(xf), x_si(xt)));
+      worst_fl_allow = allow_fl;
+      worst_ref = std::max(worst_ref, block_rel(x_si(xr), xd));
+      st = rndz_truth::propagate(st, 60.0, kMuWord, 6);
+    }
+    // The twin over 50 minutes against the double (Average-G state and 30 s RK4 steps against
+    // 10 s RK4 on the same equations): the method's 3 drift / R of the state over the minute
+    // (3.5 m, docs) is 6e-6 of G, times (omega dt)^2 / 2 = 1.4e-3 on Phi: 1e-8 a minute,
+    // accumulating over 50 minutes with Phi's growth (<= 13): 1e-5.
+    std::printf("X' %s: twin - double after 50 min %.2e (allowed 1e-5) of each block's scale; flight - twin, one "
+                "minute, worst %.2e (allowed %.2e)\n",
+                s0[0] == kRl ? "circular" : "transfer", worst_ref, worst_fl, worst_fl_allow);
+    EXPECT_LT(worst_ref, 1e-5);
+    EXPECT_LT(worst_fl, worst_fl_allow);
+  }
+}
+
+// The algebra of one interval alone: X' of the twin against Phi X Phi^T formed from the twin's
+// own integrated columns (the exact equivalent the header claims: Phi (Phi X)^T = Phi X Phi^T).
+TEST(RndzSvcWords, XTwoPassesAreTheSandwich) {
+  const wd::Scales sc;
+  const S6 s = rounded(lem_transfer0());
+  wd::WordNavigator<R> n(mu_word<R>(), pos<R>(s), vel<R>(s), initial_w<R>(sc, 1.0));
+  wd::XMat<R> x = wd::x_from_w<R>(n.root_scaled(), n.scales());
+  const rv::M6<R> x0 = x_si(x);
+  // Phi from the same integrator: the six unit columns in SI units (ep = 0, ev = 0 is outside the
+  // integration's range; take X's exponents, as extrapolate_x does).
+  rv::WsMat<R> w{};
+  for (int c = 0; c < 6; ++c) w(c, c) = 1.0 / 64;
+  wd::Pos<R> r = pos<R>(s);
+  wd::Vel<R> v = vel<R>(s);
+  wd::extrapolate<R>(r, v, w, 6000, mu_word<R>(), x.pos, x.vel);
+  rv::M6<R> phi;  // SI: position m, velocity m/s
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) {
+      const double row = std::ldexp(1.0, a < 3 ? x.pos : x.vel) * (a >= 3 ? 100.0 : 1.0);
+      const double col = std::ldexp(1.0, b < 3 ? x.pos : x.vel) * (b >= 3 ? 100.0 : 1.0);
+      phi(a, b) = w(a, b) * 64 * row / col;
+    }
+  const rv::M6<R> want = rv::extrapolate_x<R>(x0, phi);
+  wd::extrapolate_x<R>(x, pos<R>(s), vel<R>(s), 6000, mu_word<R>());
+  const double rel = block_rel(x_si(x), want);
+  std::printf("X' two passes against Phi X Phi^T of the same integrator: %.1e\n", rel);
+  EXPECT_LT(rel, 1e-12);
+}
+
+// ---- X after a correction, and the decision ----------------------------------------------------
+
+namespace {
+// A midcourse moment: X_0 = (E_LEM)_0 extrapolated over `minutes` along the transfer, E_LEM the
+// navigator's W with its sigmas times k (the marks' work), C* to T_A.
+struct Moment {
+  S6 s;
+  wd::XMat<F> x;
+  wd::WordNavigator<F> nav;
+  wd::CStar<F> cs;
+};
+Moment moment(int minutes, double k, std::int32_t t_go_s) {
+  const wd::Scales sc;
+  S6 st = rounded(lem_transfer0());
+  wd::WordNavigator<F> n0(mu_word<F>(), pos<F>(st), vel<F>(st), initial_w<F>(sc, 1.0));
+  wd::XMat<F> x = wd::x_from_w<F>(n0.root_scaled(), n0.scales());
+  for (int m = 0; m < minutes; ++m) {
+    wd::extrapolate_x<F>(x, pos<F>(st), vel<F>(st), 6000, mu_word<F>());
+    st = rounded(rndz_truth::propagate(st, 60.0, kMuWord, 6));
+  }
+  wd::WordNavigator<F> n(mu_word<F>(), pos<F>(st), vel<F>(st), initial_w<F>(sc, k));
+  const auto cs = wd::c_star<F>(pos<F>(st), vel<F>(st), t_go_s * 100, mu_word<F>());
+  return {st, x, n, cs};
+}
+template <class A>
+wd::CStar<A> cs_twin(const wd::CStar<F>& f) {
+  wd::CStar<A> c;
+  c.exp = f.exp;
+  c.ok = f.ok;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) c.m(a, b) = f.m(a, b).to_double();
+  return c;
+}
+}  // namespace
+
+namespace {
+// The twin takes the flight's W words (its own W_0 would round differently).
+rv::WsMat<R> w_twin(const rv::WsMat<F>& w) {
+  rv::WsMat<R> r;
+  for (int a = 0; a < 9; ++a)
+    for (int c = 0; c < 9; ++c) r(a, c) = w(a, c).to_double();
+  return r;
+}
+// E_LEM (6x6, SI) = W W^T of the scaled W's state rows.
+rv::M6<R> e6_si(const rv::WsMat<R>& w, const wd::Scales& sc) {
+  rv::M6<R> e;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) {
+      double s = 0;
+      for (int c = 0; c < 9; ++c) s += w(a, c) * w(b, c);
+      e(a, b) = s * std::ldexp(1.0, sc.state(a) + sc.state(b)) * wd::si_factor(a) * wd::si_factor(b);
+    }
+  return e;
+}
+}  // namespace
+
+// Fig. 7.11's X after a correction: the twin against svc.hpp's update_x_after_correction on the
+// same X', E_LEM and C* (exact algebra: 1e-9); the flight against the twin on the same words.
+TEST(RndzSvcWords, XAfterCorrectionAgainstDouble) {
+  double worst_ref = 0, worst_fl = 0;
+  for (int minutes : {10, 25, 40})
+    for (double k : {0.6, 0.3, 0.1}) {
+      const std::int32_t tgo = 3000 - 60 * minutes;
+      Moment m = moment(minutes, k, tgo);
+      const rv::WsMat<R> wt = w_twin(m.nav.root_scaled());
+      const wd::Scales sc = m.nav.scales();
+      wd::XMat<R> xt = twin_of<R>(m.x);
+      const auto ct = cs_twin<R>(m.cs);
+      const rv::M6<R> x_before = x_si(xt);
+      const rv::M6<R> want = rv::update_x_after_correction<R>(x_before, e6_si(wt, sc), c_si(ct));
+      wd::update_x_after_correction<R>(xt, wt, sc, ct);
+      (void)fx::bov();
+      wd::update_x_after_correction<F>(m.x, m.nav.root_scaled(), sc, m.cs);
+      EXPECT_FALSE(fx::bov());
+      const double rel_ref = block_rel(x_si(xt), want);
+      const double rel_fl = block_rel(x_si(m.x), x_si(xt));
+      // Flight: Y = X' - E carries E's rounding (nine products at B2, 4.5 LSB of B2, at most 18
+      // LSB of X's B0 words after the shift down, E <= X) and the shift's half LSB; C* Y and
+      // C* Y C*^T add three DMPRs each (1.5 LSB), the shifts into the new exponent 0.5 LSB each,
+      // and the NORM moves the LSB by up to 2^2: (18.5 + 1.5 + 1.5 + 1) x 4 LSB, relative to the
+      // group's diagonal (>= 1/64 of the unit). Y's error reaches the new velocity block through
+      // C* ... C*^T at the size of C* X'_rr C*^T, not of C* Y C*^T + E_vv: that ratio (amp)
+      // multiplies the allowance.
+      rv::M3<R> xrr, cxc;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) xrr(a, b) = x_before(a, b);
+      cxc = fx::mxm(fx::mxm(c_si(ct), xrr), fx::transpose(c_si(ct)));
+      double vv = 0;
+      for (int a = 3; a < 6; ++a) vv = std::max(vv, want(a, a));
+      const double amp = std::max(1.0, max_abs(cxc) / vv);
+      const double allow_fl = (18.5 + 1.5 + 1.5 + 1) * 4 * kLsb0 * 64 * amp;
+      std::printf("%2d min, k %.1f: twin - double %.1e, flight - twin %.2e (allowed %.2e, amp %.1f)\n", minutes, k, rel_ref,
+                  rel_fl, allow_fl, amp);
+      EXPECT_LT(rel_fl, allow_fl);
+      worst_ref = std::max(worst_ref, rel_ref);
+      worst_fl = std::max(worst_fl, rel_fl / allow_fl);
+    }
+  std::printf("X after a correction: twin - double %.1e (allowed 1e-9), flight - twin at most %.2f of its allowance\n",
+              worst_ref, worst_fl);
+  EXPECT_LT(worst_ref, 1e-9);
+}
+
+// DELU, DELV and the decision: the twin against svc.hpp's svc_decide (exact algebra), the flight
+// against the twin, and the flight's decision the same as the double one away from the threshold;
+// the MCTs of one decision counted.
+TEST(RndzSvcWords, DecisionAgainstDoubleAndItsCost) {
+  const auto ratio2_f = F::q<0>(0.09);
+  double worst_ref = 0, worst_fl = 0, worst_ratio_ref = 0, worst_ratio_fl = 0;
+  int cases = 0, decided_same = 0, near = 0, applied = 0;
+  for (int minutes : {5, 15, 25, 35, 45})
+    for (double k : {1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.12, 0.08, 0.05}) {
+      const std::int32_t tgo = 3000 - 60 * minutes;
+      const Moment m = moment(minutes, k, tgo);
+      const rv::WsMat<R> wt = w_twin(m.nav.root_scaled());
+      const wd::Scales sc = m.nav.scales();
+      const wd::XMat<R> xt = twin_of<R>(m.x);
+      const auto ct = cs_twin<R>(m.cs);
+      const auto want = rv::svc_decide<R>(c_si(ct), e6_si(wt, sc), x_si(xt), 0.3);
+      const auto twin = wd::svc_decide<R>(ct, wt, sc, xt, 0.09);
+      (void)fx::bov();
+      const auto fl = wd::svc_decide<F>(m.cs, m.nav.root_scaled(), sc, m.x, ratio2_f);
+      EXPECT_FALSE(fx::bov());
+      const double delu_t = twin.delu * std::ldexp(1.0, 2 * twin.exp_u) * 1e4;  // (m/s)^2
+      const double delv_t = twin.delv * std::ldexp(1.0, 2 * twin.exp_v) * 1e4;
+      worst_ref = std::max({worst_ref, std::fabs(delu_t / want.delu - 1), std::fabs(delv_t / want.delv - 1)});
+      if (want.ratio < 100) worst_ratio_ref = std::max(worst_ratio_ref, std::fabs(twin.ratio / want.ratio - 1));
+      EXPECT_EQ(twin.apply, want.apply);
+      const double delu_f = fl.delu.to_double() * std::ldexp(1.0, 2 * fl.exp_u) * 1e4;
+      const double delv_f = fl.delv.to_double() * std::ldexp(1.0, 2 * fl.exp_v) * 1e4;
+      // The flight's error budget (word_svc.hpp's scales): DELU from B W's elements (C*'s
+      // mantissa >= 1/8, W's NORMed rows >= 1/4, four DMPRs and a shift each: 2^-24 relative, twice
+      // in a square) and its B3 sum's 27 roundings (27 x 2^-26 of the unit 2^(2 exp_u)); the trace
+      // at 4 x its value on B1: four DMPRs in G_a x (0.5 LSB of B0 each, times 4 by the shift and
+      // G <= 1/2: 4 LSB of B1) and one in the product, 12 terms: 60 x 2^-28 of the unit
+      // 2^(2 exp_tr) / 4; DELV's B3 result half an LSB (2^-26 of 2^(2 exp_v)).
+      const double u_unit = std::ldexp(1.0, 2 * twin.exp_u) * 1e4, v_unit = std::ldexp(1.0, 2 * twin.exp_v) * 1e4;
+      const double allow_u = 2 * std::ldexp(1.0, -24) * delu_t + 27 * std::ldexp(1.0, -26) * u_unit;
+      const double allow_v = 60 * std::ldexp(1.0, -28) * std::ldexp(1.0, 2 * twin.exp_tr) * 1e4 / 4 + allow_u +
+                             std::ldexp(1.0, -26) * v_unit;
+      EXPECT_LT(std::fabs(delu_f - delu_t), allow_u) << minutes << " min, k " << k;
+      EXPECT_LT(std::fabs(delv_f - delv_t), allow_v) << minutes << " min, k " << k;
+      worst_fl = std::max({worst_fl, std::fabs(delu_f - delu_t) / allow_u, std::fabs(delv_f - delv_t) / allow_v});
+      // The downlink's ratio: the two words' allowances, halved by the square root, and its B7 LSB.
+      const double allow_ratio = 0.5 * (allow_u / delu_t + allow_v / delv_t) * want.ratio + std::ldexp(1.0, -21);
+      if (want.ratio < 100) {
+        EXPECT_LT(std::fabs(fl.ratio.to_double() - twin.ratio), allow_ratio);
+        worst_ratio_fl = std::max(worst_ratio_fl, std::fabs(fl.ratio.to_double() - twin.ratio) / allow_ratio);
+      }
+      ++cases;
+      // Away from the threshold: DELU / DELV within those allowances of the double's cannot cross
+      // 0.09 when the double's is further than that from it.
+      const double margin = std::fabs(want.ratio * want.ratio / 0.09 - 1);
+      if (margin > allow_u / delu_t + allow_v / delv_t) {
+        EXPECT_EQ(fl.apply, want.apply) << minutes << " min, k " << k;
+        decided_same += fl.apply == want.apply;
+      } else {
+        ++near;
+      }
+      applied += want.apply;
+      if (k == 1.0 || k == 0.12)
+        std::printf("%2d min, k %.2f: DELU %.4e DELV %.4e (m/s)^2, ratio double %.6f twin %.6f flight %.6f, apply %d/%d\n",
+                    minutes, k, want.delu, want.delv, want.ratio, twin.ratio, fl.ratio.to_double(), want.apply, fl.apply);
+    }
+  std::printf("decision: %d cases (%d applied), twin - double DELU/DELV %.1e, ratio %.1e; flight - twin at most %.2f of "
+              "its allowance (ratio %.2f); flight's decision the same in %d of %d away from the threshold (%d near)\n",
+              cases, applied, worst_ref, worst_ratio_ref, worst_fl, worst_ratio_fl, decided_same, cases - near, near);
+  EXPECT_LT(worst_ref, 1e-9);
+  EXPECT_LT(worst_ratio_ref, 1e-9);
+  EXPECT_GT(applied, 0);
+  EXPECT_LT(applied, cases);
+
+  // The cost of one decision on FlightArith, at T_A - t = 3000, 1000 and 100 s: C*, X' over the
+  // minute, DELU/DELV and the test, and X's update when it applies.
+  for (std::int32_t tgo : {3000, 1000, 100}) {
+    Moment m = moment(5, 0.3, tgo);
+    lgc::CycleMeter c_meter, x_meter, d_meter, u_meter;
+    wd::CStar<F> cs;
+    {
+      lgc::mct::Scope scope(c_meter);
+      cs = wd::c_star<F>(pos<F>(m.s), vel<F>(m.s), tgo * 100, mu_word<F>());
+    }
+    {
+      lgc::mct::Scope scope(x_meter);
+      wd::extrapolate_x<F>(m.x, pos<F>(m.s), vel<F>(m.s), 6000, mu_word<F>());
+    }
+    {
+      lgc::mct::Scope scope(d_meter);
+      (void)wd::svc_decide<F>(cs, m.nav.root_scaled(), m.nav.scales(), m.x, ratio2_f);
+    }
+    {
+      lgc::mct::Scope scope(u_meter);
+      wd::update_x_after_correction<F>(m.x, m.nav.root_scaled(), m.nav.scales(), cs);
+    }
+    const long long total = c_meter.used() + x_meter.used() + d_meter.used();
+    std::printf("MCT of one SVC decision, T_A - t %4d s: C* %lld, X' over 60 s %lld, DELU/DELV and the test %lld; "
+                "total %lld (%.2f s of LGC time); X's update after a correction %lld\n",
+                tgo, static_cast<long long>(c_meter.used()), static_cast<long long>(x_meter.used()),
+                static_cast<long long>(d_meter.used()), total, total * lgc::kMctSeconds,
+                static_cast<long long>(u_meter.used()));
+    EXPECT_GT(c_meter.used(), 0);
+    EXPECT_GT(d_meter.used(), 0);
+  }
+}
