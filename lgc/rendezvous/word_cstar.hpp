@@ -158,4 +158,75 @@ CStar<A> c_star(const Pos<A>& r_ref, const Vel<A>& v_ref, std::int32_t t_go_cs, 
   return c_star_from_columns<A>(phi_columns<A>(r_ref, v_ref, t_go_cs, mu));
 }
 
+// ---- C* carried from mark time to mark time (the adjoint) ------------------------------------
+// `c_star` integrates six columns over the whole time to go: 7.2 million MCT (85 s of the LGC)
+// at T_A - t = 3000 s, more than a mark cycle. C* needs only Phi(T_A, t)'s position rows, and as
+// t advances those rows obey the adjoint equation: with Psi(t) = Phi(T_A, t),
+// Psi(t) Phi(t, t0) = Phi(T_A, t0) gives Psi' = -Psi F, F = [0 I; G 0], so a row
+// psi = [psi_r psi_v] has psi_r' = -psi_v G, psi_v' = -psi_r. The column (p; q) =
+// (psi_v^T; -psi_r^T) then obeys p' = q, q' = G p (G is symmetric): the deviation equations
+// themselves, so word_extrapolation.hpp's `extrapolate` carries the three rows forward over a
+// mark interval as three deviation columns along the reference state, exactly (no inverse of a
+// transition matrix is formed). In the column's scaled units p = Phi_rv row 2^-d (as
+// PhiColumns::rv), q = -Phi_rr row (as -PhiColumns::rr), ep - ev = d; each column may carry its
+// own factor (C* = -(L Phi_rv)^-1 (L Phi_rr) for any diagonal L), so each is NORMed to a largest
+// element in [1/8, 1/4) after an interval (a column grows by less than 2 over 60 s), and the
+// p rows follow d as the time to go shrinks (shifted left by the change: p's size falls as T).
+template <class A>
+struct CStarRows {
+  WsMat<A> w{};  // columns 0-2: (Phi_rv row i 2^-d; -Phi_rr row i) times a factor of the column
+  int d = 0;
+  std::int32_t t_go_cs = 0;
+};
+
+// The rows at t from Phi's columns at t (c_star's integration, once: at P20's start, or loaded).
+template <class A>
+CStarRows<A> c_star_rows(const PhiColumns<A>& pc, std::int32_t t_go_cs) {
+  CStarRows<A> cr;
+  cr.d = pc.d;
+  cr.t_go_cs = t_go_cs;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      cr.w(c, i) = pc.rv(i, c);
+      cr.w(3 + c, i) = -pc.rr(i, c);
+    }
+  return cr;
+}
+
+// The rows from t to t + dt_cs (dt_cs < t_go_cs), along the original reference state
+// (r_ref, v_ref) at t.
+template <class A>
+void advance(CStarRows<A>& cr, const Pos<A>& r_ref, const Vel<A>& v_ref, std::int32_t dt_cs, Mu<A> mu) {
+  Pos<A> r = r_ref;
+  Vel<A> v = v_ref;
+  extrapolate<A>(r, v, cr.w, dt_cs, mu, cr.d, 0);
+  cr.t_go_cs -= dt_cs;
+  const int d = phi_unit_order<A>(cr.t_go_cs);
+  for (int i = 0; i < 3; ++i) {
+    if (d != cr.d)
+      for (int c = 0; c < 3; ++c) cr.w(c, i) = shifted<0>(cr.w(c, i), cr.d - d);
+    int top = -127;
+    for (int a = 0; a < 6; ++a) {
+      const int l = order(cr.w(a, i));
+      if (l > top) top = l;
+    }
+    const int k = top == -127 ? 0 : -2 - top;
+    if (k != 0)
+      for (int a = 0; a < 6; ++a) cr.w(a, i) = shifted<0>(cr.w(a, i), k);
+  }
+  cr.d = d;
+}
+
+template <class A>
+PhiColumns<A> columns(const CStarRows<A>& cr) {
+  PhiColumns<A> pc;
+  pc.d = cr.d;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      pc.rv(i, c) = cr.w(c, i);
+      pc.rr(i, c) = -cr.w(3 + c, i);
+    }
+  return pc;
+}
+
 }  // namespace lgc::rendezvous::word

@@ -31,7 +31,6 @@
 //   with j even; B7, saturated at 127 when DELV <= 0 or the ratio reaches 128.
 #include <cstdint>
 
-#include "lgc/guidance/scaled_ops.hpp"
 #include "lgc/rendezvous/word_cstar.hpp"
 #include "lgc/rendezvous/word_ops.hpp"
 #include "lgc/rendezvous/word_xmatrix.hpp"

@@ -244,6 +244,208 @@ TEST(RndzSvcWords, CStarAgainstDoubleAndFlightAgainstTwin) {
               worst_ratio);
 }
 
+namespace {
+// Infinity norms and the symplectic inverse for the carried rows' error budget.
+template <int N, int M>
+double inf_norm(const fx::Mat<double, N, M>& m) {
+  double worst = 0;
+  for (int a = 0; a < N; ++a) {
+    double s = 0;
+    for (int b = 0; b < M; ++b) s += std::fabs(m(a, b));
+    worst = std::max(worst, s);
+  }
+  return worst;
+}
+rv::M6<R> symplectic_inverse(const rv::M6<R>& p) {  // [Pvv^T -Prv^T; -Pvr^T Prr^T]
+  rv::M6<R> q;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      q(a, b) = p(3 + b, 3 + a);
+      q(a, 3 + b) = -p(b, 3 + a);
+      q(3 + a, b) = -p(3 + b, a);
+      q(3 + a, 3 + b) = p(b, a);
+    }
+  return q;
+}
+// W^-1 M W with W = diag(I, I / t0_s): velocity columns of Psi weighted by 1 / T0.
+rv::M6<R> weighted(const rv::M6<R>& m, double t0_s) {
+  rv::M6<R> r = m;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) r(a, b) *= (a >= 3 ? t0_s : 1.0) / (b >= 3 ? t0_s : 1.0);
+  return r;
+}
+// Psi's rows in SI from the words' columns (any factor per row removed by taking C* only: the
+// budget uses the double's Psi).
+struct RowsSi {
+  rv::M3<R> rr, rv;  // Phi_rr, Phi_rv (s) of Phi(T_A, t)
+};
+// |delta C*| for |delta Psi W| <= e: C* = -Psi_v^-1 Psi_r, delta C* = -Psi_v^-1 (delta Psi_r +
+// delta Psi_v C*), |delta Psi_r| <= e, |delta Psi_v| <= e T0.
+double c_star_bound(const RowsSi& psi, double e, double t0_s) {
+  const rv::M3<R> vi = rv::inverse3<R>(psi.rv);
+  const rv::M3<R> c = rv::c_star_from_phi<R>([&] {
+    rv::M6<R> ph;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        ph(a, b) = psi.rr(a, b);
+        ph(a, 3 + b) = psi.rv(a, b);
+      }
+    return ph;
+  }());
+  return inf_norm(vi) * (e + e * t0_s * inf_norm(c)) / inf_norm(c);  // relative to |C*|
+}
+}  // namespace
+
+// C* carried from mark time to mark time by the adjoint (CStarRows): from T_A - t = 3000 s down
+// to 60 s in 60 s intervals, each interval from the original reference state at its start (the
+// two-body truth, rounded to the words, as the caller would supply it).
+// - The adjoint's mechanics against an independent double: the twin's carried C* against the
+//   C* of Psi_twin(t0) Phi(t0, t), with Phi(t0, t) from transition.hpp's RK4 Phi (symplectic
+//   inverse). The difference is only what each interval adds (the Average-G state placing G:
+//   3 drift / R of G over (omega dt)^2 / 2 of Psi a 60 s interval; the RK4 columns' truncation
+//   1e-11), transported to t by Phi(t_k, t).
+// - The flight against the twin: both carried from their own start; the start's difference
+//   (the direct C*'s columns, checked above) transported, plus each interval's rounding (two RK4
+//   steps, 2 LSB each, a column growth below 2, the NORM's shift: 8 LSB of a column whose largest
+//   element is >= 1/8: 64 x 2^-28 of |Psi_k W_k|, W_k = diag(I, 2^-d_k)), transported.
+// A start error is carried in absolute terms while Phi_rv(T_A, t) shrinks as T_A - t: the
+// relative error of C* grows toward T_A (docs/lgc-rendezvous.md says what that means for P20).
+TEST(RndzSvcWords, CStarRowsCarriedAgainstDirect) {
+  const std::int32_t t0 = 3000;
+  const double kT0 = t0;
+  for (const S6& s0 : {lem_transfer0(), lem_circular0()}) {
+    S6 st = rounded(s0);
+    const auto pcf = wd::phi_columns<F>(pos<F>(st), vel<F>(st), t0 * 100, mu_word<F>());
+    const auto pct = wd::phi_columns<R>(pos<R>(st), vel<R>(st), t0 * 100, mu_word<R>());
+    auto rf = wd::c_star_rows<F>(pcf, t0 * 100);
+    auto rt = wd::c_star_rows<R>(pct, t0 * 100);
+    // The twin's start rows in SI (its columns: Phi_rr c0, Phi_rv 2^-d c0 in cs).
+    auto rows_si = [](const wd::PhiColumns<R>& pc) {
+      rv::M6<R> psi;  // top 3 rows used
+      const double c0 = std::ldexp(1.0, wd::kPhiColumnOrder);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          psi(a, b) = pc.rr(a, b) / c0;
+          psi(a, 3 + b) = pc.rv(a, b) * std::ldexp(1.0, pc.d) / c0 / 100.0;
+        }
+      return psi;
+    };
+    const rv::M6<R> psi0_twin = rows_si(pct);
+    wd::PhiColumns<R> pcf_si;
+    pcf_si.d = pcf.d;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        pcf_si.rr(a, b) = pcf.rr(a, b).to_double();
+        pcf_si.rv(a, b) = pcf.rv(a, b).to_double();
+      }
+    const rv::M6<R> psi0_fl = rows_si(pcf_si);
+    double e_start_fl = 0;  // |(Psi_fl - Psi_tw)(t0) W|
+    for (int a = 0; a < 3; ++a) {
+      double sum = 0;
+      for (int b = 0; b < 6; ++b) sum += std::fabs(psi0_fl(a, b) - psi0_twin(a, b)) / (b >= 3 ? kT0 : 1.0);
+      e_start_fl = std::max(e_start_fl, sum);
+    }
+    // The Average-G drift over one interval (the method's injection), measured against the truth.
+    double drift60 = 0;
+    {
+      wd::Pos<R> r = pos<R>(st);
+      wd::Vel<R> v = vel<R>(st);
+      rv::WsMat<R> none{};
+      wd::extrapolate<R>(r, v, none, 6000, mu_word<R>(), 13, -2);
+      drift60 = fx::abval(r - r_of(rndz_truth::propagate(st, 60.0, kMuWord, 60)));
+    }
+    const double omega_dt2 = std::pow(60.0 * std::sqrt(kMuWord / std::pow(kRl, 3)), 2);
+    std::vector<rv::M6<R>> transport;  // Phi(t_k, t) for the intervals' starts t_k, and t0 first
+    std::vector<double> psi_norm_w, psi_norm_wk;  // |Psi_k W|, |Psi_k W_k|
+    double worst_ref = 0, worst_fl = 0, worst_ref_ratio = 0, worst_fl_ratio = 0;
+    lgc::CycleMeter meter_advance, meter_inverse;
+    int n = 0;
+    const S6 s_start = st;
+    for (std::int32_t t = 60; t <= t0 - 60; t += 60) {
+      // The double's Psi at this interval's start, and its norms.
+      const auto pk = rv::propagate<R>(r_of(st), v_of(st), t0 - (t - 60), kMuWord, 10.0);
+      rv::M6<R> psik = pk.phi;
+      double nw = 0, nwk = 0;
+      const double two_d = std::ldexp(1.0, rt.d) / 100.0;  // 2^d cs in s
+      for (int a = 0; a < 3; ++a) {
+        double s1 = 0, s2 = 0;
+        for (int b = 0; b < 6; ++b) {
+          s1 += std::fabs(psik(a, b)) / (b >= 3 ? kT0 : 1.0);
+          s2 += std::fabs(psik(a, b)) / (b >= 3 ? two_d : 1.0);
+        }
+        nw = std::max(nw, s1);
+        nwk = std::max(nwk, s2);
+      }
+      psi_norm_w.push_back(nw);
+      psi_norm_wk.push_back(nwk);
+      transport.push_back(fx::identity_scaled<double, 6, 6>(1.0));
+      const S6 sw = st;
+      {
+        lgc::mct::Scope scope(meter_advance);
+        wd::advance<F>(rf, pos<F>(sw), vel<F>(sw), 6000, mu_word<F>());
+      }
+      wd::advance<R>(rt, pos<R>(sw), vel<R>(sw), 6000, mu_word<R>());
+      // Phi(t_k, t) <- Phi(t_k, t - 60) Phi(t - 60, t), the last the inverse of the interval's.
+      const rv::M6<R> back = symplectic_inverse(rv::propagate<R>(r_of(sw), v_of(sw), 60.0, kMuWord, 10.0).phi);
+      for (auto& m : transport) m = fx::mxm(m, back);
+      st = rounded(rndz_truth::propagate(st, 60.0, kMuWord, 60));
+      wd::CStar<F> cf;
+      {
+        lgc::mct::Scope scope(meter_inverse);
+        cf = wd::c_star_from_columns<F>(wd::columns<F>(rf));
+      }
+      const auto ct = wd::c_star_from_columns<R>(wd::columns<R>(rt));
+      ASSERT_TRUE(cf.ok && ct.ok);
+      // The prediction: Psi_twin(t0) Phi(t0, t).
+      const rv::M6<R> pred = fx::mxm(psi0_twin, transport.front());
+      RowsSi pr;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          pr.rr(a, b) = pred(a, b);
+          pr.rv(a, b) = pred(a, 3 + b);
+        }
+      rv::M6<R> prm;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          prm(a, b) = pr.rr(a, b);
+          prm(a, 3 + b) = pr.rv(a, b);
+        }
+      const rv::M3<R> want = rv::c_star_from_phi<R>(prm);
+      // The budgets, transported.
+      double e_ref = 0, e_fl = e_start_fl * inf_norm(weighted(transport.front(), kT0));
+      const double inj_ref = 3 * drift60 / kRl * omega_dt2 / 2 + 1e-11;
+      for (std::size_t k = 0; k < transport.size(); ++k) {
+        const double g = inf_norm(weighted(transport[k], kT0));
+        e_ref += inj_ref * psi_norm_w[k] * g;
+        e_fl += 64 * kLsb0 * psi_norm_wk[k] * g;
+      }
+      const double allow_ref = c_star_bound(pr, e_ref, kT0);
+      const double allow_fl = c_star_bound(pr, e_fl, kT0);
+      const double rel_ref = max_diff(c_si(ct), want) / max_abs(want);
+      const double rel_fl = max_diff(c_si(cf), c_si(ct)) / max_abs(c_si(ct));
+      EXPECT_LT(rel_ref, allow_ref) << t;
+      EXPECT_LT(rel_fl, allow_fl) << t;
+      worst_ref = std::max(worst_ref, rel_ref);
+      worst_fl = std::max(worst_fl, rel_fl);
+      worst_ref_ratio = std::max(worst_ref_ratio, rel_ref / allow_ref);
+      worst_fl_ratio = std::max(worst_fl_ratio, rel_fl / allow_fl);
+      // Against svc.hpp's direct c_star at t (the start's method error carried, for the record).
+      const double rel_direct = max_diff(c_si(ct), rv::c_star<R>(r_of(st), v_of(st), t0 - t, kMuWord)) /
+                                max_abs(rv::c_star<R>(r_of(st), v_of(st), t0 - t, kMuWord));
+      ++n;
+      if ((t0 - t) % 600 == 0 || t0 - t == 60)
+        std::printf("  T_A - t %4d s: twin - Psi0 Phi %.2e (allowed %.2e), flight - twin %.2e (allowed %.2e); twin - "
+                    "c_star %.2e\n",
+                    t0 - t, rel_ref, allow_ref, rel_fl, allow_fl, rel_direct);
+    }
+    (void)s_start;
+    std::printf("C* carried %s: worst twin - Psi0 Phi %.2e (%.2f of allowed), flight - twin %.2e (%.2f of allowed); "
+                "MCT an interval: rows %lld, inverse %lld\n",
+                s0[0] == kRl ? "circular" : "transfer", worst_ref, worst_ref_ratio, worst_fl, worst_fl_ratio,
+                static_cast<long long>(meter_advance.used() / n), static_cast<long long>(meter_inverse.used() / n));
+  }
+}
+
 // ---- X ---------------------------------------------------------------------------------------
 
 

@@ -26,6 +26,10 @@
 #include "lgc/rendezvous/word_extrapolation.hpp"
 #include "lgc/rendezvous/word_geometry.hpp"
 #include "lgc/rendezvous/word_navigator.hpp"
+// The SVC decision on the words (issue 13 step 2).
+#include "lgc/rendezvous/word_cstar.hpp"
+#include "lgc/rendezvous/word_svc.hpp"
+#include "lgc/rendezvous/word_xmatrix.hpp"
 
 namespace wd = lgc::rendezvous::word;
 using F = lgc::fixed::FlightArith;
@@ -34,5 +38,18 @@ template class wd::WordNavigator<F>;
 template wd::Frame<F> wd::mark_frame<F>(const wd::Pos<F>&, const wd::Pos<F>&, const wd::Vel<F>&);
 template wd::Unit<F> wd::measured_los<F>(const std::int32_t (&)[5], const F::M<1>&);
 template wd::Angles<F> wd::angles<F>(const wd::Unit<F>&, const wd::Frame<F>&);
+
+template wd::PhiColumns<F> wd::phi_columns<F>(const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
+template wd::CStar<F> wd::c_star_from_columns<F>(const wd::PhiColumns<F>&);
+template wd::CStar<F> wd::c_star<F>(const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
+template wd::CStarRows<F> wd::c_star_rows<F>(const wd::PhiColumns<F>&, std::int32_t);
+template void wd::advance<F>(wd::CStarRows<F>&, const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
+template wd::PhiColumns<F> wd::columns<F>(const wd::CStarRows<F>&);
+template wd::XMat<F> wd::x_from_w<F>(const lgc::rendezvous::WsMat<F>&, const wd::Scales&);
+template void wd::extrapolate_x<F>(wd::XMat<F>&, const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
+template void wd::update_x_after_correction<F>(wd::XMat<F>&, const lgc::rendezvous::WsMat<F>&, const wd::Scales&,
+                                               const wd::CStar<F>&);
+template wd::SvcWords<F> wd::svc_decide<F>(const wd::CStar<F>&, const lgc::rendezvous::WsMat<F>&, const wd::Scales&,
+                                           const wd::XMat<F>&, F::Q<0>);
 
 int main() { return 0; }
