@@ -496,6 +496,55 @@ TEST(RndzSvcWords, XExtrapolationAgainstDoubleAndFlightAgainstTwin) {
   }
 }
 
+// X's edges: a position sigma small beside 60 s of the velocity sigma (30 m, 1 m/s: sigma_p /
+// sigma_v = 30 s, below the integration's 2^12 cs) and a velocity sigma tiny beside the position
+// (5 km, 0.2 mm/s: 2.5e7 s, above 2^21 cs): the rows of the smaller group are shifted into the
+// integration's units. The twin against svc.hpp's extrapolate_x, the flight against the twin.
+TEST(RndzSvcWords, XExtrapolationAtTheScaleEdges) {
+  const S6 s = rounded(lem_transfer0());
+  const auto p = rv::propagate<R>(r_of(s), v_of(s), 60.0, kMuWord, 10.0);
+  double drift60 = 0;  // the Average-G state against the two-body truth over the minute
+  {
+    wd::Pos<R> r = pos<R>(s);
+    wd::Vel<R> v = vel<R>(s);
+    rv::WsMat<R> none{};
+    wd::extrapolate<R>(r, v, none, 6000, mu_word<R>(), 13, -2);
+    drift60 = fx::abval(r - r_of(rndz_truth::propagate(s, 60.0, kMuWord, 60)));
+  }
+  for (const auto& [sp, sv] : {std::pair{30.0, 1.0}, std::pair{5000.0, 2e-4}}) {
+    rv::M6<R> x0;  // a correlated X: rho 0.5 between each position and velocity axis
+    for (int a = 0; a < 3; ++a) {
+      x0(a, a) = sp * sp * (1 + 0.2 * a);
+      x0(3 + a, 3 + a) = sv * sv * (1 + 0.1 * a);
+      x0(a, 3 + a) = x0(3 + a, a) = 0.5 * std::sqrt(x0(a, a) * x0(3 + a, 3 + a));
+    }
+    wd::XMat<F> xf = x_words<F>(x0, static_cast<int>(std::ceil(std::log2(sp))) + 1,
+                                static_cast<int>(std::ceil(std::log2(sv / 100))) + 1);
+    wd::normalize<F>(xf);
+    wd::XMat<R> xt = twin_of<R>(xf);
+    const rv::M6<R> want = rv::extrapolate_x<R>(x_si(xt), p.phi);
+    (void)fx::bov();
+    wd::extrapolate_x<F>(xf, pos<F>(s), vel<F>(s), 6000, mu_word<F>());
+    EXPECT_FALSE(fx::bov());
+    wd::extrapolate_x<R>(xt, pos<R>(s), vel<R>(s), 6000, mu_word<R>());
+    const double rel_ref = block_rel(x_si(xt), want), rel_fl = block_rel(x_si(xf), x_si(xt));
+    // The twin: the method (the Average-G state's drift over the minute places G 3 drift / R off;
+    // a block made of G's coupling alone, as X'_vv is here at 0.2 mm/s beside 5 km x G x 60 s =
+    // 0.2 m/s, carries it twice: 6 drift / R). The flight: as above,
+    // and the shifted group loses up to its shift in bits: at 30 m / 1 m/s the position rows go
+    // right by log2(2^12 cs / 3000 cs) + 1 = 2 bits, at 5 km / 0.2 mm/s the velocity rows by
+    // log2(2.5e9 cs / 2^21 cs) + 1 = 11 bits, whose LSB is then that much coarser than the
+    // group's own: 2^2 and 2^11 on the allowance of the blocks they reach.
+    const int shift_bits = sp < 100 ? 2 : 11;
+    const double allow_fl = (2 * 2 * 2.5 * 2.5 + 0.5) * kLsb0 * 64 * std::ldexp(1.0, shift_bits);
+    const double allow_ref = 6 * drift60 / fx::abval(r_of(s));
+    std::printf("X' at sigma %.0f m, %.1e m/s: twin - double %.2e (allowed %.2e), flight - twin %.2e (allowed %.2e)\n", sp,
+                sv, rel_ref, allow_ref, rel_fl, allow_fl);
+    EXPECT_LT(rel_ref, allow_ref);
+    EXPECT_LT(rel_fl, allow_fl);
+  }
+}
+
 // The algebra of one interval alone: X' of the twin against Phi X Phi^T formed from the twin's
 // own integrated columns (the exact equivalent the header claims: Phi (Phi X)^T = Phi X Phi^T).
 TEST(RndzSvcWords, XTwoPassesAreTheSandwich) {
