@@ -40,7 +40,7 @@ namespace lgc::rendezvous::word {
 template <class A>
 struct SvcWords {
   typename A::template Q<3> delu{};  // DELU = delu 2^(2 exp_u) (m/cs)^2
-  typename A::template Q<3> delv{};  // DELV = delv 2^(2 exp_v) (m/cs)^2
+  typename A::template Q<1> delv{};  // DELV = delv 2^(2 exp_v - 3) (m/cs)^2
   int exp_u = 0, exp_v = 0;
   int exp_tr = 0;  // the trace's velocity unit 2^exp_tr (m/cs), for the error budget
   typename A::template Q<7> ratio{};  // (DELU / DELV)^1/2 for the downlink, saturated at 128
@@ -73,49 +73,92 @@ SvcWords<A> svc_decide(const CStar<A>& cs, const WsMat<A>& ws, const Scales& sc,
       du = du + rescale<3>(b * b);
     }
   const int eu = su - kb;  // DELU = du 2^(2 eu)
-  // TRACE(B X' B^T) = sum_a G_a x G_a^T with G_a = B_a D_X / 2^sx (C*'s part below 1/4, the -I's
-  // 2^(xv - sx) <= 1/2). X's words are below 1/16, so G_a x is below 5/64: it is shifted up by 2
-  // (x 4, below 5/16) before its products with G_a, and 4 TRACE is summed at B1 (each row's
-  // quadratic form is below |G_a|^2 trace(x) < 0.44 x 6/16: 4 TRACE < 2).
+  // TRACE(B X' B^T) = sum_a G_a x G_a^T with G_a = B_a D_X / 2^s (4 terms: C*'s row and the -I's
+  // 2^(xv - s)), in two passes. X's words (below 1/16, diagonal >= 1/64) are taken times 8
+  // (exact: SL 3) for both.
+  // Pass 1 finds the trace's order with G_a at s = max(ec + xp, xv) + 1 (entries <= 1/2): the
+  // partial sums of G_a x are below 4 x 1/2 x 1/2 (B1), those of the trace below 12 x 1/2 (B3).
+  // Pass 2 takes G_a 2^kg, kg the larger shift that keeps every entry below 1 and puts the trace
+  // below 1/2 (at order -2 or -1 when G has the room): G_a x's terms are then below 1/2, their
+  // sums below 2 (B1), and so are the trace's partial sums (B1). The trace keeps 24 bits unless G
+  // has no room left (a trace far below |B|^2 |X|: heavy cancellation, which no scale removes).
   const int sx = (cs.exp + x_prime.pos > x_prime.vel ? cs.exp + x_prime.pos : x_prime.vel) + 1;
-  typename A::template Q<1> tr4{};
-  for (int a = 0; a < 3; ++a) {
-    typename A::template Q<0> g[4];  // the three C* terms and the -I term of row a
-    for (int k = 0; k < 3; ++k) g[k] = shifted<0>(cs.m(a, k), cs.exp + x_prime.pos - sx);
-    g[3] = -shifted<0>(A::template q<0>(0.5), x_prime.vel - sx + 1);
+  typename A::template Mat<6, 6, 0> x8;
+  for (int k = 0; k < 6; ++k)
+    for (int l = 0; l < 6; ++l) x8(k, l) = shifted<0>(x_prime.x(k, l), 3);
+  auto g_row = [&](int a, int shift, typename A::template Q<0> (&g)[4]) {
+    for (int k = 0; k < 3; ++k) g[k] = shifted<0>(cs.m(a, k), cs.exp + x_prime.pos - sx + shift);
+    g[3] = -shifted<0>(A::template q<0>(0.5), x_prime.vel - sx + 1 + shift);
+  };
+  auto row_form = [&](int a, const typename A::template Q<0> (&g)[4]) {
     const int idx[4] = {0, 1, 2, 3 + a};
+    typename A::template Q<1> q{};
     for (int l = 0; l < 4; ++l) {
-      typename A::template Q<0> gx{};
-      for (int k = 0; k < 4; ++k) gx = gx + g[k] * x_prime.x(idx[k], idx[l]);
-      tr4 = tr4 + rescale<1>(shifted<0>(gx, 2) * g[l]);
+      typename A::template Q<1> gx{};
+      for (int k = 0; k < 4; ++k) gx = gx + rescale<1>(g[k] * x8(idx[k], idx[l]));
+      q = q + gx * g[l];  // B1
     }
+    return q;
+  };
+  typename A::template Q<3> tr1{};
+  int lg = -127;  // the largest G entry's order
+  for (int a = 0; a < 3; ++a) {
+    typename A::template Q<0> g[4];
+    g_row(a, 0, g);
+    for (const auto& gk : g) {
+      const int l = order(gk);
+      if (l > lg) lg = l;
+    }
+    tr1 = tr1 + rescale<3>(row_form(a, g));
   }
-  d.exp_tr = sx;
-  // DELV = TRACE - DELU (the trace is linear), at the trace's exponent or DELU's if larger.
-  const int ev = eu > sx ? eu : sx;
+  const int l1 = order(tr1);
   d.exp_u = eu;
-  d.exp_v = ev;
   d.delu = du;
-  d.delv = shifted<3>(tr4, 2 * (sx - ev) - 2) - shifted<3>(du, 2 * (eu - ev));
-  if (!(d.delv > A::template q<3>(0.0))) {
+  if (l1 == -127) {  // no trace: DELV = -DELU
     d.ratio = A::template q<7>(127.0);
     return d;
   }
-  // Fig. 7.13's (DELU / DELV)^1/2 < RATIO, squared: DELU < RATIO^2 DELV, the smaller side shifted
-  // to the other's exponent (it loses low bits only when it is far below the other).
-  const auto rv2 = rescale<3>(ratio2 * d.delv);
-  d.apply = shifted<3>(d.delu, 2 * (eu - ev)) < rv2;
-  // The downlink's ratio: DELU / DELV by one DDV after NORM (the dividend shifted below the
-  // divisor: quotient q 2^j, q in [1/4, 1)), then SQRT with an even exponent.
-  const int lu = order(d.delu), lv = order(d.delv);
-  if (lu == -127) {
-    d.ratio = A::template q<7>(0.0);
+  int kg = -lg;                          // G's largest into [1/2, 1)
+  const int kt = detail::floor_half(-1 - l1);  // the trace at order -2 or -1
+  if (kt < kg) kg = kt;
+  typename A::template Q<1> tr{};
+  for (int a = 0; a < 3; ++a) {
+    typename A::template Q<0> g[4];
+    g_row(a, kg, g);
+    tr = tr + row_form(a, g);
+  }
+  // TRACE = tr 2^(2 exp_v) / 8 (the x 8): the unit of DELV is 2^exp_v, exp_v = sx - kg, and DELV's
+  // word carries the 1/8 as three more bits of exponent: DELV = delv 2^(2 exp_v - 3).
+  d.exp_tr = sx - kg;
+  d.exp_v = d.exp_tr;
+  // DELU in the trace's units: when it reaches 2 there (the trace is below 1/2), DELV < 0.
+  const int su2 = 2 * (eu - d.exp_v) + 3;  // DELU = du 2^(2 eu) = (du 2^su2) 2^(2 exp_v - 3)
+  if (order(du) + su2 >= 1) {
+    d.delv = A::template q<1>(0.0);
+    d.ratio = A::template q<7>(127.0);
     return d;
   }
-  int j = lu - lv + 1;
-  const auto vn = shifted<0>(d.delv, -lv);  // [1/2, 1)
-  auto un = shifted<0>(d.delu, -lv - j);    // [1/4, 1/2)
-  j += 2 * (eu - ev);
+  d.delv = tr - shifted<1>(du, su2);  // B1, in 2^(2 exp_v - 3)
+  if (!(d.delv > A::template q<1>(0.0))) {
+    d.ratio = A::template q<7>(127.0);
+    return d;
+  }
+  // Fig. 7.13's (DELU / DELV)^1/2 < RATIO, squared: DELU < RATIO^2 DELV, compared as normalized
+  // numbers (the orders first, then the NORMed fractions: one DSU), so neither side loses bits.
+  const auto pv = ratio2 * d.delv;  // B1
+  const int lu0 = order(du), lp = order(pv);
+  if (lp == -127) return d;
+  const int ou = lu0 + su2, op = lp;  // orders in the unit 2^(2 exp_v - 3)
+  if (ou != op)
+    d.apply = ou < op;
+  else
+    d.apply = shifted<0>(du, -lu0) < shifted<0>(pv, -lp);
+  // The downlink's ratio: DELU / DELV by one DDV after NORM (the dividend shifted below the
+  // divisor: quotient q 2^j, q in [1/4, 1)), then SQRT with an even exponent.
+  const int lv = order(d.delv);
+  int j = ou - lv + 1;
+  const auto vn = shifted<0>(d.delv, -lv);   // [1/2, 1)
+  auto un = shifted<0>(du, su2 - lv - j);    // [1/4, 1/2)
   if ((j & 1) != 0) {
     un = shifted<0>(un, -1);
     ++j;

@@ -676,6 +676,47 @@ TEST(RndzSvcWords, XAfterCorrectionAgainstDouble) {
   EXPECT_LT(worst_ref, 1e-9);
 }
 
+namespace {
+// One decision on the three instances from the same words, and the flight's error budget.
+struct DecisionCase {
+  rv::SvcDecision<R> want;   // svc.hpp on the twin's words in SI
+  wd::SvcWords<R> twin;
+  wd::SvcWords<F> fl;
+  double delu_t, delv_t, delu_f, delv_f;  // (m/s)^2
+  double allow_u, allow_v;                // the flight's allowances, (m/s)^2
+  double margin() const { return std::fabs(want.ratio * want.ratio / 0.09 - 1); }
+  double band() const { return allow_u / delu_t + allow_v / delv_t; }  // ratio^2's relative allowance
+};
+DecisionCase decide_all(const Moment& m) {
+  DecisionCase d;
+  const rv::WsMat<R> wt = w_twin(m.nav.root_scaled());
+  const wd::Scales sc = m.nav.scales();
+  const wd::XMat<R> xt = twin_of<R>(m.x);
+  const auto ct = cs_twin<R>(m.cs);
+  d.want = rv::svc_decide<R>(c_si(ct), e6_si(wt, sc), x_si(xt), 0.3);
+  d.twin = wd::svc_decide<R>(ct, wt, sc, xt, 0.09);
+  (void)fx::bov();
+  d.fl = wd::svc_decide<F>(m.cs, m.nav.root_scaled(), sc, m.x, F::q<0>(0.09));
+  EXPECT_FALSE(fx::bov());
+  d.delu_t = d.twin.delu * std::ldexp(1.0, 2 * d.twin.exp_u) * 1e4;
+  d.delv_t = d.twin.delv * std::ldexp(1.0, 2 * d.twin.exp_v - 3) * 1e4;
+  d.delu_f = d.fl.delu.to_double() * std::ldexp(1.0, 2 * d.fl.exp_u) * 1e4;
+  d.delv_f = d.fl.delv.to_double() * std::ldexp(1.0, 2 * d.fl.exp_v - 3) * 1e4;
+  // The flight's error budget (word_svc.hpp's scales): DELU from B W's elements (C*'s
+  // mantissa >= 1/8, W's NORMed rows >= 1/4, four DMPRs and a shift each: 2^-24 relative, twice
+  // in a square) and its B3 sum's 27 roundings (27 x 2^-26 of the unit 2^(2 exp_u)). The trace's
+  // second pass on B1 (LSB 2^-27, half an LSB a rounding): four DMPRs in each G_a x8 element and
+  // one in its product with G_a (the element below 1/2, G below 1: at most 2.5 LSB of B1 each,
+  // 16 of them) and the 12 entries of G rounded by their shift (2^-29 each, through |G x8| <=
+  // 1/2 twice): 2 x 40 + 8 half-LSBs, of the unit 2^(2 exp_v - 3); DELU's shift into it half an
+  // LSB more.
+  const double u_unit = std::ldexp(1.0, 2 * d.twin.exp_u) * 1e4, v_unit = std::ldexp(1.0, 2 * d.twin.exp_v - 3) * 1e4;
+  d.allow_u = 2 * std::ldexp(1.0, -24) * d.delu_t + 27 * std::ldexp(1.0, -26) * u_unit;
+  d.allow_v = (80 + 8 + 1) * std::ldexp(1.0, -28) * v_unit + d.allow_u;
+  return d;
+}
+}  // namespace
+
 // DELU, DELV and the decision: the twin against svc.hpp's svc_decide (exact algebra), the flight
 // against the twin, and the flight's decision the same as the double one away from the threshold;
 // the MCTs of one decision counted.
@@ -686,38 +727,18 @@ TEST(RndzSvcWords, DecisionAgainstDoubleAndItsCost) {
   for (int minutes : {5, 15, 25, 35, 45})
     for (double k : {1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.12, 0.08, 0.05}) {
       const std::int32_t tgo = 3000 - 60 * minutes;
-      const Moment m = moment(minutes, k, tgo);
-      const rv::WsMat<R> wt = w_twin(m.nav.root_scaled());
-      const wd::Scales sc = m.nav.scales();
-      const wd::XMat<R> xt = twin_of<R>(m.x);
-      const auto ct = cs_twin<R>(m.cs);
-      const auto want = rv::svc_decide<R>(c_si(ct), e6_si(wt, sc), x_si(xt), 0.3);
-      const auto twin = wd::svc_decide<R>(ct, wt, sc, xt, 0.09);
-      (void)fx::bov();
-      const auto fl = wd::svc_decide<F>(m.cs, m.nav.root_scaled(), sc, m.x, ratio2_f);
-      EXPECT_FALSE(fx::bov());
-      const double delu_t = twin.delu * std::ldexp(1.0, 2 * twin.exp_u) * 1e4;  // (m/s)^2
-      const double delv_t = twin.delv * std::ldexp(1.0, 2 * twin.exp_v) * 1e4;
-      worst_ref = std::max({worst_ref, std::fabs(delu_t / want.delu - 1), std::fabs(delv_t / want.delv - 1)});
+      const DecisionCase d = decide_all(moment(minutes, k, tgo));
+      const auto& want = d.want;
+      const auto& twin = d.twin;
+      const auto& fl = d.fl;
+      worst_ref = std::max({worst_ref, std::fabs(d.delu_t / want.delu - 1), std::fabs(d.delv_t / want.delv - 1)});
       if (want.ratio < 100) worst_ratio_ref = std::max(worst_ratio_ref, std::fabs(twin.ratio / want.ratio - 1));
       EXPECT_EQ(twin.apply, want.apply);
-      const double delu_f = fl.delu.to_double() * std::ldexp(1.0, 2 * fl.exp_u) * 1e4;
-      const double delv_f = fl.delv.to_double() * std::ldexp(1.0, 2 * fl.exp_v) * 1e4;
-      // The flight's error budget (word_svc.hpp's scales): DELU from B W's elements (C*'s
-      // mantissa >= 1/8, W's NORMed rows >= 1/4, four DMPRs and a shift each: 2^-24 relative, twice
-      // in a square) and its B3 sum's 27 roundings (27 x 2^-26 of the unit 2^(2 exp_u)); the trace
-      // at 4 x its value on B1: four DMPRs in G_a x (0.5 LSB of B0 each, times 4 by the shift and
-      // G <= 1/2: 4 LSB of B1) and one in the product, 12 terms: 60 x 2^-28 of the unit
-      // 2^(2 exp_tr) / 4; DELV's B3 result half an LSB (2^-26 of 2^(2 exp_v)).
-      const double u_unit = std::ldexp(1.0, 2 * twin.exp_u) * 1e4, v_unit = std::ldexp(1.0, 2 * twin.exp_v) * 1e4;
-      const double allow_u = 2 * std::ldexp(1.0, -24) * delu_t + 27 * std::ldexp(1.0, -26) * u_unit;
-      const double allow_v = 60 * std::ldexp(1.0, -28) * std::ldexp(1.0, 2 * twin.exp_tr) * 1e4 / 4 + allow_u +
-                             std::ldexp(1.0, -26) * v_unit;
-      EXPECT_LT(std::fabs(delu_f - delu_t), allow_u) << minutes << " min, k " << k;
-      EXPECT_LT(std::fabs(delv_f - delv_t), allow_v) << minutes << " min, k " << k;
-      worst_fl = std::max({worst_fl, std::fabs(delu_f - delu_t) / allow_u, std::fabs(delv_f - delv_t) / allow_v});
+      EXPECT_LT(std::fabs(d.delu_f - d.delu_t), d.allow_u) << minutes << " min, k " << k;
+      EXPECT_LT(std::fabs(d.delv_f - d.delv_t), d.allow_v) << minutes << " min, k " << k;
+      worst_fl = std::max({worst_fl, std::fabs(d.delu_f - d.delu_t) / d.allow_u, std::fabs(d.delv_f - d.delv_t) / d.allow_v});
       // The downlink's ratio: the two words' allowances, halved by the square root, and its B7 LSB.
-      const double allow_ratio = 0.5 * (allow_u / delu_t + allow_v / delv_t) * want.ratio + std::ldexp(1.0, -21);
+      const double allow_ratio = 0.5 * d.band() * want.ratio + std::ldexp(1.0, -21);
       if (want.ratio < 100) {
         EXPECT_LT(std::fabs(fl.ratio.to_double() - twin.ratio), allow_ratio);
         worst_ratio_fl = std::max(worst_ratio_fl, std::fabs(fl.ratio.to_double() - twin.ratio) / allow_ratio);
@@ -725,8 +746,7 @@ TEST(RndzSvcWords, DecisionAgainstDoubleAndItsCost) {
       ++cases;
       // Away from the threshold: DELU / DELV within those allowances of the double's cannot cross
       // 0.09 when the double's is further than that from it.
-      const double margin = std::fabs(want.ratio * want.ratio / 0.09 - 1);
-      if (margin > allow_u / delu_t + allow_v / delv_t) {
+      if (d.margin() > d.band()) {
         EXPECT_EQ(fl.apply, want.apply) << minutes << " min, k " << k;
         decided_same += fl.apply == want.apply;
       } else {
@@ -767,6 +787,20 @@ TEST(RndzSvcWords, DecisionAgainstDoubleAndItsCost) {
       lgc::mct::Scope scope(u_meter);
       wd::update_x_after_correction<F>(m.x, m.nav.root_scaled(), m.nav.scales(), cs);
     }
+    // C* carried instead (CStarRows over the minute, then the inverse): what P20 would run.
+    lgc::CycleMeter r_meter;
+    {
+      auto rows = wd::c_star_rows<F>(wd::phi_columns<F>(pos<F>(m.s), vel<F>(m.s), (tgo + 60) * 100, mu_word<F>()),
+                                     (tgo + 60) * 100);
+      lgc::mct::Scope scope(r_meter);
+      wd::advance<F>(rows, pos<F>(m.s), vel<F>(m.s), 6000, mu_word<F>());
+      (void)wd::c_star_from_columns<F>(wd::columns<F>(rows));
+    }
+    const long long carried = r_meter.used() + x_meter.used() + d_meter.used();
+    std::printf("MCT of one SVC decision with C* carried, T_A - t %4d s: C* %lld; total %lld (%.2f s of LGC time, "
+                "%.1f %% of the minute)\n",
+                tgo, static_cast<long long>(r_meter.used()), carried, carried * lgc::kMctSeconds,
+                100 * carried * lgc::kMctSeconds / 60);
     const long long total = c_meter.used() + x_meter.used() + d_meter.used();
     std::printf("MCT of one SVC decision, T_A - t %4d s: C* %lld, X' over 60 s %lld, DELU/DELV and the test %lld; "
                 "total %lld (%.2f s of LGC time); X's update after a correction %lld\n",
@@ -776,4 +810,42 @@ TEST(RndzSvcWords, DecisionAgainstDoubleAndItsCost) {
     EXPECT_GT(c_meter.used(), 0);
     EXPECT_GT(d_meter.used(), 0);
   }
+}
+
+// At the threshold: E_LEM's size k (the marks' work) set by bisection so that the double's
+// (DELU / DELV) / 0.09 - 1 is +-1e-3 .. +-1e-7 (30 minutes after injection, T_A - t = 1200 s).
+// The flight must decide as the double does wherever that margin exceeds the flight's own
+// allowance on DELU / DELV (the band); inside the band either answer is the words' own.
+TEST(RndzSvcWords, DecisionAtTheThreshold) {
+  const int minutes = 30;
+  const std::int32_t tgo = 3000 - 60 * minutes;
+  auto signed_margin = [&](double k) {
+    const DecisionCase d = decide_all(moment(minutes, k, tgo));
+    return d.want.ratio * d.want.ratio / 0.09 - 1;
+  };
+  int checked = 0, inside = 0;
+  double band = 0;
+  for (double target : {1e-3, -1e-3, 1e-4, -1e-4, 1e-5, -1e-5, 1e-6, -1e-6, 1e-7, -1e-7}) {
+    double lo = 0.2, hi = 2.0;  // margin(lo) < target < margin(hi): the ratio grows with k
+    ASSERT_LT(signed_margin(lo), target);
+    ASSERT_GT(signed_margin(hi), target);
+    for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (signed_margin(mid) < target ? lo : hi) = mid;
+    }
+    const DecisionCase d = decide_all(moment(minutes, hi, tgo));
+    band = d.band();
+    const double got = (d.delu_f / d.delv_f) / 0.09 - 1;
+    std::printf("k %.9f: double margin %+.2e, flight %+.2e (band %.1e), apply double %d flight %d\n", hi, d.margin() *
+                (d.want.apply ? -1 : 1), got, band, d.want.apply, d.fl.apply);
+    if (d.margin() > d.band()) {
+      EXPECT_EQ(d.fl.apply, d.want.apply) << target;
+      ++checked;
+    } else {
+      ++inside;
+    }
+  }
+  std::printf("at the threshold: %d decisions outside the band (%.1e of DELU / DELV) the same as the double's, %d inside\n",
+              checked, band, inside);
+  EXPECT_GE(checked, 6);
 }
