@@ -6,7 +6,7 @@
 //
 // On board the test is made as DELU < RATIO^2 DELV, RATIO^2 a loaded word: no square root or
 // division is needed to decide (a DELV <= 0 never applies). The ratio itself is formed only for
-// the downlink (one DDV and one SQRT), saturating at 128.
+// the downlink (one DDV and one SQRT), saturating at 127.
 //
 // How each trace is taken:
 // - DELU from W's state rows directly: E_LEM = W W^T, so TRACE(B W W^T B^T) is the sum of the
@@ -15,20 +15,25 @@
 //   subtraction loses no precision where it decides: near the threshold DELU is 0.09 DELV, so
 //   TRACE(B X' B^T) is within 9 % of DELV.
 //
-// Scales (the choice and why): DELU and DELV are B3 words with an exponent each,
-// DELx [(m/cs)^2] = d 2^(2 e); the test is one DMPR, a shift and one DSU.
+// Scales (the choice and why): DELU is a B3 word and DELV a B1 word, each with an exponent
+// (DELU = delu 2^(2 exp_u), DELV = delv 2^(2 exp_v - 3), in (m/cs)^2), because their sizes run
+// over orders (DELU falls as E_LEM shrinks with the marks, DELV grows with X) and a fixed scale
+// would leave one of them a few bits near the threshold.
 // - B W is formed in the velocity unit 2^su, su = max(ec + wp, wv) + 1 (ec C*'s exponent, wp, wv
 //   the NORMed W rows'): its terms are below 3/8 and 1/4. It is then NORMed (largest in
 //   [1/4, 1/2)) before the 27 squares are summed (below 8: B3), so DELU keeps 25 bits whatever
 //   E's size.
-// - TRACE(B X' B^T) in 2^sx, sx = max(ec + xp, xv) + 1 (xp, xv X's): the rows of B D_X are below
-//   1/4 (C*) and 1/2 (-I); X's words are below 1/16 (normalized), so the row times X is below
-//   5/64, shifted up by 2 before the second product, and 4 TRACE is below 2 (B1).
-// - DELV = TRACE - DELU at the larger of the two exponents; for the test the smaller side is
-//   shifted to the other's: it loses its low bits only when it is small beside the other,
-//   where the decision is not close. DELU itself keeps its own exponent (for the downlink).
+// - TRACE(B X' B^T) = sum_a G_a x G_a^T, G_a = B_a D_X 2^-s, x X's words times 8 (exact; below
+//   1/2), in two passes (below, in the code): the first finds the trace's order, the second
+//   shifts G so that the trace sits at order -2 or -1 on B1 (24 bits), unless G's entries would
+//   reach 1 (a trace far below |B|^2 |X|: cancellation no scale removes).
+// - DELV = TRACE - DELU in the trace's unit; a DELU that reaches 2 there makes DELV negative.
+// - The test DELU < RATIO^2 DELV compares the two as normalized numbers: their orders (NORM
+//   counts plus exponents) first, their NORMed fractions (one DSU) only when the orders agree,
+//   so neither side is shifted off its bits.
 // - The ratio for the downlink: q 2^j from one DDV of the NORMed words (q in [1/4, 1)), its SQRT
 //   with j even; B7, saturated at 127 when DELV <= 0 or the ratio reaches 128.
+// What it costs (FlightArith, counted in tests/lgc/test_rndz_svc_words.cpp): 43k MCT (0.5 s).
 #include <cstdint>
 
 #include "lgc/rendezvous/word_cstar.hpp"
@@ -43,7 +48,7 @@ struct SvcWords {
   typename A::template Q<1> delv{};  // DELV = delv 2^(2 exp_v - 3) (m/cs)^2
   int exp_u = 0, exp_v = 0;
   int exp_tr = 0;  // the trace's velocity unit 2^exp_tr (m/cs), for the error budget
-  typename A::template Q<7> ratio{};  // (DELU / DELV)^1/2 for the downlink, saturated at 128
+  typename A::template Q<7> ratio{};  // (DELU / DELV)^1/2 for the downlink, saturated at 127
   bool apply = false;                 // DELU < RATIO^2 DELV
 };
 
