@@ -201,6 +201,7 @@ void advance(CStarRows<A>& cr, const Pos<A>& r_ref, const Vel<A>& v_ref, std::in
   Vel<A> v = v_ref;
   extrapolate<A>(r, v, cr.w, dt_cs, mu, cr.d, 0);
   cr.t_go_cs -= dt_cs;
+  if (cr.t_go_cs <= 0) return;  // at or past T_A: no C* (the caller stops before)
   const int d = phi_unit_order<A>(cr.t_go_cs);
   for (int i = 0; i < 3; ++i) {
     if (d != cr.d)

@@ -165,7 +165,10 @@ SvcWords<A> svc_decide(const CStar<A>& cs, const WsMat<A>& ws, const Scales& sc,
   // numbers (the orders first, then the NORMed fractions: one DSU), so neither side loses bits.
   const auto pv = ratio2 * d.delv;  // B1
   const int lu0 = order(du), lp = order(pv);
-  if (lp == -127) return d;
+  if (lp == -127) {  // RATIO^2 DELV below the word: not applied
+    d.ratio = A::template q<7>(127.0);
+    return d;
+  }
   const int ou = lu0 + su2, op = lp;  // orders in the unit 2^(2 exp_v - 3)
   if (ou != op)
     d.apply = ou < op;

@@ -187,8 +187,9 @@ void update_x_after_correction(XMat<A>& m, const WsMat<A>& ws, const Scales& sc,
     }
   // The new velocity exponent from the two terms' sizes (NORM of their diagonals): the smallest
   // xv that puts each diagonal term at or below 1/16 (order -4), so that the terms keep their
-  // bits and their sum stays below 1/8; the cross terms are then below 0.09 each
-  // (Cauchy-Schwarz: |C* Y|_ab^2 <= (C* Y C*^T)_aa Y_bb).
+  // bits and their sum stays below 1/8; the cross terms are then below 1/16 each
+  // (Cauchy-Schwarz: |C* Y|_ab^2 <= (C* Y C*^T)_aa Y_bb, |E_vr|_ab^2 <= E_vv,aa E_rr,bb, with
+  // Y_rr and E_rr at most X'_rr's 1/16).
   const int u = cs.exp + m.pos;
   typename A::template Q<2> evv[3];
   int lz = -127, le = -127;
