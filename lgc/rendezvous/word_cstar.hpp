@@ -218,6 +218,18 @@ void advance(CStarRows<A>& cr, const Pos<A>& r_ref, const Vel<A>& v_ref, std::in
   cr.d = d;
 }
 
+// The rows seeded again from the direct integration (c_star's) once the time to go first falls to
+// reseed_cs or below: an error carried from the first seed grows as T0 / T toward T_A (above),
+// one made at T_r only as T_r / T. At 600 s to go the direct integration is 1.5M MCT, once.
+// Returns whether it seeded.
+template <class A>
+bool reseed(CStarRows<A>& cr, bool& done, std::int32_t reseed_cs, const Pos<A>& r_ref, const Vel<A>& v_ref, Mu<A> mu) {
+  if (done || cr.t_go_cs > reseed_cs || cr.t_go_cs <= 0) return false;
+  cr = c_star_rows<A>(phi_columns<A>(r_ref, v_ref, cr.t_go_cs, mu), cr.t_go_cs);
+  done = true;
+  return true;
+}
+
 template <class A>
 PhiColumns<A> columns(const CStarRows<A>& cr) {
   PhiColumns<A> pc;

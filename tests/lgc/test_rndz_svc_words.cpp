@@ -446,6 +446,48 @@ TEST(RndzSvcWords, CStarRowsCarriedAgainstDirect) {
   }
 }
 
+// The rows seeded again from the direct integration at 600 s to go: the carried C* at 60 s against
+// svc.hpp's c_star there. Allowance: the direct C*'s own method error at the reseed (measured here
+// against the double, as in CStarAgainstDouble...) carried to 60 s with the growth T_r / T = 10 it
+// has at most (Phi_rv(T_A, t) shrinks as T; Phi_rr -> I), plus the direct's method allowance at
+// 60 s (3 drift / R over the last 540 s).
+TEST(RndzSvcWords, CStarRowsReseededNearArrival) {
+  const std::int32_t t0 = 3000, tr = 600;
+  for (const S6& s0 : {lem_transfer0(), lem_circular0()}) {
+    S6 st = rounded(s0);
+    auto rows = wd::c_star_rows<R>(wd::phi_columns<R>(pos<R>(st), vel<R>(st), t0 * 100, mu_word<R>()), t0 * 100);
+    auto plain = rows;
+    bool done = false;
+    double at_reseed = 0;
+    S6 s_reseed = st;
+    for (std::int32_t t = 60; t <= t0 - 60; t += 60) {
+      wd::advance<R>(rows, pos<R>(st), vel<R>(st), 6000, mu_word<R>());
+      wd::advance<R>(plain, pos<R>(st), vel<R>(st), 6000, mu_word<R>());
+      st = rounded(rndz_truth::propagate(st, 60.0, kMuWord, 60));
+      if (wd::reseed<R>(rows, done, tr * 100, pos<R>(st), vel<R>(st), mu_word<R>())) {
+        const rv::M3<R> want = rv::c_star<R>(r_of(st), v_of(st), t0 - t, kMuWord);
+        at_reseed = max_diff(c_si(wd::c_star_from_columns<R>(wd::columns<R>(rows))), want) / max_abs(want);
+        s_reseed = st;
+      }
+    }
+    ASSERT_TRUE(done);
+    const rv::M3<R> want = rv::c_star<R>(r_of(st), v_of(st), 60, kMuWord);
+    const double rel = max_diff(c_si(wd::c_star_from_columns<R>(wd::columns<R>(rows))), want) / max_abs(want);
+    const double rel_plain = max_diff(c_si(wd::c_star_from_columns<R>(wd::columns<R>(plain))), want) / max_abs(want);
+    // The direct's method allowance over the last 540 s (drift measured as in the direct test).
+    wd::Pos<R> r = pos<R>(s_reseed);
+    wd::Vel<R> v = vel<R>(s_reseed);
+    rv::WsMat<R> none{};
+    wd::extrapolate<R>(r, v, none, (tr - 60) * 100, mu_word<R>(), 13, -2);
+    const double drift = fx::abval(r - r_of(rndz_truth::propagate(s_reseed, tr - 60, kMuWord, tr - 60)));
+    const double allow = at_reseed * tr / 60.0 + 3 * drift / kRl + 1e-7;
+    std::printf("C* at 60 s to go %s: reseeded at %d s (error there %.1e) %.2e (allowed %.2e); carried from %d s %.2e\n",
+                s0[0] == kRl ? "circular" : "transfer", tr, at_reseed, rel, allow, t0, rel_plain);
+    EXPECT_LT(rel, allow);
+    EXPECT_LT(rel, rel_plain);
+  }
+}
+
 // ---- X ---------------------------------------------------------------------------------------
 
 

@@ -45,6 +45,7 @@ template wd::CStar<F> wd::c_star<F>(const wd::Pos<F>&, const wd::Vel<F>&, std::i
 template wd::CStarRows<F> wd::c_star_rows<F>(const wd::PhiColumns<F>&, std::int32_t);
 template void wd::advance<F>(wd::CStarRows<F>&, const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
 template wd::PhiColumns<F> wd::columns<F>(const wd::CStarRows<F>&);
+template bool wd::reseed<F>(wd::CStarRows<F>&, bool&, std::int32_t, const wd::Pos<F>&, const wd::Vel<F>&, wd::Mu<F>);
 template wd::XMat<F> wd::x_from_w<F>(const lgc::rendezvous::WsMat<F>&, const wd::Scales&);
 template void wd::extrapolate_x<F>(wd::XMat<F>&, const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
 template void wd::update_x_after_correction<F>(wd::XMat<F>&, const lgc::rendezvous::WsMat<F>&, const wd::Scales&,
