@@ -6,7 +6,8 @@
 //    carried by the LGC's Kepler to each mark time, RATIO^2 (DP B0, loaded 0.09), DELU/DELV
 //    (DP and SP exponents) beside MCRATIO (DP B7 = SvcWords::ratio);
 //  - at P20's start: X_0 = x_from_w(W_0); the rows from c_star_rows(phi_columns(...)) (7.2M MCT
-//    at 3000 s to go: a low-priority job before the first decision, or loaded with the target);
+//    at 3000 s to go: a low-priority job before the first decision, or loaded with the target),
+//    and reseed() once at 600 s to go (1.5M MCT: the carried error grows toward T_A);
 //  - after each mark cycle, in a job of its own below SERVICER's priority (not in the 2.8 s mark
 //    job): extrapolate_x over the mark interval, advance the rows, c_star_from_columns,
 //    svc_decide on the flight WordNavigator's W (~491k MCT, 5.8 s, counted by the ops: the flat
