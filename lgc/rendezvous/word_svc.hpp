@@ -13,6 +13,7 @@
 //    svc_decide on the flight WordNavigator's W (~491k MCT, 5.8 s, counted by the ops: the flat
 //    double_parts_mct goes); an applied one solves lambert_correction<A> on the words;
 //  - at a correction's end: X and a copy of W to TIGNMC, update_x_after_correction.
+//
 // The SVC decision on the LGC's words (R-446 7.2.4.1, Figs. 7.12, 7.13), written once over the
 // arithmetic policy:
 //   B = [C* -I] (3x6),  DELU = TRACE(B E_LEM B^T),  DELV = TRACE(B (X' - E_LEM) B^T),
