@@ -207,6 +207,9 @@ void allocate_display_words(ErasableRegistry& reg) {
   reg.allocate("TTFDISP", 2, 17, "cs");
   reg.allocate("XRANGE", 2, 24, "m");       // N76
   reg.allocate("YDOT", 2, 7, "m/cs");       // N77
+  reg.allocate("VMAGDSP", 2, 7, "m/cs");    // N62
+  reg.allocate("HDOTDSP", 2, 7, "m/cs");
+  reg.allocate("HPADDSP", 2, 24, "m");
 }
 
 namespace {
@@ -256,6 +259,19 @@ bool prep_n54(Erasable& e, const ErasableRegistry& reg) {
   return true;
 }
 
+bool prep_n62(Erasable& e, const ErasableRegistry& reg) {
+  const ErasableVar *rn = need(reg, "RN"), *vn = need(reg, "VN"), *rls = need(reg, "RLS");
+  if (!rn || !vn || !rls) return false;
+  // SERVICER's state at PIPTIME: the speed, its component along the radius (the altitude rate),
+  // and the height above the pad's radius |RLS| (the Moon-fixed site the LEM lifted off from).
+  const auto r = ldv<24, dim::M>(e, *rn);
+  const auto v = ldv<7, dim::MPerCs>(e, *vn);
+  st(e, *reg.find("VMAGDSP"), fx::abval(v));
+  st(e, *reg.find("HDOTDSP"), rescale<7>(fx::dot(v, fx::unit(r))));
+  st(e, *reg.find("HPADDSP"), fx::abval(r) - fx::abval(ldv<24, dim::M>(e, *rls)));
+  return true;
+}
+
 bool prep_n65(Erasable& e, const ErasableRegistry& reg) {
   // Sampled in the display job (Luminary fetched SAMPTIME in an interrupt: INHINT around the
   // TIME2/TIME1 pair; a step's reads are one instant here).
@@ -293,6 +309,7 @@ bool prep_plane(Erasable& e, const ErasableRegistry& reg, bool position) {
 bool prepare(const Noun& n, Erasable& e, const ErasableRegistry& reg) {
   switch (n.number) {
     case 54: return prep_n54(e, reg);
+    case 62: return prep_n62(e, reg);
     case 65: return prep_n65(e, reg);
     case 68: return prep_n68(e, reg);
     case 76: return prep_plane(e, reg, true);

@@ -37,7 +37,7 @@ std::int64_t display_count(const Erasable& e, const ErasableVar& v, const Compon
 bool load_octal(Erasable& e, const ErasableVar& v, const Component& c, std::int32_t octal_value);
 bool load_hms(Erasable& e, const ErasableVar& v, std::int32_t hours, std::int32_t minutes, std::int32_t centiseconds);
 
-// The prepared nouns' words (N54, N65, N68, N76, N77), from the words the programs keep, on the
+// The prepared nouns' words (N54, N62, N65, N68, N76, N77), from the words the programs keep, on the
 // flight arithmetic. False when a word it needs is not in this computer (the program is not
 // running): OPR ERR.
 bool prepare(const Noun& n, Erasable& e, const ErasableRegistry& reg);

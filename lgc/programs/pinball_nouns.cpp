@@ -32,6 +32,8 @@ constexpr Noun kNouns[] = {
   {34, "TIME OF EVENT",                                     3, {hms("DSPTEM1"), hms("DSPTEM1"), hms("DSPTEM1")},        false, false},
   {36, "TIME OF AGC CLOCK",                                 3, {hms("TIME2"), hms("TIME2"), hms("TIME2")},              true,  false},
   {54, "RANGE, RANGE RATE, THETA",                          3, {pos5("RANGE"), vel3("RRATE"), dpdeg360("RTHETA")},      true,  true},
+  {62, "ABSOLUTE VALUE OF VELOCITY, ALTITUDE RATE, ALTITUDE ABOVE PAD (the bench's ascent monitor)", 3,
+       {vel3("VMAGDSP"), vel3("HDOTDSP"), comp_alt("HPADDSP")},                                  true,  true},
   {65, "SAMPLED AGC TIME",                                  3, {hms("SAMPTIME"), hms("SAMPTIME"), hms("SAMPTIME")},     true,  true},
   {68, "SLANT RANGE TO SITE, TIME TO GO, DELTA H",          3, {pos7("RANGEDSP"), min_sec("TTFDISP"), comp_alt("DELTAH")}, true, true},
   {76, "DESIRED HORIZ VEL, DESIRED RADIAL VEL, CROSS-RANGE", 3, {vel3("VTHETAD"), vel3("RDOTD"), pos4("XRANGE")},        true,  true},

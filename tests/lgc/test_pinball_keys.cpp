@@ -111,6 +111,7 @@ TEST(PinballNouns, ScalesFollowLuminarysClasses) {
       {9, {"OCTAL ONLY", "OCTAL ONLY", "OCTAL ONLY"}},      {36, {"HMS", "HMS", "HMS"}},
       {33, {"HMS", "HMS", "HMS"}},                          {34, {"HMS", "HMS", "HMS"}},
       {65, {"HMS", "HMS", "HMS"}},
+      {62, {"VELOCITY3", "VELOCITY3", "COMPUTED ALTITUDE"}},  // the bench's ascent monitor (docs/lgc-dsky.md)
   };
   for (const auto& n : pb::noun_table()) {
     ASSERT_TRUE(classes.count(n.number)) << "N" << n.number << " is not checked";
@@ -205,6 +206,37 @@ TEST(PinballNouns, N54IsTheRangeRangeRateAndThetaOfTheStoredStates) {
   EXPECT_NEAR(reg_value(s.r1) / 100.0, range / 1852.0, 0.011);      // XXX.XX nm
   EXPECT_NEAR(reg_value(s.r2) / 10.0, rdot / 0.3048, 0.11);         // XXXX.X ft/s
   EXPECT_NEAR(reg_value(s.r3) / 100.0, el_deg, 0.011 + 0.01);       // XXX.XX deg; ARCSIN's error
+}
+
+// N62, the ascent's monitor: speed, altitude rate and height above the pad radius of SERVICER's
+// state, against the same geometry in double.
+TEST(PinballNouns, N62IsSpeedAltitudeRateAndHeightAbovePad) {
+  Dsky d;
+  ErasableRegistry& reg = d.c.registry();
+  Erasable& e = d.c.erasable();
+  const auto& rn = reg.allocate("RN", 6, 24, "m");
+  const auto& vn = reg.allocate("VN", 6, 7, "m/cs");
+  const auto& rls = reg.allocate("RLS", 6, 24, "m");
+  const double r[3] = {1.2e6, 1.25e6, 4.0e3}, v[3] = {-9.1, 8.6, 0.12}, site[3] = {1.23e6, 1.2e6, 1.1e4};  // m, m/cs
+  for (int i = 0; i < 3; ++i) {
+    write_dp(e, rn, r[i], i);
+    write_dp(e, vn, v[i], i);
+    write_dp(e, rls, site[i], i);
+  }
+  d.run_s(0.2);
+  const auto s = after(d, "V06N62E");
+  EXPECT_FALSE(d.pin->opr_err());
+  const double rmag = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double speed_fps = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) * 100.0 / 0.3048;
+  const double hdot_fps = (r[0] * v[0] + r[1] * v[1] + r[2] * v[2]) / rmag * 100.0 / 0.3048;
+  const double h_ft = (rmag - std::sqrt(site[0] * site[0] + site[1] * site[1] + site[2] * site[2])) / 0.3048;
+  std::printf("N62: %s %s %s; double: %.1f fps, %.1f fps, %.0f ft\n", s.r1.c_str(), s.r2.c_str(), s.r3.c_str(),
+              speed_fps, hdot_fps, h_ft);
+  // Truncated to the last digit; B24 m words hold a height to about 1/16 m (0.2 ft) and their
+  // difference to two of those.
+  EXPECT_NEAR(reg_value(s.r1) / 10.0, speed_fps, 0.11);  // XXXX.X ft/s
+  EXPECT_NEAR(reg_value(s.r2) / 10.0, hdot_fps, 0.11);   // XXXX.X ft/s
+  EXPECT_NEAR(reg_value(s.r3), h_ft, 1.5);               // XXXXX. ft
 }
 
 }  // namespace
