@@ -58,8 +58,8 @@ set_tests_properties(lgc_mc_dask_matches_local_pool PROPERTIES TIMEOUT 600 SKIP_
 
 # The browser DSKY (tools/lgc-dsky) in Debian's headless chromium: keys on the page reach the
 # computer, its display reaches the page, bad input is refused, the replay is read-only.
-# Screenshots in build/tests/tools/dsky_artifacts/. Against the fake computer
-# (tools/lgc-dsky/fake_lgc.py) until the LGC's side of issue 17 is on the branch.
+# Screenshots in build/tests/tools/dsky_artifacts/{fake,bench}/. Against the fake computer
+# (tools/lgc-dsky/fake_lgc.py: the page's own checks, bad frames) and against the bench below.
 add_test(NAME dsky_browser_against_fake
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_browser.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts fake)
@@ -68,8 +68,9 @@ add_test(NAME dsky_server_refuses_bad_input
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_server_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(dsky_server_refuses_bad_input PROPERTIES
   ENVIRONMENT "LGCB_PY_TYPES=${CMAKE_BINARY_DIR}/lcmtypes/python" PASS_REGULAR_EXPRESSION "dsky_server: ok")
-# Keys from outside a paced udpm run (lgc-dsky) reach its lockstep through the gateway and its log.
-add_test(NAME dsky_keys_join_a_live_run
-         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_gateway_check.py
-                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/dsky_gateway)
-set_tests_properties(dsky_keys_join_a_live_run PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "dsky_gateway: ok")
+# The crew's scripted keys and keys from outside a paced udpm run (lgc-dsky) reach the computer in
+# one live run, all of them, through the crew's one seq numbering (docs/lgc-dsky.md).
+add_test(NAME dsky_crew_and_outside_keys_in_one_run
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_crew_keys_check.py
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/dsky_crew_keys)
+set_tests_properties(dsky_crew_and_outside_keys_in_one_run PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "dsky_crew_keys: ok")

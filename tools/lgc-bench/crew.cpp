@@ -8,10 +8,11 @@
 namespace bench {
 
 Crew::Crew(bus::Bus& b, const std::vector<CrewAction>& actions, const sim::MoonProfile& moon, double site_radius_m,
-           double landing_tig_s)
+           double landing_tig_s, bool external_keys)
     : bus_(b), clock_(b, "FRAME_CLOCK"), lem_(b, "LEM_TRUTH"), moon_(moon), site_radius_m_(site_radius_m),
-      landing_tig_s_(landing_tig_s), dsky_(b, "LEM_DSKY_DISPLAY") {
+      landing_tig_s_(landing_tig_s), dsky_(b, "LEM_DSKY_DISPLAY"), external_keys_(external_keys) {
   for (const CrewAction& a : actions) pending_.push_back({a});
+  if (external_keys_) bus_.accept_external("LEM_DSKY_KEYS");
 }
 
 bool Crew::cue_seen(const CrewAction& a, const lgcb::truth_state_t& s, double t_s) const {
@@ -64,23 +65,51 @@ void Crew::step(std::int64_t frame) {
       }
     }
   }
-  panel_.t_ns = clock_.msg().t_ns;
-  panel_.frame = frame;
-  bus_.publish("LEM_PANEL", panel_);
+  // The panel only when the scenario has a crew at the buttons (a run keyed only from outside
+  // publishes what it did before the crew took the outside keys: the keys alone).
+  if (!pending_.empty()) {
+    panel_.t_ns = clock_.msg().t_ns;
+    panel_.frame = frame;
+    bus_.publish("LEM_PANEL", panel_);
+  }
   const bool pro = t_s < pro_until_s_ - 1e-9;
   while (!keys_out_.empty() || pro != pro_sent_) {
     // At most 16 strokes a message (dsky_keys_t); the keyboard takes them one a frame anyway.
-    lgcb::dsky_keys_t k{};
-    k.t_ns = clock_.msg().t_ns;
-    k.frame = frame;
-    k.seq = ++seq_;
     const std::size_t n = std::min<std::size_t>(keys_out_.size(), 16);
-    k.key.assign(keys_out_.begin(), keys_out_.begin() + static_cast<std::ptrdiff_t>(n));
+    const std::vector<std::int8_t> keys(keys_out_.begin(), keys_out_.begin() + static_cast<std::ptrdiff_t>(n));
     keys_out_.erase(keys_out_.begin(), keys_out_.begin() + static_cast<std::ptrdiff_t>(n));
-    k.n_keys = static_cast<std::int16_t>(n);
-    k.pro = pro;
     pro_sent_ = pro;
-    bus_.publish("LEM_DSKY_KEYS", k);
+    publish_keys(frame, keys, pro || external_pro_);
+  }
+  if (external_keys_) take_external(frame, pro);
+}
+
+void Crew::publish_keys(std::int64_t frame, const std::vector<std::int8_t>& keys, bool pro) {
+  lgcb::dsky_keys_t k{};
+  k.t_ns = clock_.msg().t_ns;
+  k.frame = frame;
+  k.seq = ++seq_;
+  k.key = keys;
+  k.n_keys = static_cast<std::int16_t>(keys.size());
+  k.pro = pro;
+  bus_.publish("LEM_DSKY_KEYS", k);
+}
+
+void Crew::take_external(std::int64_t frame, bool crew_pro) {
+  for (const auto& payload : bus_.take_external("LEM_DSKY_KEYS")) {
+    // Checked here as any subscriber checks a message; the key codes are the computer's to judge
+    // (its adapter refuses a code no key sends, and counts it). Each message stays one message:
+    // PRO's edges from outside are messages with no keys.
+    if (external_msg_.decode(payload.data(), 0, static_cast<int>(payload.size())) < 0 || external_msg_.n_keys < 0 ||
+        external_msg_.n_keys > 16 || static_cast<std::size_t>(external_msg_.n_keys) > external_msg_.key.size()) {
+      bus_.count_fault("LEM_DSKY_KEYS", bus::Fault::undecodable);
+      continue;
+    }
+    external_pro_ = external_msg_.pro;
+    const std::vector<std::int8_t> keys(external_msg_.key.begin(), external_msg_.key.begin() + external_msg_.n_keys);
+    // PRO is held while either holds it: the crew's scripted PRO or the person's.
+    publish_keys(frame, keys, external_pro_ || crew_pro);
+    ++external_taken_;
   }
 }
 

@@ -29,7 +29,6 @@
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/nodes.hpp"
 #include "tools/lgc-bench/crew.hpp"
-#include "tools/lgc-bench/dsky_gateway.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
 
@@ -311,17 +310,15 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
       components.push_back(remotes.back().get());
     }
   if (sequencer) components.push_back(&*sequencer);
+  // The crew keys the scenario's DSKY actions, and in a paced udpm run also a person's keys from
+  // outside (the browser DSKY, docs/lgc-dsky.md), all in one seq numbering on LEM_DSKY_KEYS.
   std::optional<Crew> crew;
-  if (!sc.crew.empty()) {
+  const bool external_keys = multi_process && sc.realtime > 0;
+  if (!sc.crew.empty() || external_keys) {
     const sim::MoonProfile moon = sim::moon_profile(sc.sim.profile);
-    crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm(), sc.lem.lgc.landing.t_ignition_s);
+    crew.emplace(b, sc.crew, moon, sim::site_position_fixed_m(sc.sim.lem.site, moon).norm(),
+                 sc.lem.lgc.landing.t_ignition_s, external_keys);
     components.push_back(&*crew);
-  }
-  // A paced udpm run takes the LEM's DSKY keys from outside (the browser DSKY, docs/lgc-dsky.md).
-  std::optional<DskyGateway> dsky_gateway;
-  if (multi_process && sc.realtime > 0) {
-    dsky_gateway.emplace(b, "LEM");
-    components.push_back(&*dsky_gateway);
   }
   components.push_back(&summary);
 
