@@ -62,7 +62,7 @@ set_tests_properties(lgc_mc_dask_matches_local_pool PROPERTIES TIMEOUT 600 SKIP_
 # (tools/lgc-dsky/fake_lgc.py: the page's own checks, bad frames) and against the bench below.
 add_test(NAME dsky_browser_against_fake
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_browser.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts fake)
+                 ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts/fake fake)
 set_tests_properties(dsky_browser_against_fake PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "dsky_browser: ok")
 add_test(NAME dsky_server_refuses_bad_input
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_server_check.py ${PROJECT_SOURCE_DIR})
@@ -74,3 +74,9 @@ add_test(NAME dsky_crew_and_outside_keys_in_one_run
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_crew_keys_check.py
                  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/dsky_crew_keys)
 set_tests_properties(dsky_crew_and_outside_keys_in_one_run PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "dsky_crew_keys: ok")
+# The browser DSKY on the real bench: live paced udpm runs with PINBALL in the LGC, the ascent
+# keyed and answered on the page, N54 in P20 read off the page and judged against the truth.
+add_test(NAME dsky_browser_against_bench
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_browser.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts/bench bench)
+set_tests_properties(dsky_browser_against_bench PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "dsky_bench: ok")

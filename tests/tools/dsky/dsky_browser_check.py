@@ -1,12 +1,12 @@
 """The browser DSKY end to end, in Debian's chromium (headless, driven by its DevTools protocol):
 a live run on udpm, lgc-dsky between it and the page, and a person's keys on the page.
 
-  dsky_browser_check.py --build BUILD --src SRC --out ARTIFACTS --against fake|bench
+  dsky_browser_check.py --build BUILD --src SRC --out ARTIFACTS --against fake
 
 It keys V37 E 12 E (the keyboard for V37 E, the mouse for 12 E), answers P12's flashing display
 with PRO, watches the ascent fly on the page, selects P20 when the computer is back in P00, and
 reads N54 from the page's lit segments, judged against the truth: the fake's unrounded values
-(--against fake) or the two vehicles' truth in the run's log (--against bench). The page's own
+(against the real bench: dsky_bench_check.py, which reuses this check's pieces). The page's own
 decoding of the relay words must agree with the bench's strings on every message, and with the
 DSKY's documented encoding on words built here. Bad frames and a foreign page are refused and
 counted, never forwarded; the replayed log is read-only. Screenshots go to ARTIFACTS.
@@ -156,7 +156,7 @@ class Check:
                                                "--url", self.url, "--rate", "4", "--truth", self.truth_path,
                                                "--log", self.log_path, "--duration", "900"])
         else:
-            raise Failed("--against bench: the computer's side of the DSKY (PINBALL, issue 17) is not on this branch yet")
+            raise Failed("--against bench is dsky_bench_check.py's (live bench runs, N54 against the truth)")
 
     # --- the steps ----------------------------------------------------------------------------------
     def run(self):
@@ -328,7 +328,7 @@ def main():
     p.add_argument("--build", required=True)
     p.add_argument("--src", required=True)
     p.add_argument("--out", required=True, help="artifacts: screenshots and the processes' logs")
-    p.add_argument("--against", choices=("fake", "bench"), default="fake")
+    p.add_argument("--against", choices=("fake",), default="fake")
     args = p.parse_args()
     check = Check(args)
     try:
