@@ -65,8 +65,8 @@ void Crew::step(std::int64_t frame) {
       }
     }
   }
-  // The panel only when the scenario has a crew at the buttons (a run keyed only from outside
-  // publishes what it did before the crew took the outside keys: the keys alone).
+  // The panel only when the scenario has crew actions: a run keyed only from outside has no one at
+  // the abort buttons, and publishes the keys alone (as before the crew took the outside keys).
   if (!pending_.empty()) {
     panel_.t_ns = clock_.msg().t_ns;
     panel_.frame = frame;

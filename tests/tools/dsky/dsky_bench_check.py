@@ -65,7 +65,7 @@ def number(d, reg):
 class BenchCheck(Check):
     def __init__(self, args):
         super().__init__(args)
-        # Clear of dsky_browser_against_fake (7950..7999) and dsky_keys_join_a_live_run (7900..7924).
+        # Clear of dsky_browser_against_fake (7950..7999) and dsky_crew_and_outside_keys_in_one_run (7900..7924).
         self.port = random.Random(os.getpid()).randrange(7925, 7950)
         self.url = f"udpm://239.255.76.67:{self.port}?ttl=0"
         self.bench = os.path.join(args.build, "bin", "lgc-bench")
