@@ -19,6 +19,7 @@
 #include "lgc/rendezvous/word_svc.hpp"
 #include "lgc/rendezvous/word_xmatrix.hpp"
 #include "test_rndz_case.hpp"
+#include "test_word_states.hpp"
 
 namespace fx = lgc::fixed;
 namespace dim = fx::dim;
@@ -32,25 +33,13 @@ constexpr double kLsb0 = 1.0 / (1 << 28);  // B0 DP LSB
 constexpr double kNmToM = 1852.0;
 const double kMuWord = F::q<30, lgc::orbit::MuDim>(rndz_truth::kMu * 1e-4).to_double() * 1e4;  // the LGC's mu, SI
 
-template <class A>
-wd::Pos<A> pos(const S6& s) {
-  return A::template v<24, dim::M>(s[0], s[1], s[2]);
-}
-template <class A>
-wd::Vel<A> vel(const S6& s) {
-  return A::template v<7, dim::MPerCs>(s[3] / 100, s[4] / 100, s[5] / 100);
-}
+using word_states::pos;
+using word_states::vel;
 template <class A>
 wd::Mu<A> mu_word() {
   return A::template q<30, lgc::orbit::MuDim>(kMuWord * 1e-4);
 }
-// The flight words' values: both instances and the double functions see the same numbers.
-S6 rounded(const S6& s) {
-  const auto p = pos<F>(s);
-  const auto v = vel<F>(s);
-  return {p[0].to_double(), p[1].to_double(), p[2].to_double(), v[0].to_double() * 100, v[1].to_double() * 100,
-          v[2].to_double() * 100};
-}
+using word_states::rounded;
 rv::Vec<R> r_of(const S6& s) { return {{s[0], s[1], s[2]}}; }
 rv::Vec<R> v_of(const S6& s) { return {{s[3], s[4], s[5]}}; }
 

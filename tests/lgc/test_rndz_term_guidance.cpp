@@ -47,6 +47,14 @@ struct Case {
   double range_nm, rdot_fps, rdot_d_fps;
 };
 constexpr Case kCases[] = {{5.0, -143, -100}, {1.5, -100, -20}, {0.25, -20, -5}, {5.0, -319, -100}};
+// Each case with the thruster that brakes it (the three RCS points of Fig. 7.43, the ascent
+// engine of Fig. 7.45 case 1).
+struct BurnRun {
+  Case k;
+  tm::ThrusterKind th;
+};
+constexpr BurnRun kBurnRuns[] = {{kCases[0], tm::ThrusterKind::rcs_2z}, {kCases[1], tm::ThrusterKind::rcs_2z},
+                                 {kCases[2], tm::ThrusterKind::rcs_2z}, {kCases[3], tm::ThrusterKind::ascent}};
 
 // Fig. 7.14: T_GO = R / Rdot_d, R_CM(T'_A) the CM T_GO ahead; Fig. 7.15: V_C reaches it at T'_A.
 TEST(RndzTermAimPoint, ReferenceMeetsTheCmAtTheNewTimeOfArrival) {
@@ -160,11 +168,7 @@ Flown fly(tm::TerminalBurn& burn, S6 s, double t0, double m0, const tm::Thruster
 // R-446 reports (41 ft), so the guidance itself adds nothing visible.
 TEST(RndzTermBurn, ExplicitPassesThroughTheAimPointAtTheTimeOfArrival) {
   const tm::EngineChoiceConfig e;
-  const struct {
-    Case k;
-    tm::ThrusterKind th;
-  } runs[] = {{kCases[0], tm::ThrusterKind::rcs_2z}, {kCases[1], tm::ThrusterKind::rcs_2z},
-              {kCases[2], tm::ThrusterKind::rcs_2z}, {kCases[3], tm::ThrusterKind::ascent}};
+  const auto& runs = kBurnRuns;
   for (const auto& run : runs) {
     const Pair p = terminal_pair(run.k.range_nm * kNmToM, run.k.rdot_fps);
     const auto ap = tm::terminal_aim_point<R>(pos(p.lem), vel(p.lem) * 0.01, pos(p.csm), vel(p.csm) * 0.01,
@@ -216,11 +220,7 @@ TEST(RndzTermBurn, DeltaVDeliversTheCommandedCorrection) {
 TEST(RndzTermBurn, FlightCutoffAgainstReference) {
   namespace dim = lgc::fixed::dim;
   const tm::EngineChoiceConfig e;
-  const struct {
-    Case k;
-    tm::ThrusterKind th;
-  } runs[] = {{kCases[0], tm::ThrusterKind::rcs_2z}, {kCases[1], tm::ThrusterKind::rcs_2z},
-              {kCases[2], tm::ThrusterKind::rcs_2z}, {kCases[3], tm::ThrusterKind::ascent}};
+  const auto& runs = kBurnRuns;
   double worst_cut_over_allow = 0;
   for (const tm::Steering mode : {tm::Steering::explicit_guidance, tm::Steering::delta_v}) {
     for (const auto& run : runs) {

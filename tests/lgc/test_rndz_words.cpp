@@ -17,6 +17,7 @@
 #include "lgc/rendezvous/word_navigator.hpp"
 #include "lgc/rendezvous/word_readout.hpp"
 #include "test_rndz_case.hpp"
+#include "test_word_states.hpp"
 
 namespace fx = lgc::fixed;
 namespace dim = fx::dim;
@@ -28,21 +29,9 @@ namespace {
 
 constexpr double kU1 = 1.0 / (1 << 27);  // B1 DP LSB
 
-template <class A>
-wd::Pos<A> pos(const S6& s) {
-  return A::template v<24, dim::M>(s[0], s[1], s[2]);
-}
-template <class A>
-wd::Vel<A> vel(const S6& s) {
-  return A::template v<7, dim::MPerCs>(s[3] / 100, s[4] / 100, s[5] / 100);
-}
-// The flight words' values, for the twin's input: both instances see the same numbers.
-S6 rounded(const S6& s) {
-  const auto p = pos<F>(s);
-  const auto v = vel<F>(s);
-  return {p[0].to_double(), p[1].to_double(), p[2].to_double(), v[0].to_double() * 100, v[1].to_double() * 100,
-          v[2].to_double() * 100};
-}
+using word_states::pos;
+using word_states::rounded;
+using word_states::vel;
 
 // A LEM/CSM pair at a given range along the Fig. 7.26-like geometry (the CSM ahead and above).
 void pair_at(double range_m, S6& lem, S6& csm) {
