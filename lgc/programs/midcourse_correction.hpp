@@ -1,20 +1,21 @@
 #pragma once
-// P20's midcourse corrections (lem.lgc.rendezvous.midcourse, R-446 Vol. II 7.2.4.1, Fig. 7.12):
-// after each mark cycle's marks a shadow Navigator<RefArith> (E and X in double) takes the same
-// marks from the same state (MarkSet) and is given the flight navigator's estimate, so that
-// Lambert starts from the LGC's own R-hat, V-hat; lgc/rendezvous MidcourseLogic decides (SVC, the
-// 180 deg band). Otherwise the 25 nm crossing before the next cycle gets a Waitlist task
-// (P20FINAL). A correction (job P20MC) points body +X along Delta-V-hat by CALCGA, waits for the
-// CDUs to settle, re-solves Delta-V-hat by Lambert, fires the +X jets (channels 5/6) and is cut
-// off by a Waitlist task timed in SERVICER's guidance step from the PIPA-measured acceleration;
-// the measured change goes into X with C* (Fig. 7.11, apply_velocity_correction). The shadow's
-// E_LEM differs from the flight W only by the fixed-point error. The shadow and the logic are
-// held in this object, not restart-protected.
+// P20's midcourse corrections (lem.lgc.rendezvous.midcourse, R-446 Vol. II 7.2.4.1, Fig. 7.12),
+// decided on the LGC's words (midcourse_svc.hpp): after each mark cycle the mark job starts the
+// decision, a job of its own below SERVICER's priority (P20SVC: X and the C* rows carried to the
+// mark's time, the SVC test on the flight navigator's W, the band and Lambert; about 0.5M MCT,
+// counted by the operations). P20's start seeds the C* rows by the direct integration in another
+// such job (P20CSTAR, 7.2M MCT at 3000 s to go); until it has, decisions are held. Otherwise the
+// 25 nm crossing before the next cycle (Kepler, a bisection) gets a Waitlist task (P20FINAL). A
+// correction (job P20MC) points body +X along Delta-V-hat by CALCGA, waits for the CDUs to
+// settle, re-solves Delta-V-hat by Lambert on the words, fires the +X jets (channels 5/6) and is
+// cut off by a Waitlist task timed in SERVICER's guidance step from the PIPA-measured
+// acceleration; the measured change goes into X with C* at the ignition (Fig. 7.11) in a job
+// below SERVICER (P20XUPD).
 //
 // Erasable block:
 //   name       words  scale        what
 //   MCFLAG     SP     B14          kBits: 1 orienting, 2 burning, 4 cut off, 8 final (25 nm)
-//                                  correction scheduled, 16 midcourse phase over
+//                                  correction scheduled, 16 midcourse phase over, 32 X update due
 //   MCCNT      SP     B14          corrections completed
 //   MCSKIP     SP     B14          mark cycles skipped while a correction held the attitude
 //   MCKIND     SP     B14          the last one's kind (lgc::rendezvous::CorrectionKind: 1 svc, 3 final)
@@ -22,16 +23,21 @@
 //   MCTDEC     DP     B28 cs       its decision time; TDECMC the one in progress
 //   DVCMD      DP x3  B7 m/cs      Delta-V-hat (re-solved at ignition), reference axes
 //   DVMEAS     DP x3  B7 m/cs      the PIPA-measured change (DELVNAV through REFSMMAT^T)
-//   MCRATIO    DP     B7           the last sqrt(DELU / DELV)
+//   MCRATIO    DP     B7           the last sqrt(DELU / DELV) (word_svc.hpp's, saturated at 127)
+// then the decision's block (midcourse_svc.hpp: the target load, RATIO2, MCDELU, MCDELV).
 // (allocated always; used with lem.lgc.rendezvous.midcourse.enabled)
 // Restart group 6 (from P20's start): restart() orients again, re-sets a burn's cutoff task
-// (channels 5/6 are not reset: the jets burn on) and the final correction's task.
+// (channels 5/6 are not reset: the jets burn on), the final correction's task, the C* rows'
+// seeding if it had not completed and X's update if it was due. A decision lost in a restart is
+// made again at the next mark cycle (X and the rows are as the last completed step left them).
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
+#include "lgc/programs/midcourse_svc.hpp"
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
+#include "lgc/programs/rendezvous_navigation.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
 
 namespace lgc::programs::p20 {
@@ -39,16 +45,16 @@ namespace lgc::programs::p20 {
 template <class A>
 class MidcourseCorrection {
  public:
-  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16;
+  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16, kXUpdate = 32;
   static constexpr int kBusy = kOrient | kBurn | kCut;
-  static constexpr int kBits = kBusy | kFinalDue | kDone;
+  static constexpr int kBits = kBusy | kFinalDue | kDone | kXUpdate;
 
-  MidcourseCorrection(P20Common<A>& p, const RendezvousConfig& cfg)
-      : p_(p), cfg_(cfg), mcfg_(cfg.midcourse), flag_(alloc("MCFLAG", 1, 14, "")), cnt_(alloc("MCCNT", 1, 14, "")),
+  MidcourseCorrection(P20Common<A>& p, const RendezvousNavigation<A>& nav, const RendezvousConfig& cfg)
+      : p_(p), nav_(nav), cfg_(cfg), mcfg_(cfg.midcourse), flag_(alloc("MCFLAG", 1, 14, "")), cnt_(alloc("MCCNT", 1, 14, "")),
         skip_(alloc("MCSKIP", 1, 14, "")), kind_(alloc("MCKIND", 1, 14, "")), time_(alloc("MCTIME", 2, 28, "cs")),
         tdec_last_(alloc("MCTDEC", 2, 28, "cs")), tdec_(alloc("TDECMC", 2, 28, "cs")), tign_(alloc("TIGNMC", 2, 28, "cs")),
         tcut_(alloc("TCUTMC", 2, 28, "cs")), dvcmd_(alloc("DVCMD", 6, 7, "m/cs")), dvmeas_(alloc("DVMEAS", 6, 7, "m/cs")),
-        ratio_(alloc("MCRATIO", 2, 7, "")) {}
+        ratio_(alloc("MCRATIO", 2, 7, "")), svc_(p, cfg.midcourse.logic) {}
 
   void init(Erasable& e) const {
     set_flags(e, flag_, 0);
@@ -72,17 +78,25 @@ class MidcourseCorrection {
   bool accel_measured() const { return mc_.accel_measured; }
   double accel_mps2() const { return mc_.accel_mps2; }
 
-  // P20's start: the reference trajectory for C*, the aim point, the logic and the shadow
-  // navigator on SERVICER's state (r, v) with the navigation's (E_LEM)_0 and (E_BIAS)_0 (e9).
-  void begin(Context& ctx, const V3& r, const V3& v, const rv::M9<Ref>& e9) {
+  // P20's start: the target load (the original reference trajectory for C*, T_A, the aim
+  // point), X_0 from the navigator's W_0, and the C* rows' seeding job.
+  void begin(Context& ctx) {
+    using fx::dim::M;
+    using fx::dim::MPerCs;
     Erasable& e = ctx.erasable();
     MidcourseTargetConfig& tc = mcfg_.target;
+    const std::int32_t t0_cs = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+    lo::Pos<A> rref0;
+    lo::Vel<A> vref0;
     if (tc.reference == ReferenceSource::at_start) {
       // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
       // navigated: SERVICER's state at P20's start (the first cycle after P12's cutoff).
-      tc.t_injection_s = read_dp(e, *p_.sv.piptime) / 100.0;
-      tc.r_ref0_mci_m = {r[0], r[1], r[2]};
-      tc.v_ref0_mci_mps = {v[0], v[1], v[2]};
+      tc.t_injection_s = t0_cs / 100.0;
+      rref0 = fx::rescale<27>(getv<A, 24, M>(e, *p_.sv.rn));
+      vref0 = getv<A, 7, MPerCs>(e, *p_.sv.vn);
+    } else {
+      rref0 = lo::pos_m<A>(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2]);
+      vref0 = lo::vel_mps<A>(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2]);
     }
     if (tc.arrival == ArrivalSource::abort) {
       const ErasableVar* tarr = p_.computer().registry().find("TARRABT");
@@ -90,47 +104,22 @@ class MidcourseCorrection {
       tc.t_arrival_s = read_dp(e, *tarr) / 100.0;
     }
     if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
-    mc_.r_aim = tc.aim_point == AimPointSource::given ? V3(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
-                                        : p_.csm_at(e, tc.t_arrival_s * 100.0).first;
-    const rv::MidcourseTarget<Ref> tg{to_vec(V3(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2])),
-                                      to_vec(V3(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2])),
-                                      tc.t_arrival_s - tc.t_injection_s, to_vec(mc_.r_aim), p_.mu()};
-    mc_.ref.emplace(tg);
-    mc_.logic.emplace(mcfg_.logic, *mc_.ref);
-    rv::M6<Ref> e6;
-    rv::M3<Ref> eb;
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b) e6(a, b) = e9(a, b);
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) eb(a, b) = e9(6 + a, 6 + b);
-    mc_.nav.emplace(typename rv::Navigator<Ref>::Config{p_.mu(), rv::CovForm::W, 10.0},
-                    rv::NavState<Ref>{to_vec(r), to_vec(v), {0, 0, 0}}, e6, eb);
-    mc_.t_nav_cs = read_dp(e, *p_.sv.piptime);
+    const auto tarr_cs = static_cast<std::int32_t>(std::lround(tc.t_arrival_s * 100.0));
+    const lo::Pos<A> r_aim = tc.aim_point == AimPointSource::given
+                                 ? lo::pos_m<A>(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
+                                 : fx::rescale<27>(p_.csm_words(e, tarr_cs).first);
+    svc_.begin(e, rref0, vref0, static_cast<std::int32_t>(std::lround(tc.t_injection_s * 100.0)), r_aim, tarr_cs,
+               *nav_.navigator(), t0_cs);
+    if (mcfg_.logic.svc()) spawn_seed(ctx);
     ctx.phase_change(kGroupMidcourse, 1);
   }
 
-  // After the navigation's marks (P20Links::after_marks): the decision (R-446 Fig. 7.12) on E_LEM
-  // and X from the shadow navigator, fed the same marks from the same state, then given the
-  // flight navigator's estimate.
-  void after_marks(Context& ctx, const MarkSet& m, const rv::NavState<Ref>& estimate) {
+  // After the navigation's marks (P20Links::after_marks, in the mark job): the decision
+  // (R-446 Fig. 7.12) in a job of its own below SERVICER, on W and the estimate after the marks.
+  void after_marks(Context& ctx, const MarkedEstimate<A>& m) {
     Erasable& e = ctx.erasable();
-    if (!mc_.logic || (flags(e, flag_) & (kBusy | kFinalDue | kDone))) return;
-    mct::charge(mcfg_.double_parts_mct);
-    rv::Navigator<Ref>& sh = *mc_.nav;
-    if (m.t_mark_cs > mc_.t_nav_cs) sh.extrapolate((m.t_mark_cs - mc_.t_nav_cs) / 100.0);
-    mc_.t_nav_cs = m.t_mark_cs;
-    sh.set_state(m.s_before);
-    sh.mark(rv::Meas::RangeRate, m.rdot_mps, m.var_rdot, m.cm, m.frame, 0);  // the midcourse phase: no range marks
-    sh.mark(rv::Meas::Beta, m.beta_rev, m.var_ang, m.cm, m.frame, 1);
-    sh.mark(rv::Meas::Theta, m.theta_rev, m.var_ang, m.cm, m.frame, 2);
-    sh.set_state(estimate);
-    const auto d = mc_.logic->after_marks(m.t_mark_cs / 100.0 - mcfg_.target.t_injection_s, sh);
-    write_dp(e, ratio_, std::min(d.svc.ratio, 100.0));
-    if (d.apply) {
-      start_correction(ctx, d.kind, from_vec(d.dv_mps));
-    } else {
-      check_final_range(ctx, m.t_mark_cs, estimate, m.cm);
-    }
+    if (flags(e, flag_) & (kBusy | kFinalDue | kDone)) return;
+    ctx.novac("P20SVC", mcfg_.decision_priority, [this, m](Context& c2) { return decision_job(c2, m); });
   }
 
   // In SERVICER's guidance step, while a correction burns: DELVNAV (the counts this navigation
@@ -160,8 +149,11 @@ class MidcourseCorrection {
         mc_.accel_measured = true;
       }
       const double accel = mc_.accel_mps2 * 1e-4;  // m/cs per cs
-      const double t_cut = piptime + (mc_.dv_mps.norm() / 100.0 - meas.norm()) / accel;
-      // Re-timed only inside the last period before the cutoff (the next reading would be late).
+      // The rest of Delta-V accrues from PIPTIME, or from the ignition when the jets came on
+      // after PIPTIME (this reading holds none of the burn: timed from PIPTIME, a 2.1 fps burn lit
+      // 25 cs after it was cut off 25 cs early, 0.3 fps short).
+      const double t_cut = std::max(piptime, read_dp(e, tign_)) + (mc_.dv_mps.norm() / 100.0 - meas.norm()) / accel;
+        // Re-timed only inside the last period before the cutoff (the next reading would be late).
       if (t_cut <= static_cast<double>(ctx.time3_tick()) + 1.0)
         cut_off(ctx);
       else if (t_cut < piptime + period_cs + 50.0 && std::fabs(t_cut - mc_.t_cut_sched_cs) >= 1.0)
@@ -173,11 +165,14 @@ class MidcourseCorrection {
     finish_correction(ctx, meas * 100.0, piptime);
   }
 
-  // Restart group 6: a correction in progress and the final correction's task.
+  // Restart group 6: a correction in progress, the final correction's task, the C* rows'
+  // seeding and X's update.
   Step restart(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
     Erasable& e = ctx.erasable();
     const int mf = flags(e, flag_);
+    if (mcfg_.logic.svc() && !svc_.rows_ready() && !(mf & kDone)) spawn_seed(ctx);
+    if (mf & kXUpdate) ctx.novac("P20XUPD", mcfg_.decision_priority, [this](Context& c2) { return x_update_job(c2); });
     if (mf & kOrient) {
       ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });  // orient again
     } else if (mf & kBurn) {
@@ -197,12 +192,8 @@ class MidcourseCorrection {
   static constexpr int kMaxRepoints = 3;
 
   struct State {
-    std::optional<rv::Navigator<Ref>> nav;
-    double t_nav_cs = 0;
-    std::optional<rv::ReferenceTrajectory<Ref>> ref;
-    std::optional<rv::MidcourseLogic<Ref>> logic;
-    V3 r_aim{0, 0, 0};
-    V3 dv_mps{0, 0, 0};    // Delta-V-hat of the correction in progress (reference axes)
+    lo::Vel<A> dv{};       // Delta-V-hat of the correction in progress (reference axes), B7 m/cs
+    V3 dv_mps{0, 0, 0};    // the same in m/s, for the burn's timing
     rv::CorrectionKind kind = rv::CorrectionKind::none;
     int repoints = 0;
     double settle_waited_s = 0;
@@ -217,15 +208,41 @@ class MidcourseCorrection {
     return p_.computer().registry().allocate(n, words, scale, unit);
   }
 
+  void spawn_seed(Context& ctx) {
+    ctx.novac("P20CSTAR", mcfg_.decision_priority, [this](Context& c2) {
+      mct::charge(kBookkeepingMct);
+      svc_.seed_rows(c2, static_cast<std::int32_t>(c2.time3_tick()));
+      return Step::done();
+    });
+  }
+
+  // The decision job (P20SVC): X and the C* rows to the mark's time, the SVC test (or the
+  // schedule), the band and Lambert; else the final range's crossing before the next cycle.
+  Step decision_job(Context& ctx, const MarkedEstimate<A>& m) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct);
+    if (flags(e, flag_) & (kBusy | kFinalDue | kDone)) return Step::done();
+    const auto d = svc_.decide(ctx, m, reseed_cs());
+    if (mcfg_.logic.svc() && svc_.rows_ready()) put<A>(e, ratio_, d.svc.ratio);
+    if (d.apply)
+      start_correction(ctx, d.kind, d.dv);
+    else
+      check_final_range(ctx, m.t_cs, m.r, m.v);
+    return Step::done();
+  }
+
+  std::int32_t reseed_cs() const { return static_cast<std::int32_t>(std::lround(mcfg_.cstar_reseed_s * 100.0)); }
+
   // The last midcourse correction when the estimated range reaches the final range (25 nm)
   // before the next mark cycle: a Waitlist task at the crossing (Fig. 7.22: at the crossing, not
   // at a mark time).
-  void check_final_range(Context& ctx, double t_cs, const rv::NavState<Ref>& s, const rv::CsmState<Ref>& cm) {
-    const double dtc = mc_.logic->final_range_crossing_s(cfg_.mark_interval_s, s, cm);
-    if (!(dtc > 0)) return;
+  void check_final_range(Context& ctx, std::int32_t t_cs, const wd::Pos<A>& r, const wd::Vel<A>& v) {
     Erasable& e = ctx.erasable();
+    const auto interval_cs = static_cast<std::int32_t>(std::lround(cfg_.mark_interval_s * 100.0));
+    const std::int32_t dtc = svc_.final_range_crossing_cs(e, t_cs, r, v, interval_cs);
+    if (dtc <= 0) return;
     set_flags(e, flag_, flags(e, flag_) | kFinalDue);
-    const auto t_ns = not_before_next_tick(ctx, t_cs + dtc * 100.0);
+    const auto t_ns = not_before_next_tick(ctx, static_cast<double>(t_cs + dtc));
     final_t_ns_ = t_ns;
     final_pending_ = true;
     ctx.waitlist_at(t_ns, "P20FINAL", [this](Context& c2) { final_task(c2); });
@@ -236,34 +253,33 @@ class MidcourseCorrection {
     ctx.novac("P20FINAL", cfg_.priority, [this](Context& c3) { return final_job(c3); });
   }
 
+  // At the crossing: Lambert from SERVICER's state carried to now.
   Step final_job(Context& ctx) {
     Erasable& e = ctx.erasable();
-    mct::charge(kBookkeepingMct + mcfg_.double_parts_mct);
-    const double t_cs = static_cast<double>(ctx.time3_tick());
-    const auto [rl, vl] = p_.lem_at(e, t_cs);
-    rv::Navigator<Ref>& sh = *mc_.nav;
-    if (t_cs > mc_.t_nav_cs) sh.extrapolate((t_cs - mc_.t_nav_cs) / 100.0);
-    mc_.t_nav_cs = t_cs;
-    rv::NavState<Ref> s = sh.state();
-    s.r_lem_m = to_vec(rl);
-    s.v_lem_mps = to_vec(vl);
-    sh.set_state(s);
-    const auto d = mc_.logic->final_correction(t_cs / 100.0 - mcfg_.target.t_injection_s, sh);
+    mct::charge(kBookkeepingMct);
+    const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
+    const auto [rl, vl] = p_.lem_words(e, t_cs);
+    const auto d = svc_.final_correction(e, t_cs, rl, vl);
     final_pending_ = false;
     set_flags(e, flag_, (flags(e, flag_) & ~kFinalDue) | kDone);
-    if (d.apply) start_correction(ctx, d.kind, from_vec(d.dv_mps));
+    if (d.apply) start_correction(ctx, d.kind, d.dv);
     return Step::done();
   }
 
-  void start_correction(Context& ctx, rv::CorrectionKind kind, const V3& dv_mps) {
+  void start_correction(Context& ctx, rv::CorrectionKind kind, const lo::Vel<A>& dv) {
     Erasable& e = ctx.erasable();
     set_flags(e, flag_, flags(e, flag_) | kOrient);
     mc_.kind = kind;
-    mc_.dv_mps = dv_mps;
+    set_dv(dv);
     mc_.repoints = 0;
-    write_v(e, dvcmd_, dv_mps, 0.01);
+    putv<A>(e, dvcmd_, dv);
     write_dp(e, tdec_, static_cast<double>(ctx.time3_tick()));
     ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });
+  }
+
+  void set_dv(const lo::Vel<A>& dv) {
+    mc_.dv = dv;
+    mc_.dv_mps = V3(A::value(dv[0]), A::value(dv[1]), A::value(dv[2])) * 100.0;
   }
 
   Step correction_job(Context& ctx) {
@@ -276,15 +292,12 @@ class MidcourseCorrection {
 
   // Step 0: body +X along Delta-V-hat, +Y along minus the LEM's orbit normal, through CALCGA and
   // the IMU CDU error counters (as P12 steers). The thrust's own pointing error is the truth's
-  // (sim.lem.rcs.thrust_misalignment_mr). (Delta-V-hat's unit vector is normalised once more, as
-  // it was when the error was added here: the same bits into CALCGA.)
+  // (sim.lem.rcs.thrust_misalignment_mr).
   Step orient(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
-    const V3 rl = read_v(e, *p_.sv.rn), vl = read_v(e, *p_.sv.vn, 100.0);
-    const V3 n = rl.cross(vl).normalized();
-    const V3 u = mc_.dv_mps.normalized();
-    p_.point_body(ctx, u.normalized(), n, drive_);
+    const auto n = fx::unit(fx::cross(getv<A, 24, fx::dim::M>(e, *p_.sv.rn), getv<A, 7, fx::dim::MPerCs>(e, *p_.sv.vn)));
+    p_.point_body(ctx, fx::unit(mc_.dv), n, drive_);
     mc_.settle_waited_s = 0;
     mc_.last_worst = -100;
     return Step::delay(1, kSettleCheckCs);
@@ -313,31 +326,23 @@ class MidcourseCorrection {
   // re-orient if it turned, else fire the +X jets; the cutoff is a Waitlist task.
   Step ignite(Context& ctx) {
     Erasable& e = ctx.erasable();
-    mct::charge(kBookkeepingMct + mcfg_.double_parts_mct / 4);
-    const double t_cs = static_cast<double>(ctx.time3_tick());
-    const auto [rl, vl] = p_.lem_at(e, t_cs);
-    const double t_go = mcfg_.target.t_arrival_s - t_cs / 100.0;
-    if (t_go > 1.0) {
-      const auto& tg = mc_.ref->target();
-      const V3 h = from_vec(tg.r_ref0_m).cross(from_vec(tg.v_ref0_mps)).normalized();
-      const auto lc = rv::lambert_correction<Ref>(
-          lo::pos_m<Ref>(rl[0], rl[1], rl[2]), lo::vel_mps<Ref>(vl[0], vl[1], vl[2]),
-          lo::pos_m<Ref>(mc_.r_aim[0], mc_.r_aim[1], mc_.r_aim[2]), lo::time_s<Ref>(t_go), lo::mu_m3ps2<Ref>(p_.mu()),
-          Ref::template v<1>(h[0], h[1], h[2]), mcfg_.logic.project_in_band(),
-          Ref::template q<0, fx::dim::Rev>(mcfg_.logic.band_deg / 360.0));
-      if (lc.status == lo::Status::ok) {
-        const V3 dv(lc.dv[0] * 100.0, lc.dv[1] * 100.0, lc.dv[2] * 100.0);
-        const double turn = std::acos(std::clamp(dv.normalized().dot(mc_.dv_mps.normalized()), -1.0, 1.0));
-        mc_.dv_mps = dv;
-        write_v(e, dvcmd_, dv, 0.01);
-        if (turn > mcfg_.repoint_mr * 1e-3 && mc_.repoints < kMaxRepoints) {
-          ++mc_.repoints;
-          return Step::next(0);
-        }
+    mct::charge(kBookkeepingMct);
+    const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
+    const auto [rl, vl] = p_.lem_words(e, t_cs);
+    lo::Vel<A> dv;
+    if (svc_.resolve(e, t_cs, rl, vl, dv)) {
+      // The turn against the decision's Delta-V-hat: cos(turn) below cos(repoint_mr) re-orients.
+      const auto cos_turn = fx::dot(fx::unit(dv), fx::unit(mc_.dv));  // B2
+      const auto cos_repoint = A::template q<2>(std::cos(mcfg_.repoint_mr * 1e-3));
+      set_dv(dv);
+      putv<A>(e, dvcmd_, dv);
+      if (cos_turn < cos_repoint && mc_.repoints < kMaxRepoints) {
+        ++mc_.repoints;
+        return Step::next(0);
       }
     }
     // The jets go on in a Waitlist task: a task runs at its tick, where this step's own length
-    // (its double parts) would put the real start after the time a short burn is timed from.
+    // (its Lambert) would put the real start after the time a short burn is timed from.
     ctx.waitlist(1, "P20JETON", [this](Context& c2) { jets_on(c2); });
     return Step::done();
   }
@@ -377,11 +382,11 @@ class MidcourseCorrection {
     set_flags(e, flag_, (f & ~kBurn) | kCut);
   }
 
-  // The correction the IMU measured into the decision's navigator (X, Fig. 7.11; the state is
-  // SERVICER's, which integrated the same counts) with C* at the ignition time.
-  void finish_correction(Context& ctx, const V3& dv_meas_mps, double piptime_cs) {
+  // The correction complete: the burn's measured acceleration, the bookkeeping, and X's update
+  // (Fig. 7.11) with the final range's check in a job below SERVICER (P20XUPD).
+  void finish_correction(Context& ctx, const V3& dv_meas_mps, double /*piptime_cs*/) {
     Erasable& e = ctx.erasable();
-    mct::charge(mcfg_.double_parts_mct);
+    mct::charge(kBookkeepingMct);
     const double t_ign = read_dp(e, tign_);
     // The burn's mean acceleration, its whole measured change over its jets-on time (TIGNMC to
     // TCUTMC, ticks; the jets start and stop a frame after their channel writes, so the two ends
@@ -394,30 +399,45 @@ class MidcourseCorrection {
       mc_.accel_mps2 = dv_meas_mps.norm() / (burn_cs / 100.0);
       mc_.accel_measured = true;
     }
-    rv::Navigator<Ref>& sh = *mc_.nav;
-    if (t_ign > mc_.t_nav_cs) sh.extrapolate((t_ign - mc_.t_nav_cs) / 100.0);
-    mc_.t_nav_cs = t_ign;
-    sh.apply_velocity_correction(to_vec(dv_meas_mps), mc_.ref->c_star_at(t_ign / 100.0 - mcfg_.target.t_injection_s));
     write_sp(e, cnt_, read_sp(e, cnt_) + 1);
     write_sp(e, kind_, static_cast<double>(static_cast<int>(mc_.kind)));
     write_dp(e, time_, t_ign);
     write_dp(e, tdec_last_, read_dp(e, tdec_));
-    const int f = flags(e, flag_) & ~kBusy;
+    int f = flags(e, flag_) & ~kBusy;
+    if (!(f & kDone)) {
+      f |= kXUpdate;
+      ctx.novac("P20XUPD", mcfg_.decision_priority, [this](Context& c2) { return x_update_job(c2); });
+    }
+    set_flags(e, flag_, f);
+  }
+
+  // X after the correction (Fig. 7.11): W (E') and X carried to TIGNMC, C* there; then, unless
+  // the final correction is scheduled or made, the final range's crossing from SERVICER's state.
+  Step x_update_job(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct);
+    const auto t_ign = static_cast<std::int32_t>(std::lround(read_dp(e, tign_)));
+    if (const auto* n = nav_.navigator()) {
+      wd::WordNavigator<A> at_ign = *n;
+      if (t_ign > nav_.t_nav_cs()) at_ign.extrapolate(t_ign - nav_.t_nav_cs());
+      svc_.correct_x(ctx, t_ign, at_ign, getv<A, 7, fx::dim::MPerCs>(e, dvmeas_), reseed_cs());
+    }
+    const int f = flags(e, flag_) & ~kXUpdate;
     set_flags(e, flag_, f);
     if (!(f & (kDone | kFinalDue))) {
-      const auto [rl, vl] = p_.lem_at(e, piptime_cs);
-      const auto [rc, vc] = p_.csm_at(e, piptime_cs);
-      rv::NavState<Ref> s = sh.state();
-      s.r_lem_m = to_vec(rl);
-      s.v_lem_mps = to_vec(vl);
-      check_final_range(ctx, piptime_cs, s, rv::CsmState<Ref>{to_vec(rc), to_vec(vc)});
+      const auto piptime = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+      const auto [rl, vl] = p_.lem_words(e, piptime);
+      check_final_range(ctx, piptime, rl, vl);
     }
+    return Step::done();
   }
 
   P20Common<A>& p_;
+  const RendezvousNavigation<A>& nav_;
   const RendezvousConfig& cfg_;
   MidcourseExecConfig mcfg_;  // a copy: begin() fills the target's at_start reference
   const ErasableVar &flag_, &cnt_, &skip_, &kind_, &time_, &tdec_last_, &tdec_, &tign_, &tcut_, &dvcmd_, &dvmeas_, &ratio_;
+  MidcourseSvc<A> svc_;
   State mc_;
   std::int32_t drive_[3] = {0, 0, 0};
   // What the restart re-establishes: the final correction's task.

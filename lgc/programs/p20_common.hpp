@@ -156,17 +156,6 @@ struct ServicerWords {
   }
 };
 
-// The marks of one mark cycle as the navigation took them (R-446 7.2.2): the midcourse decision's
-// shadow navigator takes the same ones (midcourse_correction.hpp).
-struct MarkSet {
-  double t_mark_cs = 0;
-  rv::NavState<Ref> s_before;  // SERVICER's state at the mark, before the marks
-  double rdot_mps = 0, var_rdot = 0;
-  double beta_rev = 0, theta_rev = 0, var_ang = 0;
-  rv::CsmState<Ref> cm;
-  rv::MeasFrame<Ref> frame;
-};
-
 // What a room asks of the others; P20 (rendezvous_program.cpp) answers.
 class P20Links {
  public:
@@ -178,8 +167,8 @@ class P20Links {
   virtual bool terminal_started() const = 0;
   // MCSKIP: a mark cycle skipped while a correction held the attitude.
   virtual void note_mark_skipped(Erasable& e) = 0;
-  // The navigation's marks of this cycle and its estimate after them (the midcourse decision).
-  virtual void after_marks(Context& ctx, const MarkSet& m, const rv::NavState<Ref>& estimate) = 0;
+  // The navigation has taken this cycle's marks (the midcourse decision reads its W and estimate).
+  virtual void after_marks(Context& ctx) = 0;
 };
 
 // P20's block and the arithmetic the rooms share.

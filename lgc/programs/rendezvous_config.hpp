@@ -72,9 +72,12 @@ struct MidcourseExecConfig {
   double accel_guess_fps2 = 2.0;    // first cutoff estimate before the PIPAs measured the burn
   // (Fig. 7.27's 10 mr thrust-pointing error is the truth's: sim.lem.rcs.thrust_misalignment_mr.
   // P20 points body +X along Delta-V-hat as it computes it.)
-  // Cycles charged for the decision's double parts (the shadow navigator's Phi and X, C* by RK4,
-  // Lambert in double): an estimate.
-  int double_parts_mct = 20000;
+  // The decision's jobs (P20SVC, P20CSTAR, P20XUPD: midcourse_correction.hpp), below SERVICER's
+  // 20: one decision is about 0.5M MCT (6 s), the C* rows' seeding 7.2M (85 s at 3000 s to go).
+  int decision_priority = 15;
+  // The C* rows seeded again by the direct integration when the time to go falls to this
+  // (word_cstar.hpp: the carried rows' error grows toward T_A; 1.5M MCT once at 600 s).
+  double cstar_reseed_s = 600.0;
 
   template <class A>
   void visit(A& a) {
@@ -89,8 +92,10 @@ struct MidcourseExecConfig {
     a.field("repoint_mr", repoint_mr, "re-orient when Delta-V-hat turned more than this at ignition [mr]");
     a.field("accel_guess_fps2", accel_guess_fps2, "first cutoff estimate of the RCS acceleration [fps^2]");
     a.check(accel_guess_fps2 > 0.0, "must be positive");
-    a.field("double_parts_mct", double_parts_mct, "cycles charged per decision for the double parts [MCT]");
-    a.check(double_parts_mct >= 0, "must not be negative");
+    a.field("decision_priority", decision_priority, "the decision's jobs' priority (below SERVICER's 20) [-]");
+    a.check(decision_priority >= 1 && decision_priority < 20, "must be in [1, 20): below SERVICER");
+    a.field("cstar_reseed_s", cstar_reseed_s, "time to go at which the C* rows are seeded again [s]");
+    a.check(cstar_reseed_s >= 0.0, "must not be negative");
   }
 };
 

@@ -23,9 +23,8 @@
 //   EIGMIN, EIGMINT, TW*: the bench instruments' (rendezvous_instruments.hpp)
 // The covariance (W, 9x9, with its state groups' exponents) and the bias estimates are the
 // navigator's, held in this object and committed at the completion of the step that changed them
-// (like P12's Core). What still leaves the words here, as doubles: the MarkSet for the midcourse
-// decision's shadow navigator (midcourse_correction.hpp), the range handed to the terminal
-// phase's TerminalNav (terminal_nav.hpp) and the bench instruments.
+// (like P12's Core). What still leaves the words here, as doubles: the range handed to the
+// terminal phase's TerminalNav (terminal_nav.hpp) and the bench instruments.
 // Flag bits (RRFLAG, RendezvousNavigation::kBits): 32 a state change waiting for SERVICER.
 // No restart group: a restart leaves the state change whole in erasable (its flag bit stays) and
 // the navigator as the last completed step left it.
@@ -66,34 +65,6 @@ class RendezvousNavigation {
   void init(Erasable& e) const {
     write_sp(e, markcnt_, 0.0);
     write_dp(e, tmark_, -1.0);
-  }
-
-  // (E_LEM)_0 (R-446 Fig. 7.27) on the local axes of the LEM state (r, v): X downrange, Y up, Z
-  // along the angular momentum; (E_BIAS)_0 on the bias slots. In double, for the midcourse
-  // decision's shadow navigator (the flight navigator's W_0 is initial_w's load).
-  rv::M9<Ref> initial_covariance(const V3& r, const V3& v) const {
-    const V3 y = r.normalized();
-    const V3 x = (v - y * v.dot(y)).normalized();
-    const V3 z = y.cross(x);  // along r x v
-    const V3 ax[3] = {x, y, z};
-    rv::M9<Ref> e;
-    const double ft2 = kFtToM * kFtToM;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double pp = 0, pv = 0, vv = 0;
-        for (int k = 0; k < 3; ++k) {
-          pp += ax[k][i] * cfg_.e_lem0_position_ft2[k] * ax[k][j];
-          pv += ax[k][i] * cfg_.e_lem0_cross_ft_fps[k] * ax[k][j];
-          vv += ax[k][i] * cfg_.e_lem0_velocity_fps2[k] * ax[k][j];
-        }
-        e(i, j) = pp * ft2;
-        e(i, 3 + j) = e(3 + i, j) = pv * ft2;
-        e(3 + i, 3 + j) = vv * ft2;
-      }
-    const double b_rdot = cfg_.range_rate_bias_sd_fps * kFtToM, b_ang = cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi;
-    e(6, 6) = b_rdot * b_rdot;
-    e(7, 7) = e(8, 8) = b_ang * b_ang;
-    return e;
   }
 
   // W_0's load (word_navigator.hpp's InitialW): per local axis the Cholesky factor of Fig. 7.27's
@@ -204,7 +175,7 @@ class RendezvousNavigation {
     k.residual[0] = residual_si(nav.mark(q_rdot, noise_, rc, vc, frame), rd.range ? 1.0 : 100.0);
     k.residual[1] = residual_si(nav.mark(q_beta, noise_, rc, vc, frame), 1.0);
     k.residual[2] = residual_si(nav.mark(q_theta, noise_, rc, vc, frame), 1.0);
-    links_.after_marks(ctx, mark_set(t_mark_cs, rl, vl, rc, vc, frame, q_rdot, ang), wd::state_si(nav));
+    links_.after_marks(ctx);
     putv<A>(e, delrn_, nav.r() - rl);
     putv<A>(e, delvn_, nav.v() - vl);
     write_dp(e, tmark_, static_cast<double>(t_mark_cs));
@@ -248,6 +219,14 @@ class RendezvousNavigation {
   double sigma_pos_m(const Erasable& e) const { return read_dp(e, sigpos_); }
   double sigma_vel_mps(const Erasable& e) const { return read_dp(e, sigvel_) * 100.0; }
   const Nav* navigator() const { return core_.nav ? &*core_.nav : nullptr; }
+  std::int32_t t_nav_cs() const { return core_.t_nav_cs; }
+  // In the mark job, after this cycle's marks (before the step's completion commits them): W
+  // and the estimate the midcourse decision takes.
+  template <class M>
+  M marked() const {
+    const Nav& n = *pending_.nav;
+    return M{n.root_scaled(), n.scales(), n.r(), n.v(), pending_.t_nav_cs};
+  }
   const double* last_residual() const { return core_.residual; }
 
  private:
@@ -297,27 +276,6 @@ class RendezvousNavigation {
   }
   static double residual_si(const rv::word::MarkOut<A>& m, double unit) {
     return A::value(m.residual) * std::ldexp(1.0, m.eq) * unit;
-  }
-
-  // The marks of this cycle in SI, for the midcourse decision's shadow navigator.
-  MarkSet mark_set(std::int32_t t_cs, const rv::word::Pos<A>& rl, const rv::word::Vel<A>& vl, const rv::word::Pos<A>& rc,
-                   const rv::word::Vel<A>& vc, const rv::word::Frame<A>& f, const rv::word::Measured<A>& q_rdot,
-                   const rv::word::Angles<A>& ang) const {
-    MarkSet m;
-    m.t_mark_cs = t_cs;
-    const auto rl_r = to_ref(rl), vl_r = to_ref(vl), rc_r = to_ref(rc), vc_r = to_ref(vc);
-    m.s_before.r_lem_m = rl_r;
-    m.s_before.v_lem_mps = vl_r * 100.0;
-    m.cm = rv::CsmState<Ref>{rc_r, vc_r * 100.0};
-    m.frame = rv::MeasFrame<Ref>{to_ref(f.i), to_ref(f.j), to_ref(f.k)};
-    m.beta_rev = A::value(ang.beta);
-    m.theta_rev = A::value(ang.theta);
-    m.rdot_mps = A::value(q_rdot.rdot) * 100.0;
-    const double sd_rdot = std::hypot(cfg_.range_rate_pct / 100.0 * m.rdot_mps, cfg_.range_rate_floor_fps * kFtToM);
-    const double sd_ang = cfg_.angle_noise_mr * 1e-3 / kTwoPi;
-    m.var_rdot = sd_rdot * sd_rdot;
-    m.var_ang = sd_ang * sd_ang;
-    return m;
   }
 
   const ErasableVar& alloc(const char* n, int words, int scale, const char* unit) {

@@ -29,7 +29,7 @@ class P20 final : public RendezvousProgram, private P20Links {
  public:
   P20(Computer& c, Servicer& s, const LgcConfig& cfg)
       : servicer_(s), cfg_(cfg.rendezvous), start_s_(cfg.servicer.start_s), common_(c, cfg.moon.mu_m3ps2, cfg.servicer.period_cs),
-        mark_(common_, *this, nav_, cfg_), nav_(common_, *this, cfg_), mc_(common_, cfg_), term_(common_, cfg_) {
+        mark_(common_, *this, nav_, cfg_), nav_(common_, *this, cfg_), mc_(common_, nav_, cfg_), term_(common_, cfg_) {
     Erasable& e = c.erasable();
     mark_.init(e);
     set_flags(e, *common_.rrflag, 0);
@@ -86,9 +86,7 @@ class P20 final : public RendezvousProgram, private P20Links {
   bool terminal_holds_attitude(const Erasable& e) const override { return term_.holds_attitude(e); }
   bool terminal_started() const override { return term_.started(); }
   void note_mark_skipped(Erasable& e) override { mc_.note_mark_skipped(e); }
-  void after_marks(Context& ctx, const MarkSet& m, const rv::NavState<Ref>& estimate) override {
-    mc_.after_marks(ctx, m, estimate);
-  }
+  void after_marks(Context& ctx) override { mc_.after_marks(ctx, nav_.template marked<p20::MarkedEstimate<A>>()); }
 
   void wait_engine_off(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
@@ -110,9 +108,8 @@ class P20 final : public RendezvousProgram, private P20Links {
     mct::charge(20 * fx::cost_basis::kTwo);
     Erasable& e = ctx.erasable();
     set_flags(e, *common_.rrflag, P20Bits::kStarted);
-    const V3 r = read_v(e, *common_.sv.rn), v = read_v(e, *common_.sv.vn, 100.0);
     nav_.begin(e, term_.enabled());
-    if (mc_.enabled()) mc_.begin(ctx, r, v, nav_.initial_covariance(r, v));
+    if (mc_.enabled()) mc_.begin(ctx);
     servicer_.set_guidance([this](Context& c2, int) { return guidance(c2); });
     mark_.begin(ctx);
   }

@@ -1,18 +1,6 @@
 #pragma once
-// ---- Wiring into P20 (not done; docs/lgc-rendezvous.md, "The midcourse decision on the words")
-// midcourse_correction.hpp decides today on a shadow Navigator<RefArith>. To switch:
-//  - erasable (~95 words): X (XMat: 21 DP words B0, two SP exponents), the C* rows (CStarRows:
-//    18 DP words B0, d SP, T_A - t DP B28 cs), the reference state RREF/VREF (B24 m, B7 m/cs)
-//    carried by the LGC's Kepler to each mark time, RATIO^2 (DP B0, loaded 0.09), DELU/DELV
-//    (DP and SP exponents) beside MCRATIO (DP B7 = SvcWords::ratio);
-//  - at P20's start: X_0 = x_from_w(W_0); the rows from c_star_rows(phi_columns(...)) (7.2M MCT
-//    at 3000 s to go: a low-priority job before the first decision, or loaded with the target),
-//    and reseed() once at 600 s to go (1.5M MCT: the carried error grows toward T_A);
-//  - after each mark cycle, in a job of its own below SERVICER's priority (not in the 2.8 s mark
-//    job): extrapolate_x over the mark interval, advance the rows, c_star_from_columns,
-//    svc_decide on the flight WordNavigator's W (~491k MCT, 5.8 s, counted by the ops: the flat
-//    double_parts_mct goes); an applied one solves lambert_correction<A> on the words;
-//  - at a correction's end: X and a copy of W to TIGNMC, update_x_after_correction.
+// P20 decides with this on the flight navigator's W (lgc/programs/midcourse_svc.hpp, in a job
+// of its own below SERVICER: docs/lgc-rendezvous.md, "The midcourse decision on the words").
 //
 // The SVC decision on the LGC's words (R-446 7.2.4.1, Figs. 7.12, 7.13), written once over the
 // arithmetic policy:

@@ -120,10 +120,37 @@ XMat<A> x_from_w(const WsMat<A>& ws, const Scales& sc) {
   return m;
 }
 
+namespace detail {
+// X' over dt_cs along (r, v), which are carried to the interval's end (the first pass's state).
+template <class A>
+void extrapolate_x_carry(XMat<A>& m, Pos<A>& r, Vel<A>& v, std::int32_t dt_cs, Mu<A> mu);
+}  // namespace detail
+
 // X' = Phi X Phi^T over dt_cs (0 < dt_cs, a mark interval) along the estimated state (r, v),
 // which is not changed (the navigator carries it).
 template <class A>
 void extrapolate_x(XMat<A>& m, const Pos<A>& r, const Vel<A>& v, std::int32_t dt_cs, Mu<A> mu) {
+  Pos<A> r1 = r;
+  Vel<A> v1 = v;
+  detail::extrapolate_x_carry<A>(m, r1, v1, dt_cs, mu);
+}
+
+// X' over any interval (mark cycles skipped while a correction held the attitude): in pieces of
+// at most one mark interval (60 s), so that the two passes' growth stays inside B0 (the header's
+// 2.5 each), NORMed after each; (r, v) are carried along to the end.
+inline constexpr std::int32_t kMaxXIntervalCs = 6000;
+template <class A>
+void extrapolate_x_over(XMat<A>& m, Pos<A>& r, Vel<A>& v, std::int32_t dt_cs, Mu<A> mu) {
+  while (dt_cs > 0) {
+    const std::int32_t n = (dt_cs + kMaxXIntervalCs - 1) / kMaxXIntervalCs;
+    const std::int32_t h = dt_cs / n;
+    detail::extrapolate_x_carry<A>(m, r, v, h, mu);
+    dt_cs -= h;
+  }
+}
+
+template <class A>
+void detail::extrapolate_x_carry(XMat<A>& m, Pos<A>& r, Vel<A>& v, std::int32_t dt_cs, Mu<A> mu) {
   normalize<A>(m);
   // The integration's units (header): 12 <= ep - ev <= 21; a group moved to a larger exponent is
   // shifted right in the rows it owns (the columns' scale is free: the equations are linear).
@@ -134,14 +161,14 @@ void extrapolate_x(XMat<A>& m, const Pos<A>& r, const Vel<A>& v, std::int32_t dt
   WsMat<A> w{};
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) w(a, b) = shifted<0>(m.x(a, b), a < 3 ? sp : sv);
-  Pos<A> r1 = r;
-  Vel<A> v1 = v;
-  extrapolate<A>(r1, v1, w, dt_cs, mu, ep, ev);  // M = Phi X: rows in (ep, ev), columns in X's
+  const Pos<A> r0 = r;
+  const Vel<A> v0 = v;
+  extrapolate<A>(r, v, w, dt_cs, mu, ep, ev);  // M = Phi X: rows in (ep, ev), columns in X's
   WsMat<A> wt{};
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) wt(a, b) = shifted<0>(w(b, a), a < 3 ? sp : sv);  // M^T, rows into (ep, ev)
-  r1 = r;
-  v1 = v;
+  Pos<A> r1 = r0;
+  Vel<A> v1 = v0;
   extrapolate<A>(r1, v1, wt, dt_cs, mu, ep, ev);  // X' = Phi M^T, rows and columns in (ep, ev)
   const auto half = A::template q<0>(0.5);
   for (int a = 0; a < 6; ++a) {

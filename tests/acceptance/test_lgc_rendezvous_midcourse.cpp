@@ -146,15 +146,18 @@ TEST(LgcRendezvousMidcourse, Case1OnTheBenchReference) {
 
 // Without the truth's 10 mr thrust misalignment: what the attitude path itself leaves (CALCGA in fixed point, the CDU
 // drive and its count, the settle threshold), seen by the PIPAs. Bound: the 1 mr settle threshold
-// and CALCGA's rounding (2 mr together), plus the direction's quantisation by the PIPA counts
-// (half a 1 cm/s count on each axis: 0.87 / N rad for a change of N counts).
+// and CALCGA's rounding (2 mr together), plus the direction's quantisation by the PIPA counts:
+// a burn's counts on an axis are the difference of two floors of the integrated velocity
+// (imu_model/pipa.hpp keeps the remainder), so each axis errs by less than one 1 cm/s count,
+// sqrt(3) / N rad for a change of N counts. (This bound read half a count per axis, 0.87 / N,
+// which is a rounding's; the final correction of 1.84 fps, 56 counts, showed 18.1 mr against it.)
 TEST(LgcRendezvousMidcourse, AttitudePathPointing) {
   const nlohmann::ordered_json s = fly({"sim.lem.rcs.thrust_misalignment_mr=0"});
   const auto& cs = s["lem_rendezvous"]["corrections"];
   ASSERT_GE(cs.size(), 2u);
   for (std::size_t k = 0; k < cs.size(); ++k) {
     const double counts = cs[k][4].get<double>() * kFtToM * 100.0;
-    const double bound_mr = 2.0 + 870.0 / counts;
+    const double bound_mr = 2.0 + 1000.0 * std::sqrt(3.0) / counts;
     std::printf("  correction %zu: %.2f fps, pointing %.2f mr (bound %.1f mr)\n", k + 1, cs[k][4].get<double>(),
                 cs[k][5].get<double>(), bound_mr);
     EXPECT_LT(cs[k][5].get<double>(), bound_mr) << k;

@@ -1,0 +1,314 @@
+#pragma once
+// The midcourse decision of P20 on the LGC's words (R-446 7.2.4.1, Figs. 7.11-7.13): what the
+// decision carries from mark time to mark time, and the arithmetic of one decision. The
+// statistical velocity correction (SVC) test of lgc/rendezvous/word_svc.hpp on the flight
+// navigator's W (E_LEM = W W^T), X (word_xmatrix.hpp) and C* (word_cstar.hpp's rows carried
+// along the original reference trajectory); the band and Lambert (lgc/rendezvous/midcourse.hpp's
+// in_band, lambert_correction) on the words; the final-range crossing by the LGC's Kepler.
+// midcourse_correction.hpp runs these in jobs of their own below SERVICER's priority.
+//
+// Erasable block (the target load, written at P20's start):
+//   name     words  scale        what
+//   RREF0    DP x3  B27 m        (R_LEM)_0: the original reference trajectory at TINJMC
+//   VREF0    DP x3  B7 m/cs      (V_LEM)_0
+//   TINJMC   DP     B28 cs       its time (the injection)
+//   RAIMMC   DP x3  B27 m        the aim point R_CM(T_A)
+//   TARRMC   DP     B28 cs       T_A
+//   RATIO2   DP     B0           RATIO^2 (Fig. 7.27's 0.3 squared: the test is DELU < RATIO^2 DELV)
+//   MCDELU   DP     B3, MCDELUX SP: DELU = MCDELU 2^(2 MCDELUX) (m/cs)^2 (the last decision's)
+//   MCDELV   DP     B1, MCDELVX SP: DELV = MCDELV 2^(2 MCDELVX - 3) (m/cs)^2
+// X (21 distinct DP words and two exponents), the C* rows (18 DP words, d, T_A - t) and the
+// reference and estimated states they are carried along are held in this object (`Core`, about
+// 95 words) and committed at the completion of the step that changed them, as the navigator's W
+// is (rendezvous_navigation.hpp): a restart leaves them as the last completed step left them.
+#include <cstdint>
+
+#include "lgc/programs/p20_common.hpp"
+#include "lgc/programs/rendezvous_config.hpp"
+#include "lgc/rendezvous/midcourse.hpp"
+#include "lgc/rendezvous/word_cstar.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
+#include "lgc/rendezvous/word_svc.hpp"
+#include "lgc/rendezvous/word_xmatrix.hpp"
+
+namespace lgc::programs::p20 {
+
+namespace wd = rv::word;
+
+// What a decision reads of the navigation after a mark cycle's marks: W and the estimate.
+template <class A>
+struct MarkedEstimate {
+  rv::WsMat<A> w{};
+  wd::Scales sc{};
+  wd::Pos<A> r{};
+  wd::Vel<A> v{};
+  std::int32_t t_cs = 0;
+};
+
+// One decision's outcome (the downlink's words and what the correction needs).
+template <class A>
+struct SvcOutcome {
+  bool apply = false;
+  rv::CorrectionKind kind = rv::CorrectionKind::none;
+  const char* held = "";
+  wd::SvcWords<A> svc{};
+  lo::Vel<A> dv{};  // Delta-V-hat, B7 m/cs (reference axes)
+};
+
+template <class A>
+class MidcourseSvc {
+ public:
+  MidcourseSvc(P20Common<A>& p, const rv::MidcourseConfig& logic)
+      : p_(p), logic_(logic), rref0_(alloc("RREF0", 6, 27, "m")), vref0_(alloc("VREF0", 6, 7, "m/cs")),
+        tinj_(alloc("TINJMC", 2, 28, "cs")), raim_(alloc("RAIMMC", 6, 27, "m")), tarr_(alloc("TARRMC", 2, 28, "cs")),
+        ratio2_(alloc("RATIO2", 2, 0, "")), delu_(alloc("MCDELU", 2, 3, "")), delux_(alloc("MCDELUX", 1, 14, "")),
+        delv_(alloc("MCDELV", 2, 1, "")), delvx_(alloc("MCDELVX", 1, 14, "")) {}
+
+  // P20's start: the target load (the reference state at injection, T_A, the aim point) and
+  // X_0 = (E_LEM)_0 from the navigator's W_0 at t0_cs along its state.
+  void begin(Erasable& e, const lo::Pos<A>& rref0, const lo::Vel<A>& vref0, std::int32_t tinj_cs, const lo::Pos<A>& r_aim,
+             std::int32_t tarr_cs, const wd::WordNavigator<A>& nav, std::int32_t t0_cs) {
+    putv<A>(e, rref0_, rref0);
+    putv<A>(e, vref0_, vref0);
+    write_dp(e, tinj_, static_cast<double>(tinj_cs));
+    putv<A>(e, raim_, r_aim);
+    write_dp(e, tarr_, static_cast<double>(tarr_cs));
+    put<A>(e, ratio2_, A::template q<0>(logic_.ratio * logic_.ratio));
+    Core c;
+    c.x = wd::x_from_w<A>(nav.root_scaled(), nav.scales());
+    c.t_x_cs = t0_cs;
+    c.r_x = nav.r();
+    c.v_x = nav.v();
+    core_ = c;
+  }
+
+  bool rows_ready() const { return core_.rows_ready; }
+  std::int32_t t_arrival_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tarr_))); }
+  std::int32_t t_injection_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tinj_))); }
+  lo::Pos<A> aim_point(const Erasable& e) const { return getv<A, 27, fx::dim::M>(e, raim_); }
+
+  // The C* rows seeded by the direct integration of Phi(T_A, t)'s columns along the reference
+  // state at t_cs (7.2M MCT at 3000 s to go: its own low-priority job, word_cstar.hpp).
+  void seed_rows(Context& ctx, std::int32_t t_cs) {
+    const Erasable& e = ctx.erasable();
+    Core c = core_;
+    const std::int32_t t_go = t_arrival_cs(e) - t_cs;
+    if (t_go <= 0 || t_go > wd::kMaxTimeToGoCs) return;  // no C* past T_A, or beyond the word's time to go
+    const auto [r, v] = reference_at(e, t_cs);
+    c.rows = wd::c_star_rows<A>(wd::phi_columns<A>(r, v, t_go, p_.mu_word()), t_go);
+    c.t_rows_cs = t_cs;
+    c.rows_ready = true;
+    c.reseeded = false;
+    commit(ctx, c);
+  }
+
+  // One decision after the marks of m.t_cs (Fig. 7.12): the SVC test, or the fixed-time schedule
+  // (7.5.3), then the band and Lambert. X and the rows are carried to the mark's time first.
+  SvcOutcome<A> decide(Context& ctx, const MarkedEstimate<A>& m, std::int32_t reseed_cs) {
+    Erasable& e = ctx.erasable();
+    SvcOutcome<A> out;
+    Core c = core_;
+    if (logic_.svc()) {
+      if (!c.rows_ready) {
+        out.held = "C* not yet seeded";
+        return out;
+      }
+      carry_x(c, m.t_cs);
+      c.r_x = m.r;
+      c.v_x = m.v;
+      if (!carry_rows(e, c, m.t_cs, reseed_cs)) {
+        commit(ctx, c);
+        out.held = "past T_A";
+        return out;
+      }
+      const wd::CStar<A> cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
+      commit(ctx, c);
+      if (!cs.ok) {
+        out.held = "C* singular";
+        return out;
+      }
+      const wd::XMat<A>& x = c.x;
+      out.svc = wd::svc_decide<A>(cs, m.w, m.sc, x, get<A, 0>(e, ratio2_));  // Fig. 7.13
+      put<A>(e, delu_, out.svc.delu);
+      write_sp(e, delux_, out.svc.exp_u);
+      put<A>(e, delv_, out.svc.delv);
+      write_sp(e, delvx_, out.svc.exp_v);
+      if (!out.svc.apply) return out;
+      out.kind = rv::CorrectionKind::svc;
+    } else {
+      bool due = false;
+      const double t_from_inj_s = (m.t_cs - t_injection_cs(e)) / 100.0;
+      for (double ts = logic_.scheduled_time_s(next_); ts >= 0.0 && ts <= t_from_inj_s + 1e-6;
+           ts = logic_.scheduled_time_s(++next_))
+        due = true;  // a scheduled time at or before now (missed ones are not made up twice)
+      if (!due) return out;
+      out.kind = rv::CorrectionKind::scheduled;
+    }
+    correction(e, m.t_cs, fx::rescale<27>(m.r), m.v, out);
+    return out;
+  }
+
+  // The last midcourse correction at the final range (always computed; applied unless Lambert
+  // fails), from the LEM state (r, v) at t_cs.
+  SvcOutcome<A> final_correction(const Erasable& e, std::int32_t t_cs, const wd::Pos<A>& r, const wd::Vel<A>& v) {
+    SvcOutcome<A> out;
+    out.kind = rv::CorrectionKind::final_range;
+    correction(e, t_cs, fx::rescale<27>(r), v, out);
+    return out;
+  }
+
+  // Delta-V-hat again from the state (r, v) at t_cs (the ignition, Fig. 7.12); status ok or not.
+  bool resolve(const Erasable& e, std::int32_t t_cs, const wd::Pos<A>& r, const wd::Vel<A>& v, lo::Vel<A>& dv) const {
+    const std::int32_t t_go = t_arrival_cs(e) - t_cs;
+    if (t_go <= 100) return false;
+    const auto lc = lambert(e, fx::rescale<27>(r), v, t_go);
+    if (lc.status != lo::Status::ok) return false;
+    dv = lc.dv;
+    return true;
+  }
+
+  // X after a correction (Fig. 7.11): X and the rows to the ignition t_ign_cs along the
+  // estimate, W (E') at the ignition, C* there; then the state X runs along takes the measured
+  // change.
+  void correct_x(Context& ctx, std::int32_t t_ign_cs, const wd::WordNavigator<A>& nav_at_ign, const wd::Vel<A>& dv_meas,
+                 std::int32_t reseed_cs) {
+    Core c = core_;
+    if (!logic_.svc() || !c.rows_ready) return;
+    carry_x(c, t_ign_cs);
+    if (carry_rows(ctx.erasable(), c, t_ign_cs, reseed_cs)) {
+      const wd::CStar<A> cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
+      if (cs.ok) wd::update_x_after_correction<A>(c.x, nav_at_ign.root_scaled(), nav_at_ign.scales(), cs);
+    }
+    c.r_x = nav_at_ign.r();
+    c.v_x = nav_at_ign.v() + dv_meas;
+    commit(ctx, c);
+  }
+
+  // The time in (0, dt_max_cs] after t_cs at which the estimated range |R_CM - R-hat_LEM| reaches
+  // the final range (25 nm, 7.2.4.1), both on conics by the LGC's Kepler: a bisection to 1 cs
+  // (13 halvings of a 60 s interval, two Keplers each; the first two Keplers, at dt_max, end most
+  // cycles). Negative when the range stays above it.
+  std::int32_t final_range_crossing_cs(const Erasable& e, std::int32_t t_cs, const wd::Pos<A>& r, const wd::Vel<A>& v,
+                                       std::int32_t dt_max_cs) const {
+    const auto target = A::template q<27, fx::dim::M>(logic_.final_range_nm * sim::units::kNmToM);
+    const lo::Pos<A> r27 = fx::rescale<27>(r);
+    auto above = [&](std::int32_t dt) {
+      const auto [rc, vc] = p_.csm_words(e, t_cs + dt);
+      lo::Pos<A> rl = r27;
+      if (dt > 0) {
+        const auto k = lo::kepler<A>(r27, v, wd::count_word<A, 28, fx::dim::Cs>(dt), p_.mu_word());
+        if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+        rl = k.r;
+      }
+      return fx::abval(fx::rescale<27>(rc) - rl) > target;
+    };
+    if (!above(0)) return 1;  // already inside: now
+    if (above(dt_max_cs)) return -1;
+    std::int32_t lo_cs = 0, hi_cs = dt_max_cs;  // above at lo, not above at hi: the range closes here
+    while (hi_cs - lo_cs > 1) {
+      const std::int32_t mid = (lo_cs + hi_cs) / 2;
+      (above(mid) ? lo_cs : hi_cs) = mid;
+    }
+    return hi_cs;
+  }
+
+ private:
+  struct Core {
+    wd::XMat<A> x{};
+    std::int32_t t_x_cs = 0;
+    wd::Pos<A> r_x{};  // the estimate X's Phi runs along, at t_x_cs
+    wd::Vel<A> v_x{};
+    wd::CStarRows<A> rows{};
+    std::int32_t t_rows_cs = 0;
+    bool rows_ready = false, reseeded = false;
+  };
+
+  const ErasableVar& alloc(const char* n, int words, int scale, const char* unit) {
+    return p_.computer().registry().allocate(n, words, scale, unit);
+  }
+
+  void commit(Context& ctx, const Core& c) {
+    ctx.at_completion([this, c](sim::time_ns) { core_ = c; });
+  }
+
+  // The original reference state at t_cs: Kepler from (R_LEM)_0 at the injection each time, so
+  // that the Average-G drift of the rows' own state (309 m over 3000 s) does not accumulate.
+  std::pair<wd::Pos<A>, wd::Vel<A>> reference_at(const Erasable& e, std::int32_t t_cs) const {
+    const auto r0 = getv<A, 27, fx::dim::M>(e, rref0_);
+    const auto v0 = getv<A, 7, fx::dim::MPerCs>(e, vref0_);
+    const std::int32_t dt = t_cs - t_injection_cs(e);
+    if (dt == 0) return {fx::rescale<24>(r0), v0};
+    const auto k = lo::kepler<A>(r0, v0, wd::count_word<A, 28, fx::dim::Cs>(dt), p_.mu_word());
+    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+    return {fx::rescale<24>(k.r), k.v};
+  }
+
+  void carry_x(Core& c, std::int32_t t_cs) const {
+    if (t_cs > c.t_x_cs) wd::extrapolate_x_over<A>(c.x, c.r_x, c.v_x, t_cs - c.t_x_cs, p_.mu_word());
+    c.t_x_cs = t_cs;
+  }
+
+  // The rows from their time to t_cs in pieces of at most 60 s (a column grows by less than 2 in
+  // one: word_cstar.hpp), each along the reference state at its start; seeded again once from the
+  // direct integration when the time to go falls to reseed_cs. False at or past T_A.
+  bool carry_rows(const Erasable& e, Core& c, std::int32_t t_cs, std::int32_t reseed_cs) const {
+    while (t_cs > c.t_rows_cs) {
+      const std::int32_t dt = std::min<std::int32_t>(t_cs - c.t_rows_cs, wd::kMaxXIntervalCs);
+      if (dt >= c.rows.t_go_cs) return false;
+      const auto [r, v] = reference_at(e, c.t_rows_cs);
+      wd::advance<A>(c.rows, r, v, dt, p_.mu_word());
+      c.t_rows_cs += dt;
+    }
+    if (c.rows.t_go_cs <= 0) return false;
+    if (!c.reseeded && c.rows.t_go_cs <= reseed_cs) {
+      const auto [r, v] = reference_at(e, c.t_rows_cs);
+      wd::reseed<A>(c.rows, c.reseeded, reseed_cs, r, v, p_.mu_word());
+    }
+    return true;
+  }
+
+  rv::LambertCorrection<A> lambert(const Erasable& e, const lo::Pos<A>& r_hat, const lo::Vel<A>& v_hat,
+                                   std::int32_t t_go_cs) const {
+    const auto n = fx::unit(fx::cross(getv<A, 27, fx::dim::M>(e, rref0_), getv<A, 7, fx::dim::MPerCs>(e, vref0_)));
+    return rv::lambert_correction<A>(r_hat, v_hat, aim_point(e), wd::count_word<A, 28, fx::dim::Cs>(t_go_cs), p_.mu_word(), n,
+                                     logic_.project_in_band(), band());
+  }
+  typename A::template Q<0, fx::dim::Rev> band() const {
+    return A::template q<0, fx::dim::Rev>(logic_.band_deg / 360.0);
+  }
+
+  // Band, Lambert, threshold (Fig. 7.12, 7.2.4.1, 7.5.2-7.5.3); fills out.dv and out.apply.
+  void correction(const Erasable& e, std::int32_t t_cs, const lo::Pos<A>& r_hat, const lo::Vel<A>& v_hat,
+                  SvcOutcome<A>& out) const {
+    const bool project = logic_.project_in_band();
+    if (rv::in_band<A>(r_hat, aim_point(e), band()) && !project && out.kind != rv::CorrectionKind::final_range) {
+      out.held = "inside the 180 deg band (7.2.4.1)";
+      return;
+    }
+    const std::int32_t t_go = t_arrival_cs(e) - t_cs;
+    if (t_go <= 0) {
+      out.held = "past the arrival time";
+      return;
+    }
+    const auto lc = lambert(e, r_hat, v_hat, t_go);
+    if (lc.status != lo::Status::ok) {
+      out.held = "Lambert failed";
+      return;
+    }
+    out.dv = lc.dv;
+    const auto threshold = A::template q<7, fx::dim::MPerCs>(logic_.threshold_fps() * kFtToM / 100.0);
+    if (out.kind != rv::CorrectionKind::final_range && fx::abval(lc.dv) < threshold) {
+      out.held = "below the Delta-V threshold (7.5.3)";
+      return;
+    }
+    out.apply = true;
+  }
+
+  P20Common<A>& p_;
+  rv::MidcourseConfig logic_;
+  const ErasableVar &rref0_, &vref0_, &tinj_, &raim_, &tarr_, &ratio2_, &delu_, &delux_, &delv_, &delvx_;
+  Core core_;
+  int next_ = 0;  // the next scheduled time (fixed-time schedule)
+};
+
+}  // namespace lgc::programs::p20
