@@ -54,7 +54,9 @@ class MidcourseCorrection {
         skip_(alloc("MCSKIP", 1, 14, "")), kind_(alloc("MCKIND", 1, 14, "")), time_(alloc("MCTIME", 2, 28, "cs")),
         tdec_last_(alloc("MCTDEC", 2, 28, "cs")), tdec_(alloc("TDECMC", 2, 28, "cs")), tign_(alloc("TIGNMC", 2, 28, "cs")),
         tcut_(alloc("TCUTMC", 2, 28, "cs")), dvcmd_(alloc("DVCMD", 6, 7, "m/cs")), dvmeas_(alloc("DVMEAS", 6, 7, "m/cs")),
-        ratio_(alloc("MCRATIO", 2, 7, "")), svc_(p, cfg.midcourse.logic) {}
+        ratio_(alloc("MCRATIO", 2, 7, "")), dcnt_(alloc("MCDCNT", 1, 14, "")), dtime_(alloc("MCDTIME", 2, 28, "cs")),
+        twratio_(alloc("TWRATIO", 2, 7, "")), twapply_(alloc("TWAPPLY", 1, 14, "")), twcsrel_(alloc("TWCSREL", 2, 0, "")),
+        svc_(p, cfg.midcourse.logic) {}
 
   void init(Erasable& e) const {
     set_flags(e, flag_, 0);
@@ -63,6 +65,8 @@ class MidcourseCorrection {
     write_sp(e, kind_, 0.0);
     write_dp(e, time_, -1.0);
     write_dp(e, ratio_, 0.0);
+    write_sp(e, dcnt_, 0.0);
+    write_sp(e, twapply_, 0.0);
   }
 
   bool enabled() const { return mcfg_.enabled; }
@@ -81,36 +85,16 @@ class MidcourseCorrection {
   // P20's start: the target load (the original reference trajectory for C*, T_A, the aim
   // point), X_0 from the navigator's W_0, and the C* rows' seeding job.
   void begin(Context& ctx) {
-    using fx::dim::M;
-    using fx::dim::MPerCs;
     Erasable& e = ctx.erasable();
     MidcourseTargetConfig& tc = mcfg_.target;
-    const std::int32_t t0_cs = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
-    lo::Pos<A> rref0;
-    lo::Vel<A> vref0;
-    if (tc.reference == ReferenceSource::at_start) {
-      // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
-      // navigated: SERVICER's state at P20's start (the first cycle after P12's cutoff).
-      tc.t_injection_s = t0_cs / 100.0;
-      rref0 = fx::rescale<27>(getv<A, 24, M>(e, *p_.sv.rn));
-      vref0 = getv<A, 7, MPerCs>(e, *p_.sv.vn);
-    } else {
-      rref0 = lo::pos_m<A>(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2]);
-      vref0 = lo::vel_mps<A>(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2]);
-    }
+    if (tc.reference == ReferenceSource::at_start) tc.t_injection_s = read_dp(e, *p_.sv.piptime) / 100.0;
     if (tc.arrival == ArrivalSource::abort) {
       const ErasableVar* tarr = p_.computer().registry().find("TARRABT");
       if (tarr == nullptr) throw std::runtime_error("P20 midcourse: target.arrival abort needs the abort program listed before p20");
       tc.t_arrival_s = read_dp(e, *tarr) / 100.0;
     }
     if (!(tc.t_arrival_s > tc.t_injection_s)) throw std::runtime_error("P20 midcourse: target.t_arrival_s must follow t_injection_s");
-    const auto tarr_cs = static_cast<std::int32_t>(std::lround(tc.t_arrival_s * 100.0));
-    const lo::Pos<A> r_aim = tc.aim_point == AimPointSource::given
-                                 ? lo::pos_m<A>(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
-                                 : fx::rescale<27>(p_.csm_words(e, tarr_cs).first);
-    svc_.begin(e, rref0, vref0, static_cast<std::int32_t>(std::lround(tc.t_injection_s * 100.0)), r_aim, tarr_cs,
-               *nav_.navigator(), t0_cs);
-    if (mcfg_.logic.svc()) spawn_seed(ctx);
+    spawn_load(ctx);
     ctx.phase_change(kGroupMidcourse, 1);
   }
 
@@ -171,7 +155,7 @@ class MidcourseCorrection {
     mct::charge(10 * fx::cost_basis::kTwo);
     Erasable& e = ctx.erasable();
     const int mf = flags(e, flag_);
-    if (mcfg_.logic.svc() && !svc_.rows_ready() && !(mf & kDone)) spawn_seed(ctx);
+    if ((!svc_.loaded() || (mcfg_.logic.svc() && !svc_.rows_ready())) && !(mf & kDone)) spawn_load(ctx);
     if (mf & kXUpdate) ctx.novac("P20XUPD", mcfg_.decision_priority, [this](Context& c2) { return x_update_job(c2); });
     if (mf & kOrient) {
       ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });  // orient again
@@ -208,12 +192,95 @@ class MidcourseCorrection {
     return p_.computer().registry().allocate(n, words, scale, unit);
   }
 
-  void spawn_seed(Context& ctx) {
-    ctx.novac("P20CSTAR", mcfg_.decision_priority, [this](Context& c2) {
+  // P20MCLOAD, below SERVICER (P20's start runs in a Waitlist task, which must stay short): the
+  // target load, X_0 and, for SVC, the C* rows' seeding (7.15M MCT). Decisions before it
+  // completes are held. Restart group 6 starts it again until it has completed.
+  void spawn_load(Context& ctx) {
+    ctx.novac("P20MCLOAD", mcfg_.decision_priority, [this](Context& c2) {
       mct::charge(kBookkeepingMct);
-      svc_.seed_rows(c2, static_cast<std::int32_t>(c2.time3_tick()));
+      if (!svc_.loaded()) {
+        load(c2);
+      } else if (mcfg_.logic.svc() && !svc_.rows_ready()) {
+        const auto t_cs = static_cast<std::int32_t>(c2.time3_tick());
+        svc_.seed(c2, t_cs);
+        if (twin_) {
+          SvcCore<Ref> c = twin_->core;
+          if (seed_rows<Ref>(c, twin_->tg, t_cs)) c2.at_completion([this, c](sim::time_ns) { twin_->core = c; });
+        }
+      }
       return Step::done();
     });
+  }
+
+  // The target load (the original reference trajectory for C*, T_A, the aim point) and X_0 from
+  // the navigator's W_0.
+  void load(Context& ctx) {
+    using fx::dim::M;
+    using fx::dim::MPerCs;
+    Erasable& e = ctx.erasable();
+    const MidcourseTargetConfig& tc = mcfg_.target;
+    lo::Pos<A> rref0;
+    lo::Vel<A> vref0;
+    std::int32_t tinj_cs = static_cast<std::int32_t>(std::lround(tc.t_injection_s * 100.0));
+    if (tc.reference == ReferenceSource::at_start) {
+      // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
+      // navigated: SERVICER's state (the first cycle after P12's cutoff, or the next).
+      tinj_cs = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+      rref0 = fx::rescale<27>(getv<A, 24, M>(e, *p_.sv.rn));
+      vref0 = getv<A, 7, MPerCs>(e, *p_.sv.vn);
+    } else {
+      rref0 = lo::pos_m<A>(tc.r_ref0_mci_m[0], tc.r_ref0_mci_m[1], tc.r_ref0_mci_m[2]);
+      vref0 = lo::vel_mps<A>(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2]);
+    }
+    const auto tarr_cs = static_cast<std::int32_t>(std::lround(tc.t_arrival_s * 100.0));
+    const lo::Pos<A> r_aim = tc.aim_point == AimPointSource::given
+                                 ? lo::pos_m<A>(tc.r_aim_mci_m[0], tc.r_aim_mci_m[1], tc.r_aim_mci_m[2])
+                                 : fx::rescale<27>(p_.csm_words(e, tarr_cs).first);
+    const wd::WordNavigator<A>& n = *nav_.navigator();
+    svc_.begin(ctx, rref0, vref0, tinj_cs, r_aim, tarr_cs, n, nav_.t_nav_cs(), mcfg_.logic.svc());
+    if (cfg_.twin && mcfg_.logic.svc()) {
+      // The decision's double twin (bench instrument): the same target load and W_0 as doubles.
+      DecisionTwin t;
+      t.tg = SvcTarget<Ref>{to_ref(rref0), to_ref(vref0), tinj_cs, tarr_cs, mcfg_.logic.ratio * mcfg_.logic.ratio, p_.mu() * 1e-4};
+      t.core.x = wd::x_from_w<Ref>(to_ref(n.root_scaled()), n.scales());
+      t.core.t_x_cs = nav_.t_nav_cs();
+      t.core.r_x = to_ref(n.r());
+      t.core.v_x = to_ref(n.v());
+      t.core.loaded = true;
+      seed_rows<Ref>(t.core, t.tg, static_cast<std::int32_t>(ctx.time3_tick()));
+      ctx.at_completion([this, t](sim::time_ns) { twin_ = t; });
+    }
+  }
+
+  // The twin's decision on the same words (bench instrument, not charged: RefArith): TWRATIO, the
+  // relative difference of the two C*s (TWCSREL) and TWAPPLY (1 the flight applied, 2 the twin
+  // would have, 4 the twin was fed), beside MCDCNT / MCDTIME, the flight's tested decisions.
+  void twin_decision(Context& ctx, const MarkedEstimate<A>& m) {
+    Erasable& e = ctx.erasable();
+    const SvcStep<A>& f = svc_.last_step();
+    if (!f.tested) return;
+    write_sp(e, dcnt_, read_sp(e, dcnt_) + 1);
+    write_dp(e, dtime_, static_cast<double>(m.t_cs));
+    int bits = f.svc.apply ? 1 : 0;
+    if (twin_) {
+      SvcCore<Ref> c = twin_->core;
+      const MarkedEstimate<Ref> mr{to_ref(m.w), m.sc, to_ref(m.r), to_ref(m.v), m.t_cs};
+      const SvcStep<Ref> t = svc_step<Ref>(c, twin_->tg, mr, reseed_cs());
+      ctx.at_completion([this, c](sim::time_ns) { twin_->core = c; });
+      if (t.tested) {
+        bits |= 4 | (t.svc.apply ? 2 : 0);
+        write_dp(e, twratio_, std::min(t.svc.ratio, 127.0));
+        double num = 0, den = 0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            const double cf = A::value(f.cs.m(i, j)) * std::ldexp(1.0, f.cs.exp), ct = t.cs.m(i, j) * std::ldexp(1.0, t.cs.exp);
+            num += (cf - ct) * (cf - ct);
+            den += ct * ct;
+          }
+        write_dp(e, twcsrel_, den > 0 ? std::min(std::sqrt(num / den), 0.99) : 0.99);
+      }
+    }
+    write_sp(e, twapply_, bits);
   }
 
   // The decision job (P20SVC): X and the C* rows to the mark's time, the SVC test (or the
@@ -222,8 +289,10 @@ class MidcourseCorrection {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
     if (flags(e, flag_) & (kBusy | kFinalDue | kDone)) return Step::done();
+    if (!svc_.loaded()) return Step::done();  // the target not yet loaded (P20MCLOAD)
     const auto d = svc_.decide(ctx, m, reseed_cs());
-    if (mcfg_.logic.svc() && svc_.rows_ready()) put<A>(e, ratio_, d.svc.ratio);
+    if (mcfg_.logic.svc() && svc_.last_step().tested) put<A>(e, ratio_, d.svc.ratio);
+    if (mcfg_.logic.svc()) twin_decision(ctx, m);
     if (d.apply)
       start_correction(ctx, d.kind, d.dv);
     else
@@ -420,7 +489,14 @@ class MidcourseCorrection {
     if (const auto* n = nav_.navigator()) {
       wd::WordNavigator<A> at_ign = *n;
       if (t_ign > nav_.t_nav_cs()) at_ign.extrapolate(t_ign - nav_.t_nav_cs());
-      svc_.correct_x(ctx, t_ign, at_ign, getv<A, 7, fx::dim::MPerCs>(e, dvmeas_), reseed_cs());
+      const auto dv_meas = getv<A, 7, fx::dim::MPerCs>(e, dvmeas_);
+      svc_.correct(ctx, t_ign, at_ign, dv_meas, reseed_cs());
+      if (twin_) {
+        SvcCore<Ref> c = twin_->core;
+        correct_x<Ref>(c, twin_->tg, t_ign, to_ref(at_ign.root_scaled()), at_ign.scales(), to_ref(at_ign.r()),
+                       to_ref(at_ign.v()) + to_ref(dv_meas), reseed_cs());
+        ctx.at_completion([this, c](sim::time_ns) { twin_->core = c; });
+      }
     }
     const int f = flags(e, flag_) & ~kXUpdate;
     set_flags(e, flag_, f);
@@ -437,8 +513,25 @@ class MidcourseCorrection {
   const RendezvousConfig& cfg_;
   MidcourseExecConfig mcfg_;  // a copy: begin() fills the target's at_start reference
   const ErasableVar &flag_, &cnt_, &skip_, &kind_, &time_, &tdec_last_, &tdec_, &tign_, &tcut_, &dvcmd_, &dvmeas_, &ratio_;
+  const ErasableVar &dcnt_, &dtime_, &twratio_, &twapply_, &twcsrel_;
   MidcourseSvc<A> svc_;
   State mc_;
+  // The decision's double twin (lem.lgc.rendezvous.twin).
+  struct DecisionTwin {
+    SvcCore<Ref> core;
+    SvcTarget<Ref> tg;
+  };
+  std::optional<DecisionTwin> twin_;
+  template <class T>
+  static fx::Vec3<double> to_ref(const fx::Vec3<T>& v) {
+    return {{A::value(v[0]), A::value(v[1]), A::value(v[2])}};
+  }
+  static rv::WsMat<Ref> to_ref(const rv::WsMat<A>& w) {
+    rv::WsMat<Ref> r;
+    for (int i = 0; i < 9; ++i)
+      for (int j = 0; j < 9; ++j) r(i, j) = A::value(w(i, j));
+    return r;
+  }
   std::int32_t drive_[3] = {0, 0, 0};
   // What the restart re-establishes: the final correction's task.
   sim::time_ns final_t_ns_ = 0;

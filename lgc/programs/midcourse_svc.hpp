@@ -18,10 +18,13 @@
 //   MCDELU   DP     B3, MCDELUX SP: DELU = MCDELU 2^(2 MCDELUX) (m/cs)^2 (the last decision's)
 //   MCDELV   DP     B1, MCDELVX SP: DELV = MCDELV 2^(2 MCDELVX - 3) (m/cs)^2
 // X (21 distinct DP words and two exponents), the C* rows (18 DP words, d, T_A - t) and the
-// reference and estimated states they are carried along are held in this object (`Core`, about
+// reference and estimated states they are carried along are held in this object (`SvcCore`, about
 // 95 words) and committed at the completion of the step that changed them, as the navigator's W
 // is (rendezvous_navigation.hpp): a restart leaves them as the last completed step left them.
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <utility>
 
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
@@ -55,6 +58,129 @@ struct SvcOutcome {
   lo::Vel<A> dv{};  // Delta-V-hat, B7 m/cs (reference axes)
 };
 
+// The target load as words (the decision's erasable, or the twin's copy of it).
+template <class A>
+struct SvcTarget {
+  lo::Pos<A> rref0{};  // (R_LEM)_0, B27 m
+  lo::Vel<A> vref0{};  // (V_LEM)_0, B7 m/cs
+  std::int32_t tinj_cs = 0, tarr_cs = 0;
+  typename A::template Q<0> ratio2{};
+  wd::Mu<A> mu{};
+};
+
+// What the decision carries between mark times (about 95 words: see the header).
+template <class A>
+struct SvcCore {
+  wd::XMat<A> x{};
+  std::int32_t t_x_cs = 0;
+  wd::Pos<A> r_x{};  // the estimate X's Phi runs along, at t_x_cs
+  wd::Vel<A> v_x{};
+  wd::CStarRows<A> rows{};
+  std::int32_t t_rows_cs = 0;
+  bool rows_ready = false, reseeded = false;
+  bool loaded = false;  // the target load and X_0 are in
+};
+
+// The SVC part of one decision: C* and the test.
+template <class A>
+struct SvcStep {
+  const char* held = "";  // why no test was made
+  wd::CStar<A> cs{};
+  wd::SvcWords<A> svc{};
+  bool tested = false;
+};
+
+// The original reference state at t_cs: Kepler from (R_LEM)_0 at the injection each time, so
+// that the Average-G drift of the rows' own state (309 m over 3000 s) does not accumulate.
+template <class A>
+std::pair<wd::Pos<A>, wd::Vel<A>> reference_at(const SvcTarget<A>& tg, std::int32_t t_cs) {
+  const std::int32_t dt = t_cs - tg.tinj_cs;
+  if (dt == 0) return {fx::rescale<24>(tg.rref0), tg.vref0};
+  const auto k = lo::kepler<A>(tg.rref0, tg.vref0, wd::count_word<A, 28, fx::dim::Cs>(dt), tg.mu);
+  if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
+  return {fx::rescale<24>(k.r), k.v};
+}
+
+// The C* rows seeded by the direct integration of Phi(T_A, t)'s columns (word_cstar.hpp).
+template <class A>
+bool seed_rows(SvcCore<A>& c, const SvcTarget<A>& tg, std::int32_t t_cs) {
+  const std::int32_t t_go = tg.tarr_cs - t_cs;
+  if (t_go <= 0 || t_go > wd::kMaxTimeToGoCs) return false;  // no C* past T_A, or beyond the word's time to go
+  const auto [r, v] = reference_at<A>(tg, t_cs);
+  c.rows = wd::c_star_rows<A>(wd::phi_columns<A>(r, v, t_go, tg.mu), t_go);
+  c.t_rows_cs = t_cs;
+  c.rows_ready = true;
+  c.reseeded = false;
+  return true;
+}
+
+template <class A>
+void carry_x(SvcCore<A>& c, std::int32_t t_cs, wd::Mu<A> mu) {
+  if (t_cs > c.t_x_cs) wd::extrapolate_x_over<A>(c.x, c.r_x, c.v_x, t_cs - c.t_x_cs, mu);
+  c.t_x_cs = t_cs;
+}
+
+// The rows from their time to t_cs in pieces of at most 60 s (a column grows by less than 2 in
+// one: word_cstar.hpp), each along the reference state at its start; seeded again once from the
+// direct integration when the time to go falls to reseed_cs. False at or past T_A.
+template <class A>
+bool carry_rows(SvcCore<A>& c, const SvcTarget<A>& tg, std::int32_t t_cs, std::int32_t reseed_cs) {
+  while (t_cs > c.t_rows_cs) {
+    const std::int32_t dt = std::min<std::int32_t>(t_cs - c.t_rows_cs, wd::kMaxXIntervalCs);
+    if (dt >= c.rows.t_go_cs) return false;
+    const auto [r, v] = reference_at<A>(tg, c.t_rows_cs);
+    wd::advance<A>(c.rows, r, v, dt, tg.mu);
+    c.t_rows_cs += dt;
+  }
+  if (c.rows.t_go_cs <= 0) return false;
+  if (!c.reseeded && c.rows.t_go_cs <= reseed_cs) {
+    const auto [r, v] = reference_at<A>(tg, c.t_rows_cs);
+    wd::reseed<A>(c.rows, c.reseeded, reseed_cs, r, v, tg.mu);
+  }
+  return true;
+}
+
+// X and the rows to the mark's time, C*, the SVC test (Fig. 7.13) on W after the marks; X's state
+// becomes the estimate after the marks.
+template <class A>
+SvcStep<A> svc_step(SvcCore<A>& c, const SvcTarget<A>& tg, const MarkedEstimate<A>& m, std::int32_t reseed_cs) {
+  SvcStep<A> out;
+  if (!c.rows_ready) {
+    out.held = "C* not yet seeded";
+    return out;
+  }
+  carry_x<A>(c, m.t_cs, tg.mu);
+  c.r_x = m.r;
+  c.v_x = m.v;
+  if (!carry_rows<A>(c, tg, m.t_cs, reseed_cs)) {
+    out.held = "past T_A";
+    return out;
+  }
+  out.cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
+  if (!out.cs.ok) {
+    out.held = "C* singular";
+    return out;
+  }
+  out.svc = wd::svc_decide<A>(out.cs, m.w, m.sc, c.x, tg.ratio2);
+  out.tested = true;
+  return out;
+}
+
+// X after a correction (Fig. 7.11): X and the rows to the ignition, W (E') there, C* there; the
+// state X runs along takes the measured change.
+template <class A>
+void correct_x(SvcCore<A>& c, const SvcTarget<A>& tg, std::int32_t t_ign_cs, const rv::WsMat<A>& w_ign, const wd::Scales& sc,
+               const wd::Pos<A>& r_ign, const wd::Vel<A>& v_after, std::int32_t reseed_cs) {
+  if (!c.rows_ready) return;
+  carry_x<A>(c, t_ign_cs, tg.mu);
+  if (carry_rows<A>(c, tg, t_ign_cs, reseed_cs)) {
+    const wd::CStar<A> cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
+    if (cs.ok) wd::update_x_after_correction<A>(c.x, w_ign, sc, cs);
+  }
+  c.r_x = r_ign;
+  c.v_x = v_after;
+}
+
 template <class A>
 class MidcourseSvc {
  public:
@@ -65,41 +191,43 @@ class MidcourseSvc {
         delv_(alloc("MCDELV", 2, 1, "")), delvx_(alloc("MCDELVX", 1, 14, "")) {}
 
   // P20's start: the target load (the reference state at injection, T_A, the aim point) and
-  // X_0 = (E_LEM)_0 from the navigator's W_0 at t0_cs along its state.
-  void begin(Erasable& e, const lo::Pos<A>& rref0, const lo::Vel<A>& vref0, std::int32_t tinj_cs, const lo::Pos<A>& r_aim,
-             std::int32_t tarr_cs, const wd::WordNavigator<A>& nav, std::int32_t t0_cs) {
+  // X_0 = (E_LEM)_0 from the navigator's W_0 at t0_cs along its state; with `seed`, the C* rows.
+  void begin(Context& ctx, const lo::Pos<A>& rref0, const lo::Vel<A>& vref0, std::int32_t tinj_cs, const lo::Pos<A>& r_aim,
+             std::int32_t tarr_cs, const wd::WordNavigator<A>& nav, std::int32_t t0_cs, bool seed) {
+    Erasable& e = ctx.erasable();
     putv<A>(e, rref0_, rref0);
     putv<A>(e, vref0_, vref0);
     write_dp(e, tinj_, static_cast<double>(tinj_cs));
     putv<A>(e, raim_, r_aim);
     write_dp(e, tarr_, static_cast<double>(tarr_cs));
     put<A>(e, ratio2_, A::template q<0>(logic_.ratio * logic_.ratio));
-    Core c;
+    SvcCore<A> c;
     c.x = wd::x_from_w<A>(nav.root_scaled(), nav.scales());
     c.t_x_cs = t0_cs;
     c.r_x = nav.r();
     c.v_x = nav.v();
-    core_ = c;
+    c.loaded = true;
+    if (seed) seed_rows<A>(c, target(e), static_cast<std::int32_t>(ctx.time3_tick()));
+    commit(ctx, c);
   }
 
+  bool loaded() const { return core_.loaded; }
   bool rows_ready() const { return core_.rows_ready; }
+  const SvcCore<A>& core() const { return core_; }
   std::int32_t t_arrival_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tarr_))); }
   std::int32_t t_injection_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tinj_))); }
   lo::Pos<A> aim_point(const Erasable& e) const { return getv<A, 27, fx::dim::M>(e, raim_); }
+  // The target load from its words.
+  SvcTarget<A> target(const Erasable& e) const {
+    return SvcTarget<A>{getv<A, 27, fx::dim::M>(e, rref0_), getv<A, 7, fx::dim::MPerCs>(e, vref0_), t_injection_cs(e),
+                        t_arrival_cs(e), get<A, 0>(e, ratio2_), p_.mu_word()};
+  }
 
-  // The C* rows seeded by the direct integration of Phi(T_A, t)'s columns along the reference
-  // state at t_cs (7.2M MCT at 3000 s to go: its own low-priority job, word_cstar.hpp).
-  void seed_rows(Context& ctx, std::int32_t t_cs) {
-    const Erasable& e = ctx.erasable();
-    Core c = core_;
-    const std::int32_t t_go = t_arrival_cs(e) - t_cs;
-    if (t_go <= 0 || t_go > wd::kMaxTimeToGoCs) return;  // no C* past T_A, or beyond the word's time to go
-    const auto [r, v] = reference_at(e, t_cs);
-    c.rows = wd::c_star_rows<A>(wd::phi_columns<A>(r, v, t_go, p_.mu_word()), t_go);
-    c.t_rows_cs = t_cs;
-    c.rows_ready = true;
-    c.reseeded = false;
-    commit(ctx, c);
+  // The C* rows seeded by the direct integration along the reference state at t_cs (7.2M MCT at
+  // 3000 s to go: its own low-priority job, word_cstar.hpp).
+  void seed(Context& ctx, std::int32_t t_cs) {
+    SvcCore<A> c = core_;
+    if (seed_rows<A>(c, target(ctx.erasable()), t_cs)) commit(ctx, c);
   }
 
   // One decision after the marks of m.t_cs (Fig. 7.12): the SVC test, or the fixed-time schedule
@@ -107,28 +235,16 @@ class MidcourseSvc {
   SvcOutcome<A> decide(Context& ctx, const MarkedEstimate<A>& m, std::int32_t reseed_cs) {
     Erasable& e = ctx.erasable();
     SvcOutcome<A> out;
-    Core c = core_;
     if (logic_.svc()) {
-      if (!c.rows_ready) {
-        out.held = "C* not yet seeded";
+      SvcCore<A> c = core_;
+      const SvcStep<A> st = svc_step<A>(c, target(e), m, reseed_cs);
+      if (c.rows_ready) commit(ctx, c);
+      last_ = st;
+      if (!st.tested) {
+        out.held = st.held;
         return out;
       }
-      carry_x(c, m.t_cs);
-      c.r_x = m.r;
-      c.v_x = m.v;
-      if (!carry_rows(e, c, m.t_cs, reseed_cs)) {
-        commit(ctx, c);
-        out.held = "past T_A";
-        return out;
-      }
-      const wd::CStar<A> cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
-      commit(ctx, c);
-      if (!cs.ok) {
-        out.held = "C* singular";
-        return out;
-      }
-      const wd::XMat<A>& x = c.x;
-      out.svc = wd::svc_decide<A>(cs, m.w, m.sc, x, get<A, 0>(e, ratio2_));  // Fig. 7.13
+      out.svc = st.svc;
       put<A>(e, delu_, out.svc.delu);
       write_sp(e, delux_, out.svc.exp_u);
       put<A>(e, delv_, out.svc.delv);
@@ -147,6 +263,8 @@ class MidcourseSvc {
     correction(e, m.t_cs, fx::rescale<27>(m.r), m.v, out);
     return out;
   }
+  // The last decision's SVC step (the bench's twin compares it).
+  const SvcStep<A>& last_step() const { return last_; }
 
   // The last midcourse correction at the final range (always computed; applied unless Lambert
   // fails), from the LEM state (r, v) at t_cs.
@@ -167,20 +285,13 @@ class MidcourseSvc {
     return true;
   }
 
-  // X after a correction (Fig. 7.11): X and the rows to the ignition t_ign_cs along the
-  // estimate, W (E') at the ignition, C* there; then the state X runs along takes the measured
-  // change.
-  void correct_x(Context& ctx, std::int32_t t_ign_cs, const wd::WordNavigator<A>& nav_at_ign, const wd::Vel<A>& dv_meas,
-                 std::int32_t reseed_cs) {
-    Core c = core_;
-    if (!logic_.svc() || !c.rows_ready) return;
-    carry_x(c, t_ign_cs);
-    if (carry_rows(ctx.erasable(), c, t_ign_cs, reseed_cs)) {
-      const wd::CStar<A> cs = wd::c_star_from_columns<A>(wd::columns<A>(c.rows));
-      if (cs.ok) wd::update_x_after_correction<A>(c.x, nav_at_ign.root_scaled(), nav_at_ign.scales(), cs);
-    }
-    c.r_x = nav_at_ign.r();
-    c.v_x = nav_at_ign.v() + dv_meas;
+  // X after a correction (Fig. 7.11), W carried to the ignition given, and the measured change.
+  void correct(Context& ctx, std::int32_t t_ign_cs, const wd::WordNavigator<A>& nav_at_ign, const wd::Vel<A>& dv_meas,
+               std::int32_t reseed_cs) {
+    if (!logic_.svc() || !core_.rows_ready) return;
+    SvcCore<A> c = core_;
+    correct_x<A>(c, target(ctx.erasable()), t_ign_cs, nav_at_ign.root_scaled(), nav_at_ign.scales(), nav_at_ign.r(),
+                 nav_at_ign.v() + dv_meas, reseed_cs);
     commit(ctx, c);
   }
 
@@ -190,7 +301,7 @@ class MidcourseSvc {
   // cycles). Negative when the range stays above it.
   std::int32_t final_range_crossing_cs(const Erasable& e, std::int32_t t_cs, const wd::Pos<A>& r, const wd::Vel<A>& v,
                                        std::int32_t dt_max_cs) const {
-    const auto target = A::template q<27, fx::dim::M>(logic_.final_range_nm * sim::units::kNmToM);
+    const auto target_m = A::template q<27, fx::dim::M>(logic_.final_range_nm * sim::units::kNmToM);
     const lo::Pos<A> r27 = fx::rescale<27>(r);
     auto above = [&](std::int32_t dt) {
       const auto [rc, vc] = p_.csm_words(e, t_cs + dt);
@@ -200,7 +311,7 @@ class MidcourseSvc {
         if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
         rl = k.r;
       }
-      return fx::abval(fx::rescale<27>(rc) - rl) > target;
+      return fx::abval(fx::rescale<27>(rc) - rl) > target_m;
     };
     if (!above(0)) return 1;  // already inside: now
     if (above(dt_max_cs)) return -1;
@@ -213,58 +324,12 @@ class MidcourseSvc {
   }
 
  private:
-  struct Core {
-    wd::XMat<A> x{};
-    std::int32_t t_x_cs = 0;
-    wd::Pos<A> r_x{};  // the estimate X's Phi runs along, at t_x_cs
-    wd::Vel<A> v_x{};
-    wd::CStarRows<A> rows{};
-    std::int32_t t_rows_cs = 0;
-    bool rows_ready = false, reseeded = false;
-  };
-
   const ErasableVar& alloc(const char* n, int words, int scale, const char* unit) {
     return p_.computer().registry().allocate(n, words, scale, unit);
   }
 
-  void commit(Context& ctx, const Core& c) {
+  void commit(Context& ctx, const SvcCore<A>& c) {
     ctx.at_completion([this, c](sim::time_ns) { core_ = c; });
-  }
-
-  // The original reference state at t_cs: Kepler from (R_LEM)_0 at the injection each time, so
-  // that the Average-G drift of the rows' own state (309 m over 3000 s) does not accumulate.
-  std::pair<wd::Pos<A>, wd::Vel<A>> reference_at(const Erasable& e, std::int32_t t_cs) const {
-    const auto r0 = getv<A, 27, fx::dim::M>(e, rref0_);
-    const auto v0 = getv<A, 7, fx::dim::MPerCs>(e, vref0_);
-    const std::int32_t dt = t_cs - t_injection_cs(e);
-    if (dt == 0) return {fx::rescale<24>(r0), v0};
-    const auto k = lo::kepler<A>(r0, v0, wd::count_word<A, 28, fx::dim::Cs>(dt), p_.mu_word());
-    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
-    return {fx::rescale<24>(k.r), k.v};
-  }
-
-  void carry_x(Core& c, std::int32_t t_cs) const {
-    if (t_cs > c.t_x_cs) wd::extrapolate_x_over<A>(c.x, c.r_x, c.v_x, t_cs - c.t_x_cs, p_.mu_word());
-    c.t_x_cs = t_cs;
-  }
-
-  // The rows from their time to t_cs in pieces of at most 60 s (a column grows by less than 2 in
-  // one: word_cstar.hpp), each along the reference state at its start; seeded again once from the
-  // direct integration when the time to go falls to reseed_cs. False at or past T_A.
-  bool carry_rows(const Erasable& e, Core& c, std::int32_t t_cs, std::int32_t reseed_cs) const {
-    while (t_cs > c.t_rows_cs) {
-      const std::int32_t dt = std::min<std::int32_t>(t_cs - c.t_rows_cs, wd::kMaxXIntervalCs);
-      if (dt >= c.rows.t_go_cs) return false;
-      const auto [r, v] = reference_at(e, c.t_rows_cs);
-      wd::advance<A>(c.rows, r, v, dt, p_.mu_word());
-      c.t_rows_cs += dt;
-    }
-    if (c.rows.t_go_cs <= 0) return false;
-    if (!c.reseeded && c.rows.t_go_cs <= reseed_cs) {
-      const auto [r, v] = reference_at(e, c.t_rows_cs);
-      wd::reseed<A>(c.rows, c.reseeded, reseed_cs, r, v, p_.mu_word());
-    }
-    return true;
   }
 
   rv::LambertCorrection<A> lambert(const Erasable& e, const lo::Pos<A>& r_hat, const lo::Vel<A>& v_hat,
@@ -307,7 +372,8 @@ class MidcourseSvc {
   P20Common<A>& p_;
   rv::MidcourseConfig logic_;
   const ErasableVar &rref0_, &vref0_, &tinj_, &raim_, &tarr_, &ratio2_, &delu_, &delux_, &delv_, &delvx_;
-  Core core_;
+  SvcCore<A> core_;
+  SvcStep<A> last_;
   int next_ = 0;  // the next scheduled time (fixed-time schedule)
 };
 

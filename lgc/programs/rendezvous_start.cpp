@@ -40,6 +40,11 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
   list.add(reg, {"MCTIME", "MCTIME", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"MCTDEC", "MCTDEC", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"MCRATIO", "MCRATIO", 0, true, 1.0, "-"});
+  list.add(reg, {"MCDCNT", "MCDCNT", 0, false, 1.0, "-"});
+  list.add(reg, {"MCDTIME", "MCDTIME", 0, true, downlink::kSPerCs, "s"});
+  list.add(reg, {"TWRATIO", "TWRATIO", 0, true, 1.0, "-"});
+  list.add(reg, {"TWAPPLY", "TWAPPLY", 0, false, 1.0, "-"});
+  list.add(reg, {"TWCSREL", "TWCSREL", 0, true, 1.0, "-"});
   list.add_vector(reg, "DVCMD", downlink::kFpsPerMPerCs, "fps");
   list.add_vector(reg, "DVMEAS", downlink::kFpsPerMPerCs, "fps");
   // Terminal phase (lgc/programs/terminal_phase.hpp), when configured

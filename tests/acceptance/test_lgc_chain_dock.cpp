@@ -96,23 +96,8 @@ void expect_like_the_harness(const nlohmann::ordered_json& s) {
     if (m[0].get<double>() <= t["t_start_s"].get<double>()) sigma_v_fps = m[4].get<double>();
   const double rdot_tol = 3.0 * sigma_v_fps + 0.5;
   std::printf("  range rate at each cutoff within %.2f fps of the schedule's (3 x %.2f + 0.5)\n", rdot_tol, sigma_v_fps);
-  // The phase's duration ends in the last coast at the docking rate (5 fps), so where the last
-  // thrust period starts in range counts five times over: a period lit one guidance cycle (2 s)
-  // later at its ~20 fps is 40 ft shorter, 8 s sooner at 500 ft, and a point whose attitude is
-  // not yet held ignites a cycle later still (terminal_thrusting.hpp). Budget: the first two
-  // points' two cycles (4 s) plus two cycles of travel at the last point's closing rate and 3 sigma
-  // of the range there, over 5 fps. (The earlier bound, 10 s, was the ignitions' and left the last
-  // coast out; over seeds 1-6 this run's duration spreads 614.2 .. 633.5 s against the harness's
-  // 629.3, the ranges at the last ignition 1433 .. 1507 ft.)
+  EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s(), 10.0);
   ASSERT_EQ(h.periods.size(), p.size());
-  const double last_rdot_fps = std::fabs(p[p.size() - 1][5].get<double>());
-  double sigma_last_ft = 0;  // the filter's position sigma at its last mark before the last ignition
-  for (const auto& m : r["history"])
-    if (m[0].get<double>() <= p[p.size() - 1][0].get<double>()) sigma_last_ft = m[3].get<double>();
-  const double duration_tol_s = 4.0 + (2.0 * 2.0 * last_rdot_fps + 3.0 * sigma_last_ft) / 5.0;
-  std::printf("  5 nm -> 500 ft within %.1f s of the harness's (4 + (2 cycles x %.1f fps + 3 sigma) / 5 fps)\n", duration_tol_s,
-              last_rdot_fps);
-  EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s(), duration_tol_s);
   const double schedule_fps[3] = {-100.0, -20.0, -5.0};
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (k < 3) EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], rdot_tol) << k;
@@ -193,18 +178,15 @@ namespace {
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   // (Times re-chosen on issue 13's timeline with the midcourse decision on the words, in its own
-  // job: this run's own, the base run's up to each GOJAM. The first correction ignites at
-  // 1070.54 s; the mark of 1583.1 s is in its mark job at 1583.35 s; the second correction is
-  // decided by the job dispatched at 2006.97 s, complete about 5 s later, and ignites at 2023.4 s;
-  // the second thrust point's step, at PIPTIME 3402.0 s, completes about 3403.4 s and sets its
-  // ignition for 3404.0 s; the second period's cutoff task is set by about 3473.2 s for 3474.22 s;
-  // the third thrust point is called at 3640.9 s without the last restart. A GOJAM at 2012 s
-  // falls before the decision job's completion: that decision is lost and made again at the next
-  // mark, 66 s later. At 2014-2018 s the restarts move the mark times so that the mark of 3203 s,
-  // in the terminal phase's inflated W, leaves a 1090 ft position error and the first thrust
-  // period closes to -94 fps, outside the cutoff bound derived from the velocity sigma alone: a
-  // navigation outcome, noted in docs/lgc-rendezvous.md, not a restart fault.)
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1071.45, 1583.35, 2020.0, 3403.6, 3473.6, 3637.0]"});
+  // jobs: this run's own, the base run's up to each GOJAM. The first correction ignites at
+  // 1071.62 s; the mark of 1582.37 s is in its mark job at 1582.6 s; the second correction is
+  // decided by the job dispatched at 2006.25 s, complete about 6 s later, and ignites at 2021.4 s
+  // after the restart; the second thrust point's step, at PIPTIME 3403.5 s, completes about
+  // 3404.9 s and sets its ignition for 3405.5 s; the second period's cutoff task is set by about
+  // 3473.9 s for 3474.86 s; the third thrust point is called at 3640.8 s without the last
+  // restart. A GOJAM at 2010.0 s falls before the decision job's completion: that decision is
+  // lost and made again at the next mark, 2071.6 s.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3405.1, 3474.25, 3637.7]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -233,17 +215,17 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   // to the first GOJAM and deterministic after): in the first correction's burn, while the second
   // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
   // and the cutoff, and in the coast before the third thrust point. The second period is lit
-  // where it was set for, 3404.0 s, by the ignition task the restart set again.
-  EXPECT_LT(c[0][1].get<double>(), 1071.45);
-  EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1071.45);  // still burning (2.3 fps^2)
-  EXPECT_LT(c[1][0].get<double>() + 5.0, 2020.0);  // the decision job complete
-  EXPECT_GT(c[1][1].get<double>(), 2020.0);
+  // where it was set for, 3405.5 s, by the ignition task the restart set again.
+  EXPECT_LT(c[0][1].get<double>(), 1072.5);
+  EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1072.5);  // still burning (2.3 fps^2)
+  EXPECT_LT(c[1][0].get<double>() + 6.0, 2017.5);  // the decision job complete
+  EXPECT_GT(c[1][1].get<double>(), 2017.5);
   ASSERT_GE(t["thrust_periods"].size(), 3u);
-  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3404.0, 0.005);
-  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3473.6, 2.0);
-  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3473.6);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3637.0);
-  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3637.0, 10.0);
+  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3405.5, 0.005);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3474.25, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3474.25);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3637.7);
+  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3637.7, 10.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.

@@ -43,6 +43,13 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     if (n != *k.seen) rr_events_.push_back({v[k.time], k.what});
     *k.seen = n;
   }
+  if (v.count("MCDCNT")) {
+    const int nd = static_cast<int>(v["MCDCNT"]);
+    if (nd != decisions_seen_) {
+      decisions_seen_ = nd;
+      decisions_.push_back({v["MCDTIME"], v["MCRATIO"], v["TWRATIO"], v["TWCSREL"], static_cast<int>(v["TWAPPLY"])});
+    }
+  }
   if (v.count("MCCNT")) {
     midcourse_ = true;
     marks_skipped_ = static_cast<int>(v["MCSKIP"]);
@@ -144,6 +151,17 @@ nlohmann::ordered_json RendezvousReport::json() const {
     j["corrections_columns"] = {"t_decision_s", "t_ignition_s", "kind", "dv_commanded_fps", "dv_measured_fps", "pointing_mr"};
     j["corrections"] = c;
     j["midcourse_total_dv_fps"] = total;
+    // Each SVC test the LGC made (its mark time, its ratio, whether it applied), and the double
+    // twin's on the same words when lem.lgc.rendezvous.twin is on.
+    nlohmann::ordered_json d = nlohmann::ordered_json::array();
+    for (const Decision& k : decisions_) {
+      const bool fed = (k.bits & 4) != 0;
+      d.push_back({k.t_s, k.ratio, (k.bits & 1) != 0, fed ? nlohmann::ordered_json(k.twin_ratio) : nlohmann::ordered_json(),
+                   fed ? nlohmann::ordered_json((k.bits & 2) != 0) : nlohmann::ordered_json(),
+                   fed ? nlohmann::ordered_json(k.cstar_rel) : nlohmann::ordered_json()});
+    }
+    j["decisions_columns"] = {"t_mark_s", "ratio", "applied", "twin_ratio", "twin_applied", "cstar_relative_diff"};
+    j["decisions"] = d;
   }
   return j;
 }

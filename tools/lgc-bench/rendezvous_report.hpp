@@ -67,6 +67,13 @@ class RendezvousReport {
   bool midcourse_ = false;
   bool twin_ = false;
   std::vector<Correction> corrections_;
+  // The SVC decisions (MCDCNT), with the double twin's when it is fed (TWAPPLY bit 4).
+  struct Decision {
+    double t_s, ratio, twin_ratio, cstar_rel;
+    int bits;
+  };
+  int decisions_seen_ = 0;
+  std::vector<Decision> decisions_;
 };
 
 }  // namespace bench

@@ -48,6 +48,7 @@ template wd::PhiColumns<F> wd::columns<F>(const wd::CStarRows<F>&);
 template bool wd::reseed<F>(wd::CStarRows<F>&, bool&, std::int32_t, const wd::Pos<F>&, const wd::Vel<F>&, wd::Mu<F>);
 template wd::XMat<F> wd::x_from_w<F>(const lgc::rendezvous::WsMat<F>&, const wd::Scales&);
 template void wd::extrapolate_x<F>(wd::XMat<F>&, const wd::Pos<F>&, const wd::Vel<F>&, std::int32_t, wd::Mu<F>);
+template void wd::extrapolate_x_over<F>(wd::XMat<F>&, wd::Pos<F>&, wd::Vel<F>&, std::int32_t, wd::Mu<F>);
 template void wd::update_x_after_correction<F>(wd::XMat<F>&, const lgc::rendezvous::WsMat<F>&, const wd::Scales&,
                                                const wd::CStar<F>&);
 template wd::SvcWords<F> wd::svc_decide<F>(const wd::CStar<F>&, const lgc::rendezvous::WsMat<F>&, const wd::Scales&,
