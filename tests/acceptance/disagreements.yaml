@@ -173,6 +173,19 @@ disagreements:
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
     docs: "docs/lgc-ascent.md#known-disagreements"
+  - id: fig7_22.row1.sum_rms.lgc
+    r446: "Fig. 7.22, first row (0.33 %, 1 mr), sum of the per-correction rms Delta-V, on the bench"
+    units: "fps"
+    r446_value: 27
+    measured: 29.21550661
+    difference: 2.215506608  # measured - r446_value; the check: R-446 inside our bootstrap interval 27.17504141 .. 31.38882228
+    band: 2.15
+    noise: monte carlo
+    band_why: "twice the sampling error of the sum from the run's own bootstrap interval, 2 (31.389 - 27.175) / 3.92"
+    run: "test_lgc_rendezvous_montecarlo LgcRendezvousMonteCarlo.Fig7_22FirstRowOnTheBench; 100 seeded runs of scenarios/r446/p20_fig7_22.yaml; recorded 2026-12-24 on branch p20wire (issue 13 step 2 wired)"
+    arithmetic: "the LGC in fixed point on the bench (P20's navigation and midcourse decision on the words)"
+    cause: "Reproduced (28.71 fps, interval 26.47 .. 30.94) while the decision was made on a shadow double navigator in the mark job; with the decision on the flight words in its own job below SERVICER (about 4 s after the mark) the sum is 29.22 and R-446's 27.0 falls 0.18 fps below the interval. The per-correction rms moved 15.1 / 8.1 / 5.5 -> 14.9 / 8.7 / 5.6 fps (the second one). Not traced: candidates are the later decisions and ignitions (the shadow decided at the mark), the C* rows carried (1e-4 relative before the 600 s reseed) instead of a direct double C*, and X carried along the estimate from P20's start in pieces of 60 s."
+    docs: "docs/lgc-rendezvous.md#the-midcourse-decision-on-the-words-issue-13-step-2"
   - id: fig7_23.no_midcourse_mean_dv
     r446: "Fig. 7.23 (D-8), average Delta-V at 25 nm without midcourse corrections (74 fps)"
     units: "fps"
@@ -1810,8 +1823,6 @@ reproduced:
     r446: "Fig. 6.14 / Sec. 6.4, delay at which the perilune reaches 35,000 ft ('about 90 seconds')"
   - id: fig6_8.h_perilune.lgc
     r446: "Fig. 6.8, perilune altitude"
-  - id: fig7_22.row1.sum_rms.lgc
-    r446: "Fig. 7.22, first row (0.33 %, 1 mr), sum of the per-correction rms Delta-V, on the bench"
   - id: fig7_30_7_32.final_miss.mean_rank
     r446: "Figs. 7.30/7.32, cases 1-2 and 4-14, final miss: mean rank of R-446's value in our ensembles"
   - id: fig7_30_case01.corrections
