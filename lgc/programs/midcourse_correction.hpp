@@ -15,7 +15,9 @@
 // Erasable block:
 //   name       words  scale        what
 //   MCFLAG     SP     B14          kBits: 1 orienting, 2 burning, 4 cut off, 8 final (25 nm)
-//                                  correction scheduled, 16 midcourse phase over, 32 X update due
+//                                  correction scheduled, 16 midcourse phase over, 32 X update due,
+//                                  64 a decision's job started (one at a time; MCDLATE counts the
+//                                  cycles not decided because the last one had not run yet)
 //   MCCNT      SP     B14          corrections completed
 //   MCSKIP     SP     B14          mark cycles skipped while a correction held the attitude
 //   MCKIND     SP     B14          the last one's kind (lgc::rendezvous::CorrectionKind: 1 svc, 3 final)
@@ -45,16 +47,16 @@ namespace lgc::programs::p20 {
 template <class A>
 class MidcourseCorrection {
  public:
-  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16, kXUpdate = 32;
+  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16, kXUpdate = 32, kDeciding = 64;
   static constexpr int kBusy = kOrient | kBurn | kCut;
-  static constexpr int kBits = kBusy | kFinalDue | kDone | kXUpdate;
+  static constexpr int kBits = kBusy | kFinalDue | kDone | kXUpdate | kDeciding;
 
   MidcourseCorrection(P20Common<A>& p, const RendezvousNavigation<A>& nav, const RendezvousConfig& cfg)
       : p_(p), nav_(nav), cfg_(cfg), mcfg_(cfg.midcourse), flag_(alloc("MCFLAG", 1, 14, "")), cnt_(alloc("MCCNT", 1, 14, "")),
         skip_(alloc("MCSKIP", 1, 14, "")), kind_(alloc("MCKIND", 1, 14, "")), time_(alloc("MCTIME", 2, 28, "cs")),
         tdec_last_(alloc("MCTDEC", 2, 28, "cs")), tdec_(alloc("TDECMC", 2, 28, "cs")), tign_(alloc("TIGNMC", 2, 28, "cs")),
         tcut_(alloc("TCUTMC", 2, 28, "cs")), dvcmd_(alloc("DVCMD", 6, 7, "m/cs")), dvmeas_(alloc("DVMEAS", 6, 7, "m/cs")),
-        ratio_(alloc("MCRATIO", 2, 7, "")), dcnt_(alloc("MCDCNT", 1, 14, "")), dtime_(alloc("MCDTIME", 2, 28, "cs")),
+        ratio_(alloc("MCRATIO", 2, 7, "")), dcnt_(alloc("MCDCNT", 1, 14, "")), dlate_(alloc("MCDLATE", 1, 14, "")), dtime_(alloc("MCDTIME", 2, 28, "cs")),
         twratio_(alloc("TWRATIO", 2, 7, "")), twapply_(alloc("TWAPPLY", 1, 14, "")), twcsrel_(alloc("TWCSREL", 2, 0, "")),
         svc_(p, cfg.midcourse.logic) {}
 
@@ -66,6 +68,7 @@ class MidcourseCorrection {
     write_dp(e, time_, -1.0);
     write_dp(e, ratio_, 0.0);
     write_sp(e, dcnt_, 0.0);
+    write_sp(e, dlate_, 0.0);
     write_sp(e, twapply_, 0.0);
   }
 
@@ -100,9 +103,17 @@ class MidcourseCorrection {
 
   // After the navigation's marks (P20Links::after_marks, in the mark job): the decision
   // (R-446 Fig. 7.12) in a job of its own below SERVICER, on W and the estimate after the marks.
+  // One decision at a time: a cycle whose marks come while the last decision's job still waits
+  // for the CPU (an overload) is not decided (MCDLATE), so the jobs cannot pile up in the core sets.
   void after_marks(Context& ctx, const MarkedEstimate<A>& m) {
     Erasable& e = ctx.erasable();
-    if (flags(e, flag_) & (kBusy | kFinalDue | kDone)) return;
+    const int f = flags(e, flag_);
+    if (f & (kBusy | kFinalDue | kDone)) return;
+    if (f & kDeciding) {
+      write_sp(e, dlate_, read_sp(e, dlate_) + 1);
+      return;
+    }
+    set_flags(e, flag_, f | kDeciding);
     ctx.novac("P20SVC", mcfg_.decision_priority, [this, m](Context& c2) { return decision_job(c2, m); });
   }
 
@@ -154,7 +165,8 @@ class MidcourseCorrection {
   Step restart(Context& ctx) {
     mct::charge(10 * fx::cost_basis::kTwo);
     Erasable& e = ctx.erasable();
-    const int mf = flags(e, flag_);
+    const int mf = flags(e, flag_) & ~kDeciding;  // a decision in progress is lost: the next cycle decides
+    set_flags(e, flag_, mf);
     if ((!svc_.loaded() || (mcfg_.logic.svc() && !svc_.rows_ready())) && !(mf & kDone)) spawn_load(ctx);
     if (mf & kXUpdate) ctx.novac("P20XUPD", mcfg_.decision_priority, [this](Context& c2) { return x_update_job(c2); });
     if (mf & kOrient) {
@@ -288,6 +300,7 @@ class MidcourseCorrection {
   Step decision_job(Context& ctx, const MarkedEstimate<A>& m) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
+    set_flags(e, flag_, flags(e, flag_) & ~kDeciding);
     if (flags(e, flag_) & (kBusy | kFinalDue | kDone)) return Step::done();
     if (!svc_.loaded()) return Step::done();  // the target not yet loaded (P20MCLOAD)
     const auto d = svc_.decide(ctx, m, reseed_cs());
@@ -513,7 +526,7 @@ class MidcourseCorrection {
   const RendezvousConfig& cfg_;
   MidcourseExecConfig mcfg_;  // a copy: begin() fills the target's at_start reference
   const ErasableVar &flag_, &cnt_, &skip_, &kind_, &time_, &tdec_last_, &tdec_, &tign_, &tcut_, &dvcmd_, &dvmeas_, &ratio_;
-  const ErasableVar &dcnt_, &dtime_, &twratio_, &twapply_, &twcsrel_;
+  const ErasableVar &dcnt_, &dlate_, &dtime_, &twratio_, &twapply_, &twcsrel_;
   MidcourseSvc<A> svc_;
   State mc_;
   // The decision's double twin (lem.lgc.rendezvous.twin).

@@ -41,6 +41,7 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
   list.add(reg, {"MCTDEC", "MCTDEC", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"MCRATIO", "MCRATIO", 0, true, 1.0, "-"});
   list.add(reg, {"MCDCNT", "MCDCNT", 0, false, 1.0, "-"});
+  list.add(reg, {"MCDLATE", "MCDLATE", 0, false, 1.0, "-"});
   list.add(reg, {"MCDTIME", "MCDTIME", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"TWRATIO", "TWRATIO", 0, true, 1.0, "-"});
   list.add(reg, {"TWAPPLY", "TWAPPLY", 0, false, 1.0, "-"});

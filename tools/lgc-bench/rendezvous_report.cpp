@@ -43,6 +43,7 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     if (n != *k.seen) rr_events_.push_back({v[k.time], k.what});
     *k.seen = n;
   }
+  if (v.count("MCDLATE")) decisions_late_ = static_cast<int>(v["MCDLATE"]);
   if (v.count("MCDCNT")) {
     const int nd = static_cast<int>(v["MCDCNT"]);
     if (nd != decisions_seen_) {
@@ -160,6 +161,7 @@ nlohmann::ordered_json RendezvousReport::json() const {
                    fed ? nlohmann::ordered_json((k.bits & 2) != 0) : nlohmann::ordered_json(),
                    fed ? nlohmann::ordered_json(k.cstar_rel) : nlohmann::ordered_json()});
     }
+    j["decisions_late"] = decisions_late_;  // mark cycles not decided: the last decision's job had not run
     j["decisions_columns"] = {"t_mark_s", "ratio", "applied", "twin_ratio", "twin_applied", "cstar_relative_diff"};
     j["decisions"] = d;
   }

@@ -72,7 +72,7 @@ class RendezvousReport {
     double t_s, ratio, twin_ratio, cstar_rel;
     int bits;
   };
-  int decisions_seen_ = 0;
+  int decisions_seen_ = 0, decisions_late_ = 0;
   std::vector<Decision> decisions_;
 };
 
