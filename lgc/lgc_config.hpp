@@ -20,6 +20,7 @@
 #include "lgc/programs/program_registry.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/abort_config.hpp"
+#include "lgc/programs/uplink_send_config.hpp"
 #include "sim/core/config.hpp"
 
 namespace lgc {
@@ -142,11 +143,12 @@ struct LgcConfig {
   programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
   programs::AbortConfig abort;  // P70/P71's pad load: the time-of-arrival polynomial (programs has abort)
   programs::DskyConfig dsky;  // PINBALL's timing and the programs started by V37 (programs has pinball)
+  programs::UplinkSendConfig uplink_send;  // the CMC's loads over the data link (programs has uplink_send)
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -170,6 +172,7 @@ struct LgcConfig {
     a.child("doi", doi);
     a.child("abort", abort);
     a.child("dsky", dsky);
+    a.child("uplink_send", uplink_send);
     a.check(programs::check_v37(programs, dsky.v37).empty(), programs::check_v37(programs, dsky.v37));
   }
 };

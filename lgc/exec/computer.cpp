@@ -61,6 +61,11 @@ void Computer::radar_word(std::uint16_t word) {
   radar_word_ = static_cast<std::uint16_t>(word & kWordMask);
 }
 
+void Computer::uplink_word(std::uint16_t word) {
+  uplink_pending_ = true;
+  uplink_word_ = static_cast<std::uint16_t>(word & kWordMask);
+}
+
 void Computer::key_code(std::uint16_t code) {
   channels_.set_input(io::chan::kKeyboard, static_cast<std::uint16_t>(code & 037));
   key_pending_ = true;

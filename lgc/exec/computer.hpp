@@ -82,6 +82,10 @@ class Computer {
   void pulse(io::Counter c, int n);
   void radar_word(std::uint16_t word);  // RNRAD shift-in (steals), then RADARUPT
   void key_code(std::uint16_t code);    // channel 15, then KEYRUPT1
+  // INLINK shift-in of one uplink word (its 16 bits, the leading 1 and 15 data bits, one
+  // SHINC/SHANC steal each), then UPRUPT. A second word before the frame ran overwrites the first
+  // (the uplink's too-fast case): the bench adapter delivers at most one a frame.
+  void uplink_word(std::uint16_t word);
   io::Channels& channels() { return channels_; }
   // Pulses the drive counters (CDUXCMD..OPTXCMD, GYROCMD) sent out since the last call.
   std::int32_t take_drive_pulses(io::Counter cmd);
@@ -172,6 +176,8 @@ class Computer {
   bool radar_pending_ = false;
   std::uint16_t radar_word_ = 0;
   bool key_pending_ = false;
+  bool uplink_pending_ = false;
+  std::uint16_t uplink_word_ = 0;
   std::int32_t drive_out_[io::kCounterCount] = {};
   int vac_base_[Executive::kVacAreas] = {};
 

@@ -20,6 +20,8 @@ struct Drive {
   io::Counter counter;
   io::ChannelBit enable;
 };
+// One uplink word shifted into INLINK: the leading 1 and 15 data bits, a SHINC/SHANC steal each.
+inline constexpr mct_t kUplinkShiftSteals = 16;
 inline constexpr std::uint16_t kDriveMask = 077010;  // channel 14 bits 10-15 and 4 (THRUST)
 inline constexpr Drive kDrives[] = {
     {io::Counter::kCduXCmd, io::chan::kDriveCduX}, {io::Counter::kCduYCmd, io::chan::kDriveCduY},

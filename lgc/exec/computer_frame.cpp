@@ -96,6 +96,12 @@ void Computer::start_frame_inputs(sim::time_ns t0, sim::time_ns t1) {
     key_pending_ = false;
     irq_due_[idx(Interrupt::kKeyRupt1)] = now_;
   }
+  if (uplink_pending_) {
+    uplink_pending_ = false;
+    erasable_.write(addr::kInlink, uplink_word_);
+    steal_debt_ += kUplinkShiftSteals;
+    irq_due_[idx(Interrupt::kUpRupt)] = now_;
+  }
   if ((channels_.read(io::chan::kChan14) & kDriveMask) != 0) drive_counters(t0, t1);  // rare
   if (channels_.test(io::chan::kEnableT6Rupt)) count_time6(t0, t1);
 }

@@ -17,6 +17,7 @@
 #define LGCB_HAVE_LR_DATA 1
 #endif
 #include <lgcb/panel_t.hpp>
+#include <lgcb/uplink_words_t.hpp>
 
 #include "lgc/io/dsky_relay.hpp"
 #if __has_include(<lgcb/lr_cmd_t.hpp>)
@@ -75,6 +76,16 @@ BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
       staged_ = true;
     }
   });
+  if (cfg_.uplink)
+    bus_.subscribe<lgcb::uplink_words_t>(cfg_.vehicle + "_UPLINK", [this](const lgcb::uplink_words_t& m) {
+      // Taken whole or not at all; only the first n_words entries are the message's.
+      const bool ok = m.n_words >= 0 && m.n_words <= 64 && static_cast<std::size_t>(m.n_words) <= m.word.size();
+      if (!ok) {
+        ++uplink_refused_;
+        return;
+      }
+      for (int i = 0; i < m.n_words; ++i) uplink_in_.push_back(static_cast<std::uint16_t>(m.word[static_cast<std::size_t>(i)] & 077777));
+    });
   if (cfg_.dsky) {
     computer_.channels().set_input(dsky::kProceed, false);  // PRO out until pressed
     bus_.subscribe<lgcb::dsky_keys_t>(cfg_.vehicle + "_DSKY_KEYS", [this](const lgcb::dsky_keys_t& m) { on_dsky_keys(m); });
@@ -130,9 +141,29 @@ void BusAdapter::step(std::int64_t frame) {
     ++dsky_keys_delivered_;
     if (k == dsky::key::kRset) restart_lamp_ = false;
   }
+  if (!uplink_in_.empty()) {
+    // One word a frame: INLINK holds one, and UPRUPT reads it.
+    computer_.uplink_word(uplink_in_.front());
+    uplink_in_.pop_front();
+    ++uplink_words_in_;
+  }
   computer_.run_frame(clock.t_ns, clock.frame_ns);
   publish_outputs(clock);
   if (cfg_.dsky) publish_dsky(clock);
+  if (cfg_.uplink_tx) publish_uplink_tx(clock);
+}
+
+void BusAdapter::publish_uplink_tx(const lgcb::frame_clock_t& clock) {
+  lgcb::uplink_words_t m{};
+  for (const ChannelEvent& ev : computer_.channels().events())
+    if (ev.channel == 034 && ev.new_value != 0) m.word.push_back(static_cast<std::int16_t>(ev.new_value));
+  if (m.word.empty()) return;
+  m.t_ns = clock.t_ns;
+  m.frame = clock.frame;
+  m.seq = ++uplink_tx_seq_;
+  m.n_words = static_cast<std::int16_t>(m.word.size());
+  uplink_words_out_ += m.n_words;
+  bus_.publish(cfg_.vehicle + "_UPLINK_TX", m);
 }
 
 void BusAdapter::publish_dsky(const lgcb::frame_clock_t& clock) {

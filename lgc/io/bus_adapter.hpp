@@ -8,6 +8,10 @@
 //        <V>_RR_DATA    rr_data_t      RNRAD + RADARUPT; channel 33 RR data good / low scale
 //        <V>_LR_DATA    lr_data_t      RNRAD + RADARUPT; channel 33 LR data good / scale
 //        FRAME_CLOCK    frame_clock_t  the frame to run
+//        <V>_UPLINK     uplink_words_t only if uplink: the data link's INLINK words, queued and
+//                                      shifted into INLINK with UPRUPT one a frame, in order
+//                                      (docs/csm-computer.md). A message with n_words outside
+//                                      0..64 is refused whole and counted (uplink_refused).
 //        <V>_DSKY_KEYS  dsky_keys_t    only if dsky: each key code to channel 15 + KEYRUPT1, one a
 //                                      frame (the keyboard's pace), in press order; PRO held ->
 //                                      channel 32 bit 14 (active low). A message with a code the
@@ -42,6 +46,10 @@
 //                                      dsky_display_period_s. COMP ACTY is the frame's job
 //                                      cycles (the flown Executive lit it out of DUMMYJOB); the
 //                                      RESTART lamp lights at a GOJAM and goes out with RSET.
+//        <V>_UPLINK_TX  uplink_words_t only if uplink_tx: the words the computer wrote to channel 34
+//                                      this frame (its uplink transmitter: each change of the
+//                                      channel to a non-zero word is one word sent), in a frame
+//                                      that sent any.
 //        <V>_LR_CMD     lr_cmd_t       only if publish_lr_cmd (else nothing commands the LR), from
 //                                      the LGC's own outputs each frame:
 //                                        power_on: always (the LR's power is the crew's switch;
@@ -101,6 +109,10 @@ struct BusAdapterConfig {
   // display out on <V>_DSKY_DISPLAY (channel 10's relay words and channel 11).
   bool dsky = false;
   double dsky_display_period_s = 1.0;  // the display is published on a change and at this period
+  // The data link (docs/csm-computer.md): words in on <V>_UPLINK to INLINK and UPRUPT; words out
+  // from channel 34 on <V>_UPLINK_TX.
+  bool uplink = false;
+  bool uplink_tx = false;
 
   template <class A>
   void visit(A& a) {
@@ -123,6 +135,8 @@ struct BusAdapterConfig {
     a.field("dsky", dsky, "the DSKY: keys on <V>_DSKY_KEYS, display on <V>_DSKY_DISPLAY [-]");
     a.field("dsky_display_period_s", dsky_display_period_s, "DSKY display published at least this often [s]");
     a.check(dsky_display_period_s >= 0.01 && dsky_display_period_s <= 60.0, "must be within 0.01..60 s");
+    a.field("uplink", uplink, "the data link's words in on <V>_UPLINK (INLINK, UPRUPT) [-]");
+    a.field("uplink_tx", uplink_tx, "channel 34's words out on <V>_UPLINK_TX (the uplink transmitter) [-]");
   }
 };
 
@@ -136,6 +150,10 @@ class BusAdapter : public sim::Component {
   int dsky_rejected() const { return dsky_rejected_; }
   int dsky_seq_faults() const { return dsky_seq_faults_; }
   int dsky_keys_delivered() const { return dsky_keys_delivered_; }
+  // Uplink messages refused (bad n_words), words shifted into INLINK, words sent on channel 34.
+  int uplink_refused() const { return uplink_refused_; }
+  int uplink_words_in() const { return uplink_words_in_; }
+  int uplink_words_out() const { return uplink_words_out_; }
   const lgcb::dsky_display_t& dsky_display() const { return dsky_msg_; }
 
  private:
@@ -145,6 +163,7 @@ class BusAdapter : public sim::Component {
   void publish_lr_cmd(const lgcb::frame_clock_t& clock);
   void on_dsky_keys(const lgcb::dsky_keys_t& m);
   void publish_dsky(const lgcb::frame_clock_t& clock);
+  void publish_uplink_tx(const lgcb::frame_clock_t& clock);
 
   bus::Bus& bus_;
   Computer& computer_;
@@ -177,6 +196,10 @@ class BusAdapter : public sim::Component {
   int hw_restarts_seen_ = 0;
   sim::time_ns dsky_last_pub_ns_ = -1;
   lgcb::dsky_display_t dsky_msg_{};
+  // The data link: words waiting for INLINK, what was counted, the transmitter's message number.
+  std::deque<std::uint16_t> uplink_in_;
+  int uplink_refused_ = 0, uplink_words_in_ = 0, uplink_words_out_ = 0;
+  std::int64_t uplink_tx_seq_ = 0;
 };
 
 }  // namespace lgc::io

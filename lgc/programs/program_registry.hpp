@@ -42,6 +42,8 @@ enum class Hw : std::uint32_t {
   auto_throttle = 1u << 6,  // the THRUST counter drives the descent engine's throttle: bus.auto_throttle
   descent_engine = 1u << 7,  // channel 11's engine-on bit fires the descent engine: bus.ascent_stage false
   dsky = 1u << 8,           // the DSKY's keys and display on <V>_DSKY_KEYS / <V>_DSKY_DISPLAY: bus.dsky
+  uplink = 1u << 9,         // the data link's words into INLINK and UPRUPT on <V>_UPLINK: bus.uplink
+  uplink_tx = 1u << 10,     // the uplink transmitter, channel 34 out on <V>_UPLINK_TX: bus.uplink_tx
 };
 constexpr Hw operator|(Hw a, Hw b) { return static_cast<Hw>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b)); }
 constexpr bool has(Hw set, Hw bit) { return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(bit)) != 0; }

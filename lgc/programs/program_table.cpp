@@ -13,6 +13,8 @@
 #include "lgc/programs/r12_program.hpp"
 #include "lgc/programs/rendezvous_start.hpp"
 #include "lgc/programs/servicer.hpp"
+#include "lgc/programs/uplink_program.hpp"
+#include "lgc/programs/uplink_send_program.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -29,6 +31,8 @@ constexpr ProgramEntry kPrograms[] = {
   {"r12",       "lr_update",   Hw::lr,                                 "servicer", 0,          &start_r12},
   {"abort",     "abort",       Hw::effectors,                          "servicer", 0,          &start_abort},
   {"pinball",   "dsky",        Hw::dsky,                               "",         0,          &start_pinball},
+  {"uplink",    "",            Hw::uplink,                             "",         0,          &start_uplink},
+  {"uplink_send", "uplink_send", Hw::uplink_tx,                         "",         0,          &start_uplink_send},
 };
 // clang-format on
 
@@ -49,6 +53,8 @@ constexpr HwName kHw[] = {
     {Hw::lr, "the landing radar", "publish_lr_cmd", "lr"},
     {Hw::auto_throttle, "the descent engine's throttle on the THRUST counter", "auto_throttle", ""},
     {Hw::dsky, "the DSKY (keys and display)", "dsky", ""},
+    {Hw::uplink, "the data link's uplink words (INLINK, UPRUPT)", "uplink", ""},
+    {Hw::uplink_tx, "the uplink transmitter (channel 34)", "uplink_tx", ""},
 };
 
 bool wired(const io::BusAdapterConfig& bus, Hw bit) {
@@ -62,6 +68,8 @@ bool wired(const io::BusAdapterConfig& bus, Hw bit) {
     case Hw::lr: return bus.publish_lr_cmd;
     case Hw::auto_throttle: return bus.auto_throttle && !bus.ascent_stage;
     case Hw::dsky: return bus.dsky;
+    case Hw::uplink: return bus.uplink;
+    case Hw::uplink_tx: return bus.uplink_tx;
     default: return true;  // no bus key: the vehicle check decides
   }
 }

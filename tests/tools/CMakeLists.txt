@@ -10,6 +10,15 @@ target_compile_definitions(test_runner PRIVATE
 add_dependencies(test_runner lgc-bench)
 gtest_discover_tests(test_runner WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
 
+# The data link between the two computers (issue 16 item 1).
+add_executable(test_data_link test_data_link.cpp)
+target_link_libraries(test_data_link PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_data_link PRIVATE
+  LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LGCB_BENCH_EXE="$<TARGET_FILE:lgc-bench>")
+add_dependencies(test_data_link lgc-bench)
+gtest_discover_tests(test_data_link WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
+
 # lcm-spy decodes a live run and a replayed log (needs Java, Xvfb and the udpm route).
 add_test(NAME spy_decodes_live_run_and_replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_live.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -151,10 +151,11 @@ TEST(TwoComputers, ACsmComputerWithProgramsOrSensorsItLacksIsRefused) {
   // PIPAs, or SERVICER which does), then by the slot's P00 rule.
   refused({"csm.cmc.programs=[servicer]"}, ".bus: servicer needs the IMU's PIPA pulses: set bus.require_imu");
   refused({"csm.cmc.programs=[servicer]", "csm.cmc.bus.require_imu=true", "csm.cmc.bus.require_cdu=true"},
-          ": programs must be empty (P00)");
+          ": programs may only be uplink_send and uplink (or empty, P00)");
   refused({"csm.cmc.bus.require_imu=true"}, ": the CSM has no IMU or CDUs yet");
   refused({"csm.cmc.bus.publish_effectors=true"}, ": a computer in P00 commands nothing");
-  refused({"csm.cmc.load.from_scenario=true"}, ": load.from_scenario must be false");
+  // The data link's programs need their wiring (docs/csm-computer.md).
+  refused({"csm.cmc.programs=[uplink_send]"}, ".bus: uplink_send needs the uplink transmitter (channel 34): set bus.uplink_tx");
 }
 
 }  // namespace

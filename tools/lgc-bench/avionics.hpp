@@ -81,11 +81,13 @@ struct LemAvionics {
   VehicleUnits units() const { return {"LEM", "CSM", "lem", "lgc", &imu, &cdu, &aot, &rr, &lr, &lgc}; }
 };
 
-// The CSM's computer slot (R-446 Ch. 9's CMC): the same emulated computer as the LGC, its own
+// The CSM's computer (R-446 Ch. 9's CMC): the same emulated computer as the LGC, its own
 // erasable, Executive, Waitlist and channels, on the CSM_* channels. Off unless a scenario fits
 // it; with no programs it idles in P00 (TIME3 and the Waitlist running, its duty counted, its
 // downlink on CSM_DOWNLINK). The CSM has no IMU or CDUs yet, so a frame waits for nothing but
-// the clock; its programs, sensors and prelaunch load come with the CSM back-up issue (16).
+// the clock. Its programs so far: the data link's sender and receiver (uplink_send, uplink;
+// docs/csm-computer.md), with its load (both state vectors) from the scenario when
+// load.from_scenario.
 inline lgc::LgcConfig cmc_default_config() {
   lgc::LgcConfig c = lgc::default_lgc_config();
   c.enabled = false;
@@ -98,6 +100,9 @@ inline lgc::LgcConfig cmc_default_config() {
   return c;
 }
 
+// The programs a CMC without sensors can run (issue 16 brings the others).
+inline bool cmc_program_allowed(const std::string& p) { return p == "uplink_send" || p == "uplink"; }
+
 struct CsmAvionics {
   Unit<radar::RrConfig> rr{radar::RrConfig::csm_default()};  // the CSM's tracking of the LEM (R-446 5.3.1, 9.2.3)
   lgc::LgcConfig cmc = cmc_default_config();
@@ -107,12 +112,13 @@ struct CsmAvionics {
     a.child("cmc", cmc);
     // Checked on csm.cmc (the key just visited): what a P00 computer without sensors can be.
     if (!cmc.enabled) return;
-    a.check(cmc.programs.empty(), "programs must be empty (P00): the CMC's programs come with the CSM back-up issue (16)");
+    bool allowed = true;
+    for (const auto& p : cmc.programs) allowed = allowed && cmc_program_allowed(p);
+    a.check(allowed, "programs may only be uplink_send and uplink (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
     a.check(!cmc.bus.require_imu && !cmc.bus.require_cdu,
             "the CSM has no IMU or CDUs yet: set bus.require_imu and bus.require_cdu false");
     a.check(!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd,
             "a computer in P00 commands nothing: set bus.publish_effectors and bus.publish_rr_cmd false");
-    a.check(!cmc.load.from_scenario, "load.from_scenario must be false: the scenario's load is the LEM's (issue 16 brings the CMC's)");
   }
   VehicleUnits units() const { return {"CSM", "LEM", "csm", "cmc", nullptr, nullptr, nullptr, &rr, nullptr, &cmc}; }
 };

@@ -228,12 +228,13 @@ LandingJudge landing_judge(const Scenario& sc) {
 }
 
 // One vehicle's computer on its vehicle's channels, with its pre-launch load filled from the
-// scenario when asked (only the LEM's may ask: csm.cmc's check refuses it, and the LEM's check
-// makes sure it has an IMU).
+// scenario when asked (what the ground knew of both vehicles' initial states).
 std::unique_ptr<lgc::LgcComponent> make_computer(bus::Bus& b, const Scenario& sc, const VehicleUnits& v) {
   lgc::LgcConfig cfg = *v.computer;
   cfg.bus.vehicle = v.prefix;
-  if (cfg.load.from_scenario) ground::apply_scenario_load(cfg, sc.sim, v.imu->initial_q_sm_to_mci);
+  // A computer without an IMU (the CMC) has no stable member: its REFSMMAT is the identity.
+  if (cfg.load.from_scenario)
+    ground::apply_scenario_load(cfg, sc.sim, v.imu != nullptr ? v.imu->initial_q_sm_to_mci : std::array<double, 4>{1.0, 0.0, 0.0, 0.0});
   return std::make_unique<lgc::LgcComponent>(b, cfg);
 }
 
@@ -309,6 +310,12 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
       remotes.push_back(std::make_unique<sim::Remote>(std::string(v.prefix) + "_LGC", v.computer_key));
       components.push_back(remotes.back().get());
     }
+  // The data link's radio, when a computer sends (it runs in the main process).
+  std::optional<DataLink> link;
+  if ((sc.csm.cmc.enabled && sc.csm.cmc.bus.uplink_tx) || (sc.lem.lgc.enabled && sc.lem.lgc.bus.uplink_tx)) {
+    link.emplace(b, sc.data_link);
+    components.push_back(&*link);
+  }
   if (sequencer) components.push_back(&*sequencer);
   // The crew keys the scenario's DSKY actions, and in a paced udpm run also a person's keys from
   // outside (the browser DSKY, docs/lgc-dsky.md), all in one seq numbering on LEM_DSKY_KEYS.

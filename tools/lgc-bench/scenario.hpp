@@ -16,6 +16,7 @@
 #include "tools/ground/ascent_case_section.hpp"
 #include "tools/ground/descent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
+#include "tools/lgc-bench/data_link.hpp"
 #include "tools/lgc-bench/channel_pattern.hpp"
 #include "tools/lgc-bench/crew_config.hpp"
 
@@ -117,6 +118,7 @@ struct Scenario {
   sim::SimConfig sim;
   LemAvionics lem;
   CsmAvionics csm;
+  DataLinkConfig data_link;  // the radio between the computers (data_link.hpp)
   std::vector<SequenceStep> sequence;
   std::vector<CrewAction> crew;  // the LEM crew's abort pushbuttons (crew_config.hpp)
   ground::AscentCaseSection ascent_case;  // applied after reading (tools/ground/ascent_case_section.hpp)
@@ -158,6 +160,7 @@ struct Scenario {
     }
     a.child("csm", csm);
     a.check_struct(!csm.rr.enabled || sim.lem.enabled, "csm.rr tracks the LEM: the scenario has no LEM");
+    a.child("data_link", data_link);
     a.list("sequence", sequence);  // steps after the end of the run are never reached
     for (const auto& st : sequence)
       a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.lgc.enabled && lem.lgc.bus.publish_effectors),

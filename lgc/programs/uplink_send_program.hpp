@@ -1,0 +1,44 @@
+#pragma once
+// The data link's sender (program `uplink_send`, csm.cmc.uplink_send, docs/csm-computer.md): the
+// CMC's to the LEM, or the LGC's back to the CSM. At each configured time a job (UPSEND) composes
+// a V71 block (lgc/uplink/uplink_format.hpp) from the computer's own erasable words (its state
+// vectors of both vehicles, its target and maneuver pad),
+// with its sequence number and checksum, into UPOUT; a Waitlist task (UPCHAR) then sends one
+// character every char_interval_cs as an INLINK word on channel 34 (the downlink word register,
+// DNTM1, standing for the computer's side of the data link), which the bus adapter publishes on
+// <V>_UPLINK_TX. A block composed while the previous is still going out waits for it.
+// The state words it sends are found by name when a program listed before holds them (SERVICER's
+// RLEM ... TCSM); only the ones it allocates itself are written from the load at power-up.
+//
+// Erasable block:
+//   name      words  scale  what
+//   UPOUT     SP x20 B14    the block being sent (N, type, sequence, payload, checksum)
+//   UPOCHR    SP     B14    the next character's index in the block
+//   UPOBUSY   SP     B14    1 while a block is going out
+//   UPOSEQ    SP     B14    the highest sequence number sent
+//   UPOSENT   SP     B14    blocks sent whole
+// Its state and pad words (RLEM, VLEM, TLEM, RCSM, VCSM, TCSM, UPTARR, UPRAIM, UPDELV, UPTIG)
+// are the load's (lgc/uplink/destinations.hpp); the pad's are written at power-up from the config.
+#include <memory>
+
+#include "lgc/exec/computer.hpp"
+#include "lgc/programs/program_registry.hpp"
+
+namespace lgc::programs {
+
+struct UplinkSendReadout {
+  int sent = 0, last_sequence = 0;
+  bool busy = false;
+};
+
+class UplinkSendProgram {
+ public:
+  virtual ~UplinkSendProgram() = default;
+  virtual void start() = 0;
+  virtual UplinkSendReadout readout() const = 0;
+};
+
+std::unique_ptr<UplinkSendProgram> make_uplink_send_program(Computer& c, const LgcConfig& cfg);
+std::unique_ptr<Started> start_uplink_send(StartContext& ctx);
+
+}  // namespace lgc::programs

@@ -1,0 +1,35 @@
+#pragma once
+// A load's destination words in a computer's erasable (lgc/uplink/uplink_format.hpp's layouts):
+// found by name when a program listed before holds them (SERVICER's RLEM ... TCSM), else
+// allocated here. The sender and the receiver use the same table, so a load's payload is the
+// sender's words and lands as the receiver's words of the same name and scale.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lgc/erasable/registry.hpp"
+#include "lgc/uplink/uplink_format.hpp"
+
+namespace lgc::uplink {
+
+inline const ErasableVar& destination(ErasableRegistry& reg, const Destination& d) {
+  if (const ErasableVar* v = reg.find(d.name)) {
+    if (v->words != d.words || v->scale_b != d.scale_b)
+      throw std::logic_error(std::string("uplink destination ") + d.name + " has another size or scale than the load's");
+    return *v;
+  }
+  return reg.allocate(d.name, d.words, d.scale_b, d.unit);
+}
+
+// Every layout's destinations, in kLayouts' order (allocated at a program's start).
+inline std::vector<std::vector<const ErasableVar*>> destinations(ErasableRegistry& reg) {
+  std::vector<std::vector<const ErasableVar*>> out;
+  for (const LoadLayout& l : kLayouts) {
+    out.emplace_back();
+    for (const Destination& d : l.dest)
+      if (d.words > 0) out.back().push_back(&destination(reg, d));
+  }
+  return out;
+}
+
+}  // namespace lgc::uplink
