@@ -15,6 +15,7 @@
 #include "lgc/programs/servicer.hpp"
 #include "lgc/programs/uplink_program.hpp"
 #include "lgc/programs/uplink_send_program.hpp"
+#include "lgc/programs/cmc_monitor_program.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -33,6 +34,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"pinball",   "dsky",        Hw::dsky,                               "",         0,          &start_pinball},
   {"uplink",    "",            Hw::uplink,                             "",         0,          &start_uplink},
   {"uplink_send", "uplink_send", Hw::uplink_tx,                         "",         0,          &start_uplink_send},
+  {"cmc_monitor", "rendezvous", Hw::cdu | Hw::effectors | Hw::rr,         "",         20,         &start_cmc_monitor},
 };
 // clang-format on
 

@@ -19,6 +19,12 @@ target_compile_definitions(test_data_link PRIVATE
 add_dependencies(test_data_link lgc-bench)
 gtest_discover_tests(test_data_link WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
 
+# The CMC's monitoring navigation against the LGC's (issue 16 item 2).
+add_executable(test_cmc_monitor test_cmc_monitor.cpp)
+target_link_libraries(test_cmc_monitor PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_cmc_monitor PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_cmc_monitor WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
+
 # lcm-spy decodes a live run and a replayed log (needs Java, Xvfb and the udpm route).
 add_test(NAME spy_decodes_live_run_and_replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_live.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

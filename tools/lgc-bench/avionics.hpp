@@ -84,8 +84,8 @@ struct LemAvionics {
 // The CSM's computer (R-446 Ch. 9's CMC): the same emulated computer as the LGC, its own
 // erasable, Executive, Waitlist and channels, on the CSM_* channels. Off unless a scenario fits
 // it; with no programs it idles in P00 (TIME3 and the Waitlist running, its duty counted, its
-// downlink on CSM_DOWNLINK). The CSM has no IMU or CDUs yet, so a frame waits for nothing but
-// the clock. Its programs so far: the data link's sender and receiver (uplink_send, uplink;
+// downlink on CSM_DOWNLINK). By default a frame waits for nothing but the clock (the CSM's IMU and
+// CDUs are off unless fitted). Its programs so far: the data link's sender and receiver (uplink_send, uplink;
 // docs/csm-computer.md), with its load (both state vectors) from the scenario when
 // load.from_scenario.
 inline lgc::LgcConfig cmc_default_config() {
@@ -100,27 +100,47 @@ inline lgc::LgcConfig cmc_default_config() {
   return c;
 }
 
-// The programs a CMC without sensors can run (issue 16 brings the others).
-inline bool cmc_program_allowed(const std::string& p) { return p == "uplink_send" || p == "uplink"; }
+// The programs the CMC can run so far (issue 16 brings the others): the data link's sender and
+// receiver, and the monitoring navigation of the LEM (lgc/programs/cmc_monitor_program.hpp).
+inline bool cmc_program_allowed(const std::string& p) { return p == "uplink_send" || p == "uplink" || p == "cmc_monitor"; }
 
 struct CsmAvionics {
+  // The CSM's IMU and CDUs (the same models as the LEM's, on CSM_TRUTH), fitted for the CMC's
+  // monitoring navigation: its gimbal angles give the RR's line of sight in the reference frame.
+  Unit<imu::ImuConfig> imu;
+  Unit<cdu::CduConfig> cdu;
   Unit<radar::RrConfig> rr{radar::RrConfig::csm_default()};  // the CSM's tracking of the LEM (R-446 5.3.1, 9.2.3)
   lgc::LgcConfig cmc = cmc_default_config();
   template <class A>
   void visit(A& a) {
+    a.child("imu", imu);
+    a.child("cdu", cdu);
+    a.check(!cdu.enabled || imu.enabled, "the CDUs read the IMU gimbals: enable csm.imu too");
     a.child("rr", rr);
     a.child("cmc", cmc);
-    // Checked on csm.cmc (the key just visited): what a P00 computer without sensors can be.
+    // Checked on csm.cmc (the key just visited).
     if (!cmc.enabled) return;
-    bool allowed = true;
-    for (const auto& p : cmc.programs) allowed = allowed && cmc_program_allowed(p);
-    a.check(allowed, "programs may only be uplink_send and uplink (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
-    a.check(!cmc.bus.require_imu && !cmc.bus.require_cdu,
-            "the CSM has no IMU or CDUs yet: set bus.require_imu and bus.require_cdu false");
-    a.check(!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd,
-            "a computer in P00 commands nothing: set bus.publish_effectors and bus.publish_rr_cmd false");
+    bool allowed = true, monitor = false;
+    for (const auto& p : cmc.programs) {
+      allowed = allowed && cmc_program_allowed(p);
+      monitor = monitor || p == "cmc_monitor";
+    }
+    a.check(allowed, "programs may only be uplink_send, uplink and cmc_monitor (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
+    const std::string unfitted = lgc::programs::check_fitted(cmc.programs, cmc.bus, fitted(), "csm");
+    a.check(unfitted.empty(), unfitted);
+    a.check(monitor || (!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd),
+            cmc.programs.empty() ? "a computer in P00 commands nothing: set bus.publish_effectors and bus.publish_rr_cmd false"
+                                 : "only cmc_monitor commands the CSM (attitude, RR): set bus.publish_effectors and bus.publish_rr_cmd false");
   }
-  VehicleUnits units() const { return {"CSM", "LEM", "csm", "cmc", nullptr, nullptr, nullptr, &rr, nullptr, &cmc}; }
+  lgc::programs::Hw fitted() const {
+    using lgc::programs::Hw;
+    Hw h = Hw::effectors;  // the CSM's attitude (its RCS in the truth)
+    if (imu.enabled) h = h | Hw::imu;
+    if (cdu.enabled) h = h | Hw::cdu;
+    if (rr.enabled) h = h | Hw::rr;
+    return h;
+  }
+  VehicleUnits units() const { return {"CSM", "LEM", "csm", "cmc", &imu, &cdu, nullptr, &rr, nullptr, &cmc}; }
 };
 
 }  // namespace bench

@@ -24,6 +24,10 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
     p.t_ns = m.t_ns;
     p.r_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
+    PastState& q = lem_mark_past_[static_cast<std::size_t>(m.frame) % kMarkPast];
+    q.t_ns = m.t_ns;
+    q.r_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
+    q.v_mps = {m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2]};
   });
   b.subscribe<lgcb::truth_state_t>("CSM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(csm_, m);
@@ -150,11 +154,38 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
         lgc["position_error_t_s"] = sim::to_seconds(t_nav);
       }
     }
+    // P20's estimate after its last marks (RNMARK, VNMARK at TMARK) against the truth then.
+    mark_error(lgc, values, "RNMARK", "VNMARK", "TMARK_s", "mark");
     j["lem_lgc"] = lgc;
   }
-  // The CSM's computer (csm.cmc), from CSM_DOWNLINK: its cycle, duty, alarms and restarts.
-  if (csm_cmc_.enabled()) j["csm_cmc"] = csm_cmc_.json();
+  // The CSM's computer (csm.cmc), from CSM_DOWNLINK: its cycle, duty, alarms and restarts, and
+  // the monitoring navigation's LEM estimate (CMRLEM, CMVLEM at CMTMARK) against the truth then.
+  if (csm_cmc_.enabled()) {
+    nlohmann::ordered_json cmc = csm_cmc_.json();
+    const nlohmann::ordered_json values = cmc["values"];
+    mark_error(cmc, values, "CMRLEM", "CMVLEM", "CMTMARK_s", "lem");
+    j["csm_cmc"] = cmc;
+  }
   return j;
+}
+
+void SummaryRecorder::mark_error(nlohmann::ordered_json& out, const nlohmann::ordered_json& values, const std::string& r_name,
+                                 const std::string& v_name, const std::string& t_name, const std::string& prefix) const {
+  if (!values.contains(r_name + ".x_ft") || !values.contains(t_name) || values[t_name].get<double>() < 0) return;
+  const std::int64_t t = sim::from_seconds(values[t_name].get<double>());
+  const PastState& p = lem_mark_past_[static_cast<std::size_t>(t / 10'000'000) % kMarkPast];
+  if (p.t_ns != t) return;  // older than the record, or not on a frame
+  double er = 0.0, ev = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const std::string c(1, "xyz"[i]);
+    const double dr = values[r_name + "." + c + "_ft"].get<double>() - m_to_ft(p.r_m[static_cast<std::size_t>(i)]);
+    const double dv = values[v_name + "." + c + "_fps"].get<double>() - m_to_ft(p.v_mps[static_cast<std::size_t>(i)]);
+    er += dr * dr;
+    ev += dv * dv;
+  }
+  out[prefix + "_position_error_ft"] = std::sqrt(er);
+  out[prefix + "_velocity_error_fps"] = std::sqrt(ev);
+  out[prefix + "_error_t_s"] = sim::to_seconds(t);
 }
 
 }  // namespace bench

@@ -77,6 +77,18 @@ class SummaryRecorder final : public sim::Component {
   };
   static constexpr std::size_t kPast = 512;
   std::array<Past, kPast> lem_past_{};
+  // The LEM's truth states of the last 163.84 s, to judge a mark-time estimate of either computer
+  // (the LGC's RNMARK at TMARK, the CMC's CMRLEM at CMTMARK: up to a mark interval old).
+  struct PastState {
+    std::int64_t t_ns = -1;
+    std::array<double, 3> r_m{}, v_mps{};
+  };
+  static constexpr std::size_t kMarkPast = 16384;
+  std::vector<PastState> lem_mark_past_ = std::vector<PastState>(kMarkPast);
+  // The estimate NAME (a DP vector on the downlink, in ft and fps) at time T against the truth:
+  // adds PREFIX_position_error_ft, PREFIX_velocity_error_fps and PREFIX_error_t_s to out.
+  void mark_error(nlohmann::ordered_json& out, const nlohmann::ordered_json& values, const std::string& r_name,
+                  const std::string& v_name, const std::string& t_name, const std::string& prefix) const;
   bool impact_ = false;
   AscentReport ascent_;
   LandingReport landing_{{}, {}};

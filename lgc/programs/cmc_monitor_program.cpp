@@ -1,0 +1,423 @@
+#include "lgc/programs/cmc_monitor_program.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "lgc/downlink/downlink_list.hpp"
+#include "lgc/erasable/layout.hpp"
+#include "lgc/fixed/costs.hpp"
+#include "lgc/io/channel_bits.hpp"
+#include "lgc/io/counters.hpp"
+#include "lgc/lgc_config.hpp"
+#include "lgc/mct.hpp"
+#include "lgc/orbit/kepler.hpp"
+#include "lgc/programs/calcga.hpp"
+#include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/cdu_steering.hpp"
+#include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/rr_acquisition.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
+#include "lgc/rendezvous/word_readout.hpp"
+#include "sim/core/units.hpp"
+
+namespace lgc::programs {
+namespace {
+
+namespace cb = lgc::fixed::cost_basis;
+namespace wd = lgc::rendezvous::word;
+namespace lo = lgc::orbit;
+using V3 = Eigen::Vector3d;
+using sim::units::kFtToM;
+
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr int kStarted = 1, kImuOurs = 2, kReadRequested = 8, kReadIn = 16;
+constexpr int kGroup = 5;  // the mark cycle's restart group (the CMC has no P20 to share it with)
+constexpr int kPriority = 26, kRestartPriority = 30;
+// The estimates of P20's mark cycle (mark_cycle.hpp), for the same work.
+constexpr mct_t kBookkeepingMct = 80 * cb::kTwo;
+constexpr mct_t kRadaruptMct = 30 * cb::kTwo;
+constexpr int kRetryCs = 200, kReadWaitCs = 10, kReadTimeoutCs = 100;
+// Luminary's RDOTBIAS and RDOTCONV: rdot = (17000 - word) x 0.6278 fps (the RR model's words).
+constexpr std::int32_t kRdotBiasCounts = 17000;
+constexpr double kRdotConvFps = 0.6278;
+
+inline int rad_counts(double a) {
+  return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCduCountsPerRev)));
+}
+inline addr::address_t at(const ErasableVar& v, int i) { return static_cast<addr::address_t>(v.address + i); }
+
+template <class A>
+class CmcMonitor final : public CmcMonitorProgram {
+ public:
+  using Nav = wd::WordNavigator<A>;
+
+  CmcMonitor(Computer& c, const LgcConfig& cfg)
+      : c_(c), cfg_(cfg.rendezvous), mu_(cfg.moon.mu_m3ps2), acq_(c.registry()) {
+    ErasableRegistry& reg = c.registry();
+    const auto alloc = [&](const char* n, int w, int s, const char* u) { return &reg.allocate(n, w, s, u); };
+    flag_ = alloc("CMFLAG", 1, 14, "");
+    cduc_ = alloc("CMCDUC", 3, -1, "rev");
+    rrc_ = alloc("CMRRC", 2, -1, "rev");
+    tradar_ = alloc("CMTRAD", 2, 28, "cs");
+    rdot_ = alloc("CMRDOT", 1, 14, "");
+    mcdu_ = alloc("CMMCDU", 5, -1, "rev");
+    marks_ = alloc("CMMARKS", 1, 14, "");
+    miss_ = alloc("CMMISS", 1, 14, "");
+    tmark_ = alloc("CMTMARK", 2, 28, "cs");
+    rlem_est_ = alloc("CMRLEM", 6, 24, "m");
+    vlem_est_ = alloc("CMVLEM", 6, 7, "m/cs");
+    sigp_ = alloc("CMSIGP", 2, 24, "m");
+    sigv_ = alloc("CMSIGV", 2, 7, "m/cs");
+    const auto find_or = [&](const char* n, int w, int s, const char* u) {
+      const ErasableVar* v = reg.find(n);
+      return v != nullptr ? v : alloc(n, w, s, u);
+    };
+    rcsm_ = find_or("RCSM", 6, 27, "m");
+    vcsm_ = find_or("VCSM", 6, 5, "m/cs");
+    tcsm_ = find_or("TCSM", 2, 28, "cs");
+    rlem_ = find_or("RLEM", 6, 27, "m");
+    vlem_ = find_or("VLEM", 6, 5, "m/cs");
+    tlem_ = find_or("TLEM", 2, 28, "cs");
+    refsmmat_ = find_or("REFSMMAT", 18, 1, "");
+    Erasable& e = c.erasable();
+    for (const ErasableVar* v : {flag_, marks_, miss_}) write_sp(e, *v, 0.0);
+    write_dp(e, *tradar_, -1.0);
+    write_dp(e, *tmark_, -1.0);
+    acq_.init(e);
+    // The pre-launch load (the ground's work): the CSM's own state, the LEM's, REFSMMAT.
+    const PrelaunchLoad& L = cfg.load;
+    for (int i = 0; i < 3; ++i) {
+      write_dp(e, *rcsm_, L.csm.r_mci_m[static_cast<std::size_t>(i)], i);
+      write_dp(e, *vcsm_, L.csm.v_mci_mps[static_cast<std::size_t>(i)] / 100.0, i);
+      write_dp(e, *rlem_, L.lem.r_mci_m[static_cast<std::size_t>(i)], i);
+      write_dp(e, *vlem_, L.lem.v_mci_mps[static_cast<std::size_t>(i)] / 100.0, i);
+    }
+    write_dp(e, *tcsm_, std::round(L.csm.epoch_s * 100.0));
+    write_dp(e, *tlem_, std::round(L.lem.epoch_s * 100.0));
+    const auto& q = L.q_sm_to_mci;
+    const Eigen::Matrix3d c_sm_to_mci = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) write_dp(e, *refsmmat_, c_sm_to_mci(j, i), 3 * i + j);  // REFSMMAT = C^T
+  }
+
+  void start() override {
+    c_.set_interrupt_handler(Interrupt::kRadarRupt, [this](Context& ctx) { radarupt(ctx); });
+    c_.restart_table().define_job(kGroup, 1, JobSpec{"CMRSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
+    c_.phase_change(kGroup, 1);
+    c_.schedule_task_at(sim::from_seconds(read_dp(c_.erasable(), *tlem_) / 100.0), "CMSTART", [this](Context& ctx) { begin(ctx); });
+  }
+
+  CmcMonitorReadout readout() const override {
+    const Erasable& e = c_.erasable();
+    CmcMonitorReadout r;
+    r.marks = static_cast<int>(read_sp(e, *marks_));
+    r.misses = static_cast<int>(read_sp(e, *miss_));
+    r.t_mark_s = read_dp(e, *tmark_) / 100.0;
+    for (int i = 0; i < 3; ++i) {
+      r.r_lem_m[i] = read_dp(e, *rlem_est_, i);
+      r.v_lem_mps[i] = read_dp(e, *vlem_est_, i) * 100.0;
+    }
+    r.sigma_pos_m = read_dp(e, *sigp_);
+    r.sigma_vel_mps = read_dp(e, *sigv_) * 100.0;
+    return r;
+  }
+
+ private:
+  static int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
+  static void set_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
+
+  lo::Mu<A> mu_word() const { return A::template q<30, lo::MuDim>(mu_ * 1e-4); }
+
+  // A state at t_cs on the words: Kepler from R (B27 m), V (B5 m/cs) at T.
+  std::pair<wd::Pos<A>, wd::Vel<A>> conic_words(const Erasable& e, const ErasableVar& rv, const ErasableVar& vv,
+                                                const ErasableVar& tv, std::int32_t t_cs) const {
+    const auto r = getv<A, 27, fx::dim::M>(e, rv);
+    const auto v = fx::rescale<7>(getv<A, 5, fx::dim::MPerCs>(e, vv));
+    const std::int32_t dt = t_cs - static_cast<std::int32_t>(std::lround(read_dp(e, tv)));
+    if (dt == 0) return {fx::rescale<24>(r), v};
+    const auto k = lo::kepler<A>(r, v, wd::count_word<A, 28, fx::dim::Cs>(dt), mu_word());
+    if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
+    return {fx::rescale<24>(k.r), k.v};
+  }
+  template <class W>
+  static V3 si(const W& w, double f = 1.0) {
+    return V3(A::value(w[0]), A::value(w[1]), A::value(w[2])) * f;
+  }
+  typename A::template M<1> refsmmat(const Erasable& e) const {
+    typename A::template M<1> m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m.a[i][j] = get<A, 1>(e, *refsmmat_, 3 * i + j);
+    return m;
+  }
+
+  // W_0 (R-446 Fig. 7.27's (E_LEM)_0, (E_BIAS)_0 on the LEM state's local axes) and alpha^2, the
+  // loads P20's navigation makes from the same configuration (rendezvous_navigation.hpp).
+  wd::InitialW<A> initial_w() const {
+    const wd::Scales sc;
+    wd::InitialW<A> w;
+    const double ft2 = kFtToM * kFtToM;
+    for (int k = 0; k < 3; ++k) {
+      const double pp = cfg_.e_lem0_position_ft2[static_cast<std::size_t>(k)] * ft2;
+      const double pv = cfg_.e_lem0_cross_ft_fps[static_cast<std::size_t>(k)] * ft2 / 100.0;
+      const double vv = cfg_.e_lem0_velocity_fps2[static_cast<std::size_t>(k)] * ft2 / 1e4;
+      const double a = std::sqrt(pp), b = pv / a, cc = std::sqrt(std::max(0.0, vv - b * b));
+      w.a[k] = A::template q<0>(a / std::ldexp(1.0, sc.pos));
+      w.b[k] = A::template q<0>(b / std::ldexp(1.0, sc.vel));
+      w.c[k] = A::template q<0>(cc / std::ldexp(1.0, sc.vel));
+    }
+    w.bias[0] = A::template q<0>(cfg_.range_rate_bias_sd_fps * kFtToM / 100.0 / std::ldexp(1.0, sc.bias[0]));
+    for (int i = 1; i < 3; ++i) w.bias[i] = A::template q<0>(cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi / std::ldexp(1.0, sc.bias[i]));
+    return w;
+  }
+  wd::Noise<A> noise() const {
+    wd::Noise<A> n;
+    n.range_rate_frac = A::template q<0>(cfg_.range_rate_pct / 100.0);
+    n.range_rate_floor = A::template q<0, fx::dim::MPerCs>(cfg_.range_rate_floor_fps * kFtToM / 100.0);
+    n.angle_sd = A::template q<0, fx::dim::Rev>(cfg_.angle_noise_mr * 1e-3 / kTwoPi);
+    n.range_frac = A::template q<0>(cfg_.terminal.range_pct / 100.0);
+    n.range_floor = A::template q<14, fx::dim::M>(cfg_.terminal.range_floor_ft * kFtToM);
+    return n;
+  }
+
+  // The start: the navigator on the LEM's loaded state with W_0; the first mark cycle.
+  void begin(Context& ctx) {
+    mct::charge(20 * cb::kTwo);
+    Erasable& e = ctx.erasable();
+    t_nav_cs_ = static_cast<std::int32_t>(std::lround(read_dp(e, *tlem_)));
+    const auto [r, v] = conic_words(e, *rlem_, *vlem_, *tlem_, t_nav_cs_);
+    nav_.emplace(mu_word(), r, v, initial_w());
+    noise_ = noise();
+    set_flags(e, *flag_, flags(e, *flag_) | kStarted);
+    next_mark_ns_ = ctx.time() + sim::from_seconds(cfg_.first_mark_s);
+    ctx.waitlist(static_cast<int>(std::lround(cfg_.first_mark_s * 100.0)), "CMMARK", [this](Context& c2) { mark_task(c2); });
+  }
+
+  Step restart(Context& ctx) {
+    mct::charge(kBookkeepingMct);
+    Erasable& e = ctx.erasable();
+    int f = flags(e, *flag_);
+    if (!(f & kStarted)) {
+      ctx.waitlist(1, "CMSTART", [this](Context& c2) { begin(c2); });
+      return Step::done();
+    }
+    // Channels 12-14 were reset: the error counters are off, their commands dropped, a reading
+    // in flight lost; the acquisition starts again with a designation.
+    f &= ~(kImuOurs | RrAcquisition::kChannel12Bits | kReadRequested | kReadIn);
+    for (int i = 0; i < 3; ++i) e.write(static_cast<addr::address_t>(addr::kCduXCmd + i), kPlusZero);
+    e.write(addr::kOptXCmd, kPlusZero);
+    e.write(addr::kOptYCmd, kPlusZero);
+    set_flags(e, *flag_, f);
+    retrying_ = false;
+    ctx.waitlist_at(std::max(ctx.time() + sim::from_seconds(0.01), next_mark_ns_), "CMMARK", [this](Context& c2) { mark_task(c2); });
+    return Step::done();
+  }
+
+  void mark_task(Context& ctx) {
+    mct::charge(10 * cb::kTwo);
+    cycle_start_ns_ = ctx.time();
+    ctx.novac("CMMARK", kPriority, [this](Context& c2) { return mark_job(c2); });
+    next_mark_ns_ = ctx.time() + sim::from_seconds(cfg_.mark_interval_s);
+    ctx.waitlist(static_cast<int>(std::lround(cfg_.mark_interval_s * 100.0)), "CMMARK", [this](Context& c2) { mark_task(c2); });
+  }
+
+  Step mark_job(Context& ctx) {
+    switch (ctx.step()) {
+      case 0: return point(ctx);
+      case 1: return wait_reading(ctx);
+      default: return mark(ctx);
+    }
+  }
+
+  // Step 0: the CSM and its RR pointed at the LEM's estimate (one look of rr_acquisition.hpp).
+  Step point(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct);
+    if (!retrying_) waited_cs_ = 0;
+    int f = flags(e, *flag_);
+    const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
+    const auto [rcw, vcw] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_cs);
+    const V3 rc = si(rcw), vc = si(vcw, 100.0);
+    // The LEM's estimate now: the navigator's state on a conic from its time.
+    const Nav& nav = *nav_;
+    const auto k = lo::kepler<A>(fx::rescale<27>(nav.r()), nav.v(), wd::count_word<A, 28, fx::dim::Cs>(t_cs - t_nav_cs_), mu_word());
+    if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
+    const V3 rl = si(k.r);
+    const V3 los = rl - rc;  // CSM -> LEM
+    const V3 n = rc.cross(vc).normalized();
+    // CALCGA: body +X = los x n, +Y = -n, so +Z (the RR's zero-angle boresight) along the line
+    // of sight in the orbit plane.
+    const V3 xb = los.cross(n).normalized();
+    const auto rs = refsmmat(e);
+    const GimbalCommand<A> g = calcga<A>(A::template v<1>(xb[0], xb[1], xb[2]), A::template v<1>(n[0], n[1], n[2]), rs);
+    const std::int32_t want[3] = {cdu_counts_of<A>(g.outer), cdu_counts_of<A>(g.inner), cdu_counts_of<A>(g.middle)};
+    if (!(f & kImuOurs)) {
+      ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
+      for (int i = 0; i < 3; ++i) put_cdu(e, at(*cduc_, i), io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))));
+      f |= kImuOurs;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t d = wrap_counts(want[i] - get_cdu(e, at(*cduc_, i)));
+      put_cdu(e, at(*cduc_, i), want[i]);
+      drive_imu_[i] = d;
+    }
+    const V3 yb = -n, zb = xb.cross(yb);
+    const V3 l = V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized();
+    const double shaft = std::atan2(l[0], l[2]), trunnion = std::asin(-l[1]);
+    const bool good = ctx.channels().test(io::chan::kRrDataGood);
+    const auto held_counts = static_cast<std::int32_t>(std::lround(cfg_.rr_held_deg / 360.0 * kCduCountsPerRev));
+    bool held = true;
+    for (int i = 0; i < 3; ++i)
+      held = held && std::abs(wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))) - get_cdu(e, at(*cduc_, i)))) <= held_counts;
+    const std::int32_t want_rr[2] = {rad_counts(shaft), rad_counts(trunnion)};
+    const RrAcquisition::Look look = acq_.look(ctx, f, good, held, held_counts, want_rr, *rrc_, drive_rr_);
+    if (look == RrAcquisition::Look::kTrack) {
+      ctx.write_channel_masked(io::chan::kChan13, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),
+                               static_cast<std::uint16_t>(io::chan::kRadarSelectRrRangeRate | io::chan::kRadarActivity.mask()));
+      f = (f | kReadRequested) & ~kReadIn;
+    }
+    set_flags(e, *flag_, f);
+    ctx.at_completion([this](sim::time_ns) {
+      Erasable& m = c_.erasable();
+      for (int i = 0; i < 3; ++i) {
+        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
+        m.write(a, sp_raw(sp_value(m.read(a)) + drive_imu_[i]));
+      }
+      m.write(addr::kOptXCmd, sp_raw(sp_value(m.read(addr::kOptXCmd)) + drive_rr_[0]));
+      m.write(addr::kOptYCmd, sp_raw(sp_value(m.read(addr::kOptYCmd)) + drive_rr_[1]));
+    });
+    ctx.set_channel(io::chan::kDriveCduX, true);
+    ctx.set_channel(io::chan::kDriveCduY, true);
+    ctx.set_channel(io::chan::kDriveCduZ, true);
+    ctx.set_channel(io::chan::kDriveOptX, true);
+    ctx.set_channel(io::chan::kDriveOptY, true);
+    if (good) {
+      retrying_ = false;
+      waited_cs_ = 0;
+      return Step::delay(1, kReadWaitCs * 2);
+    }
+    const double left_s = sim::to_seconds(cycle_start_ns_ - ctx.time()) + cfg_.mark_interval_s;
+    if (left_s > kRetryCs / 100.0 + 3.0) {
+      retrying_ = true;
+      return Step::delay(0, kRetryCs);
+    }
+    retrying_ = false;
+    write_sp(e, *miss_, read_sp(e, *miss_) + 1);
+    return Step::done();
+  }
+
+  void radarupt(Context& ctx) {
+    mct::charge(kRadaruptMct);
+    Erasable& e = ctx.erasable();
+    int f = flags(e, *flag_);
+    if (!(f & kReadRequested)) return;
+    ctx.set_channel(io::chan::kRadarActivity, false);
+    f &= ~kReadRequested;
+    if (ctx.channels().test(io::chan::kRrDataGood)) {
+      e.write(rdot_->address, e.read(addr::kRnrad));
+      const addr::address_t src[5] = {addr::kOptX, addr::kOptY, addr::kCduX, addr::kCduY, addr::kCduZ};
+      for (int i = 0; i < 5; ++i) e.write(at(*mcdu_, i), sp_raw(wrap_counts(io::cdu_count(e.read(src[i])))));
+      write_dp(e, *tradar_, static_cast<double>(ctx.time3_tick()));
+      f |= kReadIn;
+    }
+    set_flags(e, *flag_, f);
+  }
+
+  Step wait_reading(Context& ctx) {
+    Erasable& e = ctx.erasable();
+    mct::charge(5 * cb::kTwo);
+    if (flags(e, *flag_) & kReadIn) return Step::next(2);
+    waited_cs_ += kReadWaitCs;
+    if (waited_cs_ < kReadTimeoutCs) return Step::delay(1, kReadWaitCs);
+    set_flags(e, *flag_, flags(e, *flag_) & ~kReadRequested);
+    ctx.set_channel(io::chan::kRadarActivity, false);
+    write_sp(e, *miss_, read_sp(e, *miss_) + 1);
+    return Step::done();
+  }
+
+  // Step 2: the marks (R-446 7.2.2, one at a time) on the LEM's navigator, the roles swapped.
+  Step mark(Context& ctx) {
+    using fx::dim::MPerCs;
+    Erasable& e = ctx.erasable();
+    mct::charge(kBookkeepingMct);
+    const auto t_mark = static_cast<std::int32_t>(std::lround(read_dp(e, *tradar_)));
+    const std::int32_t word = e.read(rdot_->address) & 077777;
+    std::int32_t cdu[5];
+    for (int i = 0; i < 5; ++i) cdu[i] = sp_value(e.read(at(*mcdu_, i)));
+    set_flags(e, *flag_, flags(e, *flag_) & ~kReadIn);
+    Nav nav = *nav_;  // committed at the step's completion
+    if (t_mark > t_nav_cs_) nav.extrapolate(t_mark - t_nav_cs_);
+    const auto [rc, vc] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_mark);
+    const wd::Pos<A> r_cl = rc - nav.r();  // LEM -> CSM: the navigator's line of sight
+    const wd::Frame<A> frame = wd::mark_frame<A>(r_cl, rc, vc);
+    // The CSM's RR sees CSM -> LEM: negated, the line of sight the navigator's geometry takes.
+    const wd::Unit<A> l_cm = wd::measured_los<A>(cdu, refsmmat(e));
+    const wd::Angles<A> ang = wd::angles<A>(-l_cm, frame);
+    wd::Measured<A> q_rdot, q_beta, q_theta;
+    q_rdot.type = rendezvous::Meas::RangeRate;
+    q_rdot.rdot = wd::count_word<A, 15>(kRdotBiasCounts - word) * A::template q<-8, MPerCs>(kRdotConvFps * kFtToM / 100.0);
+    q_beta.type = rendezvous::Meas::Beta;
+    q_beta.angle = ang.beta;
+    q_theta.type = rendezvous::Meas::Theta;
+    q_theta.angle = ang.theta;
+    nav.mark(q_rdot, noise_, rc, vc, frame);
+    nav.mark(q_beta, noise_, rc, vc, frame);
+    nav.mark(q_theta, noise_, rc, vc, frame);
+    putv<A>(e, *rlem_est_, nav.r());
+    putv<A>(e, *vlem_est_, nav.v());
+    write_dp(e, *tmark_, static_cast<double>(t_mark));
+    put<A>(e, *sigp_, nav.sigma_pos());
+    put<A>(e, *sigv_, nav.sigma_vel());
+    write_sp(e, *marks_, read_sp(e, *marks_) + 1);
+    pending_.emplace(std::move(nav));
+    ctx.at_completion([this, t_mark](sim::time_ns) {
+      nav_ = std::move(pending_);
+      t_nav_cs_ = t_mark;
+    });
+    return Step::done();
+  }
+
+  Computer& c_;
+  RendezvousConfig cfg_;
+  double mu_;
+  RrAcquisition acq_;
+  const ErasableVar *flag_, *cduc_, *rrc_, *tradar_, *rdot_, *mcdu_, *marks_, *miss_, *tmark_, *rlem_est_, *vlem_est_,
+      *sigp_, *sigv_;
+  const ErasableVar *rcsm_, *vcsm_, *tcsm_, *rlem_, *vlem_, *tlem_, *refsmmat_;
+  std::optional<Nav> nav_, pending_;
+  std::int32_t t_nav_cs_ = 0;
+  wd::Noise<A> noise_{};
+  std::int32_t drive_imu_[3] = {0, 0, 0};
+  std::int32_t drive_rr_[2] = {0, 0};
+  sim::time_ns cycle_start_ns_ = 0, next_mark_ns_ = 0;
+  bool retrying_ = false;
+  int waited_cs_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<CmcMonitorProgram> make_cmc_monitor_program(Computer& c, const LgcConfig& cfg) {
+  if (cfg.rendezvous.arithmetic == Arithmetic::reference) return std::make_unique<CmcMonitor<fx::RefArith>>(c, cfg);
+  return std::make_unique<CmcMonitor<fx::FlightArith>>(c, cfg);
+}
+
+std::unique_ptr<Started> start_cmc_monitor(StartContext& ctx) {
+  std::unique_ptr<CmcMonitorProgram> p = make_cmc_monitor_program(ctx.computer, ctx.cfg);
+  p->start();
+  const ErasableRegistry& reg = ctx.computer.registry();
+  downlink::List& list = ctx.downlink;
+  list.add(reg, {"CMMARKS", "CMMARKS", 0, false, 1.0, "-"});
+  list.add(reg, {"CMMISS", "CMMISS", 0, false, 1.0, "-"});
+  list.add(reg, {"CMTMARK", "CMTMARK", 0, true, downlink::kSPerCs, "s"});
+  list.add_vector(reg, "CMRLEM", downlink::kFtPerM, "ft");
+  list.add_vector(reg, "CMVLEM", downlink::kFpsPerMPerCs, "fps");
+  list.add(reg, {"CMSIGP", "CMSIGP", 0, true, downlink::kFtPerM, "ft"});
+  list.add(reg, {"CMSIGV", "CMSIGV", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"CMFLAG", "CMFLAG", 0, false, 1.0, "-"});
+  list.add(reg, {"RRSRCH", "RRSRCH", 0, false, 1.0, "-"});
+  list.add(reg, {"RRLOSS", "RRLOSS", 0, false, 1.0, "-"});
+  return hold(std::move(p));
+}
+
+}  // namespace lgc::programs

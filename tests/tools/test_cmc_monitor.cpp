@@ -1,0 +1,150 @@
+// The CSM's monitoring navigation (issue 16 item 2; R-446 7.7, 9.2; docs/csm-computer.md): on
+// R-446 Fig. 7.30 case 1's standard ascent (scenarios/r446/cmc_monitor_case01.yaml: the LGC's P20
+// and the CMC's cmc_monitor, no corrections), the CMC's estimate of the LEM and the LGC's agree
+// within their navigation sigmas (each filter's own sqrt(trace E_rr), RSS), and each is within its
+// sigmas of the truth. The truth (LEM_TRUTH) is read here only, never by the computers. The two
+// computers mark at their own times: the LGC's estimate is carried to the CMC's mark time by a
+// textbook two-body RK4 written here (a different integrator from either computer's Kepler), over
+// less than a mark interval.
+#include <gtest/gtest.h>
+
+#include <lgcb/lgc_downlink_t.hpp>
+#include <lgcb/truth_state_t.hpp>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/core/units.hpp"
+#include "tools/lgc-bench/run.hpp"
+#include "tools/lgc-bench/scenario.hpp"
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+using sim::units::kFtToM;
+
+struct Estimate {
+  double t_s = -1;
+  V3 r_m, v_mps;
+  double sigma_pos_m = 0, sigma_vel_mps = 0;
+};
+
+double value(const lgcb::lgc_downlink_t& m, const std::string& name) {
+  for (int i = 0; i < m.n_values; ++i)
+    if (m.names[static_cast<std::size_t>(i)] == name) return m.values[static_cast<std::size_t>(i)];
+  ADD_FAILURE() << "no " << name << " on the downlink";
+  return 0;
+}
+// A mark-time estimate from the downlink (positions in ft, velocities in fps, times in s).
+Estimate estimate(const lgcb::lgc_downlink_t& m, const std::string& r, const std::string& v, const std::string& t,
+                  const std::string& sp, const std::string& sv) {
+  Estimate e;
+  e.t_s = value(m, t);
+  for (int i = 0; i < 3; ++i) {
+    const std::string c(1, "xyz"[i]);
+    e.r_m[i] = value(m, r + "." + c) * kFtToM;
+    e.v_mps[i] = value(m, v + "." + c) * kFtToM;
+  }
+  e.sigma_pos_m = value(m, sp) * kFtToM;
+  e.sigma_vel_mps = value(m, sv) * kFtToM;
+  return e;
+}
+
+// Two-body RK4 (the scenario's profile r446: the LGC's own mu, lgc/lgc_config.hpp).
+std::pair<V3, V3> rk4(V3 r, V3 v, double dt_s, double mu = 4.904e12) {
+  const auto acc = [mu](const V3& x) { return V3(-mu * x / std::pow(x.norm(), 3)); };
+  const int n = std::max(1, static_cast<int>(std::ceil(std::fabs(dt_s) / 1.0)));
+  const double h = dt_s / n;
+  for (int k = 0; k < n; ++k) {
+    const V3 k1r = v, k1v = acc(r);
+    const V3 k2r = v + 0.5 * h * k1v, k2v = acc(r + 0.5 * h * k1r);
+    const V3 k3r = v + 0.5 * h * k2v, k3v = acc(r + 0.5 * h * k2r);
+    const V3 k4r = v + h * k3v, k4v = acc(r + h * k3r);
+    r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  return {r, v};
+}
+
+TEST(CmcMonitor, TheTwoComputersAgreeWithinTheirSigmasAndEachWithTheTruth) {
+  auto sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/cmc_monitor_case01.yaml", {});
+  std::map<std::int64_t, std::pair<V3, V3>> truth;  // LEM, by frame time
+  std::vector<Estimate> lgc, cmc;
+  bench::RunOptions ro;
+  ro.on_bus = [&](bus::Bus& b) {
+    b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [&](const lgcb::truth_state_t& m) {
+      truth[m.t_ns] = {V3(m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]), V3(m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2])};
+    });
+    b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [&](const lgcb::lgc_downlink_t& m) {
+      if (value(m, "MARKCNT") < 1) return;
+      const Estimate e = estimate(m, "RNMARK", "VNMARK", "TMARK", "SIGPOS", "SIGVEL");
+      if (lgc.empty() || lgc.back().t_s != e.t_s) lgc.push_back(e);
+    });
+    b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [&](const lgcb::lgc_downlink_t& m) {
+      if (value(m, "CMMARKS") < 1) return;
+      const Estimate e = estimate(m, "CMRLEM", "CMVLEM", "CMTMARK", "CMSIGP", "CMSIGV");
+      if (cmc.empty() || cmc.back().t_s != e.t_s) cmc.push_back(e);
+    });
+  };
+  const auto s = bench::run_scenario(sc, ro).summary;
+  ASSERT_GE(cmc.size(), 25u) << s["csm_cmc"].dump(2);
+  ASSERT_GE(lgc.size(), 25u);
+  EXPECT_EQ(s["csm_cmc"]["values"]["CMMISS"].get<double>(), 0);
+  const auto truth_at = [&](double t_s) { return truth.at(sim::from_seconds(t_s)); };
+  int compared = 0;
+  double worst_agree = 0, worst_cmc = 0, worst_lgc = 0;
+  for (const Estimate& c : cmc) {
+    // The CMC's estimate against the truth at its mark, within 3 of its own sigmas.
+    const auto [rt, vt] = truth_at(c.t_s);
+    const double e_c = (c.r_m - rt).norm();
+    EXPECT_LT(e_c, 3 * c.sigma_pos_m) << "CMC at " << c.t_s << " s";
+    worst_cmc = std::max(worst_cmc, e_c / c.sigma_pos_m);
+    // The LGC's latest estimate before it, carried to the CMC's mark time.
+    const Estimate* l = nullptr;
+    for (const Estimate& x : lgc)
+      if (x.t_s <= c.t_s) l = &x;
+    if (l == nullptr) continue;
+    const auto [rl, vl] = rk4(l->r_m, l->v_mps, c.t_s - l->t_s);
+    const double sig = std::hypot(c.sigma_pos_m, l->sigma_pos_m);
+    const double d = (rl - c.r_m).norm();
+    EXPECT_LT(d, 3 * sig) << "CMC - LGC at " << c.t_s << " s";
+    worst_agree = std::max(worst_agree, d / sig);
+    ++compared;
+    std::printf("t %7.1f  CMC-truth %8.1f ft (sigma %8.1f)  LGC-truth %8.1f ft (sigma %8.1f)  CMC-LGC %8.1f ft\n", c.t_s,
+                e_c / kFtToM, c.sigma_pos_m / kFtToM, (rl - rt).norm() / kFtToM, l->sigma_pos_m / kFtToM, d / kFtToM);
+  }
+  for (const Estimate& l : lgc) {
+    const auto [rt, vt] = truth_at(l.t_s);
+    const double e_l = (l.r_m - rt).norm();
+    EXPECT_LT(e_l, 3 * l.sigma_pos_m) << "LGC at " << l.t_s << " s";
+    worst_lgc = std::max(worst_lgc, e_l / l.sigma_pos_m);
+  }
+  EXPECT_GE(compared, 25);
+  std::printf("worst |CMC - LGC| / sigma %.2f, CMC / its sigma %.2f, LGC / its sigma %.2f over %d marks\n", worst_agree,
+              worst_cmc, worst_lgc, compared);
+  // The summary's judgement of the CMC is the same figure as the test's at its last mark.
+  const auto [rt, vt] = truth_at(cmc.back().t_s);
+  EXPECT_NEAR(s["csm_cmc"]["lem_position_error_ft"].get<double>(), (cmc.back().r_m - rt).norm() / kFtToM, 0.01);
+}
+
+TEST(CmcMonitor, TheLemIsTheSameWithOrWithoutTheCsmMonitoringIt) {
+  // The second method for the LEM's side: the same run without the CSM's computer and sensors.
+  // The CMC turns the CSM to track the LEM; the LEM's radar sees the CSM's transponder, not its
+  // attitude, and the computers share no words, so the LGC's downlink is unchanged to the bit.
+  const std::string f = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/cmc_monitor_case01.yaml";
+  auto with = bench::load_scenario(f, {"duration_s=600"});
+  auto without = bench::load_scenario(f, {"duration_s=600", "csm.cmc.enabled=false", "csm.rr.enabled=false", "csm.cdu.enabled=false",
+                                          "csm.imu.enabled=false"});
+  bench::RunOptions ro;
+  const auto a = bench::run_scenario(with, ro).summary;
+  const auto b = bench::run_scenario(without, ro).summary;
+  ASSERT_TRUE(a.contains("csm_cmc"));
+  EXPECT_FALSE(b.contains("csm_cmc"));
+  EXPECT_EQ(a["lem_lgc"].dump(), b["lem_lgc"].dump());
+}
+
+}  // namespace
