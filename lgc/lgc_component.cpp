@@ -54,6 +54,12 @@ void LgcComponent::step(std::int64_t frame) {
     computer_.hardware_restart();
     ++next_gojam_;
   }
+  // The monitoring's test fault: the state made wrong at the start of the frame containing at_s.
+  if (!state_fault_done_ && cfg_.state_fault.at_s >= 0 &&
+      clock_.msg().t_ns + clock_.msg().frame_ns > sim::from_seconds(cfg_.state_fault.at_s)) {
+    apply_state_fault();
+    state_fault_done_ = true;
+  }
   adapter_.step(frame);  // pulses in, run the frame, CDU drive and effectors out
   const lgcb::frame_clock_t& clock = clock_.msg();
   // The running average starts at the first frame, whose CDU steals bring the counters up to
@@ -62,6 +68,22 @@ void LgcComponent::step(std::int64_t frame) {
     duty_max_ = std::max(duty_max_, computer_.duty().average());
   if (!cfg_.downlink.enabled) return;
   if (clock.t_ns % downlink_period_ns_ == 0) publish_downlink(clock);
+}
+
+// RN, VN (SERVICER's navigated state, read by P20 at each mark) and RLEM, VLEM moved by the
+// fault's dr, dv, on their own scales.
+void LgcComponent::apply_state_fault() {
+  Erasable& e = computer_.erasable();
+  const ErasableRegistry& reg = computer_.registry();
+  const auto add = [&](const char* name, const std::array<double, 3>& d, double per_unit) {
+    const ErasableVar* v = reg.find(name);
+    if (v == nullptr) return;
+    for (int i = 0; i < 3; ++i) write_dp(e, *v, read_dp(e, *v, i) + d[static_cast<std::size_t>(i)] * per_unit, i);
+  };
+  add("RN", cfg_.state_fault.dr_m, 1.0);
+  add("VN", cfg_.state_fault.dv_mps, 0.01);
+  add("RLEM", cfg_.state_fault.dr_m, 1.0);
+  add("VLEM", cfg_.state_fault.dv_mps, 0.01);
 }
 
 void LgcComponent::publish_downlink(const lgcb::frame_clock_t& clock) {

@@ -53,6 +53,7 @@ class LgcComponent final : public sim::Component {
 
  private:
   void publish_downlink(const lgcb::frame_clock_t& clock);
+  void apply_state_fault();
   void size_downlink_message();
 
   bus::Bus& bus_;
@@ -68,6 +69,7 @@ class LgcComponent final : public sim::Component {
   double duty_max_ = 0;
   std::size_t alarms_sent_ = 0;
   std::size_t next_gojam_ = 0;  // index into cfg_.gojam_at_s
+  bool state_fault_done_ = false;
   lgcb::lgc_downlink_t msg_{};
 };
 

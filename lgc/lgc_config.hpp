@@ -21,6 +21,7 @@
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/abort_config.hpp"
 #include "lgc/programs/uplink_send_config.hpp"
+#include "lgc/programs/cmc_monitor_config.hpp"
 #include "sim/core/config.hpp"
 
 namespace lgc {
@@ -121,6 +122,22 @@ inline io::BusAdapterConfig navigating_bus() {
   return b;
 }
 
+// A deliberately wrong state (a test of the monitoring, docs/csm-computer.md): at at_s the bench
+// adds dr, dv to the computer's own navigated state (SERVICER's RN, VN and RLEM, VLEM), once, as
+// a fault from outside would (the GOJAM's kind of injection). at_s < 0: none.
+struct StateFault {
+  double at_s = -1.0;
+  std::array<double, 3> dr_m{0.0, 0.0, 0.0};
+  std::array<double, 3> dv_mps{0.0, 0.0, 0.0};
+
+  template <class A>
+  void visit(A& a) {
+    a.field("at_s", at_s, "time of the corruption, < 0 for none [s]");
+    a.field("dr_m", dr_m, "added to the position, MCI [m]");
+    a.field("dv_mps", dv_mps, "added to the velocity, MCI [m/s]");
+  }
+};
+
 struct LgcConfig {
   bool enabled = true;
   // Started at power-up, in order, through the program registry (lgc/programs/program_table.cpp).
@@ -143,7 +160,9 @@ struct LgcConfig {
   programs::DoiConfig doi;  // the descent-orbit injection's targets (programs has doi)
   programs::AbortConfig abort;  // P70/P71's pad load: the time-of-arrival polynomial (programs has abort)
   programs::DskyConfig dsky;  // PINBALL's timing and the programs started by V37 (programs has pinball)
-  programs::UplinkSendConfig uplink_send;  // the CMC's loads over the data link (programs has uplink_send)
+  programs::UplinkSendConfig uplink_send;  // the loads sent over the data link (programs has uplink_send)
+  programs::MonitorConfig monitor;  // the CMC's comparison with the LGC (programs has cmc_monitor)
+  StateFault state_fault;  // the monitoring's test: the computer's state made wrong once
 
   template <class A>
   void visit(A& a) {
@@ -173,6 +192,8 @@ struct LgcConfig {
     a.child("abort", abort);
     a.child("dsky", dsky);
     a.child("uplink_send", uplink_send);
+    a.child("monitor", monitor);
+    a.child("state_fault", state_fault);
     a.check(programs::check_v37(programs, dsky.v37).empty(), programs::check_v37(programs, dsky.v37));
   }
 };

@@ -20,6 +20,7 @@
 #include "lgc/programs/rr_acquisition.hpp"
 #include "lgc/rendezvous/word_navigator.hpp"
 #include "lgc/rendezvous/word_readout.hpp"
+#include "lgc/uplink/destinations.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs {
@@ -54,7 +55,7 @@ class CmcMonitor final : public CmcMonitorProgram {
   using Nav = wd::WordNavigator<A>;
 
   CmcMonitor(Computer& c, const LgcConfig& cfg)
-      : c_(c), cfg_(cfg.rendezvous), mu_(cfg.moon.mu_m3ps2), acq_(c.registry()) {
+      : c_(c), cfg_(cfg.rendezvous), mon_(cfg.monitor), mu_(cfg.moon.mu_m3ps2), acq_(c.registry()) {
     ErasableRegistry& reg = c.registry();
     const auto alloc = [&](const char* n, int w, int s, const char* u) { return &reg.allocate(n, w, s, u); };
     flag_ = alloc("CMFLAG", 1, 14, "");
@@ -81,8 +82,20 @@ class CmcMonitor final : public CmcMonitorProgram {
     vlem_ = find_or("VLEM", 6, 5, "m/cs");
     tlem_ = find_or("TLEM", 2, 28, "cs");
     refsmmat_ = find_or("REFSMMAT", 18, 1, "");
+    // The comparison (7.7): the LGC's report lands in RLEM, VLEM, TLEM and SIGPOS (lem_report);
+    // the judgement is MONFLAG, MONDIST, TMONFLAG (the monitor_flag load sent back), CMDISTH,
+    // CMCMPCNT, CMDISCNT.
+    sigpos_ = find_or("SIGPOS", 2, 24, "m");
+    monflag_ = find_or("MONFLAG", 1, 14, "");
+    mondist_ = find_or("MONDIST", 2, 24, "m");
+    tmonflag_ = find_or("TMONFLAG", 2, 28, "cs");
+    disth_ = alloc("CMDISTH", 2, 24, "m");
+    cmpcnt_ = alloc("CMCMPCNT", 1, 14, "");
+    discnt_ = alloc("CMDISCNT", 1, 14, "");
     Erasable& e = c.erasable();
-    for (const ErasableVar* v : {flag_, marks_, miss_}) write_sp(e, *v, 0.0);
+    for (const ErasableVar* v : {flag_, marks_, miss_, monflag_, cmpcnt_, discnt_}) write_sp(e, *v, 0.0);
+    write_dp(e, *sigpos_, 0.0);  // no report yet
+    write_dp(e, *tmonflag_, -1.0);
     write_dp(e, *tradar_, -1.0);
     write_dp(e, *tmark_, -1.0);
     acq_.init(e);
@@ -370,6 +383,7 @@ class CmcMonitor final : public CmcMonitorProgram {
     put<A>(e, *sigp_, nav.sigma_pos());
     put<A>(e, *sigv_, nav.sigma_vel());
     write_sp(e, *marks_, read_sp(e, *marks_) + 1);
+    if (mon_.compare) compare(e, nav, t_mark);
     pending_.emplace(std::move(nav));
     ctx.at_completion([this, t_mark](sim::time_ns) {
       nav_ = std::move(pending_);
@@ -378,13 +392,41 @@ class CmcMonitor final : public CmcMonitorProgram {
     return Step::done();
   }
 
+  // The two solutions compared (R-446 7.7; docs/csm-computer.md, "The disagreement flag"), on the
+  // CMC's words, after its marks at t_mark: its LEM estimate (the navigator's, B24 m) against the
+  // LGC's last report (RLEM, VLEM at TLEM, B27 m / B5 m/cs) carried to t_mark by Kepler on the
+  // words, the threshold k sqrt(SIGP^2 + SIGPOS^2) from the two filters' own sigmas (sqrt trace
+  // E_rr each: the difference of two independent estimates has E_CMC + E_LGC). The sigmas are
+  // squared at B16 m (both are far below 2^16 m) so that their squares keep their bits at B32.
+  void compare(Erasable& e, const Nav& nav, std::int32_t t_mark) {
+    using fx::dim::M;
+    const auto s_lgc = get<A, 24, M>(e, *sigpos_);
+    const std::int32_t t_rep = static_cast<std::int32_t>(std::lround(read_dp(e, *tlem_)));
+    mct::charge(kBookkeepingMct);
+    if (!(s_lgc > A::template q<24, M>(0.0)) || t_mark - t_rep > std::lround(mon_.report_max_age_s * 100.0)) return;
+    const auto [rl, vl] = conic_words(e, *rlem_, *vlem_, *tlem_, t_mark);
+    const auto d = fx::abval(nav.r() - rl);
+    const auto sc = fx::rescale<16>(nav.sigma_pos()), sl = fx::rescale<16>(s_lgc);
+    const auto rss = fx::sqrt(fx::rescale<32>(sc * sc) + fx::rescale<32>(sl * sl));
+    const auto thr = fx::rescale<24>(A::template q<4>(mon_.flag_k_sigma) * rss);
+    const bool disagree = d > thr;
+    write_sp(e, *monflag_, disagree ? 1.0 : 0.0);
+    put<A>(e, *mondist_, d);
+    write_dp(e, *tmonflag_, static_cast<double>(t_mark));
+    put<A>(e, *disth_, thr);
+    write_sp(e, *cmpcnt_, read_sp(e, *cmpcnt_) + 1);
+    if (disagree) write_sp(e, *discnt_, read_sp(e, *discnt_) + 1);
+  }
+
   Computer& c_;
   RendezvousConfig cfg_;
+  MonitorConfig mon_;
   double mu_;
   RrAcquisition acq_;
   const ErasableVar *flag_, *cduc_, *rrc_, *tradar_, *rdot_, *mcdu_, *marks_, *miss_, *tmark_, *rlem_est_, *vlem_est_,
       *sigp_, *sigv_;
   const ErasableVar *rcsm_, *vcsm_, *tcsm_, *rlem_, *vlem_, *tlem_, *refsmmat_;
+  const ErasableVar *sigpos_, *monflag_, *mondist_, *tmonflag_, *disth_, *cmpcnt_, *discnt_;
   std::optional<Nav> nav_, pending_;
   std::int32_t t_nav_cs_ = 0;
   wd::Noise<A> noise_{};
@@ -417,6 +459,17 @@ std::unique_ptr<Started> start_cmc_monitor(StartContext& ctx) {
   list.add(reg, {"CMFLAG", "CMFLAG", 0, false, 1.0, "-"});
   list.add(reg, {"RRSRCH", "RRSRCH", 0, false, 1.0, "-"});
   list.add(reg, {"RRLOSS", "RRLOSS", 0, false, 1.0, "-"});
+  if (ctx.cfg.monitor.compare) {
+    namespace ul = lgc::uplink;
+    ul::add_once(list, reg, downlink::Entry{"MONFLAG", "MONFLAG", 0, false, 1.0, "-"});
+    ul::add_once(list, reg, downlink::Entry{"MONDIST", "MONDIST", 0, true, downlink::kFtPerM, "ft"});
+    ul::add_once(list, reg, downlink::Entry{"TMONFLAG", "TMONFLAG", 0, true, downlink::kSPerCs, "s"});
+    list.add(reg, {"CMDISTH", "CMDISTH", 0, true, downlink::kFtPerM, "ft"});
+    list.add(reg, {"CMCMPCNT", "CMCMPCNT", 0, false, 1.0, "-"});
+    list.add(reg, {"CMDISCNT", "CMDISCNT", 0, false, 1.0, "-"});
+    list.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
+    list.add(reg, {"TLEM", "TLEM", 0, true, downlink::kSPerCs, "s"});
+  }
   return hold(std::move(p));
 }
 

@@ -240,6 +240,10 @@ std::unique_ptr<Started> start_uplink(StartContext& ctx) {
   for (const char* n : {"UPACC", "UPSEQ", "UPLAST", "UPLOCK", "UPRJCCC", "UPRJFMT", "UPRJTRN", "UPRJSUM", "UPRJSEQ"})
     ctx.downlink.add(reg, {n, n, 0, false, 1.0, "-"});
   ctx.downlink.add(reg, {"TUPLAST", "TUPLAST", 0, true, downlink::kSPerCs, "s"});
+  // The monitoring's flag as the CMC last sent it (docs/csm-computer.md, "The disagreement flag").
+  ul::add_once(ctx.downlink, reg, downlink::Entry{"MONFLAG", "MONFLAG", 0, false, 1.0, "-"});
+  ul::add_once(ctx.downlink, reg, downlink::Entry{"MONDIST", "MONDIST", 0, true, downlink::kFtPerM, "ft"});
+  ul::add_once(ctx.downlink, reg, downlink::Entry{"TMONFLAG", "TMONFLAG", 0, true, downlink::kSPerCs, "s"});
   return hold(std::move(u));
 }
 

@@ -13,22 +13,30 @@
 namespace lgc::programs {
 
 // What a load carries (lgc/uplink/uplink_format.hpp's LoadType, in its order).
-enum class UplinkLoad : std::int8_t { lem_state, csm_state, target, maneuver };
-constexpr auto enum_names(UplinkLoad) { return cfg::names("lem_state", "csm_state", "target", "maneuver"); }
+enum class UplinkLoad : std::int8_t { lem_state, csm_state, target, maneuver, lem_report, monitor_flag };
+constexpr auto enum_names(UplinkLoad) {
+  return cfg::names("lem_state", "csm_state", "target", "maneuver", "lem_report", "monitor_flag");
+}
 
 struct UplinkSendItem {
   double at_s = 0.0;              // the CMC composes the block at this time and starts sending it
   UplinkLoad load = UplinkLoad::csm_state;
   // 0: the next number (one above the last sent); N: this number (a test resends an old load).
   int sequence = 0;
+  // > 0: sent again every repeat_s from at_s on, each with the next number (the monitoring's
+  // reports and flags); 0: once.
+  double repeat_s = 0.0;
 
   template <class A>
   void visit(A& a) {
     a.field("at_s", at_s, "time the CMC composes and starts sending the load [s]");
     a.check(at_s >= 0.0, "must not be negative");
-    a.field("load", load, "lem_state | csm_state | target | maneuver [-]");
+    a.field("load", load, "lem_state | csm_state | target | maneuver | lem_report | monitor_flag [-]");
     a.field("sequence", sequence, "the load's sequence number, 0 for the next [-]");
     a.check(sequence >= 0 && sequence <= 16383, "must be within 0..16383");
+    a.field("repeat_s", repeat_s, "send again every repeat_s from at_s, 0 for once [s]");
+    a.check(repeat_s == 0.0 || (repeat_s >= 1.0 && repeat_s <= 162.0), "must be 0 or within 1..162 s (one Waitlist call)");
+    a.check(repeat_s == 0.0 || sequence == 0, "a repeated load takes the next number each time: sequence must be 0");
   }
 };
 

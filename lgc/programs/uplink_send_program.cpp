@@ -59,9 +59,7 @@ class UplinkSend final : public UplinkSendProgram {
 
   void start() override {
     for (const UplinkSendItem& item : cfg_.loads)
-      c_.schedule_task_at(sim::from_seconds(item.at_s), "UPSEND", [this, item](Context& ctx) {
-        ctx.novac("UPSEND", kSendPriority, [this, item](Context& c2) { return compose(c2, item); });
-      });
+      c_.schedule_task_at(sim::from_seconds(item.at_s), "UPSEND", [this, item](Context& ctx) { fire(ctx, item); });
   }
 
   UplinkSendReadout readout() const override {
@@ -72,6 +70,14 @@ class UplinkSend final : public UplinkSendProgram {
  private:
   static int sp(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
   static void put(Erasable& e, const ErasableVar& v, int x) { e.write(v.address, sp_raw(x)); }
+
+  // The load's time: its composition as a job; a repeated load's next time on the Waitlist.
+  void fire(Context& ctx, const UplinkSendItem& item) {
+    mct::charge(5 * cb::kTwo);
+    ctx.novac("UPSEND", kSendPriority, [this, item](Context& c2) { return compose(c2, item); });
+    if (item.repeat_s > 0)
+      ctx.waitlist(static_cast<int>(std::lround(item.repeat_s * 100.0)), "UPSEND", [this, item](Context& c2) { fire(c2, item); });
+  }
 
   // UPSEND: the block from the computer's words (its payload read as the words are, not recomputed).
   Step compose(Context& ctx, const UplinkSendItem& item) {

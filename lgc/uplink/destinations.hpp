@@ -32,4 +32,13 @@ inline std::vector<std::vector<const ErasableVar*>> destinations(ErasableRegistr
   return out;
 }
 
+// Adds a downlink entry unless one of that name is on the list (the sender, the receiver and the
+// monitoring share words).
+template <class List, class Entry>
+void add_once(List& list, const ErasableRegistry& reg, Entry e) {
+  for (const auto& x : list.entries())
+    if (x.name == e.name) return;
+  list.add(reg, std::move(e));
+}
+
 }  // namespace lgc::uplink

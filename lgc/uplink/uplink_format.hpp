@@ -12,7 +12,8 @@
 // RSET first clears a lock-out left by a bad word (the flown ERROR RESET, code 22 octal) and ends
 // any block a link outage cut short. UPBUFF's words (the bench's layout; P27's UPBUFF held 20):
 //   0        N: the number of words after it (type, sequence, payload, checksum)
-//   1        the load's type (LoadType)
+//   1        the load's type (LoadType: 1 LEM state, 2 CSM state, 3 target, 4 maneuver,
+//            5 the LGC's LEM report, 6 the CMC's disagreement flag)
 //   2        its sequence number (1, 2, ...: a load with a number not above the last applied is
 //            refused: a replay or an old load)
 //   3..N-1   the payload: the destination's erasable words, as they are in the sender's erasable
@@ -50,7 +51,7 @@ inline constexpr std::optional<std::uint16_t> inlink_char(std::uint16_t w) {
 
 // What a load carries and where it lands in the receiver's erasable (by name: the receiver finds
 // each destination in its registry, or allocates it when no program of its own holds it).
-enum class LoadType : std::uint16_t { lem_state = 1, csm_state = 2, target = 3, maneuver = 4 };
+enum class LoadType : std::uint16_t { lem_state = 1, csm_state = 2, target = 3, maneuver = 4, lem_report = 5, monitor_flag = 6 };
 struct Destination {
   const char* name;
   int words;
@@ -60,7 +61,7 @@ struct Destination {
 struct LoadLayout {
   LoadType type;
   const char* what;
-  std::array<Destination, 3> dest;  // in payload order; words 0 ends the list
+  std::array<Destination, 4> dest;  // in payload order; words 0 ends the list
   int payload_words() const {
     int n = 0;
     for (const auto& d : dest) n += d.words;
@@ -69,12 +70,22 @@ struct LoadLayout {
 };
 // The LEM's and CSM's states as SERVICER keeps them (RLEM B27 m, VLEM B5 m/cs, TLEM B28 cs);
 // the target: T_A (B28 cs) and R_CM(T_A) (B27 m); the maneuver: Delta-V (B7 m/cs, reference axes)
-// and its TIG (B28 cs).
+// and its TIG (B28 cs). The monitoring's two (docs/csm-computer.md, "The disagreement flag"): the
+// LGC's report of its LEM state with its navigation sigma (P20's SIGPOS, B24 m), 20 words, all of
+// UPBUFF; and the CMC's judgement sent back: the flag, the distance between the two estimates
+// (B24 m) and the time it was judged at (B28 cs).
+inline constexpr Destination kNone{"", 0, 0, ""};
 inline constexpr LoadLayout kLayouts[] = {
-    {LoadType::lem_state, "LEM state vector", {{{"RLEM", 6, 27, "m"}, {"VLEM", 6, 5, "m/cs"}, {"TLEM", 2, 28, "cs"}}}},
-    {LoadType::csm_state, "CSM state vector", {{{"RCSM", 6, 27, "m"}, {"VCSM", 6, 5, "m/cs"}, {"TCSM", 2, 28, "cs"}}}},
-    {LoadType::target, "rendezvous target", {{{"UPTARR", 2, 28, "cs"}, {"UPRAIM", 6, 27, "m"}, {"", 0, 0, ""}}}},
-    {LoadType::maneuver, "maneuver command", {{{"UPDELV", 6, 7, "m/cs"}, {"UPTIG", 2, 28, "cs"}, {"", 0, 0, ""}}}},
+    {LoadType::lem_state, "LEM state vector", {{{"RLEM", 6, 27, "m"}, {"VLEM", 6, 5, "m/cs"}, {"TLEM", 2, 28, "cs"}, kNone}}},
+    {LoadType::csm_state, "CSM state vector", {{{"RCSM", 6, 27, "m"}, {"VCSM", 6, 5, "m/cs"}, {"TCSM", 2, 28, "cs"}, kNone}}},
+    {LoadType::target, "rendezvous target", {{{"UPTARR", 2, 28, "cs"}, {"UPRAIM", 6, 27, "m"}, kNone, kNone}}},
+    {LoadType::maneuver, "maneuver command", {{{"UPDELV", 6, 7, "m/cs"}, {"UPTIG", 2, 28, "cs"}, kNone, kNone}}},
+    {LoadType::lem_report,
+     "the LGC's LEM state and sigma",
+     {{{"RLEM", 6, 27, "m"}, {"VLEM", 6, 5, "m/cs"}, {"TLEM", 2, 28, "cs"}, {"SIGPOS", 2, 24, "m"}}}},
+    {LoadType::monitor_flag,
+     "the CMC's disagreement flag",
+     {{{"MONFLAG", 1, 14, ""}, {"MONDIST", 2, 24, "m"}, {"TMONFLAG", 2, 28, "cs"}, kNone}}},
 };
 inline const LoadLayout* layout_of(std::uint16_t type) {
   for (const auto& l : kLayouts)

@@ -147,4 +147,98 @@ TEST(CmcMonitor, TheLemIsTheSameWithOrWithoutTheCsmMonitoringIt) {
   EXPECT_EQ(a["lem_lgc"].dump(), b["lem_lgc"].dump());
 }
 
+// ---- the disagreement flag (item 3) ----
+
+struct FlagRun {
+  nlohmann::ordered_json summary;
+  double first_cmc_flag_s = -1, first_lgc_flag_s = -1;  // first downlink showing MONFLAG = 1
+  double last_cmc_compare_s = -1;
+  struct Compared {
+    double t_s, dist_ft, report_t_s;  // TMONFLAG, MONDIST, and the LGC report's epoch (TLEM) it used
+    double threshold_ft;              // CMDISTH
+  };
+  std::vector<Compared> cmc_dist;
+  std::vector<Estimate> lgc, cmc;
+};
+
+FlagRun flag_run(std::vector<std::string> sets) {
+  auto sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/cmc_monitor_flag_case01.yaml", sets);
+  FlagRun f;
+  bench::RunOptions ro;
+  ro.on_bus = [&](bus::Bus& b) {
+    b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [&](const lgcb::lgc_downlink_t& m) {
+      if (value(m, "MONFLAG") == 1 && f.first_lgc_flag_s < 0) f.first_lgc_flag_s = sim::to_seconds(m.t_ns);
+      if (value(m, "MARKCNT") < 1) return;
+      const Estimate e = estimate(m, "RNMARK", "VNMARK", "TMARK", "SIGPOS", "SIGVEL");
+      if (f.lgc.empty() || f.lgc.back().t_s != e.t_s) f.lgc.push_back(e);
+    });
+    b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [&](const lgcb::lgc_downlink_t& m) {
+      if (value(m, "MONFLAG") == 1 && f.first_cmc_flag_s < 0) f.first_cmc_flag_s = sim::to_seconds(m.t_ns);
+      const double t = value(m, "TMONFLAG");
+      if (t > 0 && (f.cmc_dist.empty() || f.cmc_dist.back().t_s != t)) f.cmc_dist.push_back({t, value(m, "MONDIST"), value(m, "TLEM"), value(m, "CMDISTH")});
+      if (value(m, "CMMARKS") < 1) return;
+      const Estimate e = estimate(m, "CMRLEM", "CMVLEM", "CMTMARK", "CMSIGP", "CMSIGV");
+      if (f.cmc.empty() || f.cmc.back().t_s != e.t_s) f.cmc.push_back(e);
+    });
+  };
+  f.summary = bench::run_scenario(sc, ro).summary;
+  return f;
+}
+
+TEST(CmcMonitorFlag, TheNominalCoastIsNeverFlaggedAndTheCmcsDistanceIsTheTestsOwn) {
+  const FlagRun f = flag_run({});
+  const auto& c = f.summary["csm_cmc"]["values"];
+  EXPECT_GE(c["CMCMPCNT"].get<double>(), 30);
+  EXPECT_EQ(c["CMDISCNT"].get<double>(), 0);
+  EXPECT_LT(f.first_cmc_flag_s, 0);
+  EXPECT_LT(f.first_lgc_flag_s, 0);
+  // The flags reached the LGC: its downlink carries the CMC's last judgement.
+  const auto& l = f.summary["lem_lgc"]["values"];
+  EXPECT_GT(l["TMONFLAG_s"].get<double>(), 2100 - 60 - 25);
+  EXPECT_EQ(l["UPRJCCC"].get<double>() + l["UPRJFMT"].get<double>() + l["UPRJTRN"].get<double>() + l["UPRJSUM"].get<double>() +
+                l["UPRJSEQ"].get<double>(),
+            0);
+  // The CMC's distance (its words: the LGC's last report carried by Kepler) against the test's
+  // (the LGC's last mark-time estimate before that report, carried by RK4 in double to the CMC's
+  // mark): the report is that estimate carried on by SERVICER (2 s Average-G steps, RLEM's B27
+  // words: half a metre), so the two are the same distance to within a few feet.
+  int checked = 0;
+  double worst_ft = 0;
+  double worst_ratio = 0;
+  for (const auto& [t, dist_ft, report_t, thr_ft] : f.cmc_dist) {
+    worst_ratio = std::max(worst_ratio, dist_ft / thr_ft);
+    const Estimate* cm = nullptr;
+    for (const Estimate& x : f.cmc)
+      if (std::fabs(x.t_s - t) < 1e-6) cm = &x;
+    const Estimate* lg = nullptr;
+    for (const Estimate& x : f.lgc)
+      if (x.t_s <= report_t) lg = &x;
+    if (cm == nullptr || lg == nullptr) continue;
+    const auto [rl, vl] = rk4(lg->r_m, lg->v_mps, t - lg->t_s);
+    const double d_ft = (rl - cm->r_m).norm() / kFtToM;
+    EXPECT_NEAR(dist_ft, d_ft, 10.0) << "comparison at " << t << " s";
+    worst_ft = std::max(worst_ft, std::fabs(d_ft - dist_ft));
+    ++checked;
+  }
+  std::printf("worst |MONDIST - test's distance| %.2f ft over %d comparisons; largest MONDIST / CMDISTH %.2f\n", worst_ft,
+              checked, worst_ratio);
+  EXPECT_GE(checked, 20);
+}
+
+TEST(CmcMonitorFlag, AWrongLgcStateIsFlaggedOnBothDownlinksWithinTwoMarkCycles) {
+  // 10 km added to the LGC's LEM position once at 900 s (about 4 of the LGC's sigmas there); the
+  // run ends at 1200 s.
+  const FlagRun f = flag_run({"duration_s=1200", "lem.lgc.state_fault.at_s=900", "lem.lgc.state_fault.dr_m=[10000,0,0]"});
+  const double cycle_s = 60.0;
+  ASSERT_GT(f.first_cmc_flag_s, 900.0) << "no flag before the fault";
+  EXPECT_LE(f.first_cmc_flag_s - 900.0, 2 * cycle_s);
+  ASSERT_GT(f.first_lgc_flag_s, 900.0);
+  EXPECT_LE(f.first_lgc_flag_s - 900.0, 2 * cycle_s);
+  std::printf("fault at 900 s: flagged by the CMC at %.2f s, on the LGC's downlink at %.2f s\n", f.first_cmc_flag_s,
+              f.first_lgc_flag_s);
+  for (const auto& c : f.cmc_dist)
+    if (c.t_s > 840) std::printf("  compared at %.2f s (report of %.2f s): MONDIST %.0f ft, threshold %.0f ft\n", c.t_s, c.report_t_s, c.dist_ft, c.threshold_ft);
+  EXPECT_GE(f.summary["csm_cmc"]["values"]["CMDISCNT"].get<double>(), 1);
+}
+
 }  // namespace
