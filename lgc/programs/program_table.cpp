@@ -16,6 +16,7 @@
 #include "lgc/programs/uplink_program.hpp"
 #include "lgc/programs/uplink_send_program.hpp"
 #include "lgc/programs/cmc_monitor_program.hpp"
+#include "lgc/uplink/destinations.hpp"
 
 namespace lgc::programs {
 namespace {
@@ -99,6 +100,13 @@ std::string check_program_list(const std::vector<std::string>& programs) {
     if (std::find(programs.begin(), it, *it) != it) return "program '" + *it + "' is listed twice";
     if (!e->runs_in.empty() && std::find(programs.begin(), it, e->runs_in) == it)
       return *it + " runs in " + std::string(e->runs_in) + ": list " + std::string(e->runs_in) + " before " + *it;
+    // The data link's programs find the words their loads carry in the programs that own them.
+    if (*it == "uplink" || *it == "uplink_send") {
+      const std::string order = uplink::owners_listed_before(programs, *it);
+      if (!order.empty()) return order;
+    }
+    if (*it == "uplink_send" && std::find(programs.begin(), programs.end(), "aimpoint") != programs.end())
+      return "uplink_send and aimpoint share restart group 4: list one of them";
   }
   return "";
 }

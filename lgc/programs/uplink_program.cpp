@@ -229,11 +229,9 @@ class Uplink final : public UplinkProgram {
 std::unique_ptr<UplinkProgram> make_uplink_program(Computer& c) { return std::make_unique<Uplink>(c); }
 
 std::unique_ptr<Started> start_uplink(StartContext& ctx) {
-  // SERVICER holds the state vectors: it must allocate them first.
-  const auto& p = ctx.cfg.programs;
-  const bool servicer_listed = std::find(p.begin(), p.end(), "servicer") != p.end();
-  if (servicer_listed && ctx.started.find<Servicer>() == nullptr)
-    throw std::invalid_argument("uplink writes SERVICER's state vectors: list servicer before uplink");
+  // SERVICER, P20 and the monitoring hold some of the destination words: they allocate them first.
+  const std::string order = ul::owners_listed_before(ctx.cfg.programs, "uplink");
+  if (!order.empty()) throw std::invalid_argument(order);
   std::unique_ptr<UplinkProgram> u = make_uplink_program(ctx.computer);
   u->start();
   const ErasableRegistry& reg = ctx.computer.registry();

@@ -1,6 +1,8 @@
 #include "lgc/programs/uplink_send_program.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "lgc/downlink/downlink_list.hpp"
@@ -23,6 +25,9 @@ constexpr mct_t kPerWordMct = 4 * cb::kTwo;
 constexpr mct_t kCharOutMct = 15 * cb::kTwo;
 constexpr int kSendPriority = 20;
 constexpr int kBusyRetryCs = 100;
+// Restart group 4 (the aim point program's in the LGC: the two are never listed together, the
+// program list's check says so), phase 1 from power-up.
+constexpr int kGroup = 4, kRestartPriority = 30;
 
 class UplinkSend final : public UplinkSendProgram {
  public:
@@ -58,6 +63,8 @@ class UplinkSend final : public UplinkSendProgram {
   }
 
   void start() override {
+    c_.restart_table().define_job(kGroup, 1, JobSpec{"UPSRSTRT", kRestartPriority, false, [this](Context& ctx) { return restart(ctx); }, 0});
+    c_.phase_change(kGroup, 1);
     for (const UplinkSendItem& item : cfg_.loads)
       c_.schedule_task_at(sim::from_seconds(item.at_s), "UPSEND", [this, item](Context& ctx) { fire(ctx, item); });
   }
@@ -70,6 +77,25 @@ class UplinkSend final : public UplinkSendProgram {
  private:
   static int sp(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
   static void put(Erasable& e, const ErasableVar& v, int x) { e.write(v.address, sp_raw(x)); }
+
+  // Restart group 4: the block in flight is dropped (the receiver refuses what it got of it at the
+  // next block's RSET) and the loads' times are set again on the Waitlist: each repeated load at
+  // its next time, each single load whose time has not come. A single load whose time had come
+  // before the restart is not sent again.
+  Step restart(Context& ctx) {
+    mct::charge(30 * cb::kTwo);
+    Erasable& e = ctx.erasable();
+    put(e, *busy_, 0);
+    put(e, *chr_, 0);
+    const double now_s = sim::to_seconds(ctx.time());
+    for (const UplinkSendItem& item : cfg_.loads) {
+      double t = item.at_s;
+      if (t <= now_s && item.repeat_s > 0) t += std::ceil((now_s - t) / item.repeat_s + 1e-9) * item.repeat_s;
+      if (t <= now_s) continue;
+      ctx.waitlist_at(sim::from_seconds(t), "UPSEND", [this, item](Context& c2) { fire(c2, item); });
+    }
+    return Step::done();
+  }
 
   // The load's time: its composition as a job; a repeated load's next time on the Waitlist.
   void fire(Context& ctx, const UplinkSendItem& item) {
@@ -134,6 +160,8 @@ std::unique_ptr<UplinkSendProgram> make_uplink_send_program(Computer& c, const L
 }
 
 std::unique_ptr<Started> start_uplink_send(StartContext& ctx) {
+  const std::string order = ul::owners_listed_before(ctx.cfg.programs, "uplink_send");
+  if (!order.empty()) throw std::invalid_argument(order);
   std::unique_ptr<UplinkSendProgram> p = make_uplink_send_program(ctx.computer, ctx.cfg);
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();

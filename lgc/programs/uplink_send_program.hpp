@@ -7,7 +7,8 @@
 // character every char_interval_cs as an INLINK word on channel 34 (the downlink word register,
 // DNTM1, standing for the computer's side of the data link), which the bus adapter publishes on
 // <V>_UPLINK_TX. A block composed while the previous is still going out waits for it.
-// The state words it sends are found by name when a program listed before holds them (SERVICER's
+// Restart group 4 (phase 1 from power-up): a restart drops the block in flight and sets the loads'
+// times again (uplink_send_program.cpp). The state words it sends are found by name when a program listed before holds them (SERVICER's
 // RLEM ... TCSM); only the ones it allocates itself are written from the load at power-up.
 //
 // Erasable block:

@@ -32,6 +32,21 @@ inline std::vector<std::vector<const ErasableVar*>> destinations(ErasableRegistr
   return out;
 }
 
+// Why `self` cannot start yet ("" if it can): a listed program that owns some of the load's
+// destination words (SERVICER's states, P20's SIGPOS, the CMC's monitoring words) must be listed
+// before it, so that it allocates them and this program finds them.
+inline std::string owners_listed_before(const std::vector<std::string>& programs, const std::string& self) {
+  const auto at = [&](const char* p) {
+    for (std::size_t i = 0; i < programs.size(); ++i)
+      if (programs[i] == p) return static_cast<long>(i);
+    return -1L;
+  };
+  const long me = at(self.c_str());
+  for (const char* owner : {"servicer", "p20", "cmc_monitor"})
+    if (at(owner) > me) return std::string(owner) + " holds words " + self + " reads or writes: list " + owner + " before " + self;
+  return "";
+}
+
 // Adds a downlink entry unless one of that name is on the list (the sender, the receiver and the
 // monitoring share words).
 template <class List, class Entry>

@@ -315,6 +315,26 @@ TEST(DataLink, ARestartOfTheLgcDuringABlockNeverAppliesPartOfIt) {
   }
 }
 
+TEST(DataLink, ARestartOfTheSenderCutsItsBlockAndItCarriesOnWithTheNextTimes) {
+  // The CMC's GOJAM at 1.5 s, in the middle of the 1.0 s block: its restart group drops the
+  // block and sets the repeated load again (4.0 s, 7.0 s). The LGC refuses the cut block at the
+  // 4.0 s block's RSET and lands the two after it.
+  auto cmc = cmc_config({{1.0, UplinkLoad::csm_state, 0, 3.0}});
+  cmc.gojam_at_s = {1.5};
+  Link l(lgc_config(), cmc);
+  const auto before = snapshot(l.lgc, {"RCSM", "VCSM", "TCSM"});
+  l.run_s(3.5);
+  EXPECT_EQ(value(l.cmc, "UPOBUSY"), 0);
+  EXPECT_EQ(value(l.lgc, "UPACC"), 0);
+  EXPECT_EQ(snapshot(l.lgc, {"RCSM", "VCSM", "TCSM"}), before);
+  l.run_s(5.0);
+  EXPECT_EQ(l.cmc.computer().restarts().hardware, 1);
+  EXPECT_EQ(value(l.lgc, "UPRJTRN"), 1);
+  EXPECT_EQ(value(l.lgc, "UPACC"), 2);
+  EXPECT_EQ(value(l.cmc, "UPOSENT"), 2);
+  for (const char* n : kCsmState) EXPECT_EQ(words(l.lgc, n), words(l.cmc, n)) << n;
+}
+
 TEST(DataLink, TheOtherWayTheLgcsOwnStateReachesTheCmc) {
   // LEM -> CSM: the LGC sends its LEM state vector with the same sender, the CMC receives it with
   // the same receiver (docs/csm-computer.md, "The LEM -> CSM direction").
@@ -350,6 +370,19 @@ TEST(DataLink, TheCountsReachTheSummary) {
   EXPECT_EQ(v["UPACC"].get<double>(), 2);
   EXPECT_EQ(v["UPRJSUM"].get<double>(), 1);
   EXPECT_EQ(s["csm_cmc"]["values"]["UPOSENT"].get<double>(), 3);
+}
+
+TEST(DataLink, ALinkProgramListedBeforeTheOwnerOfItsWordsIsRefusedAtLoad) {
+  // P20 owns SIGPOS, which the LGC's report carries: the sender must come after it.
+  try {
+    bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/cmc_monitor_flag_case01.yaml",
+                         {"lem.lgc.programs=[servicer, uplink_send, p20, uplink]"});
+    ADD_FAILURE() << "accepted";
+  } catch (const cfg::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cmc_monitor_flag_case01.yaml: lem.lgc.programs: p20 holds words uplink_send reads or writes: list p20 before uplink_send"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(DataLink, TheComputersInTheirOwnProcessesOverUdpmGiveTheSameSummary) {

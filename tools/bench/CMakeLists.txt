@@ -41,6 +41,12 @@ target_link_libraries(bench_chain PRIVATE lgcb::runner lgcb_warnings)
 target_compile_definitions(bench_chain PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_chain ----
 
+# ---- bench_two_computers: the LEM active, the CSM monitoring, against 1500x (issue 16, Speed) ----
+add_executable(bench_two_computers bench_two_computers.cpp)
+target_link_libraries(bench_two_computers PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_two_computers PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_two_computers ----
+
 # ---- bench_descent: the powered landing against 2000x real time (issue 14, Speed) ----
 add_executable(bench_descent bench_descent.cpp)
 target_link_libraries(bench_descent PRIVATE lgcb::runner lgcb_terrain_gen lgcb_warnings)
