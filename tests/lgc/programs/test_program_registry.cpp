@@ -49,7 +49,8 @@ TEST(ProgramRegistry, EveryEntryIsFoundByItsNameAndConfiguredByAChildOfTheLoad) 
 
 TEST(ProgramRegistry, AnUnknownProgramIsRefusedWithTheKnownOnes) {
   EXPECT_EQ(load_error("programs: [servicer, p70]\n"),
-            "scenario.yaml: lem.lgc.programs: unknown program 'p70' (known: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball)");
+            "scenario.yaml: lem.lgc.programs: unknown program 'p70' (known: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send, "
+            "cmc_monitor)");
 }
 
 TEST(ProgramRegistry, TheLandingNeedsTheThrottleOnTheThrustCounter) {
