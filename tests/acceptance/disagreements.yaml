@@ -30,42 +30,16 @@ disagreements:
     arithmetic: "double harness (lgc/targeting, reference instance; the flight instance agrees within one 2 s row)"
     cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. Running the program with the out-of-plane angle scaled by 0.8 gives 137.2 s and 59.4 s, and Fig. 6.13's Delta V2 too: R-446's Sec. 5.4/6.4 results behave as if the injection point were 0.8 I0 out of the CSM plane (the I0 reading, as Fig. 6.8's Delta V2); Sec. 7.4's 2.2 deg ascent points the other way. No factor is applied."
     docs: "docs/lgc-aimpoint.md#fig-58-not-reproduced"
-  - id: fig6_13.delay_0s.dv2.lgc
-    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
-    units: "fps"
-    r446_value: 140
-    measured: 124.5853474
-    difference: -15.4147  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00012
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_0s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
-    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
-    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
-    docs: "docs/lgc-ascent.md#known-disagreements"
-  - id: fig6_13.delay_0s.dv2.ref
-    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
-    units: "fps"
-    r446_value: 140
-    measured: 124.418815
-    difference: -15.5812  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00012
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_0s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
-    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
-    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
-    docs: "docs/lgc-ascent.md#known-disagreements"
   - id: fig6_13.delay_100s.h_perilune.lgc
     r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
     units: "ft"
     r446_value: 21200
-    measured: 16218.65984
-    difference: -4981.340158  # measured - r446_value; the check: check |ours - R-446| <= 3000
-    band: 0.0162
+    measured: 16229.5409
+    difference: -4970.46  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.016
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_100s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_100s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -73,12 +47,12 @@ disagreements:
     r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
     units: "ft"
     r446_value: 21200
-    measured: 16519.88826
-    difference: -4680.11  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    measured: 16548.32324
+    difference: -4651.68  # measured - r446_value; the check: check |ours - R-446| <= 3000
     band: 0.017
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_100s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_100s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -86,12 +60,12 @@ disagreements:
     r446: "Fig. 6.13, launch delay 80 s, perilune altitude"
     units: "ft"
     r446_value: 36200
-    measured: 32296.83245
-    difference: -3903.167546  # measured - r446_value; the check: check |ours - R-446| <= 3000
-    band: 0.0323
+    measured: 32322.36162
+    difference: -3877.64  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    band: 0.032
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved from 16152.47 on 2026-12-24: this row's first cycles predict the burnout before the guidance clock's origin, where ascent_intercept.hpp now forms the free-fall time at B28 from the two times rounded to the centisecond (the abort's free fall needs it); the perilune moves 66 ft with that 1 cs; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -99,12 +73,12 @@ disagreements:
     r446: "Fig. 6.13, launch delay 80 s, perilune altitude"
     units: "ft"
     r446_value: 36200
-    measured: 32612.5506
-    difference: -3587.45  # measured - r446_value; the check: check |ours - R-446| <= 3000
+    measured: 32636.34002
+    difference: -3563.66  # measured - r446_value; the check: check |ours - R-446| <= 3000
     band: 0.033
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_80s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_ascent_fig6_13 Rows/AscentFig6_13.LaunchDelayRow/delay_80s; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "Our alpha1 is 0.06-0.10 deg below R-446's on every row, and at -1.1 to -1.4 deg the perilune moves about 40,000 ft per degree. Traced to the powered range (9.86 deg against R-446's 164 nm = 9.99 deg), which the p1/p2 steering profile sets (R-446's p-functions are not given)."
     docs: "docs/lgc-ascent.md#known-disagreements"
@@ -112,12 +86,12 @@ disagreements:
     r446: "Fig. 6.14 / Sec. 6.4, dV_T(0 s) - dV_T(90 s delay), 'only 31 ft/sec'"
     units: "fps"
     r446_value: 31
-    measured: 29.16366381
-    difference: -1.83634  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 2.9e-05
+    measured: 25.89916741
+    difference: -5.10083  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 2.6e-05
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_14 AscentFig6_14.LaunchDelayTrends; no random draw; recorded 2026-12-22 at main 63f4b49 + this change"
+    run: "test_ascent_fig6_14 AscentFig6_14.LaunchDelayTrends; no random draw; recorded 2026-12-22 at main 63f4b49 + this change; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "Found by tightening the bound (issue 18 item 6; it was +/-15 fps, 48 %). Not traced. The documented candidates: Delta V2's offset from R-446 changes with the delay (the I0 reading: in Fig. 6.13 it goes from -15.6 to -1.3 fps over 0-100 s), and Delta V lost follows our steering profile; both enter dV_T."
     docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
@@ -125,54 +99,15 @@ disagreements:
     r446: "Fig. 6.15, Delta V lost: difference between the +/- injection flight-path angles (Figs. 6.8, 6.10)"
     units: "fps"
     r446_value: 10
-    measured: 3.080659895
-    difference: -6.91934  # measured - r446_value; the check: check |ours - R-446| <= 5
-    band: 3.1e-06
+    measured: 1.858705835
+    difference: -8.14129  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 1.9e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_8 AscentFig6_12.AccelerationsAndCutoffBand; no random draw; recorded 2026-12-22 at main 63f4b49 + this change"
+    run: "test_ascent_fig6_8 AscentFig6_12.AccelerationsAndCutoffBand; no random draw; recorded 2026-12-22 at main 63f4b49 + this change; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
     cause: "Found by tightening the bound (issue 18 item 6; it was |d| < 20 fps). Delta V lost is 473.0 fps (+0.20 deg) and 476.1 fps (-0.22 deg) against R-446's ~460: our p1 = 1, p2 = T - t steering sweeps the thrust angle from 38 deg to -15 deg inertial, R-446's undisclosed p-functions 'slowly' to about 10 deg below the horizontal; the gravity loss of each ascent, and so their difference, follows the profile. Not traced further."
     docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
-  - id: fig6_8.dv2.flight
-    r446: "Fig. 6.8, Delta V2"
-    units: "fps"
-    r446_value: 140
-    measured: 124.403875
-    difference: -15.5961  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00012
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_8 AscentFig6_8.DeltaV2Flight; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
-    arithmetic: "flight-arithmetic harness (lgc::guidance, FlightArith, on the truth simulation, outside the LGC)"
-    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
-    docs: "docs/lgc-ascent.md#known-disagreements"
-  - id: fig6_8.dv2.lgc
-    r446: "Fig. 6.8, Delta V2"
-    units: "fps"
-    r446_value: 140
-    measured: 124.5853474
-    difference: -15.4147  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00012
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_lgc_ascent LgcAscent.Fig6_8; scenarios/r446/fig6_8.yaml (its seed); recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
-    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
-    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
-    docs: "docs/lgc-ascent.md#known-disagreements"
-  - id: fig6_8.dv2.ref
-    r446: "Fig. 6.8, Delta V2"
-    units: "fps"
-    r446_value: 140
-    measured: 124.418815
-    difference: -15.5812  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00012
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_ascent_fig6_8 AscentFig6_8.DeltaV2Reference; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
-    arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
-    cause: "With the intercept met (miss of tens of feet), Delta V2 is fixed by the case geometry built from I0, not by the guidance: the planar ('wedge') reading of I0 gives -15.6 fps, the injection-offset reading +14.6 fps; R-446 lies between them and neither reading is confirmed. The targeting and the guidance read I0 in opposite senses (issue 18 item 4)."
-    docs: "docs/lgc-ascent.md#known-disagreements"
   - id: fig7_23.no_midcourse_mean_dv
     r446: "Fig. 7.23 (D-8), average Delta-V at 25 nm without midcourse corrections (74 fps)"
     units: "fps"
@@ -749,12 +684,12 @@ disagreements:
     r446: "Fig. 7.43 / 7.6.2, aim point 'shifted a total of 22.4 degrees', read as the angle to the last aim point"
     units: "deg"
     r446_value: 22.4
-    measured: 27.56831785
-    difference: 5.16832  # measured - r446_value; the check: check |ours - R-446| <= 1
+    measured: 27.56947697
+    difference: 5.16948  # measured - r446_value; the check: check |ours - R-446| <= 1
     band: 2.8e-05
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_43 RndzTermFig743.LastAimPointShiftLiteralReading; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_rndz_term_fig7_43 RndzTermFig743.LastAimPointShiftLiteralReading; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved 2026-12-24 on r446causes: the harness's coast now starts from the one I0 geometry (tools/ground/ascent_case: R'_LEM I0 off the CSM plane, t_FF from the along-track angle), I0 solved for the same 5 nm range rate, turned into the LEM-plane frame"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation, perfect navigation)"
     cause: "R-446's 22.4 deg is the CSM's travel from T_A to the end of the phase (reproduced, test FixedScheduleDeltaV). Read literally, as the angle to the last aim point R_CM(T'_A), it is 304 s past the last thrust point and ~100 s past 500 ft, hence about 5 deg more."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
@@ -762,12 +697,12 @@ disagreements:
     r446: "Fig. 7.43, duration of the terminal phase (5 nm to 500 ft) flown with explicit guidance"
     units: "s"
     r446_value: 671.2
-    measured: 763.7999573
-    difference: 92.59995734  # measured - r446_value; the check: check |ours - R-446| <= 20
-    band: 0.000764
+    measured: 763.8268748
+    difference: 92.6269  # measured - r446_value; the check: check |ours - R-446| <= 20
+    band: 0.00076
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_43 RndzTermFig743.FixedScheduleExplicitGuidance; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); re-recorded 2026-12-24 on p20merge (issue 13): the thrust points found a cycle ahead (BurnConfig::thrust_point_ahead), the aim point from the states carried to the next PIPTIME by Average-G"
+    run: "test_rndz_term_fig7_43 RndzTermFig743.FixedScheduleExplicitGuidance; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); re-recorded 2026-12-24 on p20merge (issue 13): the thrust points found a cycle ahead (BurnConfig::thrust_point_ahead), the aim point from the states carried to the next PIPTIME by Average-G; moved 2026-12-24 on r446causes: the harness's coast now starts from the one I0 geometry (tools/ground/ascent_case: R'_LEM I0 off the CSM plane, t_FF from the along-track angle), I0 solved for the same 5 nm range rate, turned into the LEM-plane frame"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation, perfect navigation)"
     cause: "Explicit guidance (7.6.1) arrives at T'_A and leaves each finite burn slower than Rdot_d, so the phase lasts about 90 s longer; R-446's timeline is that of Delta-V-hat applied as measured (7.2.4.2), which test FixedScheduleDeltaV reproduces."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
@@ -775,12 +710,12 @@ disagreements:
     r446: "Fig. 7.45, case 1, ascent-engine burn time"
     units: "s"
     r446_value: 8.9
-    measured: 8.646102276
-    difference: -0.253898  # measured - r446_value; the check: check |ours - R-446| <= 0.15
+    measured: 8.647266948
+    difference: -0.252733  # measured - r446_value; the check: check |ours - R-446| <= 0.15
     band: 8.6e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_45 RndzTermFig745.Case1BurnTimeAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
+    run: "test_rndz_term_fig7_45 RndzTermFig745.Case1BurnTimeAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072); moved 2026-12-24 on r446causes: the harness's coast now starts from the one I0 geometry (tools/ground/ascent_case: R'_LEM I0 off the CSM plane, t_FF from the along-track angle), I0 solved for the same 5 nm range rate, turned into the LEM-plane frame"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
     cause: "R-446's 8.9 s is 0.28 s above the rocket equation for its own 4480 lb, 3500 lbf, Isp 306 s and 219 fps (8.62 s); ours is that."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
@@ -788,12 +723,12 @@ disagreements:
     r446: "Fig. 7.45, case 3, coast B to E (reorientation 90 deg)"
     units: "s"
     r446_value: 15
-    measured: 11.28365625
-    difference: -3.71634  # measured - r446_value; the check: check |ours - R-446| <= 2
+    measured: 11.28361015
+    difference: -3.71639  # measured - r446_value; the check: check |ours - R-446| <= 2
     band: 1.1e-05
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
-    run: "test_rndz_term_fig7_45 RndzTermFig745.Case3ReorientationCoastAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 (11.29197619, the same at 0db9072); re-recorded 2026-12-24 on branch p20term (issue 13): the ascent engine's stop at -200 fps is now set as a cutoff is, at the first cycle that predicts it within cutoff_window_s (3 s) rather than within the 2 s cycle, so the LGC sets it before it is due; predicted from that earlier cycle's d(Rdot)/dt the stop comes 8 ms earlier and the coast B-E is 0.0083 s shorter"
+    run: "test_rndz_term_fig7_45 RndzTermFig745.Case3ReorientationCoastAgainstR446; no random draw; recorded 2026-12-22 at main 63f4b49 (11.29197619, the same at 0db9072); re-recorded 2026-12-24 on branch p20term (issue 13): the ascent engine's stop at -200 fps is now set as a cutoff is, at the first cycle that predicts it within cutoff_window_s (3 s) rather than within the 2 s cycle, so the LGC sets it before it is due; predicted from that earlier cycle's d(Rdot)/dt the stop comes 8 ms earlier and the coast B-E is 0.0083 s shorter; moved 2026-12-24 on r446causes: the harness's coast now starts from the one I0 geometry (tools/ground/ascent_case: R'_LEM I0 off the CSM plane, t_FF from the along-track angle), I0 solved for the same 5 nm range rate, turned into the LEM-plane frame"
     arithmetic: "double harness (lgc::rendezvous::terminal on the truth simulation)"
     cause: "A kinematic 10 deg/s slew (the truth simulation's rate limit) turns 90 deg in 9 s, plus the wait for the next 2 s guidance cycle; R-446's 15 s implies a slower turn or a settling time it does not state."
     docs: "docs/lgc-rendezvous.md#readings-and-findings (Terminal phase)"
@@ -1759,7 +1694,56 @@ disagreements:
     arithmetic: "flight fixed point on the bench (P70's search job in the LGC, charging MCTs)"
     cause: "The LGC's search, on its own navigated states and in fixed point, stops where the library's does (fig8_2.row2.phi2.flight: 301.6 deg): Delta V_T is flat along the vertical line and R-446's phi_2 lies on our trajectory family (test_abort_fig8_2 TrajectoryAtR446Phi2). The flown Delta V1, Delta V2 and perilune of this row reproduce R-446's."
     docs: "docs/lgc-abort.md#aborts-from-the-hohmann-coast-r-446-82s-search-in-the-lgc"
+  - id: fig6_13.delay_20s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 20 s, Delta V2"
+    units: "fps"
+    r446_value: 155
+    measured: 171.4942324
+    difference: 16.4942  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00017
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_20s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-24 on r446causes (was reproduced under the 'wedge' reading of I0)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "I0 is read as R-446 defines it (Secs. 5.3-5.4, Fig. 5.2: the site's angular distance from the CSM orbit plane), with R'_LEM carried parallel to the CSM track (Fig. 5.5) and the ascent steering into the plane of R'_LEM and the aim point, the one geometry of lgc/targeting and tools/ground/ascent_case. Delta V2 then runs +13.8 to +15.0 fps above R-446 on every Fig. 6.13 row in the double harness (inside the 15 fps tolerance) and the LGC's, on its own navigation (miss at arrival 1.2-1.7 km), 0.5-1.5 fps above that. R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, textbook Lambert) fits, for each printed Delta V2, the out-of-plane offset k I0 of R'_LEM that gives it (theta_0 fitted to the printed alpha1): all of Chapter 5.4's and 6.4's I0 = 0.5 deg numbers (Fig. 6.8, Fig. 6.10, Fig. 5.7 point 5, every Fig. 6.13 row) give k = 0.80-0.82 (+/- 0.02 for the printed digits), while Fig. 7.26's 2.2 deg ascent (closing rate 319 fps) gives k = 0.989 +/- 0.003 and the full-I0 construction reproduces it (321.4 fps). No single reading of I0 makes both chapters hold; the bench keeps the one R-446's text defines."
+    docs: "docs/lgc-ascent.md#the-i0-reading"
+  - id: fig6_13.delay_60s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 60 s, Delta V2"
+    units: "fps"
+    r446_value: 200
+    measured: 215.5448528
+    difference: 15.5449  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00022
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_60s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-24 on r446causes (was reproduced under the 'wedge' reading of I0)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "I0 is read as R-446 defines it (Secs. 5.3-5.4, Fig. 5.2: the site's angular distance from the CSM orbit plane), with R'_LEM carried parallel to the CSM track (Fig. 5.5) and the ascent steering into the plane of R'_LEM and the aim point, the one geometry of lgc/targeting and tools/ground/ascent_case. Delta V2 then runs +13.8 to +15.0 fps above R-446 on every Fig. 6.13 row in the double harness (inside the 15 fps tolerance) and the LGC's, on its own navigation (miss at arrival 1.2-1.7 km), 0.5-1.5 fps above that. R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, textbook Lambert) fits, for each printed Delta V2, the out-of-plane offset k I0 of R'_LEM that gives it (theta_0 fitted to the printed alpha1): all of Chapter 5.4's and 6.4's I0 = 0.5 deg numbers (Fig. 6.8, Fig. 6.10, Fig. 5.7 point 5, every Fig. 6.13 row) give k = 0.80-0.82 (+/- 0.02 for the printed digits), while Fig. 7.26's 2.2 deg ascent (closing rate 319 fps) gives k = 0.989 +/- 0.003 and the full-I0 construction reproduces it (321.4 fps). No single reading of I0 makes both chapters hold; the bench keeps the one R-446's text defines."
+    docs: "docs/lgc-ascent.md#the-i0-reading"
+  - id: fig6_13.delay_80s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 80 s, Delta V2"
+    units: "fps"
+    r446_value: 227
+    measured: 242.3143598
+    difference: 15.3144  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.00024
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_lgc_ascent Rows/LgcAscentFig6_13.LaunchDelayRow/delay_80s; scenarios/r446/fig6_8.yaml (its seed) with ascent_case.launch_delay_s; recorded 2026-12-24 on r446causes (was reproduced under the 'wedge' reading of I0)"
+    arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
+    cause: "I0 is read as R-446 defines it (Secs. 5.3-5.4, Fig. 5.2: the site's angular distance from the CSM orbit plane), with R'_LEM carried parallel to the CSM track (Fig. 5.5) and the ascent steering into the plane of R'_LEM and the aim point, the one geometry of lgc/targeting and tools/ground/ascent_case. Delta V2 then runs +13.8 to +15.0 fps above R-446 on every Fig. 6.13 row in the double harness (inside the 15 fps tolerance) and the LGC's, on its own navigation (miss at arrival 1.2-1.7 km), 0.5-1.5 fps above that. R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, textbook Lambert) fits, for each printed Delta V2, the out-of-plane offset k I0 of R'_LEM that gives it (theta_0 fitted to the printed alpha1): all of Chapter 5.4's and 6.4's I0 = 0.5 deg numbers (Fig. 6.8, Fig. 6.10, Fig. 5.7 point 5, every Fig. 6.13 row) give k = 0.80-0.82 (+/- 0.02 for the printed digits), while Fig. 7.26's 2.2 deg ascent (closing rate 319 fps) gives k = 0.989 +/- 0.003 and the full-I0 construction reproduces it (321.4 fps). No single reading of I0 makes both chapters hold; the bench keeps the one R-446's text defines."
+    docs: "docs/lgc-ascent.md#the-i0-reading"
 reproduced:
+  - id: fig6_13.delay_0s.dv2.lgc
+    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
+  - id: fig6_8.dv2.lgc
+    r446: "Fig. 6.8, Delta V2"
+  - id: fig6_13.delay_0s.dv2.ref
+    r446: "Fig. 6.13, launch delay 0 s, Delta V2"
+  - id: fig6_8.dv2.flight
+    r446: "Fig. 6.8, Delta V2"
+  - id: fig6_8.dv2.ref
+    r446: "Fig. 6.8, Delta V2"
   - id: abort_chain_hohmann_300.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule: -5 fps at 500 ft (the chain through an abort at 300 s)"
   - id: fig6_10.dv2.flight
@@ -1778,8 +1762,6 @@ reproduced:
     r446: "Fig. 6.13, launch delay 100 s, Delta V2"
   - id: fig6_13.delay_100s.dv2.ref
     r446: "Fig. 6.13, launch delay 100 s, Delta V2"
-  - id: fig6_13.delay_20s.dv2.lgc
-    r446: "Fig. 6.13, launch delay 20 s, Delta V2"
   - id: fig6_13.delay_20s.dv2.ref
     r446: "Fig. 6.13, launch delay 20 s, Delta V2"
   - id: fig6_13.delay_20s.h_perilune.lgc
@@ -1794,16 +1776,12 @@ reproduced:
     r446: "Fig. 6.13, launch delay 40 s, perilune altitude"
   - id: fig6_13.delay_40s.h_perilune.ref
     r446: "Fig. 6.13, launch delay 40 s, perilune altitude"
-  - id: fig6_13.delay_60s.dv2.lgc
-    r446: "Fig. 6.13, launch delay 60 s, Delta V2"
   - id: fig6_13.delay_60s.dv2.ref
     r446: "Fig. 6.13, launch delay 60 s, Delta V2"
   - id: fig6_13.delay_60s.h_perilune.lgc
     r446: "Fig. 6.13, launch delay 60 s, perilune altitude"
   - id: fig6_13.delay_60s.h_perilune.ref
     r446: "Fig. 6.13, launch delay 60 s, perilune altitude"
-  - id: fig6_13.delay_80s.dv2.lgc
-    r446: "Fig. 6.13, launch delay 80 s, Delta V2"
   - id: fig6_13.delay_80s.dv2.ref
     r446: "Fig. 6.13, launch delay 80 s, Delta V2"
   - id: fig6_14.perilune_35000ft_delay

@@ -1,6 +1,6 @@
 // The out-of-plane channel of the E guidance (R-446 Fig. 6.3: the burnout state constrained to a
 // specified plane): the Fig. 6.8 case built with I0 read at the nominal injection point
-// (I0Convention::injection_offset), where the site lies off the target plane
+// (R-446 5.3-5.4, tools/ground/ascent_case.hpp), where the site lies off the target plane
 // through R'_LEM and the aim point and the Moon's rotation carries it further. Truth: the
 // definition of the target (y = y' = 0 at burnout) and the intercept (the CSM at the aim point at
 // TOF). Delta V2 is printed beside R-446's for this reading of I0 (docs/lgc-ascent.md).
@@ -16,7 +16,6 @@ template <class A>
 void yaw_case(double phi_ff_deg, double dv2_r446) {
   FlightSetup fs;
   fs.spec.phi_ff_deg = phi_ff_deg;
-  fs.spec.convention = ground::I0Convention::injection_offset;
   const auto r = fly<A>(fs);
   ASSERT_TRUE(r.cut_off);
   std::printf("injection-offset I0, phi_FF %.1f (%s): y %.1f ft, y' %.3f fps at burnout, miss %.0f ft, "

@@ -99,21 +99,34 @@ struct Start {
   Matrix3d frame;           // measurement axes i, j, k (rows)
 };
 
-inline Start coast_for_wedge(const CaseSpec& c, double wedge_deg) {
+inline Start coast_for_i0(const CaseSpec& c, double i0_deg) {
   ground::AscentCaseSpec sp;
   sp.phi_ff_deg = c.phi_ff_deg;
   sp.theta0_deg = c.theta0_deg;
-  sp.i0_deg = wedge_deg;
+  sp.i0_deg = i0_deg;
   sp.burnout_altitude_ft = c.burnout_alt_ft;
   const auto k = ground::make_ascent_case(sp);
   Start s;
-  s.wedge_deg = wedge_deg;
-  const double a = sp.powered_range_deg * kDeg;  // injection point, in the LEM's plane (MCI x-y)
-  s.lem0.r = k.r_burnout_m * Vector3d(std::cos(a), std::sin(a), 0.0);
-  s.r_aim = Vector3d(k.r_aim_mci_m[0], k.r_aim_mci_m[1], k.r_aim_mci_m[2]);
-  s.lem0.v = ascent_test::lambert_v1(s.lem0.r, s.r_aim, k.t_ff_s, Vector3d(0, 0, 1), kMu);
+  s.wedge_deg = k.wedge_deg;  // the angle between the planes that this I0 gives
+  // The injection point R'_LEM, I0 off the CSM plane (tools/ground/ascent_case.hpp); the coast is
+  // in the target plane of R'_LEM and the aim point. The harness works in the LEM's frame: the
+  // case turned rigidly so that the target plane is x-y and R'_LEM at the powered range on it
+  // (two-body motion is the same in any inertial frame; this keeps the frame the terminal
+  // phase's flight-word checks were sized in).
+  const Vector3d n_case(k.n_plane[0], k.n_plane[1], k.n_plane[2]);
+  const Vector3d e1 = Vector3d(k.r_injection_mci_m[0], k.r_injection_mci_m[1], k.r_injection_mci_m[2]).normalized();
+  Matrix3d from, to;
+  from << e1, n_case.cross(e1), n_case;
+  const double a = sp.powered_range_deg * kDeg;
+  const Vector3d f1(std::cos(a), std::sin(a), 0.0), f3(0.0, 0.0, 1.0);
+  to << f1, f3.cross(f1), f3;
+  const Matrix3d turn = to * from.transpose();
+  auto turned = [&](const std::array<double, 3>& x) { return Vector3d(turn * Vector3d(x[0], x[1], x[2])); };
+  s.lem0.r = turned(k.r_injection_mci_m);
+  s.r_aim = turned(k.r_aim_mci_m);
+  s.lem0.v = ascent_test::lambert_v1(s.lem0.r, s.r_aim, k.t_ff_s, f3, kMu);
   s.t_arrival_s = k.t_ff_s;
-  const S6 csm_aim{s.r_aim, Vector3d(k.v_csm_aim_mci_mps[0], k.v_csm_aim_mci_mps[1], k.v_csm_aim_mci_mps[2])};
+  const S6 csm_aim{s.r_aim, turned(k.v_csm_aim_mci_mps)};
   s.csm0 = rk4(csm_aim, -k.t_ff_s, kMu, 2.0);
   s.v_inj_fps = s.lem0.v.norm() / kFtToM;
   s.gamma_inj_deg = std::asin(s.lem0.v.dot(s.lem0.r.normalized()) / s.lem0.v.norm()) / kDeg;
@@ -145,8 +158,8 @@ inline Start coast_for_wedge(const CaseSpec& c, double wedge_deg) {
   return s;
 }
 
-// The wedge that gives R-446's range rate at 5 nm (|Rdot| grows with the wedge). Solved once per
-// case and kept.
+// The I0 that gives R-446's range rate at 5 nm (|Rdot| grows with I0 and the planes' angle).
+// Solved once per case and kept.
 inline Start make_start(const CaseSpec& c) {
   static std::vector<std::pair<std::string, Start>> cache;
   for (const auto& e : cache)
@@ -154,9 +167,9 @@ inline Start make_start(const CaseSpec& c) {
   double lo = 0.0, hi = 6.0;
   for (int i = 0; i < 30; ++i) {
     const double m = 0.5 * (lo + hi);
-    (coast_for_wedge(c, m).rdot_5nm_fps > c.rdot_5nm_fps ? lo : hi) = m;
+    (coast_for_i0(c, m).rdot_5nm_fps > c.rdot_5nm_fps ? lo : hi) = m;
   }
-  cache.emplace_back(c.name, coast_for_wedge(c, 0.5 * (lo + hi)));
+  cache.emplace_back(c.name, coast_for_i0(c, 0.5 * (lo + hi)));
   return cache.back().second;
 }
 

@@ -1,12 +1,19 @@
 // Unit checks of the powered ascent guidance (lgc/guidance) against independent truths: the
 // exponential, the E matrix solving R-446 Eqs. 6.21-6.22, the 1/a_T filter against the rocket
-// equation (App. B), the pass-and-a-half T_go (Eq. 6.58), and the R-446 case geometry.
+// equation (App. B), the pass-and-a-half T_go (Eq. 6.58), and the R-446 case geometry, which must be
+// the prelaunch targeting's reading of I0 (one geometry for both, issue 18).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include <Eigen/Dense>
 
 #include "tools/ground/ascent_case.hpp"
 #include "lgc/guidance/e_guidance.hpp"
+#include "lgc/targeting/aimpoint_candidate.hpp"
+#include "lgc/targeting/aimpoint_setup.hpp"
 
 namespace {
 
@@ -135,6 +142,53 @@ TEST(AscentCase, FreeFallTimesAgainstFig6_8And6_10) {
   EXPECT_NEAR(x, c8.r_aim_mci_m[0], 1e-3);
   EXPECT_NEAR(y, c8.r_aim_mci_m[1], 1e-3);
   EXPECT_NEAR(z, c8.r_aim_mci_m[2], 1e-3);
+}
+
+// One reading of I0 for the ascent and the prelaunch targeting (R-446 5.3-5.4): the ground's
+// ascent case, handed to lgc/targeting as its prelaunch load (the CSM and the site at the nominal
+// ignition), must give back the case's own R'_LEM, I0, phi_FF and theta_0. Truth: the case's
+// parameters; the construction on each side is written separately (ascent_case.cpp analytic,
+// aimpoint_geometry.hpp by rotation about the CSM orbit normal). Both families, and I0 = 2.2 deg.
+TEST(AscentCase, OneI0GeometryWithThePrelaunchTargeting) {
+  namespace tg = lgc::targeting;
+  constexpr double kD = M_PI / 180;
+  for (const auto& [phi_ff, i0] : {std::pair{153.5, 0.5}, {213.5, 0.5}, {132.5, 2.2}}) {
+    ground::AscentCaseSpec s;
+    s.phi_ff_deg = phi_ff;
+    s.i0_deg = i0;
+    s.ignition_s = 0.0;  // the Moon-fixed frame is MCI at t = 0: the site vector is its lat/lon
+    const auto c = ground::make_ascent_case(s);
+    const double r_csm = s.moon_radius_m + s.csm_altitude_nm * 1852.0, vc = std::sqrt(s.mu_m3ps2 / r_csm);
+    const double u0 = c.csm.phase_deg * kD;  // equatorial CSM orbit (node 0, inclination 0)
+    ASSERT_NEAR(c.csm.inclination_deg, 0.0, 0.0);
+    tg::AimpointInputs in;
+    in.moon_radius_m = s.moon_radius_m;
+    in.mu_m3ps2 = s.mu_m3ps2;
+    in.r_csm_mci_m = {r_csm * std::cos(u0), r_csm * std::sin(u0), 0.0};
+    in.v_csm_mci_mps = {-vc * std::sin(u0), vc * std::cos(u0), 0.0};
+    const double la = c.site.latitude_deg * kD, lo = c.site.longitude_deg * kD;
+    in.r_site_mci_m = {s.moon_radius_m * std::cos(la) * std::cos(lo), s.moon_radius_m * std::cos(la) * std::sin(lo),
+                       s.moon_radius_m * std::sin(la)};
+    tg::AimpointConfig cfg;
+    cfg.ascent_arc_deg = s.powered_range_deg;
+    cfg.injection_altitude_ft = s.burnout_altitude_ft;
+    const auto st = tg::make_setup<R>(in, cfg);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(R::value(st.r_injection[k]), c.r_injection_mci_m[k], 1e-3) << k;
+    EXPECT_NEAR(R::value(st.site_out_of_plane) * 360, i0, 1e-9);
+    // phi_FF: the targeting's central angle from R'_LEM to the aim point.
+    const auto r_aim = tg::scale_position<R>(c.r_aim_mci_m);
+    EXPECT_NEAR(R::value(tg::angle_about<R>(fx::unit(st.r_injection), fx::unit(r_aim), st.n)) * 360, phi_ff, 1e-9);
+    // theta_0: the targeting's separation angle of the CSM at the nominal injection time.
+    const double u1 = u0 + c.csm_rate_radps * s.powered_time_s;
+    const auto r_csm1 = tg::scale_position<R>({r_csm * std::cos(u1), r_csm * std::sin(u1), 0.0});
+    EXPECT_NEAR(R::value(tg::separation_angle<R>(st.u_injection_plane, r_csm1, st.n)) * 360, s.theta0_deg, 1e-9);
+    // The target plane is the plane of R'_LEM and the aim point, in the sense of the motion.
+    const Eigen::Vector3d ri(c.r_injection_mci_m.data()), ra(c.r_aim_mci_m.data()), n(c.n_plane.data());
+    EXPECT_NEAR(n.dot(ri), 0.0, 1e-6 * ri.norm());
+    EXPECT_NEAR(n.dot(ra), 0.0, 1e-6 * ra.norm());
+    std::printf("phi_FF %.1f, I0 %.1f: R'_LEM %.1f deg out of the CSM plane, planes %.3f deg apart, t_FF %.1f s\n",
+                phi_ff, i0, std::asin(ri.normalized()[2]) / kD, c.wedge_deg, c.t_ff_s);
+  }
 }
 
 }  // namespace

@@ -10,20 +10,24 @@
 // nominal ignition, R-446 Eq. 6.70), with t_FF = (phi_FF - theta_0) / n_CSM: the CSM, theta_0
 // ahead of the injection point at t_1, covers the rest of phi_FF in t_FF.
 //
-// Frames: MCI, t = 0 at the nominal ignition. The LEM's ascent plane (the plane through the launch
-// site and the aim point) is the MCI x-y plane, motion toward +y about +z; the site is on the
-// equator of the Moon-fixed frame (equal to MCI at t = 0), launching due east, so the Moon's
-// rotation carries the LEM within its plane. The CSM's orbit plane contains the aim point (its
-// node) and is tilted from the LEM's plane by the wedge angle.
-//
-// I_0 convention (docs/lgc-ascent.md): `wedge` takes I_0 as the angle between the LEM's ascent
-// plane and the CSM's orbit plane; `site_offset` as the site's angular distance from the CSM's
-// orbit plane (R-446 Fig. 5.2's "central angle away from the track"), which with the plane through
-// site and aim point gives a wedge of asin(sin I_0 / sin phi); `injection_offset` as the site's
-// distance from the CSM plane kept at the nominal injection point R'_LEM, 10 deg downrange parallel
-// to the CSM's track (R-446 Fig. 5.5's R'_LEM), the target plane then being the plane of R'_LEM and
-// the aim point: the site lies off that plane and the ascent steers out of plane (yaw) to it.
-// In this convention the CSM's orbit is the MCI x-y plane and the site is at latitude I_0.
+// I_0, one geometry for the ascent and the prelaunch targeting (lgc/targeting reads it the same
+// way: its R'_LEM is the site rotated about the CSM orbit normal, aimpoint_geometry.hpp):
+//   - I_0 is the landing site's angular distance from the CSM orbit plane. R-446 defines the
+//     "noncoplanar launch condition" so twice: Sec. 5.3 (Table 5.1, "the CSM orbital track passes
+//     within 8 nm (~0.5 deg central angle) of the LEM landing site") and Sec. 5.4 (Fig. 5.2, the
+//     site "2.2 deg central angle ... away from the track of the CSM orbit at the time of launch").
+//   - The nominal injection point R'_LEM (Fig. 5.5) is the site carried the powered ascent's
+//     central angle parallel to the CSM track, so it keeps the offset I_0: Sec. 5.4 measures the
+//     launch phase along that track ("the CSM reaches a position 13.2 degrees (10 deg plus theta_0
+//     of 3.2 deg) ahead of the launch site") and keeps R'_LEM fixed while theta_0 varies.
+//   - The aim point is on the CSM orbit, phi_FF (a great-circle angle) from R'_LEM; the target
+//     plane of the E guidance (Sec. 6.2.1, "constrain the burnout position and velocity vectors
+//     to lie in a specified plane") is the plane of R'_LEM and the aim point. The site lies off it,
+//     and the ascent steers out of plane (yaw) into it.
+// tools/proto/i0_reading.py compares this with the other readings against R-446's printed
+// Delta V2 (docs/lgc-ascent.md, "The I0 reading").
+// Frames: MCI, t = 0 at the nominal ignition; the CSM orbit is the MCI x-y plane (motion about
+// +z), the site at latitude I_0 on the Moon-fixed frame (equal to MCI at t = 0), heading east.
 #include <array>
 
 #include "sim/truth/sim_config.hpp"
@@ -31,8 +35,6 @@
 // What the ground computes, in the truth's terms (a site and an orbit for the run) and the LGC's
 // (aim point, plane, times for P12's load). No flight code uses it: the LGC is given the result.
 namespace ground {
-
-enum class I0Convention { wedge, site_offset, injection_offset };
 
 struct AscentCaseSpec {
   double phi_ff_deg = 153.5;
@@ -43,7 +45,6 @@ struct AscentCaseSpec {
   double powered_time_s = 421.0;    // duration of the powered ascent (Fig. 6.8 text)
   double csm_altitude_nm = 80.0;
   double site_longitude_deg = 0.0;
-  I0Convention convention = I0Convention::wedge;
   double moon_radius_m = 1741.6e3;  // profile r446
   double mu_m3ps2 = 4.904e12;
   // Sim time of the nominal ignition. The geometry above is the one at that time: the site is
@@ -59,16 +60,17 @@ struct AscentCase {
   double tof_s = 0.0;     // time of arrival at the aim point, from the nominal ignition
   double t_arrival_s = 0.0;  // the same in sim time (ignition_s + tof_s)
   double t_ff_s = 0.0;    // nominal free-fall time
-  double wedge_deg = 0.0;
+  double wedge_deg = 0.0;  // angle between the target plane and the CSM orbit plane
   double csm_rate_radps = 0.0;
   double r_burnout_m = 0.0;
   std::array<double, 3> r_aim_mci_m{};      // the aim point
   std::array<double, 3> v_csm_aim_mci_mps{};  // the CSM's velocity there
-  std::array<double, 3> n_plane{};          // unit normal of the LEM's ascent plane (+z)
+  std::array<double, 3> r_injection_mci_m{};  // R'_LEM, the nominal injection point (Fig. 5.5)
+  std::array<double, 3> n_plane{};          // unit normal of the target plane (R'_LEM, aim point)
 };
 
 // Throws std::invalid_argument for a spec outside its meaning (phi_FF not in (theta_0, 360),
-// I_0 negative or the site-offset wedge undefined).
+// I_0 negative, or no point of the CSM orbit phi_FF from R'_LEM).
 AscentCase make_ascent_case(const AscentCaseSpec& spec);
 
 }  // namespace ground

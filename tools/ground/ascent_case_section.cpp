@@ -20,7 +20,6 @@ void apply_ascent_case(const AscentCaseSection& c, sim::SimConfig& sim, lgc::Lgc
   spec.powered_range_deg = c.powered_range_deg;
   spec.powered_time_s = c.powered_time_s;
   spec.csm_altitude_nm = c.csm_altitude_nm;
-  spec.convention = c.i0_convention;
   spec.moon_radius_m = moon.radius_m;
   spec.mu_m3ps2 = moon.mu_m3ps2;
   spec.moon_rotation_radps = moon.rotation_rate_radps;

@@ -21,14 +21,11 @@
 #include "tools/ground/ascent_case.hpp"
 
 namespace ground {
-constexpr auto enum_names(I0Convention) { return cfg::names("wedge", "site_offset", "injection_offset"); }
-
 struct AscentCaseSection {
   bool enabled = false;
   double phi_ff_deg = 153.5;
   double i0_deg = 0.5;
   double theta0_deg = 8.5;
-  I0Convention i0_convention = I0Convention::wedge;
   double burnout_altitude_ft = 60000.0;
   double powered_range_deg = 10.0;
   double powered_time_s = 421.0;
@@ -40,11 +37,10 @@ struct AscentCaseSection {
   void visit(A& a) {
     a.field("enabled", enabled, "build the run from this R-446 ascent case [-]");
     a.field("phi_ff_deg", phi_ff_deg, "free-fall central angle, injection to aim point [deg]");
-    a.field("i0_deg", i0_deg, "out-of-plane launch condition I0 [deg]");
+    a.field("i0_deg", i0_deg, "out-of-plane launch condition I0: the site's angle from the CSM orbit plane (R-446 5.3-5.4) [deg]");
     a.check(i0_deg >= 0.0 && i0_deg < 30.0, "must be within 0..30 deg");
     a.field("theta0_deg", theta0_deg, "CSM phase ahead of the LEM at injection [deg]");
     a.check(phi_ff_deg > theta0_deg && phi_ff_deg < 360.0, "phi_ff_deg must lie in (theta0_deg, 360)");
-    a.field("i0_convention", i0_convention, "wedge | site_offset | injection_offset (docs/lgc-ascent.md) [-]");
     a.field("burnout_altitude_ft", burnout_altitude_ft, "injection altitude [ft]");
     a.check(burnout_altitude_ft >= 30000.0 && burnout_altitude_ft <= 200000.0, "must be within 30,000..200,000 ft");
     a.field("powered_range_deg", powered_range_deg, "central angle of the powered ascent [deg]");

@@ -5,10 +5,11 @@
 # the CSM with the RR every 60 s and flies the midcourse corrections (SVC ratio 0.3, the
 # 180 +/- 20 deg band, the final correction at 25 nm, R-446 7.2.4.1, 7.4.3) with the +X RCS jets.
 #
-# Out-of-plane launch: R-446 gives I0 = 0.5 deg. As the terminal harness does
-# (tests/acceptance/test_rndz_term_support.hpp make_start), I0 is read as the wedge between the
-# LEM's and the CSM's planes and solved for the Fig. 7.43 range rate at 5 nm (-143 fps): 0.960 deg
-# (with 0.5 deg the closing velocity is 124 fps against R-446's 140, docs/lgc-ascent.md).
+# Out-of-plane launch: R-446 gives I0 = 0.5 deg, the site's offset from the CSM plane
+# (tools/ground/ascent_case.hpp). As the terminal harness does (tests/acceptance/
+# test_rndz_term_support.hpp make_start), I0 is solved for the Fig. 7.43 range rate at 5 nm
+# (-143 fps): 0.428 deg, the planes 0.960 deg apart (with 0.5 deg the closing velocity is 154.5 fps
+# against R-446's 140; R-446's own 0.5 deg numbers behave as 0.8 I0: docs/lgc-ascent.md, "The I0 reading").
 #
 # Targets, all from the same case (ascent_case, tools/lgc-bench/ascent_case_section.cpp): P12's
 # aim point, arrival time and plane; P20's T_A = P12's t_arrival_s (filled by ascent_case because
@@ -23,7 +24,7 @@ name: r446_chain_fig7_34
 description: "The whole chain in the LGC: P12 ascent of R-446 Fig. 7.34, then P20 navigation and midcourse corrections to 25 nm"
 seed: 1
 duration_s: 3900.0   # 500 ft is reached at about 3860 s (injection at 442 s + 57 min)
-ascent_case: {enabled: true, phi_ff_deg: 153.5, i0_deg: 0.960, theta0_deg: 8.5, ignition_s: 20.0}
+ascent_case: {enabled: true, phi_ff_deg: 153.5, i0_deg: 0.4283, theta0_deg: 8.5, ignition_s: 20.0}
 log: {periodic_every_n_frames: 100}
 sim:
   profile: r446
