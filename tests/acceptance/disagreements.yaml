@@ -15,8 +15,8 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_aimpoint_fig5_8 AimpointFig5_8.OptimumDvWindows140And60s; scenarios/r446/fig5_8.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
     arithmetic: "double harness (lgc/targeting, reference instance; the flight instance agrees within one 2 s row)"
-    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. Running the program with the out-of-plane angle scaled by 0.8 gives 137.2 s and 59.4 s, and Fig. 6.13's Delta V2 too: R-446's Sec. 5.4/6.4 results behave as if the injection point were 0.8 I0 out of the CSM plane (the I0 reading, as Fig. 6.8's Delta V2); Sec. 7.4's 2.2 deg ascent points the other way. No factor is applied."
-    docs: "docs/lgc-aimpoint.md#fig-58-not-reproduced"
+    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. The program reads I0 as R-446's text defines it (the site I0 off the CSM plane, R'_LEM carried along the track: Secs. 5.3-5.4, the ascent's geometry too, tools/ground/ascent_case). R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, a textbook Lambert) finds that every Chapter 5.4/6.4 Delta V2 at I0 = 0.5 deg (Figs. 6.8, 6.10, 6.13's rows, Fig. 5.7's point 5) needs R'_LEM 0.80-0.82 I0 off the plane, and the program run with 0.8 I0 gives Fig. 5.8's windows (137.2 s and 59.4 s against 140 and 60), while Fig. 7.26's 2.2 deg ascent needs 0.989 I0 (reproduced, 321.4 against 319 fps). No single reading makes both chapters hold; no factor is applied."
+    docs: "docs/lgc-ascent.md#the-i0-reading"
   - id: fig5_8.optimum_dv_window.below
     r446: "Fig. 5.8 / Sec. 5.4, optimum-Delta V launch window, below 180 deg"
     units: "s"
@@ -28,8 +28,8 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_aimpoint_fig5_8 AimpointFig5_8.OptimumDvWindows140And60s; scenarios/r446/fig5_8.yaml; recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
     arithmetic: "double harness (lgc/targeting, reference instance; the flight instance agrees within one 2 s row)"
-    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. Running the program with the out-of-plane angle scaled by 0.8 gives 137.2 s and 59.4 s, and Fig. 6.13's Delta V2 too: R-446's Sec. 5.4/6.4 results behave as if the injection point were 0.8 I0 out of the CSM plane (the I0 reading, as Fig. 6.8's Delta V2); Sec. 7.4's 2.2 deg ascent points the other way. No factor is applied."
-    docs: "docs/lgc-aimpoint.md#fig-58-not-reproduced"
+    cause: "Delta V_T is about 40 fps too high where the Delta V limit binds, so the windows are short. The program reads I0 as R-446's text defines it (the site I0 off the CSM plane, R'_LEM carried along the track: Secs. 5.3-5.4, the ascent's geometry too, tools/ground/ascent_case). R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, a textbook Lambert) finds that every Chapter 5.4/6.4 Delta V2 at I0 = 0.5 deg (Figs. 6.8, 6.10, 6.13's rows, Fig. 5.7's point 5) needs R'_LEM 0.80-0.82 I0 off the plane, and the program run with 0.8 I0 gives Fig. 5.8's windows (137.2 s and 59.4 s against 140 and 60), while Fig. 7.26's 2.2 deg ascent needs 0.989 I0 (reproduced, 321.4 against 319 fps). No single reading makes both chapters hold; no factor is applied."
+    docs: "docs/lgc-ascent.md#the-i0-reading"
   - id: fig6_13.delay_100s.h_perilune.lgc
     r446: "Fig. 6.13, launch delay 100 s, perilune altitude"
     units: "ft"
@@ -93,7 +93,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_ascent_fig6_14 AscentFig6_14.LaunchDelayTrends; no random draw; recorded 2026-12-22 at main 63f4b49 + this change; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
-    cause: "Found by tightening the bound (issue 18 item 6; it was +/-15 fps, 48 %). Not traced. The documented candidates: Delta V2's offset from R-446 changes with the delay (the I0 reading: in Fig. 6.13 it goes from -15.6 to -1.3 fps over 0-100 s), and Delta V lost follows our steering profile; both enter dV_T."
+    cause: "Found by tightening the bound (issue 18 item 6; it was +/-15 fps, 48 %). Two parts, both traced: Delta V2's fall with the delay (22.7 fps over 0-90 s with R-446's I0 as the site's offset, whose out-of-plane part of 84 fps does not fall; R-446's Chapter 6 numbers behave as 0.8 I0, docs/lgc-ascent.md 'The I0 reading', tools/proto/i0_reading.py), and Delta V lost, which follows our steering profile (p1 = 1, p2 = T - t; R-446's p-functions are not given). Not closed: the share of each is not separated from R-446's numbers."
     docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
   - id: fig6_15.dv_lost_difference
     r446: "Fig. 6.15, Delta V lost: difference between the +/- injection flight-path angles (Figs. 6.8, 6.10)"
@@ -106,8 +106,8 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_ascent_fig6_8 AscentFig6_12.AccelerationsAndCutoffBand; no random draw; recorded 2026-12-22 at main 63f4b49 + this change; moved 2026-12-24 on r446causes: I0 read as the site's offset from the CSM plane (R-446 5.3-5.4, one geometry with lgc/targeting; tools/proto/i0_reading.py), the ascent yawing into the plane of R'_LEM and the aim point"
     arithmetic: "double harness (lgc::guidance, RefArith, on the truth simulation, perfect navigation)"
-    cause: "Found by tightening the bound (issue 18 item 6; it was |d| < 20 fps). Delta V lost is 473.0 fps (+0.20 deg) and 476.1 fps (-0.22 deg) against R-446's ~460: our p1 = 1, p2 = T - t steering sweeps the thrust angle from 38 deg to -15 deg inertial, R-446's undisclosed p-functions 'slowly' to about 10 deg below the horizontal; the gravity loss of each ascent, and so their difference, follows the profile. Not traced further."
-    docs: "docs/lgc-ascent.md#differences-from-r-446-and-why"
+    cause: "The check's R-446 value is a misreading (shown from R-446's own numbers): tools/proto/fig6_13_dv_lost.py takes Delta V lost = Delta V_T - (V1 + Delta V2) from each Fig. 6.13 row: 466, 467, 470, 472, 475, 477 fps for alpha1 +0.26 .. -1.42 deg, 11 fps over the window (Fig. 6.15's 'approximately 10 ft/sec ... over a normal direct ascent launch window'), a slope of -6.9 fps/deg, which gives 3.0 +/- 1.1 fps between Fig. 6.8's +0.26 and Fig. 6.10's -0.18 deg, the pair this check compares; ours 1.86 fps. Over Fig. 6.13's own window ours spreads 18 fps (475.3 to 493.3, slope -10.5 fps/deg): that difference follows our p1 = 1, p2 = T - t steering profile (R-446's p-functions are not given). The check should compare the window's spread; left as is for the lead."
+    docs: "docs/disagreements.md#causes-traced-2026-12-24"
   - id: fig7_23.no_midcourse_mean_dv
     r446: "Fig. 7.23 (D-8), average Delta-V at 25 nm without midcourse corrections (74 fps)"
     units: "fps"
@@ -210,8 +210,8 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_rndz_mid_cases RndzMidRelations.Fig7_33ReferenceTrajectoryMiss; fig7_32_case12.yaml with injection_errors.scale=0.0 (no draw); recorded 2026-12-22 at main 63f4b49 + this change (the same value at 0db9072)"
     arithmetic: "double harness (the test's two-body truth; no draw)"
-    cause: "Not traced. With the LEM's injection errors added, the same CSM-error reading gives 15.7 and 16.1 nm against R-446's 16.1 and 16.4 (cases 11, 12); the other Z reading gives 8.3-8.7 nm; the distance at T_A is 9.2-9.6 nm."
-    docs: "docs/lgc-rendezvous.md#known-disagreements (Midcourse)"
+    cause: "R-446's 6.5 nm is not reproducible from its own printed errors (R-446 inconsistency shown): tools/proto/fig7_33_reference_miss.py (two-body RK4 and a textbook Lambert, numpy) flies Fig. 7.26's nominal ascent against the CSM with Case 11's printed ephemeris errors (-8700, -790, -1750 ft, -0.7, -7.6, -2.9 fps) under every sign reading of R-446's X (along track) and Z (normal) axes and of the error's sense, with Case 10's mu error applied to the CSM alone, to both vehicles, or not at all: the closest approaches fall in 1.3-2.1, 4.3-5.7, 8.0-8.7 and 11.5-12.3 nm, never 6.5; the readings whose X sign gives Case 11's 16.1 nm with the LEM's errors added give 8.0-8.7 nm (both vehicles in mu_act) or 5.5-5.7 nm (the CSM alone). The bench's 8.361 nm is the script's 8.36 for its reading (X along track, Z along -(R x V), actual - estimated, both vehicles in mu_act)."
+    docs: "docs/disagreements.md#causes-traced-2026-12-24"
   - id: fig7_40.item1_TC_10_25.last_rms
     r446: "Fig. 7.40, item 1 TC 10 25, rms of the last (25 nm) correction"
     units: "fps"
@@ -392,7 +392,7 @@ disagreements:
     band_why: "twice the sampling error of an rms over 200 seeded runs, rms / sqrt(2 x 200) (the total: the sum of its terms' bands)"
     run: "test_rndz_mid_fig7_40 Items/RndzMidFig7_40.Row/item4_TC_5_20_40; 200 draws, seeds of run_ensemble from the case file's seed 1, fig8_18_abort_d8.yaml with monte_carlo_sets(1 mr, 0.33 %) and the row's logic; recorded 2026-12-23 at main 897dbbc + this change"
     arithmetic: "double harness (lgc::rendezvous Navigator<RefArith> and MidcourseLogic on the test's two-body truth)"
-    cause: "D-8's first (band-delayed) correction is 16.4 fps rms against R-446's 27.1; the later ones agree (6.3 / 5.8, 2.2 / 2.4). Our SVC ratio is 0.37 at the band exit (840 s, 159 deg to go, Fig. 7.23's time) and reaches 0.3 at 1020 s (17 min, Fig. 7.40's printed time); without the angle-bias states the first correction comes at 840 s and the second at 1860 s, Fig. 7.23's two times, but still with 17.8 fps. The first correction is mostly in-plane (shrinking the in-plane errors 100x leaves 7 fps in all, 5.2 in the first). R-446's D-8 injection covariance, if it used its own (7.5.3 on Fig. 7.41), is not in our copy (Fig. 8.9 has no numbers). The TC 5/20/40 first correction is printed 1.5 fps, but the printed total 35.8 is the sum with 15.0 (15.0 + 14.6 + 6 + 0.2): a misprint; ours 9.2. Not traced further."
+    cause: "R-446 inconsistency shown: tools/proto/fig7_40_sums.py adds every Fig. 7.40 row; each printed total is its row's sum to the printed digit except this one, 1.5 + 14.6 + 6 + 0.2 = 22.3 against the printed 35.8, which is the sum with 15.0 here: the printed 1.5 is a misprint of 15.0. Against 15.0 ours (9.2) is still low, as D-8's other first corrections are (item 4 SVC 16.4 against 27.1, TC 10/25/40 11.6 against 21.5): that part is not traced (D-8's injection covariance of 7.5.3 is not in our copy)."
     docs: "docs/lgc-rendezvous.md#the-aborts-d-8-and-d-2-figs-817-818-740-items-4-5"
   - id: fig7_40.item4_TC_5_20_40.rms2
     r446: "Fig. 7.40, item 4 (abort D-8) TC 5/20/40, rms of correction 2"

@@ -470,7 +470,9 @@ inline RunResult run(const RunSetup& su) {
       const double range_ref_m = lgc::fixed::abval(los_m) + (cfg.burn.thrust_point_ahead ? rdot_ref_mps * dt : 0.0);
       double range_margin_m = 1e9;
       for (double r_nm : cfg.criteria.schedule_range_nm) range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - r_nm * kNmToM));
-      range_margin_m = std::min(range_margin_m, std::fabs(range_ref_m - cfg.criteria.dock_range_ft * kFtToM));
+      // The docking range is tested on the present range (TerminalProgramOn: at_docking_range before
+      // the thrust point's look ahead), so its margin is too.
+      range_margin_m = std::min(range_margin_m, std::fabs(lgc::fixed::abval(los_m) - cfg.criteria.dock_range_ft * kFtToM));
       double ignition_margin_deg = 1e9;
       if (out.attitude_valid && out.thruster != term::ThrusterKind::none) {
         const term::V3 b = term::body_axis_of(out.thruster);
