@@ -2,7 +2,7 @@
 // run from lift-off to just after the final midcourse correction at 25 nm (2520 s, the terminal
 // phase off), flown entirely by the emulated LGC. P12 flies the
 // powered ascent of R-446 Fig. 7.34 (the Fig. 6.8 ascent, phi_FF 153.5 deg, theta_0 8.5 deg; the
-// wedge 0.960 deg that gives Fig. 7.43's -143 fps at 5 nm), P20 starts at the first cycle after
+// I0 0.428 deg, the planes 0.960 deg apart, that gives Fig. 7.43's -143 fps at 5 nm), P20 starts at the first cycle after
 // the cutoff, tracks the CSM with the RR and flies the midcourse corrections (SVC, final at 25 nm)
 // with the RCS jets; all of P20's targets come from the same case (T_A = P12's arrival, the aim
 // point from the CSM ephemeris, C*'s reference the LGC's own injection state).
@@ -90,7 +90,7 @@ TEST(LgcChain, LiftOffTo25nm) {
   ASSERT_TRUE(a["cut_off"].get<bool>()) << "P12 never cut the engine off";
   const double burn = a["burn_s"], v1 = a["injection_velocity_fps"], g = a["injection_flight_path_deg"];
   const double t_cut = a["cutoff_t_s"];
-  std::printf("chain (R-446 Fig. 7.34 ascent, wedge 0.960 deg):\n");
+  std::printf("chain (R-446 Fig. 7.34 ascent, I0 0.428 deg, planes 0.960 deg apart):\n");
   std::printf("  P12: burn %.2f s (R-446 421), V1 %.2f fps (5576), gamma %+.3f deg (+0.26), injection altitude %.0f ft, "
               "perilune %.0f ft, cutoff at %.2f s, duty during burn mean %.1f%% max %.1f%%\n",
               burn, v1, g, a["injection_altitude_ft"].get<double>(), a["perilune_altitude_ft"].get<double>(), t_cut,

@@ -118,7 +118,7 @@ TEST(LgcChainDock, LiftOffTo500ft) {
 
   double midcourse = 0;
   for (const auto& c : r["corrections"]) midcourse += c[4].get<double>();
-  std::printf("chain to docking range (R-446 Fig. 7.34 ascent, wedge 0.960 deg):\n");
+  std::printf("chain to docking range (R-446 Fig. 7.34 ascent, I0 0.428 deg, planes 0.960 deg apart):\n");
   std::printf("  P12 cutoff %.2f s, V1 %.2f fps; %zu midcourse corrections, %.2f fps\n", t_cut,
               a["injection_velocity_fps"].get<double>(), r["corrections"].size(), midcourse);
   std::printf("  terminal phase from %.1f s (truth 5 nm at %.1f s, %.1f fps), mass %.0f lb (the LGC's)\n",
