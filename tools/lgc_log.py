@@ -2,6 +2,8 @@
 
   lgc-log channels LOG               one line per channel: type, messages, first and last sim time
   lgc-log csv LOG CHANNEL [FIELD...] the channel's messages as CSV (numeric fields, arrays flattened)
+  lgc-log words LOG NAME... [--channel C] [--from T0] [--to T1]
+                                     named downlink values (e.g. TRMFLAG RN.x) as CSV, one row per list
 
 Event timestamps in a bench log are sim time in microseconds.
 """
@@ -90,6 +92,36 @@ def cmd_csv(args, types):
     return 0
 
 
+def cmd_words(args, types):
+    """The downlink's named values by name (a name's index can change between lists)."""
+    writer = csv.writer(sys.stdout)
+    writer.writerow(["t_s"] + args.names)
+    seen = set()
+    rows = 0
+    for ev in lcm.EventLog(args.log, "r"):
+        if ev.channel != args.channel:
+            continue
+        msg = decode(types, ev.data)
+        if msg is None or not hasattr(msg, "names"):
+            print(f"lgc-log: {args.channel}: not a downlink list", file=sys.stderr)
+            return 1
+        t_s = msg.t_ns / 1e9
+        if t_s < args.t_from or t_s > args.t_to:
+            continue
+        value = dict(zip(msg.names, msg.values))
+        seen.update(n for n in args.names if n in value)
+        writer.writerow([f"{t_s:.3f}"] + [repr(value[n]) if n in value else "" for n in args.names])
+        rows += 1
+    missing = [n for n in args.names if n not in seen]
+    if rows and missing:
+        print(f"lgc-log: {args.channel}: no value named {', '.join(missing)}", file=sys.stderr)
+        return 2
+    if not rows:
+        print(f"lgc-log: no {args.channel} lists in the time range", file=sys.stderr)
+        return 1
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(prog="lgc-log", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -99,6 +131,12 @@ def main():
     v.add_argument("log")
     v.add_argument("channel")
     v.add_argument("fields", nargs="*")
+    w = sub.add_parser("words")
+    w.add_argument("log")
+    w.add_argument("names", nargs="+")
+    w.add_argument("--channel", default="LEM_DOWNLINK")
+    w.add_argument("--from", dest="t_from", type=float, default=float("-inf"))
+    w.add_argument("--to", dest="t_to", type=float, default=float("inf"))
     args = p.parse_args()
     try:
         types = load_types()
@@ -106,7 +144,7 @@ def main():
         print("lgc-log: the Python LCM types are missing: build first (tools/build.sh)", file=sys.stderr)
         return 1
     try:
-        return {"channels": cmd_channels, "csv": cmd_csv}[args.cmd](args, types)
+        return {"channels": cmd_channels, "csv": cmd_csv, "words": cmd_words}[args.cmd](args, types)
     except (IOError, OSError, ValueError) as e:
         print(f"lgc-log: {args.log}: {e}", file=sys.stderr)
         return 2

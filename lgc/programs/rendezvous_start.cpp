@@ -54,6 +54,7 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
     list.add(reg, {"TRMCNT", "TRMCNT", 0, false, 1.0, "-"});
     list.add(reg, {"TRMKIND", "TRMKIND", 0, false, 1.0, "-"});
     list.add(reg, {"TRMTSTRT", "TRMTSTRT", 0, true, downlink::kSPerCs, "s"});
+    list.add(reg, {"TRMTCALL", "TRMTCALL", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMTIG", "TRMTIG", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMTCUT", "TRMTCUT", 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});

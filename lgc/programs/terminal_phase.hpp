@@ -16,6 +16,8 @@
 //   name     words  scale       what
 //   TRMFLAG  SP     B14         1 started, 2 orienting, 4 thrusting, 8 ended (docking range)
 //   TRMCNT   SP     B14         thrust periods started (a switched correction's second engine too)
+//   TRMTCALL DP     B28 cs      the last thrust point: the PIPTIME its criterion was met (the
+//                               orientation to its thrust direction runs from here to TRMTIG)
 //   TRMTIG   DP     B28 cs      ignition of the last thrust period (when the thruster was turned on)
 //   TRMTCUT  DP     B28 cs      its cutoff (-1 cs: none yet)
 //   TRMDV    DP     B7 m/cs     its sensed velocity change (PIPAs), magnitude
@@ -98,7 +100,7 @@ class TerminalPhase {
   typename A::template V<1> thrust_axis_ref(rendezvous::terminal::ThrusterKind k, const TerminalCycleIn<A>& in) const;
 
   TerminalExecConfig cfg_;
-  const ErasableVar *flag_, *cnt_, *tig_, *tcut_, *dv_, *mass_, *kind_, *tstart_, *mct_;
+  const ErasableVar *flag_, *cnt_, *tcall_, *tig_, *tcut_, *dv_, *mass_, *kind_, *tstart_, *mct_;
   std::optional<Program> program_;
   bool firing_ = false, cut_set_ = false;
 };
@@ -109,6 +111,7 @@ template <class A>
 TerminalPhase<A>::TerminalPhase(const TerminalExecConfig& cfg, ErasableRegistry& reg) : cfg_(cfg) {
   flag_ = &reg.allocate("TRMFLAG", 1, 14, "");
   cnt_ = &reg.allocate("TRMCNT", 1, 14, "");
+  tcall_ = &reg.allocate("TRMTCALL", 2, 28, "cs");
   tig_ = &reg.allocate("TRMTIG", 2, 28, "cs");
   tcut_ = &reg.allocate("TRMTCUT", 2, 28, "cs");
   dv_ = &reg.allocate("TRMDV", 2, 7, "m/cs");
@@ -124,6 +127,7 @@ void TerminalPhase<A>::begin(Erasable& e, typename W::Time t, typename W::Mass m
   firing_ = false;
   write_sp(e, *flag_, kStarted);
   write_sp(e, *cnt_, 0);
+  put<A>(e, *tcall_, rendezvous::terminal::time_word<A>(-1));
   put<A>(e, *tig_, rendezvous::terminal::time_word<A>(-1));
   put<A>(e, *tcut_, rendezvous::terminal::time_word<A>(-1));
   put<A>(e, *dv_, typename W::Speed{});
@@ -228,6 +232,7 @@ TerminalCycleOut<A> TerminalPhase<A>::cycle(Erasable& e, const TerminalCycleIn<A
   if (n > 0) {
     const rendezvous::terminal::ThrustPeriodOn<A>& p = program_->thrust_period(n - 1);
     if (n != periods_before) put<A>(e, *tig_, p.t_ignition);
+    put<A>(e, *tcall_, p.t_call);
     put<A>(e, *tcut_, p.cut ? p.t_cutoff : rendezvous::terminal::time_word<A>(-1));
     put<A>(e, *dv_, p.dv_sensed);
     write_sp(e, *kind_, static_cast<int>(p.thruster));

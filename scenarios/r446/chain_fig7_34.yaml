@@ -55,7 +55,7 @@ lem:
           aim_point: csm_ephemeris
           # t_arrival_s: P12's, filled by ascent_case
         rcs_jets: 4369          # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
-        accel_guess_fps2: 2.3   # 4 x 100 lbf on the 5676 lb left after the ascent (P12 burned 4824 lb)
+        accel_guess_fps2: 2.267 # 4 x 100 lbf x 32.174 / 5676 lb, the mass left after the ascent (P12 burned 4824 lb)
       terminal:
         enabled: true           # from 5 nm to 500 ft at -5 fps (R-446 7.2.4.2, 7.6, Fig. 7.43)
         program:

@@ -15,8 +15,11 @@
 //    (test_rndz_term_support.hpp, perfect navigation; it gives 659.9 s at 4480 lb, 11.0 min, in
 //    test_rndz_term_fig7_43) flown at the chain's own mass from the same Fig. 7.34 trajectory:
 //    the phase duration within 10 s (two guidance cycles for the thrust points, plus what the
-//    chain's navigation error of a few hundred feet moves them at 20-100 fps) and each thrust
-//    period's Delta-V within 3 fps;
+//    chain's navigation error of a few hundred feet moves them at 20-100 fps) once two things
+//    the harness does not have are allowed for from the chain's own record: the LGC's orientation
+//    time at each thrust point (TRMTCALL to TRMTIG; 3.3 s at 0.25 nm brings the end 10 s
+//    earlier) and the last coast's range rate (-4.8 fps for the harness's -5.0 over 800 ft: 8 s
+//    later);
 //  - the phase ends at 500 ft at -5 +/- 1 fps (7.6.1), judged on the truth's range rate at its
 //    500 ft crossing;
 //  - "a total time from ascent injection to initiation of docking of 57 minutes": the truth's
@@ -71,7 +74,8 @@ const Flown& flown() {
 // the double terminal harness at the chain's mass from a perfect collision course with perfect
 // navigation (run once): the ignitions and the phase duration within 10 s (two guidance cycles
 // for the thrust points, plus what a navigation error of a few hundred feet moves them at
-// 20-100 fps). The Delta-V of each period is not compared with the harness's: the chain arrives
+// 20-100 fps), the duration once the LGC's orientation time at each thrust point, which the
+// harness does not have, is allowed for (below). The Delta-V of each period is not compared with the harness's: the chain arrives
 // at 5 nm with its midcourse miss (about 800 ft), which the first period also takes out.
 const term_test::RunResult& harness_at(double mass_lb) {
   static const term_test::RunResult h = [mass_lb] {
@@ -96,8 +100,32 @@ void expect_like_the_harness(const nlohmann::ordered_json& s) {
     if (m[0].get<double>() <= t["t_start_s"].get<double>()) sigma_v_fps = m[4].get<double>();
   const double rdot_tol = 3.0 * sigma_v_fps + 0.5;
   std::printf("  range rate at each cutoff within %.2f fps of the schedule's (3 x %.2f + 0.5)\n", rdot_tol, sigma_v_fps);
-  EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s(), 10.0);
   ASSERT_EQ(h.periods.size(), p.size());
+  // The harness turns instantly; the LGC orients to each thrust direction between the thrust
+  // point (TRMTCALL) and the ignition, while the vehicles still close at the range rate before
+  // the period. A delay d at a point whose period takes the range rate from Rdot_b to Rdot_a
+  // moves the next range-triggered event, and so the end of the phase, by d (1 - Rdot_b / Rdot_a):
+  // d is spent, and the range covered in it, |Rdot_b| d, is then not flown at |Rdot_a|. At
+  // 0.25 nm (-20 -> -5 fps) each second of orientation brings the 500 ft crossing 3 s earlier.
+  double orientation_shift_s = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double d_s = (p[k][0].get<double>() - p[k][8].get<double>()) -
+                       (h.periods[k].t_ignition_s - h.periods[k].t_call_s);
+    orientation_shift_s += d_s * (1.0 - p[k][5].get<double>() / p[k][7].get<double>());
+    std::printf("  thrust point %zu: oriented %.2f s (harness %.2f s), moves the end %.1f s\n", k + 1,
+                p[k][0].get<double>() - p[k][8].get<double>(), h.periods[k].t_ignition_s - h.periods[k].t_call_s,
+                d_s * (1.0 - p[k][5].get<double>() / p[k][7].get<double>()));
+  }
+  // And the last coast, from the last cutoff to 500 ft, is flown at the range rate the cutoff left
+  // (within the schedule's allowance above), the harness's at -5.0 fps: the difference of the two
+  // coast times over the same range.
+  const auto& last = p[p.size() - 1];
+  const double coast_ft = last[6].get<double>() - 500.0;
+  const double coast_shift_s =
+      coast_ft * (1.0 / std::fabs(last[7].get<double>()) - 1.0 / std::fabs(h.rdot_500ft_fps));
+  std::printf("  last coast %.0f ft at %.2f fps (harness %.2f): moves the end %.1f s; expected %.1f s\n", coast_ft,
+              last[7].get<double>(), h.rdot_500ft_fps, coast_shift_s, h.duration_s() + orientation_shift_s + coast_shift_s);
+  EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s() + orientation_shift_s + coast_shift_s, 10.0);
   const double schedule_fps[3] = {-100.0, -20.0, -5.0};
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (k < 3) EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], rdot_tol) << k;
@@ -177,16 +205,15 @@ namespace {
 // cutoff task already set) and in the coast a few seconds before the third thrust point. The run must come out as the run without restarts does against the double harness and
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
-  // (Times re-chosen on issue 13's timeline with the midcourse decision on the words, in its own
-  // jobs: this run's own, the base run's up to each GOJAM. The first correction ignites at
-  // 1071.62 s; the mark of 1582.37 s is in its mark job at 1582.6 s; the second correction is
-  // decided by the job dispatched at 2006.25 s, complete about 6 s later, and ignites at 2021.4 s
-  // after the restart; the second thrust point's step, at PIPTIME 3403.5 s, completes about
-  // 3404.9 s and sets its ignition for 3405.5 s; the second period's cutoff task is set by about
-  // 3473.9 s for 3474.86 s; the third thrust point is called at 3640.8 s without the last
-  // restart. A GOJAM at 2010.0 s falls before the decision job's completion: that decision is
-  // lost and made again at the next mark, 2071.6 s.)
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3405.1, 3474.25, 3637.7]"});
+  // (Times re-chosen on the one-I0-geometry timeline (issue 18) with the midcourse decision on the
+  // words, in its own jobs: this run's own, the base run's up to each GOJAM. The first correction
+  // ignites at 1072.01 s and burns 1.7 s; the mark of 1582.37 s is in its mark job at 1582.6 s;
+  // the second correction is decided by the job dispatched at 2006.24 s, complete about 6 s later,
+  // and ignites at 2021.41 s after the restart; the second thrust point's step, at PIPTIME
+  // 3401.5 s, completes about 3402.9 s and sets its ignition for 3403.5 s; the second period's
+  // cutoff task is set by about 3472.1 s for 3473.08 s; the third thrust point is called at
+  // 3644.5 s without the last restart.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3403.1, 3472.5, 3641.5]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -215,17 +242,17 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   // to the first GOJAM and deterministic after): in the first correction's burn, while the second
   // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
   // and the cutoff, and in the coast before the third thrust point. The second period is lit
-  // where it was set for, 3405.5 s, by the ignition task the restart set again.
+  // where it was set for, 3403.5 s, by the ignition task the restart set again.
   EXPECT_LT(c[0][1].get<double>(), 1072.5);
   EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1072.5);  // still burning (2.3 fps^2)
   EXPECT_LT(c[1][0].get<double>() + 6.0, 2017.5);  // the decision job complete
   EXPECT_GT(c[1][1].get<double>(), 2017.5);
   ASSERT_GE(t["thrust_periods"].size(), 3u);
-  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3405.5, 0.005);
-  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3474.25, 2.0);
-  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3474.25);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3637.7);
-  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3637.7, 10.0);
+  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3403.5, 0.005);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3472.5, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3472.5);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3641.5);
+  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3641.5, 10.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.

@@ -104,6 +104,7 @@ void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
         p.ignition_judged = true;
       }
     }
+    p.t_call_s = value(d, "TRMTCALL", -1);
     p.t_cutoff_s = value(d, "TRMTCUT", -1);
     p.dv_fps = value(d, "TRMDV");
     p.thruster = static_cast<int>(value(d, "TRMKIND"));
@@ -155,11 +156,12 @@ nlohmann::ordered_json TerminalReport::json() const {
   double total = 0;
   for (const ThrustPeriod& t : periods_) {
     p.push_back({t.t_ignition_s, t.t_cutoff_s, kNames[std::clamp(t.thruster, 0, 3)], t.dv_fps, t.range_ignition_ft,
-                 t.rdot_ignition_fps, t.range_cutoff_ft, t.rdot_cutoff_fps});
+                 t.rdot_ignition_fps, t.range_cutoff_ft, t.rdot_cutoff_fps, t.t_call_s});
     total += t.dv_fps;
   }
   j["thrust_periods_columns"] = {"t_ignition_s", "t_cutoff_s", "thruster", "dv_sensed_fps", "truth_range_at_ignition_ft",
-                                 "truth_range_rate_at_ignition_fps", "truth_range_at_cutoff_ft", "truth_range_rate_at_cutoff_fps"};
+                                 "truth_range_rate_at_ignition_fps", "truth_range_at_cutoff_ft", "truth_range_rate_at_cutoff_fps",
+                                 "t_thrust_point_s"};
   j["thrust_periods"] = p;
   j["total_dv_fps"] = total;
   return j;

@@ -26,6 +26,7 @@ class TerminalReport {
 
   struct ThrustPeriod {
     double t_ignition_s = 0, t_cutoff_s = -1, dv_fps = 0;
+    double t_call_s = -1;  // TRMTCALL: the thrust point, where the orientation for it began
     int thruster = 0;  // 1 rcs_2z, 2 rcs_4x, 3 ascent (terminal_engine.hpp)
     // The truth's range and range rate at the ignition and the cutoff.
     double range_ignition_ft = 0, rdot_ignition_fps = 0, range_cutoff_ft = 0, rdot_cutoff_fps = 0;

@@ -51,7 +51,7 @@ lem:
           aim_point: csm_ephemeris
           # t_arrival_s: P12's, filled by ascent_case
         rcs_jets: 4369          # 0x1111: jets 0, 4, 8, 12, the four +X thrusters (sim/truth/rcs.hpp)
-        accel_guess_fps2: 2.3   # 4 x 100 lbf on the 5676 lb left after the ascent (P12 burned 4824 lb)
+        accel_guess_fps2: 2.267 # 4 x 100 lbf x 32.174 / 5676 lb, the mass left after the ascent (P12 burned 4824 lb)
         pointing_error_mr: 10.0 # Fig. 7.27
         pointing_seed: 1
       terminal:
