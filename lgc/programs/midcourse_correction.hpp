@@ -17,7 +17,8 @@
 //   MCFLAG     SP     B14          kBits: 1 orienting, 2 burning, 4 cut off, 8 final (25 nm)
 //                                  correction scheduled, 16 midcourse phase over, 32 X update due,
 //                                  64 a decision's job started (one at a time; MCDLATE counts the
-//                                  cycles not decided because the last one had not run yet)
+//                                  cycles not decided because the last one had not run yet),
+//                                  128 MCACCEL measured by a burn
 //   MCCNT      SP     B14          corrections completed
 //   MCSKIP     SP     B14          mark cycles skipped while a correction held the attitude
 //   MCKIND     SP     B14          the last one's kind (lgc::rendezvous::CorrectionKind: 1 svc, 3 final)
@@ -26,6 +27,9 @@
 //   DVCMD      DP x3  B7 m/cs      Delta-V-hat (re-solved at ignition), reference axes
 //   DVMEAS     DP x3  B7 m/cs      the PIPA-measured change (DELVNAV through REFSMMAT^T)
 //   MCRATIO    DP     B7           the last sqrt(DELU / DELV) (word_svc.hpp's, saturated at 127)
+//   MCACCEL    DP     B-9 m/cs^2   the +X jets' acceleration: the pad load's guess until a burn has
+//                                  measured it (MCFLAG 128), over a whole SERVICER period of
+//                                  thrust or, at the cutoff, over the whole burn
 // then the decision's block (midcourse_svc.hpp: the target load, RATIO2, MCDELU, MCDELV).
 // (allocated always; used with lem.lgc.rendezvous.midcourse.enabled)
 // Restart group 6 (from P20's start): restart() orients again, re-sets a burn's cutoff task
@@ -36,20 +40,25 @@
 #include <cmath>
 #include <optional>
 
+#include "lgc/programs/midcourse_burn.hpp"
 #include "lgc/programs/midcourse_svc.hpp"
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/rendezvous_navigation.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
+#include "lgc/rendezvous/terminal_scales.hpp"
+#include "lgc/rendezvous/terminal_word_ops.hpp"
 
 namespace lgc::programs::p20 {
 
 template <class A>
 class MidcourseCorrection {
  public:
-  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16, kXUpdate = 32, kDeciding = 64;
+  static constexpr int kOrient = 1, kBurn = 2, kCut = 4, kFinalDue = 8, kDone = 16, kXUpdate = 32, kDeciding = 64,
+                       kAccelMeasured = 128;
   static constexpr int kBusy = kOrient | kBurn | kCut;
-  static constexpr int kBits = kBusy | kFinalDue | kDone | kXUpdate | kDeciding;
+  static constexpr int kBits = kBusy | kFinalDue | kDone | kXUpdate | kDeciding | kAccelMeasured;
+  using Wt = rv::terminal::Words<A>;
 
   MidcourseCorrection(P20Common<A>& p, const RendezvousNavigation<A>& nav, const RendezvousConfig& cfg)
       : p_(p), nav_(nav), cfg_(cfg), mcfg_(cfg.midcourse), flag_(alloc("MCFLAG", 1, 14, "")), cnt_(alloc("MCCNT", 1, 14, "")),
@@ -58,18 +67,27 @@ class MidcourseCorrection {
         tcut_(alloc("TCUTMC", 2, 28, "cs")), dvcmd_(alloc("DVCMD", 6, 7, "m/cs")), dvmeas_(alloc("DVMEAS", 6, 7, "m/cs")),
         ratio_(alloc("MCRATIO", 2, 7, "")), dcnt_(alloc("MCDCNT", 1, 14, "")), dlate_(alloc("MCDLATE", 1, 14, "")), dtime_(alloc("MCDTIME", 2, 28, "cs")),
         twratio_(alloc("TWRATIO", 2, 7, "")), twapply_(alloc("TWAPPLY", 1, 14, "")), twcsrel_(alloc("TWCSREL", 2, 0, "")),
-        svc_(p, cfg.midcourse.logic) {}
+        accel_(alloc("MCACCEL", 2, -9, "m/cs^2")), twxrel_(alloc("TWXREL", 2, 0, "")), twdvmc_(alloc("TWDVMC", 2, 0, "m/cs")), svc_(p, cfg.midcourse.logic),
+        // The pad load's constants on their scales.
+        period_cs_(std::llround(p.period_cs())), period_(burn_dt<A>(period_cs_)),
+        accel_guess_(A::template q<-9, fx::dim::MPerCs2>(cfg.midcourse.accel_guess_fps2 * kFtToM * 1e-4)),
+        cos_repoint_(A::template q<2>(std::cos(cfg.midcourse.repoint_mr * 1e-3))),
+        settle_counts_(static_cast<std::int32_t>(cfg.midcourse.settle_mr * 1e-3 / kTwoPi * kCountsPerRev)),
+        settle_counts_still_(static_cast<std::int32_t>(5 * cfg.midcourse.settle_mr * 1e-3 / kTwoPi * kCountsPerRev)),
+        settle_timeout_cs_(std::llround(cfg.midcourse.settle_timeout_s * 100.0)) {}
 
   void init(Erasable& e) const {
     set_flags(e, flag_, 0);
     write_sp(e, cnt_, 0.0);
     write_sp(e, skip_, 0.0);
     write_sp(e, kind_, 0.0);
-    write_dp(e, time_, -1.0);
+    put_cs(e, time_, -1);
     write_dp(e, ratio_, 0.0);
     write_sp(e, dcnt_, 0.0);
     write_sp(e, dlate_, 0.0);
     write_sp(e, twapply_, 0.0);
+    write_dp(e, twdvmc_, -1.0);
+    put<A>(e, accel_, accel_guess_);
   }
 
   bool enabled() const { return mcfg_.enabled; }
@@ -82,8 +100,8 @@ class MidcourseCorrection {
   }
   void note_mark_skipped(Erasable& e) const { write_sp(e, skip_, read_sp(e, skip_) + 1); }
   // The RCS acceleration the burns measured (the terminal phase's mass estimate).
-  bool accel_measured() const { return mc_.accel_measured; }
-  double accel_mps2() const { return mc_.accel_mps2; }
+  bool accel_measured(const Erasable& e) const { return (flags(e, flag_) & kAccelMeasured) != 0; }
+  typename Wt::Accel accel(const Erasable& e) const { return get<A, -9, fx::dim::MPerCs2>(e, accel_); }
 
   // P20's start: the target load (the original reference trajectory for C*, T_A, the aim
   // point), X_0 from the navigator's W_0, and the C* rows' seeding job.
@@ -119,45 +137,45 @@ class MidcourseCorrection {
 
   // In SERVICER's guidance step, while a correction burns: DELVNAV (the counts this navigation
   // used, SM axes) into DVMEAS (reference axes); the cutoff re-timed from the measured
-  // acceleration; after the cutoff's reading, the correction is complete.
+  // acceleration; after the cutoff's reading, the correction is complete. All on the words: the
+  // times are whole centiseconds (B28 cs), the burn's rest |DVCMD| - |DVMEAS| over MCACCEL a
+  // B17 cs time to go.
   void burn_cycle(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kApplyMct);
-    const Eigen::Matrix3d refsmmat = read_refsmmat(e, *p_.sv.refsmmat);
-    const V3 dv_sm = delvnav_sm(e, *p_.sv.delvnav);
-    const V3 meas = read_v(e, dvmeas_) + refsmmat.transpose() * dv_sm;  // m/cs
-    write_v(e, dvmeas_, meas);
+    const typename Wt::Vel dv = p_.delvnav_ref(e, read_refsmmat_a<A>(e, *p_.sv.refsmmat));
+    const typename Wt::Vel meas = getv<A, 7, fx::dim::MPerCs>(e, dvmeas_) + dv;
+    putv<A>(e, dvmeas_, meas);
     const int f = flags(e, flag_);
-    const double piptime = read_dp(e, *p_.sv.piptime);
+    const std::int64_t piptime = cs_of(e, *p_.sv.piptime);
+    const std::int64_t t_ign = cs_of(e, tign_);
     if (f & kBurn) {
       // The acceleration from a whole period of thrust: one that began at or after the jets'
       // ignition (the first, partial, period reads the jets' start late by the frame and PIPA
-      // lags: 0.2-0.3 s here); until then the estimate of the last burn, or the configured one.
+      // lags: 0.2-0.3 s here); until then the estimate of the last burn, or the pad load's.
       // The period is judged by PIPTIME against TIGNMC, not by counting guidance steps: a
       // guidance step held behind a higher-priority job (the correction's own ignite step, a
       // mark job) ran after the jets came on, took the period before them for the partial one
       // and measured the partial one as whole (the chain's final correction read 0.660 m/s^2
       // for 0.692, and the terminal phase's mass came out 5 % heavy).
-      const double period_cs = p_.period_cs();
-      if (piptime - period_cs >= read_dp(e, tign_)) {
-        mc_.accel_mps2 = dv_sm.norm() * 100.0 / (period_cs / 100.0);
-        mc_.accel_measured = true;
+      if (piptime - period_cs_ >= t_ign) {
+        put<A>(e, accel_, burn_accel<A>(fx::abval(dv), period_));
+        set_flags(e, flag_, f | kAccelMeasured);
       }
-      const double accel = mc_.accel_mps2 * 1e-4;  // m/cs per cs
       // The rest of Delta-V accrues from PIPTIME, or from the ignition when the jets came on
       // after PIPTIME (this reading holds none of the burn: timed from PIPTIME, a 2.1 fps burn lit
       // 25 cs after it was cut off 25 cs early, 0.3 fps short).
-      const double t_cut = std::max(piptime, read_dp(e, tign_)) + (mc_.dv_mps.norm() / 100.0 - meas.norm()) / accel;
-        // Re-timed only inside the last period before the cutoff (the next reading would be late).
-      if (t_cut <= static_cast<double>(ctx.time3_tick()) + 1.0)
+      const std::int64_t t_cut = std::max(piptime, t_ign) + burn_cs(e, fx::abval(mc_.dv) - fx::abval(meas));
+      // Re-timed only inside the last period before the cutoff (the next reading would be late).
+      if (t_cut <= ctx.time3_tick() + 1)
         cut_off(ctx);
-      else if (t_cut < piptime + period_cs + 50.0 && std::fabs(t_cut - mc_.t_cut_sched_cs) >= 1.0)
+      else if (t_cut < piptime + period_cs_ + 50 && std::abs(t_cut - mc_.t_cut_sched_cs) >= 1)
         schedule_cutoff(ctx, t_cut);
       return;
     }
     // Cut off: the reading after the cutoff (plus a frame for the jets and the PIPAs) holds the tail.
-    if (piptime < read_dp(e, tcut_) + 5.0) return;
-    finish_correction(ctx, meas * 100.0, piptime);
+    if (piptime < cs_of(e, tcut_) + 5) return;
+    finish_correction(ctx);
   }
 
   // Restart group 6: a correction in progress, the final correction's task, the C* rows'
@@ -173,7 +191,7 @@ class MidcourseCorrection {
       ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });  // orient again
     } else if (mf & kBurn) {
       // Channels 5/6 are not reset: the jets burn on; only the cutoff task is lost.
-      const double t_cut = mc_.t_cut_sched_cs;
+      const std::int64_t t_cut = mc_.t_cut_sched_cs;
       mc_.t_cut_sched_cs = -1;
       ++mc_.cut_seq;
       if (t_cut > 0) schedule_cutoff(ctx, t_cut);
@@ -189,16 +207,21 @@ class MidcourseCorrection {
 
   struct State {
     lo::Vel<A> dv{};       // Delta-V-hat of the correction in progress (reference axes), B7 m/cs
-    V3 dv_mps{0, 0, 0};    // the same in m/s, for the burn's timing
     rv::CorrectionKind kind = rv::CorrectionKind::none;
     int repoints = 0;
-    double settle_waited_s = 0;
+    std::int64_t settle_waited_cs = 0;
     std::int32_t last_worst = -100;
-    double accel_mps2 = 0;         // the RCS acceleration as last measured
-    bool accel_measured = false;   // ... from a whole SERVICER period of thrust
     int cut_seq = 0;
-    double t_cut_sched_cs = -1;
+    std::int64_t t_cut_sched_cs = -1;
   };
+
+  // A time word (B28 cs) as its whole centiseconds, and back.
+  static std::int64_t cs_of(const Erasable& e, const ErasableVar& v) {
+    return rv::terminal::centiseconds(get<A, 28, fx::dim::Cs>(e, v));
+  }
+  static void put_cs(Erasable& e, const ErasableVar& v, std::int64_t cs) { put<A>(e, v, rv::terminal::time_word<A>(cs)); }
+  // The time to burn `rest` (B7 m/cs) at MCACCEL, whole centiseconds (0 when nothing is left).
+  std::int64_t burn_cs(const Erasable& e, typename Wt::Speed rest) const { return p20::burn_cs<A>(rest, accel(e)); }
 
   const ErasableVar& alloc(const char* n, int words, int scale, const char* unit) {
     return p_.computer().registry().allocate(n, words, scale, unit);
@@ -237,7 +260,7 @@ class MidcourseCorrection {
     if (tc.reference == ReferenceSource::at_start) {
       // The original reference trajectory for C* (R-446 Fig. 7.13) is the injection the LGC
       // navigated: SERVICER's state (the first cycle after P12's cutoff, or the next).
-      tinj_cs = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+      tinj_cs = static_cast<std::int32_t>(cs_of(e, *p_.sv.piptime));
       rref0 = fx::rescale<27>(getv<A, 24, M>(e, *p_.sv.rn));
       vref0 = getv<A, 7, MPerCs>(e, *p_.sv.vn);
     } else {
@@ -275,6 +298,8 @@ class MidcourseCorrection {
     write_dp(e, dtime_, static_cast<double>(m.t_cs));
     int bits = f.svc.apply ? 1 : 0;
     if (twin_) {
+      // X as both carried it into this step (the last completed step's, at the same time).
+      write_dp(e, twxrel_, std::min(x_relative_diff(svc_.core().x, twin_->core.x), 0.99));
       SvcCore<Ref> c = twin_->core;
       const MarkedEstimate<Ref> mr{to_ref(m.w), m.sc, to_ref(m.r), to_ref(m.v), m.t_cs};
       const SvcStep<Ref> t = svc_step<Ref>(c, twin_->tg, mr, reseed_cs());
@@ -324,7 +349,7 @@ class MidcourseCorrection {
     const std::int32_t dtc = svc_.final_range_crossing_cs(e, t_cs, r, v, interval_cs);
     if (dtc <= 0) return;
     set_flags(e, flag_, flags(e, flag_) | kFinalDue);
-    const auto t_ns = not_before_next_tick(ctx, static_cast<double>(t_cs + dtc));
+    const auto t_ns = not_before_next_tick(ctx, static_cast<std::int64_t>(t_cs + dtc));
     final_t_ns_ = t_ns;
     final_pending_ = true;
     ctx.waitlist_at(t_ns, "P20FINAL", [this](Context& c2) { final_task(c2); });
@@ -352,16 +377,11 @@ class MidcourseCorrection {
     Erasable& e = ctx.erasable();
     set_flags(e, flag_, flags(e, flag_) | kOrient);
     mc_.kind = kind;
-    set_dv(dv);
+    mc_.dv = dv;
     mc_.repoints = 0;
     putv<A>(e, dvcmd_, dv);
-    write_dp(e, tdec_, static_cast<double>(ctx.time3_tick()));
+    put_cs(e, tdec_, ctx.time3_tick());
     ctx.novac("P20MC", cfg_.priority, [this](Context& c2) { return correction_job(c2); });
-  }
-
-  void set_dv(const lo::Vel<A>& dv) {
-    mc_.dv = dv;
-    mc_.dv_mps = V3(A::value(dv[0]), A::value(dv[1]), A::value(dv[2])) * 100.0;
   }
 
   Step correction_job(Context& ctx) {
@@ -380,7 +400,7 @@ class MidcourseCorrection {
     mct::charge(kBookkeepingMct);
     const auto n = fx::unit(fx::cross(getv<A, 24, fx::dim::M>(e, *p_.sv.rn), getv<A, 7, fx::dim::MPerCs>(e, *p_.sv.vn)));
     p_.point_body(ctx, fx::unit(mc_.dv), n, drive_);
-    mc_.settle_waited_s = 0;
+    mc_.settle_waited_cs = 0;
     mc_.last_worst = -100;
     return Step::delay(1, kSettleCheckCs);
   }
@@ -389,7 +409,6 @@ class MidcourseCorrection {
   Step settle(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(10 * fx::cost_basis::kTwo);
-    const double thr_counts = mcfg_.settle_mr * 1e-3 / kTwoPi * kCountsPerRev;
     std::int32_t worst = 0;
     for (int i = 0; i < 3; ++i) {
       const std::int32_t d = wrap_counts(io::cdu_count(e.read(cdu_reg(i))) - get_cdu(e, at(*p_.cduc, i)));
@@ -397,9 +416,9 @@ class MidcourseCorrection {
     }
     const bool still = std::abs(worst - mc_.last_worst) <= 1;
     mc_.last_worst = worst;
-    if (worst <= thr_counts || (still && worst <= 5 * thr_counts)) return Step::next(2);
-    mc_.settle_waited_s += kSettleCheckCs / 100.0;
-    if (mc_.settle_waited_s < mcfg_.settle_timeout_s) return Step::delay(1, kSettleCheckCs);
+    if (worst <= settle_counts_ || (still && worst <= settle_counts_still_)) return Step::next(2);
+    mc_.settle_waited_cs += kSettleCheckCs;
+    if (mc_.settle_waited_cs < settle_timeout_cs_) return Step::delay(1, kSettleCheckCs);
     set_flags(e, flag_, flags(e, flag_) & ~kOrient);  // not settled: given up
     return Step::done();
   }
@@ -415,10 +434,15 @@ class MidcourseCorrection {
     if (svc_.resolve(e, t_cs, rl, vl, dv)) {
       // The turn against the decision's Delta-V-hat: cos(turn) below cos(repoint_mr) re-orients.
       const auto cos_turn = fx::dot(fx::unit(dv), fx::unit(mc_.dv));  // B2
-      const auto cos_repoint = A::template q<2>(std::cos(mcfg_.repoint_mr * 1e-3));
-      set_dv(dv);
+      mc_.dv = dv;
       putv<A>(e, dvcmd_, dv);
-      if (cos_turn < cos_repoint && mc_.repoints < kMaxRepoints) {
+      if (twin_) {  // the same Lambert in double on the same words (bench instrument, not charged)
+        fx::Vec3<double> dv_twin{};
+        const bool ok = svc_.resolve_twin(e, t_cs, to_ref(rl), to_ref(vl), dv_twin);
+        const fx::Vec3<double> d = to_ref(dv) - dv_twin;
+        write_dp(e, twdvmc_, ok ? std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) : -1.0);
+      }
+      if (cos_turn < cos_repoint_ && mc_.repoints < kMaxRepoints) {
         ++mc_.repoints;
         return Step::next(0);
       }
@@ -432,20 +456,20 @@ class MidcourseCorrection {
   void jets_on(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(20 * fx::cost_basis::kTwo);
-    const double t_cs = static_cast<double>(ctx.time3_tick());
+    const std::int64_t t_cs = ctx.time3_tick();
     set_flags(e, flag_, (flags(e, flag_) & ~kOrient) | kBurn);
-    write_dp(e, tign_, t_cs);
-    write_v(e, dvmeas_, V3::Zero());
+    put_cs(e, tign_, t_cs);
+    putv<A>(e, dvmeas_, typename Wt::Vel{});
     set_jet_mask(ctx, mcfg_.rcs_jets);
-    // A burn shorter than a SERVICER period is cut off on the nominal acceleration; longer ones
-    // when SERVICER has measured it (one Waitlist task at a time: stale ones pile up otherwise).
+    // A burn shorter than a SERVICER period is cut off on MCACCEL as it stands (the last burn's,
+    // or the pad load's); longer ones when SERVICER has measured it (one Waitlist task at a time:
+    // stale ones pile up otherwise).
     mc_.t_cut_sched_cs = -1;
-    if (!(mc_.accel_mps2 > 0)) mc_.accel_mps2 = mcfg_.accel_guess_fps2 * kFtToM;
-    const double t_guess = t_cs + mc_.dv_mps.norm() / mc_.accel_mps2 * 100.0;
-    if (t_guess < t_cs + p_.period_cs()) schedule_cutoff(ctx, t_guess);
+    const std::int64_t t_guess = t_cs + burn_cs(e, fx::abval(mc_.dv));
+    if (t_guess < t_cs + period_cs_) schedule_cutoff(ctx, t_guess);
   }
 
-  void schedule_cutoff(Context& ctx, double t_cut_cs) {
+  void schedule_cutoff(Context& ctx, std::int64_t t_cut_cs) {
     const int seq = ++mc_.cut_seq;
     mc_.t_cut_sched_cs = t_cut_cs;
     ctx.waitlist_at(not_before_next_tick(ctx, t_cut_cs), "P20JETOFF", [this, seq](Context& c2) {
@@ -460,31 +484,31 @@ class MidcourseCorrection {
     if (!(f & kBurn)) return;
     set_jet_mask(ctx, 0);
     ++mc_.cut_seq;  // any later cutoff task is stale
-    write_dp(e, tcut_, static_cast<double>(ctx.time3_tick()));
+    put_cs(e, tcut_, ctx.time3_tick());
     set_flags(e, flag_, (f & ~kBurn) | kCut);
   }
 
   // The correction complete: the burn's measured acceleration, the bookkeeping, and X's update
   // (Fig. 7.11) with the final range's check in a job below SERVICER (P20XUPD).
-  void finish_correction(Context& ctx, const V3& dv_meas_mps, double /*piptime_cs*/) {
+  void finish_correction(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
-    const double t_ign = read_dp(e, tign_);
+    const std::int64_t t_ign = cs_of(e, tign_);
     // The burn's mean acceleration, its whole measured change over its jets-on time (TIGNMC to
     // TCUTMC, ticks; the jets start and stop a frame after their channel writes, so the two ends
     // cancel): what the terminal phase takes the mass from. A burn shorter than two SERVICER
     // periods has no whole period of thrust to measure in flight, and without this the terminal
     // phase fell back on R-446's 4480 lb (a restart that moved SERVICER's phase made the chain's
     // second correction such a burn).
-    const double burn_cs = read_dp(e, tcut_) - t_ign;
-    if (burn_cs >= 50.0) {
-      mc_.accel_mps2 = dv_meas_mps.norm() / (burn_cs / 100.0);
-      mc_.accel_measured = true;
+    const std::int64_t burn = cs_of(e, tcut_) - t_ign;
+    if (burn >= 50) {
+      put<A>(e, accel_, burn_accel<A>(fx::abval(getv<A, 7, fx::dim::MPerCs>(e, dvmeas_)), burn_dt<A>(burn)));
+      set_flags(e, flag_, flags(e, flag_) | kAccelMeasured);
     }
     write_sp(e, cnt_, read_sp(e, cnt_) + 1);
     write_sp(e, kind_, static_cast<double>(static_cast<int>(mc_.kind)));
-    write_dp(e, time_, t_ign);
-    write_dp(e, tdec_last_, read_dp(e, tdec_));
+    put_cs(e, time_, t_ign);
+    put_cs(e, tdec_last_, cs_of(e, tdec_));
     int f = flags(e, flag_) & ~kBusy;
     if (!(f & kDone)) {
       f |= kXUpdate;
@@ -498,7 +522,7 @@ class MidcourseCorrection {
   Step x_update_job(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
-    const auto t_ign = static_cast<std::int32_t>(std::lround(read_dp(e, tign_)));
+    const auto t_ign = static_cast<std::int32_t>(cs_of(e, tign_));
     if (const auto* n = nav_.navigator()) {
       wd::WordNavigator<A> at_ign = *n;
       if (t_ign > nav_.t_nav_cs()) at_ign.extrapolate(t_ign - nav_.t_nav_cs());
@@ -514,7 +538,7 @@ class MidcourseCorrection {
     const int f = flags(e, flag_) & ~kXUpdate;
     set_flags(e, flag_, f);
     if (!(f & (kDone | kFinalDue))) {
-      const auto piptime = static_cast<std::int32_t>(std::lround(read_dp(e, *p_.sv.piptime)));
+      const auto piptime = static_cast<std::int32_t>(cs_of(e, *p_.sv.piptime));
       const auto [rl, vl] = p_.lem_words(e, piptime);
       check_final_range(ctx, piptime, rl, vl);
     }
@@ -526,8 +550,17 @@ class MidcourseCorrection {
   const RendezvousConfig& cfg_;
   MidcourseExecConfig mcfg_;  // a copy: begin() fills the target's at_start reference
   const ErasableVar &flag_, &cnt_, &skip_, &kind_, &time_, &tdec_last_, &tdec_, &tign_, &tcut_, &dvcmd_, &dvmeas_, &ratio_;
-  const ErasableVar &dcnt_, &dlate_, &dtime_, &twratio_, &twapply_, &twcsrel_;
+  const ErasableVar &dcnt_, &dlate_, &dtime_, &twratio_, &twapply_, &twcsrel_, &accel_;
+  const ErasableVar& twxrel_;  // instrument: X flight - twin entering the last decision (x_relative_diff)
+  const ErasableVar& twdvmc_;  // instrument: |Delta-V-hat flight - twin| of the last ignition's Lambert, -1 none
   MidcourseSvc<A> svc_;
+  std::int64_t period_cs_;            // SERVICER's period, whole centiseconds
+  typename Wt::Dt period_;            // ... as a B17 cs word
+  typename Wt::Accel accel_guess_;    // midcourse.accel_guess_fps2
+  typename A::template Q<2> cos_repoint_;  // cos(midcourse.repoint_mr)
+  std::int32_t settle_counts_;        // midcourse.settle_mr in CDU counts
+  std::int32_t settle_counts_still_;  // five times it, for CDUs that have stopped moving
+  std::int64_t settle_timeout_cs_;    // midcourse.settle_timeout_s
   State mc_;
   // The decision's double twin (lem.lgc.rendezvous.twin).
   struct DecisionTwin {
@@ -535,6 +568,19 @@ class MidcourseCorrection {
     SvcTarget<Ref> tg;
   };
   std::optional<DecisionTwin> twin_;
+  // The flight X against the twin's, each element over the geometric mean of its two diagonal
+  // elements (the twin's): a covariance's relative difference, scale free.
+  static double x_relative_diff(const wd::XMat<A>& f, const wd::XMat<Ref>& t) {
+    const auto xf = [&](int a, int b) { return A::value(f.x(a, b)) * std::ldexp(1.0, f.e(a) + f.e(b)); };
+    const auto xt = [&](int a, int b) { return t.x(a, b) * std::ldexp(1.0, t.e(a) + t.e(b)); };
+    double worst = 0;
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) {
+        const double norm = std::sqrt(std::fabs(xt(a, a) * xt(b, b)));
+        if (norm > 0) worst = std::max(worst, std::fabs(xf(a, b) - xt(a, b)) / norm);
+      }
+    return worst;
+  }
   template <class T>
   static fx::Vec3<double> to_ref(const fx::Vec3<T>& v) {
     return {{A::value(v[0]), A::value(v[1]), A::value(v[2])}};

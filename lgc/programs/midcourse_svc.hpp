@@ -25,10 +25,12 @@
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/rendezvous/midcourse.hpp"
+#include "lgc/rendezvous/terminal_word_ops.hpp"
 #include "lgc/rendezvous/word_cstar.hpp"
 #include "lgc/rendezvous/word_navigator.hpp"
 #include "lgc/rendezvous/word_svc.hpp"
@@ -188,7 +190,11 @@ class MidcourseSvc {
       : p_(p), logic_(logic), rref0_(alloc("RREF0", 6, 27, "m")), vref0_(alloc("VREF0", 6, 7, "m/cs")),
         tinj_(alloc("TINJMC", 2, 28, "cs")), raim_(alloc("RAIMMC", 6, 27, "m")), tarr_(alloc("TARRMC", 2, 28, "cs")),
         ratio2_(alloc("RATIO2", 2, 0, "")), delu_(alloc("MCDELU", 2, 3, "")), delux_(alloc("MCDELUX", 1, 14, "")),
-        delv_(alloc("MCDELV", 2, 1, "")), delvx_(alloc("MCDELVX", 1, 14, "")) {}
+        delv_(alloc("MCDELV", 2, 1, "")), delvx_(alloc("MCDELVX", 1, 14, "")) {
+    // The fixed-time schedule (7.5.3) as the pad load's whole centiseconds from injection.
+    for (double m : logic.fixed_times_min) fixed_cs_.push_back(std::llround(m * 6000.0));
+    repeat_cs_ = std::llround(logic.repeat_interval_min * 6000.0);
+  }
 
   // P20's start: the target load (the reference state at injection, T_A, the aim point) and
   // X_0 = (E_LEM)_0 from the navigator's W_0 at t0_cs along its state; with `seed`, the C* rows.
@@ -197,9 +203,9 @@ class MidcourseSvc {
     Erasable& e = ctx.erasable();
     putv<A>(e, rref0_, rref0);
     putv<A>(e, vref0_, vref0);
-    write_dp(e, tinj_, static_cast<double>(tinj_cs));
+    put<A>(e, tinj_, rv::terminal::time_word<A>(tinj_cs));
     putv<A>(e, raim_, r_aim);
-    write_dp(e, tarr_, static_cast<double>(tarr_cs));
+    put<A>(e, tarr_, rv::terminal::time_word<A>(tarr_cs));
     put<A>(e, ratio2_, A::template q<0>(logic_.ratio * logic_.ratio));
     SvcCore<A> c;
     c.x = wd::x_from_w<A>(nav.root_scaled(), nav.scales());
@@ -214,8 +220,12 @@ class MidcourseSvc {
   bool loaded() const { return core_.loaded; }
   bool rows_ready() const { return core_.rows_ready; }
   const SvcCore<A>& core() const { return core_; }
-  std::int32_t t_arrival_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tarr_))); }
-  std::int32_t t_injection_cs(const Erasable& e) const { return static_cast<std::int32_t>(std::lround(read_dp(e, tinj_))); }
+  std::int32_t t_arrival_cs(const Erasable& e) const {
+    return static_cast<std::int32_t>(rv::terminal::centiseconds(get<A, 28, fx::dim::Cs>(e, tarr_)));
+  }
+  std::int32_t t_injection_cs(const Erasable& e) const {
+    return static_cast<std::int32_t>(rv::terminal::centiseconds(get<A, 28, fx::dim::Cs>(e, tinj_)));
+  }
   lo::Pos<A> aim_point(const Erasable& e) const { return getv<A, 27, fx::dim::M>(e, raim_); }
   // The target load from its words.
   SvcTarget<A> target(const Erasable& e) const {
@@ -253,9 +263,8 @@ class MidcourseSvc {
       out.kind = rv::CorrectionKind::svc;
     } else {
       bool due = false;
-      const double t_from_inj_s = (m.t_cs - t_injection_cs(e)) / 100.0;
-      for (double ts = logic_.scheduled_time_s(next_); ts >= 0.0 && ts <= t_from_inj_s + 1e-6;
-           ts = logic_.scheduled_time_s(++next_))
+      const std::int64_t t_from_inj_cs = m.t_cs - t_injection_cs(e);
+      for (std::int64_t ts = scheduled_cs(next_); ts >= 0 && ts <= t_from_inj_cs; ts = scheduled_cs(++next_))
         due = true;  // a scheduled time at or before now (missed ones are not made up twice)
       if (!due) return out;
       out.kind = rv::CorrectionKind::scheduled;
@@ -280,6 +289,17 @@ class MidcourseSvc {
     const std::int32_t t_go = t_arrival_cs(e) - t_cs;
     if (t_go <= 100) return false;
     const auto lc = lambert(e, fx::rescale<27>(r), v, t_go);
+    if (lc.status != lo::Status::ok) return false;
+    dv = lc.dv;
+    return true;
+  }
+
+  // The same in double from the same words (the bench's twin of the ignition's Lambert).
+  bool resolve_twin(const Erasable& e, std::int32_t t_cs, const fx::Vec3<double>& r, const fx::Vec3<double>& v,
+                    fx::Vec3<double>& dv) const {
+    const std::int32_t t_go = t_arrival_cs(e) - t_cs;
+    if (t_go <= 100) return false;
+    const auto lc = lambert_on<Ref>(e, r, v, t_go);
     if (lc.status != lo::Status::ok) return false;
     dv = lc.dv;
     return true;
@@ -334,9 +354,16 @@ class MidcourseSvc {
 
   rv::LambertCorrection<A> lambert(const Erasable& e, const lo::Pos<A>& r_hat, const lo::Vel<A>& v_hat,
                                    std::int32_t t_go_cs) const {
-    const auto n = fx::unit(fx::cross(getv<A, 27, fx::dim::M>(e, rref0_), getv<A, 7, fx::dim::MPerCs>(e, vref0_)));
-    return rv::lambert_correction<A>(r_hat, v_hat, aim_point(e), wd::count_word<A, 28, fx::dim::Cs>(t_go_cs), p_.mu_word(), n,
-                                     logic_.project_in_band(), band());
+    return lambert_on<A>(e, r_hat, v_hat, t_go_cs);
+  }
+  // On arithmetic T from the same words: A's, or the twin's doubles (T = Ref reads each word's value).
+  template <class T>
+  rv::LambertCorrection<T> lambert_on(const Erasable& e, const lo::Pos<T>& r_hat, const lo::Vel<T>& v_hat,
+                                      std::int32_t t_go_cs) const {
+    const auto n = fx::unit(fx::cross(getv<T, 27, fx::dim::M>(e, rref0_), getv<T, 7, fx::dim::MPerCs>(e, vref0_)));
+    return rv::lambert_correction<T>(r_hat, v_hat, getv<T, 27, fx::dim::M>(e, raim_), wd::count_word<T, 28, fx::dim::Cs>(t_go_cs),
+                                     T::template q<30, lo::MuDim>(p_.mu() * 1e-4), n, logic_.project_in_band(),
+                                     T::template q<0, fx::dim::Rev>(logic_.band_deg / 360.0));
   }
   typename A::template Q<0, fx::dim::Rev> band() const {
     return A::template q<0, fx::dim::Rev>(logic_.band_deg / 360.0);
@@ -375,6 +402,15 @@ class MidcourseSvc {
   SvcCore<A> core_;
   SvcStep<A> last_;
   int next_ = 0;  // the next scheduled time (fixed-time schedule)
+  std::vector<std::int64_t> fixed_cs_;
+  std::int64_t repeat_cs_ = 0;
+  // The n-th scheduled time from injection (rv::MidcourseConfig::scheduled_time_s's rule), -1 if none.
+  std::int64_t scheduled_cs(int n) const {
+    const int k = static_cast<int>(fixed_cs_.size());
+    if (n < k) return fixed_cs_[static_cast<std::size_t>(n)];
+    if (k == 0 || repeat_cs_ <= 0) return -1;
+    return fixed_cs_.back() + repeat_cs_ * (n - k + 1);
+  }
 };
 
 }  // namespace lgc::programs::p20

@@ -120,6 +120,10 @@ inline std::int32_t drive_to(Erasable& e, addr::address_t sent, std::int32_t wan
 inline sim::time_ns not_before_next_tick(const Context& ctx, double t_cs) {
   return std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(std::llround(t_cs * 1e7)));
 }
+// The same for a time word's whole centiseconds.
+inline sim::time_ns not_before_next_tick(const Context& ctx, std::int64_t t_cs) {
+  return std::max(ctx.time() + sim::from_seconds(0.01), static_cast<sim::time_ns>(t_cs) * 10'000'000);
+}
 
 // Channels 5 and 6: the RCS jets, effector bit i = jet i (sim/truth/rcs.hpp).
 inline void set_jet_mask(Context& ctx, int m) {
@@ -183,6 +187,22 @@ class P20Common {
   Computer& computer() const { return c_; }
   double mu() const { return mu_; }
   double period_cs() const { return period_cs_; }
+
+  // DELVNAV (SERVICER's PIPA counts of the cycle, SM axes, 1 count = 1 cm/s = 1e-4 m/cs) in
+  // reference axes through REFSMMAT^T, B7 m/cs (as e_guidance_nav.hpp reads it, at B1, then B7).
+  typename A::template V<7, fx::dim::MPerCs> delvnav_ref(const Erasable& e, const typename A::template M<1>& refsmmat) const {
+    typename A::template V<1, fx::dim::MPerCs> dv_sm;
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t n = sp_value(e.read(at(*sv.delvnav, i)));
+      if constexpr (A::kFlight) {
+        dv_sm[i] = fx::rescale<1>(fx::Q<14>::from_lsb(static_cast<std::int64_t>(n) << 14) *
+                                  A::template q<-13, fx::dim::MPerCs>(1e-4));
+      } else {
+        dv_sm[i] = n * 1e-4;
+      }
+    }
+    return fx::rescale<7>(fx::vxm(dv_sm, refsmmat));  // B2 -> B7
+  }
 
   // Kepler on the policy's arithmetic (lgc/orbit), in SI at the interface.
   std::pair<V3, V3> kepler_si(const V3& r, const V3& v_mps, double dt_s) const {

@@ -60,7 +60,9 @@ class RendezvousNavigation {
       : p_(p), links_(links), cfg_(cfg), markcnt_(alloc("MARKCNT", 1, 14, "")), delrn_(alloc("DELRN", 6, 24, "m")),
         delvn_(alloc("DELVN", 6, 7, "m/cs")), tmark_(alloc("TMARK", 2, 28, "cs")), rnmark_(alloc("RNMARK", 6, 24, "m")),
         vnmark_(alloc("VNMARK", 6, 7, "m/cs")), sigpos_(alloc("SIGPOS", 2, 24, "m")), sigvel_(alloc("SIGVEL", 2, 7, "m/cs")),
-        inst_(p.computer().registry()) {}
+        inst_(p.computer().registry()),
+        inflate_pos_(TerminalNavPort::factor(cfg.terminal.program.nav.inflate_pos_factor)),
+        inflate_vel_(TerminalNavPort::factor(cfg.terminal.program.nav.inflate_vel_factor)) {}
 
   void init(Erasable& e) const {
     write_sp(e, markcnt_, 0.0);
@@ -137,7 +139,7 @@ class RendezvousNavigation {
       // The terminal phase's navigation changes at their ranges (7.2.4.2), and from the first of
       // them the W's block scaling (word_navigator.hpp), which the short ranges need.
       TerminalNavPort port{nav, inflate_pos_, inflate_vel_};
-      k.tnav->update(port, A::value(fx::abval(r_cl)));
+      k.tnav->update(port, fx::abval(r_cl));
       if ((k.tnav->inflated() || k.tnav->terminal()) && !nav.block_scaling()) nav.set_block_scaling(true);
     }
     // Measurement axes: i along the estimated line of sight, j toward the CSM orbit normal, k = i x j.
@@ -235,16 +237,13 @@ class RendezvousNavigation {
   static constexpr double kRangeLowFtPerBit = 9.38, kRangeHighFtPerBit = 75.04;
 
   // What TerminalNav (terminal_nav.hpp) asks of a navigator, on the words: the inflation factors
-  // are the load's (Factor words, made at P20's start from the configured factors).
+  // are the load's (Factor words, made with the program from the configured factors; the
+  // configured doubles TerminalNav passes are not used).
   struct TerminalNavPort {
     Nav& nav;
-    rv::word::Factor<A>& pos;
-    rv::word::Factor<A>& vel;
-    void inflate(double pos_factor, double vel_factor) {
-      pos = factor(pos_factor);
-      vel = factor(vel_factor);
-      nav.inflate(pos, vel);
-    }
+    const rv::word::Factor<A>& pos;
+    const rv::word::Factor<A>& vel;
+    void inflate(double, double) { nav.inflate(pos, vel); }
     void freeze_biases() { nav.freeze_biases(); }
     static rv::word::Factor<A> factor(double f) {
       rv::word::Factor<A> w;
@@ -259,7 +258,7 @@ class RendezvousNavigation {
     std::int32_t t_nav_cs = 0;  // time of the navigator's state and W
     double residual[3] = {0, 0, 0};
     // The terminal phase's navigation changes (bias freeze, E inflation, range marks).
-    std::optional<rv::terminal::TerminalNav> tnav;
+    std::optional<rv::terminal::TerminalNavOn<A>> tnav;
   };
 
   template <class T>

@@ -143,7 +143,7 @@ class P20 final : public RendezvousProgram, private P20Links {
     mct::charge(10 * fx::cost_basis::kTwo);
     if (mc_.burning(e)) mc_.burn_cycle(ctx);
     nav_.apply_mark_update(ctx);
-    if (term_.enabled()) term_.cycle(ctx, mc_.over(e), RcsAcceleration{mc_.accel_measured(), mc_.accel_mps2(), cfg_.midcourse.rcs_jets});
+    if (term_.enabled()) term_.cycle(ctx, mc_.over(e), RcsAccelerationOn<A>{mc_.accel_measured(e), mc_.accel(e)});
     return Step::done();
   }
 

@@ -46,6 +46,9 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
   list.add(reg, {"TWRATIO", "TWRATIO", 0, true, 1.0, "-"});
   list.add(reg, {"TWAPPLY", "TWAPPLY", 0, false, 1.0, "-"});
   list.add(reg, {"TWCSREL", "TWCSREL", 0, true, 1.0, "-"});
+  list.add(reg, {"TWXREL", "TWXREL", 0, true, 1.0, "-"});
+  list.add(reg, {"TWDVMC", "TWDVMC", 0, true, downlink::kFpsPerMPerCs, "fps"});
+  list.add(reg, {"MCACCEL", "MCACCEL", 0, true, downlink::kFpsPerMPerCs * 100.0, "fps^2"});
   list.add_vector(reg, "DVCMD", downlink::kFpsPerMPerCs, "fps");
   list.add_vector(reg, "DVMEAS", downlink::kFpsPerMPerCs, "fps");
   // Terminal phase (lgc/programs/terminal_phase.hpp), when configured
@@ -60,6 +63,13 @@ std::unique_ptr<Started> start_rendezvous(StartContext& ctx) {
     list.add(reg, {"TRMDV", "TRMDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
     list.add(reg, {"TRMMASS", "TRMMASS", 0, true, 1.0 / sim::units::kLbToKg, "lb"});
     list.add(reg, {"TRMMCT", "TRMMCT", 0, true, 1.0, "MCT"});
+    if (reg.find("TWTCYC") != nullptr) {  // the terminal phase's double twin (terminal_twin.hpp)
+      for (const char* n : {"TWTCYC", "TWTMIS", "TWTSTR"}) list.add(reg, {n, n, 0, false, 1.0, "-"});
+      list.add(reg, {"TWTMIST", "TWTMIST", 0, true, downlink::kSPerCs, "s"});
+      list.add(reg, {"TWTSTOP", "TWTSTOP", 0, true, downlink::kSPerCs, "s"});
+      list.add(reg, {"TWTCUT", "TWTCUT", 0, true, downlink::kSPerCs, "s"});
+      list.add(reg, {"TWTCUTA", "TWTCUTA", 0, true, 1.0, "-"});
+    }
   }
   // Instruments: fixed point against double (rendezvous_instruments.hpp)
   list.add(reg, {"EIGMIN", "EIGMIN", 0, true, 1.0, "log2"});

@@ -66,6 +66,12 @@ struct TerminalCycleOut {
   bool cutoff = false;         // everything off at t_cutoff (a Waitlist task)
   typename rendezvous::terminal::Words<A>::Time t_cutoff{};
   bool ended = false;          // the docking range was reached this cycle
+  // What the program took and gave this cycle, and its mass before it (for the bench's double
+  // twin, terminal_twin.hpp); ran is false when the phase had not started or had ended.
+  bool ran = false;
+  rendezvous::terminal::ProgramInputOn<A> program_in{};
+  rendezvous::terminal::ProgramOutputOn<A> program_out{};
+  typename rendezvous::terminal::Words<A>::Mass mass_before{};
 };
 
 template <class A>
@@ -94,10 +100,11 @@ class TerminalPhase {
   }
   const Program* program() const { return program_ ? &*program_ : nullptr; }
   const TerminalExecConfig& config() const { return cfg_; }
+  // The thruster's thrust axis in reference axes at the attitude the CDUs read.
+  typename A::template V<1> thrust_axis_ref(rendezvous::terminal::ThrusterKind k, const TerminalCycleIn<A>& in) const;
 
  private:
   int jets_for(rendezvous::terminal::ThrusterKind k) const;
-  typename A::template V<1> thrust_axis_ref(rendezvous::terminal::ThrusterKind k, const TerminalCycleIn<A>& in) const;
 
   TerminalExecConfig cfg_;
   const ErasableVar *flag_, *cnt_, *tcall_, *tig_, *tcut_, *dv_, *mass_, *kind_, *tstart_, *mct_;
@@ -178,8 +185,12 @@ TerminalCycleOut<A> TerminalPhase<A>::cycle(Erasable& e, const TerminalCycleIn<A
   pi.v_cm = in.v_cm;
   pi.dv_sensed = in.dv;
   const int periods_before = program_->thrust_periods();
+  out.mass_before = program_->mass();
   const rendezvous::terminal::ProgramOutputOn<A> po =
       program_->cycle(pi, [&](rendezvous::terminal::ThrusterKind k) { return thrust_axis_ref(k, in); });
+  out.ran = true;
+  out.program_in = pi;
+  out.program_out = po;
 
   if (po.attitude_valid) {
     // The thruster's body axis along the commanded direction, body +Y along minus the LEM's orbit

@@ -20,16 +20,17 @@
 #include "lgc/programs/p20_common.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/terminal_phase.hpp"
+#include "lgc/programs/terminal_twin.hpp"
 #include "lgc/rendezvous/terminal_nav.hpp"
 #include "sim/core/units.hpp"
 
 namespace lgc::programs::p20 {
 
-// What the midcourse corrections measured, for the phase's mass estimate.
-struct RcsAcceleration {
+// What the midcourse corrections measured (MCACCEL), for the phase's mass estimate.
+template <class A>
+struct RcsAccelerationOn {
   bool measured = false;
-  double accel_mps2 = 0;
-  int jets = 0;  // the translation jets that produced it
+  typename rv::terminal::Words<A>::Accel accel{};  // B-9 m/cs^2, of the jets midcourse.rcs_jets
 };
 
 template <class A>
@@ -38,11 +39,15 @@ class TerminalThrusting {
   TerminalThrusting(P20Common<A>& p, const RendezvousConfig& cfg)
       : p_(p), cfg_(cfg), mu_(lo::mu_m3ps2<A>(p.mu())),
         lead_(A::template q<17, fx::dim::Cs>(cfg.terminal.lead_s * 100.0)),
-        start_range_(A::template q<24, fx::dim::M>(cfg.terminal.program.nav.start_range_nm * rv::terminal::kNmToM)) {
+        start_range_(A::template q<24, fx::dim::M>(cfg.terminal.program.nav.start_range_nm * rv::terminal::kNmToM)),
+        rcs_thrust_(A::template q<2, rv::terminal::ThrustDim>(jet_count(cfg.midcourse.rcs_jets) *
+                                                               cfg.terminal.program.engines.rcs_jet_thrust_lbf *
+                                                               rv::terminal::kLbfToN * 1e-4)) {
     if (cfg_.terminal.enabled) {
       TerminalExecConfig tc = cfg_.terminal;
       tc.program.mu_m3ps2 = p.mu();
       term_.emplace(tc, p.computer().registry());
+      if (cfg.twin) twin_.emplace(tc, p.computer().registry());
     }
   }
 
@@ -54,7 +59,7 @@ class TerminalThrusting {
   // In SERVICER's guidance step, every cycle: the start of the phase when the midcourse phase is
   // over and the estimated range is inside the start range; then the terminal program's cycle on
   // the LGC's words, and its commands to the IMU CDUs, the jets and the ascent engine.
-  void cycle(Context& ctx, bool midcourse_over, const RcsAcceleration& rcs) {
+  void cycle(Context& ctx, bool midcourse_over, const RcsAccelerationOn<A>& rcs) {
     if (!term_) return;
     // The instrument TRMMCT: what this cycle counts, from here to its end.
     const mct_t mct_before = mct::current != nullptr ? mct::current->used() : 0;
@@ -89,7 +94,9 @@ class TerminalThrusting {
       const auto lead = fx::rescale<24>(lead_ * closing);                   // B25 -> B24 m
       if (range - lead > start_range_) return;
       p_.take_imu_counters(ctx);
-      term_->begin(e, t, mass(rcs));
+      const typename W::Mass m0 = mass(rcs);
+      term_->begin(e, t, m0);
+      if (twin_) twin_->begin(e, A::value(m0));
       ctx.phase_change(kGroupTerminal, kPhaseTerminal);
     }
     TerminalCycleIn<A> in;
@@ -99,9 +106,12 @@ class TerminalThrusting {
     in.r_cm = kep.r;
     in.v_cm = kep.v;
     in.refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
-    in.dv = delvnav_ref(e, in.refsmmat);
+    in.dv = p_.delvnav_ref(e, in.refsmmat);
     for (int i = 0; i < 3; ++i) in.cdu[i] = cdu_angle(e, i);
     const TerminalCycleOut<A> out = term_->cycle(e, in);
+    if (twin_ && out.ran)
+      twin_->cycle(e, out.program_in, out.program_out, A::value(out.mass_before),
+                   [&](rv::terminal::ThrusterKind k) { return term_->thrust_axis_ref(k, in); });
     if (out.point) p_.point_body(ctx, out.body_x_ref, out.normal_ref, drive_);
     if (out.ignite && out.ignite_ahead) {
       schedule_ignition(ctx, rv::terminal::centiseconds(out.t_ignition), out.jets, out.ascent_engine);
@@ -139,35 +149,11 @@ class TerminalThrusting {
 
   // The LEM mass at 5 nm: configured, or from the midcourse burns' measured acceleration with the
   // jets' rated thrust (m = n F / a), or R-446's 4480 lb.
-  typename rv::terminal::Words<A>::Mass mass(const RcsAcceleration& rcs) const {
+  typename rv::terminal::Words<A>::Mass mass(const RcsAccelerationOn<A>& rcs) const {
     const TerminalExecConfig& tc = cfg_.terminal;
     if (tc.mass_lb > 0) return A::template q<16, fx::dim::Kg>(tc.mass_lb * rv::terminal::kLbToKg);
-    if (rcs.measured && rcs.accel_mps2 > 0) {
-      int n = 0;
-      for (int m = rcs.jets; m != 0; m &= m - 1) ++n;
-      // The midcourse room measures a in SI (rendezvous_navigation's side of P20, not yet on the
-      // words); taken here at B-9 m/cs^2 as the terminal phase holds a_T.
-      const auto thrust = A::template q<2, rv::terminal::ThrustDim>(n * tc.program.engines.rcs_jet_thrust_lbf *
-                                                                    rv::terminal::kLbfToN * 1e-4);
-      return lo::detail::div<16>(thrust, A::template q<-9, fx::dim::MPerCs2>(rcs.accel_mps2 * 1e-4));
-    }
+    if (rcs.measured && rcs.accel > typename rv::terminal::Words<A>::Accel{}) return lo::detail::div<16>(rcs_thrust_, rcs.accel);
     return A::template q<16, fx::dim::Kg>(kDefaultMassLb * rv::terminal::kLbToKg);
-  }
-
-  // DELVNAV (SERVICER's PIPA counts of the cycle, SM axes, 1 count = 1 cm/s = 1e-4 m/cs) in
-  // reference axes through REFSMMAT^T, B7 m/cs (as e_guidance_nav.hpp reads it, at B1, then B7).
-  typename rv::terminal::Words<A>::Vel delvnav_ref(const Erasable& e, const typename A::template M<1>& refsmmat) const {
-    typename A::template V<1, fx::dim::MPerCs> dv_sm;
-    for (int i = 0; i < 3; ++i) {
-      const std::int32_t n = sp_value(e.read(at(*p_.sv.delvnav, i)));
-      if constexpr (A::kFlight) {
-        dv_sm[i] = fx::rescale<1>(fx::Q<14>::from_lsb(static_cast<std::int64_t>(n) << 14) *
-                                  A::template q<-13, fx::dim::MPerCs>(1e-4));
-      } else {
-        dv_sm[i] = n * 1e-4;
-      }
-    }
-    return fx::rescale<7>(fx::vxm(dv_sm, refsmmat));  // B2 -> B7
   }
 
   // A CDU counter as an angle (2^15 counts per revolution, B0 rev).
@@ -230,9 +216,18 @@ class TerminalThrusting {
   P20Common<A>& p_;
   const RendezvousConfig& cfg_;
   std::optional<TerminalPhase<A>> term_;
+  std::optional<TerminalTwin<A>> twin_;  // lem.lgc.rendezvous.twin: the bench's double twin
   lo::Mu<A> mu_;
   typename A::template Q<17, fx::dim::Cs> lead_;
   typename A::template Q<24, fx::dim::M> start_range_;
+  // The rated thrust of the midcourse corrections' jets (the pad load), kg m/cs^2: with their
+  // measured acceleration, the mass at 5 nm (m = n F / a).
+  typename rv::terminal::Words<A>::Thrust rcs_thrust_;
+  static int jet_count(int mask) {
+    int n = 0;
+    for (int m = mask; m != 0; m &= m - 1) ++n;
+    return n;
+  }
   std::int32_t drive_[3] = {0, 0, 0};
   int cut_seq_ = 0;
   // What the restart re-establishes: a thrust period's cutoff and engine.

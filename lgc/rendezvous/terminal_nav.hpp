@@ -10,26 +10,36 @@
 // mark types from `marks`.
 #include <array>
 
+#include "lgc/fixed/arith.hpp"
 #include "lgc/rendezvous/navigator.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
 
 namespace lgc::rendezvous::terminal {
 
-class TerminalNav {
+// TerminalNavOn<A> tests the range on the words: the estimated range at RN's scale (B24 m) against
+// the two ranges of the load on the same scale (25 nm and 5 nm fit: the scale holds 16,777 km).
+// TerminalNav is its reference instance (the harness asks it with the range in metres).
+template <class A>
+class TerminalNavOn {
  public:
-  explicit TerminalNav(const TerminalNavConfig& c) : c_(c) {}
+  using Range = typename A::template Q<24, lgc::fixed::dim::M>;
+
+  explicit TerminalNavOn(const TerminalNavConfig& c)
+      : c_(c),
+        inflate_at_(A::template q<24, lgc::fixed::dim::M>(c.inflate_range_nm * kNmToM)),
+        start_at_(A::template q<24, lgc::fixed::dim::M>(c.start_range_nm * kNmToM)) {}
 
   // Applies whichever change the range has reached. Returns true when the terminal phase (bias
   // freeze, range marks) starts at this call.
-  // N: Navigator<A> (the harness) or ScaledNavigator<A> (P20 in the LGC): both have inflate and
-  // freeze_biases.
+  // N: Navigator<A> (the harness) or P20's port to its WordNavigator: both have inflate and
+  // freeze_biases (P20's applies its own factor words and ignores the configured doubles).
   template <class N>
-  bool update(N& nav, double range_m) {
-    if (!inflated_ && range_m <= c_.inflate_range_nm * kNmToM) {
+  bool update(N& nav, Range range) {
+    if (!inflated_ && range <= inflate_at_) {
       nav.inflate(c_.inflate_pos_factor, c_.inflate_vel_factor);
       inflated_ = true;
     }
-    if (!terminal_ && range_m <= c_.start_range_nm * kNmToM) {
+    if (!terminal_ && range <= start_at_) {
       nav.freeze_biases();
       terminal_ = true;
       return true;
@@ -55,7 +65,9 @@ class TerminalNav {
 
  private:
   TerminalNavConfig c_;
+  Range inflate_at_, start_at_;
   bool inflated_ = false, terminal_ = false;
 };
+using TerminalNav = TerminalNavOn<lgc::fixed::RefArith>;
 
 }  // namespace lgc::rendezvous::terminal

@@ -145,3 +145,37 @@ TEST(RndzTermNav, InflationAt25nmFreezeAt5nm) {
 }
 
 }  // namespace
+
+namespace {
+
+// The terminal phase's navigation changes on the flight words (P20 asks with |R_CM - R_LEM| at
+// RN's B24 m): each change at its range's own word and not one LSB (1/16 m) before, and once.
+TEST(RndzTermNav, FlightRangeWordsAtTheThresholds) {
+  using F = lgc::fixed::FlightArith;
+  using Range = tm::TerminalNavOn<F>::Range;
+  struct Counting {
+    int inflations = 0, freezes = 0;
+    void inflate(double, double) { ++inflations; }
+    void freeze_biases() { ++freezes; }
+  } nav;
+  tm::TerminalNavConfig c;
+  c.inflate_range_nm = 25.0;
+  c.start_range_nm = 5.0;
+  tm::TerminalNavOn<F> tn(c);
+  const Range lsb = Range::from_lsb(1);
+  const Range at25 = F::q<24, lgc::fixed::dim::M>(25.0 * kNmToM), at5 = F::q<24, lgc::fixed::dim::M>(5.0 * kNmToM);
+  EXPECT_NEAR(at25.to_double(), 25.0 * kNmToM, 1.0 / 16);
+  EXPECT_FALSE(tn.update(nav, at25 + lsb));
+  EXPECT_EQ(nav.inflations, 0);
+  EXPECT_FALSE(tn.update(nav, at25));
+  EXPECT_EQ(nav.inflations, 1);
+  EXPECT_FALSE(tn.update(nav, at5 + lsb));
+  EXPECT_EQ(nav.freezes, 0);
+  EXPECT_TRUE(tn.update(nav, at5));
+  EXPECT_FALSE(tn.update(nav, at5 - lsb));
+  EXPECT_EQ(nav.inflations, 1);
+  EXPECT_EQ(nav.freezes, 1);
+  EXPECT_TRUE(tn.terminal());
+}
+
+}  // namespace

@@ -48,7 +48,7 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
     const int nd = static_cast<int>(v["MCDCNT"]);
     if (nd != decisions_seen_) {
       decisions_seen_ = nd;
-      decisions_.push_back({v["MCDTIME"], v["MCRATIO"], v["TWRATIO"], v["TWCSREL"], static_cast<int>(v["TWAPPLY"])});
+      decisions_.push_back({v["MCDTIME"], v["MCRATIO"], v["TWRATIO"], v["TWCSREL"], static_cast<int>(v["TWAPPLY"]), v["TWXREL"]});
     }
   }
   if (v.count("MCCNT")) {
@@ -64,7 +64,7 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
       }
       const double cosang = c2 > 0 && m2 > 0 ? std::clamp(cm / std::sqrt(c2 * m2), -1.0, 1.0) : 1.0;
       corrections_.push_back({v["MCTDEC"], v["MCTIME"], static_cast<int>(v["MCKIND"]), std::sqrt(c2), std::sqrt(m2),
-                              std::acos(cosang) * 1e3});
+                              std::acos(cosang) * 1e3, v.count("TWDVMC") ? v["TWDVMC"] : -1.0});
     }
   }
   const int n = static_cast<int>(v["MARKCNT"]);
@@ -145,11 +145,12 @@ nlohmann::ordered_json RendezvousReport::json() const {
     double total = 0;
     for (const Correction& k : corrections_) {
       c.push_back({k.t_decision_s, k.t_s, k.kind == 3 ? "final_range" : k.kind == 2 ? "scheduled" : "svc", k.dv_cmd_fps, k.dv_meas_fps,
-                   k.pointing_mr});
+                   k.pointing_mr, k.twin_dv_diff_fps >= 0 ? nlohmann::ordered_json(k.twin_dv_diff_fps) : nlohmann::ordered_json()});
       total += k.dv_meas_fps;
     }
     j["midcourse_marks_skipped"] = marks_skipped_;
-    j["corrections_columns"] = {"t_decision_s", "t_ignition_s", "kind", "dv_commanded_fps", "dv_measured_fps", "pointing_mr"};
+    j["corrections_columns"] = {"t_decision_s", "t_ignition_s", "kind", "dv_commanded_fps", "dv_measured_fps", "pointing_mr",
+                                "twin_dv_diff_fps"};
     j["corrections"] = c;
     j["midcourse_total_dv_fps"] = total;
     // Each SVC test the LGC made (its mark time, its ratio, whether it applied), and the double
@@ -159,10 +160,11 @@ nlohmann::ordered_json RendezvousReport::json() const {
       const bool fed = (k.bits & 4) != 0;
       d.push_back({k.t_s, k.ratio, (k.bits & 1) != 0, fed ? nlohmann::ordered_json(k.twin_ratio) : nlohmann::ordered_json(),
                    fed ? nlohmann::ordered_json((k.bits & 2) != 0) : nlohmann::ordered_json(),
-                   fed ? nlohmann::ordered_json(k.cstar_rel) : nlohmann::ordered_json()});
+                   fed ? nlohmann::ordered_json(k.cstar_rel) : nlohmann::ordered_json(),
+                   fed ? nlohmann::ordered_json(k.x_rel) : nlohmann::ordered_json()});
     }
     j["decisions_late"] = decisions_late_;  // mark cycles not decided: the last decision's job had not run
-    j["decisions_columns"] = {"t_mark_s", "ratio", "applied", "twin_ratio", "twin_applied", "cstar_relative_diff"};
+    j["decisions_columns"] = {"t_mark_s", "ratio", "applied", "twin_ratio", "twin_applied", "cstar_relative_diff", "x_relative_diff"};
     j["decisions"] = d;
   }
   return j;

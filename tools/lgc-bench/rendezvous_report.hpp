@@ -45,6 +45,7 @@ class RendezvousReport {
     double t_decision_s, t_s;  // the decision (mark cycle or 25 nm crossing), the ignition
     int kind;  // lgc::rendezvous::CorrectionKind: 1 svc, 2 scheduled, 3 final_range
     double dv_cmd_fps, dv_meas_fps, pointing_mr;
+    double twin_dv_diff_fps;  // |Delta-V-hat flight - double twin| at ignition (TWDVMC), -1 without the twin
   };
 
  private:
@@ -71,6 +72,7 @@ class RendezvousReport {
   struct Decision {
     double t_s, ratio, twin_ratio, cstar_rel;
     int bits;
+    double x_rel;  // TWXREL: X flight - twin entering the decision
   };
   int decisions_seen_ = 0, decisions_late_ = 0;
   std::vector<Decision> decisions_;

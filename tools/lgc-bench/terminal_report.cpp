@@ -115,6 +115,16 @@ void TerminalReport::on_downlink(const lgcb::lgc_downlink_t& d) {
         p.cutoff_judged = true;
       }
   }
+  if (const double cyc = value(d, "TWTCYC", -1); cyc >= 0) {
+    twin_.seen = true;
+    twin_.cycles = static_cast<int>(cyc);
+    twin_.mismatches = static_cast<int>(value(d, "TWTMIS"));
+    twin_.first_mismatch_s = value(d, "TWTMIST", -1);
+    twin_.straddles = static_cast<int>(value(d, "TWTSTR"));
+    twin_.stopped_s = value(d, "TWTSTOP", -1);
+    twin_.worst_cutoff_s = value(d, "TWTCUT");
+    twin_.worst_cutoff_ratio = value(d, "TWTCUTA");
+  }
   if (!ended_) {
     duty_sum_ += d.duty_average;
     duty_max_ = std::max(duty_max_, d.duty_average);
@@ -164,6 +174,15 @@ nlohmann::ordered_json TerminalReport::json() const {
                                  "t_thrust_point_s"};
   j["thrust_periods"] = p;
   j["total_dv_fps"] = total;
+  if (twin_.seen) {  // lem.lgc.rendezvous.twin: the flight program against its double twin
+    j["twin"] = {{"cycles", twin_.cycles},
+                 {"mismatches", twin_.mismatches},
+                 {"first_mismatch_t_s", twin_.first_mismatch_s},
+                 {"straddles", twin_.straddles},
+                 {"stopped_t_s", twin_.stopped_s},
+                 {"worst_cutoff_diff_s", twin_.worst_cutoff_s},
+                 {"worst_cutoff_over_allowance", twin_.worst_cutoff_ratio}};
+  }
   return j;
 }
 

@@ -34,6 +34,11 @@ class TerminalReport {
   };
 
  private:
+  struct Twin {  // TWT* (lgc/programs/terminal_twin.hpp)
+    bool seen = false;
+    int cycles = 0, mismatches = 0, straddles = 0;
+    double first_mismatch_s = -1, stopped_s = -1, worst_cutoff_s = 0, worst_cutoff_ratio = 0;
+  } twin_;
   struct Truth {
     std::int64_t t_ns = -1;
     double r[3]{}, v[3]{};

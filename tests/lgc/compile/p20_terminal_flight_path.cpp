@@ -43,6 +43,9 @@
 #include "lgc/rendezvous/terminal_burn.hpp"
 #include "lgc/rendezvous/terminal_program.hpp"
 #include "lgc/programs/terminal_phase.hpp"
+// The midcourse correction's burn (its acceleration and cutoff time; the program's glue around
+// it, with the bench's double twins, is midcourse_correction.hpp).
+#include "lgc/programs/midcourse_burn.hpp"
 
 namespace trm = ::lgc::rendezvous::terminal;
 using F = lgc::fixed::FlightArith;
@@ -59,4 +62,7 @@ template trm::EnginePlanOn<F> trm::choose_engines_on<F>(trm::Words<F>::Rate, trm
                                                       trm::Words<F>::Mass, trm::Words<F>::Rate, trm::Words<F>::Ve,
                                                       const trm::EngineChoiceConfig&);
 
+template trm::Words<F>::Accel lgc::programs::p20::burn_accel<F>(trm::Words<F>::Speed, trm::Words<F>::Dt);
+template std::int64_t lgc::programs::p20::burn_cs<F>(trm::Words<F>::Speed, trm::Words<F>::Accel);
+template trm::Words<F>::Dt lgc::programs::p20::burn_dt<F>(std::int64_t);
 int main() { return 0; }
