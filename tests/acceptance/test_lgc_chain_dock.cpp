@@ -205,15 +205,15 @@ namespace {
 // cutoff task already set) and in the coast a few seconds before the third thrust point. The run must come out as the run without restarts does against the double harness and
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
-  // (Times re-chosen on the one-I0-geometry timeline (issue 18) with the midcourse decision on the
-  // words, in its own jobs: this run's own, the base run's up to each GOJAM. The first correction
-  // ignites at 1072.01 s and burns 1.7 s; the mark of 1582.37 s is in its mark job at 1582.6 s;
-  // the second correction is decided by the job dispatched at 2006.24 s, complete about 6 s later,
+  // (Times re-chosen on the one-I0-geometry timeline (issue 18) with the midcourse decision and
+  // burn on the words: this run's own, the base run's up to each GOJAM. The first correction
+  // ignites at 1072.02 s and burns 1.7 s; the mark of 1582.37 s is in its mark job at 1582.6 s;
+  // the second correction is decided by the job dispatched at 2006.25 s, complete about 6 s later,
   // and ignites at 2021.41 s after the restart; the second thrust point's step, at PIPTIME
   // 3401.5 s, completes about 3402.9 s and sets its ignition for 3403.5 s; the second period's
-  // cutoff task is set by about 3472.1 s for 3473.08 s; the third thrust point is called at
-  // 3644.5 s without the last restart.)
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3403.1, 3472.5, 3641.5]"});
+  // cutoff task is set in the step of PIPTIME 3471.5 s (T_go inside the 3 s window) for
+  // 3473.71 s; the third thrust point is called at 3650.5 s without the last restart.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3403.1, 3472.5, 3647.5]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -251,8 +251,8 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3403.5, 0.005);
   EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3472.5, 2.0);
   EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3472.5);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3641.5);
-  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3641.5, 10.0);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3647.5);
+  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3647.5, 10.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.
