@@ -94,10 +94,8 @@ def cmd_csv(args, types):
 
 def cmd_words(args, types):
     """The downlink's named values by name (a name's index can change between lists)."""
-    writer = csv.writer(sys.stdout)
-    writer.writerow(["t_s"] + args.names)
+    rows = []
     seen = set()
-    rows = 0
     for ev in lcm.EventLog(args.log, "r"):
         if ev.channel != args.channel:
             continue
@@ -110,15 +108,17 @@ def cmd_words(args, types):
             continue
         value = dict(zip(msg.names, msg.values))
         seen.update(n for n in args.names if n in value)
-        writer.writerow([f"{t_s:.3f}"] + [repr(value[n]) if n in value else "" for n in args.names])
-        rows += 1
-    missing = [n for n in args.names if n not in seen]
-    if rows and missing:
-        print(f"lgc-log: {args.channel}: no value named {', '.join(missing)}", file=sys.stderr)
-        return 2
+        rows.append([f"{t_s:.3f}"] + [repr(value[n]) if n in value else "" for n in args.names])
     if not rows:
         print(f"lgc-log: no {args.channel} lists in the time range", file=sys.stderr)
         return 1
+    missing = [n for n in args.names if n not in seen]
+    if missing:
+        print(f"lgc-log: {args.channel}: no value named {', '.join(missing)}", file=sys.stderr)
+        return 2
+    writer = csv.writer(sys.stdout)
+    writer.writerow(["t_s"] + args.names)
+    writer.writerows(rows)
     return 0
 
 
