@@ -34,6 +34,8 @@
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/rendezvous_navigation.hpp"
 #include "lgc/programs/rr_acquisition.hpp"
+#include "lgc/programs/terminal_phase.hpp"
+#include "lgc/rendezvous/terminal_word_ops.hpp"
 
 namespace lgc::programs::p20 {
 
@@ -51,7 +53,8 @@ class MarkCycle {
   MarkCycle(P20Common<A>& p, P20Links& links, RendezvousNavigation<A>& nav, const RendezvousConfig& cfg)
       : p_(p), links_(links), nav_(nav), cfg_(cfg), markmiss_(alloc("MARKMISS", 1, 14, "")),
         tradar_(alloc("TRADAR", 2, 28, "cs")), rdotword_(alloc("RDOTWORD", 1, 14, "")),
-        markcdu_(alloc("MARKCDU", 5, -1, "rev")), rrc_(alloc("RNDRRC", 2, -1, "rev")), acq_(p.computer().registry()) {}
+        markcdu_(alloc("MARKCDU", 5, -1, "rev")), rrc_(alloc("RNDRRC", 2, -1, "rev")), acq_(p.computer().registry()),
+        held_counts_(static_cast<std::int32_t>(std::lround(cfg.rr_held_deg / 360.0 * kCountsPerRev))) {}
 
   void init(Erasable& e) const {
     acq_.init(e);
@@ -131,17 +134,18 @@ class MarkCycle {
       return Step::done();
     }
     int f = flags(e, *p_.rrflag);
-    const double t_cs = read_dp(e, *sv.piptime);
-    const V3 rl = read_v(e, *sv.rn), vl = read_v(e, *sv.vn, 100.0);
-    const auto [rc, vc] = p_.csm_at(e, t_cs);
-    const V3 los = rc - rl;
-    const V3 n = rl.cross(vl).normalized();
+    // On the words: SERVICER's RN, VN at PIPTIME and the CSM ephemeris there by the LGC's Kepler.
+    const auto t_cs = static_cast<std::int32_t>(rv::terminal::centiseconds(get<A, 28, fx::dim::Cs>(e, *sv.piptime)));
+    const auto rl = getv<A, 24, fx::dim::M>(e, *sv.rn);
+    const auto vl = getv<A, 7, fx::dim::MPerCs>(e, *sv.vn);
+    const auto rc = p_.csm_words(e, t_cs).first;
+    const rv::word::Pos<A> los = rc - rl;  // B24 m
+    const typename A::template V<1> n = fx::unit(fx::cross(rl, vl));
     // CALCGA: body +X = los x n (up), +Y = -n, so +Z = the line of sight in the orbit plane.
-    const V3 xb = los.cross(n).normalized();
+    const typename A::template V<1> xb = fx::unit(fx::cross(los, n));
     const auto refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
-    const GimbalCommand<A> g =
-        calcga<A>(A::template v<1>(xb[0], xb[1], xb[2]), A::template v<1>(n[0], n[1], n[2]), refsmmat);
-    const double want_rev[3] = {A::value(g.outer), A::value(g.inner), A::value(g.middle)};
+    const GimbalCommand<A> g = calcga<A>(xb, n, refsmmat);
+    const std::int32_t want_counts[3] = {rev_counts<A>(g.outer), rev_counts<A>(g.inner), rev_counts<A>(g.middle)};
     // In the terminal phase its guidance owns the attitude (the braking attitude between thrust
     // periods keeps body +Z, the radar's face, on the CSM): the RR is designated through the
     // attitude the CDUs read.
@@ -159,24 +163,37 @@ class MarkCycle {
       f |= P20Bits::kImuOurs;
     }
     if (!terminal)
-      for (int i = 0; i < 3; ++i)
-        drive_imu_[i] = drive_to(e, at(*p_.cduc, i), static_cast<std::int32_t>(std::lround(want_rev[i] * kCountsPerRev)));
+      for (int i = 0; i < 3; ++i) drive_imu_[i] = drive_to(e, at(*p_.cduc, i), want_counts[i]);
     // The RR designation along the line of sight through the commanded attitude: nav base = body
-    // on the LM; boresight (sin S cos T, -sin T, cos S cos T) (docs/sensors-radar.md), mode 1.
-    const V3 yb = -n, zb = xb.cross(yb);
-    const V3 l = terminal ? V3((p_.body_to_ref(e).transpose() * los).normalized())
-                          : V3(V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized());
-    const double shaft = std::atan2(l[0], l[2]), trunnion = std::asin(-l[1]);
+    // on the LM; boresight (sin S cos T, -sin T, cos S cos T) (docs/sensors-radar.md), mode 1:
+    // the line of sight in body axes, S = atan2(l_x, l_z), T = arcsin(-l_y).
+    typename A::template V<1> axes[3];
+    if (terminal) {
+      typename A::template Q<0, fx::dim::Rev> cdu[3];
+      for (int i = 0; i < 3; ++i) cdu[i] = cdu_angle_word<A>(e, i);
+      for (int i = 0; i < 3; ++i) axes[i] = body_axis_ref<A>(i, 1, refsmmat, cdu);
+    } else {
+      axes[0] = xb;
+      axes[1] = -n;
+      axes[2] = fx::rescale<1>(fx::cross(xb, axes[1]));
+    }
+    typename A::template V<1> l{};
+    {
+      const auto u = fx::unit(los);
+      for (int i = 0; i < 3; ++i) l[i] = fx::rescale<1>(fx::dot(u, axes[i]));
+      l = fx::unit(l);
+    }
+    const typename A::template Q<0, fx::dim::Rev> shaft = arctan2<A>(l[0], l[2]), trunnion = fx::arcsin(-l[1]);
     const bool good = ctx.channels().test(io::chan::kRrDataGood);
     // The LEM holds the attitude the designation is computed through when its CDUs read the
     // commanded angles (to within rr_held_deg): only then does a designation that does not lock
     // call for the search (rr_acquisition.hpp).
-    const auto held_counts = static_cast<std::int32_t>(std::lround(cfg_.rr_held_deg / 360.0 * kCountsPerRev));
+    const std::int32_t held_counts = held_counts_;
     // (In the terminal phase the designation is through the attitude the CDUs read: held.)
     bool held = true;
     for (int i = 0; i < 3 && !terminal; ++i)
       held = held && std::abs(wrap_counts(io::cdu_count(e.read(cdu_reg(i))) - get_cdu(e, at(*p_.cduc, i)))) <= held_counts;
-    const std::int32_t want_rr[2] = {rad_counts(shaft), rad_counts(trunnion)};
+    const std::int32_t want_rr[2] = {rev_counts<A>(shaft), rev_counts<A>(trunnion)};
     using Look = RrAcquisition::Look;
     const Look look = acq_.look(ctx, f, good, held, held_counts, want_rr, rrc_, drive_rr_);
     if (look == Look::kSearch) mct::charge(20 * fx::cost_basis::kTwo);  // the counts and times kept
@@ -270,6 +287,7 @@ class MarkCycle {
   const RendezvousConfig& cfg_;
   const ErasableVar &markmiss_, &tradar_, &rdotword_, &markcdu_, &rrc_;
   RrAcquisition acq_;
+  std::int32_t held_counts_;  // rr_held_deg in CDU counts (the pad load)
   std::int32_t drive_imu_[3] = {0, 0, 0};
   std::int32_t drive_rr_[2] = {0, 0};
   sim::time_ns cycle_start_ns_ = 0;

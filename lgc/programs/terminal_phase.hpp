@@ -74,6 +74,28 @@ struct TerminalCycleOut {
   typename rendezvous::terminal::Words<A>::Mass mass_before{};
 };
 
+// A body axis (index 0-2, sign +-1) in reference axes at the attitude the CDUs read:
+// C_body_to_sm = Ry(inner) Rz(middle) Rx(outer) (imu_model/gimbal.hpp), three plane rotations,
+// then REFSMMAT^T (VXM).
+template <class A>
+typename A::template V<1> body_axis_ref(int index, int sign, const typename A::template M<1>& refsmmat,
+                                        const typename A::template Q<0, fx::dim::Rev> (&cdu)[3]) {
+  using Q1 = typename A::template Q<1>;
+  const auto rotate = [](Q1& a, Q1& b, typename A::template Q<0, fx::dim::Rev> angle) {
+    const Q1 c = fx::cos(angle), s = fx::sin(angle);
+    const Q1 a2 = fx::rescale<1>(c * a - s * b);
+    const Q1 b2 = fx::rescale<1>(s * a + c * b);
+    a = a2;
+    b = b2;
+  };
+  typename A::template V<1> b{};
+  b[index] = A::template q<1>(sign);
+  rotate(b[1], b[2], cdu[0]);  // Rx, outer: (y, z)
+  rotate(b[0], b[1], cdu[2]);  // Rz, middle: (x, y)
+  rotate(b[2], b[0], cdu[1]);  // Ry, inner: (z, x)
+  return fx::rescale<1>(fx::vxm(b, refsmmat));  // B2 -> B1
+}
+
 template <class A>
 class TerminalPhase {
  public:
@@ -152,25 +174,11 @@ int TerminalPhase<A>::jets_for(rendezvous::terminal::ThrusterKind k) const {
   }
 }
 
-// The thruster's thrust axis in reference axes at the attitude the CDUs read: the body axis through
-// C_body_to_sm = Ry(inner) Rz(middle) Rx(outer) (imu_model/gimbal.hpp), three plane rotations, then
-// REFSMMAT^T (VXM). Asked only while the program orients.
+// The thruster's thrust axis in reference axes at the attitude the CDUs read. Asked only while the
+// program orients.
 template <class A>
 typename A::template V<1> TerminalPhase<A>::thrust_axis_ref(rendezvous::terminal::ThrusterKind k, const TerminalCycleIn<A>& in) const {
-  using Q1 = typename A::template Q<1>;
-  const auto rotate = [](Q1& a, Q1& b, typename A::template Q<0, fx::dim::Rev> angle) {
-    const Q1 c = fx::cos(angle), s = fx::sin(angle);
-    const Q1 a2 = fx::rescale<1>(c * a - s * b);
-    const Q1 b2 = fx::rescale<1>(s * a + c * b);
-    a = a2;
-    b = b2;
-  };
-  typename A::template V<1> b{};
-  b[rendezvous::terminal::body_axis_index(k)] = A::template q<1>(rendezvous::terminal::body_axis_sign(k));
-  rotate(b[1], b[2], in.cdu[0]);  // Rx, outer: (y, z)
-  rotate(b[0], b[1], in.cdu[2]);  // Rz, middle: (x, y)
-  rotate(b[2], b[0], in.cdu[1]);  // Ry, inner: (z, x)
-  return fx::rescale<1>(fx::vxm(b, in.refsmmat));  // B2 -> B1
+  return body_axis_ref<A>(rendezvous::terminal::body_axis_index(k), rendezvous::terminal::body_axis_sign(k), in.refsmmat, in.cdu);
 }
 
 template <class A>

@@ -107,7 +107,7 @@ class TerminalThrusting {
     in.v_cm = kep.v;
     in.refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
     in.dv = p_.delvnav_ref(e, in.refsmmat);
-    for (int i = 0; i < 3; ++i) in.cdu[i] = cdu_angle(e, i);
+    for (int i = 0; i < 3; ++i) in.cdu[i] = cdu_angle_word<A>(e, i);
     const TerminalCycleOut<A> out = term_->cycle(e, in);
     if (twin_ && out.ran)
       twin_->cycle(e, out.program_in, out.program_out, A::value(out.mass_before),
@@ -154,17 +154,6 @@ class TerminalThrusting {
     if (tc.mass_lb > 0) return A::template q<16, fx::dim::Kg>(tc.mass_lb * rv::terminal::kLbToKg);
     if (rcs.measured && rcs.accel > typename rv::terminal::Words<A>::Accel{}) return lo::detail::div<16>(rcs_thrust_, rcs.accel);
     return A::template q<16, fx::dim::Kg>(kDefaultMassLb * rv::terminal::kLbToKg);
-  }
-
-  // A CDU counter as an angle (2^15 counts per revolution, B0 rev).
-  static typename A::template Q<0, fx::dim::Rev> cdu_angle(const Erasable& e, int i) {
-    mct::charge(fx::cost_basis::kTwo);
-    const std::int32_t c = wrap_counts(io::cdu_count(e.read(cdu_reg(i))));
-    if constexpr (A::kFlight) {
-      return fx::Angle::from_lsb(static_cast<std::int64_t>(c) * 8192);
-    } else {
-      return c / 32768.0;
-    }
   }
 
   static void ascent_engine_on(Context& ctx) {
