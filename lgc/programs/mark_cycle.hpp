@@ -34,7 +34,7 @@
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/rendezvous_navigation.hpp"
 #include "lgc/programs/rr_acquisition.hpp"
-#include "lgc/programs/terminal_phase.hpp"
+#include "lgc/programs/mark_pointing.hpp"
 #include "lgc/rendezvous/terminal_word_ops.hpp"
 
 namespace lgc::programs::p20 {
@@ -134,22 +134,18 @@ class MarkCycle {
       return Step::done();
     }
     int f = flags(e, *p_.rrflag);
-    // On the words: SERVICER's RN, VN at PIPTIME and the CSM ephemeris there by the LGC's Kepler.
+    // On the words (mark_pointing.hpp): SERVICER's RN, VN at PIPTIME and the CSM ephemeris there
+    // by the LGC's Kepler.
     const auto t_cs = static_cast<std::int32_t>(rv::terminal::centiseconds(get<A, 28, fx::dim::Cs>(e, *sv.piptime)));
-    const auto rl = getv<A, 24, fx::dim::M>(e, *sv.rn);
-    const auto vl = getv<A, 7, fx::dim::MPerCs>(e, *sv.vn);
-    const auto rc = p_.csm_words(e, t_cs).first;
-    const rv::word::Pos<A> los = rc - rl;  // B24 m
-    const typename A::template V<1> n = fx::unit(fx::cross(rl, vl));
-    // CALCGA: body +X = los x n (up), +Y = -n, so +Z = the line of sight in the orbit plane.
-    const typename A::template V<1> xb = fx::unit(fx::cross(los, n));
-    const auto refsmmat = read_refsmmat_a<A>(e, *sv.refsmmat);
-    const GimbalCommand<A> g = calcga<A>(xb, n, refsmmat);
-    const std::int32_t want_counts[3] = {rev_counts<A>(g.outer), rev_counts<A>(g.inner), rev_counts<A>(g.middle)};
     // In the terminal phase its guidance owns the attitude (the braking attitude between thrust
     // periods keeps body +Z, the radar's face, on the CSM): the RR is designated through the
     // attitude the CDUs read.
     const bool terminal = links_.terminal_started();
+    typename A::template Q<0, fx::dim::Rev> cdu[3]{};
+    if (terminal)
+      for (int i = 0; i < 3; ++i) cdu[i] = cdu_angle_word<A>(e, i);
+    const MarkPointing aim = mark_pointing<A>(getv<A, 24, fx::dim::M>(e, *sv.rn), getv<A, 7, fx::dim::MPerCs>(e, *sv.vn),
+                                             p_.csm_words(e, t_cs).first, read_refsmmat_a<A>(e, *sv.refsmmat), terminal, cdu);
     if (terminal) {
       for (int i = 0; i < 3; ++i) drive_imu_[i] = 0;
     } else if (!(f & P20Bits::kImuOurs)) {
@@ -163,27 +159,7 @@ class MarkCycle {
       f |= P20Bits::kImuOurs;
     }
     if (!terminal)
-      for (int i = 0; i < 3; ++i) drive_imu_[i] = drive_to(e, at(*p_.cduc, i), want_counts[i]);
-    // The RR designation along the line of sight through the commanded attitude: nav base = body
-    // on the LM; boresight (sin S cos T, -sin T, cos S cos T) (docs/sensors-radar.md), mode 1:
-    // the line of sight in body axes, S = atan2(l_x, l_z), T = arcsin(-l_y).
-    typename A::template V<1> axes[3];
-    if (terminal) {
-      typename A::template Q<0, fx::dim::Rev> cdu[3];
-      for (int i = 0; i < 3; ++i) cdu[i] = cdu_angle_word<A>(e, i);
-      for (int i = 0; i < 3; ++i) axes[i] = body_axis_ref<A>(i, 1, refsmmat, cdu);
-    } else {
-      axes[0] = xb;
-      axes[1] = -n;
-      axes[2] = fx::rescale<1>(fx::cross(xb, axes[1]));
-    }
-    typename A::template V<1> l{};
-    {
-      const auto u = fx::unit(los);
-      for (int i = 0; i < 3; ++i) l[i] = fx::rescale<1>(fx::dot(u, axes[i]));
-      l = fx::unit(l);
-    }
-    const typename A::template Q<0, fx::dim::Rev> shaft = arctan2<A>(l[0], l[2]), trunnion = fx::arcsin(-l[1]);
+      for (int i = 0; i < 3; ++i) drive_imu_[i] = drive_to(e, at(*p_.cduc, i), aim.imu_counts[i]);
     const bool good = ctx.channels().test(io::chan::kRrDataGood);
     // The LEM holds the attitude the designation is computed through when its CDUs read the
     // commanded angles (to within rr_held_deg): only then does a designation that does not lock
@@ -193,7 +169,7 @@ class MarkCycle {
     bool held = true;
     for (int i = 0; i < 3 && !terminal; ++i)
       held = held && std::abs(wrap_counts(io::cdu_count(e.read(cdu_reg(i))) - get_cdu(e, at(*p_.cduc, i)))) <= held_counts;
-    const std::int32_t want_rr[2] = {rev_counts<A>(shaft), rev_counts<A>(trunnion)};
+    const std::int32_t (&want_rr)[2] = aim.rr_counts;
     using Look = RrAcquisition::Look;
     const Look look = acq_.look(ctx, f, good, held, held_counts, want_rr, rrc_, drive_rr_);
     if (look == Look::kSearch) mct::charge(20 * fx::cost_basis::kTwo);  // the counts and times kept

@@ -120,16 +120,6 @@ typename A::template Q<0, fx::dim::Rev> cdu_angle_word(const Erasable& e, int i)
     return c / 32768.0;
   }
 }
-// An angle word (B0 rev) as CDU counts, rounded (the 13 bits below a count).
-template <class A>
-std::int32_t rev_counts(typename A::template Q<0, fx::dim::Rev> a) {
-  if constexpr (A::kFlight) {
-    return wrap_counts(static_cast<std::int32_t>((static_cast<std::int64_t>(a.lsbs()) + 4096) >> 13));
-  } else {
-    return wrap_counts(static_cast<std::int32_t>(std::lround(a * kCountsPerRev)));
-  }
-}
-
 // Adds `want` (counts) to the CDU error counter at cmd_addr, tracking what was sent in `sent`.
 inline std::int32_t drive_to(Erasable& e, addr::address_t sent, std::int32_t want) {
   const std::int32_t d = wrap_counts(want - get_cdu(e, sent));

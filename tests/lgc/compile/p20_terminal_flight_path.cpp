@@ -18,6 +18,7 @@
 #include "lgc/fixed/arith.hpp"
 #include "lgc/orbit/orbit.hpp"
 #include "lgc/guidance/scaled_ops.hpp"
+#include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/terminal_phase_config.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
@@ -46,6 +47,9 @@
 // The midcourse correction's burn (its acceleration and cutoff time; the program's glue around
 // it, with the bench's double twins, is midcourse_correction.hpp).
 #include "lgc/programs/midcourse_burn.hpp"
+// The mark cycle's pointing (the LEM's attitude and the RR's designation).
+#include "lgc/programs/calcga.hpp"
+#include "lgc/programs/mark_pointing.hpp"
 
 namespace trm = ::lgc::rendezvous::terminal;
 using F = lgc::fixed::FlightArith;
@@ -65,4 +69,7 @@ template trm::EnginePlanOn<F> trm::choose_engines_on<F>(trm::Words<F>::Rate, trm
 template trm::Words<F>::Accel lgc::programs::p20::burn_accel<F>(trm::Words<F>::Speed, trm::Words<F>::Dt);
 template std::int64_t lgc::programs::p20::burn_cs<F>(trm::Words<F>::Speed, trm::Words<F>::Accel);
 template trm::Words<F>::Dt lgc::programs::p20::burn_dt<F>(std::int64_t);
+template lgc::programs::MarkPointing lgc::programs::mark_pointing<F>(const trm::Words<F>::Pos&, const trm::Words<F>::Vel&,
+                                                                   const trm::Words<F>::Pos&, const F::M<1>&, bool,
+                                                                   const F::Q<0, lgc::fixed::dim::Rev> (&)[3]);
 int main() { return 0; }
