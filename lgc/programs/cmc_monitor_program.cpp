@@ -17,6 +17,8 @@
 #include "lgc/programs/cdu_angles.hpp"
 #include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
+#include "lgc/programs/mark_pointing.hpp"
+#include "lgc/programs/rendezvous_load.hpp"
 #include "lgc/programs/rr_acquisition.hpp"
 #include "lgc/rendezvous/word_navigator.hpp"
 #include "lgc/rendezvous/word_readout.hpp"
@@ -29,7 +31,6 @@ namespace {
 namespace cb = lgc::fixed::cost_basis;
 namespace wd = lgc::rendezvous::word;
 namespace lo = lgc::orbit;
-using V3 = Eigen::Vector3d;
 using sim::units::kFtToM;
 
 constexpr double kTwoPi = 6.28318530717958647692;
@@ -44,9 +45,6 @@ constexpr int kRetryCs = 200, kReadWaitCs = 10, kReadTimeoutCs = 100;
 constexpr std::int32_t kRdotBiasCounts = 17000;
 constexpr double kRdotConvFps = 0.6278;
 
-inline int rad_counts(double a) {
-  return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCduCountsPerRev)));
-}
 inline addr::address_t at(const ErasableVar& v, int i) { return static_cast<addr::address_t>(v.address + i); }
 
 template <class A>
@@ -154,10 +152,6 @@ class CmcMonitor final : public CmcMonitorProgram {
     if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
     return {fx::rescale<24>(k.r), k.v};
   }
-  template <class W>
-  static V3 si(const W& w, double f = 1.0) {
-    return V3(A::value(w[0]), A::value(w[1]), A::value(w[2])) * f;
-  }
   typename A::template M<1> refsmmat(const Erasable& e) const {
     typename A::template M<1> m;
     for (int i = 0; i < 3; ++i)
@@ -167,32 +161,8 @@ class CmcMonitor final : public CmcMonitorProgram {
 
   // W_0 (R-446 Fig. 7.27's (E_LEM)_0, (E_BIAS)_0 on the LEM state's local axes) and alpha^2, the
   // loads P20's navigation makes from the same configuration (rendezvous_navigation.hpp).
-  wd::InitialW<A> initial_w() const {
-    const wd::Scales sc;
-    wd::InitialW<A> w;
-    const double ft2 = kFtToM * kFtToM;
-    for (int k = 0; k < 3; ++k) {
-      const double pp = cfg_.e_lem0_position_ft2[static_cast<std::size_t>(k)] * ft2;
-      const double pv = cfg_.e_lem0_cross_ft_fps[static_cast<std::size_t>(k)] * ft2 / 100.0;
-      const double vv = cfg_.e_lem0_velocity_fps2[static_cast<std::size_t>(k)] * ft2 / 1e4;
-      const double a = std::sqrt(pp), b = pv / a, cc = std::sqrt(std::max(0.0, vv - b * b));
-      w.a[k] = A::template q<0>(a / std::ldexp(1.0, sc.pos));
-      w.b[k] = A::template q<0>(b / std::ldexp(1.0, sc.vel));
-      w.c[k] = A::template q<0>(cc / std::ldexp(1.0, sc.vel));
-    }
-    w.bias[0] = A::template q<0>(cfg_.range_rate_bias_sd_fps * kFtToM / 100.0 / std::ldexp(1.0, sc.bias[0]));
-    for (int i = 1; i < 3; ++i) w.bias[i] = A::template q<0>(cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi / std::ldexp(1.0, sc.bias[i]));
-    return w;
-  }
-  wd::Noise<A> noise() const {
-    wd::Noise<A> n;
-    n.range_rate_frac = A::template q<0>(cfg_.range_rate_pct / 100.0);
-    n.range_rate_floor = A::template q<0, fx::dim::MPerCs>(cfg_.range_rate_floor_fps * kFtToM / 100.0);
-    n.angle_sd = A::template q<0, fx::dim::Rev>(cfg_.angle_noise_mr * 1e-3 / kTwoPi);
-    n.range_frac = A::template q<0>(cfg_.terminal.range_pct / 100.0);
-    n.range_floor = A::template q<14, fx::dim::M>(cfg_.terminal.range_floor_ft * kFtToM);
-    return n;
-  }
+  wd::InitialW<A> initial_w() const { return initial_w_load<A>(cfg_); }
+  wd::Noise<A> noise() const { return noise_load<A>(cfg_); }
 
   // The start: the navigator on the LEM's loaded state with W_0; the first mark cycle.
   void begin(Context& ctx) {
@@ -251,20 +221,16 @@ class CmcMonitor final : public CmcMonitorProgram {
     int f = flags(e, *flag_);
     const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
     const auto [rcw, vcw] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_cs);
-    const V3 rc = si(rcw), vc = si(vcw, 100.0);
     // The LEM's estimate now: the navigator's state on a conic from its time.
     const Nav& nav = *nav_;
     const auto k = lo::kepler<A>(fx::rescale<27>(nav.r()), nav.v(), wd::count_word<A, 28, fx::dim::Cs>(t_cs - t_nav_cs_), mu_word());
     if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
-    const V3 rl = si(k.r);
-    const V3 los = rl - rc;  // CSM -> LEM
-    const V3 n = rc.cross(vc).normalized();
     // CALCGA: body +X = los x n, +Y = -n, so +Z (the RR's zero-angle boresight) along the line
-    // of sight in the orbit plane.
-    const V3 xb = los.cross(n).normalized();
-    const auto rs = refsmmat(e);
-    const GimbalCommand<A> g = calcga<A>(A::template v<1>(xb[0], xb[1], xb[2]), A::template v<1>(n[0], n[1], n[2]), rs);
-    const std::int32_t want[3] = {cdu_counts_of<A>(g.outer), cdu_counts_of<A>(g.inner), cdu_counts_of<A>(g.middle)};
+    // of sight in the orbit plane; the RR designated through that attitude (mark_pointing.hpp, on
+    // the words, as P20's).
+    const typename A::template Q<0, fx::dim::Rev> no_cdus[3]{};
+    const MarkPointing aim = mark_pointing<A>(rcw, vcw, fx::rescale<24>(k.r), refsmmat(e), false, no_cdus);
+    const std::int32_t (&want)[3] = aim.imu_counts;
     if (!(f & kImuOurs)) {
       ctx.set_channel(io::chan::kEnableImuErrorCounters, true);
       for (int i = 0; i < 3; ++i) put_cdu(e, at(*cduc_, i), io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))));
@@ -275,15 +241,12 @@ class CmcMonitor final : public CmcMonitorProgram {
       put_cdu(e, at(*cduc_, i), want[i]);
       drive_imu_[i] = d;
     }
-    const V3 yb = -n, zb = xb.cross(yb);
-    const V3 l = V3(los.dot(xb), los.dot(yb), los.dot(zb)).normalized();
-    const double shaft = std::atan2(l[0], l[2]), trunnion = std::asin(-l[1]);
     const bool good = ctx.channels().test(io::chan::kRrDataGood);
     const auto held_counts = static_cast<std::int32_t>(std::lround(cfg_.rr_held_deg / 360.0 * kCduCountsPerRev));
     bool held = true;
     for (int i = 0; i < 3; ++i)
       held = held && std::abs(wrap_counts(io::cdu_count(e.read(static_cast<addr::address_t>(addr::kCduX + i))) - get_cdu(e, at(*cduc_, i)))) <= held_counts;
-    const std::int32_t want_rr[2] = {rad_counts(shaft), rad_counts(trunnion)};
+    const std::int32_t (&want_rr)[2] = aim.rr_counts;
     const RrAcquisition::Look look = acq_.look(ctx, f, good, held, held_counts, want_rr, *rrc_, drive_rr_);
     if (look == RrAcquisition::Look::kTrack) {
       ctx.write_channel_masked(io::chan::kChan13, io::chan::kRadarSelectMask | io::chan::kRadarActivity.mask(),

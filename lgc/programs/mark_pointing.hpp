@@ -7,48 +7,38 @@
 // sight l in body axes. The body axes are the commanded ones or, in the terminal phase (whose
 // guidance owns the attitude), the ones the CDUs read (body_axis_ref). On P20's flight path
 // (tests/lgc/compile/p20_terminal_flight_path.cpp).
-#include <cmath>
 #include <cstdint>
 
 #include "lgc/programs/calcga.hpp"
-#include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/terminal_phase.hpp"
 #include "lgc/rendezvous/terminal_scales.hpp"
 
 namespace lgc::programs {
-
-// An angle word (B0 rev) as CDU counts (2^15 a revolution), rounded on the 13 bits below a count.
-template <class A>
-std::int32_t rev_counts(typename A::template Q<0, fx::dim::Rev> a) {
-  if constexpr (A::kFlight) {
-    return wrap_counts(static_cast<std::int32_t>((static_cast<std::int64_t>(a.lsbs()) + 4096) >> 13));
-  } else {
-    return wrap_counts(static_cast<std::int32_t>(std::lround(a * 32768.0)));
-  }
-}
 
 struct MarkPointing {
   std::int32_t imu_counts[3] = {0, 0, 0};  // CDUX, CDUY, CDUZ (outer, inner, middle)
   std::int32_t rr_counts[2] = {0, 0};      // shaft, trunnion
 };
 
-// r_lem, v_lem: SERVICER's RN, VN; r_cm: the CSM ephemeris at the same time (B24 m);
-// cdu: the CDUs' angles, used in the terminal phase.
+// r_own, v_own: the pointing vehicle's state (P20: SERVICER's RN, VN; the CMC: its CSM state);
+// r_target: the other vehicle at the same time (B24 m); cdu: the CDUs' angles, used when
+// `through_cdus` (P20's terminal phase). The attitude is CALCGA's in the own orbit plane.
 template <class A>
-MarkPointing mark_pointing(const typename rendezvous::terminal::Words<A>::Pos& r_lem,
-                           const typename rendezvous::terminal::Words<A>::Vel& v_lem,
-                           const typename rendezvous::terminal::Words<A>::Pos& r_cm, const typename A::template M<1>& refsmmat,
-                           bool terminal, const typename A::template Q<0, fx::dim::Rev> (&cdu)[3]) {
+MarkPointing mark_pointing(const typename rendezvous::terminal::Words<A>::Pos& r_own,
+                           const typename rendezvous::terminal::Words<A>::Vel& v_own,
+                           const typename rendezvous::terminal::Words<A>::Pos& r_target, const typename A::template M<1>& refsmmat,
+                           bool through_cdus, const typename A::template Q<0, fx::dim::Rev> (&cdu)[3]) {
   MarkPointing out;
-  const auto los = r_cm - r_lem;  // B24 m
-  const typename A::template V<1> n = fx::unit(fx::cross(r_lem, v_lem));
+  const auto los = r_target - r_own;  // B24 m
+  const typename A::template V<1> n = fx::unit(fx::cross(r_own, v_own));
   const typename A::template V<1> xb = fx::unit(fx::cross(los, n));
   const GimbalCommand<A> g = calcga<A>(xb, n, refsmmat);
-  out.imu_counts[0] = rev_counts<A>(g.outer);
-  out.imu_counts[1] = rev_counts<A>(g.inner);
-  out.imu_counts[2] = rev_counts<A>(g.middle);
+  out.imu_counts[0] = cdu_counts_of<A>(g.outer);
+  out.imu_counts[1] = cdu_counts_of<A>(g.inner);
+  out.imu_counts[2] = cdu_counts_of<A>(g.middle);
   typename A::template V<1> axes[3];
-  if (terminal) {
+  if (through_cdus) {
     for (int i = 0; i < 3; ++i) axes[i] = body_axis_ref<A>(i, 1, refsmmat, cdu);
   } else {
     axes[0] = xb;
@@ -59,8 +49,8 @@ MarkPointing mark_pointing(const typename rendezvous::terminal::Words<A>::Pos& r
   typename A::template V<1> l{};
   for (int i = 0; i < 3; ++i) l[i] = fx::rescale<1>(fx::dot(u, axes[i]));
   l = fx::unit(l);
-  out.rr_counts[0] = rev_counts<A>(arctan2<A>(l[0], l[2]));
-  out.rr_counts[1] = rev_counts<A>(fx::arcsin(-l[1]));
+  out.rr_counts[0] = cdu_counts_of<A>(arctan2<A>(l[0], l[2]));
+  out.rr_counts[1] = cdu_counts_of<A>(fx::arcsin(-l[1]));
   return out;
 }
 

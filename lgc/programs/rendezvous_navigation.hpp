@@ -33,6 +33,7 @@
 #include <optional>
 
 #include "lgc/programs/p20_common.hpp"
+#include "lgc/programs/rendezvous_load.hpp"
 #include "lgc/programs/rendezvous_config.hpp"
 #include "lgc/programs/rendezvous_instruments.hpp"
 #include "lgc/rendezvous/word_navigator.hpp"
@@ -73,34 +74,10 @@ class RendezvousNavigation {
   // 2x2 block, scaled to the navigator's initial groups (the erasable load, computed from the
   // configuration as the ground computes a load).
   template <class B>
-  rv::word::InitialW<B> initial_w() const {
-    const rv::word::Scales sc;
-    rv::word::InitialW<B> w;
-    const double ft2 = kFtToM * kFtToM;
-    for (int k = 0; k < 3; ++k) {
-      const double pp = cfg_.e_lem0_position_ft2[k] * ft2;          // m^2
-      const double pv = cfg_.e_lem0_cross_ft_fps[k] * ft2 / 100.0;  // m^2/cs
-      const double vv = cfg_.e_lem0_velocity_fps2[k] * ft2 / 1e4;   // m^2/cs^2
-      const double a = std::sqrt(pp), b = pv / a, c = std::sqrt(std::max(0.0, vv - b * b));
-      w.a[k] = B::template q<0>(a / std::ldexp(1.0, sc.pos));
-      w.b[k] = B::template q<0>(b / std::ldexp(1.0, sc.vel));
-      w.c[k] = B::template q<0>(c / std::ldexp(1.0, sc.vel));
-    }
-    w.bias[0] = B::template q<0>(cfg_.range_rate_bias_sd_fps * kFtToM / 100.0 / std::ldexp(1.0, sc.bias[0]));
-    for (int i = 1; i < 3; ++i) w.bias[i] = B::template q<0>(cfg_.angle_bias_sd_mr * 1e-3 / kTwoPi / std::ldexp(1.0, sc.bias[i]));
-    return w;
-  }
+  rv::word::InitialW<B> initial_w() const { return initial_w_load<B>(cfg_); }
   // The mark noise's load (R-446 Fig. 7.27's alpha^2).
   template <class B>
-  rv::word::Noise<B> noise() const {
-    rv::word::Noise<B> n;
-    n.range_rate_frac = B::template q<0>(cfg_.range_rate_pct / 100.0);
-    n.range_rate_floor = B::template q<0, fx::dim::MPerCs>(cfg_.range_rate_floor_fps * kFtToM / 100.0);
-    n.angle_sd = B::template q<0, fx::dim::Rev>(cfg_.angle_noise_mr * 1e-3 / kTwoPi);
-    n.range_frac = B::template q<0>(cfg_.terminal.range_pct / 100.0);
-    n.range_floor = B::template q<14, fx::dim::M>(cfg_.terminal.range_floor_ft * kFtToM);
-    return n;
-  }
+  rv::word::Noise<B> noise() const { return noise_load<B>(cfg_); }
 
   // P20's start: the navigator on SERVICER's state (RN, VN at PIPTIME) with W_0.
   void begin(const Erasable& e, bool terminal) {

@@ -19,6 +19,7 @@
 #include "lgc/orbit/orbit.hpp"
 #include "lgc/guidance/scaled_ops.hpp"
 #include "lgc/programs/cdu_angles.hpp"
+#include "lgc/programs/cdu_steering.hpp"
 #include "lgc/programs/erasable_access.hpp"
 #include "lgc/programs/terminal_phase_config.hpp"
 #include "lgc/rendezvous/terminal_config.hpp"
