@@ -29,6 +29,20 @@ std::int32_t cdu_counts_of(typename A::template Q<0, fx::dim::Rev> a) {
   }
 }
 
+// A mark cycle's look (P20's mark_cycle.hpp, the CMC's cmc_monitor_program.cpp): the IMU CDU
+// error counters driven by imu[3] and the RR's OPTX, OPTY by rr[2] when the step completes
+// (read-modify-write of counters the drive is emptying), and the five drives enabled.
+inline void drive_imu_and_rr_at_completion(Context& ctx, Computer& c, const std::int32_t* imu, const std::int32_t* rr) {
+  ctx.at_completion([&c, imu, rr](sim::time_ns) {
+    Erasable& m = c.erasable();
+    const addr::address_t cmd[5] = {addr::kCduXCmd, static_cast<addr::address_t>(addr::kCduXCmd + 1),
+                                    static_cast<addr::address_t>(addr::kCduXCmd + 2), addr::kOptXCmd, addr::kOptYCmd};
+    for (int i = 0; i < 5; ++i) m.write(cmd[i], sp_raw(sp_value(m.read(cmd[i])) + (i < 3 ? imu[i] : rr[i - 3])));
+  });
+  for (const auto ch : {io::chan::kDriveCduX, io::chan::kDriveCduY, io::chan::kDriveCduZ, io::chan::kDriveOptX, io::chan::kDriveOptY})
+    ctx.set_channel(ch, true);
+}
+
 template <class A>
 class CduSteering {
  public:

@@ -254,20 +254,7 @@ class CmcMonitor final : public CmcMonitorProgram {
       f = (f | kReadRequested) & ~kReadIn;
     }
     set_flags(e, *flag_, f);
-    ctx.at_completion([this](sim::time_ns) {
-      Erasable& m = c_.erasable();
-      for (int i = 0; i < 3; ++i) {
-        const auto a = static_cast<addr::address_t>(addr::kCduXCmd + i);
-        m.write(a, sp_raw(sp_value(m.read(a)) + drive_imu_[i]));
-      }
-      m.write(addr::kOptXCmd, sp_raw(sp_value(m.read(addr::kOptXCmd)) + drive_rr_[0]));
-      m.write(addr::kOptYCmd, sp_raw(sp_value(m.read(addr::kOptYCmd)) + drive_rr_[1]));
-    });
-    ctx.set_channel(io::chan::kDriveCduX, true);
-    ctx.set_channel(io::chan::kDriveCduY, true);
-    ctx.set_channel(io::chan::kDriveCduZ, true);
-    ctx.set_channel(io::chan::kDriveOptX, true);
-    ctx.set_channel(io::chan::kDriveOptY, true);
+    drive_imu_and_rr_at_completion(ctx, c_, drive_imu_, drive_rr_);
     if (good) {
       retrying_ = false;
       waited_cs_ = 0;

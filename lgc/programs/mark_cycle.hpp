@@ -183,17 +183,7 @@ class MarkCycle {
       if (range) f |= kRangeMark;
     }
     set_flags(e, *p_.rrflag, f);
-    p_.drive_imu_at_completion(ctx, drive_imu_);
-    ctx.at_completion([this](sim::time_ns) {
-      Erasable& m = p_.computer().erasable();
-      m.write(addr::kOptXCmd, sp_raw(sp_value(m.read(addr::kOptXCmd)) + drive_rr_[0]));
-      m.write(addr::kOptYCmd, sp_raw(sp_value(m.read(addr::kOptYCmd)) + drive_rr_[1]));
-    });
-    ctx.set_channel(io::chan::kDriveCduX, true);
-    ctx.set_channel(io::chan::kDriveCduY, true);
-    ctx.set_channel(io::chan::kDriveCduZ, true);
-    ctx.set_channel(io::chan::kDriveOptX, true);
-    ctx.set_channel(io::chan::kDriveOptY, true);
+    drive_imu_and_rr_at_completion(ctx, p_.computer(), drive_imu_, drive_rr_);
     if (good) {
       retrying_ = false;
       waited_cs_ = 0;
