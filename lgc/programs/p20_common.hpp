@@ -18,7 +18,6 @@
 // none: what it leaves between jobs is whole in erasable (DELRN, DELVN, TMARK and RRFLAG's update
 // bit) or committed at a step's completion (the navigator's W and estimate), so a restart loses
 // nothing of it (Luminary has six groups: docs/ARCHITECTURE.md).
-#include <Eigen/Dense>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -43,7 +42,6 @@ namespace lgc::programs::p20 {
 namespace rv = lgc::rendezvous;
 namespace lo = lgc::orbit;
 using Ref = fx::RefArith;
-using V3 = Eigen::Vector3d;
 
 using sim::units::kFtToM;
 constexpr double kTwoPi = 6.28318530717958647692;
@@ -67,35 +65,7 @@ inline void set_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.addr
 inline addr::address_t at(const ErasableVar& v, int i) { return static_cast<addr::address_t>(v.address + i); }
 inline addr::address_t cdu_reg(int i) { return static_cast<addr::address_t>(addr::kCduX + i); }
 
-inline double counts_rad(std::int32_t c) { return wrap_counts(c) * kTwoPi / kCountsPerRev; }
-inline std::int32_t rad_counts(double a) {
-  return wrap_counts(static_cast<std::int32_t>(std::lround(a / kTwoPi * kCountsPerRev)));
-}
-
-inline V3 read_v(const Erasable& e, const ErasableVar& v, double f = 1.0) {
-  return {read_dp(e, v, 0) * f, read_dp(e, v, 1) * f, read_dp(e, v, 2) * f};
-}
-inline void write_v(Erasable& e, const ErasableVar& v, const V3& x, double f = 1.0) {
-  for (int i = 0; i < 3; ++i) write_dp(e, v, x[i] * f, i);
-}
-inline rv::Vec<Ref> to_vec(const V3& a) { return {{a[0], a[1], a[2]}}; }
-inline V3 from_vec(const rv::Vec<Ref>& a) { return {a[0], a[1], a[2]}; }
-
-// C_body_to_sm = Ry(inner) Rz(middle) Rx(outer) (imu_model/gimbal.hpp; CDUX outer, CDUY inner,
-// CDUZ middle).
-inline Eigen::Matrix3d body_to_sm(double outer, double inner, double middle) {
-  return (Eigen::AngleAxisd(inner, V3::UnitY()) * Eigen::AngleAxisd(middle, V3::UnitZ()) *
-          Eigen::AngleAxisd(outer, V3::UnitX()))
-      .toRotationMatrix();
-}
-
-// REFSMMAT (reference to stable member, rows the SM axes) in double and on the policy.
-inline Eigen::Matrix3d read_refsmmat(const Erasable& e, const ErasableVar& v) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = read_dp(e, v, 3 * i + j);
-  return m;
-}
+// REFSMMAT (reference to stable member, rows the SM axes) on the policy.
 template <class A>
 typename A::template M<1> read_refsmmat_a(const Erasable& e, const ErasableVar& v) {
   typename A::template M<1> m;
@@ -104,10 +74,6 @@ typename A::template M<1> read_refsmmat_a(const Erasable& e, const ErasableVar& 
   return m;
 }
 
-// DELVNAV (SERVICER's PIPA counts of the cycle, SM axes, 1e-4 m/cs units).
-inline V3 delvnav_sm(const Erasable& e, const ErasableVar& v) {
-  return {read_sp(e, v, 0) * 1e-4, read_sp(e, v, 1) * 1e-4, read_sp(e, v, 2) * 1e-4};
-}
 
 // A CDU counter (CDUX, CDUY, CDUZ) as an angle word (2^15 counts per revolution, B0 rev).
 template <class A>
@@ -215,15 +181,6 @@ class P20Common {
     return fx::rescale<7>(fx::vxm(dv_sm, refsmmat));  // B2 -> B7
   }
 
-  // Kepler on the policy's arithmetic (lgc/orbit), in SI at the interface.
-  std::pair<V3, V3> kepler_si(const V3& r, const V3& v_mps, double dt_s) const {
-    if (std::fabs(dt_s) < 0.005) return {r, v_mps};
-    const auto k = lo::kepler<A>(lo::pos_m<A>(r[0], r[1], r[2]), lo::vel_mps<A>(v_mps[0], v_mps[1], v_mps[2]),
-                                 lo::time_s<A>(dt_s), lo::mu_m3ps2<A>(mu_));
-    if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
-    return {V3(A::value(k.r[0]), A::value(k.r[1]), A::value(k.r[2])),
-            V3(A::value(k.v[0]), A::value(k.v[1]), A::value(k.v[2])) * 100.0};
-  }
   // mu on the conic routines' scale (B30 m^3/cs^2).
   lo::Mu<A> mu_word() const { return A::template q<30, lo::MuDim>(mu_ * 1e-4); }
   // The LGC's LEM state at t_cs (TIME3 cs) on the words: SERVICER's RN, VN at PIPTIME, carried
@@ -256,22 +213,6 @@ class P20Common {
     if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
     return {fx::rescale<24>(k.r), k.v};
   }
-  // The CSM ephemeris at t_cs (sim centiseconds), from RCSM, VCSM at TCSM.
-  std::pair<V3, V3> csm_at(const Erasable& e, double t_cs) const {
-    return kepler_si(read_v(e, *sv.rcsm), read_v(e, *sv.vcsm, 100.0), (t_cs - read_dp(e, *sv.tcsm)) / 100.0);
-  }
-  // The LGC's LEM state at t_cs: SERVICER's (RN, VN at PIPTIME) on a conic.
-  std::pair<V3, V3> lem_at(const Erasable& e, double t_cs) const {
-    return kepler_si(read_v(e, *sv.rn), read_v(e, *sv.vn, 100.0), (t_cs - read_dp(e, *sv.piptime)) / 100.0);
-  }
-
-  // Body axes in reference coordinates (columns): the CDUs through REFSMMAT^T.
-  Eigen::Matrix3d body_to_ref(const Erasable& e) const { return body_to_ref(e, read_refsmmat(e, *sv.refsmmat)); }
-  Eigen::Matrix3d body_to_ref(const Erasable& e, const Eigen::Matrix3d& refsmmat) const {
-    const auto cdu = [&](int i) { return counts_rad(io::cdu_count(e.read(cdu_reg(i)))); };
-    return refsmmat.transpose() * body_to_sm(cdu(0), cdu(1), cdu(2));
-  }
-
   // The IMU error counters: P20's from here on (their commanded angles from the CDUs now).
   void take_imu_counters(Context& ctx) {
     Erasable& e = ctx.erasable();
@@ -297,10 +238,6 @@ class P20Common {
   // CALCGA for body +X along x_ref, +Y along minus the part of the unit normal n_ref across it,
   // through the IMU CDU error counters (as P12 steers); `drive` holds the counts until the step
   // completes. A midcourse correction's orientation and the terminal phase's attitude.
-  void point_body(Context& ctx, const V3& x_ref, const V3& n_ref, std::int32_t (&drive)[3]) {
-    point_body(ctx, A::template v<1>(x_ref[0], x_ref[1], x_ref[2]), A::template v<1>(n_ref[0], n_ref[1], n_ref[2]), drive);
-  }
-  // The same from the policy's B1 vectors (the terminal phase's attitude, on the flight words).
   void point_body(Context& ctx, const typename A::template V<1>& x_ref, const typename A::template V<1>& n_ref,
                   std::int32_t (&drive)[3]) {
     Erasable& e = ctx.erasable();
