@@ -38,6 +38,19 @@ CartesianState circular_orbit(const OrbitInit& orbit, const MoonProfile& moon) {
           to_mci * Vector3d(-speed * std::sin(u), speed * std::cos(u), 0.0)};
 }
 
+CartesianState injection_state(const InjectionInit& in, const MoonProfile& moon) {
+  const double r = moon.radius_m + units::ft_to_m(in.altitude_ft);
+  const double speed = units::ft_to_m(in.speed_fps);
+  const double u = units::deg_to_rad(in.phase_deg), gamma = units::deg_to_rad(in.flight_path_deg);
+  const Eigen::Matrix3d to_mci =
+      (Eigen::AngleAxisd(units::deg_to_rad(in.node_deg), Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(units::deg_to_rad(in.inclination_deg), Vector3d::UnitX()))
+          .toRotationMatrix();
+  // In the orbital plane: up = (cos u, sin u), the prograde horizontal = (-sin u, cos u).
+  const Vector3d up(std::cos(u), std::sin(u), 0.0), horizontal(-std::sin(u), std::cos(u), 0.0);
+  return {to_mci * (r * up), to_mci * (speed * (std::cos(gamma) * horizontal + std::sin(gamma) * up))};
+}
+
 Eigen::Matrix3d moon_fixed_to_mci(const MoonProfile& moon, double t_s) {
   return Eigen::AngleAxisd(moon.rotation_rate_radps * t_s, Vector3d::UnitZ()).toRotationMatrix();
 }

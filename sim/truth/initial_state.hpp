@@ -22,6 +22,11 @@ CartesianState disperse(const CartesianState& nominal, const StateDispersion& d,
 // Circular orbit of the given altitude; the position at argument of latitude phase_deg.
 CartesianState circular_orbit(const OrbitInit& orbit, const MoonProfile& moon);
 
+// The state at an injection given by altitude, speed and flight-path angle (InjectionInit, R-446
+// 9.2.2's H_co, V_co, alpha_co): the position at argument of latitude phase_deg in the plane of
+// (inclination, node), the velocity alpha_co above the local horizontal, prograde.
+CartesianState injection_state(const InjectionInit& injection, const MoonProfile& moon);
+
 // The Moon-fixed frame turned by the lunar rotation angle at time t (about MCI +z).
 Eigen::Matrix3d moon_fixed_to_mci(const MoonProfile& moon, double t_s);
 

@@ -89,6 +89,11 @@ void validate(const SimConfig& config, const std::string& prefix) {
     if (lem.initial == LemInitial::state && !(norm(lem.state.r_mci_m) > site_radius))
       fail(p + "lem.state.r_mci_m", "position at or below the lunar surface (|r| must exceed "
                                     "the reference radius plus lem.site.altitude_ft)");
+    // An injection's orbit may cut the surface (R-446 9.2.2); its point must be above the site.
+    if (lem.initial == LemInitial::injection &&
+        !(moon.radius_m + units::ft_to_m(lem.injection.altitude_ft) > site_radius))
+      fail(p + "lem.injection.altitude_ft", "injection at or below the lunar surface (the altitude must exceed "
+                                            "lem.site.altitude_ft)");
     if (lem.initial != LemInitial::state && lem.state.dispersion.enabled())
       fail(p + "lem.state.dispersion", "applies to initial: state only (initial is " + std::string(cfg::name_of(lem.initial)) + ")");
     if (lem.initial != LemInitial::on_surface) {

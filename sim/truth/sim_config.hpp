@@ -21,9 +21,10 @@ namespace sim {
 enum class BurnMethod : std::int8_t { automatic, adams, erk };
 constexpr auto enum_names(BurnMethod) { return cfg::names("auto", "adams", "erk"); }
 
-// Where a vehicle starts: standing at its site, in its circular orbit, or at a given state.
-enum class LemInitial : std::int8_t { on_surface, orbit, state };
-constexpr auto enum_names(LemInitial) { return cfg::names("on_surface", "orbit", "state"); }
+// Where a vehicle starts: standing at its site, in its circular orbit, at a given state, or (the
+// LEM) at an injection given as altitude, speed and flight-path angle (InjectionInit).
+enum class LemInitial : std::int8_t { on_surface, orbit, state, injection };
+constexpr auto enum_names(LemInitial) { return cfg::names("on_surface", "orbit", "state", "injection"); }
 enum class CsmInitial : std::int8_t { orbit, state };
 constexpr auto enum_names(CsmInitial) { return cfg::names("orbit", "state"); }
 
@@ -39,6 +40,31 @@ struct OrbitInit {
     a.check(inclination_deg >= 0.0 && inclination_deg <= 180.0, "must be in [0, 180]");
     a.field("node_deg", node_deg, "right ascension of the ascending node from MCI +x [deg]");
     a.field("phase_deg", phase_deg, "argument of latitude at t = 0, from the node [deg]");
+  }
+};
+
+// An injection (ascent cut-off) in R-446's terms, 9.2.2 / Fig. 9.1: altitude H_co, speed V_co and
+// flight-path angle alpha_co above the local horizontal, prograde in the orbital plane placed as
+// OrbitInit's (inclination, node, the position's argument of latitude phase_deg). The orbit it
+// starts need not clear the surface (R-446 9.2.2's injections have perilunes down to -118 nm):
+// only the injection point itself must be above the LEM's site radius.
+struct InjectionInit {
+  double altitude_ft = 50000.0;   // R-446 9.2.2: H_co = 50,000 ft
+  double speed_fps = 5500.0;      // R-446 Table 9.1: V_co = 5,500 fps
+  double flight_path_deg = 0.0;   // alpha_co, positive above the local horizontal
+  double inclination_deg = 0.0;
+  double node_deg = 0.0;
+  double phase_deg = 0.0;
+  template <class A> void visit(A& a) {
+    a.field("altitude_ft", altitude_ft, "injection altitude above the reference radius, H_co [ft]");
+    a.field("speed_fps", speed_fps, "injection speed (inertial), V_co [fps]");
+    a.check(speed_fps > 0.0, "must be positive");
+    a.field("flight_path_deg", flight_path_deg, "flight-path angle above the local horizontal, alpha_co [deg]");
+    a.check(flight_path_deg > -90.0 && flight_path_deg < 90.0, "must be within (-90, 90)");
+    a.field("inclination_deg", inclination_deg, "inclination to the MCI x-y plane [deg]");
+    a.check(inclination_deg >= 0.0 && inclination_deg <= 180.0, "must be in [0, 180]");
+    a.field("node_deg", node_deg, "right ascension of the ascending node from MCI +x [deg]");
+    a.field("phase_deg", phase_deg, "argument of latitude of the injection point, from the node [deg]");
   }
 };
 
@@ -262,6 +288,7 @@ struct LemConfig {
   SurfaceSite site;
   OrbitInit orbit{60000.0 / 6076.12, 0.0, 0.0, 0.0};
   StateInit state;
+  InjectionInit injection;
   LemMassConfig mass;
   EngineConfig ascent{3500.0, 306.0, 1.0};    // R-446 Sec. 6.3: 3500 lb, Isp 306 s
   DescentEngineConfig descent;                // R-446 8.3.2's DPS, throttleable (above)
@@ -271,11 +298,12 @@ struct LemConfig {
   double thrust_termination_sigma_fps = 0.5;  // R-446 Fig. 6.17 item 8
   template <class A> void visit(A& a) {
     a.field("enabled", enabled, "the scenario has a LEM [-]");
-    a.field("initial", initial, "initial condition: on_surface, orbit or state [-]");
+    a.field("initial", initial, "initial condition: on_surface, orbit, state or injection [-]");
     a.field("staged", staged, "start as the ascent stage alone (descent stage gone) [-]");
     a.child("site", site);
     a.child("orbit", orbit);
     a.child("state", state);
+    a.child("injection", injection);
     a.child("mass", mass);
     a.child("ascent", ascent);
     a.child("descent", descent);

@@ -46,6 +46,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
   bool in_orbit = false;  // the circular orbit (else the given state)
   const StateInit* state_init = nullptr;
   const OrbitInit* orbit_init = nullptr;
+  const InjectionInit* injection_init = nullptr;  // the LEM's injection form (else the given state)
 
   if (which == Vehicle::lem) {
     const LemConfig& c = config.lem;
@@ -81,6 +82,7 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
     in_orbit = c.initial == LemInitial::orbit;
     state_init = &c.state;
     orbit_init = &c.orbit;
+    if (c.initial == LemInitial::injection) injection_init = &c.injection;
     if (c.initial == LemInitial::on_surface) {
       phase_ = Phase::surface;
       r_fixed_m_ = site_position_fixed_m(c.site, moon);
@@ -106,6 +108,10 @@ VehicleTruth::VehicleTruth(Vehicle which, const SimConfig& config, const MoonPro
   } else {
     if (in_orbit) {
       const CartesianState s = circular_orbit(*orbit_init, moon);
+      set_vec(y, 0, s.r_mci_m);
+      set_vec(y, 3, s.v_mci_mps);
+    } else if (injection_init != nullptr) {
+      const CartesianState s = injection_state(*injection_init, moon);
       set_vec(y, 0, s.r_mci_m);
       set_vec(y, 3, s.v_mci_mps);
     } else {

@@ -28,6 +28,9 @@ void apply_scenario_load(lgc::LgcConfig& cfg, const sim::SimConfig& simcfg, cons
     if (lem.initial == sim::LemInitial::orbit) {
       const sim::CartesianState s = sim::circular_orbit(lem.orbit, moon);
       set(L.lem, s.r_mci_m, s.v_mci_mps);
+    } else if (lem.initial == sim::LemInitial::injection) {
+      const sim::CartesianState s = sim::injection_state(lem.injection, moon);
+      set(L.lem, s.r_mci_m, s.v_mci_mps);
     } else {
       set(L.lem, Eigen::Vector3d(lem.state.r_mci_m.data()), Eigen::Vector3d(lem.state.v_mci_mps.data()));
     }
