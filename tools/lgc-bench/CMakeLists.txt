@@ -4,9 +4,9 @@ if(NOT TARGET lgcb_truth)
   message(STATUS "lgc-bench: waiting for lgcb_truth")
   return()
 endif()
-add_library(lgcb_runner STATIC scenario.cpp ascent_report.cpp landing_report.cpp abort_report.cpp rendezvous_report.cpp terminal_report.cpp coast_approach.cpp midcourse_statistics.cpp logger.cpp sequencer.cpp crew.cpp summary.cpp touchdown_report.cpp run.cpp nodes.cpp bus_report.cpp montecarlo.cpp campaign_progress.cpp data_link.cpp)
+add_library(lgcb_runner STATIC scenario.cpp ascent_report.cpp landing_report.cpp abort_report.cpp rendezvous_report.cpp terminal_report.cpp coast_approach.cpp midcourse_statistics.cpp logger.cpp sequencer.cpp crew.cpp summary.cpp touchdown_report.cpp emergency_launch_report.cpp run.cpp nodes.cpp bus_report.cpp montecarlo.cpp campaign_progress.cpp data_link.cpp)
 target_include_directories(lgcb_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lgcb_runner PUBLIC lgcb::ground lgcb::truth lgcb::truth_component lgcb::bus lgcb::config lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus lgcb::lgc_node nlohmann_json::nlohmann_json PRIVATE lgcb_warnings)
+target_link_libraries(lgcb_runner PUBLIC lgcb::ground lgcb::truth lgcb::truth_component lgcb::bus lgcb::config lgcb::imu_bus lgcb::cdu_bus lgcb::radar_bus lgcb::lgc_node lgcb::backup_gn nlohmann_json::nlohmann_json PRIVATE lgcb_warnings)
 target_compile_definitions(lgcb_runner PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Data built with the tree (the cratered track mesh, tools/terrain/CMakeLists.txt) is looked up
 # in the build tree too; on scenario.cpp alone so the other sources keep their objects.

@@ -11,6 +11,7 @@
 #include "lgc/lgc_component.hpp"
 #include "radar_model/lr_config.hpp"
 #include "radar_model/rr_config.hpp"
+#include "sim/backup_gn/backup_gn_config.hpp"
 
 namespace bench {
 
@@ -56,6 +57,8 @@ struct LemAvionics {
     c.enabled = false;
     return c;
   }();
+  // The back-up G&N flying R-446 9.2.2's Delta V_1 with the primary G&N failed (sim/backup_gn/).
+  Unit<sim::backup_gn::BackupGnConfig> backup_gn;
   template <class A>
   void visit(A& a) {
     a.child("imu", imu);
@@ -68,6 +71,11 @@ struct LemAvionics {
     // The LGC's programs need their units aboard (lgc/programs/program_registry.hpp).
     const std::string unfitted = lgc.enabled ? lgc::programs::check_fitted(lgc.programs, lgc.bus, fitted(), "lem") : "";
     a.check(unfitted.empty(), unfitted);
+    a.child("backup_gn", backup_gn);
+    // R-446 9.2.2: the primary G&N has failed; the back-up alone commands the LEM.
+    a.check(!backup_gn.enabled || !(lgc.enabled && lgc.bus.publish_effectors),
+            "the back-up G&N flies with the primary G&N failed: lem.lgc must not command the effectors "
+            "(set lem.lgc.enabled or lem.lgc.bus.publish_effectors false)");
   }
   lgc::programs::Hw fitted() const {
     using lgc::programs::Hw;

@@ -21,6 +21,7 @@
 #include "imu_model/imu_component.hpp"
 #include "lgc/lgc_component.hpp"
 #include "radar_model/radar_components.hpp"
+#include "sim/backup_gn/backup_gn.hpp"
 #include "sim/core/random.hpp"
 #include "sim/truth/initial_state.hpp"
 #include "sim/truth/truth_component.hpp"
@@ -268,6 +269,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     aj.t_ignition_s = sc.lem.lgc.landing.t_ignition_s;
     summary.judge_abort(aj);
   }
+  summary.judge_emergency_launch({sc.lem.backup_gn.enabled, sc.lem.backup_gn.t_dv1_s});
   std::unique_ptr<BusLogger> logger;
   if (out.enabled() && sc.log.enabled) logger = std::make_unique<BusLogger>(b, out.partial("run.lcmlog"), sc.log, sc.frame_ns());
 
@@ -315,6 +317,12 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   if ((sc.csm.cmc.enabled && sc.csm.cmc.bus.uplink_tx) || (sc.lem.lgc.enabled && sc.lem.lgc.bus.uplink_tx)) {
     link.emplace(b, sc.data_link);
     components.push_back(&*link);
+  }
+  // The LEM's back-up G&N (R-446 9.2.2), after the computers (in a udpm run, in the main process).
+  std::optional<sim::backup_gn::BackupGnComponent> backup_gn;
+  if (sc.lem.backup_gn.enabled) {
+    backup_gn.emplace(b, sc.lem.backup_gn, sc.seed, sc.frame_ns());
+    components.push_back(&*backup_gn);
   }
   if (sequencer) components.push_back(&*sequencer);
   // The crew keys the scenario's DSKY actions, and in a paced udpm run also a person's keys from

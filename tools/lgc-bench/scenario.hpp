@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/core/bus_faults.hpp"
@@ -162,9 +163,19 @@ struct Scenario {
     a.check_struct(!csm.rr.enabled || sim.lem.enabled, "csm.rr tracks the LEM: the scenario has no LEM");
     a.child("data_link", data_link);
     a.list("sequence", sequence);  // steps after the end of the run are never reached
-    for (const auto& st : sequence)
+    for (const auto& st : sequence) {
       a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.lgc.enabled && lem.lgc.bus.publish_effectors),
                      "the sequence and lem.lgc both command the LEM's effectors");
+      a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.backup_gn.enabled),
+                     "the sequence and lem.backup_gn both command the LEM's effectors");
+    }
+    // The back-up G&N flies a LEM in flight from its injection (R-446 9.2.2), within the run.
+    if (lem.backup_gn.enabled) {
+      a.check_struct(sim.lem.enabled && sim.lem.initial != sim::LemInitial::on_surface,
+                     "lem.backup_gn flies Delta V_1 after injection: sim.lem must start in flight (initial: injection, state or orbit)");
+      a.check_struct(lem.backup_gn.t_dv1_s - lem.backup_gn.ignition_lead_s < duration_s,
+                     "lem.backup_gn.t_dv1_s: the ignition (t_dv1_s - ignition_lead_s) is beyond duration_s");
+    }
     a.list("crew", crew);  // the LEM crew's abort actions (crew_config.hpp)
     a.check_struct(crew.empty() || sim.lem.enabled, "crew: the crew is the LEM's: the scenario has no LEM");
   }
@@ -177,6 +188,7 @@ struct Scenario {
     std::vector<std::string> out;
     for (const VehicleUnits& v : vehicles()) {
       bool cmd = v.has_computer() && v.computer->bus.publish_effectors;
+      if (std::string_view(v.key) == "lem") cmd = cmd || lem.backup_gn.enabled;
       for (const auto& s : sequence) cmd = cmd || cfg::name_of(s.vehicle) == v.key;
       if (cmd) out.push_back(std::string(v.prefix) + "_EFFECTORS");
     }

@@ -19,6 +19,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     ascent_.on_lem(m);
     landing_.on_lem(m);
     abort_.on_lem(m);
+    emergency_.on_lem(m);
     rendezvous_.on_lem(m);
     terminal_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
@@ -122,6 +123,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   if (landing_.enabled()) j["lem_landing"] = landing_.json();
   if (abort_.enabled()) j["lem_abort"] = abort_.json();
   if (touchdown_.enabled()) j["lem_touchdown"] = touchdown_.json();
+  if (emergency_.enabled()) j["lem_emergency_launch"] = emergency_.json();
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();
     if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();

@@ -17,6 +17,7 @@
 #include "sim/truth/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/abort_report.hpp"
+#include "tools/lgc-bench/emergency_launch_report.hpp"
 #include "tools/lgc-bench/landing_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
 #include "tools/lgc-bench/terminal_report.hpp"
@@ -55,6 +56,9 @@ class SummaryRecorder final : public sim::Component {
   void judge_landing(const LandingJudge& j) { landing_ = LandingReport(j, moon_); }
   // Judge an abort (summary.json `lem_abort`), when the LGC carries the abort programs.
   void judge_abort(const AbortJudge& j) { abort_ = AbortReport(j, moon_); }
+  // Judge R-446 9.2.2's emergency launch (summary.json `lem_emergency_launch`), when the back-up
+  // G&N flies Delta V_1.
+  void judge_emergency_launch(const EmergencyLaunchJudge& j) { emergency_ = EmergencyLaunchReport(j, moon_); }
   // The summary, keys with their unit as a suffix (R-446 units: ft, fps, lb, s).
   nlohmann::ordered_json summary() const;
 
@@ -93,6 +97,7 @@ class SummaryRecorder final : public sim::Component {
   AscentReport ascent_;
   LandingReport landing_{{}, {}};
   AbortReport abort_{{}, {}};
+  EmergencyLaunchReport emergency_{{}, {}};  // R-446 9.2.2 (lem_emergency_launch), truth only
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
   TouchdownReport touchdown_;    // the LEM's landing (lem_touchdown), truth only
