@@ -102,6 +102,18 @@ foreach(src ${LGCB_ACCEPT_SURFACE_TESTS})
 endforeach()
 # ---- end surface tracking ----
 
+# ---- emergency launch under the LEM back-up G&N (R-446 9.2.2, Tables 9.1/9.2; the back-up
+# G&N sim/backup_gn on lgcb::runner) ----
+file(GLOB LGCB_ACCEPT_EMERGENCY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_emergency_*.cpp)
+foreach(src ${LGCB_ACCEPT_EMERGENCY_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::runner lgcb_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end emergency launch ----
+
 # (test_lgc_aimpoint, the aim point program's bench run beside lgc-calc's path, reads the aim
 # point scenario through lgcb::ground, linked by the block above.)
 

@@ -2388,3 +2388,215 @@ reproduced:
     r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude (flown), P70 in the LGC"
   - id: abort_chain_hohmann_coast.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after a Hohmann coast abort (8.2) and P20"
+  - id: table9_1.t_equals_apolune_time_aco8_s
+    r446: "Table 9.1 / 9.2.2, t = 1865 s equals the injection-to-apolune time at alpha_co 8 deg (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8.h_p1_nm
+    r446: "Table 9.1, alpha_co 8 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8.h_a1_nm
+    r446: "Table 9.1, alpha_co 8 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8.phi_1_deg
+    r446: "Table 9.1, alpha_co 8 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8.h_dv1_nm
+    r446: "Table 9.1, alpha_co 8 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8_a10.alpha_1_deg
+    r446: "Table 9.1, alpha_co 8 deg, alpha_1 0 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8_a10.h_p2_nm
+    r446: "Table 9.1, alpha_co 8 deg, alpha_1 0 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8_a10.h_a2_nm
+    r446: "Table 9.1, alpha_co 8 deg, alpha_1 0 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco8_a10.phi_a2_deg
+    r446: "Table 9.1, alpha_co 8 deg, alpha_1 0 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7.h_p1_nm
+    r446: "Table 9.1, alpha_co 7 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7.h_a1_nm
+    r446: "Table 9.1, alpha_co 7 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7.phi_1_deg
+    r446: "Table 9.1, alpha_co 7 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7.h_dv1_nm
+    r446: "Table 9.1, alpha_co 7 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco7_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 7 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6.h_p1_nm
+    r446: "Table 9.1, alpha_co 6 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6.h_a1_nm
+    r446: "Table 9.1, alpha_co 6 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6.phi_1_deg
+    r446: "Table 9.1, alpha_co 6 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6.h_dv1_nm
+    r446: "Table 9.1, alpha_co 6 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco6_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 6 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5.h_p1_nm
+    r446: "Table 9.1, alpha_co 5 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5.h_a1_nm
+    r446: "Table 9.1, alpha_co 5 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5.phi_1_deg
+    r446: "Table 9.1, alpha_co 5 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5.h_dv1_nm
+    r446: "Table 9.1, alpha_co 5 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco5_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 5 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4.h_p1_nm
+    r446: "Table 9.1, alpha_co 4 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4.h_a1_nm
+    r446: "Table 9.1, alpha_co 4 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4.phi_1_deg
+    r446: "Table 9.1, alpha_co 4 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4.h_dv1_nm
+    r446: "Table 9.1, alpha_co 4 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco4_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 4 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3.h_p1_nm
+    r446: "Table 9.1, alpha_co 3 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3.h_a1_nm
+    r446: "Table 9.1, alpha_co 3 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3.phi_1_deg
+    r446: "Table 9.1, alpha_co 3 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3.h_dv1_nm
+    r446: "Table 9.1, alpha_co 3 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco3_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 3 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2.h_p1_nm
+    r446: "Table 9.1, alpha_co 2 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2.h_a1_nm
+    r446: "Table 9.1, alpha_co 2 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2.phi_1_deg
+    r446: "Table 9.1, alpha_co 2 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2.h_dv1_nm
+    r446: "Table 9.1, alpha_co 2 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco2_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 2 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1.h_p1_nm
+    r446: "Table 9.1, alpha_co 1 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1.h_a1_nm
+    r446: "Table 9.1, alpha_co 1 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1.phi_1_deg
+    r446: "Table 9.1, alpha_co 1 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1.h_dv1_nm
+    r446: "Table 9.1, alpha_co 1 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco1_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 1 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0.h_p1_nm
+    r446: "Table 9.1, alpha_co 0 deg, H_P1, perilune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0.h_a1_nm
+    r446: "Table 9.1, alpha_co 0 deg, H_A1, apolune after injection (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0.phi_1_deg
+    r446: "Table 9.1, alpha_co 0 deg, phi_1, injection to the Delta V_1 point (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0.h_dv1_nm
+    r446: "Table 9.1, alpha_co 0 deg, H_dV1, altitude at Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1m5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 -5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1m5.h_p2_nm
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 -5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1m5.h_a2_nm
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 -5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1m5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 -5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1p5.alpha_1_deg
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 +5 deg, alpha_1, the Delta V_1 direction above the horizontal (the flown burn) (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1p5.h_p2_nm
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 +5 deg, H_P2, perilune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1p5.h_a2_nm
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 +5 deg, H_A2, apolune after Delta V_1 (the back-up G&N on the bench, truth)"
+  - id: table9_1.aco0_a1p5.phi_a2_deg
+    r446: "Table 9.1, alpha_co 0 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
+  - id: table9_2.t_equals_apolune_time_aco8_s
+    r446: "Table 9.2 / 9.2.2, t = 2261 s equals the injection-to-apolune time at alpha_co 8 deg (the back-up G&N on the bench, truth)"

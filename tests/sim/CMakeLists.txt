@@ -24,3 +24,8 @@ add_subdirectory(core)
 add_executable(test_bus_faults test_bus_faults.cpp)
 target_link_libraries(test_bus_faults PRIVATE lgcb::bus GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_bus_faults)
+
+# The LEM back-up G&N's geometry and cut-off (sim/backup_gn) and the truth's injection form.
+add_executable(test_backup_gn test_backup_gn.cpp)
+target_link_libraries(test_backup_gn PRIVATE lgcb::backup_gn lgcb::truth GTest::gtest_main lgcb_warnings)
+gtest_discover_tests(test_backup_gn)
