@@ -44,6 +44,7 @@ CHAPTERS = {
     6: "Launch and powered ascent phase",
     7: "Rendezvous phase",
     8: "Primary G&N controlled abort maneuvers (the descent they start from)",
+    9: "Back-up guidance (the emergency launch with the CSM not visible, 9.2.2)",
 }
 
 # The bench runs the report plots, and the R-446 figures each serves.
@@ -538,7 +539,7 @@ def figure_from_title(title):
 # A test binary with no registry check belongs to the chapter its name says.
 BINARY_CHAPTERS = [(r"(fig|table)(\d+)_\d+", None), (r"^test_(aimpoint|lgc_aimpoint|surface)", 5),
                    (r"^test_(ascent|lgc_ascent)", 6), (r"^test_(rndz|lgc_rendezvous|lgc_chain|lgc_rr|lgc_terminal)", 7),
-                   (r"^test_lgc_landing", 8)]
+                   (r"^test_lgc_landing", 8), (r"^test_emergency", 9)]
 
 
 def chapter_of_binary(binary):
@@ -584,7 +585,16 @@ def arithmetic_of(check_id, binary, dis, dis_by_binary):
             return arith_class(d["arithmetic"]), d["arithmetic"], f"as {d['id']}"
     if same:
         return arith_class(same[0]["arithmetic"]), same[0]["arithmetic"], f"as {same[0]['id']} ({binary})"
+    if binary in BINARY_ARITH:
+        return BINARY_ARITH[binary], "", f"the binary ({binary})"
     return "?", "", "unknown"
+
+
+# A binary whose checks are all reproduced has no registry words for its arithmetic: its own here.
+BINARY_ARITH = {
+    # R-446 9.2.2: no LGC (the primary G&N has failed); the back-up G&N's burn on the truth.
+    "test_emergency_launch_table9_1": "truth simulation (double): the back-up G&N's burn, no LGC",
+}
 
 
 def units_of(check_id, dis):
@@ -594,7 +604,9 @@ def units_of(check_id, dis):
     for d in dis.values():
         if family_key(d["id"]) == fk:
             return d.get("units", "")
-    return ""
+    # An id ending in its unit (DESIGN.md's summary suffixes): table9_1.aco4.h_p1_nm.
+    m = re.search(r"_(nm|deg|s|ft|fps|lb)$", check_id)
+    return m.group(1) if m else ""
 
 
 def status_of(res, listed):
