@@ -1,6 +1,6 @@
 // R-446 9.2.2, Tables 9.1 and 9.2: the emergency launch from the lunar surface under the LEM's
 // back-up guidance, the CSM not visible. Each row is a bench run of
-// scenarios/r446/emergency_launch_<V_co>_<alpha_co>_<alpha_1>.yaml (tools/proto/
+// scenarios/r446/emergency_launch_<V_co>.yaml with its alpha_co and alpha_1 set (tools/proto/
 // emergency_launch_scenarios.py): the LEM at injection (H_co 50,000 ft, V_co, alpha_co), the
 // primary G&N failed (no LGC), the back-up G&N (sim/backup_gn) applying Delta V_1 = 200 fps
 // alpha_1 above the local horizontal with the ascent engine, cut off on its accelerometers, the
@@ -11,8 +11,8 @@
 //      the print): altitudes printed to whole nm within 1.0 nm (half a unit of rounding plus the
 //      r446 profile's own 0.5 nm two-body fit to this table, DESIGN.md "Units and constants");
 //      to 0.1 nm within 0.5 nm (the profile's fit; the rounding is 0.05); angles printed to whole
-//      degrees within 2 deg (the rounding, and phi_A2's sensitivity near a circular orbit:
-//      alpha_co 4's apse line turns ~7 deg per nm of H_A2 - H_P2); alpha_1, a condition of the
+//      degrees within 2 deg (the rounding, and phi_A2's sensitivity where the orbit after Delta V_1
+//      is nearly circular: H_A2 - H_P2 = 9-13 nm at alpha_co 4); alpha_1, a condition of the
 //      table, within 0.5 deg (half its printed unit). phi_A2 compared modulo 360 (R-446's 180 and
 //      -177 are neighbours).
 //   2. A two-body conic computed here from the injection state alone (vis-viva, Kepler's equation
@@ -92,8 +92,10 @@ double altitude_tolerance_nm(const char* cell) { return std::string(cell).find('
 constexpr double kAngleTolerance_deg = 2.0, kAlpha1Tolerance_deg = 0.5;
 
 std::string tag(int alpha_1) { return alpha_1 == 0 ? "0" : (alpha_1 < 0 ? "m" : "p") + std::to_string(std::abs(alpha_1)); }
-std::string file_of(const Row& r) {
-  return "emergency_launch_" + std::to_string(r.v_co_fps) + "_" + std::to_string(r.alpha_co_deg) + "_" + tag(r.alpha_1_deg) + ".yaml";
+std::string file_of(const Row& r) { return "emergency_launch_" + std::to_string(r.v_co_fps) + ".yaml"; }
+std::vector<std::string> sets_of(const Row& r) {
+  return {"sim.lem.injection.flight_path_deg=" + std::to_string(r.alpha_co_deg),
+          "lem.backup_gn.alpha_1_deg=" + std::to_string(r.alpha_1_deg)};
 }
 std::string row_name(const Row& r) { return "aco" + std::to_string(r.alpha_co_deg) + "_a1" + tag(r.alpha_1_deg); }
 std::string id_alpha_co(const Row& r, const char* q) { return "table9_1.aco" + std::to_string(r.alpha_co_deg) + "." + q; }
@@ -201,7 +203,7 @@ double num(const nlohmann::ordered_json& j, const char* key) {
 
 // One row flown: the conic reference always, R-446's cells for Table 9.1.
 void fly_row(const Row& row) {
-  const nlohmann::ordered_json s = fly(file_of(row));
+  const nlohmann::ordered_json s = fly(file_of(row), sets_of(row));
   ASSERT_TRUE(s.contains("lem_emergency_launch")) << s.dump(2);
   const auto& e = s["lem_emergency_launch"];
   ASSERT_TRUE(e["dv1_applied"].get<bool>()) << e.dump(2);
@@ -304,7 +306,7 @@ TEST(EmergencyLaunchTable9_1, R446SelfConsistency) {
 // The back-up G&N's configuration is checked at load, naming the key.
 void expect_refused(const std::vector<std::string>& sets, const std::string& key, const std::string& reason) {
   try {
-    bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/emergency_launch_5500_4_m5.yaml", sets);
+    bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/emergency_launch_5500.yaml", sets);
     ADD_FAILURE() << "accepted: " << sets.front();
   } catch (const cfg::Error& e) {
     EXPECT_EQ(e.key_path(), key) << e.what();
@@ -332,11 +334,11 @@ TEST(BackupGn, BadConfigurationNamesTheKey) {
 // summary, another seed another alpha_1.
 TEST(BackupGn, SeededPointingErrorIsDeterministic) {
   const std::vector<std::string> sets = {"lem.backup_gn.pointing_sigma_deg=1.0", "sim.lem.thrust_termination_sigma_fps=0.5"};
-  const auto a = fly("emergency_launch_5500_4_m5.yaml", sets);
-  const auto b = fly("emergency_launch_5500_4_m5.yaml", sets);
+  const auto a = fly("emergency_launch_5500.yaml", sets);
+  const auto b = fly("emergency_launch_5500.yaml", sets);
   auto c_sets = sets;
   c_sets.push_back("seed=2");
-  const auto c = fly("emergency_launch_5500_4_m5.yaml", c_sets);
+  const auto c = fly("emergency_launch_5500.yaml", c_sets);
   EXPECT_EQ(a.dump(), b.dump());
   const double a1 = a["lem_emergency_launch"]["alpha_1_deg"].get<double>(), c1 = c["lem_emergency_launch"]["alpha_1_deg"].get<double>();
   std::printf("alpha_1 with a 1 deg sigma: seed 1 %+.4f deg, seed 2 %+.4f deg (commanded -5)\n", a1, c1);

@@ -1,8 +1,15 @@
-"""Writes scenarios/r446/emergency_launch_<V_co>_<alpha_co>_<alpha_1>.yaml: R-446 9.2.2's emergency
-launch from the lunar surface under the LEM back-up guidance (the CSM not visible), one file per
-row of Table 9.1 (V_co 5,500 fps, t = 1865 s) and the same rows at Table 9.2's conditions
-(V_co 5,600 fps, t = 2261 s; that table's values are withheld from our copy of R-446: these runs
-report ours for it to be judged against).
+"""Writes scenarios/r446/emergency_launch_<V_co>.yaml: R-446 9.2.2's emergency launch from the lunar
+surface under the LEM back-up guidance (the CSM not visible), one file per table: Table 9.1
+(V_co 5,500 fps, t = 1865 s) and Table 9.2's conditions (V_co 5,600 fps, t = 2261 s; that table's
+values are withheld from our copy of R-446: its runs report ours for it to be judged against).
+A row is the file with two overrides, its alpha_co and alpha_1 (Table 9.1's layout: alpha_co 8 deg
+with alpha_1 0; 7 .. 0 deg with alpha_1 -5 and +5):
+
+    lgc-bench run scenarios/r446/emergency_launch_5500.yaml \
+        --set sim.lem.injection.flight_path_deg=4 --set lem.backup_gn.alpha_1_deg=-5
+
+One file per table rather than per row: every scenario file is probed key by key by the bad-input
+test (tests/tools/test_bad_input.cpp, ~3 s of CPU a file), and 34 files would add ~2 min to it.
 
 Each run starts at injection (sim.lem.initial: injection; H_co = 50,000 ft, V_co, alpha_co above the
 local horizontal), the ascent stage alone with the primary G&N failed (no LGC fitted). The back-up
@@ -37,25 +44,23 @@ TABLES = [  # (table, V_co [fps], t [s])
     ("9.1", 5500, 1865.0),
     ("9.2", 5600, 2261.0),
 ]
-# Table 9.1's layout: alpha_co 8 deg with alpha_1 0; 7 .. 0 deg with alpha_1 -5 and +5.
-ROWS = [(8, 0)] + [(a, s) for a in range(7, -1, -1) for s in (-5, 5)]
-
-
-def tag(alpha_1):
-    return "0" if alpha_1 == 0 else ("m" if alpha_1 < 0 else "p") + str(abs(alpha_1))
+# The file's own row (the others by --set): alpha_co 4 deg, alpha_1 -5 deg.
+ALPHA_CO, ALPHA_1 = 4, -5
 
 
 def text(table, v_co, t, alpha_co, alpha_1):
-    name = f"emergency_launch_{v_co}_{alpha_co}_{tag(alpha_1)}"
-    withheld = " (its values withheld from our copy: ours are reported)" if table == "9.2" else ""
-    return f"""# R-446 9.2.2, Table {table}{withheld}: emergency launch with the CSM not visible,
-# V_co = {v_co} fps, alpha_co = {alpha_co} deg, alpha_1 = {alpha_1:+d} deg, Delta V_1 = 200 fps at t = {t:.0f} s.
+    name = f"emergency_launch_{v_co}"
+    withheld = "\n# (Table 9.2's values are withheld from our copy of R-446: these runs report ours.)" if table == "9.2" else ""
+    return f"""# R-446 9.2.2, Table {table}: emergency launch with the CSM not visible.{withheld}
+# V_co = {v_co} fps, Delta V_1 = 200 fps at t = {t:.0f} s; this file's row alpha_co = {alpha_co} deg,
+# alpha_1 = {alpha_1:+d} deg, the others by --set sim.lem.injection.flight_path_deg=A --set
+# lem.backup_gn.alpha_1_deg=B (Table 9.1's layout: alpha_co 8 with alpha_1 0; 7 .. 0 with -5, +5).
 # Written by tools/proto/emergency_launch_scenarios.py (its docstring): the LEM at injection
 # (H_co = 50,000 ft), the primary G&N failed (no LGC), the back-up G&N's Delta V_1 on the ascent
 # engine centred on t: {M0_LB:.0f} lb at injection, T_b = {T_BURN_S:.3f} s, ignition {LEAD_S} s before t.
 # summary.json `lem_emergency_launch` gives the table's columns (docs/emergency-launch.md).
 name: r446_{name}
-description: "R-446 Table {table}: emergency launch, V_co {v_co} fps, alpha_co {alpha_co} deg, alpha_1 {alpha_1:+d} deg"
+description: "R-446 Table {table}: emergency launch, V_co {v_co} fps (this file: alpha_co {alpha_co} deg, alpha_1 {alpha_1:+d} deg)"
 seed: 1
 duration_s: {t + 60.0:.1f}
 log: {{periodic_every_n_frames: 100}}
@@ -78,11 +83,10 @@ def main():
     out_dir = os.path.join(here, "..", "..", "scenarios", "r446")
     print(f"ascent propellant {PROP_LB} lb, M0 {M0_LB} lb, T_b {T_BURN_S:.4f} s, lead {LEAD_S} s")
     for table, v_co, t in TABLES:
-        for alpha_co, alpha_1 in ROWS:
-            body, name = text(table, v_co, t, alpha_co, alpha_1)
-            with open(os.path.join(out_dir, name + ".yaml"), "w") as f:
-                f.write(body)
-            print("wrote", name)
+        body, name = text(table, v_co, t, ALPHA_CO, ALPHA_1)
+        with open(os.path.join(out_dir, name + ".yaml"), "w") as f:
+            f.write(body)
+        print("wrote", name)
 
 
 if __name__ == "__main__":

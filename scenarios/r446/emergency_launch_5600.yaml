@@ -1,11 +1,14 @@
-# R-446 9.2.2, Table 9.2 (its values withheld from our copy: ours are reported): emergency launch with the CSM not visible,
-# V_co = 5600 fps, alpha_co = 4 deg, alpha_1 = -5 deg, Delta V_1 = 200 fps at t = 2261 s.
+# R-446 9.2.2, Table 9.2: emergency launch with the CSM not visible.
+# (Table 9.2's values are withheld from our copy of R-446: these runs report ours.)
+# V_co = 5600 fps, Delta V_1 = 200 fps at t = 2261 s; this file's row alpha_co = 4 deg,
+# alpha_1 = -5 deg, the others by --set sim.lem.injection.flight_path_deg=A --set
+# lem.backup_gn.alpha_1_deg=B (Table 9.1's layout: alpha_co 8 with alpha_1 0; 7 .. 0 with -5, +5).
 # Written by tools/proto/emergency_launch_scenarios.py (its docstring): the LEM at injection
 # (H_co = 50,000 ft), the primary G&N failed (no LGC), the back-up G&N's Delta V_1 on the ascent
 # engine centred on t: 5970 lb at injection, T_b = 10.496 s, ignition 5.248 s before t.
 # summary.json `lem_emergency_launch` gives the table's columns (docs/emergency-launch.md).
-name: r446_emergency_launch_5600_4_m5
-description: "R-446 Table 9.2: emergency launch, V_co 5600 fps, alpha_co 4 deg, alpha_1 -5 deg"
+name: r446_emergency_launch_5600
+description: "R-446 Table 9.2: emergency launch, V_co 5600 fps (this file: alpha_co 4 deg, alpha_1 -5 deg)"
 seed: 1
 duration_s: 2321.0
 log: {periodic_every_n_frames: 100}
