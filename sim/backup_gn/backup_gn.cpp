@@ -1,5 +1,6 @@
 #include "sim/backup_gn/backup_gn.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>

@@ -70,7 +70,7 @@ TEST(Config, OtherBadValuesNameTheirFields) {
     return std::string();
   };
   EXPECT_EQ(load_error("profile: flat\n"), "s.yaml: profile: must be one of r446, modern");
-  EXPECT_EQ(load_error("lem: {initial: hovering}\n"), "s.yaml: lem.initial: must be one of on_surface, orbit, state");
+  EXPECT_EQ(load_error("lem: {initial: hovering}\n"), "s.yaml: lem.initial: must be one of on_surface, orbit, state, injection");
   cfg.lem.descent.thrust_min_lbf = 0.0;
   EXPECT_TRUE(starts_with(error_of(cfg), "sim.lem.descent.thrust_min_lbf:")) << error_of(cfg);
   cfg = sim::SimConfig{};
