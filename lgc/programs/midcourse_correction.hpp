@@ -4,7 +4,7 @@
 // decision, a job of its own below SERVICER's priority (P20SVC: X and the C* rows carried to the
 // mark's time, the SVC test on the flight navigator's W, the band and Lambert; about 0.5M MCT,
 // counted by the operations). P20's start seeds the C* rows by the direct integration in another
-// such job (P20CSTAR, 7.2M MCT at 3000 s to go); until it has, decisions are held. Otherwise the
+// such job (P20CSTAR, 5.0M MCT at 3000 s to go); until it has, decisions are held. Otherwise the
 // 25 nm crossing before the next cycle (Kepler, a bisection) gets a Waitlist task (P20FINAL). A
 // correction (job P20MC) points body +X along Delta-V-hat by CALCGA, waits for the CDUs to
 // settle, re-solves Delta-V-hat by Lambert on the words, fires the +X jets (channels 5/6) and is
@@ -228,7 +228,7 @@ class MidcourseCorrection {
   }
 
   // P20MCLOAD, below SERVICER (P20's start runs in a Waitlist task, which must stay short): the
-  // target load, X_0 and, for SVC, the C* rows' seeding (7.15M MCT). Decisions before it
+  // target load, X_0 and, for SVC, the C* rows' seeding (5.0M MCT). Decisions before it
   // completes are held. Restart group 6 starts it again until it has completed.
   void spawn_load(Context& ctx) {
     ctx.novac("P20MCLOAD", mcfg_.decision_priority, [this](Context& c2) {

@@ -233,7 +233,7 @@ class MidcourseSvc {
                         t_arrival_cs(e), get<A, 0>(e, ratio2_), p_.mu_word()};
   }
 
-  // The C* rows seeded by the direct integration along the reference state at t_cs (7.2M MCT at
+  // The C* rows seeded by the direct integration along the reference state at t_cs (5.0M MCT at
   // 3000 s to go: its own low-priority job, word_cstar.hpp).
   void seed(Context& ctx, std::int32_t t_cs) {
     SvcCore<A> c = core_;

@@ -73,7 +73,7 @@ struct MidcourseExecConfig {
   // (Fig. 7.27's 10 mr thrust-pointing error is the truth's: sim.lem.rcs.thrust_misalignment_mr.
   // P20 points body +X along Delta-V-hat as it computes it.)
   // The decision's jobs (P20SVC, P20CSTAR, P20XUPD: midcourse_correction.hpp), below SERVICER's
-  // 20: one decision is about 0.5M MCT (6 s), the C* rows' seeding 7.2M (85 s at 3000 s to go).
+  // 20: one decision is about 0.32M MCT (4 s), the C* rows' seeding 5.0M (59 s at 3000 s to go).
   int decision_priority = 15;
   // The C* rows seeded again by the direct integration when the time to go falls to this
   // (word_cstar.hpp: the carried rows' error grows toward T_A; 1.5M MCT once at 600 s).

@@ -98,7 +98,7 @@ PhiColumns<A> phi_columns(const Pos<A>& r_ref, const Vel<A>& v_ref, std::int32_t
   for (int c = 0; c < 6; ++c) w(c, c) = c0;
   Pos<A> r = r_ref;
   Vel<A> v = v_ref;
-  extrapolate<A>(r, v, w, t_go_cs, mu, out.d, 0);  // the columns c0 Phi e_c, in (2^d m, m/cs)
+  extrapolate<A>(r, v, w, t_go_cs, mu, out.d, 0, 6);  // the columns c0 Phi e_c, in (2^d m, m/cs)
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       out.rr(a, b) = w(a, b);
@@ -199,7 +199,7 @@ template <class A>
 void advance(CStarRows<A>& cr, const Pos<A>& r_ref, const Vel<A>& v_ref, std::int32_t dt_cs, Mu<A> mu) {
   Pos<A> r = r_ref;
   Vel<A> v = v_ref;
-  extrapolate<A>(r, v, cr.w, dt_cs, mu, cr.d, 0);
+  extrapolate<A>(r, v, cr.w, dt_cs, mu, cr.d, 0, 3);  // the three rows' vectors
   cr.t_go_cs -= dt_cs;
   if (cr.t_go_cs <= 0) return;  // at or past T_A: no C* (the caller stops before)
   const int d = phi_unit_order<A>(cr.t_go_cs);

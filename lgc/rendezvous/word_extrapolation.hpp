@@ -107,10 +107,12 @@ Col<A> times(typename A::template Q<0> s, const Col<A>& x) {
 
 // W's position and velocity rows over one step by RK4 on each column, the gravity gradient at the
 // step's start (g0), middle (gm) and end (g1). ep, ev: the position and velocity groups'
-// exponents.
+// exponents. Only the first `cols` columns are integrated: the others are zero and stay so (the
+// deviation equations are linear), so a caller that carries fewer vectors than W's nine (the C*
+// rows' three, Phi's and X's six) pays for its own.
 template <class A>
 void w_step(WsMat<A>& w, const Gravity<A>& g0, const Gravity<A>& gm, const Gravity<A>& g1, StepTime<A> h, int ep,
-            int ev) {
+            int ev, int cols = 9) {
   using detail::Col;
   using detail::kick;
   using detail::shape;
@@ -121,7 +123,7 @@ void w_step(WsMat<A>& w, const Gravity<A>& g0, const Gravity<A>& gm, const Gravi
   const auto s1 = shifted<0>(g1.q * h, g1.exp + ep - ev);
   const auto half = A::template q<0>(0.5);
   const auto sixth = A::template q<0>(1.0 / 6.0);
-  for (int col = 0; col < 9; ++col) {
+  for (int col = 0; col < cols; ++col) {
     const Col<A> p{{w(0, col), w(1, col), w(2, col)}}, v{{w(3, col), w(4, col), w(5, col)}};
     const Col<A> k1p = times<A>(tau, v), k1v = kick<A>(s0, shape<A>(g0.u, p));
     const Col<A> p2 = p + times<A>(half, k1p), v2 = v + times<A>(half, k1v);
@@ -140,9 +142,10 @@ void w_step(WsMat<A>& w, const Gravity<A>& g0, const Gravity<A>& gm, const Gravi
 }
 
 // The state and W over dt_cs >= 0 (TIME3 centiseconds) in steps of at most kMaxStepCs, the
-// state in two Average-G half steps per step (its middle is RK4's middle node).
+// state in two Average-G half steps per step (its middle is RK4's middle node); W's first `cols`
+// columns (w_step).
 template <class A>
-void extrapolate(Pos<A>& r, Vel<A>& v, WsMat<A>& w, std::int32_t dt_cs, Mu<A> mu, int ep, int ev) {
+void extrapolate(Pos<A>& r, Vel<A>& v, WsMat<A>& w, std::int32_t dt_cs, Mu<A> mu, int ep, int ev, int cols = 9) {
   if (dt_cs <= 0) return;
   const std::int32_t n = (dt_cs + kMaxStepCs - 1) / kMaxStepCs;
   Gravity<A> g0 = gravity<A>(r, mu);
@@ -152,7 +155,7 @@ void extrapolate(Pos<A>& r, Vel<A>& v, WsMat<A>& w, std::int32_t dt_cs, Mu<A> mu
     Gravity<A> gm, g1;
     state_step<A>(r, v, g0.g, gm, count_word<A, 11, dim::Cs>(ha), mu);
     state_step<A>(r, v, gm.g, g1, count_word<A, 11, dim::Cs>(hb), mu);
-    w_step<A>(w, g0, gm, g1, count_word<A, 12, dim::Cs>(h_cs), ep, ev);
+    w_step<A>(w, g0, gm, g1, count_word<A, 12, dim::Cs>(h_cs), ep, ev, cols);
     g0 = g1;
   }
 }

@@ -163,13 +163,13 @@ void detail::extrapolate_x_carry(XMat<A>& m, Pos<A>& r, Vel<A>& v, std::int32_t 
     for (int b = 0; b < 6; ++b) w(a, b) = shifted<0>(m.x(a, b), a < 3 ? sp : sv);
   const Pos<A> r0 = r;
   const Vel<A> v0 = v;
-  extrapolate<A>(r, v, w, dt_cs, mu, ep, ev);  // M = Phi X: rows in (ep, ev), columns in X's
+  extrapolate<A>(r, v, w, dt_cs, mu, ep, ev, 6);  // M = Phi X: rows in (ep, ev), columns in X's
   WsMat<A> wt{};
   for (int a = 0; a < 6; ++a)
     for (int b = 0; b < 6; ++b) wt(a, b) = shifted<0>(w(b, a), a < 3 ? sp : sv);  // M^T, rows into (ep, ev)
   Pos<A> r1 = r0;
   Vel<A> v1 = v0;
-  extrapolate<A>(r1, v1, wt, dt_cs, mu, ep, ev);  // X' = Phi M^T, rows and columns in (ep, ev)
+  extrapolate<A>(r1, v1, wt, dt_cs, mu, ep, ev, 6);  // X' = Phi M^T, rows and columns in (ep, ev)
   const auto half = A::template q<0>(0.5);
   for (int a = 0; a < 6; ++a) {
     m.x(a, a) = wt(a, a);

@@ -205,15 +205,16 @@ namespace {
 // cutoff task already set) and in the coast a few seconds before the third thrust point. The run must come out as the run without restarts does against the double harness and
 // R-446's end conditions; each restart may delay what it interrupted by a few seconds.
 TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
-  // (Times re-chosen with P20's pointing, burn and decision on the words: this run's own, the base
-  // run's up to each GOJAM. The first correction ignites at 1071.59 s and burns 2.1 s, its cutoff
-  // task set by the guidance step of 1072.0 s; the mark of 1582.45 s is in its mark job at
-  // 1582.6 s; the second correction is decided by the job dispatched at 2006.33 s, complete about
-  // 6 s later, and ignites at 2021.91 s after the restart; the second thrust point's step, at
-  // PIPTIME 3405.5 s, completes about 3406.9 s and sets its ignition for 3407.5 s; the second
-  // period's cutoff task is set in the step of PIPTIME 3475.5 s for 3477.69 s; the third thrust
-  // point is called at 3646.5 s without the last restart.)
-  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1072.5, 1582.6, 2017.5, 3407.1, 3476.5, 3643.5]"});
+  // (Times re-chosen with P20's pointing, burn and decision on the words and the integrations
+  // paying for their own columns: this run's own, the base run's up to each GOJAM. The first
+  // correction ignites at 1069.33 s and burns 2.1 s, its cutoff task set by the guidance step of
+  // 1070.0 s; the mark of 1582.45 s is in its mark job at 1582.6 s; the second correction is
+  // decided by the job dispatched at 2006.33 s (complete within 6 s) and orients until its
+  // ignition, at 2019.91 s after the restart; the second thrust point's step, at PIPTIME
+  // 3403.5 s, completes about 3404.9 s and sets its ignition for 3405.5 s; the second period's
+  // cutoff task is set in the step of PIPTIME 3473.5 s for 3475.71 s; the third thrust point is
+  // called at 3648.5 s without the last restart.)
+  bench::Scenario sc = bench::load_scenario(kScenario, {"lem.lgc.gojam_at_s=[300.0, 1070.3, 1582.6, 2015.5, 3405.1, 3474.5, 3645.5]"});
   const bench::RunResult rr = bench::run_scenario(sc, bench::RunOptions{});
   const auto& s = rr.summary;
   const auto& base = flown().summary;
@@ -242,17 +243,17 @@ TEST(LgcChainDock, HardwareRestartsDuringTheRendezvous) {
   // to the first GOJAM and deterministic after): in the first correction's burn, while the second
   // orients, between the second thrust period's cutoff being set (the guidance cycle before it)
   // and the cutoff, and in the coast before the third thrust point. The second period is lit
-  // where it was set for, 3407.5 s, by the ignition task the restart set again.
-  EXPECT_LT(c[0][1].get<double>(), 1072.5);
-  EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1072.5);  // still burning (2.3 fps^2)
-  EXPECT_LT(c[1][0].get<double>() + 6.0, 2017.5);  // the decision job complete
-  EXPECT_GT(c[1][1].get<double>(), 2017.5);
+  // where it was set for, 3405.5 s, by the ignition task the restart set again.
+  EXPECT_LT(c[0][1].get<double>(), 1070.3);
+  EXPECT_GT(c[0][1].get<double>() + c[0][4].get<double>() / 2.3 * 1.0, 1070.3);  // still burning (2.3 fps^2)
+  EXPECT_LT(c[1][0].get<double>() + 6.0, 2015.5);  // the decision job complete
+  EXPECT_GT(c[1][1].get<double>(), 2015.5);
   ASSERT_GE(t["thrust_periods"].size(), 3u);
-  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3407.5, 0.005);
-  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3476.5, 2.0);
-  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3476.5);
-  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3643.5);
-  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3643.5, 10.0);
+  EXPECT_NEAR(t["thrust_periods"][1][0].get<double>(), 3405.5, 0.005);
+  EXPECT_LT(t["thrust_periods"][1][1].get<double>() - 3474.5, 2.0);
+  EXPECT_GT(t["thrust_periods"][1][1].get<double>(), 3474.5);
+  EXPECT_GT(t["thrust_periods"][2][0].get<double>(), 3645.5);
+  EXPECT_LT(t["thrust_periods"][2][0].get<double>() - 3645.5, 10.0);
   // The restarts move the mark times and so the radar's noise draws: the corrections answer a
   // different navigation error (their sizes are not comparable one to one with the base run's),
   // but each is still flown: measured within 0.1 fps of commanded, its cutoff re-established.
