@@ -82,6 +82,7 @@ class MarkCycle {
     e.write(addr::kOptXCmd, kPlusZero);
     e.write(addr::kOptYCmd, kPlusZero);
     retrying_ = false;
+    nav_.restart();
     ctx.waitlist_at(std::max(ctx.time() + sim::from_seconds(0.01), next_mark_ns_), "P20MARK",
                     [this](Context& c2) { mark_task(c2); });
     return f;
@@ -105,7 +106,11 @@ class MarkCycle {
     Erasable& e = ctx.erasable();
     if (links_.correction_holds_attitude(e) || links_.terminal_holds_attitude(e)) {
       // A correction holds the attitude: no marks this cycle (7.2.4.1: marks resume after it).
+      // Between the terminal phase's thrust periods W is carried on below SERVICER meanwhile; not
+      // during a midcourse correction, whose X update takes W from the navigator's time to the
+      // ignition (midcourse_correction.hpp) and so needs it not carried past it.
       links_.note_mark_skipped(e);
+      if (!links_.correction_holds_attitude(e)) nav_.carry(ctx);
     } else {
       ctx.novac("P20", cfg_.priority, [this](Context& c2) { return mark_job(c2); });
     }

@@ -107,6 +107,10 @@ struct RendezvousConfig {
   double mark_interval_s = 60.0;  // R-446 Fig. 7.27: marks every 60 s
   double first_mark_s = 60.0;     // first mark cycle after P20 starts (the slew and the lock-on)
   int priority = 26;              // Luminary's rendezvous navigation (lgc/exec/job.hpp)
+  // The job that carries W and the estimate across the mark cycles a correction or the terminal
+  // phase skips (rendezvous_navigation.hpp): below SERVICER's 20, so a long hold's extrapolation
+  // never delays SERVICER.
+  int carry_priority = 15;
   // alpha^2 per mark (R-446 Fig. 7.27): range rate 0.33 % RSS a 1 fps floor, angles 1 mr.
   double range_rate_pct = 0.33;
   double range_rate_floor_fps = 1.0;
@@ -137,6 +141,8 @@ struct RendezvousConfig {
     a.check(first_mark_s >= 1.0 && first_mark_s <= 162.0, "must be within 1..162 s");
     a.field("priority", priority, "Executive priority of the mark job [-]");
     a.check(priority >= 1 && priority <= 40, "must be within 1..40");
+    a.field("carry_priority", carry_priority, "Executive priority of the job carrying W across skipped mark cycles (below SERVICER's 20) [-]");
+    a.check(carry_priority >= 1 && carry_priority < 20, "must be in [1, 20): below SERVICER");
     a.field("range_rate_pct", range_rate_pct, "range-rate sigma, proportional part [%]");
     a.field("range_rate_floor_fps", range_rate_floor_fps, "range-rate sigma floor, RSS [fps]");
     a.check(range_rate_floor_fps > 0.0, "must be positive (the fixed-point gain needs it, docs/lgc-rendezvous.md)");

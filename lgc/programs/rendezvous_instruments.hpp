@@ -91,6 +91,13 @@ class RendezvousInstruments {
   }
   bool twin_on() const { return twin_.has_value(); }
 
+  // The flight navigator carried across a skipped mark cycle to t_cs: the twin with it.
+  void carry(std::int32_t t_cs) {
+    if (!twin_ || t_cs <= t_cs_) return;
+    twin_->extrapolate(t_cs - t_cs_);
+    t_cs_ = t_cs;
+  }
+
   // The mark cycle, before the flight navigator's marks: the twin extrapolated to t_cs as the
   // flight navigator was, given the same pre-mark state; dW measured on the extrapolated W.
   template <class FlightNav>

@@ -26,8 +26,10 @@
 // (like P12's Core). What still leaves the words here, as doubles: the range handed to the
 // terminal phase's TerminalNav (terminal_nav.hpp) and the bench instruments.
 // Flag bits (RRFLAG, RendezvousNavigation::kBits): 32 a state change waiting for SERVICER.
+// While the terminal phase skips the mark cycles, a job below SERVICER (P20CARRY, carry())
+// carries W and the estimate to each skipped cycle's time.
 // No restart group: a restart leaves the state change whole in erasable (its flag bit stays) and
-// the navigator as the last completed step left it.
+// the navigator as the last completed step left it (a carry in flight is dropped).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -169,6 +171,21 @@ class RendezvousNavigation {
     return Step::done();
   }
 
+  // A mark cycle skipped (the terminal phase holds the attitude, 7.2.4.1): W and
+  // the estimate carried to the cycle's time in a job below SERVICER (carry_priority). Without it
+  // the first mark after the hold extrapolates the whole gap in the mark job, above SERVICER: a
+  // 240 s gap is about 0.6M MCT (7 s of the CPU), SERVICER's jobs queue behind it, and the VAC
+  // areas run out (1201). One carry at a time; its result is committed at its completion only if
+  // no mark cycle has moved the navigator since it began (a mark's own extrapolation then stands).
+  void carry(Context& ctx) {
+    const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
+    if (carrying_ || !core_.nav || t_cs <= core_.t_nav_cs) return;
+    carrying_ = true;
+    ctx.novac("P20CARRY", cfg_.carry_priority, [this, t_cs](Context& c2) { return carry_job(c2, t_cs); });
+  }
+  // A restart dropped the jobs, a carry with them.
+  void restart() { carrying_ = false; }
+
   // In SERVICER's guidance step: the mark cycle's state change, carried from TMARK to PIPTIME on
   // the straight line (2 s at most: the gravity gradient's part is below a millimetre).
   void apply_mark_update(Context& ctx) {
@@ -258,6 +275,25 @@ class RendezvousNavigation {
     return p_.computer().registry().allocate(n, words, scale, unit);
   }
 
+  Step carry_job(Context& ctx, std::int32_t t_cs) {
+    mct::charge(kBookkeepingMct);
+    const std::int32_t from_cs = core_.t_nav_cs;
+    if (t_cs <= from_cs) {  // a mark cycle got there first
+      carrying_ = false;
+      return Step::done();
+    }
+    carried_ = core_;
+    carried_.nav->extrapolate(t_cs - from_cs);
+    carried_.t_nav_cs = t_cs;
+    ctx.at_completion([this, from_cs](sim::time_ns) {
+      carrying_ = false;
+      if (core_.t_nav_cs != from_cs) return;
+      core_ = carried_;
+      inst_.carry(core_.t_nav_cs);
+    });
+    return Step::done();
+  }
+
   P20Common<A>& p_;
   P20Links& links_;
   const RendezvousConfig& cfg_;
@@ -267,6 +303,8 @@ class RendezvousNavigation {
   rv::word::Factor<A> inflate_pos_{}, inflate_vel_{};
   Core core_;
   Core pending_;
+  Core carried_;          // the carry job's (carry)
+  bool carrying_ = false;
 };
 
 }  // namespace lgc::programs::p20
