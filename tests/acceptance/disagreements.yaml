@@ -2388,3 +2388,5 @@ reproduced:
     r446: "Fig. 8.2, phi_1 175.5 deg, perilune altitude (flown), P70 in the LGC"
   - id: abort_chain_hohmann_coast.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after a Hohmann coast abort (8.2) and P20"
+  - id: abort_chain_equal_period_150.rdot_500ft_fps
+    r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after Fig. 8.17's D-2 abort (336-360 fps at 5 nm, the ascent engine's first braking)"

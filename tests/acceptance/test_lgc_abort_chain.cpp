@@ -99,6 +99,28 @@ TEST(LgcAbortChain, D2EqualPeriod150MidcourseMissUnder500Ft) {
   EXPECT_LT(r["final_miss_ft"].get<double>(), 500.0);
 }
 
+// Fig. 8.17's D-2 setting flown on through the terminal phase. R-446 8.5: "a high initial closing
+// velocity at the terminal rendezvous phase of 336 ft/sec resulted with a relatively heavy LEM
+// vehicle ... the descent stage or the ascent stage main propulsion system would have to reduce
+// the closing terminal velocity within the capability of the LEM-RCS system during the first
+// velocity correction". Truths: the closing rate at 5 nm beyond the RCS's 200 fps (7.2.4.2), so
+// the first thrust period is the ascent engine's; R-446 7.6's schedule to 500 ft on the -5 fps
+// line (+-1 fps, as the other chains); the 500 ft reached before the LEM passes the CSM.
+TEST(LgcAbortChain, D2EqualPeriod150TerminalFrom360FpsTo500Ft) {
+  const nlohmann::ordered_json s = fly("abort_chain_equal_period_150.yaml", {"log.enabled=false"});
+  print_rendezvous("abort_chain_equal_period_150", s);
+  const auto& t = s["lem_rendezvous"]["terminal"];
+  ASSERT_TRUE(t["ended"].get<bool>()) << "the terminal phase never reached 500 ft";
+  EXPECT_LT(t["truth_range_rate_at_5nm_fps"].get<double>(), -200.0) << "not beyond the RCS capability";
+  const auto& periods = t["thrust_periods"];
+  ASSERT_GE(periods.size(), 2u);
+  EXPECT_EQ(periods[0][2].get<std::string>(), "ascent") << "the first braking is not the ascent engine's";
+  r446::check("abort_chain_equal_period_150.rdot_500ft_fps", t["truth_range_rate_at_500ft_fps"], -5.0, 1.0);
+  EXPECT_NEAR(t["truth_range_at_end_ft"].get<double>(), 500.0, 100.0);
+  EXPECT_LT(t["truth_t_500ft_s"].get<double>(), t["truth_t_closest_s"].get<double>()) << "passed the CSM before 500 ft";
+  EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
+}
+
 // R-446 8.2, the equal-period descent's natural abort: "the powered landing maneuver would not be
 // initiated and the LEM would be allowed to free fall to the initial injection point ... Small
 // midcourse corrections may be required." The crew's ABORT 295 s before TIG: no burn, P20 from
