@@ -73,7 +73,7 @@ struct MidcourseExecConfig {
   // (Fig. 7.27's 10 mr thrust-pointing error is the truth's: sim.lem.rcs.thrust_misalignment_mr.
   // P20 points body +X along Delta-V-hat as it computes it.)
   // The decision's jobs (P20SVC, P20CSTAR, P20XUPD: midcourse_correction.hpp), below SERVICER's
-  // 20: one decision is about 0.5M MCT (6 s), the C* rows' seeding 7.2M (85 s at 3000 s to go).
+  // 20: one decision is about 0.32M MCT (4 s), the C* rows' seeding 5.0M (59 s at 3000 s to go).
   int decision_priority = 15;
   // The C* rows seeded again by the direct integration when the time to go falls to this
   // (word_cstar.hpp: the carried rows' error grows toward T_A; 1.5M MCT once at 600 s).
@@ -107,6 +107,10 @@ struct RendezvousConfig {
   double mark_interval_s = 60.0;  // R-446 Fig. 7.27: marks every 60 s
   double first_mark_s = 60.0;     // first mark cycle after P20 starts (the slew and the lock-on)
   int priority = 26;              // Luminary's rendezvous navigation (lgc/exec/job.hpp)
+  // The job that carries W and the estimate across the mark cycles a correction or the terminal
+  // phase skips (rendezvous_navigation.hpp): below SERVICER's 20, so a long hold's extrapolation
+  // never delays SERVICER.
+  int carry_priority = 15;
   // alpha^2 per mark (R-446 Fig. 7.27): range rate 0.33 % RSS a 1 fps floor, angles 1 mr.
   double range_rate_pct = 0.33;
   double range_rate_floor_fps = 1.0;
@@ -137,6 +141,8 @@ struct RendezvousConfig {
     a.check(first_mark_s >= 1.0 && first_mark_s <= 162.0, "must be within 1..162 s");
     a.field("priority", priority, "Executive priority of the mark job [-]");
     a.check(priority >= 1 && priority <= 40, "must be within 1..40");
+    a.field("carry_priority", carry_priority, "Executive priority of the job carrying W across skipped mark cycles (below SERVICER's 20) [-]");
+    a.check(carry_priority >= 1 && carry_priority < 20, "must be in [1, 20): below SERVICER");
     a.field("range_rate_pct", range_rate_pct, "range-rate sigma, proportional part [%]");
     a.field("range_rate_floor_fps", range_rate_floor_fps, "range-rate sigma floor, RSS [fps]");
     a.check(range_rate_floor_fps > 0.0, "must be positive (the fixed-point gain needs it, docs/lgc-rendezvous.md)");

@@ -2600,3 +2600,5 @@ reproduced:
     r446: "Table 9.1, alpha_co 0 deg, alpha_1 +5 deg, phi_A2, Delta V_1 point to the new apolune (mod 360) (the back-up G&N on the bench, truth)"
   - id: table9_2.t_equals_apolune_time_aco8_s
     r446: "Table 9.2 / 9.2.2, t = 2261 s equals the injection-to-apolune time at alpha_co 8 deg (the back-up G&N on the bench, truth)"
+  - id: abort_chain_equal_period_150.rdot_500ft_fps
+    r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after Fig. 8.17's D-2 abort (336-360 fps at 5 nm, the ascent engine's first braking)"
