@@ -10,11 +10,6 @@ SundialsState::SundialsState(const IntegratorConfig& config) {
   y_ = N_VNew_Serial(kStateSize, ctx_);
   atol_ = N_VNew_Serial(kStateSize, ctx_);
   if (!y_ || !atol_) throw std::runtime_error("sim: N_VNew_Serial failed");
-  // The fused vector operations (one loop over the 10 components for a linear combination of
-  // q + 1 vectors, where the default makes q + 1 calls): CVODE clones its vectors from y, and
-  // CVodeGetDky's interpolation to every frame was a fifth of a run's instructions. Same
-  // sums in the same order, so the same bits (docs/sim.md, "Speed").
-  check_flag(N_VEnableFusedOps_Serial(y_, SUNTRUE), "SUNDIALS", "N_VEnableFusedOps_Serial");
   double* a = N_VGetArrayPointer(atol_);
   for (int i = 0; i < 3; ++i) a[i] = config.atol_position_m;
   for (int i = 3; i < 6; ++i) a[i] = config.atol_velocity_mps;
