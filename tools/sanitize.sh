@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The suite under sanitizers, each in a build directory of its own (the main build/ is untouched):
 #   tools/sanitize.sh [asan]     ASan+UBSan: build every target in build-asan/, run the whole ctest suite
-#   tools/sanitize.sh tsan       TSan: build the runner in build-tsan/, run the udpm and Monte Carlo tests
+#   tools/sanitize.sh tsan       TSan: build the runner and test_udpm in build-tsan/, run the udpm and Monte Carlo tests
 # Extra arguments go to ctest (e.g. -R Scenario). Any report fails the run: UBSan does not
 # recover, ASan and TSan exit non-zero on their first finding. See docs/reliability.md.
 set -euo pipefail
@@ -28,9 +28,10 @@ case "$kind" in
   tsan)
     dir="$here/build-tsan"
     flags="-fsanitize=thread -fno-omit-frame-pointer"
-    targets=(lgc-bench test_runner)
-    # The multi-process (udpm) runs and the Monte Carlo driver, in the runner's own tests.
-    tests=(-R "Udpm|OwnProcess|MonteCarlo")
+    targets=(lgc-bench test_runner test_udpm)
+    # The multi-process (udpm) runs and the Monte Carlo driver: the runner's own tests, and
+    # test_udpm's but its whole-chain transport comparison (an hour of TSan on two cores).
+    tests=(-R "Udpm|OwnProcess|MonteCarlo|^Transports\.Fig6_8|^Faults\.|^FaultConfig\.|^Isolation\.|^Peers\.|^Stop\.")
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
     ;;
   *) echo "usage: tools/sanitize.sh [asan|tsan] [ctest args...]" >&2; exit 2 ;;
