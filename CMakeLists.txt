@@ -8,6 +8,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
+# Full DWARF (-g) made the tree 5.5 GB, 97 % of it debug info copied into each of ~60 test
+# executables, and a CI machine ran out of disk linking them (stop 28). Line tables (-g1) keep
+# backtraces and profiles with file:line at an eighth of the size. GCC's -g level never changes
+# the generated code, so results are bit-identical either way. LGCB_FULL_DEBUG_INFO=ON for gdb.
+option(LGCB_FULL_DEBUG_INFO "RelWithDebInfo with full DWARF (-g) instead of line tables (-g1)" OFF)
+if(NOT LGCB_FULL_DEBUG_INFO)
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+endif()
 
 option(LGCB_WERROR "Treat project warnings as errors" OFF)
 # The allocation-counting tests replace operator new/malloc, which a sanitizer's runtime owns:
