@@ -23,10 +23,10 @@ lem:
     bus: {require_imu: true, publish_effectors: true, ascent_stage: false, auto_throttle: true, publish_lr_cmd: true, publish_rr_cmd: true}
     landing: {lead_time_s: -0.5}
     abort:
-      # tools/proto/abort_polynomial.py scenarios/r446/landing_hohmann.yaml --span-s 440 (the same
+      # tools/proto/abort_polynomial.py scenarios/r446/landing_hohmann.yaml (the same
       # landing from perilune: the polynomial's argument is the time from TIG)
-      toa_poly_s: [5694.042, 861.360, 907.992, -1995.658]
-      toa_span_s: 440.0
+      toa_poly_s: [5711.384, 586.687, 1990.222, -3079.590]
+      toa_span_s: 460.0
     rendezvous:
       arithmetic: flight
       mark_interval_s: 60.0

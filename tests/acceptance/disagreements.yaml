@@ -1100,12 +1100,12 @@ disagreements:
     r446: "Fig. 8.4 case2, t_T, landing and abort time to injection"
     units: "s"
     r446_value: 304
-    measured: 272.62
-    difference: -31.38  # measured - r446_value; the check: check |ours - R-446| <= 30
+    measured: 272.59
+    difference: -31.41  # measured - r446_value; the check: check |ours - R-446| <= 30
     band: 0.000273
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s); re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
     docs: "docs/lgc-abort.md#figures"
@@ -1113,12 +1113,12 @@ disagreements:
     r446: "Fig. 8.4 case3, Delta h, the altitude loss after the abort"
     units: "ft"
     r446_value: 4000
-    measured: 2472.095808
-    difference: -1527.904192  # measured - r446_value; the check: check |ours - R-446| <= 1000
-    band: 0.00247
+    measured: 2456.751117
+    difference: -1543.248883  # measured - r446_value; the check: check |ours - R-446| <= 1000
+    band: 0.00246
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The altitude loss comes from the reorientation at the abort: the thrust turned from the braking attitude to the preselected 45 deg at 10 deg/s with the engine at full thrust, then the E guidance. R-446 does not tabulate its reorientation (attitude profile, hold time); the bench holds the preselected attitude for 12 s (R-446 8.3.2's '10 to 12 seconds'). Not explained yet: not chased."
     docs: "docs/lgc-abort.md#figures"
@@ -1126,12 +1126,12 @@ disagreements:
     r446: "Fig. 8.4 case3, theta_f, the CSM ahead of the LEM at injection"
     units: "deg"
     r446_value: -2.43
-    measured: -3.649687412
-    difference: -1.219687412  # measured - r446_value; the check: check |ours - R-446| <= 1
+    measured: -3.651573799
+    difference: -1.221573799  # measured - r446_value; the check: check |ours - R-446| <= 1
     band: 3.65e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The phase at injection follows t_T and theta_T."
     docs: "docs/lgc-abort.md#figures"
@@ -1139,12 +1139,12 @@ disagreements:
     r446: "Fig. 8.5 t354_staged, theta_f, the CSM ahead of the LEM at injection"
     units: "deg"
     r446_value: 1.3
-    measured: 0.1105701148
-    difference: -1.189429885  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 1.0e-06
+    measured: 0.09773588235
+    difference: -1.202264118  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 1e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s); re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The phase at injection follows t_T and theta_T."
     docs: "docs/lgc-abort.md#figures"
@@ -1152,12 +1152,12 @@ disagreements:
     r446: "Fig. 8.5 t150, t_T, landing and abort time to injection"
     units: "s"
     r446_value: 292
-    measured: 259.54
-    difference: -32.46  # measured - r446_value; the check: check |ours - R-446| <= 30
-    band: 0.00026
+    measured: 259.48
+    difference: -32.52  # measured - r446_value; the check: check |ours - R-446| <= 30
+    band: 0.000259
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
+    run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
     cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
     docs: "docs/lgc-abort.md#figures"
@@ -1243,27 +1243,27 @@ disagreements:
     r446: "Fig. 8.3 abort at 459 s, phi, the abort trajectory central angle"
     units: "deg"
     r446_value: 157
-    measured: 165.3858048
-    difference: 8.3858048  # measured - r446_value; the check: check |ours - R-446| <= 5
+    measured: 165.2975542
+    difference: 8.2975542  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000165
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change"
+    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "reference (lgc/targeting abort_aimpoint's double instance) from the truth's burnout state of the LGC-flown abort"
-    cause: "The bench's 459 s abort burns out where its parking-orbit targeting put it (the precomputed polynomial ends at 440 s: docs/lgc-abort.md), 7 s earlier than R-446's t_T 810 s and with its own phasing (theta_f +7.8 deg against +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from the same kind of burnout, agree on every column. Not explained further."
+    cause: "The bench's 459 s abort burns out on the polynomial's aim point at 808.2 s (R-446's t_T 810 s) with theta_f +7.78 deg (R-446 +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from a parking-orbit burnout, agree on every column. Not explained further."
     docs: "docs/lgc-abort.md#fig-83-the-general-abort-trajectories"
   - id: fig8_3.t459.h_per_nm
     r446: "Fig. 8.3 abort at 459 s, the abort trajectory perilune"
     units: "nm"
     r446_value: 5.8
-    measured: 7.132939214
-    difference: 1.332939214  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 7.13e-06
+    measured: 7.119268686
+    difference: 1.319268686  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 7.12e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change"
+    run: "test_lgc_abort_fig8_3 LgcAbortFig8_3.GeneralAbortTrajectories; scenarios/r446/abort_hohmann_459.yaml; recorded 2026-12-24 at main 4987f2d + this change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "reference (lgc/targeting abort_aimpoint's double instance) from the truth's burnout state of the LGC-flown abort"
-    cause: "The bench's 459 s abort burns out where its parking-orbit targeting put it (the precomputed polynomial ends at 440 s: docs/lgc-abort.md), 7 s earlier than R-446's t_T 810 s and with its own phasing (theta_f +7.8 deg against +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from the same kind of burnout, agree on every column. Not explained further."
+    cause: "The bench's 459 s abort burns out on the polynomial's aim point at 808.2 s (R-446's t_T 810 s) with theta_f +7.78 deg (R-446 +8.04); the optimum from that point lies 8 deg further and 1.3 nm higher than R-446's, whose perilune (5.8 nm) is not on the 30,000 ft limit either. The other rows, including 519 s from a parking-orbit burnout, agree on every column. Not explained further."
     docs: "docs/lgc-abort.md#fig-83-the-general-abort-trajectories"
   - id: fig8_7.sigma_x.imu_only.lgc
     r446: "Fig. 8.7, error volume at injection of the abort at 150 s (Hohmann, staged), sigma_x (range), 68 %"
@@ -1425,129 +1425,129 @@ disagreements:
     r446: "Fig. 8.6, abort at 150 s (staged at the abort), t_A, the time of arrival (from TIG)"
     units: "-"
     r446_value: 5917
-    measured: 6015.04
-    difference: 98.04  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00602
+    measured: 6008.52
+    difference: 91.52  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00601
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150_staged.phi_deg
     r446: "Fig. 8.6, abort at 150 s (staged at the abort), phi, the powered and free-fall central angle"
     units: "-"
     r446_value: 265
-    measured: 276.5825458
-    difference: 11.58254584  # measured - r446_value; the check: check |ours - R-446| <= 5
-    band: 0.000277
+    measured: 276.2641001
+    difference: 11.2641001  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000276
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150_staged.t_ff_s
     r446: "Fig. 8.6, abort at 150 s (staged at the abort), t, the free-fall time"
     units: "-"
     r446_value: 5613
-    measured: 5742.42
-    difference: 129.42  # measured - r446_value; the check: check |ours - R-446| <= 60
+    measured: 5735.93
+    difference: 122.93  # measured - r446_value; the check: check |ours - R-446| <= 60
     band: 0.00574
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150.t_a_s
     r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
     units: "-"
     r446_value: 5917
-    measured: 6015.04
-    difference: 98.04  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00602
+    measured: 6008.52
+    difference: 91.52  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00601
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150.phi_deg
     r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
     units: "-"
     r446_value: 265.5
-    measured: 276.5825462
-    difference: 11.08254621  # measured - r446_value; the check: check |ours - R-446| <= 5
-    band: 0.000277
+    measured: 276.2641004
+    difference: 10.7641004  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000276
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150.t_ff_s
     r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), t, the free-fall time"
     units: "-"
     r446_value: 5625
-    measured: 5755.5
-    difference: 130.5  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00576
+    measured: 5749.04
+    difference: 124.04  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00575
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t250.t_a_s
     r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
     units: "-"
     r446_value: 5906
-    measured: 6110.47
-    difference: 204.47  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00611
+    measured: 6123.75
+    difference: 217.75  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00612
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t250.phi_deg
     r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
     units: "-"
     r446_value: 260.4
-    measured: 277.6509691
-    difference: 17.25096912  # measured - r446_value; the check: check |ours - R-446| <= 5
+    measured: 278.2995826
+    difference: 17.8995826  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000278
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t250.t_ff_s
     r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), t, the free-fall time"
     units: "-"
     r446_value: 5462
-    measured: 5694.27
-    difference: 232.27  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00569
+    measured: 5707.1
+    difference: 245.1  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00571
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.v1_fps
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), V1, the injection velocity"
     units: "-"
     r446_value: 5618
-    measured: 5634.29848
-    difference: 16.29847989  # measured - r446_value; the check: check |ours - R-446| <= 15
+    measured: 5634.454617
+    difference: 16.454617  # measured - r446_value; the check: check |ours - R-446| <= 15
     band: 0.00563
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
@@ -1555,131 +1555,105 @@ disagreements:
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), t_A, the time of arrival (from TIG)"
     units: "-"
     r446_value: 5480
-    measured: 5933.72
-    difference: 453.72  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00593
+    measured: 5936.01
+    difference: 456.01  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00594
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.phi_deg
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), phi, the powered and free-fall central angle"
     units: "-"
     r446_value: 236.8
-    measured: 266.9457089
-    difference: 30.14570894  # measured - r446_value; the check: check |ours - R-446| <= 5
+    measured: 267.0575557
+    difference: 30.2575557  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000267
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.t_ff_s
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), t, the free-fall time"
     units: "-"
     r446_value: 4802
-    measured: 5273.96
-    difference: 471.96  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00527
+    measured: 5276.49
+    difference: 474.49  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00528
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.dv2_fps
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), Delta V2, the terminal rendezvous Delta V"
     units: "-"
     r446_value: 246
-    measured: 292.3886415
-    difference: 46.38864148  # measured - r446_value; the check: check |ours - R-446| <= 15
+    measured: 291.7930368
+    difference: 45.7930368  # measured - r446_value; the check: check |ours - R-446| <= 15
     band: 0.000292
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Delta V2 follows the aim point: ours is 454 s later than R-446's (t_A 5,934 against 5,480 s), and the rendezvous is made at another point of the CSM orbit."
+    cause: "Delta V2 follows the aim point: ours is 317-456 s later than R-446's (t_A 5,214 against 4,897 s at 459 s, 5,936 against 5,480 s at 354 s), and the rendezvous is made at another point of the CSM orbit."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.t_a_s
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
     units: "-"
     r446_value: 5480
-    measured: 5933.72
-    difference: 453.72  # measured - r446_value; the check: check |ours - R-446| <= 60
-    band: 0.00593
+    measured: 5936.01
+    difference: 456.01  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00594
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.phi_deg
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
     units: "-"
     r446_value: 238
-    measured: 266.9457098
-    difference: 28.94570981  # measured - r446_value; the check: check |ours - R-446| <= 5
+    measured: 267.0575566
+    difference: 29.0575566  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000267
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.t_ff_s
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), t, the free-fall time"
     units: "-"
     r446_value: 4880
-    measured: 5328.94
-    difference: 448.94  # measured - r446_value; the check: check |ours - R-446| <= 60
+    measured: 5331.18
+    difference: 451.18  # measured - r446_value; the check: check |ours - R-446| <= 60
     band: 0.00533
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's for the bench's own landing, with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later by 100-470 s, and the free fall with it. R-446 does not say how it estimated its injections. Not explained further."
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.dv2_fps
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
     units: "-"
     r446_value: 275
-    measured: 370.2986982
-    difference: 95.29869824  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00037
+    measured: 616.5209171
+    difference: 341.5209171  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.000617
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Delta V2 follows the aim point: ours is 454 s later than R-446's (t_A 5,934 against 5,480 s), and the rendezvous is made at another point of the CSM orbit."
-    docs: "docs/lgc-abort.md#figures"
-  - id: fig8_6.t459_staged.v1_fps
-    r446: "Fig. 8.6, abort at 459 s (staged at the abort), V1, the injection velocity"
-    units: "-"
-    r446_value: 5589
-    measured: 5481.277426
-    difference: -107.7225741  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00548
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
-    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "The bench's 459 s aborts fly to the parking orbit at the 50,000 ft burnout (5,481 fps circular): the polynomial ends at 440 s (docs/lgc-abort.md); R-446's flew to its aim point (5,589-5,596 fps)."
-    docs: "docs/lgc-abort.md#figures"
-  - id: fig8_6.t459.v1_fps
-    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), V1, the injection velocity"
-    units: "-"
-    r446_value: 5596
-    measured: 5478.056487
-    difference: -117.9435129  # measured - r446_value; the check: check |ours - R-446| <= 15
-    band: 0.00548
-    noise: deterministic
-    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24"
-    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "The bench's 459 s aborts fly to the parking orbit at the 50,000 ft burnout (5,481 fps circular): the polynomial ends at 440 s (docs/lgc-abort.md); R-446's flew to its aim point (5,589-5,596 fps)."
+    cause: "Delta V2 follows the aim point (ours 456 s later than R-446's), and this unstaged abort misses it: the LEM's conic passes 413,878 ft from the aim point at t_A (the staged 354 s abort: 470 ft; docs/lgc-abort.md 'Miss at t_A': the ascent engine's short burn after the staging at 11,000 lb, inside the 1/a_T filter's settling). With the aim point 2 s later than before the polynomial reached the hover, the miss grew from 77,675 ft and Delta V2 from 370 to 617 fps. Not fixed."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_2.lgc.row1.phi2
     r446: "Fig. 8.2, phi_1 28.9 deg, abort trajectory central angle phi_2, flown by P70 in the LGC"
@@ -1759,7 +1733,130 @@ disagreements:
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "I0 is read as R-446 defines it (Secs. 5.3-5.4, Fig. 5.2: the site's angular distance from the CSM orbit plane), with R'_LEM carried parallel to the CSM track (Fig. 5.5) and the ascent steering into the plane of R'_LEM and the aim point, the one geometry of lgc/targeting and tools/ground/ascent_case. Delta V2 then runs +13.8 to +15.0 fps above R-446 on every Fig. 6.13 row in the double harness (inside the 15 fps tolerance) and the LGC's, on its own navigation (miss at arrival 1.2-1.7 km), 0.1-1.6 fps above that (+14.6, +16.5, +15.0, +15.5, +15.3, +16.3 fps). R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, textbook Lambert) fits, for each printed Delta V2, the out-of-plane offset k I0 of R'_LEM that gives it (theta_0 fitted to the printed alpha1): all of Chapter 5.4's and 6.4's I0 = 0.5 deg numbers (Fig. 6.8, Fig. 6.10, Fig. 5.7 point 5, every Fig. 6.13 row) give k = 0.80-0.82 (+/- 0.02 for the printed digits), while Fig. 7.26's 2.2 deg ascent (closing rate 319 fps) gives k = 0.989 +/- 0.003 and the full-I0 construction reproduces it (321.4 fps). No single reading of I0 makes both chapters hold; the bench keeps the one R-446's text defines."
     docs: "docs/lgc-ascent.md#the-i0-reading"
+  - id: fig8_6.t459_staged.t_a_s
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), t_A, the time of arrival (from TIG)"
+    units: "s"
+    r446_value: 4897
+    measured: 5213.77
+    difference: 316.77  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00521
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459_staged.phi_deg
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), phi, the powered and free-fall central angle"
+    units: "deg"
+    r446_value: 206.9
+    measured: 231.339402
+    difference: 24.439402  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000231
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459_staged.t_ff_s
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), t, the free-fall time"
+    units: "s"
+    r446_value: 4088
+    measured: 4405.6
+    difference: 317.6  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00441
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459_staged.dv2_fps
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), Delta V2, the terminal rendezvous Delta V"
+    units: "fps"
+    r446_value: 145
+    measured: 160.7992393
+    difference: 15.7992393  # measured - r446_value; the check: check |ours - R-446| <= 15
+    band: 0.000161
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Delta V2 follows the aim point: ours is 317-456 s later than R-446's (t_A 5,214 against 4,897 s at 459 s, 5,936 against 5,480 s at 354 s), and the rendezvous is made at another point of the CSM orbit."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.t_a_s
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), t_A, the time of arrival (from TIG)"
+    units: "s"
+    r446_value: 4897
+    measured: 5213.77
+    difference: 316.77  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00521
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.phi_deg
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
+    units: "deg"
+    r446_value: 206.2
+    measured: 231.3394019
+    difference: 25.1394019  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000231
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.t_ff_s
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), t, the free-fall time"
+    units: "s"
+    r446_value: 4136
+    measured: 4428.75
+    difference: 292.75  # measured - r446_value; the check: check |ours - R-446| <= 60
+    band: 0.00443
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.h_per_nm
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
+    units: "nm"
+    r446_value: 6.031814255
+    measured: 8.077627305
+    difference: 2.04581305  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 8.08e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's unstaged hover abort injects to a 36,650 ft perilune, ours to 49,081 ft (flight-path angle +0.21 deg at 785.0 s; its aim point 317 s later than R-446's, which is reached from a nearly horizontal injection). To the parking orbit, as before the polynomial reached the hover, ours was 36,055 ft: R-446's perilune is that of a steeper injection than its own staged row (48,920 ft). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: abort_chain_hohmann_300.rdot_500ft_fps
+    r446: "R-446 7.6 terminal schedule: -5 fps at 500 ft (the chain through an abort at 300 s)"
+    units: "fps"
+    r446_value: -5
+    measured: -6.086466282
+    difference: -1.086466282  # measured - r446_value; the check: check |ours - R-446| <= 1
+    band: 6.09e-06
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort_chain LgcAbortChain.Hohmann300FromSeparationTo500Ft; scenarios/r446/abort_chain_hohmann_300.yaml; recorded 2026-12-24"
+    arithmetic: "flight (the whole chain on the LGC's words)"
+    cause: "The last thrust period (at 1,487 ft, from -22.70 fps) aims by Lambert at an intercept T_GO = R / 5 fps = 297 s on (R-446 Fig. 7.14), not at a range rate: it left -6.25 fps along the line of sight (16.44 fps sensed), and the coast to 500 ft -6.09 fps. The navigation is not the cause (velocity error 0.16 fps at the last mark). Before the polynomial reached the hover (an aim point 2 s later) the same chain ended at -5.9 fps. Seed 1; D-8 (-4.79) and D-2 (-4.89) end inside. Not fixed: R-446 7.6 gives the schedule, not a tolerance."
+    docs: "docs/lgc-abort.md#rendezvous-after-the-abort-and-speed"
 reproduced:
+  - id: fig8_6.t459.dv2_fps
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
+  - id: fig8_6.t459.v1_fps
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), V1, the injection velocity"
+  - id: fig8_6.t459_staged.v1_fps
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), V1, the injection velocity"
   - id: fig6_13.delay_0s.dv2.lgc
     r446: "Fig. 6.13, launch delay 0 s, Delta V2"
   - id: fig6_8.dv2.lgc
@@ -1770,8 +1867,6 @@ reproduced:
     r446: "Fig. 6.8, Delta V2"
   - id: fig6_8.dv2.ref
     r446: "Fig. 6.8, Delta V2"
-  - id: abort_chain_hohmann_300.rdot_500ft_fps
-    r446: "R-446 7.6 terminal schedule: -5 fps at 500 ft (the chain through an abort at 300 s)"
   - id: fig6_10.dv2.flight
     r446: "Fig. 6.10, Delta V2"
   - id: fig6_10.dv2.lgc
@@ -2340,8 +2435,6 @@ reproduced:
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
   - id: fig8_6.t459_staged.h_per_nm
     r446: "Fig. 8.6, abort at 459 s (staged at the abort), the perilune of the abort trajectory"
-  - id: fig8_6.t459.h_per_nm
-    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), the perilune of the abort trajectory"
   - id: fig8_2.lgc.row1.dv1
     r446: "Fig. 8.2, phi_1 28.9 deg, injection Delta V1 (flown burn), P70 in the LGC"
   - id: fig8_2.lgc.row1.dv2
@@ -2602,3 +2695,5 @@ reproduced:
     r446: "Table 9.2 / 9.2.2, t = 2261 s equals the injection-to-apolune time at alpha_co 8 deg (the back-up G&N on the bench, truth)"
   - id: abort_chain_equal_period_150.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after Fig. 8.17's D-2 abort (336-360 fps at 5 nm, the ascent engine's first braking)"
+  - id: abort_chain_hohmann_459.rdot_500ft_fps
+    r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after Fig. 8.18's D-8 abort (the hover abort at 459 s, from separation; the RCS brakes)"

@@ -92,16 +92,15 @@ TEST(LgcAbort, Fig8_12EqualPeriodAborts) {
 // R-446 Fig. 8.6 (the precomputed aim point's trajectories, staged and not): t_A (the polynomial's
 // output, from TIG), phi (the powered and free-fall central angle, abort point to the aim point),
 // t (the free fall), V1, Delta V2 and the perilune. Tolerances: V1 and Delta V2 +-15 fps, phi +-5 deg,
-// the perilune +-1 nm (issue 15's for Figs. 8.2/8.3); t_A and t +-60 s (about the cubic's worst
-// residual, 50 s, for ours; R-446 does not say how well its polynomial fitted). The 459 s rows are
-// judged on V1 and the perilune alone: the bench's polynomial ends at 440 s (no rendezvous on the
-// descending crossing past it: docs/lgc-abort.md), so those aborts fly to the parking orbit and have
-// no aim point, time of arrival or Delta V2 to compare.
+// the perilune +-1 nm (issue 15's for Figs. 8.2/8.3); t_A and t +-60 s (chosen as about the cubic's
+// worst residual, 50 s, when it ended at 440 s; kept now that it reaches the hover with 100 s;
+// R-446 does not say how well its polynomial fitted). The polynomial is
+// carried to the hover (460 s; tools/proto/abort_polynomial.py, docs/lgc-abort.md), so the 459 s
+// aborts fly to an aim point too.
 struct Fig86 {
   const char* file;
   const char* id;
   double t_a_s, phi_deg, t_ff_s, v1_fps, dv2_fps, h_per_ft;
-  bool aim = true;
 };
 
 void judge86(const Fig86& r) {
@@ -112,10 +111,6 @@ void judge86(const Fig86& r) {
   r446::check(id + ".v1_fps", a["v_co_fps"], r.v1_fps, 15.0);
   r446::check(id + ".h_per_nm", a["perilune_altitude_ft"].get<double>() * sim::units::kFtToM / sim::units::kNmToM,
               r.h_per_ft * sim::units::kFtToM / sim::units::kNmToM, 1.0);
-  if (!r.aim) {
-    EXPECT_FALSE(a.contains("t_arrival_s")) << r.file << ": an aim point past the polynomial";
-    return;
-  }
   ASSERT_TRUE(a.contains("t_arrival_s")) << r.file;
   r446::check(id + ".t_a_s", a["t_arrival_s"], r.t_a_s, 60.0);
   r446::check(id + ".phi_deg", a["phi_deg"], r.phi_deg, 5.0);
@@ -130,8 +125,8 @@ TEST(LgcAbort, Fig8_6PrecomputedAimPointTrajectories) {
   judge86({"abort_hohmann_354.yaml", "fig8_6.t354_staged", 5480, 236.8, 4802, 5618, 246, 48670});
   // R-446 prints phi "2380" for this row: 238.0 (between the staged 236.8 and the delta phi 1.2).
   judge86({"abort_hohmann_354_unstaged.yaml", "fig8_6.t354", 5480, 238.0, 4880, 5628, 275, 45350});
-  judge86({"abort_hohmann_459.yaml", "fig8_6.t459_staged", 4897, 206.9, 4088, 5589, 145, 48920, false});
-  judge86({"abort_hohmann_459_unstaged.yaml", "fig8_6.t459", 4897, 206.2, 4136, 5596, 187, 36650, false});
+  judge86({"abort_hohmann_459.yaml", "fig8_6.t459_staged", 4897, 206.9, 4088, 5589, 145, 48920});
+  judge86({"abort_hohmann_459_unstaged.yaml", "fig8_6.t459", 4897, 206.2, 4136, 5596, 187, 36650});
 }
 
 // An abort after touchdown is refused with the program alarm: that is a launch (P12).

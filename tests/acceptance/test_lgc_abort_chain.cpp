@@ -1,7 +1,8 @@
 // R-446 8.5: after the abort's injection P20 takes over, the midcourse corrections and the
 // terminal phase to 500 ft. Flown whole on the bench (every unit in the loop, the LGC on its
 // words): scenarios/r446/abort_chain_hohmann_300.yaml from separation (DOI, coast, P63, abort at
-// 300 s staged, P71, P20) and abort_chain_equal_period_150.yaml (Fig. 8.17's D-2 setting: the
+// 300 s staged, P71, P20), abort_chain_hohmann_459.yaml (D-8, the hover abort) and
+// abort_chain_equal_period_150.yaml (Fig. 8.17's D-2 setting: the
 // equal-period landing, abort at 150 s). Truths: R-446 7.6's terminal schedule (the closing speed
 // at 500 ft on the -5 fps line), R-446 8.5's "less than 500 feet" final miss after the midcourse
 // corrections (the coasting LEM's closest approach once P20's last correction is made), the
@@ -56,6 +57,31 @@ TEST(LgcAbortChain, Hohmann300FromSeparationTo500Ft) {
   // R-446 7.6's schedule ends on the -5 fps line at 500 ft (+-1 fps, as test_lgc_chain_dock).
   r446::check("abort_chain_hohmann_300.rdot_500ft_fps", t["truth_range_rate_at_500ft_fps"], -5.0, 1.0);
   EXPECT_NEAR(t["truth_range_at_end_ft"].get<double>(), 500.0, 100.0);
+  EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
+}
+
+// R-446 8.5's abort D-8 (Fig. 8.18; Fig. 7.40 item 4), from separation: the abort staged at the
+// hover, 459 s into the landing (Fig. 8.4 case 4), P71 on the precomputed aim point (the polynomial
+// carried to the hover), P20's corrections and the terminal phase to 500 ft on R-446 7.6's
+// schedule. R-446 8.5: a "relatively low closing velocity ... could be handled by the LEM-RCS
+// system": every terminal thrust period is the RCS's.
+TEST(LgcAbortChain, D8HoverAbortFromSeparationTo500Ft) {
+  const nlohmann::ordered_json s = fly("abort_chain_hohmann_459.yaml", {"log.enabled=false"});
+  const auto& a = s["lem_abort"];
+  ASSERT_TRUE(a["cut_off"].get<bool>());
+  EXPECT_EQ(a["major_mode"].get<int>(), 71);
+  ASSERT_TRUE(a.contains("t_arrival_s")) << "the hover abort flew to the parking orbit: no aim point";
+  EXPECT_NEAR(a["injection_altitude_ft"].get<double>(), 50000.0, 500.0);
+  EXPECT_GT(a["perilune_altitude_ft"].get<double>(), 30000.0);
+  print_rendezvous("abort_chain_hohmann_459", s);
+  const auto& r = s["lem_rendezvous"];
+  EXPECT_GE(r["corrections"].size(), 1u);
+  const auto& t = r["terminal"];
+  ASSERT_TRUE(t["ended"].get<bool>()) << "the terminal phase never reached 500 ft";
+  for (const auto& p : t["thrust_periods"]) EXPECT_NE(p[2].get<std::string>(), "ascent") << "braked by the ascent engine";
+  r446::check("abort_chain_hohmann_459.rdot_500ft_fps", t["truth_range_rate_at_500ft_fps"], -5.0, 1.0);
+  EXPECT_NEAR(t["truth_range_at_end_ft"].get<double>(), 500.0, 100.0);
+  EXPECT_LT(t["truth_t_500ft_s"].get<double>(), t["truth_t_closest_s"].get<double>()) << "passed the CSM before 500 ft";
   EXPECT_EQ(s["lem_lgc"]["alarms"].size(), 0u);
 }
 

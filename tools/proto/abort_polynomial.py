@@ -29,6 +29,7 @@ import numpy as np
 MU = 4.904e12
 R_MOON = 1741.6e3
 FT = 0.3048
+OMEGA_MOON = 2 * math.pi / (27.321661 * 86400.0)  # rad/s, sidereal (sim/truth/moon.hpp)
 
 
 def truth(log, channel):
@@ -102,9 +103,19 @@ def main():
         return math.atan2(np.dot(n, np.cross(a, b)), np.dot(a, b))
 
     r_inj = R_MOON + args.burnout_ft * FT
+    # The polynomial covers the landing maneuver, to the hover: the first second at which the LEM
+    # moves under 2 fps over the turning surface. From the hover an abort is a launch from the hover
+    # point (R-446 8.1: aborts "after the lunar landing maneuver has been completed result in
+    # guidance operation very similar to ... normal launches"), and the "same time" estimate below
+    # would count the hover twice.
+    spin = np.array([0.0, 0.0, OMEGA_MOON])
+    t_hover = next((t for t in range(0, max(lem) - tig + 1)
+                    if np.linalg.norm(lem[tig + t][3:] - np.cross(spin, lem[tig + t][:3])) < 2.0 * FT), None)
+    last = args.span_s if t_hover is None else min(args.span_s, t_hover)
+    print("# the hover from TIG + %s s; abort times to %d s" % (t_hover, last), file=sys.stderr)
     ts, tas = [], []
     print("# abort_t_s  injection_s  theta_inj_deg  csm_lead_deg  v1_fps  phi_ff_deg  free_fall_s  t_A_s", file=sys.stderr)
-    for t in range(0, int(args.span_s) + 1, args.step_s):
+    for t in range(0, int(last) + 1, args.step_s):
         theta = ang(r0, lem[tig + t][:3])  # the landing's central angle to the abort point
         t_inj = 2 * t
         theta_inj = 2 * theta

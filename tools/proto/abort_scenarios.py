@@ -14,7 +14,7 @@ The abort at 0 s ("at perilune") is pressed 1 s before TIG: the descent engine i
 the abort turns the LEM from the landing's retrograde ignition attitude before lighting the ascent
 engine (abort_program.hpp). The pad's time-of-arrival polynomial is tools/proto/abort_polynomial.py's for landing_hohmann.
 
-    .venv/bin/python tools/proto/abort_scenarios.py hohmann 5694.042 861.360 907.992 -1995.658 440
+    .venv/bin/python tools/proto/abort_scenarios.py hohmann 5711.384 586.687 1990.222 -3079.590 460
     .venv/bin/python tools/proto/abort_scenarios.py equal_period 5635.827 691.095 552.941 -1514.181 380
 (the coefficients: tools/proto/abort_polynomial.py LANDING [--burnout-ft 60000] --span-s SPAN)
 """
