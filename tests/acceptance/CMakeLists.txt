@@ -52,6 +52,17 @@ if(TARGET test_abort_fig8_2 AND TARGET lgc-calc)
 endif()
 # ---- end abort aim point ----
 
+# ---- back-up G&N aborts from the landing, the first correction from the CSM (R-446 9.2.3.1,
+# Figs. 9.3/9.4; lgcb::lgc_targeting's abort aim point in its double instance) ----
+file(GLOB LGCB_ACCEPT_BACKUP_ABORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_backup_abort_*.cpp)
+foreach(src ${LGCB_ACCEPT_BACKUP_ABORT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::ground lgcb_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end back-up G&N aborts ----
+
 # ---- powered ascent flown by the LGC on the bench (P12 on lgcb::runner) ----
 file(GLOB LGCB_ACCEPT_LGC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_lgc_*.cpp)
 foreach(src ${LGCB_ACCEPT_LGC_TESTS})

@@ -1759,6 +1759,227 @@ disagreements:
     arithmetic: "the LGC on the bench (P12 and SERVICER in fixed point, IMU and CDU models; scenario seed)"
     cause: "I0 is read as R-446 defines it (Secs. 5.3-5.4, Fig. 5.2: the site's angular distance from the CSM orbit plane), with R'_LEM carried parallel to the CSM track (Fig. 5.5) and the ascent steering into the plane of R'_LEM and the aim point, the one geometry of lgc/targeting and tools/ground/ascent_case. Delta V2 then runs +13.8 to +15.0 fps above R-446 on every Fig. 6.13 row in the double harness (inside the 15 fps tolerance) and the LGC's, on its own navigation (miss at arrival 1.2-1.7 km), 0.1-1.6 fps above that (+14.6, +16.5, +15.0, +15.5, +15.3, +16.3 fps). R-446 inconsistency shown: tools/proto/i0_reading.py (two-body, textbook Lambert) fits, for each printed Delta V2, the out-of-plane offset k I0 of R'_LEM that gives it (theta_0 fitted to the printed alpha1): all of Chapter 5.4's and 6.4's I0 = 0.5 deg numbers (Fig. 6.8, Fig. 6.10, Fig. 5.7 point 5, every Fig. 6.13 row) give k = 0.80-0.82 (+/- 0.02 for the printed digits), while Fig. 7.26's 2.2 deg ascent (closing rate 319 fps) gives k = 0.989 +/- 0.003 and the full-I0 construction reproduces it (321.4 fps). No single reading of I0 makes both chapters hold; the bench keeps the one R-446's text defines."
     docs: "docs/lgc-ascent.md#the-i0-reading"
+  - id: fig9_3.aco3_incl0.h_p1_nm
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, perilune after injection H_P1"
+    units: "nm"
+    r446_value: 3.5
+    measured: -35.69328234
+    difference: -39.1933  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 3.6e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.InjectionOrbits; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double, closed form (the injection state's conic, in the test)"
+    cause: "R-446 misprint shown (decimal point): Fig. 9.3 prints H_P1 3.5 nm where the same injection (H_co 50,000 ft, V_co 5,500 fps, this alpha_co and INCL) prints -35 in Fig. 9.4 (and Table 9.1 -36 / -85 nm at alpha_co 3 / 6); ours agrees with Fig. 9.4's within 0.7 nm (reproduced there). The check keeps R-446's printed value; no correction is applied."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl0.h_p1_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, perilune after injection H_P1"
+    units: "nm"
+    r446_value: -8.5
+    measured: -85.33286814
+    difference: -76.8329  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 8.5e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.InjectionOrbits; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double, closed form (the injection state's conic, in the test)"
+    cause: "R-446 misprint shown (decimal point): Fig. 9.3 prints H_P1 -8.5 nm where the same injection (H_co 50,000 ft, V_co 5,500 fps, this alpha_co and INCL) prints -85 in Fig. 9.4 (and Table 9.1 -36 / -85 nm at alpha_co 3 / 6); ours agrees with Fig. 9.4's within 0.7 nm (reproduced there). The check keeps R-446's printed value; no correction is applied."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl2.h_p1_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, perilune after injection H_P1"
+    units: "nm"
+    r446_value: -8.4
+    measured: -84.30716317
+    difference: -75.9072  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 8.4e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.InjectionOrbits; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double, closed form (the injection state's conic, in the test)"
+    cause: "R-446 misprint shown (decimal point): Fig. 9.3 prints H_P1 -8.4 nm where the same injection (H_co 50,000 ft, V_co 5,500 fps, this alpha_co and INCL) prints -84 in Fig. 9.4 (and Table 9.1 -36 / -85 nm at alpha_co 3 / 6); ours agrees with Fig. 9.4's within 0.7 nm (reproduced there). The check keeps R-446's printed value; no correction is applied."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco3_incl0.h_p2_nm
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+    units: "nm"
+    r446_value: 2.5
+    measured: 26.2799695
+    difference: +23.7800  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 2.6e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "Read as a decimal-point misprint of 25 nm, as the same figure's H_P1 column (3.5, -8.5, -8.4 for -35, -85, -84): R-446 9.2.3 states that the perilune after Delta V1 was held at or above 50,000 ft (8.2 nm), which 2.5 nm would break; at R-446's own (t_phi1, phi_2) our conic's perilune is 25.8 nm (tools/proto/fig9_3_backup_abort.py, and this test's Lambert), ours at the search's minimum 26.3 nm. The check keeps the printed value."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl0.h_p2_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+    units: "nm"
+    r446_value: 5.4
+    measured: 53.11351696
+    difference: +47.7135  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 5.3e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "Read as a decimal-point misprint of 54 nm, as the same figure's H_P1 column (3.5, -8.5, -8.4 for -35, -85, -84): R-446 9.2.3 states that the perilune after Delta V1 was held at or above 50,000 ft (8.2 nm), which 5.4 nm would break; at R-446's own (t_phi1, phi_2) our conic's perilune is 53.0 nm (tools/proto/fig9_3_backup_abort.py, and this test's Lambert), ours at the search's minimum 53.1 nm. The check keeps the printed value."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl2.h_p2_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, perilune after Delta V1, H_P2"
+    units: "nm"
+    r446_value: 1.5
+    measured: 31.95546928
+    difference: +30.4555  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 3.2e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "Read as a decimal-point misprint of 15 nm, as the same figure's H_P1 column (3.5, -8.5, -8.4 for -35, -85, -84): R-446 9.2.3 states that the perilune after Delta V1 was held at or above 50,000 ft (8.2 nm), which 1.5 nm would break; at R-446's own (t_phi1, phi_2) our conic's perilune is 14.5 nm (tools/proto/fig9_3_backup_abort.py, and this test's Lambert), ours at the search's minimum 32.0 nm. Ours here is the search's minimum at phi_2 86 deg, not R-446's 52 deg (see fig9_3.aco6_incl2.phi_2_deg); at R-446's phi_2 it is 14.5 nm. The check keeps the printed value."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl2.phi_2_deg
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, central angle Delta V1 to intercept, phi_2"
+    units: "deg"
+    r446_value: 52
+    measured: 86.01763335
+    difference: +34.0176  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 8.6e-05
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "At R-446's t_phi1 = 600 s our least Delta V_T over t_A is at phi_2 86.0 deg, 533.7 fps; R-446's own point (phi_2 52 deg) lies on our curve (Delta V_T 565.3 fps by the test's Lambert against R-446's 563, H_P2 14.5 against 1.5 = 15 read, H_A2 80.6 against 81) but 31.6 fps above its minimum, with no constraint binding there (perilune 14.5 nm, budget 630 fps) and no local minimum in either family or either INCL reading (velocity added or rotated, tools/proto/fig9_3_backup_abort.py). R-446's split there (Delta V1 431, Delta V2 132 fps) differs from ours (413.6, 151.7): how R-446 formed the out-of-plane correction is not stated. Not traced further."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl2.dvt_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, Delta V_T = Delta V1 + Delta V2"
+    units: "fps"
+    r446_value: 563
+    measured: 533.7219753
+    difference: -29.2780  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.00053
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "At R-446's t_phi1 = 600 s our least Delta V_T over t_A is at phi_2 86.0 deg, 533.7 fps; R-446's own point (phi_2 52 deg) lies on our curve (Delta V_T 565.3 fps by the test's Lambert against R-446's 563, H_P2 14.5 against 1.5 = 15 read, H_A2 80.6 against 81) but 31.6 fps above its minimum, with no constraint binding there (perilune 14.5 nm, budget 630 fps) and no local minimum in either family or either INCL reading (velocity added or rotated, tools/proto/fig9_3_backup_abort.py). R-446's split there (Delta V1 431, Delta V2 132 fps) differs from ours (413.6, 151.7): how R-446 formed the out-of-plane correction is not stated. Not traced further."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_4.aco6_incl2.h_a2_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, apolune after Delta V1, H_A2"
+    units: "nm"
+    r446_value: 109
+    measured: 100.8823965
+    difference: -8.1176  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.0001
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "H_A2 100.9 nm against 109: at R-446's own (t_phi1 1200 s, phi_2 311 deg) ours is 100.8 nm while Delta V1, H_P2 and Delta V_T agree (286.8 / 14.5 / 577.6 against 286 / 15 / 578); the rotated-velocity INCL reading gives 100.1. The in-plane row beside it (alpha_co 6, INCL 0) reproduces H_A2 (80.0 against 80). Not traced: no INCL reading tried gives 109 nm."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco0_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 780
+    measured: 600
+    difference: -180.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0006
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 600 s: 430.4 fps, phi_2 240.2 deg, against 444.8 fps at R-446's 780 s (14.4 fps more; R-446 prints 450). At R-446's t_phi1 the same search reproduces the row (ids fig9_3.aco0_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco3_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 1200
+    measured: 1740
+    difference: +540.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0017
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1740 s: 258.5 fps, phi_2 231.9 deg, against 268.7 fps at R-446's 1200 s (10.2 fps more; R-446 prints 275). At R-446's t_phi1 the same search reproduces the row (ids fig9_3.aco3_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 1200
+    measured: 1860
+    difference: +660.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0019
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1860 s: 370.3 fps, phi_2 266.8 deg, against 407.5 fps at R-446's 1200 s (37.2 fps more; R-446 prints 408). At R-446's t_phi1 the same search reproduces the row (ids fig9_3.aco6_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco6_incl2.min_over_t1.t_phi1_s
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 600
+    measured: 1860
+    difference: +1260.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0019
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1860 s: 449.5 fps, phi_2 270.8 deg, against 533.7 fps at R-446's 600 s (84.2 fps more; R-446 prints 563). At R-446's t_phi1 the same search reproduces the row (ids fig9_3.aco6_incl2.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_4.aco0_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 1380
+    measured: 1020
+    difference: -360.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.001
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1020 s: 177.7 fps, phi_2 170.9 deg, against 192.0 fps at R-446's 1380 s (14.3 fps more; R-446 prints 189). At R-446's t_phi1 the same search reproduces the row (ids fig9_4.aco0_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_4.aco3_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 2400
+    measured: 2280
+    difference: -120.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0023
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 2280 s: 181.5 fps, phi_2 276.6 deg, against 182.8 fps at R-446's 2400 s (1.3 fps more; R-446 prints 184). At R-446's t_phi1 the same search reproduces the row (ids fig9_4.aco3_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_4.aco6_incl0.min_over_t1.t_phi1_s
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 800
+    measured: 1140
+    difference: +340.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0011
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1140 s: 443.4 fps, phi_2 332.0 deg, against 568.1 fps at R-446's 800 s (124.7 fps more; R-446 prints 568). At R-446's t_phi1 the same search reproduces the row (ids fig9_4.aco6_incl0.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_4.aco6_incl2.min_over_t1.t_phi1_s
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, t_phi1 against the least-Delta V_T t1"
+    units: "s"
+    r446_value: 1200
+    measured: 1380
+    difference: +180.0000  # measured - r446_value; the check: |ours - R-446| <= 60
+    band: 0.0014
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
+    run: "test_backup_abort_fig9_3 BackupAbortFig9_3.FirstCorrectionTimeIsNotTheLeastDeltaVT; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
+    arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
+    cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1380 s: 549.2 fps, phi_2 302.0 deg, against 577.5 fps at R-446's 1200 s (28.3 fps more; R-446 prints 578). At R-446's t_phi1 the same search reproduces the row (ids fig9_4.aco6_incl2.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
+    docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
 reproduced:
   - id: fig6_13.delay_0s.dv2.lgc
     r446: "Fig. 6.13, launch delay 0 s, Delta V2"
@@ -2602,3 +2823,129 @@ reproduced:
     r446: "Table 9.2 / 9.2.2, t = 2261 s equals the injection-to-apolune time at alpha_co 8 deg (the back-up G&N on the bench, truth)"
   - id: abort_chain_equal_period_150.rdot_500ft_fps
     r446: "R-446 7.6 terminal schedule, closing rate at 500 ft after Fig. 8.17's D-2 abort (336-360 fps at 5 nm, the ascent engine's first braking)"
+  - id: fig9_3.aco0_incl0.h_p1_nm
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, perilune after injection H_P1"
+  - id: fig9_3.aco0_incl0.h_a1_nm
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_3.aco3_incl0.h_a1_nm
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_3.aco6_incl0.h_a1_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_3.aco6_incl2.h_a1_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, apolune after injection H_A1"
+  - id: fig9_4.aco0_incl0.h_p1_nm
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, perilune after injection H_P1"
+  - id: fig9_4.aco0_incl0.h_a1_nm
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_4.aco3_incl0.h_p1_nm
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, perilune after injection H_P1"
+  - id: fig9_4.aco3_incl0.h_a1_nm
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_4.aco6_incl0.h_p1_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, perilune after injection H_P1"
+  - id: fig9_4.aco6_incl0.h_a1_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, apolune after injection H_A1"
+  - id: fig9_4.aco6_incl2.h_p1_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, perilune after injection H_P1"
+  - id: fig9_4.aco6_incl2.h_a1_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, apolune after injection H_A1"
+  - id: fig9_3.aco0_incl0.phi_1_deg
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_3.aco0_incl0.dv1_fps
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_3.aco0_incl0.h_p2_nm
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+  - id: fig9_3.aco0_incl0.h_a2_nm
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_3.aco0_incl0.phi_2_deg
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_3.aco0_incl0.dvt_fps
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_3.aco3_incl0.phi_1_deg
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_3.aco3_incl0.dv1_fps
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_3.aco3_incl0.h_a2_nm
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_3.aco3_incl0.phi_2_deg
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_3.aco3_incl0.dvt_fps
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_3.aco6_incl0.phi_1_deg
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_3.aco6_incl0.dv1_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_3.aco6_incl0.h_a2_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_3.aco6_incl0.phi_2_deg
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_3.aco6_incl0.dvt_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_3.aco6_incl2.phi_1_deg
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_3.aco6_incl2.dv1_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, first midcourse correction Delta V1"
+  - id: fig9_3.aco6_incl2.h_a2_nm
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, apolune after Delta V1, H_A2"
+  - id: fig9_4.aco0_incl0.phi_1_deg
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_4.aco0_incl0.dv1_fps
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_4.aco0_incl0.h_p2_nm
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+  - id: fig9_4.aco0_incl0.h_a2_nm
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_4.aco0_incl0.phi_2_deg
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_4.aco0_incl0.dvt_fps
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_4.aco3_incl0.phi_1_deg
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_4.aco3_incl0.dv1_fps
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_4.aco3_incl0.h_p2_nm
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+  - id: fig9_4.aco3_incl0.h_a2_nm
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_4.aco3_incl0.phi_2_deg
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_4.aco3_incl0.dvt_fps
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_4.aco6_incl0.phi_1_deg
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_4.aco6_incl0.dv1_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, first midcourse correction Delta V1"
+  - id: fig9_4.aco6_incl0.h_p2_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, perilune after Delta V1, H_P2"
+  - id: fig9_4.aco6_incl0.h_a2_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, apolune after Delta V1, H_A2"
+  - id: fig9_4.aco6_incl0.phi_2_deg
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_4.aco6_incl0.dvt_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_4.aco6_incl2.phi_1_deg
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, central angle injection to Delta V1, phi_1"
+  - id: fig9_4.aco6_incl2.dv1_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, first midcourse correction Delta V1"
+  - id: fig9_4.aco6_incl2.h_p2_nm
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, perilune after Delta V1, H_P2"
+  - id: fig9_4.aco6_incl2.phi_2_deg
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, central angle Delta V1 to intercept, phi_2"
+  - id: fig9_4.aco6_incl2.dvt_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T = Delta V1 + Delta V2"
+  - id: fig9_3.aco0_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_3.aco3_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_3.aco6_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_3.aco6_incl2.at_r446_point.dvt_fps
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_4.aco0_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_4.aco3_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_4.aco6_incl0.at_r446_point.dvt_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_4.aco6_incl2.at_r446_point.dvt_fps
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
