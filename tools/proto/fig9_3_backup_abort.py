@@ -164,10 +164,21 @@ def apsides(r, v):
 Z = np.array([0.0, 0.0, 1.0])
 
 
-def injection(alpha_deg, incl_deg):
+INCL_READING = "added"  # "added": V_co cos(alpha) tan(INCL) out of the plane; "rotated": |V| = V_co
+
+
+def injection(alpha_deg, incl_deg, reading=None):
+    """The LEM at injection. INCL "added" (default): the in-plane velocity is the nominal V_co at
+    alpha_co and an out-of-plane component V_co cos(alpha_co) tan(INCL) is added (R-446: "a 2
+    degree out-of-plane velocity component"); "rotated": the velocity's horizontal part turned by
+    INCL about the radius, |V| = V_co. R-446's H_P1/H_A1 decide (see main)."""
+    reading = reading or INCL_READING
     r = np.array([R_MOON + H_CO, 0.0, 0.0])
     a, i = math.radians(alpha_deg), math.radians(incl_deg)
-    v = V_CO * np.array([math.sin(a), math.cos(a) * math.cos(i), math.cos(a) * math.sin(i)])
+    if reading == "added":
+        v = V_CO * np.array([math.sin(a), math.cos(a), math.cos(a) * math.tan(i)])
+    else:
+        v = V_CO * np.array([math.sin(a), math.cos(a) * math.cos(i), math.cos(a) * math.sin(i)])
     return r, v
 
 
@@ -178,8 +189,8 @@ def csm_at(theta0_deg, t):
 
 
 class Case:
-    def __init__(self, alpha, incl, theta0):
-        self.r0, self.v0 = injection(alpha, incl)
+    def __init__(self, alpha, incl, theta0, reading=None):
+        self.r0, self.v0 = injection(alpha, incl, reading)
         self.theta0 = theta0
         self._coast = {}
 
@@ -317,47 +328,136 @@ def global_min(case, t1_grid, limit_nm=None, which="conic", dphi=2.0):
     return best
 
 
-def row_str(label, vals, ref=None):
-    s = f"  {label:<34s}"
-    for v in vals:
-        s += f"{v:8.1f}" if v is not None else "       -"
+PERILUNE_NM = 50000 * FT / NM  # R-446 9.2.3: not below 50,000 ft after Delta V1
+BUDGET = 630.0                 # R-446 9.2.3: Delta V_T within 630 fps
+TOL = dict(phi1=1.0, t1=60.0, dV1=15.0, HP2=1.0, HA2=1.0, phi2=5.0, dVT=15.0)
+KEYS = ["phi1", "t1", "dV1", "HP2", "HA2", "phi2", "dVT"]
+# Fig. 9.3's H_P column read with the decimal point restored (the same injections as Fig. 9.4's
+# rows print -35, -85, -84 for its 3.5, -8.5, -8.4; its H_P2 2.5, 5.4, 1.5 would break the 50,000 ft
+# = 8.2 nm perilune limit R-446 states). Used only in the "cells within tolerance" count, beside
+# the count on the print.
+HP2_READ = {("9.3", 3, 0): 25.0, ("9.3", 6, 0): 54.0, ("9.3", 6, 2): 15.0}
+
+
+def ref_dict(row):
+    alpha, incl, hp1, ha1, phi1, t1, dv1, hp2, ha2, phi2, dvt = row
+    return dict(phi1=phi1, t1=t1, dV1=dv1, HP2=hp2, HA2=ha2, phi2=phi2, dVT=dvt)
+
+
+def agree(tr, ref, keys=KEYS):
+    """The cells of tr within the tolerances of R-446's (phi2 modulo 360)."""
+    ok = []
+    for k in keys:
+        d = tr[k] - ref[k]
+        if k == "phi2":
+            d = (d + 180.0) % 360.0 - 180.0
+        ok.append(abs(d) <= TOL[k])
+    return ok
+
+
+def line(label, tr, ref):
+    if tr is None:
+        return f"  {label:<46s} none"
+    s = f"  {label:<46s}"
+    for k, ok in zip(KEYS, agree(tr, ref)):
+        s += f"{tr[k]:8.1f}{' ' if ok else '*'}"
     return s
+
+
+def t_a_min(case, t1, limit=PERILUNE_NM, dphi=1.0):
+    tr = min_over_ta(case, t1, limit, dphi=dphi)
+    return tr if tr is not None and tr["dVT"] <= BUDGET else None
+
+
+def over_t1(case, grid, limit=PERILUNE_NM, dphi=2.0):
+    out = []
+    for t1 in grid:
+        tr = t_a_min(case, t1, limit, dphi)
+        if tr is not None:
+            out.append(tr)
+    return out
 
 
 def main():
     quick = "--quick" in sys.argv
     print(f"r446 Moon: R {R_MOON/1e3} km, mu {MU:.4e}; CSM 80 nm circular: period {T_CSM:.1f} s, "
           f"{math.degrees(W_CSM):.5f} deg/s")
-    print("columns:                             phi1      t1     dV1     HP2     HA2    phi2     dVT")
+    print("A '*' marks a cell outside the tolerance of R-446's (phi1 1 deg, t1 60 s, Delta V 15 fps, "
+          "heights 1 nm, phi2 5 deg).")
+    print("Perilune limit 50,000 ft and the 630 fps budget on every search unless the label says other.")
+    hdr = "  " + " " * 46 + "".join(f"{k:>8s} " for k in KEYS)
+    summary = []
+    grid60 = np.arange(600.0, 3601.0, 60.0)
     for fig, theta0_abs, rows in FIGS:
         for row in rows:
-            alpha, incl, hp1, ha1, phi1, t1, dv1, hp2, ha2, phi2, dvt = row
+            alpha, incl = row[0], row[1]
+            ref = ref_dict(row)
             print(f"\nFig. {fig}  alpha_co {alpha}  INCL {incl}  theta_0 {theta0_abs}")
-            c0 = Case(alpha, incl, theta0_abs)
-            hp, ha = apsides(c0.r0, c0.v0)
-            print(f"  injection orbit HP1/HA1: R-446 {hp1} / {ha1} nm, ours {hp:.2f} / {ha:.2f} nm")
-            print(row_str("R-446", [phi1, t1, dv1, hp2, ha2, phi2, dvt]))
+            for reading in (("added", "rotated") if incl else ("added",)):
+                c0 = Case(alpha, incl, theta0_abs, reading)
+                hp, ha = apsides(c0.r0, c0.v0)
+                print(f"  injection orbit H_P1/H_A1 ({reading if incl else 'in plane'}): ours {hp:.2f} / {ha:.2f} nm, "
+                      f"R-446 {row[2]} / {row[3]}")
+            print(hdr)
+            print("  " + f"{'R-446':<46s}" + "".join(f"{ref[k]:8.1f} " for k in KEYS))
+            res = {}
             for sgn in (+1, -1):
                 case = Case(alpha, incl, sgn * theta0_abs)
-                ta = ta_for_phi2(case, t1, phi2)
-                tr = case.trial(t1, ta)
-                lab = f"at R-446 t1,phi2 (CSM {'ahead' if sgn > 0 else 'behind'})"
-                print(row_str(lab, fmt(tr)) + f"   t_A {ta:.0f}" if tr else f"  {lab}: no solution")
+                tr = case.trial(row[5], ta_for_phi2(case, row[5], row[9]))
+                lab = f"R-446's (t1, phi2), CSM {'ahead' if sgn > 0 else 'behind'}"
+                print(line(lab, tr, ref))
+                res[lab] = tr
             case = Case(alpha, incl, +theta0_abs)
-            for lim in (None, 0.0, 30000 * FT / NM, 50000 * FT / NM):
-                tr = min_over_ta(case, t1, lim)
-                lab = f"min dVT | R-446 t1, HP2>={'none' if lim is None else f'{lim:.1f}nm'}"
-                print(row_str(lab, fmt(tr)) if tr else f"  {lab}: none")
-            for ps, pe in ((340.0, 185.0), (20.0, 175.0)):
-                tr = walk(case, t1, ps, pe)
-                lab = f"walk {ps:.0f}->{pe:.0f} | R-446 t1"
-                print(row_str(lab, fmt(tr)) if tr else f"  {lab}: none")
+            for lim, name in ((None, "none"), (0.0, "0 ft"), (30000 * FT / NM, "30,000 ft"), (PERILUNE_NM, "50,000 ft")):
+                tr = t_a_min(case, row[5], lim)
+                lab = f"least dVT over t_A at R-446 t1, H_P2 {name}"
+                print(line(lab, tr, ref))
+                res[lab] = tr
+            for ps, pe in ((340.0, 185.0), (10.0, 175.0)):
+                tr = walk(case, row[5], ps, pe, limit_nm=PERILUNE_NM)
+                lab = f"Fig. 5.6 walk {ps:.0f}->{pe:.0f} at R-446 t1"
+                print(line(lab, tr, ref))
+                res[lab] = tr
             if not quick:
-                for lim in (None, 0.0, 50000 * FT / NM):
-                    grid = np.arange(600.0, 3601.0, 60.0)
-                    tr = global_min(case, grid, lim)
-                    lab = f"global min t1>=600 (60s), HP2>={'none' if lim is None else f'{lim:.1f}'}"
-                    print(row_str(lab, fmt(tr)) if tr else f"  {lab}: none")
+                for lim, name in ((PERILUNE_NM, "H_P2 50,000 ft"), (None, "no H_P2 limit")):
+                    curve = over_t1(case, grid60, lim)
+                    tr = min(curve, key=lambda t: t["dVT"]) if curve else None
+                    lab = f"least dVT over (t1 60 s grid, t_A), {name}"
+                    print(line(lab, tr, ref))
+                    res[lab] = tr
+                curve = over_t1(case, grid60)
+                for g in (100.0, 200.0, 600.0):
+                    sub = [t for t in over_t1(case, np.arange(600.0, 3601.0, g))]
+                    tr = min(sub, key=lambda t: t["dVT"]) if sub else None
+                    lab = f"least dVT over (t1 {g:.0f} s grid, t_A)"
+                    print(line(lab, tr, ref))
+                    res[lab] = tr
+                for cap in (630.0, 610.0):
+                    tr = next((t for t in curve if t["dVT"] <= cap), None)
+                    lab = f"earliest t1 (60 s grid) with dVT <= {cap:.0f}"
+                    print(line(lab, tr, ref))
+                    res[lab] = tr
+                print("  least dVT over t_A against t1 (60 s grid): " +
+                      " ".join(f"{t['t1']:.0f}:{t['dVT']:.0f}" for t in curve[::3]))
+            summary.append(((fig, alpha, incl), ref, res))
+    # which criterion reproduces which row: cells within tolerance (t1 excluded where it is R-446's)
+    print("\nCells within tolerance per criterion (of phi1, dV1, HP2, HA2, phi2, dVT; and t1 where the "
+          "criterion chooses it); HP2 as printed / with Fig. 9.3's decimal point restored")
+    labels = list(summary[0][2].keys())
+    for lab in labels:
+        cells = []
+        for key, ref, res in summary:
+            tr = res.get(lab)
+            if tr is None:
+                cells.append("  -  ")
+                continue
+            keys = [k for k in KEYS if k != "t1" or "over (t1" in lab or "earliest" in lab]
+            n = sum(agree(tr, ref, keys))
+            ref2 = dict(ref, HP2=HP2_READ.get(key, ref["HP2"]))
+            n2 = sum(agree(tr, ref2, keys))
+            cells.append(f"{n}/{n2}:{len(keys)}")
+        print(f"  {lab:<46s} " + " ".join(f"{c:>7s}" for c in cells))
+    print("  (rows: " + ", ".join(f"{k[0]} a{k[1]} i{k[2]}" for k, _, _ in summary) + ")")
 
 
 if __name__ == "__main__":
