@@ -13,7 +13,7 @@
 //      as misplaced decimal points (-35, -85, -84; 25, 54, 15), see docs/emergency-launch.md.
 //   2. R-446's own (t_phi1, phi_2) evaluated by a Lambert written here (not the library's), with
 //      the CSM ahead (theta_0 > 0): Delta V_T within 15 fps of R-446's on every row, with the CSM
-//      behind off by 46-1,300 fps on 7 of 8 (ids ...at_r446_point.dvt_fps): the sign of theta_0.
+//      behind off by 24-1,320 fps on 7 of 8 (ids ...at_r446_point.dvt_fps): the sign of theta_0.
 //   3. t_phi1 itself is NOT the least Delta V_T over t1 (the 60 s measurement grid from 600 s;
 //      ids ...min_over_t1.t_phi1_s): registered as disagreements with the Delta V_T each costs.
 //
