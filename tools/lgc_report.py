@@ -493,6 +493,14 @@ def load_registry(path):
         reg = yaml.safe_load(f)
     dis = {d["id"]: d for d in reg.get("disagreements", [])}
     rep = {r["id"]: r for r in reg.get("reproduced", [])}
+    # YAML 1.1 (PyYAML) reads "1e-06" as a string where yaml-cpp reads a number: take the numbers
+    # as the C++ registry does, and name the entry whose field is not one.
+    for d in dis.values():
+        for key in ("r446_value", "measured", "band"):
+            try:
+                d[key] = float(d[key])
+            except (KeyError, TypeError, ValueError):
+                raise SystemExit(f"lgc-report: {path}: disagreement {d['id']}: {key} is not a number: {d.get(key)!r}")
     return dis, rep
 
 

@@ -1141,7 +1141,7 @@ disagreements:
     r446_value: 1.3
     measured: 0.09773588235
     difference: -1.202264118  # measured - r446_value; the check: check |ours - R-446| <= 1
-    band: 1e-06
+    band: 1.0e-06
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s); re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
