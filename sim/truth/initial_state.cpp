@@ -48,7 +48,10 @@ CartesianState injection_state(const InjectionInit& in, const MoonProfile& moon)
           .toRotationMatrix();
   // In the orbital plane: up = (cos u, sin u), the prograde horizontal = (-sin u, cos u).
   const Vector3d up(std::cos(u), std::sin(u), 0.0), horizontal(-std::sin(u), std::cos(u), 0.0);
-  return {to_mci * (r * up), to_mci * (speed * (std::cos(gamma) * horizontal + std::sin(gamma) * up))};
+  // INCL (R-446 9.2.3): the horizontal component's tangent of INCL added along the orbit normal.
+  const Vector3d normal(0.0, 0.0, 1.0);
+  const double out = std::cos(gamma) * std::tan(units::deg_to_rad(in.out_of_plane_deg));
+  return {to_mci * (r * up), to_mci * (speed * (std::cos(gamma) * horizontal + std::sin(gamma) * up + out * normal))};
 }
 
 Eigen::Matrix3d moon_fixed_to_mci(const MoonProfile& moon, double t_s) {

@@ -55,6 +55,10 @@ struct InjectionInit {
   double inclination_deg = 0.0;
   double node_deg = 0.0;
   double phase_deg = 0.0;
+  // R-446 9.2.3's INCL: "a 2 degree out-of-plane velocity component ... at injection". Added as a
+  // velocity V_co cos(alpha_co) tan(INCL) along the orbit normal (the speed grows: R-446 Fig. 9.3's
+  // H_P1/H_A1 at INCL 2, -84/116 against -85/115 at 0, show it; docs/emergency-launch.md).
+  double out_of_plane_deg = 0.0;
   template <class A> void visit(A& a) {
     a.field("altitude_ft", altitude_ft, "injection altitude above the reference radius, H_co [ft]");
     a.field("speed_fps", speed_fps, "injection speed (inertial), V_co [fps]");
@@ -65,6 +69,9 @@ struct InjectionInit {
     a.check(inclination_deg >= 0.0 && inclination_deg <= 180.0, "must be in [0, 180]");
     a.field("node_deg", node_deg, "right ascension of the ascending node from MCI +x [deg]");
     a.field("phase_deg", phase_deg, "argument of latitude of the injection point, from the node [deg]");
+    a.field("out_of_plane_deg", out_of_plane_deg,
+            "R-446 9.2.3's INCL: an added out-of-plane velocity V_co cos(alpha_co) tan(INCL) [deg]");
+    a.check(out_of_plane_deg > -45.0 && out_of_plane_deg < 45.0, "must be within (-45, 45)");
   }
 };
 
