@@ -17,10 +17,13 @@
 //    own thrust-termination dispersion is the truth's (sim.lem.thrust_termination_sigma_fps).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "lgcb/effector_cmd_t.hpp"
 #include "lgcb/truth_state_t.hpp"
+#include "lgcb/voice_pad_t.hpp"
 #include "sim/backup_gn/backup_gn_config.hpp"
 #include "sim/core/lockstep.hpp"
 #include "sim/core/time.hpp"
@@ -37,6 +40,20 @@ std::array<double, 4> burn_attitude(const double r_mci_m[3], const double v_mci_
 // and the sensed acceleration; negative when it falls beyond the frame (frame_s).
 double cutoff_in_frame_s(double remaining_mps, double accel_mps2, double frame_s);
 
+// R-446 9.2.3's Delta V1 by voice (guidance voice_pad): why the back-up G&N refuses a pad, or ""
+// to accept it. Refused: a value not finite; a number not above the last accepted (last_seq); an
+// ignition (the burn centred on t_ig_s) less than min_lead_s after the pad was read (now_s), or a
+// burn already started; |Delta V1| zero or above the budget; an arrival not after t_ig_s.
+std::string refuse_pad(const lgcb::voice_pad_t& pad, double now_s, const VoicePadBurn& cfg, int last_seq,
+                       bool burn_started);
+
+// The ascent engine's burn time for dv_fps on the checklist's stage (the rocket equation).
+double pad_burn_time_s(double dv_fps, const VoicePadBurn& cfg);
+
+// Body -> MCI attitude with body +X along u (unit, MCI); body +Y normal to u and r (any roll
+// serves). (w, x, y, z).
+std::array<double, 4> thrust_attitude(const std::array<double, 3>& u, const double r_mci_m[3]);
+
 class BackupGnComponent final : public sim::Component {
  public:
   BackupGnComponent(bus::Bus& b, const BackupGnConfig& cfg, std::uint64_t scenario_seed, time_ns frame_ns);
@@ -47,6 +64,9 @@ class BackupGnComponent final : public sim::Component {
   // The attitude error drawn for this run, in the plane (added to alpha_1) and out of it [rad].
   double pitch_error_rad() const { return pitch_error_rad_; }
   double yaw_error_rad() const { return yaw_error_rad_; }
+  // Voice pads refused (each also reported on stderr with its reason) and accepted.
+  int pads_refused() const { return pads_refused_; }
+  int pads_accepted() const { return last_seq_; }
 
  private:
   enum class Phase : std::int8_t { coast, burn, done };
@@ -56,7 +76,14 @@ class BackupGnComponent final : public sim::Component {
   time_ns t_ignition_ns_, t_attitude_ns_;
   sim::Latest<lgcb::truth_state_t> truth_;
   double pitch_error_rad_ = 0.0, yaw_error_rad_ = 0.0;
+  void take_pad(const lgcb::voice_pad_t& pad);
   Phase phase_ = Phase::coast;
+  // guidance voice_pad: the accepted pad's burn (inertial direction, goal), its pads.
+  std::vector<lgcb::voice_pad_t> pads_in_;
+  std::optional<std::array<double, 4>> pad_q_;
+  double goal_mps_ = 0.0;
+  int last_seq_ = 0, pads_refused_ = 0;
+  time_ns t_now_ns_ = 0;
   std::array<double, 3> dv_at_ignition_{};  // dv_sensed at the start of the ignition frame (no thrust before)
   double sensed_last_mps_ = 0.0;
   time_ns t_last_ns_ = 0;
