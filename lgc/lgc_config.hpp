@@ -22,6 +22,7 @@
 #include "lgc/programs/abort_config.hpp"
 #include "lgc/programs/uplink_send_config.hpp"
 #include "lgc/programs/cmc_monitor_config.hpp"
+#include "lgc/programs/cmc_backup_targeting_config.hpp"
 #include "sim/core/config.hpp"
 
 namespace lgc {
@@ -162,12 +163,13 @@ struct LgcConfig {
   programs::DskyConfig dsky;  // PINBALL's timing and the programs started by V37 (programs has pinball)
   programs::UplinkSendConfig uplink_send;  // the loads sent over the data link (programs has uplink_send)
   programs::MonitorConfig monitor;  // the CMC's comparison with the LGC (programs has cmc_monitor)
+  programs::BackupTargetingConfig backup_targeting;  // the CMC's Delta V1 for the LEM's back-up G&N (programs has cmc_backup_targeting)
   StateFault state_fault;  // the monitoring's test: the computer's state made wrong once
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send, cmc_monitor, cmc_backup_targeting [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -193,6 +195,7 @@ struct LgcConfig {
     a.child("dsky", dsky);
     a.child("uplink_send", uplink_send);
     a.child("monitor", monitor);
+    a.child("backup_targeting", backup_targeting);
     a.child("state_fault", state_fault);
     a.check(programs::check_v37(programs, dsky.v37).empty(), programs::check_v37(programs, dsky.v37));
   }

@@ -35,6 +35,11 @@ using sim::units::kFtToM;
 
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr int kStarted = 1, kImuOurs = 2, kReadRequested = 8, kReadIn = 16;
+// cmc_backup_targeting's Delta V1 taken into the navigator (R-446 9.2.3: the CMC knows the
+// correction it sent); the marks of the burn's minute dropped.
+constexpr int kManeuverTaken = 32;
+constexpr int kPadReady = 4;             // BGFLAG's (cmc_backup_targeting_program.hpp)
+constexpr std::int32_t kBurnWindowCs = 3000;  // +/- 30 s about t1: the burn (<= 27 s) and its attitude hold
 constexpr int kGroup = 5;  // the mark cycle's restart group (the CMC has no P20 to share it with)
 constexpr int kPriority = 26, kRestartPriority = 30;
 // The estimates of P20's mark cycle (mark_cycle.hpp), for the same work.
@@ -141,6 +146,20 @@ class CmcMonitor final : public CmcMonitorProgram {
 
   lo::Mu<A> mu_word() const { return A::template q<30, lo::MuDim>(mu_ * 1e-4); }
 
+  // cmc_backup_targeting's pad, if it is ready and not yet in the navigator: its t1 (cs).
+  std::optional<std::int32_t> pending_maneuver(const Erasable& e) const {
+    const ErasableVar* flag = c_.registry().find("BGFLAG");
+    const ErasableVar* tig = c_.registry().find("BGTIG");
+    if (flag == nullptr || tig == nullptr || !(flags(e, *flag) & kPadReady) || (flags(e, *flag_) & kManeuverTaken))
+      return std::nullopt;
+    return static_cast<std::int32_t>(std::lround(read_dp(e, *tig)));
+  }
+  // The navigator's state carried from t_from to t_ig and Delta V1 (BGDELV, B7 m/cs) added.
+  void take_maneuver(const Erasable& e, Nav& nav, std::int32_t t_from, std::int32_t t_ig) const {
+    if (t_ig > t_from) nav.extrapolate(t_ig - t_from);
+    nav.set_state(nav.r(), nav.v() + getv<A, 7, fx::dim::MPerCs>(e, *c_.registry().find("BGDELV")));
+  }
+
   // A state at t_cs on the words: Kepler from R (B27 m), V (B5 m/cs) at T.
   std::pair<wd::Pos<A>, wd::Vel<A>> conic_words(const Erasable& e, const ErasableVar& rv, const ErasableVar& vv,
                                                 const ErasableVar& tv, std::int32_t t_cs) const {
@@ -222,8 +241,13 @@ class CmcMonitor final : public CmcMonitorProgram {
     const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
     const auto [rcw, vcw] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_cs);
     // The LEM's estimate now: the navigator's state on a conic from its time.
-    const Nav& nav = *nav_;
-    const auto k = lo::kepler<A>(fx::rescale<27>(nav.r()), nav.v(), wd::count_word<A, 28, fx::dim::Cs>(t_cs - t_nav_cs_), mu_word());
+    Nav nav = *nav_;
+    std::int32_t t_from = t_nav_cs_;
+    if (const auto t_ig = pending_maneuver(e); t_ig && t_cs > *t_ig) {
+      take_maneuver(e, nav, t_from, *t_ig);
+      t_from = *t_ig;
+    }
+    const auto k = lo::kepler<A>(fx::rescale<27>(nav.r()), nav.v(), wd::count_word<A, 28, fx::dim::Cs>(t_cs - t_from), mu_word());
     if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
     // CALCGA: body +X = los x n, +Y = -n, so +Z (the RR's zero-angle boresight) along the line
     // of sight in the orbit plane; the RR designated through that attitude (mark_pointing.hpp, on
@@ -310,7 +334,19 @@ class CmcMonitor final : public CmcMonitorProgram {
     for (int i = 0; i < 5; ++i) cdu[i] = sp_value(e.read(at(*mcdu_, i)));
     set_flags(e, *flag_, flags(e, *flag_) & ~kReadIn);
     Nav nav = *nav_;  // committed at the step's completion
-    if (t_mark > t_nav_cs_) nav.extrapolate(t_mark - t_nav_cs_);
+    std::int32_t t_from = t_nav_cs_;
+    if (const auto t_ig = pending_maneuver(e); t_ig && t_mark > *t_ig - kBurnWindowCs) {
+      // A mark within the burn's window is not taken (the LEM thrusts; the navigator models an
+      // impulse); after it the navigator takes Delta V1 at t1 first.
+      if (t_mark < *t_ig + kBurnWindowCs) {
+        write_sp(e, *miss_, read_sp(e, *miss_) + 1);
+        return Step::done();
+      }
+      take_maneuver(e, nav, t_from, *t_ig);
+      t_from = *t_ig;
+      set_flags(e, *flag_, flags(e, *flag_) | kManeuverTaken);
+    }
+    if (t_mark > t_from) nav.extrapolate(t_mark - t_from);
     const auto [rc, vc] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_mark);
     const wd::Pos<A> r_cl = rc - nav.r();  // LEM -> CSM: the navigator's line of sight
     const wd::Frame<A> frame = wd::mark_frame<A>(r_cl, rc, vc);

@@ -16,6 +16,7 @@
 #include "lgc/programs/uplink_program.hpp"
 #include "lgc/programs/uplink_send_program.hpp"
 #include "lgc/programs/cmc_monitor_program.hpp"
+#include "lgc/programs/cmc_backup_targeting_program.hpp"
 #include "lgc/uplink/destinations.hpp"
 
 namespace lgc::programs {
@@ -36,6 +37,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"uplink",    "",            Hw::uplink,                             "",         0,          &start_uplink},
   {"uplink_send", "uplink_send", Hw::uplink_tx,                         "",         0,          &start_uplink_send},
   {"cmc_monitor", "rendezvous", Hw::cdu | Hw::effectors | Hw::rr,         "",         20,         &start_cmc_monitor},
+  {"cmc_backup_targeting", "backup_targeting", Hw::none,              "cmc_monitor", 0,        &start_cmc_backup_targeting},
 };
 // clang-format on
 
