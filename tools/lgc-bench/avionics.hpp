@@ -110,7 +110,9 @@ inline lgc::LgcConfig cmc_default_config() {
 
 // The programs the CMC can run so far (issue 16 brings the others): the data link's sender and
 // receiver, and the monitoring navigation of the LEM (lgc/programs/cmc_monitor_program.hpp).
-inline bool cmc_program_allowed(const std::string& p) { return p == "uplink_send" || p == "uplink" || p == "cmc_monitor"; }
+inline bool cmc_program_allowed(const std::string& p) {
+  return p == "uplink_send" || p == "uplink" || p == "cmc_monitor" || p == "cmc_backup_targeting";
+}
 
 struct CsmAvionics {
   // The CSM's IMU and CDUs (the same models as the LEM's, on CSM_TRUTH), fitted for the CMC's
@@ -133,7 +135,7 @@ struct CsmAvionics {
       allowed = allowed && cmc_program_allowed(p);
       monitor = monitor || p == "cmc_monitor";
     }
-    a.check(allowed, "programs may only be uplink_send, uplink and cmc_monitor (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
+    a.check(allowed, "programs may only be uplink_send, uplink, cmc_monitor and cmc_backup_targeting (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
     const std::string unfitted = lgc::programs::check_fitted(cmc.programs, cmc.bus, fitted(), "csm");
     a.check(unfitted.empty(), unfitted);
     a.check(monitor || (!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd),

@@ -30,6 +30,7 @@
 #include "tools/lgc-bench/logger.hpp"
 #include "tools/lgc-bench/nodes.hpp"
 #include "tools/lgc-bench/crew.hpp"
+#include "tools/lgc-bench/voice_pad.hpp"
 #include "tools/lgc-bench/sequencer.hpp"
 #include "tools/lgc-bench/summary.hpp"
 
@@ -269,7 +270,9 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     aj.t_ignition_s = sc.lem.lgc.landing.t_ignition_s;
     summary.judge_abort(aj);
   }
-  summary.judge_emergency_launch({sc.lem.backup_gn.enabled, sc.lem.backup_gn.t_dv1_s});
+  const bool voice_pad = sc.lem.backup_gn.enabled && sc.lem.backup_gn.guidance == sim::backup_gn::Guidance::voice_pad;
+  summary.judge_emergency_launch({sc.lem.backup_gn.enabled && !voice_pad, sc.lem.backup_gn.t_dv1_s});
+  summary.judge_backup_abort({voice_pad, sc.lem.backup_gn.pad});
   std::unique_ptr<BusLogger> logger;
   if (out.enabled() && sc.log.enabled) logger = std::make_unique<BusLogger>(b, out.partial("run.lcmlog"), sc.log, sc.frame_ns());
 
@@ -317,6 +320,13 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   if ((sc.csm.cmc.enabled && sc.csm.cmc.bus.uplink_tx) || (sc.lem.lgc.enabled && sc.lem.lgc.bus.uplink_tx)) {
     link.emplace(b, sc.data_link);
     components.push_back(&*link);
+  }
+  // The voice link from the CSM's crew to the LEM's (R-446 9.2.3), after the computers and before
+  // the back-up G&N that takes its pad.
+  std::optional<VoicePad> voice;
+  if (voice_pad) {
+    voice.emplace(b, sc.voice_pad);
+    components.push_back(&*voice);
   }
   // The LEM's back-up G&N (R-446 9.2.2), after the computers (in a udpm run, in the main process).
   std::optional<sim::backup_gn::BackupGnComponent> backup_gn;
@@ -377,7 +387,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
   lo.node = "main";
   lo.realtime_factor = sc.realtime;
   lo.stall_timeout_ms = sc.bus.stall_timeout_ms;
-  lo.stop_requested = [&summary] { return summary.impact_seen(); };
+  lo.stop_requested = [&summary] { return summary.impact_seen() || summary.backup_abort_done(); };
   lo.interrupted = [] { return StopSignals::requested(); };
   if (multi_process) lo.check_peers = [&procs] { procs.check(); };
   std::int64_t frames_done = 0;

@@ -2,6 +2,7 @@
 // A bench scenario: what to run, for how long, on which bus, with what world and hardware.
 // Loaded from YAML by the config visitor (sim/core/config.hpp); `lgc-bench scenario show` prints it
 // back with every default filled in.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "tools/ground/descent_case_section.hpp"
 #include "tools/lgc-bench/avionics.hpp"
 #include "tools/lgc-bench/data_link.hpp"
+#include "tools/lgc-bench/voice_pad.hpp"
 #include "tools/lgc-bench/channel_pattern.hpp"
 #include "tools/lgc-bench/crew_config.hpp"
 
@@ -120,6 +122,7 @@ struct Scenario {
   LemAvionics lem;
   CsmAvionics csm;
   DataLinkConfig data_link;  // the radio between the computers (data_link.hpp)
+  VoicePadConfig voice_pad;  // the CSM crew reading the CMC's pad to the LEM's (voice_pad.hpp)
   std::vector<SequenceStep> sequence;
   std::vector<CrewAction> crew;  // the LEM crew's abort pushbuttons (crew_config.hpp)
   ground::AscentCaseSection ascent_case;  // applied after reading (tools/ground/ascent_case_section.hpp)
@@ -162,6 +165,7 @@ struct Scenario {
     a.child("csm", csm);
     a.check_struct(!csm.rr.enabled || sim.lem.enabled, "csm.rr tracks the LEM: the scenario has no LEM");
     a.child("data_link", data_link);
+    a.child("voice_pad", voice_pad);
     a.list("sequence", sequence);  // steps after the end of the run are never reached
     for (const auto& st : sequence) {
       a.check_struct(!(st.vehicle == SequenceVehicle::lem && lem.lgc.enabled && lem.lgc.bus.publish_effectors),
@@ -173,8 +177,18 @@ struct Scenario {
     if (lem.backup_gn.enabled) {
       a.check_struct(sim.lem.enabled && sim.lem.initial != sim::LemInitial::on_surface,
                      "lem.backup_gn flies Delta V_1 after injection: sim.lem must start in flight (initial: injection, state or orbit)");
-      a.check_struct(lem.backup_gn.t_dv1_s - lem.backup_gn.ignition_lead_s < duration_s,
-                     "lem.backup_gn.t_dv1_s: the ignition (t_dv1_s - ignition_lead_s) is beyond duration_s");
+      if (lem.backup_gn.guidance == sim::backup_gn::Guidance::horizontal)
+        a.check_struct(lem.backup_gn.t_dv1_s - lem.backup_gn.ignition_lead_s < duration_s,
+                       "lem.backup_gn.t_dv1_s: the ignition (t_dv1_s - ignition_lead_s) is beyond duration_s");
+      // R-446 9.2.3: the CSM computes the correction; its CMC must run the targeting.
+      if (lem.backup_gn.guidance == sim::backup_gn::Guidance::voice_pad) {
+        const auto& p = csm.cmc.programs;
+        a.check_struct(sim.csm.enabled && csm.cmc.enabled && std::find(p.begin(), p.end(), "cmc_backup_targeting") != p.end(),
+                       "lem.backup_gn.guidance voice_pad: the pad is the CMC's: fly csm.cmc with program cmc_backup_targeting");
+        if (csm.cmc.enabled)
+          a.check_struct(csm.cmc.backup_targeting.t1_s - csm.cmc.backup_targeting.lead_s < duration_s,
+                         "csm.cmc.backup_targeting.t1_s: the pad (t1_s - lead_s) is computed after duration_s");
+      }
     }
     a.list("crew", crew);  // the LEM crew's abort actions (crew_config.hpp)
     a.check_struct(crew.empty() || sim.lem.enabled, "crew: the crew is the LEM's: the scenario has no LEM");

@@ -20,6 +20,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     landing_.on_lem(m);
     abort_.on_lem(m);
     emergency_.on_lem(m);
+    backup_abort_.on_lem(m);
     rendezvous_.on_lem(m);
     terminal_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
@@ -35,10 +36,15 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     ascent_.on_csm(m);
     abort_.on_csm(m);
     terminal_.on_csm(m);
+    backup_abort_.on_csm(m);
   });
+  b.subscribe<lgcb::voice_pad_t>("LEM_VOICE_PAD", [this](const lgcb::voice_pad_t& m) { backup_abort_.on_voice_pad(m); });
   b.subscribe<lgcb::touchdown_t>("LEM_TOUCHDOWN", [this](const lgcb::touchdown_t& m) { touchdown_.on_touchdown(m); });
   b.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { on_downlink(m); });
-  b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) { csm_cmc_.on_downlink(m); });
+  b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) {
+    csm_cmc_.on_downlink(m);
+    backup_abort_.on_cmc_downlink(m);
+  });
 }
 
 bool SummaryRecorder::ready(std::int64_t frame) const {
@@ -111,7 +117,7 @@ nlohmann::ordered_json SummaryRecorder::state_json(const lgcb::truth_state_t& m)
 nlohmann::ordered_json SummaryRecorder::summary() const {
   nlohmann::ordered_json j;
   j["moon_profile"] = moon_.name;
-  j["end_reason"] = impact_ ? "surface_impact" : "duration";
+  j["end_reason"] = impact_ ? "surface_impact" : backup_abort_.done() ? "arrival" : "duration";
   nlohmann::ordered_json vehicles = nlohmann::ordered_json::object();
   for (const auto& [name, t] : {std::pair<const char*, const Track*>{"lem", &lem_}, {"csm", &csm_}}) {
     if (!t->first) continue;
@@ -124,6 +130,7 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
   if (abort_.enabled()) j["lem_abort"] = abort_.json();
   if (touchdown_.enabled()) j["lem_touchdown"] = touchdown_.json();
   if (emergency_.enabled()) j["lem_emergency_launch"] = emergency_.json();
+  if (backup_abort_.enabled()) j["lem_backup_abort"] = backup_abort_.json();
   if (rendezvous_.enabled()) {
     j["lem_rendezvous"] = rendezvous_.json();
     if (terminal_.enabled()) j["lem_rendezvous"]["terminal"] = terminal_.json();

@@ -17,6 +17,7 @@
 #include "sim/truth/moon.hpp"
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/abort_report.hpp"
+#include "tools/lgc-bench/backup_abort_report.hpp"
 #include "tools/lgc-bench/emergency_launch_report.hpp"
 #include "tools/lgc-bench/landing_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
@@ -59,6 +60,9 @@ class SummaryRecorder final : public sim::Component {
   // Judge R-446 9.2.2's emergency launch (summary.json `lem_emergency_launch`), when the back-up
   // G&N flies Delta V_1.
   void judge_emergency_launch(const EmergencyLaunchJudge& j) { emergency_ = EmergencyLaunchReport(j, moon_); }
+  // Judge R-446 9.2.3.1's first correction flown from the CSM's voice pad (`lem_backup_abort`).
+  void judge_backup_abort(const BackupAbortJudge& j) { backup_abort_ = BackupAbortReport(j, moon_); }
+  bool backup_abort_done() const { return backup_abort_.done(); }
   // The summary, keys with their unit as a suffix (R-446 units: ft, fps, lb, s).
   nlohmann::ordered_json summary() const;
 
@@ -97,6 +101,7 @@ class SummaryRecorder final : public sim::Component {
   AscentReport ascent_;
   LandingReport landing_{{}, {}};
   AbortReport abort_{{}, {}};
+  BackupAbortReport backup_abort_{{}, {}};  // R-446 9.2.3.1 (lem_backup_abort)
   EmergencyLaunchReport emergency_{{}, {}};  // R-446 9.2.2 (lem_emergency_launch), truth only
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG
