@@ -56,6 +56,12 @@ class BackupTargeting {
     phi2_ = alloc("BGPHI2", 2, 0, "rev");
     tnav_ = alloc("BGTNAV", 2, 28, "cs");
     trials_ = alloc("BGTRIAL", 1, 14, "");
+    r1_ = alloc("BGR1", 6, 27, "m");
+    v1_ = alloc("BGV1", 6, 7, "m/cs");
+    sigp_ = alloc("BGSIGP", 2, 24, "m");
+    sigv_ = alloc("BGSIGV", 2, 7, "m/cs");
+    cmsigp_ = need("CMSIGP");
+    cmsigv_ = need("CMSIGV");
     rlem_ = need("CMRLEM");
     vlem_ = need("CMVLEM");
     tmark_ = need("CMTMARK");
@@ -106,6 +112,11 @@ class BackupTargeting {
     p.dt_csm = t1 - get<A, 28, dim::Cs>(e, *tcsm_);
     t_nav_ = t_nav;
     t1_ = t1;
+    // What the pad was computed from, for the downlink: the LEM at t1 and the filter's sigmas.
+    putv<A>(e, *r1_, lem.r);
+    putv<A>(e, *v1_, lem.v);
+    put<A>(e, *sigp_, get<A, 24, dim::M>(e, *cmsigp_));
+    put<A>(e, *sigv_, get<A, 7, dim::MPerCs>(e, *cmsigv_));
     return p;
   }
 
@@ -165,7 +176,7 @@ class BackupTargeting {
   BackupTargetingConfig cfg_;
   double mu_;
   const ErasableVar *flag_, *seq_, *tig_, *delv_, *dv1_, *dv2_, *dvt_, *tarr_, *phi2_, *tnav_, *trials_;
-  const ErasableVar *rlem_, *vlem_, *tmark_, *rcsm_, *vcsm_, *tcsm_;
+  const ErasableVar *rlem_, *vlem_, *tmark_, *rcsm_, *vcsm_, *tcsm_, *r1_, *v1_, *sigp_, *sigv_, *cmsigp_, *cmsigv_;
   std::optional<lt::AbortAimProblem<A>> problem_;
   lt::AbortAimOutcome<A> best_;
   Clock t_nav_{}, t1_{};
@@ -197,6 +208,10 @@ std::unique_ptr<Started> start_cmc_backup_targeting(StartContext& ctx) {
   list.add(reg, {"BGPHI2", "BGPHI2", 0, true, 360.0, "deg"});
   list.add(reg, {"BGTNAV", "BGTNAV", 0, true, downlink::kSPerCs, "s"});
   list.add(reg, {"BGTRIAL", "BGTRIAL", 0, false, 1.0, "-"});
+  list.add_vector(reg, "BGR1", downlink::kFtPerM, "ft");
+  list.add_vector(reg, "BGV1", downlink::kFpsPerMPerCs, "fps");
+  list.add(reg, {"BGSIGP", "BGSIGP", 0, true, downlink::kFtPerM, "ft"});
+  list.add(reg, {"BGSIGV", "BGSIGV", 0, true, downlink::kFpsPerMPerCs, "fps"});
   return s;
 }
 

@@ -28,6 +28,8 @@
 //   BGPHI2    DP     B0 rev       phi_2, the central angle from the LEM at t1 to the aim point
 //   BGTNAV    DP     B28 cs       the time of the navigated state the pad was computed from
 //   BGTRIAL   SP     B14          Fig. 5.6 trials of the two walks
+//   BGR1, BGV1  DP x3  B27 m, B7 m/cs  the LEM at t1 as the search took it (the estimate's conic)
+//   BGSIGP, BGSIGV  DP  B24 m, B7 m/cs  cmc_monitor's sigmas (CMSIGP, CMSIGV) at BGTNAV
 // Alarms (the bench's codes): 1640 no aim point within the budget and the perilune limit; 1641 no
 // LEM estimate (no marks yet) or its Kepler failed. No restart group: a restart during the search
 // loses the pad (docs/emergency-launch.md, what is left).

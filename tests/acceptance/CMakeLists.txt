@@ -61,6 +61,11 @@ foreach(src ${LGCB_ACCEPT_BACKUP_ABORT_TESTS})
   target_link_libraries(${name} PRIVATE lgcb::ground lgcb_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
 endforeach()
+# The same rows flown in the loop (the CMC, the voice pad, the back-up G&N on lgcb::runner).
+if(TARGET test_backup_abort_fig9_3_loop)
+  target_link_libraries(test_backup_abort_fig9_3_loop PRIVATE lgcb::runner)
+  target_compile_definitions(test_backup_abort_fig9_3_loop PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 # ---- end back-up G&N aborts ----
 
 # ---- powered ascent flown by the LGC on the bench (P12 on lgcb::runner) ----

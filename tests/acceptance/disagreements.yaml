@@ -2071,6 +2071,149 @@ disagreements:
     arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
     cause: "R-446 does not say how t_phi1 was chosen (9.2.3: at least 10 min of tracking, Delta V_T within 630 fps). Our least Delta V_T over t1 (600-3600 s on the 60 s radar-measurement grid, the Secs. 5.4/8.2 search at each t1, perilune >= 50,000 ft, budget 630 fps) is at 1380 s: 549.2 fps, phi_2 302.0 deg, against 577.5 fps at R-446's 1200 s (28.3 fps more; R-446 prints 578). At R-446's t_phi1 the same search reproduces the row (ids fig9_4.aco6_incl2.*). No criterion tried reproduces all eight t_phi1 (tools/proto/fig9_3_backup_abort.py: least Delta V_T with t1 on 60, 100, 200 or 600 s grids, perilune limit none / 0 / 30,000 / 50,000 ft, the earliest t1 with Delta V_T <= 630 or <= 610 fps); the 600 s grid gives 2 of 8 (Fig. 9.4 alpha_co 3 and 6 / INCL 2)."
     docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
+  - id: fig9_3.aco0_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+    units: "fps"
+    r446_value: 450
+    measured: 433.1152079
+    difference: -16.8848  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.0043
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "The flown Delta V_T is the sensed Delta V1 plus the truth's LEM-CSM velocity difference at the CMC's t_A, where the LEM misses the CSM by 2.80 nm (the CMC's navigation error at its pad, R-446 9.2.3.1's 3-4 nm): the velocity difference there is not the planned Delta V2 (planned 299.6 fps, found 286.8). R-446's later corrections for such a miss (16.9 fps for its 3.9 nm, 9.2.3.1) are not flown. The CMC's own Delta V_T (fig9_3.aco0_incl0.dvt_fps.loop) is within tolerance."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco3_incl0.h_p2_nm.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 2.5
+    measured: 26.61502067
+    difference: +24.1150  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00027
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "Read as a decimal-point misprint (25, 54, 15 nm; see fig9_3.aco3_incl0.h_p2_nm, the double harness's entry): R-446 9.2.3 holds the perilune after Delta V1 at or above 50,000 ft (8.2 nm). In the loop ours is the harness's 26.28 nm moved by the CMC's navigation error at its pad (its LEM at t1 978 ft, 1.1 fps off the exact coast)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl0.h_p2_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 5.4
+    measured: 53.54520913
+    difference: +48.1452  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00054
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "Read as a decimal-point misprint (25, 54, 15 nm; see fig9_3.aco6_incl0.h_p2_nm, the double harness's entry): R-446 9.2.3 holds the perilune after Delta V1 at or above 50,000 ft (8.2 nm). In the loop ours is the harness's 53.11 nm moved by the CMC's navigation error at its pad (its LEM at t1 616 ft, 0.7 fps off the exact coast)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+    units: "fps"
+    r446_value: 408
+    measured: 424.5867349
+    difference: +16.5867  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.0042
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "The flown Delta V_T is the sensed Delta V1 plus the truth's LEM-CSM velocity difference at the CMC's t_A, where the LEM misses the CSM by 3.44 nm (the CMC's navigation error at its pad, R-446 9.2.3.1's 3-4 nm): the velocity difference there is not the planned Delta V2 (planned 138.5 fps, found 155.6). R-446's later corrections for such a miss (16.9 fps for its 3.9 nm, 9.2.3.1) are not flown. The CMC's own Delta V_T (fig9_3.aco6_incl0.dvt_fps.loop) is within tolerance."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl2.h_p2_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 1.5
+    measured: 34.26767327
+    difference: +32.7677  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00034
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "Read as a decimal-point misprint (25, 54, 15 nm; see fig9_3.aco6_incl2.h_p2_nm, the double harness's entry): R-446 9.2.3 holds the perilune after Delta V1 at or above 50,000 ft (8.2 nm). In the loop ours is the harness's 31.96 nm moved by the CMC's navigation error at its pad (its LEM at t1 3,654 ft, 6.1 fps off the exact coast). Ours is also the search's minimum at phi_2 86 deg, not R-446's 52 (fig9_3.aco6_incl2.phi_2_deg)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl2.h_a2_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 81
+    measured: 79.13026075
+    difference: -1.8697  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00079
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "At R-446's t_phi1 600 s the CMC's pad is computed at 100 s (the search needs ~330 s of the CMC's cycles, lead_s 500) from one mark (60.6 s): its LEM at t1 is 3,654 ft / 6.1 fps off the exact coast, and its Delta V1 8.2 fps above the double harness's (417.5). The orbit after it has H_A2 79.1 nm against the harness's 80.4 (reproduced there, fig9_3.aco6_incl2.h_a2_nm)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl2.phi_2_deg.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+    units: "deg"
+    r446_value: 52
+    measured: 86.43942654
+    difference: +34.4394  # measured - r446_value; the check: |ours - R-446| <= 5
+    band: 0.00086
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "At R-446's t_phi1 600 s the CMC's pad is computed at 100 s (the search needs ~330 s of the CMC's cycles, lead_s 500) from one mark (60.6 s): its LEM at t1 is 3,654 ft / 6.1 fps off the exact coast, and its Delta V1 8.2 fps above the double harness's (417.5). phi_2 itself is the harness's (86.0 deg against R-446's 52, fig9_3.aco6_incl2.phi_2_deg: not traced)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl2.dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+    units: "fps"
+    r446_value: 563
+    measured: 540.1612267
+    difference: -22.8388  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.0054
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "At R-446's t_phi1 600 s the CMC's pad is computed at 100 s (the search needs ~330 s of the CMC's cycles, lead_s 500) from one mark (60.6 s): its LEM at t1 is 3,654 ft / 6.1 fps off the exact coast, and its Delta V1 8.2 fps above the double harness's (417.5). Delta V_T 540.2 against the harness's 533.7, itself 29 fps below R-446's 563 (fig9_3.aco6_incl2.dvt_fps: R-446's own point phi_2 52 deg costs 31.6 fps more than our minimum; not traced)."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_3.aco6_incl2.flown_dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+    units: "fps"
+    r446_value: 563
+    measured: 541.820618
+    difference: -21.1794  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.0054
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "At R-446's t_phi1 600 s the CMC's pad is computed at 100 s (the search needs ~330 s of the CMC's cycles, lead_s 500) from one mark (60.6 s): its LEM at t1 is 3,654 ft / 6.1 fps off the exact coast, and its Delta V1 8.2 fps above the double harness's (417.5). The CMC's Delta V_T (540.2) is below R-446's as the harness's is (533.7, fig9_3.aco6_incl2.dvt_fps), and the flown one adds the truth's velocity difference at t_A with a 3.4 nm miss."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_4.aco6_incl2.h_p2_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 15
+    measured: 13.89350414
+    difference: -1.1065  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00014
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "The double harness gives 14.24 nm (within R-446's 15 +/- 1, fig9_4.aco6_incl2.h_p2_nm reproduced); the loop's CMC computes its pad from a LEM 1,838 ft / 0.7 fps off the exact coast at t1, and its Delta V1 vector 0.8 fps from the double search on its own state (the flat minimum): the perilune after the burn moves 0.35 nm, to 13.89."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: fig9_4.aco6_incl2.h_a2_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+    units: "nm"
+    r446_value: 109
+    measured: 100.867859
+    difference: -8.1321  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.001
+    noise: deterministic
+    band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
+    run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
+    cause: "As the double harness (100.88 nm against 109, fig9_4.aco6_incl2.h_a2_nm: not traced; no INCL reading gives 109 nm); the loop gives the same to 0.02 nm."
+    docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
 reproduced:
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
@@ -3044,3 +3187,109 @@ reproduced:
     r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
   - id: fig9_4.aco6_incl2.at_r446_point.dvt_fps
     r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T at R-446's own (t_phi1, phi_2), CSM ahead"
+  - id: fig9_3.aco0_incl0.phi_1_deg.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_3.aco0_incl0.dv1_fps.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_3.aco0_incl0.h_p2_nm.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_3.aco0_incl0.h_a2_nm.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_3.aco0_incl0.phi_2_deg.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco0_incl0.dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco0_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_3.aco3_incl0.phi_1_deg.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_3.aco3_incl0.dv1_fps.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_3.aco3_incl0.h_a2_nm.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_3.aco3_incl0.phi_2_deg.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco3_incl0.dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco3_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+  - id: fig9_3.aco3_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.3, alpha_co 3 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_3.aco6_incl0.phi_1_deg.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_3.aco6_incl0.dv1_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_3.aco6_incl0.h_a2_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_3.aco6_incl0.phi_2_deg.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco6_incl0.dvt_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_3.aco6_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_3.aco6_incl2.phi_1_deg.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_3.aco6_incl2.dv1_fps.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_3.aco6_incl2.miss_at_t_a_nm.loop
+    r446: "Fig. 9.3, alpha_co 6 deg, INCL 2 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_4.aco0_incl0.phi_1_deg.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_4.aco0_incl0.dv1_fps.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_4.aco0_incl0.h_p2_nm.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco0_incl0.h_a2_nm.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco0_incl0.phi_2_deg.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco0_incl0.dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco0_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+  - id: fig9_4.aco0_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.4, alpha_co 0 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_4.aco3_incl0.phi_1_deg.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_4.aco3_incl0.dv1_fps.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_4.aco3_incl0.h_p2_nm.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco3_incl0.h_a2_nm.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco3_incl0.phi_2_deg.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco3_incl0.dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco3_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+  - id: fig9_4.aco3_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.4, alpha_co 3 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_4.aco6_incl0.phi_1_deg.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_4.aco6_incl0.dv1_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl0.h_p2_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, perilune after Delta V1, H_P2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco6_incl0.h_a2_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, apolune after Delta V1, H_A2 (the truth after the back-up G&N's burn), in the loop"
+  - id: fig9_4.aco6_incl0.phi_2_deg.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl0.dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl0.flown_dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+  - id: fig9_4.aco6_incl0.miss_at_t_a_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 0 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: fig9_4.aco6_incl2.phi_1_deg.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, central angle injection to Delta V1, phi_1 (the truth), in the loop"
+  - id: fig9_4.aco6_incl2.dv1_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, first midcourse correction Delta V1 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl2.phi_2_deg.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, central angle Delta V1 to intercept, phi_2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl2.dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T = Delta V1 + Delta V2 (the CMC's pad), in the loop"
+  - id: fig9_4.aco6_incl2.flown_dvt_fps.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
+  - id: fig9_4.aco6_incl2.miss_at_t_a_nm.loop
+    r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"

@@ -149,6 +149,10 @@ nlohmann::ordered_json BackupAbortReport::json() const {
   j["cmc_pad_shown_s"] = pad_shown_s_;
   j["cmc_t_nav_s"] = value_of(p, "BGTNAV");
   j["cmc_trials"] = value_of(p, "BGTRIAL");
+  j["cmc_sigma_pos_ft"] = value_of(p, "BGSIGP");
+  j["cmc_sigma_vel_fps"] = value_of(p, "BGSIGV");
+  j["cmc_r1_mci_ft"] = {value_of(p, "BGR1.x"), value_of(p, "BGR1.y"), value_of(p, "BGR1.z")};
+  j["cmc_v1_mci_fps"] = {value_of(p, "BGV1.x"), value_of(p, "BGV1.y"), value_of(p, "BGV1.z")};
   j["cmc_t1_s"] = value_of(p, "BGTIG");
   j["cmc_dv1_mci_fps"] = {value_of(p, "BGDELV.x"), value_of(p, "BGDELV.y"), value_of(p, "BGDELV.z")};
   j["cmc_dv1_fps"] = value_of(p, "BGDV1");
