@@ -31,10 +31,14 @@ std::string read_text(const fs::path& p) {
 }
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-// Each test is its own process (gtest_discover_tests) in the same directory, two at once under
-// ctest -j2: the files a test writes carry its name, or one test's scenario is another's.
+// Each test is its own process (gtest_discover_tests), two at once under ctest -j2: the files a
+// test writes carry its name, or one test's scenario is another's. They go to the temp
+// directory, never to whatever directory the binary was started from (a run from the source
+// root once committed them).
 std::string own(const std::string& stem) {
-  return stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return (fs::temp_directory_path() /
+          (std::string("lgcb_") + stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+      .string();
 }
 
 // A run of `args` into an output folder that holds a finished earlier run (a sentinel

@@ -1,3 +1,0 @@
-duration_s: 10
-name: a
-duration_s: 20
