@@ -7,6 +7,7 @@ add_library(lgcb_truth
   rcs.cpp
   attitude.cpp
   initial_state.cpp
+  serial_ops.cpp
   sundials_state.cpp
   cvode_integrator.cpp
   erk_integrator.cpp

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/truth/serial_ops.hpp"
+
 namespace sim {
 
 SundialsState::SundialsState(const IntegratorConfig& config) {
@@ -10,6 +12,10 @@ SundialsState::SundialsState(const IntegratorConfig& config) {
   y_ = N_VNew_Serial(kStateSize, ctx_);
   atol_ = N_VNew_Serial(kStateSize, ctx_);
   if (!y_ || !atol_) throw std::runtime_error("sim: N_VNew_Serial failed");
+  // Before any solver clones y_: every vector CVODE/ARKODE work on gets the compiled kernels
+  // (bit-identical to the library's, serial_ops.hpp says why).
+  install_serial_ops(y_);
+  install_serial_ops(atol_);
   double* a = N_VGetArrayPointer(atol_);
   for (int i = 0; i < 3; ++i) a[i] = config.atol_position_m;
   for (int i = 3; i < 6; ++i) a[i] = config.atol_velocity_mps;

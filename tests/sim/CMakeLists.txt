@@ -8,7 +8,8 @@ add_executable(test_sim
   test_config.cpp
   test_attitude.cpp
   test_state_dispersion.cpp
-  test_touchdown.cpp)
+  test_touchdown.cpp
+  test_serial_ops.cpp)
 target_link_libraries(test_sim PRIVATE lgcb::truth lgcb::config GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_sim)
 

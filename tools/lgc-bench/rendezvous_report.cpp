@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 
 #include "sim/core/time.hpp"
@@ -25,8 +24,8 @@ void RendezvousReport::on_downlink(const lgcb::lgc_downlink_t& d) {
   // Without P20 on the list nothing here applies: look before building the name map, so that a
   // run without P20 allocates nothing per downlink (tests/tools/test_runner_no_alloc.cpp).
   if (std::none_of(d.names.begin(), d.names.end(), [](const std::string& n) { return n == "MARKCNT"; })) return;
-  std::map<std::string, double> v;
-  for (int i = 0; i < d.n_values; ++i) v[d.names[static_cast<std::size_t>(i)]] = d.values[static_cast<std::size_t>(i)];
+  values_.bind(d);
+  const DownlinkValues& v = values_;
   if (!v.count("MARKCNT")) return;
   seen_ = true;
   misses_ = static_cast<int>(v["MARKMISS"]);

@@ -17,6 +17,7 @@
 
 #include "lgcb/lgc_downlink_t.hpp"
 #include "lgcb/truth_state_t.hpp"
+#include "tools/lgc-bench/downlink_values.hpp"
 
 namespace bench {
 
@@ -55,6 +56,7 @@ class RendezvousReport {
   };
   static constexpr std::size_t kPast = 1024;
   std::array<TruthAt, kPast> past_{};
+  DownlinkValues values_;  // this downlink's values by name
   bool seen_ = false;
   int marks_ = 0, misses_ = 0;
   struct RrEvent {
