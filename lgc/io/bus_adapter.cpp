@@ -33,7 +33,10 @@ constexpr Counter kPipaOrder[3] = {Counter::kPipaX, Counter::kPipaY, Counter::kP
 }  // namespace
 
 BusAdapter::BusAdapter(bus::Bus& b, Computer& c, BusAdapterConfig cfg)
-    : bus_(b), computer_(c), cfg_(std::move(cfg)), name_(cfg_.vehicle + "_LGC"), clock_(b, "FRAME_CLOCK"),
+    : bus_(b), computer_(c), cfg_(std::move(cfg)), name_(cfg_.vehicle + "_LGC"),
+      ch_uplink_tx_(cfg_.vehicle + "_UPLINK_TX"), ch_dsky_display_(cfg_.vehicle + "_DSKY_DISPLAY"),
+      ch_cdu_drive_(cfg_.vehicle + "_CDU_DRIVE"), ch_effectors_(cfg_.vehicle + "_EFFECTORS"),
+      ch_rr_cmd_(cfg_.vehicle + "_RR_CMD"), ch_lr_cmd_(cfg_.vehicle + "_LR_CMD"), clock_(b, "FRAME_CLOCK"),
       cdu_(b, cfg_.vehicle + "_CDU"), imu_(b, cfg_.vehicle + "_IMU"), actuation_(b, cfg_.vehicle + "_CDU_ACTUATION") {
 #ifdef LGCB_HAVE_RR_DATA
   bus_.subscribe<lgcb::rr_data_t>(cfg_.vehicle + "_RR_DATA", [this](const lgcb::rr_data_t& m) {
@@ -163,7 +166,7 @@ void BusAdapter::publish_uplink_tx(const lgcb::frame_clock_t& clock) {
   m.seq = ++uplink_tx_seq_;
   m.n_words = static_cast<std::int16_t>(m.word.size());
   uplink_words_out_ += m.n_words;
-  bus_.publish(cfg_.vehicle + "_UPLINK_TX", m);
+  bus_.publish(ch_uplink_tx_, m);
 }
 
 void BusAdapter::publish_dsky(const lgcb::frame_clock_t& clock) {
@@ -212,7 +215,7 @@ void BusAdapter::publish_dsky(const lgcb::frame_clock_t& clock) {
   d.tracker = x.tracker;
   d.alt = x.alt;
   d.vel = x.vel;
-  bus_.publish(cfg_.vehicle + "_DSKY_DISPLAY", d);
+  bus_.publish(ch_dsky_display_, d);
 }
 
 void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
@@ -227,7 +230,7 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   d.rr_drive_enabled = ch.test(chan::kEnableRrErrorCounters);
   d.rr_error_counts[0] = computer_.take_drive_pulses(Counter::kOptXCmd);
   d.rr_error_counts[1] = computer_.take_drive_pulses(Counter::kOptYCmd);
-  bus_.publish(cfg_.vehicle + "_CDU_DRIVE", d);
+  bus_.publish(ch_cdu_drive_, d);
   if (cfg_.publish_rr_cmd) publish_rr_cmd(clock);
   if (cfg_.publish_lr_cmd) publish_lr_cmd(clock);
 
@@ -258,7 +261,7 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   } else {
     e.q_cmd_body_to_mci[0] = 1.0;
   }
-  bus_.publish(cfg_.vehicle + "_EFFECTORS", e);
+  bus_.publish(ch_effectors_, e);
 }
 
 void BusAdapter::publish_rr_cmd([[maybe_unused]] const lgcb::frame_clock_t& clock) {
@@ -288,7 +291,7 @@ void BusAdapter::publish_rr_cmd([[maybe_unused]] const lgcb::frame_clock_t& cloc
   c.range_scale = 0;
   c.read_quantity = rr_read_quantity_;
   c.read_seq = rr_read_seq_;
-  bus_.publish(cfg_.vehicle + "_RR_CMD", c);
+  bus_.publish(ch_rr_cmd_, c);
 #endif
 }
 
@@ -316,7 +319,7 @@ void BusAdapter::publish_lr_cmd([[maybe_unused]] const lgcb::frame_clock_t& cloc
   c.antenna_position = position;
   c.read_quantity = lr_read_quantity_;
   c.read_seq = lr_read_seq_;
-  bus_.publish(cfg_.vehicle + "_LR_CMD", c);
+  bus_.publish(ch_lr_cmd_, c);
 #endif
 }
 

@@ -3,6 +3,8 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <exception>
 #include <map>
 #include <optional>
@@ -29,21 +31,65 @@ struct Bus::Impl {
   struct Sub {
     std::regex pattern;
     RawHandler handler;
+    const TypeOps* ops = nullptr;  // a typed subscription's type (queued_as_object), else nullptr
   };
+  std::vector<std::uint8_t> encoded;  // a queued object's bytes, made at delivery
   struct Queued {
     int channel_id;
     std::size_t offset;
     int size;
+    const TypeOps* ops = nullptr;  // publish<M> on memq: the object's type, the object at
+    std::size_t obj_offset = 0;    // obj_offset (no bytes queued) and its t_ns
+    std::int64_t t_ns = 0;
   };
   bool in_process = false;
   std::vector<Sub> subs;
   std::vector<std::string> channels;                       // channel id -> name
   std::unordered_map<std::string, int> channel_ids;        // name -> id
   std::vector<std::vector<int>> routes;                    // channel id -> subscription indices
-  std::vector<std::uint8_t> queue_bytes, delivering_bytes;
+  // The queued messages' bytes, back to back. Appending is a memcpy into storage that only
+  // grows (vector::insert's general range path cost more than the copy itself).
+  struct Bytes {
+    std::vector<std::uint8_t> buf;
+    std::size_t used = 0;
+    std::size_t append(const void* p, std::size_t n) {
+      const std::size_t off = used;
+      if (off + n > buf.size()) buf.resize(std::max(2 * buf.size(), off + n));
+      std::memcpy(buf.data() + off, p, n);
+      used = off + n;
+      return off;
+    }
+    const std::uint8_t* data() const { return buf.data(); }
+    void clear() { used = 0; }
+    void swap(Bytes& o) {
+      buf.swap(o.buf);
+      std::swap(used, o.used);
+    }
+  };
+  Bytes queue_bytes, delivering_bytes;
   std::vector<Queued> queue, delivering;
 
+  // The last ids looked up, by where the caller's name is: publishers name their channel with
+  // the same string each frame, so a hit costs a pointer and a length compare and one memcmp
+  // against the interned name (never trusted on the address alone: a name on the stack, or one
+  // that changed, misses and goes to the table).
+  struct Cached {
+    const char* where = nullptr;
+    std::size_t size = 0;
+    int id = -1;
+  };
+  static constexpr std::size_t kCache = 64;
+  std::array<Cached, kCache> cache{};
   int channel_id(const std::string& name) {
+    Cached& c = cache[((reinterpret_cast<std::uintptr_t>(name.data()) >> 3) ^ name.size()) % kCache];
+    if (c.where == name.data() && c.size == name.size() &&
+        std::memcmp(channels[static_cast<std::size_t>(c.id)].data(), name.data(), name.size()) == 0)
+      return c.id;
+    const int id = lookup_channel(name);
+    c = {name.data(), name.size(), id};
+    return id;
+  }
+  int lookup_channel(const std::string& name) {
     auto it = channel_ids.find(name);
     if (it != channel_ids.end()) return it->second;
     const int id = static_cast<int>(channels.size());
@@ -58,9 +104,14 @@ struct Bus::Impl {
   bool routed(const std::string& channel) { return !routes[static_cast<std::size_t>(channel_id(channel))].empty(); }
   void enqueue(const std::string& channel, const std::uint8_t* p, int size) {
     const int id = channel_id(channel);
-    const std::size_t off = queue_bytes.size();
-    queue_bytes.insert(queue_bytes.end(), p, p + size);
+    const std::size_t off = queue_bytes.append(p, static_cast<std::size_t>(size));
     queue.push_back({id, off, size});
+  }
+  void enqueue_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns, const TypeOps* ops) {
+    const int id = channel_id(channel);
+    // Read back with memcpy (bus.hpp's subscribe): no alignment needed.
+    const std::size_t off = queue_bytes.append(obj, static_cast<std::size_t>(obj_size));
+    queue.push_back({id, 0, 0, ops, off, t_ns});
   }
 
   // --- liblcm (lcm-memq://, file://) ---
@@ -133,10 +184,11 @@ struct Bus::Impl {
 Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
   if (url == kInProcess || url.rfind(kUdpm, 0) == 0) {
     impl_->in_process = url == kInProcess;
+    typed_delivery_ = impl_->in_process;
     impl_->queue.reserve(256);
     impl_->delivering.reserve(256);
-    impl_->queue_bytes.reserve(1 << 16);
-    impl_->delivering_bytes.reserve(1 << 16);
+    impl_->queue_bytes.buf.resize(1 << 16);
+    impl_->delivering_bytes.buf.resize(1 << 16);
     if (!impl_->in_process) impl_->udpm = std::make_unique<UdpmSocket>(url);
     return;
   }
@@ -149,6 +201,11 @@ Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
 }
 
 Bus::~Bus() = default;
+
+void Bus::publish_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns,
+                         const TypeOps* ops) {
+  impl_->enqueue_object(channel, obj, obj_size, t_ns, ops);
+}
 
 bool Bus::in_process() const { return impl_->in_process; }
 bool Bus::framed() const { return impl_->udpm != nullptr; }
@@ -206,6 +263,10 @@ void Bus::publish_raw(const std::string& channel, const void* data, int size) {
 }
 
 void Bus::subscribe_raw(const std::string& channel_pattern, RawHandler handler) {
+  subscribe_tagged(channel_pattern, std::move(handler), nullptr);
+}
+
+void Bus::subscribe_tagged(const std::string& channel_pattern, RawHandler handler, const TypeOps* ops) {
   if (impl_->lcm) {
     impl_->lcm_subs.push_back(std::make_unique<Impl::LcmHandler>(Impl::LcmHandler{impl_.get(), std::move(handler)}));
     impl_->lcm->subscribeFunction(channel_pattern, &Impl::on_lcm, impl_->lcm_subs.back().get());
@@ -219,7 +280,7 @@ void Bus::subscribe_raw(const std::string& channel_pattern, RawHandler handler) 
     throw Error("bus: bad channel pattern '" + channel_pattern + "': " + e.what());
   }
   const int s = static_cast<int>(q.subs.size());
-  q.subs.push_back({std::move(re), std::move(handler)});
+  q.subs.push_back({std::move(re), std::move(handler), ops});
   for (std::size_t id = 0; id < q.channels.size(); ++id)
     if (std::regex_match(q.channels[id], q.subs.back().pattern)) q.routes[id].push_back(s);
 }
@@ -244,17 +305,32 @@ int Bus::deliver() {
     q.queue_bytes.clear();
     for (const auto& m : q.delivering) {
       const std::string& ch = q.channels[static_cast<std::size_t>(m.channel_id)];
-      const std::uint8_t* data = q.delivering_bytes.data() + m.offset;
+      const void* obj = m.ops ? q.delivering_bytes.data() + m.obj_offset : nullptr;
+      const std::uint8_t* data = m.ops ? nullptr : q.delivering_bytes.data() + m.offset;
+      int size = m.size;
       ++delivered;
       if (frame_end_ns_ >= 0) {
-        // Within a lockstep frame: nothing from the future (a t_ns past the frame's end).
-        const std::int64_t t = message_time_ns(data, m.size);
-        if (m.size >= 16 && (t < 0 || t >= frame_end_ns_)) {
+        // Within a lockstep frame: nothing from the future (a t_ns past the frame's end). An
+        // object's t_ns is what its bytes would carry at offset 8 (queued_as_object).
+        const std::int64_t t = m.ops ? m.t_ns : message_time_ns(data, m.size);
+        if ((m.ops || m.size >= 16) && (t < 0 || t >= frame_end_ns_)) {
           count_fault(ch, Fault::out_of_range);
           continue;
         }
       }
-      for (int s : q.routes[static_cast<std::size_t>(m.channel_id)]) q.subs[static_cast<std::size_t>(s)].handler(ch, data, m.size);
+      for (int s : q.routes[static_cast<std::size_t>(m.channel_id)]) {
+        const Impl::Sub& sub = q.subs[static_cast<std::size_t>(s)];
+        if (m.ops && !data && sub.ops != m.ops) {  // this subscriber reads bytes: make them once
+          if (!m.ops->encode(obj, q.encoded)) throw Error("bus: encode failed on " + ch);
+          data = q.encoded.data();
+          size = static_cast<int>(q.encoded.size());
+        }
+        delivering_ops_ = m.ops;  // set before each subscriber: one may have delivered meanwhile
+        delivering_obj_ = obj;
+        sub.handler(ch, data, size);
+      }
+      delivering_ops_ = nullptr;
+      delivering_obj_ = nullptr;
     }
   }
   return delivered;

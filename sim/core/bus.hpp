@@ -25,13 +25,16 @@
 // Framed delivery (udpm; sim/core/lockstep.hpp drives it): what a process receives is held in
 // groups, one per (frame, publisher), and delivered to the subscribers only when the lockstep
 // says, in the order a one-process run would have delivered it.
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "sim/core/bus_faults.hpp"
@@ -77,6 +80,17 @@ class Bus {
 
   template <class M>
   void publish(const std::string& channel, const M& msg) {
+    if constexpr (queued_as_object<M>()) {
+      // memq: the message is queued as the object itself, and a subscriber of the same type gets
+      // a copy of it instead of decoding bytes: decode(encode(m)) is m field for field (LCM
+      // carries integers and IEEE doubles bit for bit). The bytes are made from the object, at
+      // delivery, only for a subscriber that reads them (the log, any raw subscriber, one of
+      // another type): the same bytes, in the same order, as encoding here would give.
+      if (typed_delivery_) {
+        publish_object(channel, &msg, static_cast<int>(sizeof(M)), msg.t_ns, type_ops<M>());
+        return;
+      }
+    }
     const int n = msg.getEncodedSize();
     if (static_cast<int>(scratch_.size()) < n) scratch_.resize(static_cast<std::size_t>(n));
     if (msg.encode(scratch_.data(), 0, n) != n) throw Error("bus: encode failed on " + channel);
@@ -103,13 +117,22 @@ class Bus {
     typed->handlers.push_back(std::move(handler));
     Typed<M>* t = typed.get();
     typed_.push_back(std::move(typed));
-    subscribe_raw(channel_pattern, [this, t](const std::string& ch, const std::uint8_t* data, int size) {
+    const TypeOps* ops = nullptr;
+    if constexpr (queued_as_object<M>()) ops = type_ops<M>();
+    subscribe_tagged(channel_pattern, [this, t](const std::string& ch, const std::uint8_t* data, int size) {
+      if constexpr (queued_as_object<M>()) {
+        if (delivering_ops_ == type_ops<M>()) {  // published as an M on memq: its own copy
+          std::memcpy(static_cast<void*>(&t->msg), delivering_obj_, sizeof(M));
+          for (auto& h : t->handlers) h(t->msg);
+          return;
+        }
+      }
       if (t->msg.decode(data, 0, size) < 0) {
         count_fault(ch, Fault::undecodable);
         return;
       }
       for (auto& h : t->handlers) h(t->msg);
-    });
+    }, ops);
   }
 
   // Delivers every message queued so far (and those published by handlers meanwhile).
@@ -180,8 +203,47 @@ class Bus {
     M msg{};
     std::vector<std::function<void(const M&)>> handlers;
   };
+  // A message type the memq queue can hold as its object (Bus::publish): copyable as bytes, and
+  // starting with its int64 t_ns (the field message_time_ns reads from the encoded bytes).
+  template <class M>
+  static constexpr bool queued_as_object() {
+    if constexpr (std::is_trivially_copyable_v<M> && std::is_standard_layout_v<M> &&
+                  requires { M::t_ns; }) {
+      if constexpr (std::is_same_v<decltype(M::t_ns), std::int64_t>) return offsetof(M, t_ns) == 0;
+    }
+    return false;
+  }
+ public:
+  // What the queue needs to know of a queued object's type: its identity (the address of its
+  // TypeOps) and how to encode it.
+  struct TypeOps {
+    bool (*encode)(const void* obj, std::vector<std::uint8_t>& out);
+  };
+
+ private:
+  template <class M>
+  static bool encode_object(const void* obj, std::vector<std::uint8_t>& out) {
+    M m;
+    std::memcpy(static_cast<void*>(&m), obj, sizeof(M));
+    const int n = m.getEncodedSize();
+    out.resize(static_cast<std::size_t>(n));
+    return m.encode(out.data(), 0, n) == n;
+  }
+  template <class M>
+  static const TypeOps* type_ops() {
+    static const TypeOps ops{&encode_object<M>};
+    return &ops;
+  }
+  void publish_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns, const TypeOps* ops);
+  // subscribe_raw for a typed subscription (ops: its type when queued_as_object, else nullptr).
+  void subscribe_tagged(const std::string& channel_pattern, RawHandler handler, const TypeOps* ops);
   struct Impl;
   std::vector<std::unique_ptr<TypedBase>> typed_;
+  bool typed_delivery_ = false;  // memq://
+  // While deliver() hands a message to a subscriber: the type and object it was queued as
+  // (nullptr: bytes only).
+  const TypeOps* delivering_ops_ = nullptr;
+  const void* delivering_obj_ = nullptr;
   std::string url_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::uint8_t> scratch_;

@@ -29,7 +29,8 @@ void TruthComponent::step(std::int64_t frame) {
   clock_.t_ns = t;
   clock_.frame = frame;
   clock_.last = frame + 1 == frames_;
-  bus_.publish("FRAME_CLOCK", clock_);
+  static const std::string kFrameClock = "FRAME_CLOCK";
+  bus_.publish(kFrameClock, clock_);
   // The landing before the truth of its frame: a monitor reading both sees the record first.
   if (sim_.has(Vehicle::lem) && sim_.touchdown_revision(Vehicle::lem) != touchdown_sent_) {
     const Touchdown& td = *sim_.touchdown(Vehicle::lem);
@@ -50,12 +51,14 @@ void TruthComponent::step(std::int64_t frame) {
     bus_.publish("LEM_TOUCHDOWN", m);
     touchdown_sent_ = sim_.touchdown_revision(Vehicle::lem);
   }
-  for (const auto& [v, ch] : {std::pair{Vehicle::lem, "LEM_TRUTH"}, std::pair{Vehicle::csm, "CSM_TRUTH"}}) {
+  // The names as lasting strings: the bus remembers a channel's id by where its name is.
+  static const std::string kLemTruth = "LEM_TRUTH", kCsmTruth = "CSM_TRUTH";
+  for (const auto& [v, ch] : {std::pair{Vehicle::lem, &kLemTruth}, std::pair{Vehicle::csm, &kCsmTruth}}) {
     if (!sim_.has(v)) continue;
     sim_.fill_truth(v, truth_);
     truth_.t_ns = t;
     truth_.frame = frame;
-    bus_.publish(ch, truth_);
+    bus_.publish(*ch, truth_);
   }
 }
 
