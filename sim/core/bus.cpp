@@ -69,25 +69,49 @@ struct Bus::Impl {
   Bytes queue_bytes, delivering_bytes;
   std::vector<Queued> queue, delivering;
 
-  // The last ids looked up, by where the caller's name is: publishers name their channel with
-  // the same string each frame, so a hit costs a pointer and a length compare and one memcmp
-  // against the interned name (never trusted on the address alone: a name on the stack, or one
-  // that changed, misses and goes to the table).
+  // Channel ids by where the caller's name is: publishers name their channel with the same
+  // string every frame, so a hit costs a hash of the address, a length compare and a compare of
+  // the bytes against the interned name (never trusted on the address alone: a name on the
+  // stack, or one that changed, misses and goes to the table). Open addressing over a few
+  // slots; when a name's slots are all taken, its first slot is overwritten. Only speed depends
+  // on what is cached, never an id.
   struct Cached {
     const char* where = nullptr;
     std::size_t size = 0;
     int id = -1;
   };
-  static constexpr std::size_t kCache = 64;
-  std::array<Cached, kCache> cache{};
+  static constexpr std::size_t kCacheBits = 10, kProbes = 8;
+  std::array<Cached, std::size_t{1} << kCacheBits> cache{};
+  static bool same_name(const char* a, const char* b, std::size_t n) {
+    if (n >= 8 && n <= 16) {  // two overlapping 8-byte words: no call for a usual channel name
+      std::uint64_t a0, a1, b0, b1;
+      std::memcpy(&a0, a, 8);
+      std::memcpy(&b0, b, 8);
+      std::memcpy(&a1, a + n - 8, 8);
+      std::memcpy(&b1, b + n - 8, 8);
+      return a0 == b0 && a1 == b1;
+    }
+    return std::memcmp(a, b, n) == 0;
+  }
   int channel_id(const std::string& name) {
-    Cached& c = cache[((reinterpret_cast<std::uintptr_t>(name.data()) >> 3) ^ name.size()) % kCache];
-    if (c.where == name.data() && c.size == name.size() &&
-        std::memcmp(channels[static_cast<std::size_t>(c.id)].data(), name.data(), name.size()) == 0)
-      return c.id;
-    const int id = lookup_channel(name);
-    c = {name.data(), name.size(), id};
-    return id;
+    const std::uint64_t h = (reinterpret_cast<std::uintptr_t>(name.data()) ^ name.size()) * 0x9E3779B97F4A7C15ull;
+    const std::size_t home = static_cast<std::size_t>(h >> (64 - kCacheBits));
+    constexpr std::size_t mask = (std::size_t{1} << kCacheBits) - 1;
+    for (std::size_t k = 0; k < kProbes; ++k) {
+      Cached& c = cache[(home + k) & mask];
+      if (c.where == nullptr) {  // not cached: look it up and remember it here
+        c = {name.data(), name.size(), lookup_channel(name)};
+        return c.id;
+      }
+      if (c.where == name.data() && c.size == name.size()) {
+        if (same_name(channels[static_cast<std::size_t>(c.id)].data(), name.data(), name.size())) return c.id;
+        c.id = lookup_channel(name);  // the string there now names another channel
+        return c.id;
+      }
+    }
+    Cached& c = cache[home];
+    c = {name.data(), name.size(), lookup_channel(name)};
+    return c.id;
   }
   int lookup_channel(const std::string& name) {
     auto it = channel_ids.find(name);

@@ -3,10 +3,13 @@
 //
 // Messages are LCM types encoded in LCM's wire format on named channels. The URL picks the
 // transport:
-//   memq://          the bench's in-process queue (default for one-process lockstep runs): LCM
-//                    encoding, FIFO delivery on deliver(), no system calls, no heap allocation
-//                    once warm. liblcm's own memq costs about 1.3 us a message through a pipe,
-//                    more than the whole per-frame budget of the bench.
+//   memq://          the bench's in-process queue (default for one-process lockstep runs):
+//                    FIFO delivery on deliver(), no system calls, no heap allocation once warm.
+//                    A fixed-size message is queued as its object and handed to subscribers of
+//                    its type as a copy; its LCM bytes are made at delivery only for a subscriber
+//                    that reads bytes (publish; docs/bus-and-lockstep.md). liblcm's own memq
+//                    costs about 1.3 us a message through a pipe, more than the whole per-frame
+//                    budget of the bench.
 //   lcm-memq://      liblcm's memq provider (same semantics; kept to cross-check the above).
 //   udpm://ADDR:PORT?ttl=N
 //                    UDP multicast in LCM's wire format (LC02 datagrams: lcm-spy and liblcm

@@ -30,3 +30,8 @@ gtest_discover_tests(test_bus_faults)
 add_executable(test_backup_gn test_backup_gn.cpp)
 target_link_libraries(test_backup_gn PRIVATE lgcb::backup_gn lgcb::truth GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_backup_gn)
+
+# memq's object delivery against LCM's own encoding and liblcm's memq; the channel-id cache.
+add_executable(test_bus_objects test_bus_objects.cpp)
+target_link_libraries(test_bus_objects PRIVATE lgcb::bus GTest::gtest_main lgcb_warnings)
+gtest_discover_tests(test_bus_objects)
