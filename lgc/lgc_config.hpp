@@ -23,6 +23,7 @@
 #include "lgc/programs/uplink_send_config.hpp"
 #include "lgc/programs/cmc_monitor_config.hpp"
 #include "lgc/programs/cmc_backup_targeting_config.hpp"
+#include "lgc/programs/cmc_retrieval_config.hpp"
 #include "sim/core/config.hpp"
 
 namespace lgc {
@@ -87,14 +88,24 @@ struct PrelaunchLoad {
   }
 };
 
+// Whose state SERVICER navigates (ServicerConfig::vehicle): the LGC's own, the LEM's; or, in the
+// CSM's computer (the CMC), the CSM's (R-446 9.3.2: the CSM flies the retrieval on its own IMU).
+enum class OwnVehicle : std::int8_t { lem, csm };
+constexpr auto enum_names(OwnVehicle) { return cfg::names("lem", "csm"); }
+
 struct ServicerConfig {
   int period_cs = 200;            // READACCS period (Luminary: 2 s)
+  // lem: RN, VN start from load.lem and are stored in RLEM, VLEM, TLEM each cycle (the LGC). csm:
+  // they start from load.csm and are stored in RCSM, VCSM, TCSM (the CMC), load.lem stays the
+  // LEM's state as the CMC knows it.
+  OwnVehicle vehicle = OwnVehicle::lem;
   double start_s = 0.0;           // first READACCS (the state-vector epoch when in orbit)
   double liftoff_s = -1.0;        // ignition time the LGC was given (surface only; < 0: none)
   bool reference_shadow = false;  // also run the double instance on the same PIPA readings
 
   template <class A>
   void visit(A& a) {
+    a.field("vehicle", vehicle, "whose state SERVICER navigates: lem (the LGC) or csm (the CMC) [-]");
     a.field("period_cs", period_cs, "READACCS / Average-G period [cs]");
     a.check(period_cs >= 10 && period_cs <= 1000, "must be within 10..1000 cs");
     a.field("start_s", start_s, "time of the first READACCS [s]");
@@ -164,12 +175,13 @@ struct LgcConfig {
   programs::UplinkSendConfig uplink_send;  // the loads sent over the data link (programs has uplink_send)
   programs::MonitorConfig monitor;  // the CMC's comparison with the LGC (programs has cmc_monitor)
   programs::BackupTargetingConfig backup_targeting;  // the CMC's Delta V1 for the LEM's back-up G&N (programs has cmc_backup_targeting)
+  programs::RetrievalConfig retrieval;  // the CSM's retrieval of the LEM after a normal ascent (programs has cmc_retrieval)
   StateFault state_fault;  // the monitoring's test: the computer's state made wrong once
 
   template <class A>
   void visit(A& a) {
     a.field("enabled", enabled, "the vehicle carries an emulated LGC [-]");
-    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send, cmc_monitor, cmc_backup_targeting [-]");
+    a.field("programs", programs, "programs started at power-up: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send, cmc_monitor, cmc_backup_targeting, cmc_retrieval [-]");
     const std::string bad_list = programs::check_program_list(programs);
     a.check(bad_list.empty(), bad_list);
     a.child("computer", computer);
@@ -196,6 +208,7 @@ struct LgcConfig {
     a.child("uplink_send", uplink_send);
     a.child("monitor", monitor);
     a.child("backup_targeting", backup_targeting);
+    a.child("retrieval", retrieval);
     a.child("state_fault", state_fault);
     a.check(programs::check_v37(programs, dsky.v37).empty(), programs::check_v37(programs, dsky.v37));
   }

@@ -236,8 +236,14 @@ void BusAdapter::publish_outputs(const lgcb::frame_clock_t& clock) {
   e.t_ns = clock.t_ns;
   e.frame = clock.frame;
   const bool on = ch.test(chan::kEngineOn) && !ch.test(chan::kEngineOff);
-  e.ascent_engine_on = on && engine_is_ascent();
-  e.descent_engine_on = on && !engine_is_ascent();
+  // Channel 11's engine-on bit: on the LEM the ascent or the descent engine (the stage wiring);
+  // on the CSM (bus.vehicle CSM) the service propulsion system, its only main engine (R-446 9.3.2:
+  // "the service module propulsion system (SPS) must make all midcourse and terminal velocity
+  // corrections").
+  const bool csm = cfg_.vehicle == "CSM";
+  e.ascent_engine_on = on && !csm && engine_is_ascent();
+  e.descent_engine_on = on && !csm && !engine_is_ascent();
+  e.sps_on = on && csm;
   e.stage = staged_;
   e.descent_throttle = cfg_.descent_throttle;
   if (cfg_.auto_throttle) {

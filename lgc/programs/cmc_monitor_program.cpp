@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 #include "lgc/downlink/downlink_list.hpp"
 #include "lgc/erasable/layout.hpp"
@@ -34,7 +35,7 @@ namespace lo = lgc::orbit;
 using sim::units::kFtToM;
 
 constexpr double kTwoPi = 6.28318530717958647692;
-constexpr int kStarted = 1, kImuOurs = 2, kReadRequested = 8, kReadIn = 16;
+constexpr int kStarted = 1, kImuOurs = kMonitorImuOurs, kReadRequested = 8, kReadIn = 16;
 // cmc_backup_targeting's Delta V1 taken into the navigator (R-446 9.2.3: the CMC knows the
 // correction it sent); the marks of the burn's minute dropped.
 constexpr int kManeuverTaken = 32;
@@ -140,11 +141,32 @@ class CmcMonitor final : public CmcMonitorProgram {
     return r;
   }
 
+  void set_mark_listener(MarkListener fn) override { listener_ = std::move(fn); }
+  const FlightNavigator* flight_navigator() const override {
+    if constexpr (std::is_same_v<A, fx::FlightArith>) {
+      return nav_ ? &*nav_ : nullptr;
+    } else {
+      return nullptr;
+    }
+  }
+  std::int32_t navigator_time_cs() const override { return t_nav_cs_; }
+
  private:
   static int flags(const Erasable& e, const ErasableVar& v) { return sp_value(e.read(v.address)); }
   static void set_flags(Erasable& e, const ErasableVar& v, int f) { e.write(v.address, sp_raw(f)); }
 
   lo::Mu<A> mu_word() const { return A::template q<30, lo::MuDim>(mu_ * 1e-4); }
+
+  // The retrieval's hold on the CSM (cmc_monitor_program.hpp, kRetrievalHolds): true, and the
+  // skipped cycle counted in RTSKIP, while cmc_retrieval orients or thrusts. The IMU error
+  // counters are taken again from the CDUs when it ends.
+  bool retrieval_holds(Erasable& e) {
+    const ErasableVar* hold = c_.registry().find("RTFLAG");
+    if (hold == nullptr || !(flags(e, *hold) & kRetrievalHolds)) return false;
+    set_flags(e, *flag_, flags(e, *flag_) & ~kImuOurs);
+    if (const ErasableVar* skip = c_.registry().find("RTSKIP")) write_sp(e, *skip, read_sp(e, *skip) + 1);
+    return true;
+  }
 
   // cmc_backup_targeting's pad, if it is ready and not yet in the navigator: its t1 (cs).
   std::optional<std::int32_t> pending_maneuver(const Erasable& e) const {
@@ -236,6 +258,10 @@ class CmcMonitor final : public CmcMonitorProgram {
   Step point(Context& ctx) {
     Erasable& e = ctx.erasable();
     mct::charge(kBookkeepingMct);
+    if (retrieval_holds(e)) {
+      retrying_ = false;
+      return Step::done();
+    }
     if (!retrying_) waited_cs_ = 0;
     int f = flags(e, *flag_);
     const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
@@ -333,6 +359,7 @@ class CmcMonitor final : public CmcMonitorProgram {
     std::int32_t cdu[5];
     for (int i = 0; i < 5; ++i) cdu[i] = sp_value(e.read(at(*mcdu_, i)));
     set_flags(e, *flag_, flags(e, *flag_) & ~kReadIn);
+    if (retrieval_holds(e)) return Step::done();  // the reading straddles a CSM burn's start
     Nav nav = *nav_;  // committed at the step's completion
     std::int32_t t_from = t_nav_cs_;
     if (const auto t_ig = pending_maneuver(e); t_ig && t_mark > *t_ig - kBurnWindowCs) {
@@ -370,6 +397,9 @@ class CmcMonitor final : public CmcMonitorProgram {
     put<A>(e, *sigv_, nav.sigma_vel());
     write_sp(e, *marks_, read_sp(e, *marks_) + 1);
     if (mon_.compare) compare(e, nav, t_mark);
+    if constexpr (std::is_same_v<A, fx::FlightArith>) {
+      if (listener_) listener_(ctx, nav, t_mark);
+    }
     pending_.emplace(std::move(nav));
     ctx.at_completion([this, t_mark](sim::time_ns) {
       nav_ = std::move(pending_);
@@ -414,6 +444,7 @@ class CmcMonitor final : public CmcMonitorProgram {
   const ErasableVar *rcsm_, *vcsm_, *tcsm_, *rlem_, *vlem_, *tlem_, *refsmmat_;
   const ErasableVar *sigpos_, *monflag_, *mondist_, *tmonflag_, *disth_, *cmpcnt_, *discnt_;
   std::optional<Nav> nav_, pending_;
+  MarkListener listener_;
   std::int32_t t_nav_cs_ = 0;
   wd::Noise<A> noise_{};
   std::int32_t drive_imu_[3] = {0, 0, 0};

@@ -45,10 +45,13 @@
 // state, load.lem the LEM's as the CMC knows it.
 // Restart group 5: the mark cycle re-established (channels 12-14 were reset); the navigator as
 // the last completed mark step left it.
+#include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "lgc/exec/computer.hpp"
 #include "lgc/programs/program_registry.hpp"
+#include "lgc/rendezvous/word_navigator.hpp"
 
 namespace lgc::programs {
 
@@ -59,11 +62,34 @@ struct CmcMonitorReadout {
   double sigma_pos_m = 0, sigma_vel_mps = 0;
 };
 
+// The CSM's retrieval (cmc_retrieval_program.hpp, R-446 9.3.2) reads the monitoring navigation:
+// the navigator after each mark cycle's marks (its W for the statistical correction logic, its
+// LEM estimate), on the flight arithmetic only.
+using FlightNavigator = rendezvous::word::WordNavigator<lgc::fixed::FlightArith>;
+using MarkListener = std::function<void(Context& ctx, const FlightNavigator& nav, std::int32_t t_mark_cs)>;
+
+// The retrieval's hold on the CSM (its erasable word RTFLAG, bit kRetrievalHolds): while it is
+// set the retrieval orients or thrusts the CSM with the SPS, and the monitoring neither points
+// the CSM nor takes marks (the CSM's own state is being changed by the burn); the skipped cycles
+// are counted in RTSKIP. When it clears, the monitoring takes the IMU error counters again from
+// the CDUs.
+constexpr int kRetrievalHolds = 2;
+// CMFLAG's bit "the IMU error counters are the monitoring's": the retrieval clears it when it
+// hands the CSM back, so that the monitoring's next look takes the counters from the CDUs.
+constexpr int kMonitorImuOurs = 2;
+
 class CmcMonitorProgram {
  public:
   virtual ~CmcMonitorProgram() = default;
   virtual void start() = 0;
   virtual CmcMonitorReadout readout() const = 0;
+  // Called in the mark step after the marks, with the navigator before it is committed (flight
+  // arithmetic; with the reference arithmetic never called).
+  virtual void set_mark_listener(MarkListener fn) = 0;
+  // The navigator as the last completed mark step left it, and its time (null before the start,
+  // or with the reference arithmetic).
+  virtual const FlightNavigator* flight_navigator() const = 0;
+  virtual std::int32_t navigator_time_cs() const = 0;
 };
 
 std::unique_ptr<CmcMonitorProgram> make_cmc_monitor_program(Computer& c, const LgcConfig& cfg);

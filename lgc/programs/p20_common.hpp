@@ -213,6 +213,10 @@ class P20Common {
     if (k.status != lo::Status::ok) throw std::runtime_error("P20: Kepler failed");
     return {fx::rescale<24>(k.r), k.v};
   }
+  // The IMU error counters given up (the CMC's retrieval hands the attitude back to the
+  // monitoring): the next take_imu_counters reads the CDUs again.
+  void release_imu_counters(Erasable& e) const { set_flags(e, *rrflag, flags(e, *rrflag) & ~P20Bits::kImuOurs); }
+
   // The IMU error counters: P20's from here on (their commanded angles from the CDUs now).
   void take_imu_counters(Context& ctx) {
     Erasable& e = ctx.erasable();

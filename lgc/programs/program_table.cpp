@@ -17,6 +17,7 @@
 #include "lgc/programs/uplink_send_program.hpp"
 #include "lgc/programs/cmc_monitor_program.hpp"
 #include "lgc/programs/cmc_backup_targeting_program.hpp"
+#include "lgc/programs/cmc_retrieval_program.hpp"
 #include "lgc/uplink/destinations.hpp"
 
 namespace lgc::programs {
@@ -38,6 +39,7 @@ constexpr ProgramEntry kPrograms[] = {
   {"uplink_send", "uplink_send", Hw::uplink_tx,                         "",         0,          &start_uplink_send},
   {"cmc_monitor", "rendezvous", Hw::cdu | Hw::effectors | Hw::rr,         "",         20,         &start_cmc_monitor},
   {"cmc_backup_targeting", "backup_targeting", Hw::none,              "cmc_monitor", 0,        &start_cmc_backup_targeting},
+  {"cmc_retrieval", "retrieval", Hw::imu | Hw::cdu | Hw::effectors,    "cmc_monitor", 0,        &start_cmc_retrieval},
 };
 // clang-format on
 
@@ -107,6 +109,8 @@ std::string check_program_list(const std::vector<std::string>& programs) {
       const std::string order = uplink::owners_listed_before(programs, *it);
       if (!order.empty()) return order;
     }
+    if (*it == "cmc_retrieval" && std::find(programs.begin(), it, "servicer") == it)
+      return "cmc_retrieval flies the CSM on its own IMU: list servicer (servicer.vehicle csm) before cmc_retrieval";
     if (*it == "uplink_send" && std::find(programs.begin(), programs.end(), "aimpoint") != programs.end())
       return "uplink_send and aimpoint share restart group 4: list one of them";
   }

@@ -79,20 +79,29 @@ void Servicer::load(const LgcConfig& cfg) {
   // The epoch of RN, VN is the first READACCS: that reading only zeroes the PIPAs.
   put(e, *piptime_, t_start_cs);
   put(e, *piptime1_, t_start_cs);
+  // The navigated vehicle's own state (ServicerConfig::vehicle): the LEM's in the LGC, the CSM's
+  // in the CMC.
+  const bool csm = cfg.servicer.vehicle == OwnVehicle::csm;
+  const StateVectorLoad& own = csm ? L.csm : L.lem;
   for (int i = 0; i < 3; ++i) {
-    put(e, *rn_, L.lem.r_mci_m[i], i);
-    put(e, *vn_, L.lem.v_mci_mps[i] / 100.0, i);
+    put(e, *rn_, own.r_mci_m[i], i);
+    put(e, *vn_, own.v_mci_mps[i] / 100.0, i);
     put(e, *rlem_, L.lem.r_mci_m[i], i);
     put(e, *vlem_, L.lem.v_mci_mps[i] / 100.0, i);
     put(e, *rcsm_, L.csm.r_mci_m[i], i);
     put(e, *vcsm_, L.csm.v_mci_mps[i] / 100.0, i);
     put(e, *rls_, L.site_fixed_m[i], i);
   }
-  put(e, *tlem_, t_start_cs);
-  put(e, *tcsm_, std::round(L.csm.epoch_s * 100.0));
-  if (!surface && std::fabs(L.lem.epoch_s - start_s_) > 1e-9)
-    throw std::invalid_argument("lgc.load.lem.epoch_s: must equal lgc.servicer.start_s (the state vector is "
+  put(e, *tlem_, csm ? std::round(L.lem.epoch_s * 100.0) : t_start_cs);
+  put(e, *tcsm_, csm ? t_start_cs : std::round(L.csm.epoch_s * 100.0));
+  if (csm && surface) throw std::invalid_argument("lgc.servicer.vehicle: csm navigates the CSM in orbit: set load.lem_initial orbit");
+  if (!surface && std::fabs(own.epoch_s - start_s_) > 1e-9)
+    throw std::invalid_argument(std::string(csm ? "lgc.load.csm.epoch_s" : "lgc.load.lem.epoch_s") +
+                                ": must equal lgc.servicer.start_s (the state vector is "
                                 "navigated from the first READACCS; no conic extrapolation here)");
+  stored_r_ = csm ? rcsm_ : rlem_;
+  stored_v_ = csm ? vcsm_ : vlem_;
+  stored_t_ = csm ? tcsm_ : tlem_;
   write_sp(e, *surfflag_, surface ? 1.0 : 0.0);
   put(e, *tliftoff_, cfg.servicer.liftoff_s >= 0 ? std::round(cfg.servicer.liftoff_s * 100.0) : -1.0);
   put(e, *lunrotr_, cfg.moon.rotation_rate_radps / (2.0 * kPi) / 100.0);
@@ -112,8 +121,8 @@ void Servicer::load(const LgcConfig& cfg) {
   // The double instance starts from the same load, in its exact (unrounded) values.
   shadow_ = ReferenceNav{};
   for (int i = 0; i < 3; ++i) {
-    shadow_.s.r[i] = L.lem.r_mci_m[i];
-    shadow_.s.v[i] = L.lem.v_mci_mps[i] / 100.0;
+    shadow_.s.r[i] = own.r_mci_m[i];
+    shadow_.s.v[i] = own.v_mci_mps[i] / 100.0;
   }
   shadow_.piptime_cs = t_start_cs;
   shadow_.on_surface = surface;
@@ -236,9 +245,9 @@ Step Servicer::navigation(Context& ctx) {
     if (!out.on_surface) e.write(surfflag_->address, sp_raw(0));
   }
   // The stored state vector at the permanent scales (B27 m, B5 m/cs).
-  stv(e, *rlem_, fx::rescale<27>(out.s.r));
-  stv(e, *vlem_, fx::rescale<5>(out.s.v));
-  st(e, *tlem_, in.t1);
+  stv(e, *stored_r_, fx::rescale<27>(out.s.r));
+  stv(e, *stored_v_, fx::rescale<5>(out.s.v));
+  st(e, *stored_t_, in.t1);
 
   if (shadow_on_) {
     // The double instance on the same readings: exact constants, its own state. Committed at

@@ -119,6 +119,9 @@ class Servicer {
   // Erasable variables (registry references stay valid).
   const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;
+  // Where each cycle's state is stored at the permanent scales: RLEM, VLEM, TLEM (the LGC) or
+  // RCSM, VCSM, TCSM (ServicerConfig::vehicle csm, the CMC).
+  const ErasableVar *stored_r_ = nullptr, *stored_v_ = nullptr, *stored_t_ = nullptr;
 };
 
 // The registry's start (program_table.cpp): SERVICER built on the load, started, its words (PIPTIME,

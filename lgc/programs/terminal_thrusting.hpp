@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "lgc/programs/p20_common.hpp"
@@ -79,9 +80,15 @@ class TerminalThrusting {
     const typename W::Time t = get<A, 28, dim::Cs>(e, *sv.piptime);
     const typename W::Pos rl = getv<A, 24, dim::M>(e, *sv.rn);
     const typename W::Vel vl = getv<A, 7, dim::MPerCs>(e, *sv.vn);
-    // The CSM ephemeris at PIPTIME: RCSM, VCSM at TCSM by the LGC's Kepler.
-    const auto kep = lo::kepler<A>(getv<A, 27, dim::M>(e, *sv.rcsm), fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *sv.vcsm)),
-                                   t - get<A, 28, dim::Cs>(e, *sv.tcsm), mu_);
+    // The passive vehicle at PIPTIME: in the LGC the CSM ephemeris, RCSM, VCSM at TCSM by the
+    // LGC's Kepler; in the CMC's retrieval (set_target) the LEM's estimate, the roles swapped.
+    lo::KeplerResult<A> kep;  // status bad_input until set
+    if (target_) {
+      kep.status = target_(e, t, kep.r, kep.v) ? lo::Status::ok : lo::Status::bad_input;
+    } else {
+      kep = lo::kepler<A>(getv<A, 27, dim::M>(e, *sv.rcsm), fx::rescale<7>(getv<A, 5, dim::MPerCs>(e, *sv.vcsm)),
+                          t - get<A, 28, dim::Cs>(e, *sv.tcsm), mu_);
+    }
     if (kep.status != lo::Status::ok) return;  // no ephemeris this cycle: the phase waits
     if (!term_->started()) {
       // Start lead_s before the estimated range reaches the start range at the estimated closing
@@ -112,7 +119,11 @@ class TerminalThrusting {
     if (twin_ && out.ran)
       twin_->cycle(e, out.program_in, out.program_out, A::value(out.mass_before),
                    [&](rv::terminal::ThrusterKind k) { return term_->thrust_axis_ref(k, in); });
-    if (out.point) p_.point_body(ctx, out.body_x_ref, out.normal_ref, drive_);
+    // Between thrust points the program holds the braking attitude; with set_coast_attitude(false)
+    // (the CMC's retrieval, whose radar cannot see along the braking axis) the coast leaves the
+    // attitude to the tracking.
+    if (out.point && (coast_attitude_ || out.program_out.mode != rv::terminal::Mode::coast))
+      p_.point_body(ctx, out.body_x_ref, out.normal_ref, drive_);
     if (out.ignite && out.ignite_ahead) {
       schedule_ignition(ctx, rv::terminal::centiseconds(out.t_ignition), out.jets, out.ascent_engine);
     } else if (out.ignite) {
@@ -142,6 +153,15 @@ class TerminalThrusting {
   }
 
   const TerminalPhase<A>* phase() const { return term_ ? &*term_ : nullptr; }
+
+  // The passive vehicle's state at PIPTIME t (B27 m, B7 m/cs; false: none this cycle), replacing
+  // the CSM ephemeris: the CMC's retrieval (R-446 9.3.2) flies the phase with the CSM active (RN,
+  // VN its own, SERVICER's) and the LEM passive, its estimate from the monitoring navigation.
+  using TargetFn = std::function<bool(const Erasable&, const typename rv::terminal::Words<A>::Time&,
+                                      typename rv::terminal::Words<A>::OrbitPos&, typename rv::terminal::Words<A>::Vel&)>;
+  void set_target(TargetFn fn) { target_ = std::move(fn); }
+  // Whether the coast between thrust points holds the braking attitude (default, P20) or not.
+  void set_coast_attitude(bool on) { coast_attitude_ = on; }
 
  private:
   // The LEM at 5 nm when nothing better is known (R-446 7.6.2: 4480 lb).
@@ -206,6 +226,8 @@ class TerminalThrusting {
   const RendezvousConfig& cfg_;
   std::optional<TerminalPhase<A>> term_;
   std::optional<TerminalTwin<A>> twin_;  // lem.lgc.rendezvous.twin: the bench's double twin
+  TargetFn target_;                      // set_target: the passive vehicle other than the CSM ephemeris
+  bool coast_attitude_ = true;           // set_coast_attitude
   lo::Mu<A> mu_;
   typename A::template Q<17, fx::dim::Cs> lead_;
   typename A::template Q<24, fx::dim::M> start_range_;

@@ -187,11 +187,19 @@ class TerminalBurnOn {
   const ThrusterOn<A>& thruster() const { return th_; }
   const BurnTargetOn<A>& target() const { return target_; }
   // a_T = F / m (B-9 m/cs^2).
-  typename W::Accel thrust_accel() const { return lgc::orbit::detail::div<-9>(th_.thrust, mass_); }
+  typename W::Accel thrust_accel() const {
+    typename W::Accel a = lgc::orbit::detail::div<-9>(th_.thrust, mass_);
+    for (int i = 0; i < th_.shift; ++i) a = a + a;  // the thrust word's F / 2^shift (terminal_engine.hpp)
+    return a;
+  }
 
  private:
   // tau = m v_e / F (Eq. B.9), B22 cs.
-  typename W::Tau tau() const { return lgc::orbit::detail::div<22>(mass_ * th_.v_e, th_.thrust); }
+  typename W::Tau tau() const {
+    typename W::Tau t = lgc::orbit::detail::div<22>(mass_ * th_.v_e, th_.thrust);
+    for (int i = 0; i < th_.shift; ++i) t = fx::rescale<22>(t * A::template q<0>(0.5));  // F / 2^shift
+    return t;
+  }
   // T_go = tau (1 - e^(-|V_g| / v_e)) (Eq. 6.40's form), B17 cs.
   typename W::Dt t_go_for(typename W::Speed v_g, typename W::Tau tau_now) const {
     return fx::rescale<17>(tau_now * one_minus_exp_neg<A>(lgc::orbit::detail::div<0>(v_g, th_.v_e)));

@@ -99,8 +99,11 @@ struct EngineChoiceConfig {
 
   template <class V>
   void visit(V& a) {
-    a.field("rcs_capability_fps", rcs_capability_fps, "closing rate the RCS handles [fps] (7.2.4.2: 200)");
-    a.check(rcs_capability_fps > 0.0, "must be positive");
+    // 0: no RCS translation at all, every thrust period by the main engine along body +X (R-446
+    // 9.3.2, the CSM: "No translation capability in the CSM RCS was assumed for the mid-course or
+    // terminal rendezvous phases"; the ascent_* figures are then the SPS's).
+    a.field("rcs_capability_fps", rcs_capability_fps, "closing rate the RCS handles [fps] (7.2.4.2: 200; 0: none, the main engine only)");
+    a.check(rcs_capability_fps >= 0.0, "must not be negative");
     a.field("high_rate_plan", high_rate_plan, "ascent | ascent_rcs_x | ascent_rcs_z (Fig. 7.45 cases 1, 2, 3)");
     a.field("fallback_plan", fallback_plan, "plan when the ascent propellant would not cover case 1");
     a.check(fallback_plan != EnginePlanChoice::ascent, "must be ascent_rcs_x or ascent_rcs_z");

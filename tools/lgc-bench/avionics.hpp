@@ -111,7 +111,8 @@ inline lgc::LgcConfig cmc_default_config() {
 // The programs the CMC can run so far (issue 16 brings the others): the data link's sender and
 // receiver, and the monitoring navigation of the LEM (lgc/programs/cmc_monitor_program.hpp).
 inline bool cmc_program_allowed(const std::string& p) {
-  return p == "uplink_send" || p == "uplink" || p == "cmc_monitor" || p == "cmc_backup_targeting";
+  return p == "uplink_send" || p == "uplink" || p == "cmc_monitor" || p == "cmc_backup_targeting" || p == "servicer" ||
+         p == "cmc_retrieval";
 }
 
 struct CsmAvionics {
@@ -130,17 +131,36 @@ struct CsmAvionics {
     a.child("cmc", cmc);
     // Checked on csm.cmc (the key just visited).
     if (!cmc.enabled) return;
-    bool allowed = true, monitor = false;
+    bool allowed = true, monitor = false, retrieval = false, servicer = false;
     for (const auto& p : cmc.programs) {
       allowed = allowed && cmc_program_allowed(p);
       monitor = monitor || p == "cmc_monitor";
+      retrieval = retrieval || p == "cmc_retrieval";
+      servicer = servicer || p == "servicer";
     }
-    a.check(allowed, "programs may only be uplink_send, uplink, cmc_monitor and cmc_backup_targeting (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
+    a.check(allowed, "programs may only be servicer, uplink_send, uplink, cmc_monitor, cmc_backup_targeting and cmc_retrieval (or empty, P00): the CMC's other programs come with the CSM back-up issue (16)");
+    a.check(!servicer || cmc.servicer.vehicle == lgc::OwnVehicle::csm,
+            "the CMC's SERVICER navigates the CSM: set servicer.vehicle csm");
+    a.check(!servicer || retrieval, "the CMC's SERVICER is there for cmc_retrieval's burns: list cmc_retrieval too, or drop servicer");
+    if (retrieval) {
+      // R-446 9.3.2: the CMC flies the rendezvous on the navigated LEM state and the SPS.
+      const auto& L = cmc.load.lem;
+      const bool has_lem = L.r_mci_m[0] != 0.0 || L.r_mci_m[1] != 0.0 || L.r_mci_m[2] != 0.0;
+      a.check(has_lem, "cmc_retrieval needs the LEM's state as the CMC knows it: set load.lem (r_mci_m, v_mci_mps, epoch_s)");
+      a.check(cmc.rendezvous.arithmetic == lgc::programs::Arithmetic::flight,
+              "cmc_retrieval flies on the flight words: set rendezvous.arithmetic flight");
+      a.check(cmc.rendezvous.terminal.mass_lb > 0.0,
+              "cmc_retrieval needs the CSM's mass as the CMC believes it: set rendezvous.terminal.mass_lb");
+      const auto& tg = cmc.rendezvous.midcourse.target;
+      a.check(tg.t_arrival_s > tg.t_injection_s && tg.reference == lgc::programs::ReferenceSource::given &&
+                  tg.aim_point == lgc::programs::AimPointSource::csm_ephemeris,
+              "cmc_retrieval keeps the ascent's time of arrival: set rendezvous.midcourse.target (reference given, aim_point csm_ephemeris, t_arrival_s after t_injection_s)");
+    }
     const std::string unfitted = lgc::programs::check_fitted(cmc.programs, cmc.bus, fitted(), "csm");
     a.check(unfitted.empty(), unfitted);
     a.check(monitor || (!cmc.bus.publish_effectors && !cmc.bus.publish_rr_cmd),
             cmc.programs.empty() ? "a computer in P00 commands nothing: set bus.publish_effectors and bus.publish_rr_cmd false"
-                                 : "only cmc_monitor commands the CSM (attitude, RR): set bus.publish_effectors and bus.publish_rr_cmd false");
+                                 : "only cmc_monitor and cmc_retrieval command the CSM (attitude, RR, SPS): set bus.publish_effectors and bus.publish_rr_cmd false");
   }
   lgc::programs::Hw fitted() const {
     using lgc::programs::Hw;

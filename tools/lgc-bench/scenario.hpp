@@ -164,6 +164,13 @@ struct Scenario {
     }
     a.child("csm", csm);
     a.check_struct(!csm.rr.enabled || sim.lem.enabled, "csm.rr tracks the LEM: the scenario has no LEM");
+    // The CSM's retrieval (R-446 9.3.2) burns the SPS: the CSM must carry its propellant, and a
+    // LEM to retrieve.
+    if (csm.cmc.enabled && std::find(csm.cmc.programs.begin(), csm.cmc.programs.end(), "cmc_retrieval") != csm.cmc.programs.end()) {
+      a.check_struct(sim.csm.enabled && sim.lem.enabled, "csm.cmc cmc_retrieval: the scenario needs both vehicles (sim.csm, sim.lem)");
+      a.check_struct(sim.csm.mass.sps_propellant_lb > 0.0,
+                     "sim.csm.mass.sps_propellant_lb: cmc_retrieval flies every correction on the SPS, which has no propellant (R-446 9.3.2 budgets 455 fps)");
+    }
     a.child("data_link", data_link);
     a.child("voice_pad", voice_pad);
     a.list("sequence", sequence);  // steps after the end of the run are never reached

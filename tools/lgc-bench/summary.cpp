@@ -23,6 +23,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     backup_abort_.on_lem(m);
     rendezvous_.on_lem(m);
     terminal_.on_lem(m);
+    retrieval_.on_lem(m);
     Past& p = lem_past_[static_cast<std::size_t>(m.frame) % kPast];
     p.t_ns = m.t_ns;
     p.r_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
@@ -37,6 +38,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
     abort_.on_csm(m);
     terminal_.on_csm(m);
     backup_abort_.on_csm(m);
+    retrieval_.on_csm(m);
   });
   b.subscribe<lgcb::voice_pad_t>("LEM_VOICE_PAD", [this](const lgcb::voice_pad_t& m) { backup_abort_.on_voice_pad(m); });
   b.subscribe<lgcb::touchdown_t>("LEM_TOUCHDOWN", [this](const lgcb::touchdown_t& m) { touchdown_.on_touchdown(m); });
@@ -44,6 +46,7 @@ SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_le
   b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [this](const lgcb::lgc_downlink_t& m) {
     csm_cmc_.on_downlink(m);
     backup_abort_.on_cmc_downlink(m);
+    retrieval_.on_cmc_downlink(m);
   });
 }
 
@@ -175,6 +178,8 @@ nlohmann::ordered_json SummaryRecorder::summary() const {
     mark_error(cmc, values, "CMRLEM", "CMVLEM", "CMTMARK_s", "lem");
     j["csm_cmc"] = cmc;
   }
+  // The CSM's retrieval (R-446 9.3.2): the SPS burns and the approach from the truth.
+  if (retrieval_.enabled()) j["csm_retrieval"] = retrieval_.json();
   return j;
 }
 

@@ -18,6 +18,7 @@
 #include "tools/lgc-bench/ascent_report.hpp"
 #include "tools/lgc-bench/abort_report.hpp"
 #include "tools/lgc-bench/backup_abort_report.hpp"
+#include "tools/lgc-bench/retrieval_report.hpp"
 #include "tools/lgc-bench/emergency_launch_report.hpp"
 #include "tools/lgc-bench/landing_report.hpp"
 #include "tools/lgc-bench/rendezvous_report.hpp"
@@ -102,6 +103,7 @@ class SummaryRecorder final : public sim::Component {
   LandingReport landing_{{}, {}};
   AbortReport abort_{{}, {}};
   BackupAbortReport backup_abort_{{}, {}};  // R-446 9.2.3.1 (lem_backup_abort)
+  RetrievalReport retrieval_;  // R-446 9.3.2 (csm_retrieval), when the CMC flies cmc_retrieval
   EmergencyLaunchReport emergency_{{}, {}};  // R-446 9.2.2 (lem_emergency_launch), truth only
   RendezvousReport rendezvous_;  // P20 (lem_rendezvous), when the downlink has its marks
   TerminalReport terminal_;      // its terminal phase (lem_rendezvous.terminal), with TRMFLAG

@@ -1,0 +1,47 @@
+#pragma once
+// summary.json `csm_retrieval` (R-446 9.3.2; docs/csm-computer.md, "CSM retrieval after a normal
+// ascent (9.3.2)"): the CSM's retrieval judged from the truth (the SPS burns, the relative range
+// and range rate, the time from 5 nm to 500 ft) beside what the CMC said on its downlink (its
+// decisions, corrections made and held, its terminal phase's start). Enabled when the CMC's
+// downlink carries RTFLAG (the program cmc_retrieval).
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lgcb/lgc_downlink_t.hpp"
+#include "lgcb/truth_state_t.hpp"
+
+namespace bench {
+
+class RetrievalReport {
+ public:
+  void on_lem(const lgcb::truth_state_t& m);
+  void on_csm(const lgcb::truth_state_t& m);
+  void on_cmc_downlink(const lgcb::lgc_downlink_t& m);
+  bool enabled() const { return enabled_; }
+  nlohmann::ordered_json json() const;
+
+ private:
+  struct Burn {
+    double t_on_s = 0, t_off_s = -1;
+    std::array<double, 3> dv_on{}, dv_after{};  // the CSM truth's sensed velocity at ignition, 1 s after cutoff
+    double range_on_ft = 0, rdot_on_fps = 0;     // truth, at ignition
+    double range_after_ft = 0, rdot_after_fps = 0;  // truth, 1 s after cutoff
+    bool after_taken = false;
+  };
+  void relative(std::int64_t frame);
+
+  bool enabled_ = false;
+  std::optional<lgcb::truth_state_t> lem_, csm_;
+  std::vector<Burn> burns_;
+  bool sps_on_ = false;
+  double t_5nm_s_ = -1, rdot_5nm_fps_ = 0, t_500_s_ = -1, rdot_500_fps_ = 0, range_500_ft_ = 0;
+  double min_range_ft_ = 1e30, min_range_t_s_ = -1;
+  // The CMC's words (the last downlink).
+  double decisions_ = 0, corrections_ = 0, held_ = 0, skipped_ = 0, dv_sensed_mid_fps_ = 0, term_start_s_ = -1, mass_lb_ = 0;
+  double term_periods_ = 0;
+};
+
+}  // namespace bench
