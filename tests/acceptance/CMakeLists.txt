@@ -130,6 +130,17 @@ foreach(src ${LGCB_ACCEPT_EMERGENCY_TESTS})
 endforeach()
 # ---- end emergency launch ----
 
+# ---- the CSM's computer flying the rendezvous (R-446 9.3, the CMC's cmc_retrieval on lgcb::runner) ----
+file(GLOB LGCB_ACCEPT_CSM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_csm_*.cpp)
+foreach(src ${LGCB_ACCEPT_CSM_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lgcb::runner lgcb_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance)
+endforeach()
+# ---- end the CSM's computer flying the rendezvous ----
+
 # (test_lgc_aimpoint, the aim point program's bench run beside lgc-calc's path, reads the aim
 # point scenario through lgcb::ground, linked by the block above.)
 

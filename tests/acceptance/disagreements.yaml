@@ -2214,6 +2214,19 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
     cause: "As the double harness (100.88 nm against 109, fig9_4.aco6_incl2.h_a2_nm: not traced; no INCL reading gives 109 nm); the loop gives the same to 0.02 nm."
     docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
+  - id: sec9_3_2.time_5nm_to_500ft_s
+    r446: "Sec. 9.3.2, CSM retrieval after a normal ascent: 'CSM terminal rendezvous maneuvers require approximately half the time (5 to 6 minutes) from 5 nm to 500 feet' (330 +/- 30 s)"
+    units: "s"
+    r446_value: 330.0
+    measured: 497.35
+    difference: +167.35  # measured - r446_value; the check: |ours - R-446| <= 30
+    band: 0.005
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrieval.Deterministic); 1e-5 of the value, below one 10 ms frame"
+    run: "test_csm_retrieval CsmRetrieval.StandardAscentFig9_7; scenarios/r446/retrieval_standard_ascent.yaml, recorded at branch retrieval"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval on its words; the truth in double)"
+    cause: "R-446's own figures for this case do not add to 5-6 minutes: after the first thrust period the CSM closes at 80 fps from 5 nm (30,380 ft) to the second thrust point (the 7.2.4 schedule's 0.25 nm, 1519 ft, or 9.3.2's own 1000-1500 ft), 361-367 s of coast alone, and then at -5 fps over the last 500-1000 ft, 100-200 s: 7.8-9.4 min. Ours is that arithmetic (the test's second method, the schedule's own sum from the flown burns, 501.4 s against 497.4 s flown; coast at 78.7 fps 328 s, then 680 ft at 4.46 fps 152 s). R-446's 5-6 minutes matches the time from 5 nm to the second thrust period (ours 341.2 s, 5.7 min)."
+    docs: "docs/csm-computer.md#csm-retrieval-after-a-normal-ascent-932"
 reproduced:
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
@@ -3293,3 +3306,23 @@ reproduced:
     r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, Delta V_T flown: the sensed Delta V1 plus the truth LEM-CSM velocity difference at the CMC's t_A, in the loop"
   - id: fig9_4.aco6_incl2.miss_at_t_a_nm.loop
     r446: "Fig. 9.4, alpha_co 6 deg, INCL 2 deg, miss at t_A after Delta V1 against R-446 9.2.3.1's 'maximum miss distances ... about 3 to 4 nm' (0 +/- 4), in the loop"
+  - id: sec9_3_2.uncorrected_miss_nm
+    r446: "Sec. 9.3.2, the standard ascent's injection with Fig. 7.24's errors: uncorrected closest approach 8.4 nm (Point A'), the test's two-body RK4 of the injection states"
+  - id: sec9_3_2.midcourse_corrections
+    r446: "Sec. 9.3.2, CSM retrieval after a normal ascent: 'two CSM midcourse corrections were required' (none below the SPS's 10 fps)"
+  - id: sec9_3_2.midcourse_dv_fps
+    r446: "Sec. 9.3.2: 'The two midcourse corrections required a total velocity of 28 fps' (the truth's SPS Delta V)"
+  - id: sec9_3_2.rdot_5nm_fps
+    r446: "Sec. 9.3.2: 'The terminal rendezvous initial closing velocity for this trajectory was 319 fps' (the truth at 5 nm)"
+  - id: sec9_3_2.terminal1_closing_after_fps
+    r446: "Sec. 9.3.2, Fig. 9.8: 'The first velocity correction reduced the closing velocity to 80 fps' (the truth 1 s after the SPS cutoff)"
+  - id: sec9_3_2.terminal2_dv_fps
+    r446: "Sec. 9.3.2, Fig. 9.8: the second velocity correction 'purposely kept in the range of 75 fps' (the truth's SPS Delta V)"
+  - id: sec9_3_2.terminal2_range_after_ft
+    r446: "Sec. 9.3.2, Fig. 9.8: the second correction 'reduced the relative velocity to -5 fps at a range of 1000 to 1500 feet' (range, 1250 +/- 250 ft, the truth 1 s after the cutoff)"
+  - id: sec9_3_2.terminal2_rdot_after_fps
+    r446: "Sec. 9.3.2, Fig. 9.8: the second correction to -5 fps (range rate, the truth 1 s after the cutoff)"
+  - id: sec9_3_2.rdot_500ft_fps
+    r446: "Sec. 9.3.2 / 7.6.1: the CSM's terminal phase to 500 ft at -5 +/- 1 fps (the truth at 500 ft)"
+  - id: sec9_3_2.total_dv_fps
+    r446: "Sec. 9.3.2: the retrieval's total SPS Delta V against R-446's figures summed, 28 + (319 - 80) + 75 = 342 fps (within the 455 fps budget)"

@@ -150,8 +150,8 @@ TEST(TwoComputers, ACsmComputerWithProgramsOrSensorsItLacksIsRefused) {
   // A program is refused first by the program table's own check (every program needs the IMU's
   // PIPAs, or SERVICER which does), then by the slot's P00 rule.
   refused({"csm.cmc.programs=[servicer]"}, ".bus: servicer needs the IMU's PIPA pulses: set bus.require_imu");
-  refused({"csm.cmc.programs=[servicer]", "csm.cmc.bus.require_imu=true", "csm.cmc.bus.require_cdu=true"},
-          ": programs may only be uplink_send, uplink, cmc_monitor and cmc_backup_targeting (or empty, P00)");
+  refused({"csm.cmc.programs=[servicer, aimpoint]", "csm.cmc.bus.require_imu=true", "csm.cmc.bus.require_cdu=true"},
+          ": programs may only be servicer, uplink_send, uplink, cmc_monitor, cmc_backup_targeting and cmc_retrieval (or empty, P00)");
   refused({"csm.cmc.bus.require_imu=true"}, ": bus.require_imu waits each frame for the IMU: enable csm.imu");
   refused({"csm.cmc.bus.publish_effectors=true"}, ": a computer in P00 commands nothing");
   // The data link's programs need their wiring (docs/csm-computer.md).
