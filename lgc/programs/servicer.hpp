@@ -27,6 +27,9 @@
 //   TLEM       DP     B28 cs
 //   RCSM,VCSM  DP x3  B27 m, B5 m/cs   the CSM's state vector (pre-launch load; not advanced here)
 //   TCSM       DP     B28 cs
+// With servicer.vehicle csm (the CMC, R-446 9.3.2's retrieval) the roles of the two stored
+// vectors swap: RN, VN start from the CSM's load and are copied into RCSM, VCSM, TCSM each cycle;
+// RLEM, VLEM, TLEM keep the LEM's load (the monitoring's prior).
 //
 // Surface: while SURFFLAG is set the state is the site vector rotated with the Moon (the sensed
 // acceleration is the support force and is not integrated; it is kept in DELVSURF). On the

@@ -109,7 +109,9 @@ inline lgc::LgcConfig cmc_default_config() {
 }
 
 // The programs the CMC can run so far (issue 16 brings the others): the data link's sender and
-// receiver, and the monitoring navigation of the LEM (lgc/programs/cmc_monitor_program.hpp).
+// receiver, the monitoring navigation of the LEM (lgc/programs/cmc_monitor_program.hpp), the
+// back-up G&N's first correction (cmc_backup_targeting) and the retrieval (cmc_retrieval, R-446
+// 9.3.2, with SERVICER navigating the CSM: servicer.vehicle csm).
 inline bool cmc_program_allowed(const std::string& p) {
   return p == "uplink_send" || p == "uplink" || p == "cmc_monitor" || p == "cmc_backup_targeting" || p == "servicer" ||
          p == "cmc_retrieval";

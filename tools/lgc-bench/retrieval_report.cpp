@@ -90,8 +90,12 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
   if (flag < 0) return;
   enabled_ = true;
   decisions_ = value(m, "RTDECCNT", 0);
-  corrections_ = value(m, "RTMCCNT", 0);
-  held_ = value(m, "RTHELD", 0);
+  const double made = value(m, "RTMCCNT", 0), held = value(m, "RTHELD", 0);
+  // RTHELD counts in the decision's job; RTMCCNT when the burn is complete, before the next decision.
+  if (held > held_) called_.push_back({value(m, "RTTDEC_s", -1), value(m, "RTLASTDV_fps", 0), false});
+  if (made > corrections_) called_.push_back({value(m, "RTTDEC_s", -1), value(m, "RTLASTDV_fps", 0), true});
+  corrections_ = made;
+  held_ = held;
   skipped_ = value(m, "RTSKIP", 0);
   dv_sensed_mid_fps_ = value(m, "RTDVSUM", 0);
   mass_lb_ = value(m, "RTMASS", 0);
@@ -128,6 +132,9 @@ nlohmann::ordered_json RetrievalReport::json() const {
   j["corrections_made"] = corrections_;
   j["corrections_held_below_minimum"] = held_;
   j["mark_cycles_skipped"] = skipped_;
+  nlohmann::ordered_json called = nlohmann::ordered_json::array();
+  for (const Called& c : called_) called.push_back({{"t_decision_s", c.t_s}, {"dv_fps", c.dv_fps}, {"made", c.made}});
+  j["corrections_called"] = called;
   j["midcourse"] = mid;
   j["midcourse_count"] = mid.size();
   j["midcourse_dv_fps"] = mid_dv;

@@ -42,6 +42,14 @@ class RetrievalReport {
   // The CMC's words (the last downlink).
   double decisions_ = 0, corrections_ = 0, held_ = 0, skipped_ = 0, dv_sensed_mid_fps_ = 0, term_start_s_ = -1, mass_lb_ = 0;
   double term_periods_ = 0;
+  // Each decision that called for a correction (the statistical test passed, or the final): its
+  // mark time, |Delta-V-hat| (the LEM's, reversed for the CSM) and whether the CSM made it (over
+  // the minimum) or held it.
+  struct Called {
+    double t_s, dv_fps;
+    bool made;
+  };
+  std::vector<Called> called_;
 };
 
 }  // namespace bench
