@@ -27,6 +27,9 @@
 //   TLEM       DP     B28 cs
 //   RCSM,VCSM  DP x3  B27 m, B5 m/cs   the CSM's state vector (pre-launch load; not advanced here)
 //   TCSM       DP     B28 cs
+// With servicer.vehicle csm (the CMC, R-446 9.3.2's retrieval) the roles of the two stored
+// vectors swap: RN, VN start from the CSM's load and are copied into RCSM, VCSM, TCSM each cycle;
+// RLEM, VLEM, TLEM keep the LEM's load (the monitoring's prior).
 //
 // Surface: while SURFFLAG is set the state is the site vector rotated with the Moon (the sensed
 // acceleration is the support force and is not integrated; it is kept in DELVSURF). On the
@@ -119,6 +122,9 @@ class Servicer {
   // Erasable variables (registry references stay valid).
   const ErasableVar *piptime_, *rn_, *vn_, *gdt2_, *piptime1_, *delv_, *delvnav_, *cdutemp_, *unitx_, *delvsurf_, *surfflag_,
       *tliftoff_, *rls_, *lunrotr_, *lunrot_, *mum_, *refsmmat_, *rlem_, *vlem_, *tlem_, *rcsm_, *vcsm_, *tcsm_;
+  // Where each cycle's state is stored at the permanent scales: RLEM, VLEM, TLEM (the LGC) or
+  // RCSM, VCSM, TCSM (ServicerConfig::vehicle csm, the CMC).
+  const ErasableVar *stored_r_ = nullptr, *stored_v_ = nullptr, *stored_t_ = nullptr;
 };
 
 // The registry's start (program_table.cpp): SERVICER built on the load, started, its words (PIPTIME,
