@@ -50,7 +50,7 @@ TEST(ProgramRegistry, EveryEntryIsFoundByItsNameAndConfiguredByAChildOfTheLoad) 
 TEST(ProgramRegistry, AnUnknownProgramIsRefusedWithTheKnownOnes) {
   EXPECT_EQ(load_error("programs: [servicer, p70]\n"),
             "scenario.yaml: lem.lgc.programs: unknown program 'p70' (known: servicer, p12, doi, p20, aimpoint, p63, r12, abort, pinball, uplink, uplink_send, "
-            "cmc_monitor, cmc_backup_targeting)");
+            "cmc_monitor, cmc_backup_targeting, cmc_retrieval)");
 }
 
 TEST(ProgramRegistry, TheLandingNeedsTheThrottleOnTheThrustCounter) {
