@@ -79,6 +79,26 @@ struct CriteriaConfig {
   }
 };
 
+// A thrust from the pad (lbf) as the terminal phase's thrust word takes it: 1e-4 kg m/cs^2 at
+// B2, which holds up to 40,000 N (the LEM's engines and jets, shift 0). The CSM's SPS (20,500
+// lbf, 91,188 N, R-446 9.3.2's retrieval) is loaded as F / 2^shift (shift 2), and a_T = F / m and
+// tau = m v_e / F take the factor back exactly by doublings and halvings (terminal_burn.hpp). A
+// load conversion, so it is here among the configuration's doubles, off the flight path
+// (tests/lgc/compile/p20_terminal_flight_path.cpp). The reference arithmetic's word has no range
+// limit: shift 0 there.
+struct ThrustLoad {
+  double scaled_kgm_cs2;  // F / 2^shift, 1e-4 kg m/cs^2 (the word's unit before its B2 scaling)
+  int shift;
+};
+inline ThrustLoad thrust_load(double thrust_lbf, bool fit_b2_word) {
+  ThrustLoad l{thrust_lbf * kLbfToN * 1e-4, 0};
+  while (fit_b2_word && l.scaled_kgm_cs2 >= 3.999) {
+    l.scaled_kgm_cs2 *= 0.5;
+    ++l.shift;
+  }
+  return l;
+}
+
 // Engines and the engine choice (7.2.4.2, 7.6.1, 7.6.2 and Fig. 7.45). Thrust and Isp are what
 // the LGC assumes (pad loads); the truth simulation has its own.
 struct EngineChoiceConfig {

@@ -49,10 +49,7 @@ struct ThrusterOn {
   ThrusterKind kind = ThrusterKind::none;
   typename Words<A>::Thrust thrust{};  // kg m/cs^2, as F / 2^shift
   typename Words<A>::Ve v_e{};         // Isp g0, m/cs
-  // The thrust word holds F / 2^shift: B2 kg m/cs^2 holds up to 40,000 N (the LEM's engines and
-  // jets, shift 0); the CSM's SPS (20,500 lbf, 91,188 N, R-446 9.3.2's retrieval) takes shift 2.
-  // a_T = F / m and tau = m v_e / F take the factor back exactly (doublings, halvings).
-  int shift = 0;
+  int shift = 0;  // the thrust word holds F / 2^shift (thrust_load, terminal_config.hpp)
 };
 
 template <class A>
@@ -61,14 +58,9 @@ ThrusterOn<A> thruster_on(ThrusterKind k, const EngineChoiceConfig& c) {
   s.kind = k;
   const int jets = k == ThrusterKind::rcs_2z ? 2 : (k == ThrusterKind::rcs_4x ? 4 : 0);
   const bool ascent = k == ThrusterKind::ascent;
-  double f = (ascent ? c.ascent_thrust_lbf : jets * c.rcs_jet_thrust_lbf) * kLbfToN * 1e-4;
-  if constexpr (A::kFlight) {
-    while (f >= 3.999) {  // beyond the B2 word: scaled by a power of two
-      f *= 0.5;
-      ++s.shift;
-    }
-  }
-  s.thrust = A::template q<2, ThrustDim>(f);
+  const ThrustLoad load = thrust_load(ascent ? c.ascent_thrust_lbf : jets * c.rcs_jet_thrust_lbf, A::kFlight);
+  s.thrust = A::template q<2, ThrustDim>(load.scaled_kgm_cs2);
+  s.shift = load.shift;
   s.v_e = A::template q<6, fdim::MPerCs>((ascent ? c.ascent_isp_s : c.rcs_isp_s) * kG0Mps2 * 0.01);
   return s;
 }
