@@ -2227,6 +2227,149 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval on its words; the truth in double)"
     cause: "R-446's own figures for this case do not add to 5-6 minutes: after the first thrust period the CSM closes at 80 fps from 5 nm (30,380 ft) to the second thrust point (the 7.2.4 schedule's 0.25 nm, 1519 ft, or 9.3.2's own 1000-1500 ft), 361-367 s of coast alone, and then at -5 fps over the last 500-1000 ft, 100-200 s: 7.8-9.4 min. Ours is that arithmetic (the test's second method, the schedule's own sum from the flown burns, 501.4 s against 497.4 s flown; coast at 78.7 fps 328 s, then 680 ft at 4.46 fps 152 s). R-446's 5-6 minutes matches the time from 5 nm to the second thrust period (ours 341.2 s, 5.7 min)."
     docs: "docs/csm-computer.md#csm-retrieval-after-a-normal-ascent-932"
+  - id: sec9_3_2_fig9_9.dv1_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'An initial velocity correction of 220 fps was required to establish this trajectory' (the truth's SPS Delta V)"
+    units: "fps"
+    r446_value: 220.0
+    measured: 161.458133
+    difference: -58.5419  # measured - r446_value; the check: |ours - R-446| <= 10
+    band: 0.0016
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Our 8.2 search (the CMC's, on its words) finds the minimum Delta V_T on our trajectory at a 332 deg transfer: Delta V1 161.9, Delta V2 163.0, Delta V_T 324.9 fps. Delta V_T is flat there: lgc-calc abortaim (reference) on the two-body states at C gives 296.5 deg 258.8 + 87.1 = 345.9 fps (perilune 14.6 nm, D at 47.8 nm), 304 deg 246.2 + 93.7 = 339.9, 314.6 deg 224.0 + 108.4 = 332.4, 321.9 deg 203.6 + 124.5 = 328.1, 331.7 deg 163.7 + 161.3 = 325.0. At R-446's 297 deg our total (346 fps) is R-446's (350: 220 + 130), but our split is 259 + 87: R-446's trajectory is not ours at the same angle, and R-446's search stopped 35 deg (25 fps of Delta V_T) short of the minimum we find. R-446 prints neither its point C nor its LEM ascent state ('launched with an out-of-plane condition of 2.2 deg'; ours is the Fig. 7.28 injection state, 2.98 deg to the CSM plane), so which of the two moves its minimum is not resolved."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.central_angle_deg
+    r446: "Sec. 9.3.2, Fig. 9.9: 'This new CSM trajectory covered a central angle of 297 degrees' (the CSM truth at ignition to the test's RK4 closest approach)"
+    units: "deg"
+    r446_value: 297.0
+    measured: 331.6574067
+    difference: +34.6574  # measured - r446_value; the check: |ours - R-446| <= 3
+    band: 0.0033
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Our 8.2 search (the CMC's, on its words) finds the minimum Delta V_T on our trajectory at a 332 deg transfer: Delta V1 161.9, Delta V2 163.0, Delta V_T 324.9 fps. Delta V_T is flat there: lgc-calc abortaim (reference) on the two-body states at C gives 296.5 deg 258.8 + 87.1 = 345.9 fps (perilune 14.6 nm, D at 47.8 nm), 304 deg 246.2 + 93.7 = 339.9, 314.6 deg 224.0 + 108.4 = 332.4, 321.9 deg 203.6 + 124.5 = 328.1, 331.7 deg 163.7 + 161.3 = 325.0. At R-446's 297 deg our total (346 fps) is R-446's (350: 220 + 130), but our split is 259 + 87: R-446's trajectory is not ours at the same angle, and R-446's search stopped 35 deg (25 fps of Delta V_T) short of the minimum we find. R-446 prints neither its point C nor its LEM ascent state ('launched with an out-of-plane condition of 2.2 deg'; ours is the Fig. 7.28 injection state, 2.98 deg to the CSM plane), so which of the two moves its minimum is not resolved."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.closing_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'a terminal closing velocity of 130 fps at point D' (relative speed at the test's RK4 closest approach after Delta V1)"
+    units: "fps"
+    r446_value: 130.0
+    measured: 166.0052943
+    difference: +36.0053  # measured - r446_value; the check: |ours - R-446| <= 10
+    band: 0.0017
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Delta V2 of our minimum-Delta V_T transfer (332 deg, the CMC's Delta V2 163.0 fps). The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.rdot_5nm_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'a terminal closing velocity of 130 fps' (the truth at 5 nm)"
+    units: "fps"
+    r446_value: 130.0
+    measured: 161.1278183
+    difference: +31.1278  # measured - r446_value; the check: |ours - R-446| <= 10
+    band: 0.0016
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Delta V2 of our minimum-Delta V_T transfer (332 deg). The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.d_altitude_nm
+    r446: "Sec. 9.3.2, Fig. 9.9: 'point D on the LEM ascent trajectory of 53.9 nm altitude' (the LEM at the test's RK4 closest approach, above 1741.6 km)"
+    units: "nm"
+    r446_value: 53.9
+    measured: 72.33818601
+    difference: +18.4382  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00072
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "D follows the transfer angle along the LEM's descending branch: 72.3 nm at our 332 deg; at 297 deg the same LEM orbit is at 47.8 nm. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.max_range_nm
+    r446: "Sec. 9.3.2, Fig. 9.10: 'the two vehicles never separated in range over 38 nm' (the truth after Delta V1)"
+    units: "nm"
+    r446_value: 38.0
+    measured: 53.80875581
+    difference: +15.8088  # measured - r446_value; the check: |ours - R-446| <= 2
+    band: 0.00054
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Our transfer is 35 deg longer than R-446's (332 against 297 deg) with a higher perilune: the CSM stays ahead of the LEM longer. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.total_dv_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'The total Delta V requirement for the retrieval case of Fig. 9.9 was 350 fps' (the truth's SPS burns)"
+    units: "fps"
+    r446_value: 350.0
+    measured: 300.1686285
+    difference: -49.8314  # measured - r446_value; the check: |ours - R-446| <= 20
+    band: 0.003
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Two parts: our minimum Delta V_T is 25 fps below R-446's (161.5 + 163.0 planned; see sec9_3_2_fig9_9.dv1_fps), and the second terminal thrust period stopped at 46.9 fps instead of about 75 (sec9_3_2_fig9_9.rdot_500ft_fps). The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.rdot_500ft_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'The terminal rendezvous would be performed by the technique presented in Section 7.6, with the modifications described for Fig. 9.8' (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+    units: "fps"
+    r446_value: -5.0
+    measured: -31.02063867
+    difference: -26.0206  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00031
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The second thrust period (Fig. 9.8's 0.25 nm point) is called late (ignition at 1,072 ft truth, not 1,519 ft less the 3.5 s call-to-ignition) and commands 46.9 fps where the truth needs 73: the CMC's LEM estimate is about 180 ft and 26 fps off in range and range rate at 1,300 ft. Its estimate error at its last mark is 289 ft against the monitoring's own sigma 31 ft (9 sigma): after 6,500 s of marks the monitoring filter is inconsistent. Seed-dependent: seeds 2 and 3 give -4.5 and -17.3 fps (the first case, retrieval_standard_ascent.yaml, -4.5 fps with 2,500 s of marks). Inflating E_LEM at the terminal phase's start as P20 does (tried: seed 1 unchanged, seed 3 worse) does not cure it; the cause is not found (docs/csm-computer.md, what is left)."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.c24.dv1_fps
+    r446: "Sec. 9.3.2, Fig. 9.9, point C read as the 24 nm range (on our trajectory 460 s after B, not five minutes): 'An initial velocity correction of 220 fps'"
+    units: "fps"
+    r446_value: 220.0
+    measured: 138.2156687
+    difference: -81.7843  # measured - r446_value; the check: |ours - R-446| <= 10
+    band: 0.0014
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.PointCAt24Nm; scenarios/r446/retrieval_fig9_9.yaml with aim_point.t_ignition_s 3000, lead_s 460, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "C at 24 nm is 160 s later than B + 5 min: the CSM is further ahead and the minimum-Delta V_T transfer is shorter (324 deg, Delta V1 137 + Delta V2 192 fps = 329 fps, lgc-calc abortaim on the two-body states). The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.c24.central_angle_deg
+    r446: "Sec. 9.3.2, Fig. 9.9, point C at 24 nm: 'covered a central angle of 297 degrees' (the CMC's search)"
+    units: "deg"
+    r446_value: 297.0
+    measured: 323.629742
+    difference: +26.6297  # measured - r446_value; the check: |ours - R-446| <= 3
+    band: 0.0032
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.PointCAt24Nm; scenarios/r446/retrieval_fig9_9.yaml with aim_point.t_ignition_s 3000, lead_s 460, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "See sec9_3_2_fig9_9.c24.dv1_fps. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_2_fig9_9.c24.perilune_nm
+    r446: "Sec. 9.3.2, Fig. 9.9, point C at 24 nm: 'perilune altitudes of ... 17.25 nm' (the test's conic of the CSM truth after Delta V1)"
+    units: "nm"
+    r446_value: 17.25
+    measured: 19.44135883
+    difference: +2.1914  # measured - r446_value; the check: |ours - R-446| <= 2
+    band: 0.00019
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.PointCAt24Nm; scenarios/r446/retrieval_fig9_9.yaml with aim_point.t_ignition_s 3000, lead_s 460, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "A smaller Delta V1 (138 fps) lowers the perilune less. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
 reproduced:
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
@@ -3326,3 +3469,9 @@ reproduced:
     r446: "Sec. 9.3.2 / 7.6.1: the CSM's terminal phase to 500 ft at -5 +/- 1 fps (the truth at 500 ft)"
   - id: sec9_3_2.total_dv_fps
     r446: "Sec. 9.3.2: the retrieval's total SPS Delta V against R-446's figures summed, 28 + (319 - 80) + 75 = 342 fps (within the 455 fps budget)"
+  - id: sec9_3_2_fig9_9.apolune_nm
+    r446: "Sec. 9.3.2, Fig. 9.9: the new CSM trajectory's 'apolune ... altitudes of 81.4 nm' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
+  - id: sec9_3_2_fig9_9.perilune_nm
+    r446: "Sec. 9.3.2, Fig. 9.9: the new CSM trajectory's 'perilune altitudes of ... 17.25 nm' (the test's conic of the CSM truth 1 s after Delta V1)"
+  - id: sec9_3_2_fig9_9.midcourse_corrections
+    r446: "Sec. 9.3.2, Fig. 9.10: 'no mid-course correction was required' (low uncertainties after tracking A to C, the SPS's 10 fps minimum)"

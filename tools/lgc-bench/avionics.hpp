@@ -153,10 +153,15 @@ struct CsmAvionics {
               "cmc_retrieval flies on the flight words: set rendezvous.arithmetic flight");
       a.check(cmc.rendezvous.terminal.mass_lb > 0.0,
               "cmc_retrieval needs the CSM's mass as the CMC believes it: set rendezvous.terminal.mass_lb");
+      // With the CSM's own aim point (R-446 9.3.2 Fig. 9.9) the midcourse target is the search's
+      // (the retarget after Delta V1); else the ascent's, kept.
       const auto& tg = cmc.rendezvous.midcourse.target;
-      a.check(tg.t_arrival_s > tg.t_injection_s && tg.reference == lgc::programs::ReferenceSource::given &&
-                  tg.aim_point == lgc::programs::AimPointSource::csm_ephemeris,
+      a.check(cmc.retrieval.aim_point.enabled ||
+                  (tg.t_arrival_s > tg.t_injection_s && tg.reference == lgc::programs::ReferenceSource::given &&
+                   tg.aim_point == lgc::programs::AimPointSource::csm_ephemeris),
               "cmc_retrieval keeps the ascent's time of arrival: set rendezvous.midcourse.target (reference given, aim_point csm_ephemeris, t_arrival_s after t_injection_s)");
+      a.check(!cmc.retrieval.aim_point.enabled || cmc.rendezvous.midcourse.enabled,
+              "cmc_retrieval's aim point is followed by the midcourse logic: set rendezvous.midcourse.enabled true");
     }
     const std::string unfitted = lgc::programs::check_fitted(cmc.programs, cmc.bus, fitted(), "csm");
     a.check(unfitted.empty(), unfitted);

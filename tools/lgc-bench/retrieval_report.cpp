@@ -30,6 +30,21 @@ double value(const lgcb::lgc_downlink_t& m, const std::string& name, double fall
   return fallback;
 }
 
+double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+double vec_norm(const lgcb::lgc_downlink_t& m, const std::string& name) {
+  return norm3(value(m, name + ".x", 0), value(m, name + ".y", 0), value(m, name + ".z", 0));
+}
+
+// The conic of (r, v) about mu: apolune and perilune radii, m (apolune < 0 if not elliptic).
+void apsides(const std::array<double, 3>& r, const std::array<double, 3>& v, double mu, double& ra_m, double& rp_m) {
+  const double rr = norm3(r[0], r[1], r[2]), vv = norm3(v[0], v[1], v[2]);
+  const double a = 1.0 / (2.0 / rr - vv * vv / mu);
+  const double h = norm3(r[1] * v[2] - r[2] * v[1], r[2] * v[0] - r[0] * v[2], r[0] * v[1] - r[1] * v[0]);
+  const double e = std::sqrt(std::max(0.0, 1.0 - h * h / (mu * a)));
+  rp_m = a * (1.0 - e);
+  ra_m = a > 0 ? a * (1.0 + e) : -1.0;
+}
+
 }  // namespace
 
 void RetrievalReport::on_lem(const lgcb::truth_state_t& m) {
@@ -44,6 +59,7 @@ void RetrievalReport::on_csm(const lgcb::truth_state_t& m) {
     Burn b;
     b.t_on_s = t;
     for (int i = 0; i < 3; ++i) b.dv_on[static_cast<std::size_t>(i)] = m.dv_sensed_mci_mps[i];
+    for (int i = 0; i < 3; ++i) b.r_csm_on[static_cast<std::size_t>(i)] = m.r_mci_m[i];
     burns_.push_back(b);
   }
   if (!m.sps_on && sps_on_ && !burns_.empty()) burns_.back().t_off_s = t;
@@ -58,6 +74,45 @@ void RetrievalReport::relative(std::int64_t frame) {
   double range_m = 0, rdot_mps = 0;
   range_rdot(*csm_, *lem_, range_m, rdot_mps);
   const double t = sim::to_seconds(csm_->t_ns), range_ft = m_to_ft(range_m), rdot_fps = m_to_ft(rdot_mps);
+  // With the CSM's own aim point the approach is judged from Delta V1 on (R-446 Fig. 9.9: the pass
+  // at B before it had no terminal phase); the pass is kept as the closest approach before it.
+  if (aim_mode_ && !aim_burn_done()) {
+    if (range_ft < min_range_before_ft_) {
+      min_range_before_ft_ = range_ft;
+      min_range_before_t_s_ = t;
+    }
+    if (!burns_.empty() && burns_.front().t_on_s == t) {
+      burns_.front().range_on_ft = range_ft;
+      burns_.front().rdot_on_fps = rdot_fps;
+    }
+    if (!burns_.empty() && burns_.front().t_off_s >= 0 && t >= burns_.front().t_off_s + 1.0) {
+      Burn& b = burns_.front();
+      b.after_taken = true;
+      b.range_after_ft = range_ft;
+      b.rdot_after_fps = rdot_fps;
+      b.t_after_s = t;
+      for (std::size_t i = 0; i < 3; ++i) {
+        b.dv_after[i] = csm_->dv_sensed_mci_mps[i];
+        b.r_csm_after[i] = csm_->r_mci_m[i];
+        b.v_csm_after[i] = csm_->v_mci_mps[i];
+        b.r_lem_after[i] = lem_->r_mci_m[i];
+        b.v_lem_after[i] = lem_->v_mci_mps[i];
+      }
+    }
+    return;
+  }
+  if (aim_mode_) {
+    if (range_ft > max_range_after_ft_) {
+      max_range_after_ft_ = range_ft;
+      max_range_after_t_s_ = t;
+    }
+    if (!arrival_taken_ && aim_tarr_s_ > 0 && t >= aim_tarr_s_) {
+      arrival_taken_ = true;
+      arrival_t_s_ = t;
+      arrival_range_ft_ = range_ft;
+      arrival_lem_alt_ft_ = m_to_ft(norm3(lem_->r_mci_m[0], lem_->r_mci_m[1], lem_->r_mci_m[2]) - moon_.radius_m);
+    }
+  }
   if (range_ft < min_range_ft_) {
     min_range_ft_ = range_ft;
     min_range_t_s_ = t;
@@ -89,11 +144,29 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
   const double flag = value(m, "RTFLAG", -1);
   if (flag < 0) return;
   enabled_ = true;
+  if (value(m, "RTATIG", -2) > -2) {
+    aim_mode_ = true;
+    aim_failed_ = (static_cast<int>(flag) & 8192) != 0;  // RTFLAG's kAimFailed
+    aim_t1_s_ = value(m, "RTATIG", -1);
+    aim_tnav_s_ = value(m, "RTATNAV", -1);
+    aim_tarr_s_ = value(m, "RTATARR", -1);
+    aim_phi_deg_ = value(m, "RTAPHI", 0);
+    aim_dv1_fps_ = vec_norm(m, "RTADV1");
+    aim_dvt_fps_ = value(m, "RTADVT", 0);
+    aim_dv2_fps_ = value(m, "RTADV2", 0);
+    aim_per_ft_ = value(m, "RTAPER", 0);
+    aim_trials_ = value(m, "RTATRL", 0);
+    aim_ign_s_ = value(m, "RTAIGN", -1);
+    aim_dvc_fps_ = vec_norm(m, "RTADVC");
+    aim_dvm_fps_ = vec_norm(m, "RTADVM");
+    for (std::size_t i = 0; i < 3; ++i) aim_d_ft_[i] = value(m, std::string("RTAIMD.") + "xyz"[i], 0);
+  }
   decisions_ = value(m, "RTDECCNT", 0);
   const double made = value(m, "RTMCCNT", 0), held = value(m, "RTHELD", 0);
   // RTHELD counts in the decision's job; RTMCCNT when the burn is complete, before the next decision.
-  if (held > held_) called_.push_back({value(m, "RTTDEC_s", -1), value(m, "RTLASTDV_fps", 0), false});
-  if (made > corrections_) called_.push_back({value(m, "RTTDEC_s", -1), value(m, "RTLASTDV_fps", 0), true});
+  // (The downlink's names carry no unit suffix: RTTDEC in s, RTLASTDV in fps.)
+  if (held > held_) called_.push_back({value(m, "RTTDEC", -1), value(m, "RTLASTDV", 0), false});
+  if (made > corrections_) called_.push_back({value(m, "RTTDEC", -1), value(m, "RTLASTDV", 0), true});
   corrections_ = made;
   held_ = held;
   skipped_ = value(m, "RTSKIP", 0);
@@ -108,8 +181,10 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
 nlohmann::ordered_json RetrievalReport::json() const {
   nlohmann::ordered_json j;
   nlohmann::ordered_json mid = nlohmann::ordered_json::array(), term = nlohmann::ordered_json::array();
-  double mid_dv = 0, term_dv = 0;
-  for (const Burn& b : burns_) {
+  double mid_dv = 0, term_dv = 0, aim_dv = 0;
+  nlohmann::ordered_json aim;
+  for (std::size_t k = 0; k < burns_.size(); ++k) {
+    const Burn& b = burns_[k];
     nlohmann::ordered_json o;
     double dv2 = 0;
     for (int i = 0; i < 3; ++i) {
@@ -124,6 +199,27 @@ nlohmann::ordered_json RetrievalReport::json() const {
     o["rdot_at_ignition_fps"] = b.rdot_on_fps;
     o["range_after_ft"] = b.range_after_ft;
     o["rdot_after_fps"] = b.rdot_after_fps;
+    if (aim_mode_ && k == 0) {
+      // Delta V1 (the first SPS burn): truth beside the CMC's words; the post-burn conic of the
+      // CSM truth 1 s after the cutoff, and both truths there (for a test's own propagation).
+      o["cmc_t_ignition_s"] = aim_ign_s_;
+      o["dv_commanded_fps"] = aim_dvc_fps_;
+      o["dv_sensed_cmc_fps"] = aim_dvm_fps_;
+      double ra = 0, rp = 0;
+      apsides(b.r_csm_after, b.v_csm_after, moon_.mu_m3ps2, ra, rp);
+      o["apolune_alt_nm"] = ra > 0 ? (ra - moon_.radius_m) / 1852.0 : -1.0;
+      o["perilune_alt_nm"] = (rp - moon_.radius_m) / 1852.0;
+      o["t_after_s"] = b.t_after_s;
+      const auto arr = [](const std::array<double, 3>& a) { return nlohmann::ordered_json::array({a[0], a[1], a[2]}); };
+      o["r_csm_ignition_mci_m"] = arr(b.r_csm_on);
+      o["r_csm_after_mci_m"] = arr(b.r_csm_after);
+      o["v_csm_after_mci_mps"] = arr(b.v_csm_after);
+      o["r_lem_after_mci_m"] = arr(b.r_lem_after);
+      o["v_lem_after_mci_mps"] = arr(b.v_lem_after);
+      aim = o;
+      aim_dv = dv_fps > 0 ? dv_fps : 0;
+      continue;
+    }
     const bool terminal = term_start_s_ >= 0 && b.t_on_s >= term_start_s_;
     (terminal ? term : mid).push_back(o);
     (terminal ? term_dv : mid_dv) += dv_fps > 0 ? dv_fps : 0;
@@ -151,7 +247,31 @@ nlohmann::ordered_json RetrievalReport::json() const {
   t["rdot_500ft_fps"] = rdot_500_fps_;
   t["time_5nm_to_500ft_s"] = t_5nm_s_ >= 0 && t_500_s_ >= 0 ? t_500_s_ - t_5nm_s_ : -1.0;
   j["terminal"] = t;
-  j["total_dv_fps"] = mid_dv + term_dv;
+  if (aim_mode_) {
+    // R-446 9.3.2 Fig. 9.9: the CMC's search (its words) and the burn of its Delta V1 (truth).
+    nlohmann::ordered_json a;
+    a["found"] = !aim_failed_ && aim_tarr_s_ > 0;
+    a["t_ignition_planned_s"] = aim_t1_s_;
+    a["t_estimate_s"] = aim_tnav_s_;
+    a["t_arrival_s"] = aim_tarr_s_;
+    a["central_angle_deg"] = aim_phi_deg_;
+    a["dv1_fps"] = aim_dv1_fps_;
+    a["dv2_fps"] = aim_dv2_fps_;
+    a["dvt_fps"] = aim_dvt_fps_;
+    a["perilune_alt_nm"] = aim_per_ft_ / kNmFt;
+    a["trials"] = aim_trials_;
+    a["aim_point_mci_ft"] = nlohmann::ordered_json::array({aim_d_ft_[0], aim_d_ft_[1], aim_d_ft_[2]});
+    a["burn"] = aim;
+    a["min_range_before_ft"] = min_range_before_ft_;
+    a["min_range_before_t_s"] = min_range_before_t_s_;
+    a["max_range_after_nm"] = max_range_after_ft_ / kNmFt;
+    a["max_range_after_t_s"] = max_range_after_t_s_;
+    a["arrival_truth_t_s"] = arrival_t_s_;
+    a["arrival_range_nm"] = arrival_range_ft_ / kNmFt;
+    a["arrival_lem_alt_nm"] = arrival_lem_alt_ft_ / kNmFt;
+    j["aim_point"] = a;
+  }
+  j["total_dv_fps"] = mid_dv + term_dv + aim_dv;
   j["min_range_ft"] = min_range_ft_;
   j["min_range_t_s"] = min_range_t_s_;
   j["cmc_mass_lb"] = mass_lb_;

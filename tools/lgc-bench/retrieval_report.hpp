@@ -12,11 +12,14 @@
 
 #include "lgcb/lgc_downlink_t.hpp"
 #include "lgcb/truth_state_t.hpp"
+#include "sim/truth/moon.hpp"
 
 namespace bench {
 
 class RetrievalReport {
  public:
+  // moon: the truth's (the post-burn conic's apolune and perilune altitudes, R-446 9.3.2 Fig. 9.9).
+  explicit RetrievalReport(sim::MoonProfile moon = {}) : moon_(std::move(moon)) {}
   void on_lem(const lgcb::truth_state_t& m);
   void on_csm(const lgcb::truth_state_t& m);
   void on_cmc_downlink(const lgcb::lgc_downlink_t& m);
@@ -30,6 +33,9 @@ class RetrievalReport {
     double range_on_ft = 0, rdot_on_fps = 0;     // truth, at ignition
     double range_after_ft = 0, rdot_after_fps = 0;  // truth, 1 s after cutoff
     bool after_taken = false;
+    std::array<double, 3> r_csm_on{};            // truth, at ignition
+    std::array<double, 3> r_csm_after{}, v_csm_after{}, r_lem_after{}, v_lem_after{};  // truth, 1 s after cutoff
+    double t_after_s = -1;
   };
   void relative(std::int64_t frame);
 
@@ -50,6 +56,18 @@ class RetrievalReport {
     bool made;
   };
   std::vector<Called> called_;
+  // The CSM's own aim point (R-446 9.3.2 Fig. 9.9; the downlink carries RTATIG): the CMC's search
+  // result and its Delta V1 (the first SPS burn), the approach judged from that burn on.
+  sim::MoonProfile moon_;
+  bool aim_mode_ = false, aim_failed_ = false;
+  double aim_t1_s_ = -1, aim_tnav_s_ = -1, aim_tarr_s_ = -1, aim_phi_deg_ = 0, aim_dv1_fps_ = 0, aim_dvt_fps_ = 0,
+         aim_dv2_fps_ = 0, aim_per_ft_ = 0, aim_trials_ = 0, aim_ign_s_ = -1, aim_dvc_fps_ = 0, aim_dvm_fps_ = 0;
+  std::array<double, 3> aim_d_ft_{};
+  bool aim_burn_done() const { return !burns_.empty() && burns_.front().after_taken; }
+  // Before Delta V1 (the pass at B with no terminal phase); from it on (the approach to D).
+  double min_range_before_ft_ = 1e30, min_range_before_t_s_ = -1, max_range_after_ft_ = 0, max_range_after_t_s_ = -1;
+  bool arrival_taken_ = false;
+  double arrival_t_s_ = -1, arrival_range_ft_ = 0, arrival_lem_alt_ft_ = 0;
 };
 
 }  // namespace bench

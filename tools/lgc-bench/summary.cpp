@@ -13,7 +13,8 @@ using sim::units::m_to_ft;
 
 SummaryRecorder::SummaryRecorder(bus::Bus& b, sim::MoonProfile moon, bool has_lem, bool has_csm, AscentJudge ascent,
                                  sim::SurfaceSite lem_site)
-    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm), ascent_(ascent, moon_), touchdown_(moon_, lem_site) {
+    : moon_(std::move(moon)), has_lem_(has_lem), has_csm_(has_csm), ascent_(ascent, moon_), retrieval_(moon_),
+      touchdown_(moon_, lem_site) {
   b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [this](const lgcb::truth_state_t& m) {
     on_truth(lem_, m);
     ascent_.on_lem(m);
