@@ -90,7 +90,9 @@ class Retrieval {
       aign_ = alloc("RTAIGN", 2, 28, "cs");
       advc_ = alloc("RTADVC", 6, 7, "m/cs");
       advm_ = alloc("RTADVM", 6, 7, "m/cs");
-      for (const ErasableVar* v : {aw_.tig, aw_.tnav, aw_.tarr, aign_}) write_dp(e, *v, -1.0);
+      adone_ = alloc("RTATDON", 2, 28, "cs");
+      for (const ErasableVar* v : {aw_.tig, aw_.tnav, aw_.tarr, aign_, adone_}) write_dp(e, *v, -1.0);
+      for (int i = 0; i < 3; ++i) write_dp(e, *advm_, 0.0, i);
       write_sp(e, *aw_.trials, 0.0);
     }
     put<A>(e, *mass_, A::template q<16, fx::dim::Kg>(cfg_.terminal.mass_lb * sim::units::kLbToKg));
@@ -316,6 +318,7 @@ class Retrieval {
     ctx.set_channel(io::chan::kEngineOn, true);
     if (flags(m, *flag_) & kAimBurn) {
       putv<A>(m, *advc_, burn_dv_);
+      if (read_dp(m, *aign_) < 0) put_cs(m, *aign_, t_cs);  // the first ignition (a restart may burn the rest later)
       ctx.phase_change(kGroupAim, kPhaseAimSps);
     }
     // a = F / m: the SPS's rated thrust (the pad load) over the CMC's mass estimate.
@@ -447,6 +450,8 @@ class Retrieval {
     }
     if (!retrieval_aim::found<T>(best)) return aim_failed(ctx, retrieval_aim_alarm::kNoAimPoint);
     retrieval_aim::store<T>(m, aw_, best, aim_t1_cs(), trials_);
+    // The search's end as the CMC's cycles have it (the step's completion, after its occupancy).
+    ctx.at_completion([this](sim::time_ns t) { write_dp(e(), *adone_, static_cast<double>(t / 10'000'000)); });
     ctx.phase_change(kGroupAim, kPhaseAimBurn);
     schedule_aim_burn(ctx);
     return Step::done();
@@ -499,8 +504,17 @@ class Retrieval {
     mct::charge(kBookkeepingMct);
     ctx.set_channel(io::chan::kEngineOn, false);
     ctx.set_channel(io::chan::kEngineOff, true);
-    put_cs(m, *tcut_, ctx.time3_tick());
-    set_flags(m, *flag_, (flags(m, *flag_) & ~(kSpsOn | kOrienting)) | kTail | kAimBurn | kHold);
+    // What was burned is kept (RTADVM, the mass estimate); the rest is burned again: the burn
+    // scheduled as Delta V1 pending, its Lambert to D from the state then giving what remains.
+    const lo::Vel<A> part = getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_);
+    putv<A>(m, *advm_, getv<A, 7, fx::dim::MPerCs>(m, *advm_) + part);
+    const W::Mass m0 = get<A, 16, fx::dim::Kg>(m, *mass_);
+    put<A>(m, *mass_, m0 - rv::terminal::propellant_for<A>(m0, fx::abval(part), sps_.v_e));
+    putv<A>(m, *dvmeas_, W::Vel{});
+    set_flags(m, *flag_, flags(m, *flag_) & ~(kSpsOn | kTail | kOrienting | kHold | kAimBurn));
+    hand_back(m);
+    ctx.phase_change(kGroupAim, kPhaseAimBurn);
+    schedule_aim_burn(ctx);
     return Step::done();
   }
 
@@ -524,8 +538,7 @@ class Retrieval {
   // retarget in a job below SERVICER.
   void finish_aim_burn(Context& ctx) {
     Erasable& m = ctx.erasable();
-    putv<A>(m, *advm_, getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_));
-    put<A>(m, *aign_, get<A, 28, fx::dim::Cs>(m, *tign_));
+    putv<A>(m, *advm_, getv<A, 7, fx::dim::MPerCs>(m, *advm_) + getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_));
     set_flags(m, *flag_, (flags(m, *flag_) & ~(kTail | kHold | kAimBurn)) | kAimDone);
     hand_back(m);
     ctx.phase_change(kGroupAim, kPhaseRetarget);
@@ -612,7 +625,7 @@ class Retrieval {
   const ErasableVar *flag_, *skip_, *deccnt_, *mccnt_, *held_, *tdec_, *kind_, *tign_, *tcut_, *dvcmd_, *dvmeas_, *dvsum_,
       *mass_, *lastdv_;
   retrieval_aim::Words aw_{};
-  const ErasableVar *aign_ = nullptr, *advc_ = nullptr, *advm_ = nullptr;
+  const ErasableVar *aign_ = nullptr, *advc_ = nullptr, *advm_ = nullptr, *adone_ = nullptr;
   std::optional<lt::AbortAimProblem<A>> prob_flt_;
   lt::AbortAimOutcome<A> best_flt_;
   std::optional<lt::AbortAimProblem<R>> prob_ref_;
@@ -644,7 +657,7 @@ std::unique_ptr<Started> start_cmc_retrieval(StartContext& ctx) {
   list.add(reg, {"RTLASTDV", "RTLASTDV", 0, true, downlink::kFpsPerMPerCs, "fps"});
   list.add(reg, {"RTMASS", "RTMASS", 0, true, 1.0 / sim::units::kLbToKg, "lb"});
   if (cfg.retrieval.aim_point.enabled) {
-    for (const char* n : {"RTATIG", "RTATNAV", "RTATARR", "RTAIGN"}) list.add(reg, {n, n, 0, true, downlink::kSPerCs, "s"});
+    for (const char* n : {"RTATIG", "RTATNAV", "RTATARR", "RTAIGN", "RTATDON"}) list.add(reg, {n, n, 0, true, downlink::kSPerCs, "s"});
     list.add(reg, {"RTAPHI", "RTAPHI", 0, true, 360.0, "deg"});
     list.add_vector(reg, "RTAIMD", downlink::kFtPerM, "ft");
     for (const char* n : {"RTADV1", "RTADVC", "RTADVM"}) list.add_vector(reg, n, downlink::kFpsPerMPerCs, "fps");

@@ -34,6 +34,19 @@
 //   -X on the line of sight), and the braking attitude is taken retrieval.terminal_lead_s before
 //   the next thrust point (the estimated range over the closing rate).
 //
+// - **The CSM's own aim point** (retrieval.aim_point, R-446 9.3.2 Fig. 9.9: "the CSM primary G&N
+//   system determined a new aim point (D) by the technique described in Sections 5.4 and 8.2";
+//   the same tool for Figs. 9.11-9.13; docs/csm-computer.md, "CSM retrieval by the CSM's own aim
+//   point"): no target load at the start; lead_s before t_ignition_s the 8.2 search with the
+//   roles swapped (cmc_retrieval_aim.hpp: the CSM at t1 the maneuvering vehicle, the monitoring's
+//   LEM estimate the target; Fig. 5.7's configured family and its mirror, the lower Delta V_T),
+//   in a job below SERVICER; Delta V1 burned by the burn room above (oriented orient_lead_s before
+//   t1, Lambert from the CSM's state to D in T_A - now solved again at ignition, the cutoff timed
+//   at the burn's mean mass); then the midcourse target re-begun (RTRETGT: the LEM's estimated
+//   orbit at the ignition as the reference for C*, the search's T_A and D, X_0 from W now) and the
+//   midcourse and terminal rooms as after the ascent, the final correction armed once the range
+//   has been seen above the final range (the vehicles are inside it at C, separating).
+//
 // While a midcourse burn or a terminal thrust period orients or thrusts (and in the lead), RTFLAG's
 // hold bit (cmc_monitor_program.hpp, kRetrievalHolds) keeps the monitoring from pointing the CSM
 // or marking.
@@ -43,7 +56,9 @@
 //   RTFLAG    SP     B14          1 started, 2 holds the CSM (kRetrievalHolds), 4 loaded (target,
 //                                 X_0, C*), 8 a decision in progress, 16 a burn orienting, 32 the
 //                                 SPS on, 64 the burn's tail being measured, 128 midcourse over
-//                                 (final decision made), 256 terminal phase started
+//                                 (final decision made), 256 terminal phase started; the aim point:
+//                                 512 search running, 1024 the burn is Delta V1, 2048 Delta V1 done
+//                                 (retargeted), 4096 final correction armed, 8192 no aim point
 //   RTSKIP    SP     B14          monitoring mark cycles skipped while held
 //   RTDECCNT  SP     B14          decisions made (SVC tests and the final)
 //   RTMCCNT   SP     B14          midcourse corrections made by the CSM
@@ -57,10 +72,21 @@
 //   RTDVSUM   DP     B7 m/cs      the midcourse corrections' sensed |Delta-V|, summed
 //   RTMASS    DP     B16 kg       the CMC's CSM mass estimate (rocket equation on the sensed Delta-V)
 //   RTLASTDV  DP     B7 m/cs      the last decision's |Delta-V-hat| (made or not)
+// With the aim point, cmc_retrieval_aim.hpp's RTATIG .. RTATRL (the search's result) and
+//   RTAIGN    DP     B28 cs       Delta V1's (first) ignition
+//   RTATDON   DP     B28 cs       the search's end (its last step's completion)
+//   RTADVC    DP x3  B7 m/cs      Delta V1 as commanded at ignition (solved again), reference axes
+//   RTADVM    DP x3  B7 m/cs      Delta V1 as sensed (PIPAs through REFSMMAT^T)
 // and MidcourseSvc's (RREF0 .. MCDELVX, midcourse_svc.hpp), TerminalPhase's (TRMFLAG .. TRMMCT,
 // terminal_phase.hpp), P20Common's RRFLAG and RNDCDUC.
-// Restart protection: only the terminal room's (group 3 phase 2, as P20's); the midcourse room has
-// none yet (docs/csm-computer.md, "What is left").
+// Restart protection: the terminal room's (group 3 phase 2, as P20's) and the aim-point room's
+// (group 6): phase 1 from the start to the search's end (a restart waits for the search's time
+// again, or runs the search again from its words: it is a function of RCSM .. CMTMARK), 2 Delta V1
+// pending (the burn scheduled again from RTADV1 and t1, the attitude given back first), 3 the SPS
+// on (the SPS cut off at once, what was burned kept, and the rest burned again as Delta V1
+// pending: Lambert to D from the state then), 4 the retarget (run again); 0 after it. Not protected: the midcourse room
+// (decisions and their burns; docs/csm-computer.md, "What is left"), and the monitoring's
+// navigator commit and the SVC core are as their own rooms keep them.
 #include <memory>
 
 #include "lgc/programs/program_registry.hpp"

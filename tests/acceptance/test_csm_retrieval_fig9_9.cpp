@@ -147,9 +147,11 @@ TEST(CsmRetrievalFig9_9, AimPointRetrieval) {
 
   // The case: the LEM passed B with no terminal phase (the nominal trajectory's 8 m miss).
   EXPECT_LT(num(a, "min_range_before_ft"), 0.1 * kNm / kFt) << a.dump();
-  // Delta V1 at C as planned: the search done inside the five minutes, the ignition not before t1
-  // and within 5 s of it (a re-orientation when the Delta-V solved again at t1 turned by more than
-  // repoint_mr: its settle checks, 0.5 s apart).
+  // Delta V1 at C as planned: the search (both walks, ~190 trials on the CMC's cycles) done inside
+  // the five minutes from B, the ignition not before t1 and within 5 s of it (the search ends
+  // inside the orientation lead: the attitude is taken when it ends, then settled).
+  EXPECT_GT(num(a, "t_search_done_s"), num(a, "t_ignition_planned_s") - 300.0) << a.dump();
+  EXPECT_LT(num(a, "t_search_done_s"), num(a, "t_ignition_planned_s")) << a.dump();
   EXPECT_GE(num(burn, "t_ignition_s"), num(a, "t_ignition_planned_s") - 0.01) << burn.dump();
   EXPECT_LE(num(burn, "t_ignition_s"), num(a, "t_ignition_planned_s") + 5.0) << burn.dump();
   // The burn against the CMC: the truth's sensed Delta V within 1.5 fps (3 x the SPS cutoff's 0.5
@@ -262,6 +264,37 @@ TEST(CsmRetrievalFig9_9, ReferenceArithmeticAgrees) {
   EXPECT_NEAR(num(f, "t_arrival_s"), num(r, "t_arrival_s"), 15.0);
   EXPECT_NEAR(num(f, "dv1_fps"), num(r, "dv1_fps"), 4.0);
   EXPECT_NEAR(num(f, "central_angle_deg"), num(r, "central_angle_deg"), 1.0);
+}
+
+// A GOJAM with the SPS on for Delta V1 (restart group 6, phase 3): the SPS is cut off, what was
+// burned kept, and the rest burned again at once (Lambert to D from the state then); the
+// retrieval goes on to 500 ft within the 455 fps budget.
+TEST(CsmRetrievalFig9_9, RestartDuringDeltaV1IsCarriedThrough) {
+  const Json s = fly({"csm.cmc.gojam_at_s=[2846.0]"});
+  const Json& j = s["csm_retrieval"];
+  EXPECT_EQ(num(s["csm_cmc"], "restarts_hardware"), 1.0);
+  EXPECT_TRUE(s["csm_cmc"]["alarms"].empty()) << s["csm_cmc"].dump();
+  const Json& a = j["aim_point"];
+  const Json& burn = a["burn"];
+  ASSERT_TRUE(j["midcourse"].is_array() && !j["midcourse"].empty()) << j.dump();
+  const Json& rest = j["midcourse"][0];  // the report counts the rest of Delta V1 as the next burn
+  EXPECT_LT(num(burn, "dv_fps"), num(a, "dv1_fps") - 50.0);  // cut off 2.6 s into 8.8 s
+  EXPECT_LT(num(rest, "t_ignition_s"), 2846.0 + 30.0);       // the rest at once: oriented, settled
+  // The two parts make the search's Delta V1 within 5 fps (the rest solved 7 s further along).
+  EXPECT_NEAR(num(burn, "dv_fps") + num(rest, "dv_fps"), num(a, "dv1_fps"), 5.0);
+  EXPECT_GT(num(j["terminal"], "t_500ft_s"), 0.0) << j["terminal"].dump();
+  EXPECT_LE(num(j, "total_dv_fps"), 455.0);
+}
+
+// A GOJAM during the search (phase 1): the search is made again from its words; Delta V1 follows.
+TEST(CsmRetrievalFig9_9, RestartDuringTheSearchSearchesAgain) {
+  const Json s = fly({"csm.cmc.gojam_at_s=[2600.0]", "duration_s=3000"});
+  const Json& a = s["csm_retrieval"]["aim_point"];
+  EXPECT_EQ(num(s["csm_cmc"], "restarts_hardware"), 1.0);
+  ASSERT_TRUE(a["found"].get<bool>()) << a.dump();
+  EXPECT_GT(num(a, "t_search_done_s"), 2600.0);
+  EXPECT_GE(num(a["burn"], "t_ignition_s"), num(a, "t_ignition_planned_s") - 0.01);
+  EXPECT_NEAR(num(a["burn"], "dv_fps"), num(a["burn"], "dv_commanded_fps"), 1.5);
 }
 
 // Same scenario and seed, same bytes out (through the search and Delta V1).

@@ -157,6 +157,7 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
     aim_per_ft_ = value(m, "RTAPER", 0);
     aim_trials_ = value(m, "RTATRL", 0);
     aim_ign_s_ = value(m, "RTAIGN", -1);
+    aim_done_s_ = value(m, "RTATDON", -1);
     aim_dvc_fps_ = vec_norm(m, "RTADVC");
     aim_dvm_fps_ = vec_norm(m, "RTADVM");
     for (std::size_t i = 0; i < 3; ++i) aim_d_ft_[i] = value(m, std::string("RTAIMD.") + "xyz"[i], 0);
@@ -253,6 +254,7 @@ nlohmann::ordered_json RetrievalReport::json() const {
     a["found"] = !aim_failed_ && aim_tarr_s_ > 0;
     a["t_ignition_planned_s"] = aim_t1_s_;
     a["t_estimate_s"] = aim_tnav_s_;
+    a["t_search_done_s"] = aim_done_s_;
     a["t_arrival_s"] = aim_tarr_s_;
     a["central_angle_deg"] = aim_phi_deg_;
     a["dv1_fps"] = aim_dv1_fps_;

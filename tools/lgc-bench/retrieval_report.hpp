@@ -61,7 +61,7 @@ class RetrievalReport {
   sim::MoonProfile moon_;
   bool aim_mode_ = false, aim_failed_ = false;
   double aim_t1_s_ = -1, aim_tnav_s_ = -1, aim_tarr_s_ = -1, aim_phi_deg_ = 0, aim_dv1_fps_ = 0, aim_dvt_fps_ = 0,
-         aim_dv2_fps_ = 0, aim_per_ft_ = 0, aim_trials_ = 0, aim_ign_s_ = -1, aim_dvc_fps_ = 0, aim_dvm_fps_ = 0;
+         aim_dv2_fps_ = 0, aim_per_ft_ = 0, aim_trials_ = 0, aim_ign_s_ = -1, aim_dvc_fps_ = 0, aim_dvm_fps_ = 0, aim_done_s_ = -1;
   std::array<double, 3> aim_d_ft_{};
   bool aim_burn_done() const { return !burns_.empty() && burns_.front().after_taken; }
   // Before Delta V1 (the pass at B with no terminal phase); from it on (the approach to D).
