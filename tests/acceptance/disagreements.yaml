@@ -2370,6 +2370,45 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "A smaller Delta V1 (138 fps) lowers the perilune less. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_3_1_fig9_11.terminal_dv_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The terminal rendezvous would occur at Point C and require 346 fps terminal maneuver Delta V' (the truth's terminal SPS burns)"
+    units: "fps"
+    r446_value: 346.0
+    measured: 322.7444424
+    difference: -23.2556  # measured - r446_value; the check: |ours - R-446| <= 10
+    band: 0.0032
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): the CMC's LEM estimate's range rate is about 20 fps off at that range, as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps, the same symptom after a long tracking arc). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_3_1_fig9_11.rdot_500ft_fps
+    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+    units: "fps"
+    r446_value: -5.0
+    measured: -17.83270749
+    difference: -12.8327  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00018
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): the CMC's LEM estimate's range rate is about 20 fps off at that range, as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps, the same symptom after a long tracking arc). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_3_1_fig9_11.total_dv_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The total CSM Delta V for this retrieval case was very close to the 455 fps limit' (R-446's figures summed, 106.5 + 346 = 452.5 fps; the truth's SPS burns)"
+    units: "fps"
+    r446_value: 452.5
+    measured: 427.214404
+    difference: -25.2856  # measured - r446_value; the check: |ours - R-446| <= 15
+    band: 0.0043
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The terminal's second thrust period short by about 20 fps (sec9_3_3_1_fig9_11.terminal_dv_fps); Delta V1 104.5 fps, the terminal's first period 264.3 fps. The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): the CMC's LEM estimate's range rate is about 20 fps off at that range, as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps, the same symptom after a long tracking arc). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
+    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
 reproduced:
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
@@ -3473,5 +3512,15 @@ reproduced:
     r446: "Sec. 9.3.2, Fig. 9.9: the new CSM trajectory's 'apolune ... altitudes of 81.4 nm' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
   - id: sec9_3_2_fig9_9.perilune_nm
     r446: "Sec. 9.3.2, Fig. 9.9: the new CSM trajectory's 'perilune altitudes of ... 17.25 nm' (the test's conic of the CSM truth 1 s after Delta V1)"
+  - id: sec9_3_3_1_fig9_11.dv1_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'the retrieval trajectory required a 106.5 fps initial CSM velocity maneuver' (the truth's SPS Delta V at B')"
+  - id: sec9_3_3_1_fig9_11.apolune_nm
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'an apolune of 81.5 nm' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
+  - id: sec9_3_3_1_fig9_11.perilune_nm
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'a perilune of 10.7 nm' (the test's conic of the CSM truth 1 s after Delta V1)"
+  - id: sec9_3_3_1_fig9_11.central_angle_deg
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'a trajectory that covered 280 deg' (the CSM truth at ignition to the test's RK4 closest approach)"
+  - id: sec9_3_3_1_fig9_11.closing_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'require 346 fps terminal maneuver Delta V' (the relative speed at the test's RK4 closest approach after Delta V1: the closing the terminal phase must remove)"
   - id: sec9_3_2_fig9_9.midcourse_corrections
     r446: "Sec. 9.3.2, Fig. 9.10: 'no mid-course correction was required' (low uncertainties after tracking A to C, the SPS's 10 fps minimum)"

@@ -71,6 +71,9 @@ void RetrievalReport::on_csm(const lgcb::truth_state_t& m) {
 // state at ignition and 1 s after its cutoff (the cutoff impulse's tail in).
 void RetrievalReport::relative(std::int64_t frame) {
   if (!lem_ || !csm_ || lem_->frame != frame || csm_->frame != frame) return;
+  // From the CMC's first downlink on: whether the approach is judged from an aim-point burn is
+  // known from it (Fig. 9.11's vehicles start 0.7 nm apart, inside the 5 nm of the terminal phase).
+  if (!enabled_) return;
   double range_m = 0, rdot_mps = 0;
   range_rdot(*csm_, *lem_, range_m, rdot_mps);
   const double t = sim::to_seconds(csm_->t_ns), range_ft = m_to_ft(range_m), rdot_fps = m_to_ft(rdot_mps);
