@@ -13,16 +13,16 @@
 # What is flown here:
 # - The LEM: on the Fig. 7.28 standard ascent's *nominal* injection state (the truth below is the
 #   reference trajectory itself, the CMC's load.lem). This is our stand-in for "the LEM made its
-#   midcourse corrections": a LEM whose P20 corrections put it back on its intercept arrives at B as
-#   the nominal trajectory does (Fig. 7.30 case 1's corrected miss is a few hundred ft: inside one
-#   mark's noise at this range), and the LEM then makes no maneuver (its system failed before the
-#   terminal phase). It carries no computer here. The nominal trajectory passes 8 m from the CSM at
+#   midcourse corrections": P20's corrections put the LEM back on an intercept of B, which the
+#   nominal trajectory is without them (what a corrected LEM misses by is not modelled here), and
+#   the LEM then makes no maneuver (its system failed before the terminal phase). It carries no computer here. The nominal trajectory passes 8 m from the CSM at
 #   B (2539.5 s, the test's own two-body integration): the truth has no collision; the CSM's RR
 #   and the CMC's marks see the pass as any other. The LEM's orbit is inclined 2.98 deg to the
 #   CSM's (the Fig. 7.28 injection state's; R-446: "a non-coplanar problem since the initial LEM
 #   ascent trajectory was launched with an out-of-plane condition of 2.2 deg"). Flying the LEM's own P20 midcourse with
-#   Fig. 7.27's injection errors instead needs the CMC's monitoring to follow the LEM's burns (the
-#   data link's Delta-V: not yet wired to cmc_monitor) - docs/csm-computer.md, what is left.
+#   Fig. 7.27's injection errors instead needs the CMC's monitoring to follow the LEM's burns
+#   (cmc_monitor takes only the back-up pad's Delta V1, not P20's corrections) - docs/csm-computer.md,
+#   what is left.
 # - The CSM's computer: tracks the LEM with the CSM's RR from injection (cmc_monitor, R-446
 #   9.2.3's accuracies, from the same nominal state and (E_LEM)_0: R-446's "prolonged tracking over
 #   A to C"), and makes no maneuver until the aim point. At t_ignition_s - lead_s (B) it starts the
