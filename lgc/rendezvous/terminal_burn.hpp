@@ -76,7 +76,8 @@ class TerminalBurnOn {
   using W = Words<A>;
 
   TerminalBurnOn(const BurnConfig& cfg, typename W::Mu mu)
-      : mu_(mu), delta_v_(cfg.steering == Steering::delta_v), lambert_cycles_(cfg.lambert_cycles),
+      : mu_(mu), delta_v_(cfg.steering == Steering::delta_v), countdown_from_sensed_(cfg.countdown_from_sensed),
+        lambert_cycles_(cfg.lambert_cycles),
         cut_window_(A::template q<17, fdim::Cs>(cfg.cutoff_window_s * 100.0)),
         freeze_(A::template q<17, fdim::Cs>(cfg.freeze_s * 100.0)) {}
 
@@ -117,7 +118,7 @@ class TerminalBurnOn {
       const typename W::Vel v_g = dv_cmd_ - dv_sum_;
       t_go_ = t_go_for(fx::abval(v_g), tau_now);
       u_ = fx::unit(v_g);
-      if (t_go_ < freeze_) frozen_ = true;
+      if (t_go_ < freeze_ && (!countdown_from_sensed_ || cycles_ > 0)) frozen_ = true;
     } else {
       const auto acc0 = fx::rescale<-8>(gravity_on<A>(r, mu_)) + u_ * a_t;  // g + a_T u, B-8
       if (cycles_ < lambert_cycles_) {
@@ -166,7 +167,7 @@ class TerminalBurnOn {
       const typename W::Vel v_g = v_d_ - v - fx::rescale<7>(gravity_on<A>(r_mid, mu_) * t_left);  // B6 -> B7
       t_go_ = t_go_for(fx::abval(v_g), tau_now);  // Eq. 6.40's form
       u_ = fx::unit(v_g);                         // c1 - g = V_g / T_go (Eqs. 6.63, 6.68)
-      if (t_go_ < freeze_) frozen_ = true;
+      if (t_go_ < freeze_ && (!countdown_from_sensed_ || cycles_ > 0)) frozen_ = true;
     }
     ++cycles_;
     out.u_thrust = u_;
@@ -174,7 +175,9 @@ class TerminalBurnOn {
     out.frozen = frozen_;
     out.v_d = v_d_;
     out.mass = mass_;
-    if (!cutoff_scheduled_ && t_go_ <= cut_window_) {
+    // (With countdown_from_sensed the ignition's own step, which has sensed nothing yet, neither
+    // holds the steering nor sets the cutoff: the engine may light after it, at its completion.)
+    if (!cutoff_scheduled_ && t_go_ <= cut_window_ && (!countdown_from_sensed_ || cycles_ > 1)) {
       const typename W::Dt zero{};
       cutoff_scheduled_ = true;
       out.cutoff = true;
@@ -206,7 +209,7 @@ class TerminalBurnOn {
   }
 
   typename W::Mu mu_;
-  bool delta_v_;
+  bool delta_v_, countdown_from_sensed_;
   int lambert_cycles_;
   typename W::Dt cut_window_, freeze_;  // BurnConfig::cutoff_window_s, freeze_s
   BurnTargetOn<A> target_{};

@@ -144,6 +144,12 @@ struct BurnConfig {
   // from both states carried there (Average-G), and the thrust period is lit at that PIPTIME by a
   // Waitlist task: on the range the schedule names, as a computer without latency would light it.
   bool thrust_point_ahead = true;
+  // The steering hold (freeze_s) and the cutoff (cutoff_window_s) counted from the first cycle
+  // that has sensed the thrust, not from the ignition's PIPTIME. A thrust period lit at the step's
+  // completion (not found ahead: the CMC's SPS lights 1.5 s after PIPTIME) whose T_go at ignition
+  // is already below freeze_s otherwise counts that latency down as thrust: R-446 Fig. 9.9's
+  // second period (74 fps, T_go 3.99 s) was cut off at 47 fps. False: the LGC's P20 as it was.
+  bool countdown_from_sensed = false;
 
   template <class V>
   void visit(V& a) {
@@ -161,6 +167,8 @@ struct BurnConfig {
     a.check(ignition_attitude_deg > 0.0, "must be positive");
     a.field("thrust_point_ahead", thrust_point_ahead,
             "find each thrust point a cycle ahead and light it at that PIPTIME (true), or at the step's completion (false)");
+    a.field("countdown_from_sensed", countdown_from_sensed,
+            "hold the steering and set the cutoff only from the first cycle with sensed thrust (true), or from the ignition's cycle (false)");
   }
 };
 

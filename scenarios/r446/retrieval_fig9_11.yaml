@@ -89,7 +89,10 @@ csm:
           # 5 nm to -80 fps and 0.25 nm to -5 fps, all on the SPS.
           criteria: {kind: fixed_schedule, schedule_range_nm: [5.0, 0.25], schedule_rdot_fps: [-80.0, -5.0]}
           engines: {rcs_capability_fps: 0.0, ascent_thrust_lbf: 20500.0, ascent_isp_s: 314.0}
-          burn: {steering: delta_v}
+          # The SPS is lit at the guidance step's completion (1.5 s after PIPTIME) when the thrust
+          # point was not found ahead: the steering hold and the cutoff count from the first
+          # cycle that sensed the thrust (terminal_config.hpp, countdown_from_sensed).
+          burn: {steering: delta_v, countdown_from_sensed: true}
           nav: {start_range_nm: 5.0, inflate_range_nm: 5.0}
     retrieval:
       min_correction_fps: 10.0

@@ -2309,27 +2309,27 @@ disagreements:
     r446: "Sec. 9.3.2, Fig. 9.9: 'The total Delta V requirement for the retrieval case of Fig. 9.9 was 350 fps' (the truth's SPS burns)"
     units: "fps"
     r446_value: 350.0
-    measured: 300.1686285
-    difference: -49.8314  # measured - r446_value; the check: |ours - R-446| <= 20
-    band: 0.003
+    measured: 328.3266007
+    difference: -21.6734  # measured - r446_value; the check: |ours - R-446| <= 20
+    band: 0.0033
     noise: deterministic
     band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim; moved 2026-12-24 with burn.countdown_from_sensed (the second thrust period had been cut off at 47 fps)"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "Two parts: our minimum Delta V_T is 25 fps below R-446's (161.5 + 163.0 planned; see sec9_3_2_fig9_9.dv1_fps), and the second terminal thrust period stopped at 46.9 fps instead of about 75 (sec9_3_2_fig9_9.rdot_500ft_fps). The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
+    cause: "Delta V1 161.5 + terminal 166.9 fps (91.8 + 75.0): our minimum-Delta V_T transfer is 25 fps below R-446's 350 (see sec9_3_2_fig9_9.dv1_fps; at R-446's 297 deg our conics give 346 fps)."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
   - id: sec9_3_2_fig9_9.rdot_500ft_fps
     r446: "Sec. 9.3.2, Fig. 9.9: 'The terminal rendezvous would be performed by the technique presented in Section 7.6, with the modifications described for Fig. 9.8' (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
     units: "fps"
     r446_value: -5.0
-    measured: -31.02063867
-    difference: -26.0206  # measured - r446_value; the check: |ours - R-446| <= 1
-    band: 0.00031
+    measured: -3.479799714
+    difference: +1.5202  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 3.5e-05
     noise: deterministic
     band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim; moved 2026-12-24 with burn.countdown_from_sensed (the second thrust period had been cut off at 47 fps)"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The second thrust period (Fig. 9.8's 0.25 nm point, -5 fps) is cut off after 2.49 s at 46.9 fps where about 73 are needed, and the CSM goes on at -31 fps. Not the CMC's estimate: from its downlinked words at the call (9486 s: RN, VN; CMRLEM, CMVLEM at 9420.64 s) the call's own Lambert (T_GO = 0.25 nm / 5 fps) gives 73.2 fps (lgc-calc lambert; 73.8 fps from the truth); the estimate's range is 142 ft long and its range rate right to 0.1 fps (the CSM's own SERVICER state is 297 ft off by then, the LEM's estimate alike). So the terminal room's thrust period (its Delta-V-hat at the ignition lit ahead at 9489.5 s, or its cutoff) is where it goes wrong; not found yet. Seed-dependent: seeds 2 and 3 give -4.5 and -17.3 fps; Fig. 9.11 shows it too (sec9_3_3_1_fig9_11.rdot_500ft_fps); the first case (retrieval_standard_ascent.yaml) -4.5 fps. docs/csm-computer.md, what is left."
+    cause: "The second thrust period (75.0 fps on the SPS, 3.98 s) ends at -3.5 fps, 1.5 fps short of 7.6.1's -5: its Delta-V-hat is solved at the call for an impulse and steered as delta_v (7.2.4.2: the IMU-measured Delta-V reached, the finite burn arriving early), with the SPS cutoff impulse's 0.5 fps sigma. Seeds 1-3: -3.48, -4.86, -3.81 fps; the first case (retrieval_standard_ascent.yaml) -4.51: a spread of about 1.4 fps about -4.2, wider than 7.6.1's +/- 1 about -5. (Before burn.countdown_from_sensed the period was cut off at 46.9 fps, -31 fps: its T_go at ignition, 3.99 s, was below freeze_s and the count-down ran from PIPTIME while the SPS lit 1.5 s later.)"
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
   - id: sec9_3_2_fig9_9.c24.dv1_fps
     r446: "Sec. 9.3.2, Fig. 9.9, point C read as the 24 nm range (on our trajectory 460 s after B, not five minutes): 'An initial velocity correction of 220 fps'"
@@ -2369,45 +2369,6 @@ disagreements:
     run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.PointCAt24Nm; scenarios/r446/retrieval_fig9_9.yaml with aim_point.t_ignition_s 3000, lead_s 460, recorded 2026-12-24 at branch retrieval_aim"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "A smaller Delta V1 (138 fps) lowers the perilune less. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
-    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
-  - id: sec9_3_3_1_fig9_11.terminal_dv_fps
-    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The terminal rendezvous would occur at Point C and require 346 fps terminal maneuver Delta V' (the truth's terminal SPS burns)"
-    units: "fps"
-    r446_value: 346.0
-    measured: 322.7444424
-    difference: -23.2556  # measured - r446_value; the check: |ours - R-446| <= 10
-    band: 0.0032
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): cut off short as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps: there the CMC's own estimate gives the right 73 fps at the call, so the terminal room's thrust period is at fault, not the navigation). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
-    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
-  - id: sec9_3_3_1_fig9_11.rdot_500ft_fps
-    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
-    units: "fps"
-    r446_value: -5.0
-    measured: -17.83270749
-    difference: -12.8327  # measured - r446_value; the check: |ours - R-446| <= 1
-    band: 0.00018
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): cut off short as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps: there the CMC's own estimate gives the right 73 fps at the call, so the terminal room's thrust period is at fault, not the navigation). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
-    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
-  - id: sec9_3_3_1_fig9_11.total_dv_fps
-    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The total CSM Delta V for this retrieval case was very close to the 455 fps limit' (R-446's figures summed, 106.5 + 346 = 452.5 fps; the truth's SPS burns)"
-    units: "fps"
-    r446_value: 452.5
-    measured: 427.214404
-    difference: -25.2856  # measured - r446_value; the check: |ours - R-446| <= 15
-    band: 0.0043
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_11.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_11 CsmRetrievalFig9_11.LimitingDirectRetrieval; scenarios/r446/retrieval_fig9_11.yaml, recorded 2026-12-24 at branch retrieval_aim"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The terminal's second thrust period short by about 20 fps (sec9_3_3_1_fig9_11.terminal_dv_fps); Delta V1 104.5 fps, the terminal's first period 264.3 fps. The terminal phase's second thrust period (Fig. 9.8's 0.25 nm point) commands 58.5 fps where the truth needs about 79 (ignition at 1,557 ft, closing 83.8 fps; it ends at -18.1 fps): cut off short as in Fig. 9.9 (sec9_3_2_fig9_9.rdot_500ft_fps: there the CMC's own estimate gives the right 73 fps at the call, so the terminal room's thrust period is at fault, not the navigation). The aim point itself is reproduced (Delta V1, the conic, 280 deg, the closing 346.7 fps). Cause not found (docs/csm-computer.md, what is left)."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
 reproduced:
   - id: fig8_6.t459.dv2_fps
@@ -3522,5 +3483,11 @@ reproduced:
     r446: "Sec. 9.3.3.1, Fig. 9.11: 'a trajectory that covered 280 deg' (the CSM truth at ignition to the test's RK4 closest approach)"
   - id: sec9_3_3_1_fig9_11.closing_fps
     r446: "Sec. 9.3.3.1, Fig. 9.11: 'require 346 fps terminal maneuver Delta V' (the relative speed at the test's RK4 closest approach after Delta V1: the closing the terminal phase must remove)"
+  - id: sec9_3_3_1_fig9_11.terminal_dv_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The terminal rendezvous would occur at Point C and require 346 fps terminal maneuver Delta V' (the truth's terminal SPS burns, two thrust periods)"
+  - id: sec9_3_3_1_fig9_11.rdot_500ft_fps
+    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+  - id: sec9_3_3_1_fig9_11.total_dv_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.11: 'The total CSM Delta V for this retrieval case was very close to the 455 fps limit' (R-446's figures summed, 106.5 + 346 = 452.5 fps; the truth's SPS burns)"
   - id: sec9_3_2_fig9_9.midcourse_corrections
     r446: "Sec. 9.3.2, Fig. 9.10: 'no mid-course correction was required' (low uncertainties after tracking A to C, the SPS's 10 fps minimum)"
