@@ -28,6 +28,7 @@
 // Framed delivery (udpm; sim/core/lockstep.hpp drives it): what a process receives is held in
 // groups, one per (frame, publisher), and delivered to the subscribers only when the lockstep
 // says, in the order a one-process run would have delivered it.
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -258,8 +259,9 @@ class Bus {
 // The sim time of a bench message: its first field, after LCM's 8-byte type fingerprint.
 inline std::int64_t message_time_ns(const std::uint8_t* data, int size) {
   if (size < 16) return -1;
-  std::uint64_t v = 0;
-  for (int i = 8; i < 16; ++i) v = (v << 8) | data[i];
+  std::uint64_t v;
+  std::memcpy(&v, data + 8, 8);  // big-endian on the wire (LCM)
+  if constexpr (std::endian::native == std::endian::little) v = __builtin_bswap64(v);
   return static_cast<std::int64_t>(v);
 }
 

@@ -95,3 +95,8 @@ add_test(NAME dsky_browser_against_bench
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dsky/dsky_browser.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/dsky_artifacts/bench bench)
 set_tests_properties(dsky_browser_against_bench PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "dsky_bench: ok")
+
+# The bench's LCM log writer against liblcm's writer and reader (issue 19: the log's cost).
+add_executable(test_lcm_log_writer test_lcm_log_writer.cpp)
+target_link_libraries(test_lcm_log_writer PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
+gtest_discover_tests(test_lcm_log_writer)
