@@ -2,12 +2,17 @@
 // The CSM-retrieval acceptance tests' own truths (R-446 9.3.2 Fig. 9.9, 9.3.3.1 Fig. 9.11): a
 // two-body RK4 of Delta V1's coast from the truths 1 s after the SPS cutoff (the closest approach,
 // its relative speed, the LEM's altitude), the conic of a truth state, the central angle about an
-// orbit normal, and the summary's accessors. Independent of the bench's arithmetic.
+// orbit normal, the summary's accessors and the bad-input check. Independent of the bench's arithmetic.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/core/config.hpp"
+#include "tools/lgc-bench/scenario.hpp"
 
 namespace retrieval_truths {
 
@@ -43,7 +48,7 @@ inline V6 deriv(const V6& s) {
   const double r = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]), k = -kMu / (r * r * r);
   return {s[3], s[4], s[5], k * s[0], k * s[1], k * s[2]};
 }
-V6 rk4(const V6& s, double h) {
+inline V6 rk4(const V6& s, double h) {
   auto add = [](const V6& a, const V6& b, double c) {
     V6 o;
     for (std::size_t i = 0; i < 6; ++i) o[i] = a[i] + c * b[i];
@@ -98,6 +103,17 @@ inline double central_angle_deg(const V3& a, const V3& b, const V3& n) {
   double ang = std::atan2(dot(cross(a, b), n) / norm(n), dot(a, b)) * 180.0 / kPi;
   if (ang < 0) ang += 360.0;
   return ang;
+}
+
+// Bad input: loading `file` with `sets` must be refused with a message containing `reason`.
+inline void expect_load_refused(const std::string& file, const std::vector<std::string>& sets, const std::string& reason) {
+  try {
+    (void)bench::load_scenario(file, sets);
+    ADD_FAILURE() << sets[0] << " was accepted";
+  } catch (const cfg::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(reason), std::string::npos) << m;
+  }
 }
 
 }  // namespace retrieval_truths

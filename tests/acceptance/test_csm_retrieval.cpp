@@ -28,47 +28,20 @@
 #include <vector>
 
 #include "sim/core/config.hpp"
+#include "tests/acceptance/csm_retrieval_truths.hpp"
 #include "tests/acceptance/r446_registry.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-using V6 = std::array<double, 6>;
-constexpr double kMu = 4.904e12;  // profile r446 (DESIGN.md), typed here
-constexpr double kNm = 1852.0, kFt = 0.3048;
+using namespace retrieval_truths;
 
 std::string scenario_file() { return std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/retrieval_standard_ascent.yaml"; }
 
 Json fly(const std::vector<std::string>& sets = {}) {
   bench::Scenario sc = bench::load_scenario(scenario_file(), sets);
   return bench::run_scenario(sc, bench::RunOptions{}).summary;
-}
-
-double num(const Json& j, const char* key) {
-  if (!j.contains(key) || !j[key].is_number()) {
-    ADD_FAILURE() << "summary lacks " << key << ": " << j.dump();
-    return NAN;
-  }
-  return j[key].get<double>();
-}
-
-// Two-body RK4 (the test's own integrator).
-V6 deriv(const V6& s) {
-  const double r = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]), k = -kMu / (r * r * r);
-  return {s[3], s[4], s[5], k * s[0], k * s[1], k * s[2]};
-}
-V6 rk4(const V6& s, double h) {
-  auto add = [](const V6& a, const V6& b, double c) {
-    V6 o;
-    for (int i = 0; i < 6; ++i) o[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + c * b[static_cast<std::size_t>(i)];
-    return o;
-  };
-  const V6 k1 = deriv(s), k2 = deriv(add(s, k1, h / 2)), k3 = deriv(add(s, k2, h / 2)), k4 = deriv(add(s, k3, h));
-  V6 o;
-  for (std::size_t i = 0; i < 6; ++i) o[i] = s[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-  return o;
 }
 
 // The closest approach of the two injection states coasting (no correction), nm.
@@ -164,13 +137,7 @@ TEST(CsmRetrieval, Deterministic) {
 // Bad input: a clear error naming the key and what is wrong.
 TEST(CsmRetrieval, BadInputIsRefused) {
   const auto refused = [](const std::vector<std::string>& sets, const std::string& reason) {
-    try {
-      (void)bench::load_scenario(scenario_file(), sets);
-      ADD_FAILURE() << sets[0] << " was accepted";
-    } catch (const cfg::Error& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find(reason), std::string::npos) << m;
-    }
+    expect_load_refused(scenario_file(), sets, reason);
   };
   refused({"csm.cmc.programs=[servicer, cmc_retrieval]"},
           "csm.cmc.programs: cmc_retrieval runs in cmc_monitor: list cmc_monitor before cmc_retrieval");

@@ -220,13 +220,7 @@ TEST(CsmRetrievalFig9_9, Deterministic) {
 // Bad input: a clear error naming the key and what is wrong.
 TEST(CsmRetrievalFig9_9, BadInputIsRefused) {
   const auto refused = [](const std::vector<std::string>& sets, const std::string& reason) {
-    try {
-      (void)bench::load_scenario(scenario_file(), sets);
-      ADD_FAILURE() << sets[0] << " was accepted";
-    } catch (const cfg::Error& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find(reason), std::string::npos) << m;
-    }
+    expect_load_refused(scenario_file(), sets, reason);
   };
   refused({"csm.cmc.retrieval.aim_point.t_ignition_s=0.0"}, "csm.cmc.retrieval.aim_point.t_ignition_s: must be within (0, 40000) s");
   refused({"csm.cmc.retrieval.aim_point.lead_s=3000.0"}, "csm.cmc.retrieval.aim_point.lead_s: must be positive and less than t_ignition_s");
