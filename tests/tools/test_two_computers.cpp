@@ -137,6 +137,32 @@ TEST(TwoComputers, EachComputerInItsOwnProcessOverUdpmGivesTheSameSummary) {
   EXPECT_EQ(sa, slurp("two_udpm/summary.json"));
 }
 
+TEST(TwoComputers, TheLemBackupGuidanceByTheCsmOverUdpmGivesTheSameSummary) {
+  // R-446 9.2.3.1 (Fig. 9.3 in the loop): the CMC tracks the LEM, searches the aim point on its
+  // words, the pad is read to the crew and the LEM's back-up G&N burns Delta V1 at t1 = 780 s
+  // (burn frames 776-784 s). Over udpm the CMC is a process of its own, the voice link and the
+  // back-up G&N are the main process's and the truth and the CSM's sensors the truth's: the
+  // tracking, the pad and the burn's commands each cross a process boundary. 800 s takes the run
+  // past the burn: the summary must be memq's, byte for byte, the burn's figures included.
+  const std::string scen = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/backup_abort_fig9_3.yaml";
+  const fs::path dir = fs::temp_directory_path() / ("lgcb_backup_udpm_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string m = (dir / "memq").string(), u = (dir / "udpm").string();
+  const Cli a = bench_cli("run " + scen + " --set duration_s=800 --quiet --out " + m);
+  ASSERT_EQ(a.code, 0) << a.output;
+  const Cli b = bench_cli("run " + scen +
+                          " --set duration_s=800 --quiet --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7715?ttl=0' --out " + u);
+  if (b.code != 0 && b.output.find("multicast") != std::string::npos && geteuid() != 0)
+    GTEST_SKIP() << "no multicast route and not root: " << b.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string sa = slurp(m + "/summary.json");
+  const auto j = nlohmann::json::parse(sa);
+  ASSERT_TRUE(j.contains("lem_backup_abort")) << sa;
+  EXPECT_TRUE(j["lem_backup_abort"]["dv1_applied"].get<bool>()) << "the run must reach the burn";
+  EXPECT_EQ(sa, slurp(u + "/summary.json"));
+  fs::remove_all(dir);
+}
+
 TEST(TwoComputers, ACsmComputerWithProgramsOrSensorsItLacksIsRefused) {
   const auto refused = [](const std::vector<std::string>& sets, const std::string& reason) {
     try {
