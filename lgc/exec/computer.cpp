@@ -45,15 +45,16 @@ Computer::Computer(const ComputerConfig& cfg) : cfg_(cfg) {
 // Bench side
 
 void Computer::pulse(io::Counter c, int n) {
+  if (n == 0) return;  // most CDU and PIPA inputs of a coasting frame
   const addr::address_t a = io::counter_address(c);
-  const int count = n < 0 ? -n : n;
   if (io::is_cdu_counter(c)) {
     // PCDU/MCDU count modulo 2^15; n of them add n.
     erasable_.write(a, static_cast<word_t>((erasable_.read(a) + n) & kWordMask));
   } else {
-    for (int i = 0; i < count; ++i) n > 0 ? io::pinc(erasable_, a) : io::minc(erasable_, a);
+    io::count_ones_complement(erasable_, a, n);
   }
-  pending_steal_ += count;
+  // Each pulse is still one unprogrammed sequence: one stolen MCT.
+  pending_steal_ += n < 0 ? -n : n;
 }
 
 void Computer::radar_word(std::uint16_t word) {

@@ -39,6 +39,22 @@ bool minc(Erasable& e, addr::address_t a) {
   return false;
 }
 
+void count_ones_complement(Erasable& e, addr::address_t a, int n) {
+  if (n == 0) return;
+  // Each PINC adds one to the value and each MINC takes one away (-0 and +0 both read 0); a zero
+  // reached by counting is -0 (-1 + 1 and +1 - 1, as the adder gives), except the overflow of
+  // 37777 + 1, which is +0. Past an overflow the value goes on from zero in the same direction.
+  std::int32_t r = sp_value(e.read(a)) + n;
+  bool plus_zero_overflow = false;
+  if (r > kSpMax) {
+    r -= kSpMax + 1;
+    plus_zero_overflow = true;
+  } else if (r < -kSpMax) {
+    r += kSpMax + 1;
+  }
+  e.write(a, sp_raw(r, !plus_zero_overflow));
+}
+
 void pcdu(Erasable& e, addr::address_t a) { e.write(a, static_cast<word_t>((e.read(a) + 1) & kWordMask)); }
 void mcdu(Erasable& e, addr::address_t a) { e.write(a, static_cast<word_t>((e.read(a) + kWordMask) & kWordMask)); }
 

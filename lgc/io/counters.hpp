@@ -52,6 +52,11 @@ inline bool pinc(Erasable& e, addr::address_t a) {
 }
 // MINC: -1 in ones' complement. Returns true on overflow (40000 -> -0).
 bool minc(Erasable& e, addr::address_t a);
+// n PINCs (n > 0) or -n MINCs (n < 0) in one write, for |n| < 16384: the word the sequence of
+// single increments leaves, its overflow included. A PIPA takes tens of pulses a frame in powered
+// flight, and its counter is a word, not a loop (tests/lgc/test_exec_io.cpp holds this to the
+// sequence for every word).
+void count_ones_complement(Erasable& e, addr::address_t a, int n);
 // PCDU/MCDU: +-1 modulo 2^15 (no overflow signal: the angle wraps).
 void pcdu(Erasable& e, addr::address_t a);
 void mcdu(Erasable& e, addr::address_t a);

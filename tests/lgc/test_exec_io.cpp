@@ -28,6 +28,28 @@ TEST(ExecCounters, PincMincOverflowAndZeros) {
   EXPECT_EQ(e.read(040), 077777);
 }
 
+TEST(ExecCounters, ManyCountsAtOnceAreTheSequenceOfSingleIncrements) {
+  // count_ones_complement against its definition, n single PINCs or MINCs: from every one of the
+  // 32768 words (both zeros, both ends, the overflows) every n up to 64 either way (a frame's
+  // PIPA pulses); counts across up to a whole half range from every 61st word and the ends.
+  const auto check = [](word_t start, int n) {
+    Erasable seq, once;
+    seq.write(041, start);
+    once.write(041, start);
+    for (int i = 0; i < (n < 0 ? -n : n); ++i) n > 0 ? io::pinc(seq, 041) : io::minc(seq, 041);
+    io::count_ones_complement(once, 041, n);
+    return once.read(041) == seq.read(041);
+  };
+  for (std::uint32_t w = 0; w <= kWordMask; ++w) {
+    const word_t start = static_cast<word_t>(w);
+    for (int n = -64; n <= 64; ++n) ASSERT_TRUE(check(start, n)) << "from " << std::oct << w << std::dec << ", n " << n;
+    const bool end = w <= 2 || (w >= 037775 && w <= 040002) || w >= 077775;
+    if (w % 61 != 0 && !end) continue;
+    for (int n : {100, -100, 1000, -1000, 8191, -8191, 16383, -16383})
+      ASSERT_TRUE(check(start, n)) << "from " << std::oct << w << std::dec << ", n " << n;
+  }
+}
+
 TEST(ExecCounters, DincCountsTowardZeroAndReportsThePulse) {
   Erasable e;
   e.write(050, sp_raw(2));
