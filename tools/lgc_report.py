@@ -521,12 +521,24 @@ def load_results(path):
 
 
 FIG_ID = re.compile(r"^(fig|table)(\d+)_(\d+)(?:_(\d+)_(\d+)(?![0-9a-z]))?")
+# A section's id ("sec9_3_3_1_fig9_11.dv1_fps", "sec9_3_2.total_dv_fps"): its figure when it names
+# one, else the section (Chapter 9's retrievals: docs/csm-computer.md).
+SEC_FIG_ID = re.compile(r"^sec\d+(?:_\d+)*_(fig|table)(\d+)_(\d+)(?![0-9])")
+SEC_ID = re.compile(r"^sec(\d+)((?:_\d+)*)(?![0-9a-z])")
 
 
 def figure_of(check_id):
     """(chapter, sort key, title) of the R-446 figure or table an id names."""
     m = FIG_ID.match(check_id)
     if not m:
+        sf = SEC_FIG_ID.match(check_id)
+        if sf:
+            kind, a, b = sf.group(1), int(sf.group(2)), int(sf.group(3))
+            return (a, (a, b, 0), f"{'Table' if kind == 'table' else 'Fig.'} {a}.{b}")
+        sm = SEC_ID.match(check_id)
+        if sm:
+            a = int(sm.group(1))
+            return (a, (a, 0, 0), "Sec. " + ".".join([sm.group(1)] + [x for x in sm.group(2).split("_") if x]))
         return (0, (0, 0), "other")
     kind, a, b, c, d = m.groups()
     a, b = int(a), int(b)

@@ -168,9 +168,10 @@ class Retrieval {
     const lo::Vel<A> vref0 = lo::vel_mps<A>(tc.v_ref0_mci_mps[0], tc.v_ref0_mci_mps[1], tc.v_ref0_mci_mps[2]);
     const lo::Pos<A> r_aim = fx::rescale<27>(p_.csm_words(ctx.erasable(), tarr_cs).first);
     svc_.begin(ctx, rref0, vref0, tinj_cs, r_aim, tarr_cs, *nav, mon_.navigator_time_cs(), cfg_.midcourse.logic.svc());
-    // At the ascent's injection the range is far above the final range (Fig. 7.28): the final
-    // correction's test is armed from the load.
-    ctx.at_completion([this](sim::time_ns) { set_flags(e(), *flag_, flags(e(), *flag_) | kLoaded | kFinalArmed); });
+    // The final correction's test is armed at the first decision that sees the range above the
+    // final range (decision()): at once after the ascent's injection (Fig. 7.28, far above it);
+    // on the equal-period descent (Fig. 9.6 case 1a) the vehicles start together and separate.
+    ctx.at_completion([this](sim::time_ns) { set_flags(e(), *flag_, flags(e(), *flag_) | kLoaded); });
     return Step::done();
   }
 

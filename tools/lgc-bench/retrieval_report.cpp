@@ -116,18 +116,21 @@ void RetrievalReport::relative(std::int64_t frame) {
       arrival_lem_alt_ft_ = m_to_ft(norm3(lem_->r_mci_m[0], lem_->r_mci_m[1], lem_->r_mci_m[2]) - moon_.radius_m);
     }
   }
-  if (range_ft < min_range_ft_) {
-    min_range_ft_ = range_ft;
-    min_range_t_s_ = t;
-  }
-  if (t_5nm_s_ < 0 && range_ft <= 5.0 * kNmFt) {
-    t_5nm_s_ = t;
-    rdot_5nm_fps_ = rdot_fps;
-  }
-  if (t_500_s_ < 0 && range_ft <= 500.0) {
-    t_500_s_ = t;
-    rdot_500_fps_ = rdot_fps;
-    range_500_ft_ = range_ft;
+  if (range_ft > 5.0 * kNmFt) outside_5nm_ = true;
+  if (outside_5nm_) {
+    if (range_ft < min_range_ft_) {
+      min_range_ft_ = range_ft;
+      min_range_t_s_ = t;
+    }
+    if (t_5nm_s_ < 0 && range_ft <= 5.0 * kNmFt) {
+      t_5nm_s_ = t;
+      rdot_5nm_fps_ = rdot_fps;
+    }
+    if (t_500_s_ < 0 && range_ft <= 500.0) {
+      t_500_s_ = t;
+      rdot_500_fps_ = rdot_fps;
+      range_500_ft_ = range_ft;
+    }
   }
   if (burns_.empty()) return;
   Burn& b = burns_.back();

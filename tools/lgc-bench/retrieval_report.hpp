@@ -45,6 +45,10 @@ class RetrievalReport {
   bool sps_on_ = false;
   double t_5nm_s_ = -1, rdot_5nm_fps_ = 0, t_500_s_ = -1, rdot_500_fps_ = 0, range_500_ft_ = 0;
   double min_range_ft_ = 1e30, min_range_t_s_ = -1;
+  // The range has been seen above 5 nm: the approach's crossings of 5 nm and 500 ft, and its
+  // closest approach, are judged from then (Fig. 9.6 case 1a: the vehicles start together at the
+  // equal-period descent's injection and separate before the approach).
+  bool outside_5nm_ = false;
   // The CMC's words (the last downlink).
   double decisions_ = 0, corrections_ = 0, held_ = 0, skipped_ = 0, dv_sensed_mid_fps_ = 0, term_start_s_ = -1, mass_lb_ = 0;
   double term_periods_ = 0;
