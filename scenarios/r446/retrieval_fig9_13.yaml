@@ -43,8 +43,8 @@
 # direction is ours (R-446 gives none): it is the one the CMC's marks at 60 and 120 s (before the
 # search) do not see, the range rate being along the in-track line of sight. Flown with the same
 # 10 fps along the other directions, the uncorrected miss is 1.3 nm (in-track), 3.1 (out of
-# plane), 3.5 (radial up), 1.4-2.4 (diagonals), against 6.2 nm here and R-446's 7.7
-# (docs/csm-computer.md). The CSM's RR is R-446 9.2.3's (r446_sec9_2_3). The CSM's own state and
+# plane), 3.5 (radial up), 1.4 (up and out of plane), and 2.3-2.4 nm with 10 fps on each axis,
+# against 6.2 nm here and R-446's 7.7 (docs/csm-computer.md). The CSM's RR is R-446 9.2.3's (r446_sec9_2_3). The CSM's own state and
 # its SPS burns are as in Figs. 9.9 and 9.11 (a perfect IMU; the SPS's 0.5 fps cutoff sigma).
 #
 # The search's perilune floor: 1000 ft. Fig. 9.12's 4.6 nm ("the minimum perilune altitude

@@ -2370,6 +2370,71 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "A smaller Delta V1 (138 fps) lowers the perilune less. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_3_3_fig9_13.uncorrected_miss_nm
+    r446: "Sec. 9.3.3.3, Fig. 9.13-9.15: 'The uncorrected point of closest approach for this trajectory was 7.7 nm' (the test's two-body RK4 of both truths from 1 s after Delta V1)"
+    units: "nm"
+    r446_value: 7.7
+    measured: 6.202
+    difference: -1.498  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 6.2e-05
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "One draw of R-446's 10 fps: the CMC's LEM load is 10 fps off radially (towards the Moon), the direction its RR marks before Point 1 (60 and 120 s; range rate along the in-track line of sight) do not see. R-446 gives neither its error's direction nor its tracking before Point 1. The same 10 fps flown along the other directions misses by 1.3 nm (in-track: one range-rate mark takes it out), 3.1 (out of plane), 3.5 (radial, up), 1.4 (up and out of plane), 2.3-2.4 (10 fps on each axis): 7.7 nm needs an error the CMC had not reduced, or more than 10 fps."
+    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
+  - id: sec9_3_3_3_fig9_13.midcourse_corrections
+    r446: "Sec. 9.3.3.3, Figs. 9.14/9.15: 'Two CSM midcourse corrections were required' (none below the SPS's 10 fps)"
+    units: "corrections"
+    r446_value: 2.0
+    measured: 1.0
+    difference: -1  # measured - r446_value; the check: |ours - R-446| <= 0
+    band: 1e-05
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Our miss (6.2 nm, see sec9_3_3_3_fig9_13.uncorrected_miss_nm) is taken out by one correction: 27.0 fps at the SVC logic's first test (mark 1320.6 s, ignition 1349.8 s); the later calls, 2.7-5.5 fps, are held below the SPS's 10 fps. Each of our seven draws (10 fps in one direction, or on each axis) made one correction (10.6-27.0 fps flown). R-446's second correction follows from its own draw, which it does not print."
+    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
+  - id: sec9_3_3_3_fig9_13.perilune_ft
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'The perilune altitude of this retrieval orbit is very low (3400 feet)' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
+    units: "ft"
+    r446_value: 3400.0
+    measured: 13915.8
+    difference: +10516  # measured - r446_value; the check: |ours - R-446| <= 2000
+    band: 0.14
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The scenario's LEM orientation (not in R-446) puts the minimum-Delta V_T transfer on the true conics at 3449 ft (tools/proto/fig9_13_parking_retrieval.py). The CMC searches on its own LEM estimate, still about 10 fps off radially at the search: its minimum is at 14,516 ft (Delta V1 120.1, Delta V2 282.7 fps, 121.4 deg), flown to 13,916 ft. The perilune is the one figure of this case that moves with the unknowns: 25,700 ft to below the surface over the LEM's orientation, 12-13,900 ft over the 10 fps draws; Delta V1 (120.2 fps), the intercept (12.0 deg beyond the node) and the total (429.5 fps) stay R-446's."
+    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
+  - id: sec9_3_3_3_fig9_13.terminal5_alt_nm
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'the CSM achieved the terminal rendezvous at Points 4 and 5 ... at an altitude of 15.1 nm' (the LEM at the second terminal thrust period's ignition, the test's RK4)"
+    units: "nm"
+    r446_value: 15.1
+    measured: 14.5862
+    difference: -0.5138  # measured - r446_value; the check: |ours - R-446| <= 0.3
+    band: 0.00015
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "Point 4 (the first thrust period, at 5 nm) is at 15.14 nm, R-446's. Point 5 (the second, at the Fig. 9.8 schedule's 0.25 nm) comes 339 s later, the CSM closing at 80 fps: the LEM has gone 18 deg on (6.6 to 24.8 deg beyond the node, 8 to 26 deg past its apolune) and descended 0.56 nm. R-446's one altitude for both points cannot hold over that coast on this orbit (its slope there is 0.03 nm per deg)."
+    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
+  - id: sec9_3_3_3_fig9_13.rdot_500ft_fps
+    r446: "Sec. 9.3.3.3 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+    units: "fps"
+    r446_value: -5.0
+    measured: -3.70508
+    difference: +1.2949  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 3.7e-05
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "As sec9_3_2_fig9_9.rdot_500ft_fps: the second thrust period (75.9 fps on the SPS, 4.0 s) ends at -3.74 fps, its Delta-V-hat solved at the call for an impulse and steered as delta_v, with the SPS cutoff impulse's 0.5 fps sigma; Figs. 9.9 and 9.11 end at -3.5 and -4.2 fps."
+    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
 reproduced:
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
@@ -3491,3 +3556,15 @@ reproduced:
     r446: "Sec. 9.3.3.1, Fig. 9.11: 'The total CSM Delta V for this retrieval case was very close to the 455 fps limit' (R-446's figures summed, 106.5 + 346 = 452.5 fps; the truth's SPS burns)"
   - id: sec9_3_2_fig9_9.midcourse_corrections
     r446: "Sec. 9.3.2, Fig. 9.10: 'no mid-course correction was required' (low uncertainties after tracking A to C, the SPS's 10 fps minimum)"
+  - id: sec9_3_3_3_fig9_13.dv1_fps
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'A retrieval trajectory was initiated at Point 1 ... with a velocity correction of 121 fps' (the truth's SPS Delta V at Point 1)"
+  - id: sec9_3_3_3_fig9_13.intercept_beyond_node_deg
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'the CSM retrieval orbit ... does not intersect the LEM orbit at its node with the original CSM orbit, but 13 degrees beyond this point' (the LEM truth at the CMC's T_A, from its plane's ascending node on the CSM's original plane)"
+  - id: sec9_3_3_3_fig9_13.terminal4_alt_nm
+    r446: "Sec. 9.3.3.3, Fig. 9.13: the terminal rendezvous 'at Points 4 and 5 ... at an altitude of 15.1 nm' (the LEM at the first terminal thrust period's ignition, the test's RK4)"
+  - id: sec9_3_3_3_fig9_13.terminal_thrust_periods
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'The final terminal rendezvous maneuver ... involved two thrust periods (#4 and #5 of the overall retrieval operation)'"
+  - id: sec9_3_3_3_fig9_13.total_dv_fps
+    r446: "Sec. 9.3.3.3, Fig. 9.13: 'The overall retrieval Delta V requirement was 434 fps' (the truth's SPS burns: Delta V1, midcourse, terminal)"
+  - id: sec9_3_3_1_fig9_6_case1a.midcourse_corrections
+    r446: "Sec. 9.3.3.1, Fig. 9.6 case 1a: 'In the case of equiperiod descent orbits, the CSM merely waits one period' (no CSM midcourse correction; the SPS's 10 fps minimum)"

@@ -68,7 +68,7 @@ Approach approach(V6 lem, V6 csm, double range_nm, double t_min_s, double t_end_
 }
 
 TEST(CsmRetrievalEqualPeriod, WaitOnePeriodThenTerminal) {
-  const bench::Scenario sc = bench::load_scenario(scenario_file(), {});
+  bench::Scenario sc = bench::load_scenario(scenario_file(), {});
   const Json s = bench::run_scenario(sc, bench::RunOptions{}).summary;
   ASSERT_TRUE(s.contains("csm_retrieval")) << s.dump();
   const Json& j = s["csm_retrieval"];
@@ -89,7 +89,12 @@ TEST(CsmRetrievalEqualPeriod, WaitOnePeriodThenTerminal) {
   EXPECT_EQ(num(j, "corrections_made"), 0.0);
   EXPECT_EQ(j["midcourse"].size(), 0u) << j.dump();
   r446::check("sec9_3_3_1_fig9_6_case1a.midcourse_corrections", static_cast<double>(j["midcourse"].size()), 0.0, 0.0);
-  EXPECT_GT(num(j, "decisions"), 10.0) << "the midcourse logic ran through the coast";
+  // The final (25 nm) correction's call is on the approach, not as the vehicles separate: armed
+  // once the range has been seen above 25 nm (the vehicles start together).
+  ASSERT_FALSE(j["corrections_called"].empty()) << j.dump();
+  const Json& last_call = j["corrections_called"].back();
+  EXPECT_GT(num(last_call, "t_decision_s"), 0.5 * period_s(state6(sc.sim.lem.state))) << last_call.dump();
+  EXPECT_LT(num(last_call, "dv_fps"), 10.0);
 
   // "waits one period, and then performs a terminal rendezvous maneuver": the terminal phase starts
   // within the last 200 s of the period (the 5 nm point is 82 s before the return at 372 fps; the

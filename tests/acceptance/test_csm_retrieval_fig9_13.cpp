@@ -66,7 +66,7 @@ V6 lem_at(const Json& burn, double t_s) {
 double alt_nm(const V6& s) { return (norm(pos(s)) - kRadius) / kNm; }
 
 TEST(CsmRetrievalFig9_13, ParkingOrbitRetrieval) {
-  const bench::Scenario sc = bench::load_scenario(scenario_file(), {});
+  bench::Scenario sc = bench::load_scenario(scenario_file(), {});
   const Json s = bench::run_scenario(sc, bench::RunOptions{}).summary;
   ASSERT_TRUE(s.contains("csm_retrieval")) << s.dump();
   const Json& j = s["csm_retrieval"];
