@@ -2374,7 +2374,7 @@ disagreements:
     r446: "Sec. 9.3.3.3, Fig. 9.13-9.15: 'The uncorrected point of closest approach for this trajectory was 7.7 nm' (the test's two-body RK4 of both truths from 1 s after Delta V1)"
     units: "nm"
     r446_value: 7.7
-    measured: 6.202
+    measured: 6.201596139
     difference: -1.498  # measured - r446_value; the check: |ours - R-446| <= 1
     band: 6.2e-05
     noise: deterministic
@@ -2400,7 +2400,7 @@ disagreements:
     r446: "Sec. 9.3.3.3, Fig. 9.13: 'The perilune altitude of this retrieval orbit is very low (3400 feet)' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
     units: "ft"
     r446_value: 3400.0
-    measured: 13915.8
+    measured: 13915.77655
     difference: +10516  # measured - r446_value; the check: |ours - R-446| <= 2000
     band: 0.14
     noise: deterministic
@@ -2413,7 +2413,7 @@ disagreements:
     r446: "Sec. 9.3.3.3, Fig. 9.13: 'the CSM achieved the terminal rendezvous at Points 4 and 5 ... at an altitude of 15.1 nm' (the LEM at the second terminal thrust period's ignition, the test's RK4)"
     units: "nm"
     r446_value: 15.1
-    measured: 14.5862
+    measured: 14.58621082
     difference: -0.5138  # measured - r446_value; the check: |ours - R-446| <= 0.3
     band: 0.00015
     noise: deterministic
@@ -2426,7 +2426,7 @@ disagreements:
     r446: "Sec. 9.3.3.3 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
     units: "fps"
     r446_value: -5.0
-    measured: -3.70508
+    measured: -3.70507883
     difference: +1.2949  # measured - r446_value; the check: |ours - R-446| <= 1
     band: 3.7e-05
     noise: deterministic
@@ -3568,3 +3568,5 @@ reproduced:
     r446: "Sec. 9.3.3.3, Fig. 9.13: 'The overall retrieval Delta V requirement was 434 fps' (the truth's SPS burns: Delta V1, midcourse, terminal)"
   - id: sec9_3_3_1_fig9_6_case1a.midcourse_corrections
     r446: "Sec. 9.3.3.1, Fig. 9.6 case 1a: 'In the case of equiperiod descent orbits, the CSM merely waits one period' (no CSM midcourse correction; the SPS's 10 fps minimum)"
+  - id: sec9_3_3_1_fig9_6_case1a.rdot_500ft_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.6 case 1a: the CSM 'then performs a terminal rendezvous maneuver' (7.6 with Fig. 9.8's modifications: -5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
