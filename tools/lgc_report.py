@@ -44,7 +44,7 @@ CHAPTERS = {
     6: "Launch and powered ascent phase",
     7: "Rendezvous phase",
     8: "Primary G&N controlled abort maneuvers (the descent they start from)",
-    9: "Back-up guidance (the emergency launch with the CSM not visible, 9.2.2)",
+    9: "Back-up guidance (the emergency launch with the CSM not visible, 9.2.2) and the CSM's retrievals (9.3)",
 }
 
 # The bench runs the report plots, and the R-446 figures each serves.
@@ -614,6 +614,9 @@ def arithmetic_of(check_id, binary, dis, dis_by_binary):
 BINARY_ARITH = {
     # R-446 9.2.2: no LGC (the primary G&N has failed); the back-up G&N's burn on the truth.
     "test_emergency_launch_table9_1": "truth simulation (double): the back-up G&N's burn, no LGC",
+    # R-446 9.3.3.1 Fig. 9.6 case 1a: the CMC's cmc_monitor and cmc_retrieval on its words.
+    "test_csm_retrieval_equal_period": "flight (the CMC's cmc_monitor and cmc_retrieval on its words; the truth in "
+                                       "double; the test's own two-body RK4)",
 }
 
 
