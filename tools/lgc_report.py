@@ -44,7 +44,7 @@ CHAPTERS = {
     6: "Launch and powered ascent phase",
     7: "Rendezvous phase",
     8: "Primary G&N controlled abort maneuvers (the descent they start from)",
-    9: "Back-up guidance (the emergency launch with the CSM not visible, 9.2.2)",
+    9: "Back-up guidance (the emergency launch with the CSM not visible, 9.2.2) and the CSM's retrievals (9.3)",
 }
 
 # The bench runs the report plots, and the R-446 figures each serves.
@@ -521,12 +521,24 @@ def load_results(path):
 
 
 FIG_ID = re.compile(r"^(fig|table)(\d+)_(\d+)(?:_(\d+)_(\d+)(?![0-9a-z]))?")
+# A section's id ("sec9_3_3_1_fig9_11.dv1_fps", "sec9_3_2.total_dv_fps"): its figure when it names
+# one, else the section (Chapter 9's retrievals: docs/csm-computer.md).
+SEC_FIG_ID = re.compile(r"^sec\d+(?:_\d+)*_(fig|table)(\d+)_(\d+)(?![0-9])")
+SEC_ID = re.compile(r"^sec(\d+)((?:_\d+)*)(?![0-9a-z])")
 
 
 def figure_of(check_id):
     """(chapter, sort key, title) of the R-446 figure or table an id names."""
     m = FIG_ID.match(check_id)
     if not m:
+        sf = SEC_FIG_ID.match(check_id)
+        if sf:
+            kind, a, b = sf.group(1), int(sf.group(2)), int(sf.group(3))
+            return (a, (a, b, 0), f"{'Table' if kind == 'table' else 'Fig.'} {a}.{b}")
+        sm = SEC_ID.match(check_id)
+        if sm:
+            a = int(sm.group(1))
+            return (a, (a, 0, 0), "Sec. " + ".".join([sm.group(1)] + [x for x in sm.group(2).split("_") if x]))
         return (0, (0, 0), "other")
     kind, a, b, c, d = m.groups()
     a, b = int(a), int(b)
@@ -602,6 +614,9 @@ def arithmetic_of(check_id, binary, dis, dis_by_binary):
 BINARY_ARITH = {
     # R-446 9.2.2: no LGC (the primary G&N has failed); the back-up G&N's burn on the truth.
     "test_emergency_launch_table9_1": "truth simulation (double): the back-up G&N's burn, no LGC",
+    # R-446 9.3.3.1 Fig. 9.6 case 1a: the CMC's cmc_monitor and cmc_retrieval on its words.
+    "test_csm_retrieval_equal_period": "flight (the CMC's cmc_monitor and cmc_retrieval on its words; the truth in "
+                                       "double; the test's own two-body RK4)",
 }
 
 
