@@ -47,6 +47,11 @@
 //   midcourse and terminal rooms as after the ascent, the final correction armed once the range
 //   has been seen above the final range (the vehicles are inside it at C, separating).
 //
+// The files: this program's room is declared in cmc_retrieval_room.hpp and defined in
+// cmc_retrieval_program.cpp (the start, the midcourse room and its burn room, the terminal phase,
+// the registration) and cmc_retrieval_aim_room.cpp (the CSM's own aim point: the search, Delta V1's
+// scheduling and restarts, the retarget).
+//
 // While a midcourse burn or a terminal thrust period orients or thrusts (and in the lead), RTFLAG's
 // hold bit (cmc_monitor_program.hpp, kRetrievalHolds) keeps the monitoring from pointing the CSM
 // or marking.
