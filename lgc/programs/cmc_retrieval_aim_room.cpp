@@ -169,6 +169,7 @@ Step Retrieval::retarget(Context& ctx) {
   svc_.begin(ctx, fx::rescale<27>(rl), vl, t_ign, getv<A, 27, fx::dim::M>(m, *aw_.aim), tarr_cs, *nav, mon_.navigator_time_cs(),
              cfg_.midcourse.logic.svc());
   ctx.phase_change(kGroupAim, 0);
+  ctx.phase_change(kGroupMid, kPhaseMidWait);  // the midcourse room's restarts from here
   ctx.at_completion([this](sim::time_ns) { set_flags(e(), *flag_, (flags(e(), *flag_) & ~kFinalArmed) | kLoaded); });
   return Step::done();
 }

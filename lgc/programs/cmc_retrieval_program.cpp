@@ -31,9 +31,11 @@ Retrieval::Retrieval(Computer& c, Servicer& s, CmcMonitorProgram& mon, const Lgc
   dvsum_ = alloc("RTDVSUM", 2, 7, "m/cs");
   mass_ = alloc("RTMASS", 2, 16, "kg");
   lastdv_ = alloc("RTLASTDV", 2, 7, "m/cs");
+  flag2_ = alloc("RTFLAG2", 1, 14, "");
+  tnb_ = alloc("RTTNB", 2, 28, "cs");
   Erasable& e = c.erasable();
-  for (const ErasableVar* v : {flag_, skip_, deccnt_, mccnt_, held_, kind_}) write_sp(e, *v, 0.0);
-  for (const ErasableVar* v : {tdec_, tign_, tcut_}) write_dp(e, *v, -1.0);
+  for (const ErasableVar* v : {flag_, skip_, deccnt_, mccnt_, held_, kind_, flag2_}) write_sp(e, *v, 0.0);
+  for (const ErasableVar* v : {tdec_, tign_, tcut_, tnb_}) write_dp(e, *v, -1.0);
   if (acfg_.enabled) {
     const auto need = [&](const char* n) {
       const ErasableVar* v = reg.find(n);
@@ -64,18 +66,28 @@ void Retrieval::start() {
   mon_.set_mark_listener([this](Context& ctx, const FlightNavigator& nav, std::int32_t t) { after_marks(ctx, nav, t); });
   c_.restart_table().define_job(p20::kGroupTerminal, p20::kPhaseTerminal,
                                 JobSpec{"RTTRMRS", p20::kRestartPriority, false, [this](Context& ctx) { return term_.restart(ctx); }, 0});
+  // The midcourse room's restart group (kGroupMid, cmc_retrieval_program.hpp): between
+  // corrections, a correction pending, the SPS on.
+  RestartTable& rt = c_.restart_table();
+  rt.define_job(kGroupMid, kPhaseMidWait, JobSpec{"RTMCRS1", p20::kRestartPriority, false, [this](Context& ctx) { return restart_mid_wait(ctx); }, 0});
+  rt.define_job(kGroupMid, kPhaseMidBurn, JobSpec{"RTMCRS2", p20::kRestartPriority, false, [this](Context& ctx) { return restart_mid_burn(ctx); }, 0});
+  rt.define_job(kGroupMid, kPhaseMidSps, JobSpec{"RTMCRS3", p20::kRestartPriority, false, [this](Context& ctx) { return restart_mid_sps(ctx); }, 0});
   set_flags(c_.erasable(), *flag_, kStarted);
   if (acfg_.enabled) {
-    start_aim_point();
+    start_aim_point();  // the midcourse room's group from the retarget (RTRETGT)
     return;
   }
   // The target load once the monitoring's navigator has started (at TLEM): a job below
-  // SERVICER, for the C* rows' seeding by the direct integration (7M MCT).
-  const double t_load_s = read_dp(c_.erasable(), *p_.sv.tlem) / 100.0 + 0.1;
-  c_.schedule_task_at(sim::from_seconds(t_load_s), "RTLOAD", [this](Context& ctx) {
-    mct::charge(10 * cb::kTwo);
-    ctx.novac("RTLOAD", cfg_.midcourse.decision_priority, [this](Context& c2) { return load(c2); });
-  });
+  // SERVICER, for the C* rows' seeding by the direct integration (7M MCT). Phase 1 from the start:
+  // a restart before the load schedules it again.
+  c_.phase_change(kGroupMid, kPhaseMidWait);
+  c_.schedule_task_at(t_load(), "RTLOAD", [this](Context& ctx) { load_task(ctx); });
+}
+
+sim::time_ns Retrieval::t_load() const { return sim::from_seconds(read_dp(c_.erasable(), *p_.sv.tlem) / 100.0 + 0.1); }
+void Retrieval::load_task(Context& ctx) {
+  mct::charge(10 * cb::kTwo);
+  ctx.novac("RTLOAD", cfg_.midcourse.decision_priority, [this](Context& c2) { return load(c2); });
 }
 
 // The CSM handed back to the monitoring: each side takes the IMU error counters from the CDUs
@@ -131,7 +143,7 @@ Step Retrieval::load(Context& ctx) {
 void Retrieval::after_marks(Context& ctx, const FlightNavigator& nav, std::int32_t t_mark) {
   Erasable& m = ctx.erasable();
   const int f = flags(m, *flag_);
-  if (!(f & kLoaded) || (f & (kDeciding | kOrienting | kSpsOn | kTail | kMidOver))) return;
+  if (!(f & kLoaded) || (f & (kDeciding | kOrienting | kSpsOn | kTail | kMidOver)) || (flags(m, *flag2_) & kMcRest)) return;
   set_flags(m, *flag_, f | kDeciding);
   const p20::MarkedEstimate<A> est{nav.root_scaled(), nav.scales(), nav.r(), nav.v(), t_mark};
   ctx.novac("RTSVC", cfg_.midcourse.decision_priority, [this, est](Context& c2) { return decision(c2, est); });
@@ -193,7 +205,9 @@ void Retrieval::consider(Context& ctx, const p20::SvcOutcome<A>& d, std::int32_t
   putv<A>(m, *dvcmd_, burn_dv_);
   repoints_ = 0;
   t_not_before_cs_ = t_not_before_cs;
+  put_cs(m, *tnb_, t_not_before_cs);
   set_flags(m, *flag_, flags(m, *flag_) | kOrienting | kHold);
+  ctx.phase_change(kGroupMid, kPhaseMidBurn);
   ctx.novac("RTBURN", rcfg_.burn_priority, [this](Context& c2) { return burn_job(c2); });
 }
 
@@ -228,6 +242,7 @@ Step Retrieval::settle(Context& ctx) {
   if (settle_waited_cs_ < std::llround(cfg_.midcourse.settle_timeout_s * 100.0) || !waited) return Step::delay(1, kSettleCheckCs);
   set_flags(m, *flag_, flags(m, *flag_) & ~(kOrienting | kHold));  // not settled: given up
   hand_back(m);
+  if (!(flags(m, *flag_) & kAimBurn)) ctx.phase_change(kGroupMid, kPhaseMidWait);
   return Step::done();
 }
 
@@ -272,6 +287,8 @@ void Retrieval::sps_on(Context& ctx) {
     putv<A>(m, *advc_, burn_dv_);
     if (read_dp(m, *aign_) < 0) put_cs(m, *aign_, t_cs);  // the first ignition (a restart may burn the rest later)
     ctx.phase_change(kGroupAim, kPhaseAimSps);
+  } else {
+    ctx.phase_change(kGroupMid, kPhaseMidSps);
   }
   // a = F / m: the SPS's rated thrust (the pad load) over the CMC's mass estimate.
   W::Mass m_burn = get<A, 16, fx::dim::Kg>(m, *mass_);
@@ -292,6 +309,8 @@ void Retrieval::sps_on(Context& ctx) {
     c2.set_channel(io::chan::kEngineOn, false);
     c2.set_channel(io::chan::kEngineOff, true);
     set_flags(c2.erasable(), *flag_, (flags(c2.erasable(), *flag_) & ~kSpsOn) | kTail);
+    // A midcourse correction cut off: its tail is SERVICER's to measure (its own restarts).
+    if (!(flags(c2.erasable(), *flag_) & kAimBurn)) c2.phase_change(kGroupMid, kPhaseMidWait);
   });
 }
 
@@ -326,16 +345,100 @@ void Retrieval::finish(Context& ctx) {
   write_sp(m, *mccnt_, read_sp(m, *mccnt_) + 1);
   set_flags(m, *flag_, flags(m, *flag_) & ~(kTail | kHold));
   hand_back(m);
-  const std::int32_t t_ign = static_cast<std::int32_t>(cs_of(m, *tign_));
-  ctx.novac("RTXUPD", cfg_.midcourse.decision_priority, [this, t_ign](Context& c2) {
-    mct::charge(kBookkeepingMct);
-    const FlightNavigator* nav = mon_.flight_navigator();
-    if (nav == nullptr) return Step::done();
-    FlightNavigator at_ign = *nav;
-    if (t_ign > mon_.navigator_time_cs()) at_ign.extrapolate(t_ign - mon_.navigator_time_cs());
-    svc_.correct(c2, t_ign, at_ign, wd::Vel<A>{}, reseed_cs());  // the LEM's own trajectory is unchanged
-    return Step::done();
+  const int rf = flags(m, *flag2_);
+  set_flags(m, *flag2_, rf | kMcXUpdate);
+  ctx.novac("RTXUPD", cfg_.midcourse.decision_priority, [this](Context& c2) { return x_update(c2); });
+  // A correction cut short by a restart (restart_mid_sps): the rest after X's update.
+  if (rf & kMcRest) ctx.novac("RTREST", cfg_.midcourse.decision_priority, [this](Context& c2) { return rest(c2); });
+}
+
+// RTXUPD: X after the correction (Fig. 7.11), W carried to the ignition (RTTIGN).
+Step Retrieval::x_update(Context& ctx) {
+  Erasable& m = ctx.erasable();
+  mct::charge(kBookkeepingMct);
+  set_flags(m, *flag2_, flags(m, *flag2_) & ~kMcXUpdate);
+  const FlightNavigator* nav = mon_.flight_navigator();
+  if (nav == nullptr) return Step::done();
+  const auto t_ign = static_cast<std::int32_t>(cs_of(m, *tign_));
+  FlightNavigator at_ign = *nav;
+  if (t_ign > mon_.navigator_time_cs()) at_ign.extrapolate(t_ign - mon_.navigator_time_cs());
+  svc_.correct(ctx, t_ign, at_ign, wd::Vel<A>{}, reseed_cs());  // the LEM's own trajectory is unchanged
+  return Step::done();
+}
+
+// RTREST: the rest of a correction a restart cut short. The CSM's arrival point R_CSM(T_A) again
+// from its state now (the part burned moved it), the LEM's Delta-V-hat to it from its estimate
+// now (Lambert, as at an ignition), and the SPS's minimum as for any correction (consider): what
+// is left under 10 fps is the next decisions' to correct (9.3.2).
+Step Retrieval::rest(Context& ctx) {
+  Erasable& m = ctx.erasable();
+  mct::charge(kBookkeepingMct);
+  set_flags(m, *flag2_, flags(m, *flag2_) & ~kMcRest);
+  const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
+  putv<A>(m, *c_.registry().find("RAIMMC"), fx::rescale<27>(p_.csm_words(m, svc_.t_arrival_cs(m)).first));
+  const auto [rl, vl] = lem_words(m, t_cs);
+  p20::SvcOutcome<A> d;
+  if (!svc_.resolve(m, t_cs, rl, vl, d.dv)) return Step::done();
+  d.apply = true;
+  d.kind = static_cast<rv::CorrectionKind>(static_cast<int>(read_sp(m, *kind_)));
+  consider(ctx, d, t_cs);
+  return Step::done();
+}
+
+// ---- the midcourse room's restarts (group kGroupMid) --------------------------------------
+
+// Phase 1, between corrections: a decision in progress is lost (the next mark cycle decides, as
+// P20's midcourse); the load scheduled again if it had not been made; X's update or the rest of a
+// cut-short correction made again if they were pending.
+Step Retrieval::restart_mid_wait(Context& ctx) {
+  Erasable& m = ctx.erasable();
+  mct::charge(kBookkeepingMct);
+  set_flags(m, *flag_, flags(m, *flag_) & ~kDeciding);
+  if (!(flags(m, *flag_) & kLoaded) && !acfg_.enabled) {
+    const sim::time_ns t = std::max(t_load(), ctx.time() + sim::from_seconds(0.01));
+    ctx.waitlist_at(t, "RTLOAD", [this](Context& c2) { load_task(c2); });
+  }
+  const int rf = flags(m, *flag2_);
+  if (rf & kMcXUpdate) ctx.novac("RTXUPD", cfg_.midcourse.decision_priority, [this](Context& c2) { return x_update(c2); });
+  if (rf & kMcRest) ctx.novac("RTREST", cfg_.midcourse.decision_priority, [this](Context& c2) { return rest(c2); });
+  return Step::done();
+}
+
+// Phase 2, a correction pending (orienting, settling, or waiting for the final correction's
+// time): the burn job and its waits are lost; the burn job is started again from its words
+// (RTDVCMD, RTTNB), orienting first. The attitude is taken again a second after the restart, the
+// counters taken from the CDUs then: a GOJAM in the orientation's drive leaves counts in flight
+// that land after it (9 counts of the Y CDU on retrieval_standard_ascent, above the settle test's
+// 5: taken from the CDUs at once, the burn never settled and was given up).
+Step Retrieval::restart_mid_burn(Context& ctx) {
+  Erasable& m = ctx.erasable();
+  mct::charge(kBookkeepingMct);
+  set_flags(m, *flag_, (flags(m, *flag_) & ~kDeciding) | kOrienting | kHold);
+  ctx.waitlist(100, "RTMCRO", [this](Context& c2) {
+    Erasable& m2 = c2.erasable();
+    mct::charge(20 * cb::kTwo);
+    hand_back(m2);
+    burn_dv_ = getv<A, 7, fx::dim::MPerCs>(m2, *dvcmd_);
+    repoints_ = 0;
+    t_not_before_cs_ = cs_of(m2, *tnb_);
+    c2.novac("RTBURN", rcfg_.burn_priority, [this](Context& c3) { return burn_job(c3); });
   });
+  return Step::done();
+}
+
+// Phase 3, the SPS on: the cutoff task is lost (and a GOJAM has reset channel 11). The SPS is cut
+// off now and the burn finished as measured (SERVICER's guidance step measures the tail: the
+// part burned is a correction made, counted and summed, X updated); then the rest (RTREST).
+Step Retrieval::restart_mid_sps(Context& ctx) {
+  Erasable& m = ctx.erasable();
+  mct::charge(kBookkeepingMct);
+  ctx.set_channel(io::chan::kEngineOn, false);
+  ctx.set_channel(io::chan::kEngineOff, true);
+  put_cs(m, *tcut_, ctx.time3_tick());
+  set_flags(m, *flag_, (flags(m, *flag_) & ~(kSpsOn | kDeciding)) | kTail);
+  set_flags(m, *flag2_, flags(m, *flag2_) | kMcRest);
+  ctx.phase_change(kGroupMid, kPhaseMidWait);
+  return Step::done();
 }
 
 // The terminal phase (R-446 9.3.2, Fig. 9.8): P20's room on the CMC's words after the midcourse
@@ -345,7 +448,7 @@ void Retrieval::terminal(Context& ctx) {
   if (!term_.enabled()) return;
   Erasable& m = ctx.erasable();
   int f = flags(m, *flag_);
-  const bool mid_over = (f & kMidOver) && !(f & (kOrienting | kSpsOn | kTail | kDeciding));
+  const bool mid_over = (f & kMidOver) && !(f & (kOrienting | kSpsOn | kTail | kDeciding)) && !(flags(m, *flag2_) & kMcRest);
   bool lead = !term_.started() || term_.phase()->program()->thrust_periods() == 0 || next_point_near(m);
   term_.set_coast_attitude(lead);
   term_.cycle(ctx, mid_over, p20::RcsAccelerationOn<A>{});

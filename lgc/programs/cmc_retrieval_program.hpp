@@ -77,6 +77,9 @@
 //   RTDVSUM   DP     B7 m/cs      the midcourse corrections' sensed |Delta-V|, summed
 //   RTMASS    DP     B16 kg       the CMC's CSM mass estimate (rocket equation on the sensed Delta-V)
 //   RTLASTDV  DP     B7 m/cs      the last decision's |Delta-V-hat| (made or not)
+//   RTFLAG2   SP     B14          the second flag word: 1 X's update pending, 2 the rest of a
+//                                 correction a restart cut short pending
+//   RTTNB     DP     B28 cs       the pending correction's ignition not before (the final's time)
 // With the aim point, cmc_retrieval_aim.hpp's RTATIG .. RTATRL (the search's result) and
 //   RTAIGN    DP     B28 cs       Delta V1's (first) ignition
 //   RTATDON   DP     B28 cs       the search's end (its last step's completion)
@@ -84,14 +87,21 @@
 //   RTADVM    DP x3  B7 m/cs      Delta V1 as sensed (PIPAs through REFSMMAT^T)
 // and MidcourseSvc's (RREF0 .. MCDELVX, midcourse_svc.hpp), TerminalPhase's (TRMFLAG .. TRMMCT,
 // terminal_phase.hpp), P20Common's RRFLAG and RNDCDUC.
-// Restart protection: the terminal room's (group 3 phase 2, as P20's) and the aim-point room's
+// Restart protection (groups on the CMC: SERVICER 1 and 2, the terminal room 3, this midcourse
+// room 4, the monitoring 5, the aim-point room 6): the terminal room's (group 3 phase 2, as P20's),
+// the midcourse room's (group 4, as P20's midcourse: phase 1 between corrections, from the load or
+// the retarget on: a decision in progress is lost and the next mark cycle decides, the load
+// scheduled again if not made, X's update or a correction's rest made again if pending; 2 a
+// correction pending, oriented or not: the burn job started again from RTDVCMD and RTTNB,
+// oriented again; 3 the SPS on: the SPS cut off, the part burned a correction made (counted,
+// summed, X updated), the rest solved again from the CSM's moved arrival point and burned if over
+// the minimum) and the aim-point room's
 // (group 6): phase 1 from the start to the search's end (a restart waits for the search's time
 // again, or runs the search again from its words: it is a function of RCSM .. CMTMARK), 2 Delta V1
 // pending (the burn scheduled again from RTADV1 and t1, the attitude given back first), 3 the SPS
 // on (the SPS cut off at once, what was burned kept, and the rest burned again as Delta V1
-// pending: Lambert to D from the state then), 4 the retarget (run again); 0 after it. Not protected: the midcourse room
-// (decisions and their burns; docs/csm-computer.md, "What is left"), and the monitoring's
-// navigator commit and the SVC core are as their own rooms keep them.
+// pending: Lambert to D from the state then), 4 the retarget (run again); 0 after it. The
+// monitoring's navigator commit and the SVC core are as their own rooms keep them.
 #include <memory>
 
 #include "lgc/programs/program_registry.hpp"

@@ -44,6 +44,15 @@ constexpr int kStarted = 1, kHold = kRetrievalHolds, kLoaded = 4, kDeciding = 8,
 // has group 5, the terminal room group 3) and its phases: the search, Delta V1 pending (oriented or
 // not), the SPS on, the retarget.
 constexpr int kGroupAim = p20::kGroupMidcourse, kPhaseSearch = 1, kPhaseAimBurn = 2, kPhaseAimSps = 3, kPhaseRetarget = 4;
+// The midcourse room's restart group: 4, free on the CMC (SERVICER has 1 and 2, the terminal
+// room 3, the monitoring 5, the aim-point room 6; the LGC's aim point, abort and landing programs'
+// 4 never run on the CMC, and uplink_send's 4 with cmc_retrieval is refused by the restart
+// table's duplicate check). Its phases: between corrections (decisions, X's update, the rest of a
+// cut-short correction), a correction pending (oriented or not), the SPS on.
+constexpr int kGroupMid = 4, kPhaseMidWait = 1, kPhaseMidBurn = 2, kPhaseMidSps = 3;
+// RTFLAG2, the retrieval's second flag word (RTFLAG's 14 bits are taken): 1 X's update pending, 2 the rest
+// of a correction a restart cut short pending.
+constexpr int kMcXUpdate = 1, kMcRest = 2;
 // TIME3 holds at most 163.83 s (Waitlist::kMaxDelayCs): a longer wait is a chain of tasks.
 constexpr sim::time_ns kHopNs = 150'000'000'000;
 namespace lt = lgc::targeting;
@@ -71,6 +80,8 @@ class Retrieval {
   const ErasableVar* cmvlem() const { return c_.registry().find("CMVLEM"); }
 
   // ---- the midcourse room (cmc_retrieval_program.cpp) ----
+  sim::time_ns t_load() const;
+  void load_task(Context& ctx);
   Step load(Context& ctx);
   void after_marks(Context& ctx, const FlightNavigator& nav, std::int32_t t_mark);
   Step decision(Context& ctx, const p20::MarkedEstimate<A>& est);
@@ -83,6 +94,11 @@ class Retrieval {
   void sps_on(Context& ctx);
   Step guidance(Context& ctx, int);
   void finish(Context& ctx);
+  Step x_update(Context& ctx);
+  Step rest(Context& ctx);
+  Step restart_mid_wait(Context& ctx);
+  Step restart_mid_burn(Context& ctx);
+  Step restart_mid_sps(Context& ctx);
 
   // ---- the CSM's own aim point (R-446 9.3.2 Fig. 9.9, 8.2; cmc_retrieval_aim.hpp):
   // cmc_retrieval_aim_room.cpp ----
@@ -134,7 +150,7 @@ class Retrieval {
   std::int32_t settle_counts_;
   typename A::template Q<17, fx::dim::Cs> lead_;
   const ErasableVar *flag_, *skip_, *deccnt_, *mccnt_, *held_, *tdec_, *kind_, *tign_, *tcut_, *dvcmd_, *dvmeas_, *dvsum_,
-      *mass_, *lastdv_;
+      *mass_, *lastdv_, *flag2_, *tnb_;
   retrieval_aim::Words aw_{};
   const ErasableVar *aign_ = nullptr, *advc_ = nullptr, *advm_ = nullptr, *adone_ = nullptr;
   std::optional<lt::AbortAimProblem<A>> prob_flt_;

@@ -128,6 +128,73 @@ TEST(CsmRetrieval, StandardAscentFig9_7) {
               num(j, "min_range_ft"), num(j, "min_range_t_s"));
 }
 
+// A GOJAM in the midcourse room (restart group 4, cmc_retrieval_program.hpp): during the first
+// correction's orientation (phase 2: the burn job started again from RTDVCMD, oriented again) and
+// during its SPS burn (phase 3: the SPS cut off, the part burned counted as a correction, the rest
+// solved again and burned if over the 10 fps minimum). The retrieval still closes to 500 ft at
+// -5 fps, and its midcourse total stays within 10 fps of the unrestarted run's: the SPS's minimum
+// (R-446 9.3.2: "a velocity correction was not made by the CSM unless it was over 10 fps"). A
+// restart moves the later decisions' times and estimates a little, and a correction called for
+// near the minimum is then made or held on the other side of it: at most one minimum correction
+// moves between the runs (the corrections made and held are the same errors corrected sooner or
+// later), plus the cutoff's 3 x 0.5 fps on the extra burn.
+struct Restarted {
+  Json s;
+  double t_gojam_s = 0;
+};
+Restarted fly_restarted(double frac_of_wait, bool during_sps) {
+  const Json base = fly();
+  const Json& mid = base["csm_retrieval"]["midcourse"];
+  const Json& called = base["csm_retrieval"]["corrections_called"];
+  EXPECT_FALSE(mid.empty());
+  double t_dec = -1;
+  for (const Json& c : called)
+    if (c["made"].get<bool>()) {
+      t_dec = c["t_decision_s"].get<double>();
+      break;
+    }
+  const double t_ign = mid[0]["t_ignition_s"].get<double>(), burn_s = mid[0]["burn_s"].get<double>();
+  EXPECT_GT(t_ign, t_dec);
+  Restarted r;
+  r.t_gojam_s = during_sps ? t_ign + 0.5 * burn_s : t_dec + frac_of_wait * (t_ign - t_dec);
+  char set[64];
+  std::snprintf(set, sizeof set, "csm.cmc.gojam_at_s=[%.2f]", r.t_gojam_s);
+  r.s = fly({set});
+  std::printf("GOJAM at %.2f s (decision %.1f s, ignition %.2f s, burn %.2f s): midcourse %.2f fps unrestarted, %.2f restarted\n",
+              r.t_gojam_s, t_dec, t_ign, burn_s, num(base["csm_retrieval"], "midcourse_dv_fps"),
+              num(r.s["csm_retrieval"], "midcourse_dv_fps"));
+  EXPECT_NEAR(num(r.s["csm_retrieval"], "midcourse_dv_fps"), num(base["csm_retrieval"], "midcourse_dv_fps"), 10.0);
+  return r;
+}
+void expect_closed(const Restarted& r) {
+  const Json& j = r.s["csm_retrieval"];
+  EXPECT_EQ(num(r.s["csm_cmc"], "restarts_hardware"), 1.0);  // the restart counted
+  EXPECT_TRUE(r.s["csm_cmc"]["alarms"].empty()) << r.s["csm_cmc"].dump();
+  const Json& t = j["terminal"];
+  ASSERT_GT(num(t, "t_500ft_s"), 0.0) << t.dump();
+  EXPECT_NEAR(num(t, "rdot_500ft_fps"), -5.0, 1.0);  // 7.6.1's docking tolerance
+  EXPECT_LE(num(j, "total_dv_fps"), 455.0);
+  for (const Json& b : j["midcourse"]) EXPECT_LT(b["t_ignition_s"].get<double>(), num(t, "t_500ft_s"));
+}
+
+TEST(CsmRetrieval, RestartDuringAPendingCorrectionResumes) {
+  const Restarted r = fly_restarted(0.5, false);
+  expect_closed(r);
+  // The correction pending at the restart was made after it (oriented again).
+  bool after = false;
+  for (const Json& b : r.s["csm_retrieval"]["midcourse"]) after = after || b["t_ignition_s"].get<double>() > r.t_gojam_s;
+  EXPECT_TRUE(after) << r.s["csm_retrieval"].dump();
+}
+
+TEST(CsmRetrieval, RestartDuringTheSpsBurnResumes) {
+  const Restarted r = fly_restarted(0.0, true);
+  expect_closed(r);
+  // The burn was cut off at the restart (the cutoff task lost, GOJAM's channel 11): its
+  // measured part ends within a frame and the PIPAs' reading of the restart.
+  const Json& b0 = r.s["csm_retrieval"]["midcourse"][0];
+  EXPECT_LE(b0["t_ignition_s"].get<double>() + b0["burn_s"].get<double>(), r.t_gojam_s + 0.1) << b0.dump();
+}
+
 // Same scenario and seed, same bytes out.
 TEST(CsmRetrieval, Deterministic) {
   const std::vector<std::string> sets{"duration_s=700"};
