@@ -77,7 +77,8 @@ add_library(lgcb_lgc_node STATIC
   programs/cmc_monitor_program.cpp
   programs/cmc_backup_targeting_program.cpp
   programs/cmc_retrieval_program.cpp
-  programs/cmc_retrieval_aim_room.cpp)
+  programs/cmc_retrieval_aim_room.cpp
+  programs/cmc_retrieval_catch_up.cpp)
 add_library(lgcb::lgc_node ALIAS lgcb_lgc_node)
 target_include_directories(lgcb_lgc_node PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_lgc_node PUBLIC lgcb::lgc_bus lgcb::lgc_exec lgcb::lgc_fixed lgcb::lgc_guidance lgcb::lgc_rendezvous lgcb::config lgcb::bus lgcb::lcmtypes

@@ -3,6 +3,7 @@
 // docs/csm-computer.md). The midcourse and terminal logic themselves are P20's, configured under
 // csm.cmc.rendezvous.midcourse and csm.cmc.rendezvous.terminal; these are what the retrieval adds.
 #include "lgc/programs/arithmetic_choice.hpp"
+#include "lgc/programs/cmc_retrieval_catch_up_config.hpp"
 #include "lgc/targeting/abort_aimpoint.hpp"
 #include "sim/core/config.hpp"
 #include "sim/core/units.hpp"
@@ -80,6 +81,7 @@ struct RetrievalConfig {
   double terminal_lead_s = 30.0;
   int burn_priority = 27;  // the midcourse burn's job (above the monitoring's mark job, 26)
   RetrievalAimPointConfig aim_point;
+  RetrievalCatchUpConfig catch_up;  // Fig. 9.12's catch-up orbit before the aim point
 
   template <class A>
   void visit(A& a) {
@@ -90,6 +92,10 @@ struct RetrievalConfig {
     a.field("burn_priority", burn_priority, "Executive priority of the midcourse burn's job [-]");
     a.check(burn_priority >= 1 && burn_priority <= 40, "must be within 1..40");
     a.child("aim_point", aim_point);
+    a.child("catch_up", catch_up);
+    a.check(!catch_up.enabled || aim_point.enabled, "catch_up is followed by the aim point's search at C: enable aim_point");
+    a.check(!catch_up.enabled || catch_up.t_ignition_s < aim_point.t_ignition_s - aim_point.lead_s,
+            "catch_up.t_ignition_s must come before the aim point's search (aim_point.t_ignition_s - lead_s)");
   }
 };
 

@@ -7,7 +7,7 @@ namespace lgc::programs {
 namespace retrieval_room {
 
 Retrieval::Retrieval(Computer& c, Servicer& s, CmcMonitorProgram& mon, const LgcConfig& cfg)
-    : c_(c), servicer_(s), mon_(mon), cfg_(cfg.rendezvous), rcfg_(cfg.retrieval), acfg_(cfg.retrieval.aim_point),
+    : c_(c), servicer_(s), mon_(mon), cfg_(cfg.rendezvous), rcfg_(cfg.retrieval), acfg_(cfg.retrieval.aim_point), ucfg_(cfg.retrieval.catch_up),
       mu_m3ps2_(cfg.moon.mu_m3ps2),
       p_(c, cfg.moon.mu_m3ps2, cfg.servicer.period_cs), svc_(p_, cfg_.midcourse.logic), term_(p_, cfg_),
       sps_(rv::terminal::thruster_on<A>(rv::terminal::ThrusterKind::ascent, cfg_.terminal.program.engines)),
@@ -55,6 +55,14 @@ Retrieval::Retrieval(Computer& c, Servicer& s, CmcMonitorProgram& mon, const Lgc
     for (int i = 0; i < 3; ++i) write_dp(e, *advm_, 0.0, i);
     write_sp(e, *aw_.trials, 0.0);
   }
+  if (ucfg_.enabled) {
+    cutig_ = alloc("RTCUTIG", 2, 28, "cs");
+    cuign_ = alloc("RTCUIGN", 2, 28, "cs");
+    cudvc_ = alloc("RTCUDVC", 6, 7, "m/cs");
+    cudvm_ = alloc("RTCUDVM", 6, 7, "m/cs");
+    for (const ErasableVar* v : {cutig_, cuign_}) write_dp(e, *v, -1.0);
+    for (int i = 0; i < 3; ++i) write_dp(e, *cudvm_, 0.0, i);
+  }
   put<A>(e, *mass_, A::template q<16, fx::dim::Kg>(cfg_.terminal.mass_lb * sim::units::kLbToKg));
   // The terminal phase's passive vehicle is the LEM: the monitoring's estimate after its last
   // marks (CMRLEM, CMVLEM at CMTMARK) carried to PIPTIME by Kepler on the words.
@@ -75,6 +83,7 @@ void Retrieval::start() {
   set_flags(c_.erasable(), *flag_, kStarted);
   if (acfg_.enabled) {
     start_aim_point();  // the midcourse room's group from the retarget (RTRETGT)
+    if (ucfg_.enabled) start_catch_up();  // Fig. 9.12: the catch-up injection before the search
     return;
   }
   // The target load once the monitoring's navigator has started (at TLEM): a job below
@@ -242,7 +251,7 @@ Step Retrieval::settle(Context& ctx) {
   if (settle_waited_cs_ < std::llround(cfg_.midcourse.settle_timeout_s * 100.0) || !waited) return Step::delay(1, kSettleCheckCs);
   set_flags(m, *flag_, flags(m, *flag_) & ~(kOrienting | kHold));  // not settled: given up
   hand_back(m);
-  if (!(flags(m, *flag_) & kAimBurn)) ctx.phase_change(kGroupMid, kPhaseMidWait);
+  if (!(flags(m, *flag_) & kAimBurn) && !catch_up_burn(m)) ctx.phase_change(kGroupMid, kPhaseMidWait);
   return Step::done();
 }
 
@@ -255,7 +264,9 @@ Step Retrieval::ignite(Context& ctx) {
   const auto t_cs = static_cast<std::int32_t>(ctx.time3_tick());
   lo::Vel<A> dv_lem;
   // Delta V1 (the aim-point burn): the CSM's own Lambert to D, given as the LEM's sense (minus).
+  // The catch-up injection (Fig. 9.12): the Hohmann descent's apolune velocity from the state now.
   const auto resolved = [&] {
+    if (catch_up_burn(m)) return resolve_catch_up(m, t_cs, dv_lem);
     if (flags(m, *flag_) & kAimBurn) return resolve_aim(m, t_cs, dv_lem);
     const auto [rl, vl] = lem_words(m, t_cs);
     return svc_.resolve(m, t_cs, rl, vl, dv_lem);
@@ -287,13 +298,17 @@ void Retrieval::sps_on(Context& ctx) {
     putv<A>(m, *advc_, burn_dv_);
     if (read_dp(m, *aign_) < 0) put_cs(m, *aign_, t_cs);  // the first ignition (a restart may burn the rest later)
     ctx.phase_change(kGroupAim, kPhaseAimSps);
+  } else if (catch_up_burn(m)) {
+    putv<A>(m, *cudvc_, burn_dv_);
+    if (read_dp(m, *cuign_) < 0) put_cs(m, *cuign_, t_cs);  // the first ignition (a restart may burn the rest later)
+    ctx.phase_change(kGroupAim, kPhaseCuSps);
   } else {
     ctx.phase_change(kGroupMid, kPhaseMidSps);
   }
   // a = F / m: the SPS's rated thrust (the pad load) over the CMC's mass estimate.
   W::Mass m_burn = get<A, 16, fx::dim::Kg>(m, *mass_);
-  if (flags(m, *flag_) & kAimBurn) {
-    // Delta V1 (100-250 fps) spends 1-3 % of the mass: its cutoff is timed at the burn's mean
+  if ((flags(m, *flag_) & kAimBurn) || catch_up_burn(m)) {
+    // Delta V1 and the catch-up injection (100-250 fps) spends 1-3 % of the mass: its cutoff is timed at the burn's mean
     // mass (the rocket equation's propellant, halved); at F / m0 it overburned by half that
     // fraction (1.7 fps of 163 on Fig. 9.9, a 3.8 nm miss at D). The midcourse corrections
     // (10-30 fps, 0.3 % of the mass) keep F / m0.
@@ -310,7 +325,7 @@ void Retrieval::sps_on(Context& ctx) {
     c2.set_channel(io::chan::kEngineOff, true);
     set_flags(c2.erasable(), *flag_, (flags(c2.erasable(), *flag_) & ~kSpsOn) | kTail);
     // A midcourse correction cut off: its tail is SERVICER's to measure (its own restarts).
-    if (!(flags(c2.erasable(), *flag_) & kAimBurn)) c2.phase_change(kGroupMid, kPhaseMidWait);
+    if (!(flags(c2.erasable(), *flag_) & kAimBurn) && !catch_up_burn(c2.erasable())) c2.phase_change(kGroupMid, kPhaseMidWait);
   });
 }
 
@@ -337,6 +352,10 @@ void Retrieval::finish(Context& ctx) {
   const W::Speed meas = fx::abval(getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_));
   const W::Mass m0 = get<A, 16, fx::dim::Kg>(m, *mass_);
   put<A>(m, *mass_, m0 - rv::terminal::propellant_for<A>(m0, meas, sps_.v_e));
+  if (catch_up_burn(m)) {
+    finish_catch_up(ctx);
+    return;
+  }
   if (flags(m, *flag_) & kAimBurn) {
     finish_aim_burn(ctx);
     return;
@@ -510,6 +529,10 @@ std::unique_ptr<Started> start_cmc_retrieval(StartContext& ctx) {
     for (const char* n : {"RTADVT", "RTADV2"}) list.add(reg, {n, n, 0, true, downlink::kFpsPerMPerCs, "fps"});
     list.add(reg, {"RTAPER", "RTAPER", 0, true, downlink::kFtPerM, "ft"});
     list.add(reg, {"RTATRL", "RTATRL", 0, false, 1.0, "-"});
+  }
+  if (cfg.retrieval.catch_up.enabled) {
+    for (const char* n : {"RTCUTIG", "RTCUIGN"}) list.add(reg, {n, n, 0, true, downlink::kSPerCs, "s"});
+    for (const char* n : {"RTCUDVC", "RTCUDVM"}) list.add_vector(reg, n, downlink::kFpsPerMPerCs, "fps");
   }
   if (cfg.rendezvous.terminal.enabled) {
     for (const char* n : {"TRMFLAG", "TRMCNT", "TRMKIND"}) list.add(reg, {n, n, 0, false, 1.0, "-"});

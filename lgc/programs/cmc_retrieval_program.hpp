@@ -47,10 +47,17 @@
 //   midcourse and terminal rooms as after the ascent, the final correction armed once the range
 //   has been seen above the final range (the vehicles are inside it at C, separating).
 //
+// - **The catch-up orbit** (retrieval.catch_up, R-446 9.3.3.1 Fig. 9.12: "inject the CSM on a
+//   Hohmann descent orbit at Point B' ... At Point C, the CSM initiated its direct retrieval
+//   orbit"; cmc_retrieval_catch_up.cpp): before the aim point, at catch_up.t_ignition_s, the burn
+//   room burns the horizontal Delta-V making the CSM's navigated position the apolune of a conic
+//   of perilune catch_up.perilune_ft (vis-viva on the words), solved again at ignition; the aim
+//   point's search is then made at C (aim_point.t_ignition_s) from the state after it.
+//
 // The files: this program's room is declared in cmc_retrieval_room.hpp and defined in
 // cmc_retrieval_program.cpp (the start, the midcourse room and its burn room, the terminal phase,
 // the registration) and cmc_retrieval_aim_room.cpp (the CSM's own aim point: the search, Delta V1's
-// scheduling and restarts, the retarget).
+// scheduling and restarts, the retarget) and cmc_retrieval_catch_up.cpp (the catch-up injection).
 //
 // While a midcourse burn or a terminal thrust period orients or thrusts (and in the lead), RTFLAG's
 // hold bit (cmc_monitor_program.hpp, kRetrievalHolds) keeps the monitoring from pointing the CSM
@@ -78,13 +85,19 @@
 //   RTMASS    DP     B16 kg       the CMC's CSM mass estimate (rocket equation on the sensed Delta-V)
 //   RTLASTDV  DP     B7 m/cs      the last decision's |Delta-V-hat| (made or not)
 //   RTFLAG2   SP     B14          the second flag word: 1 X's update pending, 2 the rest of a
-//                                 correction a restart cut short pending
+//                                 correction a restart cut short pending, 4 the burn is the
+//                                 catch-up injection, 8 the catch-up injection done
 //   RTTNB     DP     B28 cs       the pending correction's ignition not before (the final's time)
 // With the aim point, cmc_retrieval_aim.hpp's RTATIG .. RTATRL (the search's result) and
 //   RTAIGN    DP     B28 cs       Delta V1's (first) ignition
 //   RTATDON   DP     B28 cs       the search's end (its last step's completion)
 //   RTADVC    DP x3  B7 m/cs      Delta V1 as commanded at ignition (solved again), reference axes
 //   RTADVM    DP x3  B7 m/cs      Delta V1 as sensed (PIPAs through REFSMMAT^T)
+// With the catch-up orbit
+//   RTCUTIG   DP     B28 cs       the injection's planned time (catch_up.t_ignition_s)
+//   RTCUIGN   DP     B28 cs       its (first) ignition
+//   RTCUDVC   DP x3  B7 m/cs      its Delta-V as commanded at ignition (solved again), reference axes
+//   RTCUDVM   DP x3  B7 m/cs      its Delta-V as sensed (PIPAs through REFSMMAT^T)
 // and MidcourseSvc's (RREF0 .. MCDELVX, midcourse_svc.hpp), TerminalPhase's (TRMFLAG .. TRMMCT,
 // terminal_phase.hpp), P20Common's RRFLAG and RNDCDUC.
 // Restart protection (groups on the CMC: SERVICER 1 and 2, the terminal room 3, this midcourse
@@ -100,7 +113,9 @@
 // again, or runs the search again from its words: it is a function of RCSM .. CMTMARK), 2 Delta V1
 // pending (the burn scheduled again from RTADV1 and t1, the attitude given back first), 3 the SPS
 // on (the SPS cut off at once, what was burned kept, and the rest burned again as Delta V1
-// pending: Lambert to D from the state then), 4 the retarget (run again); 0 after it. The
+// pending: Lambert to D from the state then), 4 the retarget (run again), and before phase 1 the
+// catch-up's 5 (the injection pending: scheduled again, the attitude given back) and 6 (the SPS
+// on: cut off, what was burned kept, the rest burned at once from the state then); 0 after it. The
 // monitoring's navigator commit and the SVC core are as their own rooms keep them.
 #include <memory>
 

@@ -53,6 +53,11 @@ constexpr int kGroupMid = 4, kPhaseMidWait = 1, kPhaseMidBurn = 2, kPhaseMidSps 
 // RTFLAG2, the retrieval's second flag word (RTFLAG's 14 bits are taken): 1 X's update pending, 2 the rest
 // of a correction a restart cut short pending.
 constexpr int kMcXUpdate = 1, kMcRest = 2;
+// RTFLAG2's catch-up bits (R-446 9.3.3.1 Fig. 9.12, cmc_retrieval_catch_up.cpp): 4 the burn is the
+// catch-up injection, 8 the catch-up injection done. Its restart phases are the aim-point room's
+// group's (the catch-up precedes the search): 5 the injection pending (oriented or not), 6 the SPS
+// on; then phase 1, the search's wait.
+constexpr int kCuBurn = 4, kCuDone = 8, kPhaseCuBurn = 5, kPhaseCuSps = 6;
 // TIME3 holds at most 163.83 s (Waitlist::kMaxDelayCs): a longer wait is a chain of tasks.
 constexpr sim::time_ns kHopNs = 150'000'000'000;
 namespace lt = lgc::targeting;
@@ -130,6 +135,19 @@ class Retrieval {
   bool resolve_aim(const Erasable& m, std::int32_t t_cs, lo::Vel<A>& dv_lem_sense) const;
   void finish_aim_burn(Context& ctx);
   Step retarget(Context& ctx);
+  // ---- the catch-up orbit (R-446 9.3.3.1 Fig. 9.12): cmc_retrieval_catch_up.cpp ----
+  bool catch_up_burn(const Erasable& m) const { return (flags(m, *flag2_) & kCuBurn) != 0; }
+  std::int32_t cu_t1_cs() const { return static_cast<std::int32_t>(std::llround(ucfg_.t_ignition_s * 100.0)); }
+  sim::time_ns t_cu_orient() const { return sim::from_seconds(ucfg_.t_ignition_s - acfg_.orient_lead_s); }
+  void start_catch_up();
+  void schedule_catch_up(Context& ctx);
+  void go_catch_up(Context& ctx);
+  bool resolve_catch_up(const Erasable& m, std::int32_t t_cs, lo::Vel<A>& dv_lem_sense) const;
+  void finish_catch_up(Context& ctx);
+  void rewait_search(Context& ctx);
+  Step restart_cu_burn(Context& ctx);
+  Step restart_cu_sps(Context& ctx);
+
   // ---- the terminal phase ----
   void terminal(Context& ctx);
   bool next_point_near(const Erasable& m) const;
@@ -140,6 +158,7 @@ class Retrieval {
   RendezvousConfig cfg_;
   RetrievalConfig rcfg_;
   RetrievalAimPointConfig acfg_;
+  RetrievalCatchUpConfig ucfg_;
   double mu_m3ps2_;
   p20::P20Common<A> p_;
   p20::MidcourseSvc<A> svc_;
@@ -153,6 +172,7 @@ class Retrieval {
       *mass_, *lastdv_, *flag2_, *tnb_;
   retrieval_aim::Words aw_{};
   const ErasableVar *aign_ = nullptr, *advc_ = nullptr, *advm_ = nullptr, *adone_ = nullptr;
+  const ErasableVar *cutig_ = nullptr, *cuign_ = nullptr, *cudvc_ = nullptr, *cudvm_ = nullptr;  // the catch-up's
   std::optional<lt::AbortAimProblem<A>> prob_flt_;
   lt::AbortAimOutcome<A> best_flt_;
   std::optional<lt::AbortAimProblem<R>> prob_ref_;

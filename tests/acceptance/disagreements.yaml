@@ -2305,6 +2305,58 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "Our transfer is 35 deg longer than R-446's (332 against 297 deg) with a higher perilune: the CSM stays ahead of the LEM longer. The aim point's cause: see sec9_3_2_fig9_9.dv1_fps."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
+  - id: sec9_3_3_1_fig9_12.apolune_nm
+    r446: "Sec. 9.3.3.1, Fig. 9.12: the direct retrieval orbit from C 'had an apolune (h_ap) of 12.3 nm' (the test's conic of the CSM truth 1 s after Delta V1, above 1741.6 km)"
+    units: "nm"
+    r446_value: 12.3
+    measured: 13.98000345
+    difference: +1.68  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00014
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_12.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_12 CsmRetrievalFig9_12.CatchUpOrbitRetrieval; scenarios/r446/retrieval_fig9_12.yaml, recorded 2026-12-24 at branch catchup"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The transfer's apolune follows its angle and arrival: ours (161.9 deg, D at 11.4 nm on the LEM's rising branch) needs a 13.98 x 4.47 nm orbit. The aim point's cause: Our 8.2 search (the CMC's, on its words, from its state at C after its own catch-up injection, 97.3 fps, 80 x 8.07 nm) finds its retrieval orbit in the mirror family at 161.9 deg (Delta V1 99.3, Delta V2 117.1, Delta V_T 216.4 fps), on the 4.6 nm perilune limit as R-446's; the above-180 deg family (340 -> 185 deg) finds none within the limits. Its T_A, 9980.6 s, is 500 s before the LEM's perilune (10478 s): D is on the LEM's rising branch. R-446's D at 8.37 nm is within about 5 deg of the LEM's 8.23 nm perilune, a transfer some 25-30 deg longer than ours. R-446 prints neither its point C nor its catch-up orbit's perilune (it says only that higher ones, above 8.3 nm, did not help), so which of the two moves its transfer is not resolved."
+    docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
+  - id: sec9_3_3_1_fig9_12.d_altitude_nm
+    r446: "Sec. 9.3.3.1, Fig. 9.12: 'The final rendezvous was made at Point D on the LEM orbit (altitude of 8.37 nm)' (the LEM at the test's RK4 closest approach after Delta V1)"
+    units: "nm"
+    r446_value: 8.37
+    measured: 11.44540595
+    difference: +3.07541  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 0.00011
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_12.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_12 CsmRetrievalFig9_12.CatchUpOrbitRetrieval; scenarios/r446/retrieval_fig9_12.yaml, recorded 2026-12-24 at branch catchup"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "D follows the transfer's arrival time along the LEM's orbit: ours arrives 500 s before the LEM's perilune, where the LEM is at 11.4 nm. The aim point's cause: Our 8.2 search (the CMC's, on its words, from its state at C after its own catch-up injection, 97.3 fps, 80 x 8.07 nm) finds its retrieval orbit in the mirror family at 161.9 deg (Delta V1 99.3, Delta V2 117.1, Delta V_T 216.4 fps), on the 4.6 nm perilune limit as R-446's; the above-180 deg family (340 -> 185 deg) finds none within the limits. Its T_A, 9980.6 s, is 500 s before the LEM's perilune (10478 s): D is on the LEM's rising branch. R-446's D at 8.37 nm is within about 5 deg of the LEM's 8.23 nm perilune, a transfer some 25-30 deg longer than ours. R-446 prints neither its point C nor its catch-up orbit's perilune (it says only that higher ones, above 8.3 nm, did not help), so which of the two moves its transfer is not resolved."
+    docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
+  - id: sec9_3_3_1_fig9_12.rdot_500ft_fps
+    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+    units: "fps"
+    r446_value: -5.0
+    measured: -3.433486286
+    difference: +1.56651  # measured - r446_value; the check: |ours - R-446| <= 1
+    band: 3.4e-05
+    noise: deterministic
+    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_12.Deterministic); 1e-5 of the value"
+    run: "test_csm_retrieval_fig9_12 CsmRetrievalFig9_12.CatchUpOrbitRetrieval; scenarios/r446/retrieval_fig9_12.yaml, recorded 2026-12-24 at branch catchup"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "The second thrust period (70.2 fps, 3.74 s of SPS from -70.5 fps at 1309 ft) ends at -3.44 fps, 1.56 fps short of -5. Its cutoff is timed from F / m with the terminal phase's configured mass, csm.cmc.rendezvous.terminal.mass_lb 36,000 lb (terminal_thrusting.hpp), while the CMC's own estimate after the catch-up injection and Delta V1 (RTMASS, the rocket equation on its sensed Delta V) is 35,305 lb: F / m 2.0 % low, so 2 % of the ~65 fps the period removes along the line of sight, 1.3 fps, is burned too much. Fig. 9.11 (one 104.5 fps burn before its terminal phase, 1 %) ends at -4.41 fps by the same cause, inside the band. Not changed here: the terminal phase taking RTMASS would move the guarded figures of Figs. 9.9 and 9.11."
+    docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
+  - id: sec9_3_3_1_fig9_12.start_c_minus_600s_found
+    r446: "Sec. 9.3.3.1, Fig. 9.12: 'the CSM retrieval orbit could have been initiated prior to the perilune Point C within a time interval of 10 minutes and still have kept the total Delta V requirement below 455 fps' (1: the CMC's search finds a retrieval orbit with t1 600 s before C)"
+    units: "-"
+    r446_value: 1.0
+    measured: 0.0
+    difference: -1  # measured - r446_value; the check: |ours - R-446| <= 0
+    band: 0.0
+    noise: deterministic
+    band_why: "no random quantity: found or not (seeded, same bytes: CsmRetrievalFig9_12.Deterministic)"
+    run: "test_csm_retrieval_fig9_12 CsmRetrievalFig9_12.StartTenMinutesBeforeC; scenarios/r446/retrieval_fig9_12.yaml with aim_point.t_ignition_s 6385.4, recorded 2026-12-24 at branch catchup"
+    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
+    cause: "With t1 = C - 600 s (and C - 300 s, run by hand) the CMC's 8.2 search (the same windows, 340 -> 185 deg and the mirror 10 -> 175 deg, Delta V_T <= 455 fps, perilune >= 4.6 nm) finds no retrieval orbit from the catch-up orbit; at C it finds one on the perilune limit. Not investigated further: whether R-446's earlier starts lie outside our windows, or need a lower perilune than 4.6 nm before C, is not established. See sec9_3_3_1_fig9_12.d_altitude_nm for the search at C."
+    docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
   - id: sec9_3_2_fig9_9.total_dv_fps
     r446: "Sec. 9.3.2, Fig. 9.9: 'The total Delta V requirement for the retrieval case of Fig. 9.9 was 350 fps' (the truth's SPS burns)"
     units: "fps"
@@ -3489,5 +3541,11 @@ reproduced:
     r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
   - id: sec9_3_3_1_fig9_11.total_dv_fps
     r446: "Sec. 9.3.3.1, Fig. 9.11: 'The total CSM Delta V for this retrieval case was very close to the 455 fps limit' (R-446's figures summed, 106.5 + 346 = 452.5 fps; the truth's SPS burns)"
+  - id: sec9_3_3_1_fig9_12.dv_c_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.12: 'At Point C, the CSM initiated its direct retrieval orbit (Delta V = 101 fps)' (the truth's SPS Delta V at C, after the CMC's own catch-up injection)"
+  - id: sec9_3_3_1_fig9_12.perilune_nm
+    r446: "Sec. 9.3.3.1, Fig. 9.12: 'perilune (h_per) of 4.6 nm which is the minimum perilune altitude allowed by the aim point determination program' (the test's conic of the CSM truth 1 s after Delta V1)"
+  - id: sec9_3_3_1_fig9_12.total_dv_fps
+    r446: "Sec. 9.3.3.1, Fig. 9.12: 'for a total Delta V requirement of 298 fps independent of nominal midcourse corrections' (the truth's SPS burns: the catch-up injection, Delta V1, the terminal phase)"
   - id: sec9_3_2_fig9_9.midcourse_corrections
     r446: "Sec. 9.3.2, Fig. 9.10: 'no mid-course correction was required' (low uncertainties after tracking A to C, the SPS's 10 fps minimum)"

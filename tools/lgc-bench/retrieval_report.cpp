@@ -84,12 +84,14 @@ void RetrievalReport::relative(std::int64_t frame) {
       min_range_before_ft_ = range_ft;
       min_range_before_t_s_ = t;
     }
-    if (!burns_.empty() && burns_.front().t_on_s == t) {
-      burns_.front().range_on_ft = range_ft;
-      burns_.front().rdot_on_fps = rdot_fps;
-    }
-    if (!burns_.empty() && burns_.front().t_off_s >= 0 && t >= burns_.front().t_off_s + 1.0) {
-      Burn& b = burns_.front();
+    // Delta V1 (and the catch-up injection before it, Fig. 9.12): at ignition and 1 s after.
+    for (std::size_t k = 0; k < burns_.size() && k <= aim_k(); ++k) {
+      Burn& b = burns_[k];
+      if (b.t_on_s == t) {
+        b.range_on_ft = range_ft;
+        b.rdot_on_fps = rdot_fps;
+      }
+      if (b.after_taken || b.t_off_s < 0 || t < b.t_off_s + 1.0) continue;
       b.after_taken = true;
       b.range_after_ft = range_ft;
       b.rdot_after_fps = rdot_fps;
@@ -147,6 +149,13 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
   const double flag = value(m, "RTFLAG", -1);
   if (flag < 0) return;
   enabled_ = true;
+  if (value(m, "RTCUIGN", -2) > -2) {
+    catch_up_mode_ = true;
+    cu_t1_s_ = value(m, "RTCUTIG", -1);
+    cu_ign_s_ = value(m, "RTCUIGN", -1);
+    cu_dvc_fps_ = vec_norm(m, "RTCUDVC");
+    cu_dvm_fps_ = vec_norm(m, "RTCUDVM");
+  }
   if (value(m, "RTATIG", -2) > -2) {
     aim_mode_ = true;
     aim_failed_ = (static_cast<int>(flag) & 8192) != 0;  // RTFLAG's kAimFailed
@@ -185,8 +194,8 @@ void RetrievalReport::on_cmc_downlink(const lgcb::lgc_downlink_t& m) {
 nlohmann::ordered_json RetrievalReport::json() const {
   nlohmann::ordered_json j;
   nlohmann::ordered_json mid = nlohmann::ordered_json::array(), term = nlohmann::ordered_json::array();
-  double mid_dv = 0, term_dv = 0, aim_dv = 0;
-  nlohmann::ordered_json aim;
+  double mid_dv = 0, term_dv = 0, aim_dv = 0, cu_dv = 0;
+  nlohmann::ordered_json aim, cu;
   for (std::size_t k = 0; k < burns_.size(); ++k) {
     const Burn& b = burns_[k];
     nlohmann::ordered_json o;
@@ -203,12 +212,14 @@ nlohmann::ordered_json RetrievalReport::json() const {
     o["rdot_at_ignition_fps"] = b.rdot_on_fps;
     o["range_after_ft"] = b.range_after_ft;
     o["rdot_after_fps"] = b.rdot_after_fps;
-    if (aim_mode_ && k == 0) {
-      // Delta V1 (the first SPS burn): truth beside the CMC's words; the post-burn conic of the
-      // CSM truth 1 s after the cutoff, and both truths there (for a test's own propagation).
-      o["cmc_t_ignition_s"] = aim_ign_s_;
-      o["dv_commanded_fps"] = aim_dvc_fps_;
-      o["dv_sensed_cmc_fps"] = aim_dvm_fps_;
+    if (aim_mode_ && k <= aim_k()) {
+      // Delta V1 (the first SPS burn; the second after a catch-up injection, which is the first):
+      // truth beside the CMC's words; the post-burn conic of the CSM truth 1 s after the cutoff,
+      // and both truths there (for a test's own propagation).
+      const bool is_cu = catch_up_mode_ && k == 0;
+      o["cmc_t_ignition_s"] = is_cu ? cu_ign_s_ : aim_ign_s_;
+      o["dv_commanded_fps"] = is_cu ? cu_dvc_fps_ : aim_dvc_fps_;
+      o["dv_sensed_cmc_fps"] = is_cu ? cu_dvm_fps_ : aim_dvm_fps_;
       double ra = 0, rp = 0;
       apsides(b.r_csm_after, b.v_csm_after, moon_.mu_m3ps2, ra, rp);
       o["apolune_alt_nm"] = ra > 0 ? (ra - moon_.radius_m) / 1852.0 : -1.0;
@@ -220,8 +231,8 @@ nlohmann::ordered_json RetrievalReport::json() const {
       o["v_csm_after_mci_mps"] = arr(b.v_csm_after);
       o["r_lem_after_mci_m"] = arr(b.r_lem_after);
       o["v_lem_after_mci_mps"] = arr(b.v_lem_after);
-      aim = o;
-      aim_dv = dv_fps > 0 ? dv_fps : 0;
+      (is_cu ? cu : aim) = o;
+      (is_cu ? cu_dv : aim_dv) = dv_fps > 0 ? dv_fps : 0;
       continue;
     }
     const bool terminal = term_start_s_ >= 0 && b.t_on_s >= term_start_s_;
@@ -276,7 +287,14 @@ nlohmann::ordered_json RetrievalReport::json() const {
     a["arrival_lem_alt_nm"] = arrival_lem_alt_ft_ / kNmFt;
     j["aim_point"] = a;
   }
-  j["total_dv_fps"] = mid_dv + term_dv + aim_dv;
+  if (catch_up_mode_) {
+    // R-446 9.3.3.1 Fig. 9.12: the catch-up injection at B' (truth; the CMC's words beside).
+    nlohmann::ordered_json c;
+    c["t_ignition_planned_s"] = cu_t1_s_;
+    c["burn"] = cu;
+    j["catch_up"] = c;
+  }
+  j["total_dv_fps"] = mid_dv + term_dv + aim_dv + cu_dv;
   j["min_range_ft"] = min_range_ft_;
   j["min_range_t_s"] = min_range_t_s_;
   j["cmc_mass_lb"] = mass_lb_;

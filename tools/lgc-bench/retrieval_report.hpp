@@ -63,7 +63,12 @@ class RetrievalReport {
   double aim_t1_s_ = -1, aim_tnav_s_ = -1, aim_tarr_s_ = -1, aim_phi_deg_ = 0, aim_dv1_fps_ = 0, aim_dvt_fps_ = 0,
          aim_dv2_fps_ = 0, aim_per_ft_ = 0, aim_trials_ = 0, aim_ign_s_ = -1, aim_dvc_fps_ = 0, aim_dvm_fps_ = 0, aim_done_s_ = -1;
   std::array<double, 3> aim_d_ft_{};
-  bool aim_burn_done() const { return !burns_.empty() && burns_.front().after_taken; }
+  // The catch-up injection (R-446 9.3.3.1 Fig. 9.12; the downlink carries RTCUIGN): the first SPS
+  // burn, Delta V1 the second; the CMC's words of it.
+  bool catch_up_mode_ = false;
+  double cu_t1_s_ = -1, cu_ign_s_ = -1, cu_dvc_fps_ = 0, cu_dvm_fps_ = 0;
+  std::size_t aim_k() const { return catch_up_mode_ ? 1 : 0; }  // Delta V1's burn
+  bool aim_burn_done() const { return burns_.size() > aim_k() && burns_[aim_k()].after_taken; }
   // Before Delta V1 (the pass at B with no terminal phase); from it on (the approach to D).
   double min_range_before_ft_ = 1e30, min_range_before_t_s_ = -1, max_range_after_ft_ = 0, max_range_after_t_s_ = -1;
   bool arrival_taken_ = false;
