@@ -12,8 +12,9 @@
 // cutoff timed at the burn's mean mass as Delta V1's. The aim point's search (cmc_retrieval_aim_room
 // .cpp) is then made lead_s before C, aim_point.t_ignition_s, from the CSM's state after the
 // injection. Restarts: the aim-point room's group 6, phase 5 the injection pending (the attitude
-// given back, the burn scheduled again), 6 the SPS on (cut off, what was burned kept, the rest
-// burned at once: the Hohmann from the state then); the search's wait is scheduled again by both.
+// given back, the burn scheduled again), 6 the SPS on (cut off, the tail measured by SERVICER's
+// guidance step as any burn's, then the rest burned: the Hohmann from the state then, which holds
+// the whole part burned); the search's wait is scheduled again by both.
 #include "lgc/fixed/sqrt.hpp"
 #include "lgc/programs/cmc_retrieval_room.hpp"
 
@@ -84,14 +85,21 @@ bool Retrieval::resolve_catch_up(const Erasable& m, std::int32_t t_cs, lo::Vel<A
   return true;
 }
 
-// The injection complete (in SERVICER's guidance step): its sensed Delta-V kept; the search's wait
-// (scheduled at the start) goes on.
+// The injection complete (in SERVICER's guidance step, the mass estimate updated by finish): its
+// sensed Delta-V kept; the search's wait (scheduled at the start) goes on. After a restart cut it
+// short (kCuRest), the rest is scheduled instead, from the state that now holds the part burned.
 void Retrieval::finish_catch_up(Context& ctx) {
   Erasable& m = ctx.erasable();
   putv<A>(m, *cudvm_, getv<A, 7, fx::dim::MPerCs>(m, *cudvm_) + getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_));
   set_flags(m, *flag_, flags(m, *flag_) & ~(kTail | kHold));
-  set_flags(m, *flag2_, (flags(m, *flag2_) & ~kCuBurn) | kCuDone);
   hand_back(m);
+  if (flags(m, *flag2_) & kCuRest) {
+    set_flags(m, *flag2_, flags(m, *flag2_) & ~(kCuBurn | kCuRest));
+    ctx.phase_change(kGroupAim, kPhaseCuBurn);
+    schedule_catch_up(ctx);
+    return;
+  }
+  set_flags(m, *flag2_, (flags(m, *flag2_) & ~kCuBurn) | kCuDone);
   ctx.phase_change(kGroupAim, kPhaseSearch);
 }
 
@@ -113,23 +121,19 @@ Step Retrieval::restart_cu_burn(Context& ctx) {
   return Step::done();
 }
 
-// Phase 6: the SPS on, its cutoff task lost: the SPS cut off now, what was burned kept (RTCUDVM,
-// the mass estimate) and the rest burned at once as the injection pending.
+// Phase 6: the SPS on, its cutoff task lost: the SPS cut off now and the burn finished as
+// measured (SERVICER's guidance step takes the tail, finish_catch_up then schedules the rest). Not
+// solved at once: SERVICER's state of the restart's moment lacks what was burned since its last
+// reading (a GOJAM 2.3 s into the 5.3 s injection: 14.5 of 42.6 fps sensed; the rest solved from
+// it came out 82.9 fps for about 55).
 Step Retrieval::restart_cu_sps(Context& ctx) {
   Erasable& m = ctx.erasable();
   mct::charge(kBookkeepingMct);
   ctx.set_channel(io::chan::kEngineOn, false);
   ctx.set_channel(io::chan::kEngineOff, true);
-  const lo::Vel<A> part = getv<A, 7, fx::dim::MPerCs>(m, *dvmeas_);
-  putv<A>(m, *cudvm_, getv<A, 7, fx::dim::MPerCs>(m, *cudvm_) + part);
-  const W::Mass m0 = get<A, 16, fx::dim::Kg>(m, *mass_);
-  put<A>(m, *mass_, m0 - rv::terminal::propellant_for<A>(m0, fx::abval(part), sps_.v_e));
-  putv<A>(m, *dvmeas_, W::Vel{});
-  set_flags(m, *flag_, flags(m, *flag_) & ~(kSpsOn | kTail | kOrienting | kHold));
-  set_flags(m, *flag2_, flags(m, *flag2_) & ~kCuBurn);
-  hand_back(m);
-  ctx.phase_change(kGroupAim, kPhaseCuBurn);
-  schedule_catch_up(ctx);
+  put_cs(m, *tcut_, ctx.time3_tick());
+  set_flags(m, *flag_, (flags(m, *flag_) & ~(kSpsOn | kOrienting)) | kTail | kHold);
+  set_flags(m, *flag2_, flags(m, *flag2_) | kCuBurn | kCuRest);
   rewait_search(ctx);
   return Step::done();
 }

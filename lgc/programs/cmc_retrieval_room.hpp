@@ -54,10 +54,11 @@ constexpr int kGroupMid = 4, kPhaseMidWait = 1, kPhaseMidBurn = 2, kPhaseMidSps 
 // of a correction a restart cut short pending.
 constexpr int kMcXUpdate = 1, kMcRest = 2;
 // RTFLAG2's catch-up bits (R-446 9.3.3.1 Fig. 9.12, cmc_retrieval_catch_up.cpp): 4 the burn is the
-// catch-up injection, 8 the catch-up injection done. Its restart phases are the aim-point room's
+// catch-up injection, 8 the catch-up injection done, 16 its rest to burn after a restart cut it
+// short (once the tail is measured). Its restart phases are the aim-point room's
 // group's (the catch-up precedes the search): 5 the injection pending (oriented or not), 6 the SPS
 // on; then phase 1, the search's wait.
-constexpr int kCuBurn = 4, kCuDone = 8, kPhaseCuBurn = 5, kPhaseCuSps = 6;
+constexpr int kCuBurn = 4, kCuDone = 8, kCuRest = 16, kPhaseCuBurn = 5, kPhaseCuSps = 6;
 // TIME3 holds at most 163.83 s (Waitlist::kMaxDelayCs): a longer wait is a chain of tasks.
 constexpr sim::time_ns kHopNs = 150'000'000'000;
 namespace lt = lgc::targeting;

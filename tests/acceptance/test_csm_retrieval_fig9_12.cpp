@@ -185,6 +185,29 @@ TEST(CsmRetrievalFig9_12, StartTenMinutesBeforeC) {
   if (found) EXPECT_LE(num(j, "total_dv_fps"), 455.0);
 }
 
+// A GOJAM at the catch-up injection (restart group 6): while it orients (phase 5: scheduled again,
+// oriented again) and 2.3 s into its 5.3 s SPS burn (phase 6: the SPS cut off, the tail measured,
+// the rest solved from the state that holds the part burned). The CMC's sensed injection stays the
+// unrestarted one's within 1.5 fps (3 x the SPS cutoff's 0.5 fps sigma, the rest being one more
+// cutoff), and the retrieval still closes to 500 ft within the 455 fps budget. (The report counts
+// the rest of a cut injection as the next SPS burn: the sum is the CMC's RTCUDVM.)
+TEST(CsmRetrievalFig9_12, RestartAtTheCatchUpInjection) {
+  const Json base = fly();
+  const double dv_cmc = num(base["csm_retrieval"]["catch_up"]["burn"], "dv_sensed_cmc_fps");
+  for (const char* set : {"csm.cmc.gojam_at_s=[3470.0]", "csm.cmc.gojam_at_s=[3495.5]"}) {
+    const Json s = fly({set});
+    const Json& j = s["csm_retrieval"];
+    EXPECT_EQ(num(s["csm_cmc"], "restarts_hardware"), 1.0) << set;
+    EXPECT_TRUE(s["csm_cmc"]["alarms"].empty()) << set << s["csm_cmc"].dump();
+    const double dv = num(j["catch_up"]["burn"], "dv_sensed_cmc_fps");
+    std::printf("%s: the CMC's catch-up %.2f fps (unrestarted %.2f), total %.1f fps\n", set, dv, dv_cmc, num(j, "total_dv_fps"));
+    EXPECT_NEAR(dv, dv_cmc, 1.5) << set;
+    EXPECT_TRUE(j["aim_point"]["found"].get<bool>()) << set;
+    ASSERT_GT(num(j["terminal"], "t_500ft_s"), 0.0) << set << j["terminal"].dump();
+    EXPECT_LE(num(j, "total_dv_fps"), 455.0) << set;
+  }
+}
+
 // Same scenario and seed, same bytes out (through the catch-up injection).
 TEST(CsmRetrievalFig9_12, Deterministic) {
   const std::vector<std::string> sets{"duration_s=3560"};
