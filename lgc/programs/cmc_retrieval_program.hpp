@@ -115,7 +115,7 @@
 // on (the SPS cut off at once, what was burned kept, and the rest burned again as Delta V1
 // pending: Lambert to D from the state then), 4 the retarget (run again), and before phase 1 the
 // catch-up's 5 (the injection pending: scheduled again, the attitude given back) and 6 (the SPS
-// on: cut off, what was burned kept, the rest burned at once from the state then); 0 after it. The
+// on: cut off, the tail measured, then the rest from the state that holds it); 0 after it. The
 // monitoring's navigator commit and the SVC core are as their own rooms keep them.
 #include <memory>
 
