@@ -12,6 +12,10 @@ struct MonitorConfig {
   bool compare = false;           // compare at each mark with the LGC's last report (lem_report load)
   double flag_k_sigma = 3.0;      // flag when |r_CMC - r_LGC| > k sqrt(SIGP_CMC^2 + SIGPOS_LGC^2)
   double report_max_age_s = 120.0;  // an older report (or none) is not compared
+  // Take the LEM's burns the LGC reports (a `maneuver` load: UPDELV, UPTIG) into the LEM estimate
+  // (the flown CMC's P76, docs/csm-computer.md "The LEM's burns reported to the CMC"). The CMC's
+  // own maneuver pad (uplink_send's, present at the start) is not taken: only a UPTIG that changes.
+  bool take_maneuvers = false;
 
   template <class A>
   void visit(A& a) {
@@ -20,6 +24,7 @@ struct MonitorConfig {
     a.check(flag_k_sigma >= 1.0 && flag_k_sigma <= 10.0, "must be within 1..10");
     a.field("report_max_age_s", report_max_age_s, "the LGC's report is compared only if younger than this [s]");
     a.check(report_max_age_s > 0.0 && report_max_age_s <= 600.0, "must be within 0..600 s");
+    a.field("take_maneuvers", take_maneuvers, "take the LEM's reported burns (maneuver loads) into the LEM estimate [-]");
   }
 };
 

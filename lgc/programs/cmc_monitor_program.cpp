@@ -1,6 +1,7 @@
 #include "lgc/programs/cmc_monitor_program.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -96,8 +97,23 @@ class CmcMonitor final : public CmcMonitorProgram {
     disth_ = alloc("CMDISTH", 2, 24, "m");
     cmpcnt_ = alloc("CMCMPCNT", 1, 14, "");
     discnt_ = alloc("CMDISCNT", 1, 14, "");
+    if (mon_.take_maneuvers) {
+      // The LGC's burn reports (a maneuver load, lgc/uplink/uplink_format.hpp: UPDELV B7 m/cs in
+      // the reference axes, UPTIG B28 cs) and what the monitoring took of them: CMMTIG the UPTIG
+      // last taken, CMMANV the count, CMMUNDO the marks undone (taken between a burn and its report).
+      updelv_ = find_or("UPDELV", 6, 7, "m/cs");
+      uptig_ = find_or("UPTIG", 2, 28, "cs");
+      mtig_ = alloc("CMMTIG", 2, 28, "cs");
+      manv_ = alloc("CMMANV", 1, 14, "");
+      mundo_ = alloc("CMMUNDO", 1, 14, "");
+    }
     Erasable& e = c.erasable();
     for (const ErasableVar* v : {flag_, marks_, miss_, monflag_, cmpcnt_, discnt_}) write_sp(e, *v, 0.0);
+    if (mon_.take_maneuvers) {
+      write_sp(e, *manv_, 0.0);
+      write_sp(e, *mundo_, 0.0);
+      write_dp(e, *mtig_, 0.0);
+    }
     write_dp(e, *sigpos_, 0.0);  // no report yet
     write_dp(e, *tmonflag_, -1.0);
     write_dp(e, *tradar_, -1.0);
@@ -182,6 +198,39 @@ class CmcMonitor final : public CmcMonitorProgram {
     nav.set_state(nav.r(), nav.v() + getv<A, 7, fx::dim::MPerCs>(e, *c_.registry().find("BGDELV")));
   }
 
+  // The LGC's last burn report, if it is new (its UPTIG is not the one last taken): its TIG (cs).
+  // New by its TIG, not by UPLAST: the lem_report loads that follow it every 20 s overwrite
+  // UPLAST, and a report sent again after a restart of the sender (a new sequence number) has the
+  // same TIG, so it is taken once.
+  std::optional<std::int32_t> reported_maneuver(const Erasable& e) const {
+    if (!mon_.take_maneuvers) return std::nullopt;
+    const auto tig = static_cast<std::int32_t>(std::lround(read_dp(e, *uptig_)));
+    if (tig == static_cast<std::int32_t>(std::lround(read_dp(e, *mtig_)))) return std::nullopt;
+    return tig;
+  }
+  // The reported Delta-V (UPDELV) added to the navigator's state at the burn's time t_ig (the
+  // P76 analogue, docs/csm-computer.md): the state carried from t_from to t_ig by the navigator's
+  // own extrapolation (its Kepler on the words, W with it) and the impulse added. A report later
+  // than the navigator's time (t_ig < t_from: the burn is before the state) is added there with
+  // its drift since t_ig, dv (t_from - t_ig) (gravity's change of it over the <= 60 s is below
+  // 0.4 %). W is kept: the report is the PIPAs' sensed change, not the commanded one, so Fig.
+  // 7.27's 10 mr execution error (the thrust's pointing against the command) is in it; what is
+  // left is the PIPAs' own error and the words' (UPDELV's B7 m/cs: 3e-9 m/s), as in the LGC's own
+  // state after its burns, whose W P20 keeps too (midcourse_correction.hpp).
+  void take_report(const Erasable& e, Nav& nav, std::int32_t t_from, std::int32_t t_ig) const {
+    mct::charge(kBookkeepingMct);
+    const auto dv = getv<A, 7, fx::dim::MPerCs>(e, *updelv_);
+    if (t_ig >= t_from) {
+      if (t_ig > t_from) nav.extrapolate(t_ig - t_from);
+      nav.set_state(nav.r(), nav.v() + dv);
+      return;
+    }
+    wd::Pos<A> drift;
+    const auto dt = wd::count_word<A, 17, fx::dim::Cs>(t_from - t_ig);
+    for (int i = 0; i < 3; ++i) drift[i] = fx::rescale<24>(dv[i] * dt);
+    nav.set_state(nav.r() + drift, nav.v() + dv);
+  }
+
   // A state at t_cs on the words: Kepler from R (B27 m), V (B5 m/cs) at T.
   std::pair<wd::Pos<A>, wd::Vel<A>> conic_words(const Erasable& e, const ErasableVar& rv, const ErasableVar& vv,
                                                 const ErasableVar& tv, std::int32_t t_cs) const {
@@ -212,6 +261,8 @@ class CmcMonitor final : public CmcMonitorProgram {
     t_nav_cs_ = static_cast<std::int32_t>(std::lround(read_dp(e, *tlem_)));
     const auto [r, v] = conic_words(e, *rlem_, *vlem_, *tlem_, t_nav_cs_);
     nav_.emplace(mu_word(), r, v, initial_w());
+    // The CMC's own maneuver pad, if any (uplink_send's, written at power-up), is not a LEM burn.
+    if (mon_.take_maneuvers) write_dp(e, *mtig_, read_dp(e, *uptig_));
     noise_ = noise();
     set_flags(e, *flag_, flags(e, *flag_) | kStarted);
     next_mark_ns_ = ctx.time() + sim::from_seconds(cfg_.first_mark_s);
@@ -272,6 +323,10 @@ class CmcMonitor final : public CmcMonitorProgram {
     if (const auto t_ig = pending_maneuver(e); t_ig && t_cs > *t_ig) {
       take_maneuver(e, nav, t_from, *t_ig);
       t_from = *t_ig;
+    }
+    if (const auto t_ig = reported_maneuver(e); t_ig && t_cs >= *t_ig) {
+      take_report(e, nav, t_from, *t_ig);
+      t_from = std::max(t_from, *t_ig);
     }
     const auto k = lo::kepler<A>(fx::rescale<27>(nav.r()), nav.v(), wd::count_word<A, 28, fx::dim::Cs>(t_cs - t_from), mu_word());
     if (k.status != lo::Status::ok) throw std::runtime_error("cmc_monitor: Kepler failed");
@@ -373,6 +428,25 @@ class CmcMonitor final : public CmcMonitorProgram {
       t_from = *t_ig;
       set_flags(e, *flag_, flags(e, *flag_) | kManeuverTaken);
     }
+    // The LGC's burn report (docs/csm-computer.md, "The LEM's burns reported to the CMC"), taken
+    // at the first mark after its TIG. A mark taken between the burn and the report's arrival saw
+    // a LEM the navigator did not model: it is undone (the navigator before it, kept as prev_),
+    // when that navigator is from before the burn; else the burn is added at the navigator's time.
+    const Nav* base = &*nav_;
+    std::int32_t t_base = t_nav_cs_;
+    if (const auto t_ig = reported_maneuver(e); t_ig && *t_ig <= t_mark) {
+      if (*t_ig < t_from && prev_ && t_prev_cs_ <= *t_ig) {
+        nav = *prev_;
+        t_from = t_prev_cs_;
+        base = &*prev_;
+        t_base = t_prev_cs_;
+        write_sp(e, *mundo_, read_sp(e, *mundo_) + 1);
+      }
+      take_report(e, nav, t_from, *t_ig);
+      t_from = std::max(t_from, *t_ig);
+      write_dp(e, *mtig_, static_cast<double>(*t_ig));
+      write_sp(e, *manv_, read_sp(e, *manv_) + 1);
+    }
     if (t_mark > t_from) nav.extrapolate(t_mark - t_from);
     const auto [rc, vc] = conic_words(e, *rcsm_, *vcsm_, *tcsm_, t_mark);
     const wd::Pos<A> r_cl = rc - nav.r();  // LEM -> CSM: the navigator's line of sight
@@ -401,7 +475,13 @@ class CmcMonitor final : public CmcMonitorProgram {
       if (listener_) listener_(ctx, nav, t_mark);
     }
     pending_.emplace(std::move(nav));
-    ctx.at_completion([this, t_mark](sim::time_ns) {
+    // The navigator this mark started from, kept for the next report's undo (with take_maneuvers).
+    if (mon_.take_maneuvers) pending_prev_.emplace(*base);
+    ctx.at_completion([this, t_mark, t_base](sim::time_ns) {
+      if (mon_.take_maneuvers) {
+        prev_ = std::move(pending_prev_);
+        t_prev_cs_ = t_base;
+      }
       nav_ = std::move(pending_);
       t_nav_cs_ = t_mark;
     });
@@ -444,6 +524,10 @@ class CmcMonitor final : public CmcMonitorProgram {
   const ErasableVar *rcsm_, *vcsm_, *tcsm_, *rlem_, *vlem_, *tlem_, *refsmmat_;
   const ErasableVar *sigpos_, *monflag_, *mondist_, *tmonflag_, *disth_, *cmpcnt_, *discnt_;
   std::optional<Nav> nav_, pending_;
+  // take_maneuvers: the navigator before the last committed mark, and its time (the undo above).
+  std::optional<Nav> prev_, pending_prev_;
+  std::int32_t t_prev_cs_ = 0;
+  const ErasableVar *updelv_ = nullptr, *uptig_ = nullptr, *mtig_ = nullptr, *manv_ = nullptr, *mundo_ = nullptr;
   MarkListener listener_;
   std::int32_t t_nav_cs_ = 0;
   wd::Noise<A> noise_{};
@@ -462,6 +546,11 @@ std::unique_ptr<CmcMonitorProgram> make_cmc_monitor_program(Computer& c, const L
 }
 
 std::unique_ptr<Started> start_cmc_monitor(StartContext& ctx) {
+  if (ctx.cfg.monitor.take_maneuvers) {
+    const auto& p = ctx.cfg.programs;
+    if (std::find(p.begin(), p.end(), "uplink") == p.end())
+      throw std::invalid_argument("monitor.take_maneuvers: the LGC's burn reports arrive by the data link: list uplink after cmc_monitor");
+  }
   std::unique_ptr<CmcMonitorProgram> p = make_cmc_monitor_program(ctx.computer, ctx.cfg);
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();
@@ -486,6 +575,12 @@ std::unique_ptr<Started> start_cmc_monitor(StartContext& ctx) {
     list.add(reg, {"CMDISCNT", "CMDISCNT", 0, false, 1.0, "-"});
     list.add(reg, {"SIGPOS", "SIGPOS", 0, true, downlink::kFtPerM, "ft"});
     list.add(reg, {"TLEM", "TLEM", 0, true, downlink::kSPerCs, "s"});
+  }
+  if (ctx.cfg.monitor.take_maneuvers) {
+    list.add(reg, {"CMMANV", "CMMANV", 0, false, 1.0, "-"});
+    list.add(reg, {"CMMUNDO", "CMMUNDO", 0, false, 1.0, "-"});
+    list.add(reg, {"CMMTIG", "CMMTIG", 0, true, downlink::kSPerCs, "s"});
+    list.add_vector(reg, "UPDELV", downlink::kFpsPerMPerCs, "fps");
   }
   return hold(std::move(p));
 }

@@ -21,7 +21,11 @@
 //   step 2  extrapolates the navigator to the mark and takes the range rate and the two angles
 //           (Fig. 7.27's alpha^2 and W_0 from csm.cmc.rendezvous, as the LGC's P20 takes them).
 // The LEM's estimate between marks is the navigator's own extrapolation (conic): the monitoring
-// holds through a coast; a LEM maneuver it is not told of is outside it (docs/csm-computer.md).
+// holds through a coast. With csm.cmc.monitor.take_maneuvers the LGC's burn reports (maneuver
+// loads: UPDELV, UPTIG, the burn's sensed Delta-V and mid time) are taken at the next mark step
+// after their TIG (the flown CMC's P76): the navigator carried to TIG by its Kepler, the Delta-V
+// added, W kept; a mark taken between the burn and the report is undone (docs/csm-computer.md,
+// "The LEM's burns reported to the CMC"). A LEM maneuver it is not told of is outside it.
 //
 // Erasable block:
 //   name      words  scale        what
@@ -39,12 +43,17 @@
 //   CMVLEM    DP x3  B7 m/cs      its velocity
 //   CMSIGP    DP     B24 m        sqrt(trace E_rr) of the CMC's filter after the marks
 //   CMSIGV    DP     B7 m/cs      sqrt(trace E_vv)
+//   CMMTIG    DP     B28 cs       (take_maneuvers) the UPTIG of the last burn report taken
+//   CMMANV    SP     B14          (take_maneuvers) burn reports taken
+//   CMMUNDO   SP     B14          (take_maneuvers) marks undone: taken between a burn and its report
 //   RRSRCH, RRLOSS, RRACQ, TRRSRCH, TRRLOSS, TRRACQ: the acquisition's (rr_acquisition.hpp)
 // Its own state words RCSM (B27 m), VCSM (B5 m/cs), TCSM (B28 cs), the LEM's prior RLEM, VLEM,
 // TLEM and REFSMMAT (B1) are written at power-up from csm.cmc.load: load.csm is the CSM's own
 // state, load.lem the LEM's as the CMC knows it.
 // Restart group 5: the mark cycle re-established (channels 12-14 were reset); the navigator as
-// the last completed mark step left it.
+// the last completed mark step left it. A burn report is taken in the mark step with CMMTIG and CMMANV, all
+// released at the step's completion: a restart before it drops the three together and the next
+// mark takes the report again; after it, UPTIG is CMMTIG and it is not taken twice.
 #include <cstdint>
 #include <functional>
 #include <memory>

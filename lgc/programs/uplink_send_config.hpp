@@ -40,6 +40,22 @@ struct UplinkSendItem {
   }
 };
 
+// The LGC's report of each of P20's midcourse corrections (R-446 7.2.4.1) to the CMC, a `maneuver`
+// load sent on the burn's completion rather than at a time (docs/csm-computer.md, "The LEM's burns
+// reported to the CMC"): the flown CSM took the LM's burns into its LM state by P76 (the LM's
+// Delta-V and TIG read to it); here the LGC sends them over the data link.
+struct BurnReportConfig {
+  bool enabled = false;   // needs p20 (its MCCNT, DVMEAS, TIGNMC, TCUTMC) listed before uplink_send
+  double poll_s = 1.0;    // a Waitlist task looks at MCCNT this often
+
+  template <class A>
+  void visit(A& a) {
+    a.field("enabled", enabled, "send a maneuver load after each of P20's midcourse corrections [-]");
+    a.field("poll_s", poll_s, "how often the sender looks for a completed correction [s]");
+    a.check(poll_s >= 0.1 && poll_s <= 10.0, "must be within 0.1..10 s");
+  }
+};
+
 struct UplinkSendConfig {
   // One character (one INLINK word) every char_interval_cs: a state-vector block is 117 characters.
   int char_interval_cs = 10;
@@ -49,6 +65,7 @@ struct UplinkSendConfig {
   std::array<double, 3> r_aim_mci_m{0.0, 0.0, 0.0};
   std::array<double, 3> delta_v_mci_mps{0.0, 0.0, 0.0};
   double t_ignition_s = 0.0;
+  BurnReportConfig burn_reports;
 
   template <class A>
   void visit(A& a) {
@@ -66,6 +83,7 @@ struct UplinkSendConfig {
             "each component must be within +-600 m/s (its B7 m/cs word)");
     a.field("t_ignition_s", t_ignition_s, "maneuver load: TIG [s]");
     a.check(t_ignition_s >= 0.0, "must not be negative");
+    a.child("burn_reports", burn_reports);
   }
 };
 

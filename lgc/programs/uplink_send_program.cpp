@@ -28,6 +28,12 @@ constexpr int kBusyRetryCs = 100;
 // Restart group 4 (the aim point program's in the LGC: the two are never listed together, the
 // program list's check says so), phase 1 from power-up.
 constexpr int kGroup = 4, kRestartPriority = 30;
+// The burn report (burn_reports, docs/csm-computer.md "The LEM's burns reported to the CMC"):
+// UPOBFLG's bits, and P20's midcourse flags that mean a correction is in progress (MCFLAG's
+// orienting, burning, cut off: midcourse_correction.hpp's kBusy).
+constexpr int kReportComposing = 1, kReportInFlight = 2;
+constexpr int kMidcourseBusy = 1 | 2 | 4;
+constexpr mct_t kPollMct = 8 * cb::kTwo;
 
 class UplinkSend final : public UplinkSendProgram {
  public:
@@ -38,10 +44,26 @@ class UplinkSend final : public UplinkSendProgram {
     busy_ = &reg.allocate("UPOBUSY", 1, 14, "");
     seq_ = &reg.allocate("UPOSEQ", 1, 14, "");
     sent_ = &reg.allocate("UPOSENT", 1, 14, "");
+    if (cfg_.burn_reports.enabled) {
+      // P20's words of its last completed correction (midcourse_correction.hpp), listed before.
+      for (const char* n : {"MCCNT", "MCFLAG", "DVMEAS", "TIGNMC", "TCUTMC"})
+        if (reg.find(n) == nullptr)
+          throw std::invalid_argument(std::string("uplink_send.burn_reports needs P20's ") + n + ": list p20 before uplink_send");
+      mccnt_ = reg.find("MCCNT");
+      mcflag_ = reg.find("MCFLAG");
+      dvmeas_ = reg.find("DVMEAS");
+      tign_ = reg.find("TIGNMC");
+      tcut_ = reg.find("TCUTMC");
+      bflag_ = &reg.allocate("UPOBFLG", 1, 14, "");
+      brep_ = &reg.allocate("UPOBREP", 1, 14, "");
+      bpnd_ = &reg.allocate("UPOBPND", 1, 14, "");
+    }
     const bool held = reg.find("RLEM") != nullptr;  // SERVICER's, listed before: its words are the state
     dest_ = ul::destinations(reg);
     Erasable& e = c.erasable();
     for (const ErasableVar* v : {chr_, busy_, seq_, sent_}) write_sp(e, *v, 0.0);
+    if (bflag_ != nullptr)
+      for (const ErasableVar* v : {bflag_, brep_, bpnd_}) write_sp(e, *v, 0.0);
     // The computer's own words: its load of both states (as the ground loaded them) unless
     // SERVICER keeps them, and the pad.
     const PrelaunchLoad& L = cfg.load;
@@ -67,6 +89,7 @@ class UplinkSend final : public UplinkSendProgram {
     c_.phase_change(kGroup, 1);
     for (const UplinkSendItem& item : cfg_.loads)
       c_.schedule_task_at(sim::from_seconds(item.at_s), "UPSEND", [this, item](Context& ctx) { fire(ctx, item); });
+    if (bflag_ != nullptr) c_.schedule_task_at(sim::from_seconds(cfg_.burn_reports.poll_s), "UPSBURN", [this](Context& ctx) { poll_burn(ctx); });
   }
 
   UplinkSendReadout readout() const override {
@@ -87,6 +110,14 @@ class UplinkSend final : public UplinkSendProgram {
     Erasable& e = ctx.erasable();
     put(e, *busy_, 0);
     put(e, *chr_, 0);
+    if (bflag_ != nullptr) {
+      // A burn report being composed or in flight is lost with the block: UPOBREP is still the
+      // last count sent whole, so the next poll composes it again (a new sequence number; the
+      // CMC takes a maneuver once, by its TIG: cmc_monitor_program.cpp).
+      put(e, *bflag_, 0);
+      put(e, *bpnd_, 0);
+      ctx.waitlist(static_cast<int>(std::lround(cfg_.burn_reports.poll_s * 100.0)), "UPSBURN", [this](Context& c2) { poll_burn(c2); });
+    }
     const double now_s = sim::to_seconds(ctx.time());
     for (const UplinkSendItem& item : cfg_.loads) {
       double t = item.at_s;
@@ -100,17 +131,51 @@ class UplinkSend final : public UplinkSendProgram {
   // The load's time: its composition as a job; a repeated load's next time on the Waitlist.
   void fire(Context& ctx, const UplinkSendItem& item) {
     mct::charge(5 * cb::kTwo);
-    ctx.novac("UPSEND", kSendPriority, [this, item](Context& c2) { return compose(c2, item); });
+    ctx.novac("UPSEND", kSendPriority, [this, item](Context& c2) { return compose(c2, item, false); });
     if (item.repeat_s > 0)
       ctx.waitlist(static_cast<int>(std::lround(item.repeat_s * 100.0)), "UPSEND", [this, item](Context& c2) { fire(c2, item); });
   }
 
+  // UPSBURN (a Waitlist task every burn_reports.poll_s): a correction completed and not yet sent
+  // whole (MCCNT above UPOBREP, no correction in progress) starts UPSEND for its maneuver load.
+  void poll_burn(Context& ctx) {
+    mct::charge(kPollMct);
+    Erasable& e = ctx.erasable();
+    if (sp(e, *bflag_) == 0 && sp(e, *mccnt_) > sp(e, *brep_) && !(sp(e, *mcflag_) & kMidcourseBusy)) {
+      put(e, *bflag_, kReportComposing);
+      UplinkSendItem item;
+      item.load = UplinkLoad::maneuver;
+      ctx.novac("UPSEND", kSendPriority, [this, item](Context& c2) { return compose(c2, item, true); });
+    }
+    ctx.waitlist(static_cast<int>(std::lround(cfg_.burn_reports.poll_s * 100.0)), "UPSBURN", [this](Context& c2) { poll_burn(c2); });
+  }
+
+  // The maneuver pad from P20's last correction, in the step that composes its block (so a
+  // restart before the step's end leaves neither): UPDELV the PIPA-sensed Delta-V (DVMEAS, reference
+  // axes, B7 m/cs: the same words), UPTIG the burn's mid time (TIGNMC + TCUTMC) / 2 (B28 cs,
+  // whole centiseconds). The mid time, not the ignition: for a burn at constant thrust the state
+  // after it is the state of an impulse at its middle (to second order in the burn's length), so
+  // the CMC's impulse there carries no position error of the burn's duration (a 5 s burn of 2 fps
+  // taken at its TIG would put the LEM 5 ft ahead).
+  void burn_pad(Erasable& e) {
+    for (int i = 0; i < dvmeas_->words; ++i) e.write(static_cast<addr::address_t>(dest_[3][0]->address + i), e.read(static_cast<addr::address_t>(dvmeas_->address + i)));
+    const auto t_ign = static_cast<std::int64_t>(std::llround(read_dp(e, *tign_)));
+    const auto t_cut = static_cast<std::int64_t>(std::llround(read_dp(e, *tcut_)));
+    write_dp(e, *dest_[3][1], static_cast<double>((t_ign + t_cut) / 2));
+    put(e, *bpnd_, sp(e, *mccnt_));
+    put(e, *bflag_, kReportInFlight);
+  }
+
   // UPSEND: the block from the computer's words (its payload read as the words are, not recomputed).
-  Step compose(Context& ctx, const UplinkSendItem& item) {
+  Step compose(Context& ctx, const UplinkSendItem& item, bool burn = false) {
     Erasable& e = ctx.erasable();
     if (sp(e, *busy_) != 0) {
       mct::charge(5 * cb::kTwo);
       return Step::delay(0, kBusyRetryCs);
+    }
+    if (burn) {
+      mct::charge(20 * cb::kTwo);
+      burn_pad(e);
     }
     const int type = static_cast<int>(item.load) + 1;  // UplinkLoad's order is LoadType's
     std::vector<std::uint16_t> payload;
@@ -139,6 +204,11 @@ class UplinkSend final : public UplinkSendProgram {
     if (k >= static_cast<int>(chars.size())) {
       put(e, *busy_, 0);
       put(e, *sent_, sp(e, *sent_) + 1);
+      if (bflag_ != nullptr && sp(e, *bflag_) == kReportInFlight) {  // the burn report sent whole
+        put(e, *brep_, sp(e, *bpnd_));
+        put(e, *bpnd_, 0);
+        put(e, *bflag_, 0);
+      }
       return;
     }
     ctx.write_channel(034, 0);
@@ -150,6 +220,10 @@ class UplinkSend final : public UplinkSendProgram {
   Computer& c_;
   UplinkSendConfig cfg_;
   const ErasableVar *out_, *chr_, *busy_, *seq_, *sent_;
+  // burn_reports: P20's words read, and the report's own (UPOBFLG kReport*, UPOBREP the count of
+  // corrections sent whole, UPOBPND the count of the one in flight). Null without burn_reports.
+  const ErasableVar *mccnt_ = nullptr, *mcflag_ = nullptr, *dvmeas_ = nullptr, *tign_ = nullptr, *tcut_ = nullptr;
+  const ErasableVar *bflag_ = nullptr, *brep_ = nullptr, *bpnd_ = nullptr;
   std::vector<std::vector<const ErasableVar*>> dest_;
 };
 
@@ -166,6 +240,8 @@ std::unique_ptr<Started> start_uplink_send(StartContext& ctx) {
   p->start();
   const ErasableRegistry& reg = ctx.computer.registry();
   for (const char* n : {"UPOSENT", "UPOSEQ", "UPOBUSY"}) ctx.downlink.add(reg, {n, n, 0, false, 1.0, "-"});
+  if (ctx.cfg.uplink_send.burn_reports.enabled)
+    for (const char* n : {"UPOBREP", "UPOBFLG"}) ctx.downlink.add(reg, {n, n, 0, false, 1.0, "-"});
   return hold(std::move(p));
 }
 

@@ -20,6 +20,18 @@
 //   UPOSENT   SP     B14    blocks sent whole
 // Its state and pad words (RLEM, VLEM, TLEM, RCSM, VCSM, TCSM, UPTARR, UPRAIM, UPDELV, UPTIG)
 // are the load's (lgc/uplink/destinations.hpp); the pad's are written at power-up from the config.
+//
+// burn_reports (the LGC's, docs/csm-computer.md "The LEM's burns reported to the CMC"): a Waitlist
+// task (UPSBURN, every poll_s) looks at P20's MCCNT; a correction completed and not yet sent whole
+// (no correction in progress) starts UPSEND for a maneuver load, whose step first writes the pad
+// from P20's words: UPDELV = DVMEAS (the PIPA-sensed change, reference axes, B7 m/cs, the same
+// words), UPTIG = (TIGNMC + TCUTMC) / 2, the burn's mid time (B28 cs). Its words:
+//   UPOBFLG   SP     B14    1 the report's job started, 2 its block in flight
+//   UPOBREP   SP     B14    corrections reported (their blocks sent whole)
+//   UPOBPND   SP     B14    the correction count of the block in flight
+// A restart (group 4) drops a report in flight with its block; UPOBREP still says it was not
+// sent, so the next poll sends it again with a new sequence number (the CMC takes a burn once, by
+// its TIG).
 #include <memory>
 
 #include "lgc/exec/computer.hpp"

@@ -100,3 +100,8 @@ set_tests_properties(dsky_browser_against_bench PROPERTIES TIMEOUT 300 PASS_REGU
 add_executable(test_lcm_log_writer test_lcm_log_writer.cpp)
 target_link_libraries(test_lcm_log_writer PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
 gtest_discover_tests(test_lcm_log_writer)
+
+add_executable(test_cmc_monitor_burns test_cmc_monitor_burns.cpp)
+target_link_libraries(test_cmc_monitor_burns PRIVATE lgcb_runner GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_cmc_monitor_burns PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_cmc_monitor_burns WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
