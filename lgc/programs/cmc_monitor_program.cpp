@@ -214,7 +214,7 @@ class CmcMonitor final : public CmcMonitorProgram {
   // than the navigator's time (t_ig < t_from: the burn is before the state) is added there with
   // its drift since t_ig, dv (t_from - t_ig) (gravity's change of it over the <= 60 s is below
   // 0.4 %). W is kept: the report is the PIPAs' sensed change, not the commanded one, so Fig.
-  // 7.27's 10 mr execution error (the thrust's pointing against the command) is in it; what is
+  // 7.27's 10 mr execution error (R-446 7.4.2: the thrust's pointing against the command) is in it; what is
   // left is the PIPAs' own error and the words' (UPDELV's B7 m/cs: 3e-9 m/s), as in the LGC's own
   // state after its burns, whose W P20 keeps too (midcourse_correction.hpp).
   void take_report(const Erasable& e, Nav& nav, std::int32_t t_from, std::int32_t t_ig) const {

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -124,6 +125,7 @@ struct BurnRun {
   std::vector<Estimate> lgc, cmc;
   double first_cmc_flag_s = -1;
   std::set<double> cmc_mtig_s;  // the CMMTIG values the CMC's downlink showed
+  std::map<double, double> mtig_seen_s;  // ... and when each first showed
   std::vector<std::uint16_t> to_csm;  // the LGC's INLINK words sent, in order (LEM_UPLINK_TX)
   std::vector<double> to_csm_t_s;     // ... and the time of each
   std::vector<Burn> burns;
@@ -151,7 +153,7 @@ BurnRun burn_run(const std::vector<std::string>& sets, const std::vector<bench::
     });
     b.subscribe<lgcb::lgc_downlink_t>("CSM_DOWNLINK", [&](const lgcb::lgc_downlink_t& m) {
       if (value(m, "MONFLAG") == 1 && f.first_cmc_flag_s < 0) f.first_cmc_flag_s = sim::to_seconds(m.t_ns);
-      if (const double t = value(m, "CMMTIG"); t > 0) f.cmc_mtig_s.insert(t);
+      if (const double t = value(m, "CMMTIG"); t > 0 && f.cmc_mtig_s.insert(t).second) f.mtig_seen_s[t] = sim::to_seconds(m.t_ns);
       if (value(m, "CMMARKS") < 1) return;
       const Estimate e = estimate(m, "CMRLEM", "CMVLEM", "CMTMARK", "CMSIGP");
       if (f.cmc.empty() || f.cmc.back().t_s != e.t_s) f.cmc.push_back(e);
@@ -200,6 +202,8 @@ TEST(CmcMonitorBurns, WithTheReportsTheTwoComputersAgreeAfterEveryBurnAndNothing
     for (double t : f.cmc_mtig_s) seen = seen || std::fabs(t - b.mid_s()) < 0.1;
     EXPECT_TRUE(seen) << "burn at " << b.t_on_s << " s not taken at its mid time";
     std::printf("burn %.2f-%.2f s (mid %.2f): truth Delta-V %.2f fps\n", b.t_on_s, b.t_off_s, b.mid_s(), b.dv_mps.norm() * kMpsToFps);
+    for (const auto& [tig, seen] : f.mtig_seen_s)
+      if (std::fabs(tig - b.mid_s()) < 0.1) std::printf("  its report taken (on the CMC's downlink) at %.2f s\n", seen);
   }
   for (const char* n : {"UPRJCCC", "UPRJFMT", "UPRJTRN", "UPRJSUM", "UPRJSEQ"}) EXPECT_EQ(cv[n].get<double>(), 0) << n;
   // Agreement within 3 RSS sigmas at every CMC mark, and the CMC within 3 of its sigmas of the truth.
@@ -334,11 +338,12 @@ TEST(CmcMonitorBurns, ARestartOfEitherComputerNeitherLosesNorDoublesAReport) {
   struct Case {
     std::string set;
     const char* what;
+    bool cmc;
   };
   char cmc_set[80], lgc_set[80];
   std::snprintf(cmc_set, sizeof cmc_set, "csm.cmc.gojam_at_s=[%.2f]", t_mark + 0.25);
   std::snprintf(lgc_set, sizeof lgc_set, "lem.lgc.gojam_at_s=[%.2f]", t_block);
-  for (const Case& k : {Case{cmc_set, "the CMC in the mark step"}, Case{lgc_set, "the LGC mid-report"}}) {
+  for (const Case& k : {Case{cmc_set, "the CMC in the mark step", true}, Case{lgc_set, "the LGC mid-report", false}}) {
     const BurnRun f = burn_run({k.set});
     const auto& cv = f.summary["csm_cmc"]["values"];
     const auto& lv = f.summary["lem_lgc"]["values"];
@@ -353,6 +358,14 @@ TEST(CmcMonitorBurns, ARestartOfEitherComputerNeitherLosesNorDoublesAReport) {
       worst = std::max(worst, g.d_m / g.sigma_m);
     }
     EXPECT_EQ(cv["CMDISCNT"].get<double>(), 0) << k.what;
+    for (const auto& [tig, seen] : f.mtig_seen_s) std::printf("  report of TIG %.2f s taken (on the CMC's downlink) at %.2f s\n", tig, seen);
+    // The GOJAM hit the step that took the first report: it was taken at a later mark, not then.
+    if (k.cmc) {
+      ASSERT_FALSE(f.mtig_seen_s.empty());
+      EXPECT_GT(f.mtig_seen_s.begin()->second, t_mark + 30.0) << "the restart missed the mark step";
+    } else {
+      EXPECT_EQ(cv["UPRJTRN"].get<double>(), 1) << "the cut block refused";
+    }
     std::printf("GOJAM of %s (%s): CMMANV %.0f of %.0f, UPRJTRN %.0f, worst |CMC - LGC| / sigma %.2f\n", k.what, k.set.c_str(),
                 cv["CMMANV"].get<double>(), corrections, cv["UPRJTRN"].get<double>(), worst);
   }
