@@ -215,7 +215,7 @@ class CmcMonitor final : public CmcMonitorProgram {
   // its drift since t_ig, dv (t_from - t_ig) (gravity's change of it over the <= 60 s is below
   // 0.4 %). W is kept: the report is the PIPAs' sensed change, not the commanded one, so Fig.
   // 7.27's 10 mr execution error (R-446 7.4.2: the thrust's pointing against the command) is in it; what is
-  // left is the PIPAs' own error and the words' (UPDELV's B7 m/cs: 3e-9 m/s), as in the LGC's own
+  // left is the PIPAs' own error and the words' (UPDELV's DP B7 m/cs: 2^-21 m/cs, 5e-5 m/s), as in the LGC's own
   // state after its burns, whose W P20 keeps too (midcourse_correction.hpp).
   void take_report(const Erasable& e, Nav& nav, std::int32_t t_from, std::int32_t t_ig) const {
     mct::charge(kBookkeepingMct);
