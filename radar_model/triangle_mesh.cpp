@@ -5,8 +5,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 namespace radar {
 
@@ -38,11 +40,46 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], xf, out, path);
 }
+// A PLY file (assimp picks its importer by the "ply" magic, whatever the file's name) must end
+// its header with an end_header line. Debian's assimp 5.2 reads a header without one past the end
+// of its buffer: a truncated header ("...property float x" then the end of the file) loops for
+// ever, and one cut in the middle of a line before binary data is a SEGV (both found by
+// fuzz_terrain). The header is text of a few hundred bytes; 64 KB bounds the search.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  if (in.gcount() < 3 || std::tolower(static_cast<unsigned char>(magic[0])) != 'p' || std::tolower(static_cast<unsigned char>(magic[1])) != 'l' ||
+      std::tolower(static_cast<unsigned char>(magic[2])) != 'y') return;
+  in.seekg(0);
+  constexpr std::size_t kMaxHeader = 64 * 1024;
+  std::string head(kMaxHeader, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(kMaxHeader));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  for (std::size_t at = 0; (at = head.find("end_header", at)) != std::string::npos; at += 10) {
+    const bool line_start = at > 0 && (head[at - 1] == '\n' || head[at - 1] == '\r');
+    const std::size_t end = at + 10;
+    const bool line_end = end < head.size() && (head[end] == '\n' || head[end] == '\r');
+    if (line_start && line_end) {
+      // Every header line before it must be text: a NUL or other control byte is a cut header.
+      for (std::size_t i = 0; i < at; ++i) {
+        const auto c = static_cast<unsigned char>(head[i]);
+        if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+          throw MeshError(path, "PLY header holds a control byte (" + std::to_string(c) + ") at byte " + std::to_string(i) +
+                                    ", before its end_header line: a cut or corrupt header");
+      }
+      return;
+    }
+  }
+  throw MeshError(path, "PLY header has no end_header line in its first " + std::to_string(kMaxHeader / 1024) +
+                            " KB: a truncated or corrupt PLY file");
+}
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw MeshError(path, "no such file");
+  check_ply_header(path);
   Assimp::Importer importer;
   // Normals, colours and texture coordinates are dropped before joining: STL carries a normal
   // per face corner, and vertices that differ only in normal would otherwise stay separate.

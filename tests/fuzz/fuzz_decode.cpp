@@ -36,12 +36,22 @@ const std::vector<std::string> kChannels = {
     "LEM_LR_DATA",    "LEM_LR_CMD",     "LEM_AOT_MARK",  "LEM_AOT_REQUEST", "LEM_DOWNLINK",  "LEM_TOUCHDOWN",
 };
 
+// The chain's ascent case places the LEM on its launch site (sim.lem.site, whatever a --set
+// says), and the landing radar's mesh must lie under that site (scenario.cpp,
+// check_terrain_covers_site): the radar's site is the case's, read from a first load without it.
 bench::Scenario& scenario() {
-  static bench::Scenario sc = bench::load_scenario(
-      std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml",
-      {"duration_s=0.08", "lem.aot.enabled=true", "lem.lr.enabled=true", "lem.lr.terrain_file=scenarios/terrain/flat.obj",
-       "lem.lr.site.latitude_deg=0.0", "lem.lr.site.longitude_deg=23.5", "sim.lem.site.latitude_deg=0.0",
-       "sim.lem.site.longitude_deg=23.5", "log.enabled=false"});
+  static bench::Scenario sc = [] {
+    const std::string file = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml";
+    std::vector<std::string> sets = {"duration_s=0.08", "lem.aot.enabled=true", "log.enabled=false"};
+    const bench::Scenario first = bench::load_scenario(file, sets);
+    char lat[64], lon[64];
+    std::snprintf(lat, sizeof lat, "lem.lr.site.latitude_deg=%.17g", first.sim.lem.site.latitude_deg);
+    std::snprintf(lon, sizeof lon, "lem.lr.site.longitude_deg=%.17g", first.sim.lem.site.longitude_deg);
+    for (const char* s : {"lem.lr.enabled=true", "lem.lr.terrain_file=scenarios/terrain/flat.obj"}) sets.push_back(s);
+    sets.push_back(lat);
+    sets.push_back(lon);
+    return bench::load_scenario(file, sets);
+  }();
   return sc;
 }
 

@@ -120,6 +120,34 @@ TEST(TerrainFiles, FuzzFoundPlyNoLongerAbortsTheProcess) {
   std::filesystem::remove(path);
 }
 
+// fuzz_terrain (tools/fuzz.sh, 2026-12-24): Debian's assimp 5.2 reads a PLY header that has no
+// end_header line past the end of its buffer. Cut in the middle of a line before binary data
+// (corpus regress-ply-cut-header-segv) it was a SEGV inside assimp; cut after a whole line
+// (regress-ply-no-end-header-hang) it never returned. The loader checks the header first.
+TEST(TerrainFiles, FuzzFoundPlyWithoutEndHeaderIsRefusedNotReadPastItsEnd) {
+  const auto dir = std::filesystem::temp_directory_path() / "lgcb_radar_ply_no_end_header";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"regress-ply-cut-header-segv", "regress-ply-no-end-header-hang"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(std::string(LGCB_SOURCE_DIR) + "/tests/fuzz/corpus/terrain/" + name, std::ios::binary);
+    ASSERT_TRUE(in);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string path = (dir / (std::string(name) + ".ply")).string();
+    std::ofstream(path, std::ios::binary) << bytes.substr(1);  // the fuzz input's first byte picks the format
+    EXPECT_EQ(expect_mesh_error(path), "PLY header has no end_header line in its first 64 KB: a truncated or corrupt PLY file");
+  }
+  // The same header with its end_header line loads (a PLY of no faces is refused for that).
+  const std::string whole = (dir / "whole.ply").string();
+  std::ofstream(whole) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_EQ(radar::load_mesh(whole).triangles.size(), 1u);
+  // A NUL in the header before end_header: a header cut and spliced onto binary data.
+  const std::string spliced = (dir / "spliced.ply").string();
+  std::ofstream(spliced, std::ios::binary) << std::string("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproper\0\x17\0\0\nend_header\n", 75);
+  EXPECT_EQ(expect_mesh_error(spliced).rfind("PLY header holds a control byte (0) at byte 59", 0), 0u) << expect_mesh_error(spliced);
+  std::filesystem::remove_all(dir);
+}
+
 // Polygons are cut into fans from their first corner: a quad is two triangles, a pentagon three.
 TEST(TerrainFiles, PolygonsAreCutIntoFans) {
   const auto path = std::filesystem::temp_directory_path() / "lgcb_polygons.obj";
