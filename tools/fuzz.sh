@@ -27,6 +27,7 @@ case "$mode" in
   smoke) ctest --test-dir "$dir" -L fuzz --output-on-failure -j "$jobs" ;;
   campaign)
     secs="${2:?usage: tools/fuzz.sh campaign SECONDS}"
+    export LSAN_OPTIONS="suppressions=$here/tests/fuzz/lsan.supp"  # assimp's own leak (the file says which)
     for t in scenario set decode terrain; do
       mkdir -p "$dir/fuzz/new-$t"
       echo "== fuzz_$t: $secs s"

@@ -35,6 +35,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -131,7 +132,19 @@ class Bus {
           return;
         }
       }
-      if (t->msg.decode(data, 0, size) < 0) {
+      // lcm-gen's C++ decode throws on some malformed messages instead of returning -1: a string
+      // of length 0 is assign(p, -1) (std::length_error), a negative or huge array count a
+      // resize that cannot be met (std::length_error, std::bad_alloc). Found by fuzz_decode on
+      // lgc_downlink_t's names. Undecodable either way; the message is dropped and counted, and
+      // the reused message is reset so what a bad count allocated is not kept.
+      bool decoded = false;
+      try {
+        decoded = t->msg.decode(data, 0, size) >= 0;
+      } catch (const std::length_error&) {
+      } catch (const std::bad_alloc&) {
+      }
+      if (!decoded) {
+        t->msg = M{};
         count_fault(ch, Fault::undecodable);
         return;
       }

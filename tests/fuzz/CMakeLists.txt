@@ -14,7 +14,7 @@ function(lgcb_fuzz_target name)
   add_dependencies(lgcb_fuzz fuzz_${name})
   # New inputs go to a scratch directory: the corpus in the tree changes only by hand.
   add_test(NAME fuzz_${name}
-           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
                    $<TARGET_FILE:fuzz_${name}> -seed=1 -max_total_time=${LGCB_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048
                    -print_final_stats=1 -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/crash-${name}-
                    ${CMAKE_BINARY_DIR}/fuzz/new-${name} ${corpus}/${name})

@@ -44,12 +44,16 @@ bench::Scenario& scenario() {
     const std::string file = std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/chain_fig7_34.yaml";
     std::vector<std::string> sets = {"duration_s=0.08", "lem.aot.enabled=true", "log.enabled=false"};
     const bench::Scenario first = bench::load_scenario(file, sets);
-    char lat[64], lon[64];
-    std::snprintf(lat, sizeof lat, "lem.lr.site.latitude_deg=%.17g", first.sim.lem.site.latitude_deg);
-    std::snprintf(lon, sizeof lon, "lem.lr.site.longitude_deg=%.17g", first.sim.lem.site.longitude_deg);
     for (const char* s : {"lem.lr.enabled=true", "lem.lr.terrain_file=scenarios/terrain/flat.obj"}) sets.push_back(s);
-    sets.push_back(lat);
-    sets.push_back(lon);
+    // Both sites: the loader checks them equal before the case is applied (which then sets
+    // sim.lem.site to the same point).
+    for (const char* key : {"lem.lr.site", "sim.lem.site"}) {
+      char lat[96], lon[96];
+      std::snprintf(lat, sizeof lat, "%s.latitude_deg=%.17g", key, first.sim.lem.site.latitude_deg);
+      std::snprintf(lon, sizeof lon, "%s.longitude_deg=%.17g", key, first.sim.lem.site.longitude_deg);
+      sets.push_back(lat);
+      sets.push_back(lon);
+    }
     return bench::load_scenario(file, sets);
   }();
   return sc;

@@ -8,11 +8,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "lgcb/frame_clock_t.hpp"
+#include "lgcb/lgc_downlink_t.hpp"
 #include "sim/core/bus.hpp"
 #include "sim/core/bus_stamp.hpp"
 #include "sim/core/lockstep.hpp"
@@ -71,6 +74,49 @@ TEST(BusFaults, UndecodableIsCountedNotThrown) {
   EXPECT_NO_THROW(m.deliver());
   EXPECT_EQ(seen, 0);
   EXPECT_EQ(m.faults().count("FRAME_CLOCK", bus::Fault::undecodable), 1);
+}
+
+// fuzz_decode (tools/fuzz.sh, 2026-12-24): lcm-gen's C++ decode throws on some malformed
+// messages where it should return -1. A string of length 0 (LCM writes strlen + 1, so 0 is never
+// sent) is assign(p, -1): std::length_error out of the bus, and the run ended. A negative array
+// count is a resize past max_size(): std::length_error too. Both are undecodable, dropped and
+// counted; a good message after them decodes as sent.
+TEST(BusFaults, LcmDecodeThatThrowsIsUndecodableNotFatal) {
+  lgcb::lgc_downlink_t good{};
+  good.program = 12;
+  good.n_values = 1;
+  good.names = {"RN.x"};
+  good.values = {1.5};
+  good.units = {"ft"};
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(good.getEncodedSize()));
+  ASSERT_EQ(good.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
+  // The first name as LCM writes it: a big-endian int32 length 5, then "RN.x" and its NUL.
+  const std::uint8_t name[] = {0, 0, 0, 5, 'R', 'N', '.', 'x', 0};
+  const auto at = static_cast<std::size_t>(std::search(bytes.begin(), bytes.end(), std::begin(name), std::end(name)) - bytes.begin());
+  ASSERT_LT(at, bytes.size());
+  ASSERT_GE(at, 4u);
+  std::vector<std::uint8_t> empty_length = bytes;
+  empty_length[at + 3] = 0;  // the name's length 0
+  std::vector<std::uint8_t> negative_count = bytes;
+  for (std::size_t i = at - 4; i < at; ++i) negative_count[i] = 0xff;  // n_values -1
+
+  bus::Bus m("memq://");
+  std::vector<lgcb::lgc_downlink_t> seen;
+  m.subscribe<lgcb::lgc_downlink_t>("LEM_DOWNLINK", [&](const lgcb::lgc_downlink_t& d) { seen.push_back(d); });
+  m.publish_raw("LEM_DOWNLINK", empty_length.data(), static_cast<int>(empty_length.size()));
+  m.publish_raw("LEM_DOWNLINK", negative_count.data(), static_cast<int>(negative_count.size()));
+  EXPECT_NO_THROW(m.deliver());
+  EXPECT_TRUE(seen.empty());
+  EXPECT_EQ(m.faults().count("LEM_DOWNLINK", bus::Fault::undecodable), 2);
+  m.publish_raw("LEM_DOWNLINK", bytes.data(), static_cast<int>(bytes.size()));
+  m.deliver();
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].program, 12);
+  ASSERT_EQ(seen[0].n_values, 1);
+  EXPECT_EQ(seen[0].names, std::vector<std::string>{"RN.x"});
+  EXPECT_EQ(seen[0].values, std::vector<double>{1.5});
+  EXPECT_EQ(seen[0].units, std::vector<std::string>{"ft"});
+  EXPECT_EQ(m.faults().count("LEM_DOWNLINK", bus::Fault::undecodable), 2);
 }
 
 // A per-frame message (sim::Latest) is taken only in the frame it was published for.
