@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/core/config.hpp"
+#include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
 
 namespace retrieval_truths {
@@ -103,6 +104,12 @@ inline double central_angle_deg(const V3& a, const V3& b, const V3& n) {
   double ang = std::atan2(dot(cross(a, b), n) / norm(n), dot(a, b)) * 180.0 / kPi;
   if (ang < 0) ang += 360.0;
   return ang;
+}
+
+// One flight of a retrieval scenario (`sets` as --set), its summary.
+inline Json fly_file(const std::string& file, const std::vector<std::string>& sets = {}) {
+  bench::Scenario sc = bench::load_scenario(file, sets);
+  return bench::run_scenario(sc, bench::RunOptions{}).summary;
 }
 
 // Bad input: loading `file` with `sets` must be refused with a message containing `reason`.

@@ -39,10 +39,7 @@ using namespace retrieval_truths;
 
 std::string scenario_file() { return std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/retrieval_standard_ascent.yaml"; }
 
-Json fly(const std::vector<std::string>& sets = {}) {
-  bench::Scenario sc = bench::load_scenario(scenario_file(), sets);
-  return bench::run_scenario(sc, bench::RunOptions{}).summary;
-}
+Json fly(const std::vector<std::string>& sets = {}) { return fly_file(scenario_file(), sets); }
 
 // The closest approach of the two injection states coasting (no correction), nm.
 double uncorrected_miss_nm(const bench::Scenario& sc) {

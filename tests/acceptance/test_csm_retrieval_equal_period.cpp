@@ -32,10 +32,7 @@ using namespace retrieval_truths;
 
 std::string scenario_file() { return std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/retrieval_equal_period.yaml"; }
 
-Json fly(const std::vector<std::string>& sets = {}) {
-  bench::Scenario sc = bench::load_scenario(scenario_file(), sets);
-  return bench::run_scenario(sc, bench::RunOptions{}).summary;
-}
+Json fly(const std::vector<std::string>& sets = {}) { return fly_file(scenario_file(), sets); }
 
 template <class S>
 V6 state6(const S& st) {

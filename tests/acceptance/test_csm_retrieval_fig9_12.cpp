@@ -41,10 +41,7 @@ using namespace retrieval_truths;
 
 std::string scenario_file() { return std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/retrieval_fig9_12.yaml"; }
 
-Json fly(const std::vector<std::string>& sets = {}) {
-  bench::Scenario sc = bench::load_scenario(scenario_file(), sets);
-  return bench::run_scenario(sc, bench::RunOptions{}).summary;
-}
+Json fly(const std::vector<std::string>& sets = {}) { return fly_file(scenario_file(), sets); }
 
 constexpr double kCatchUpPeriluneFt = 50000.0;  // the scenario's catch_up.perilune_ft, typed here
 
@@ -182,7 +179,9 @@ TEST(CsmRetrievalFig9_12, StartTenMinutesBeforeC) {
   const bool found = j["aim_point"]["found"].get<bool>();
   std::printf("t1 = C - 600 s: aim point %s, total %.1f fps\n", found ? "found" : "not found", num(j, "total_dv_fps"));
   r446::check("sec9_3_3_1_fig9_12.start_c_minus_600s_found", found ? 1.0 : 0.0, 1.0, 0.0);
-  if (found) EXPECT_LE(num(j, "total_dv_fps"), 455.0);
+  if (found) {
+    EXPECT_LE(num(j, "total_dv_fps"), 455.0);
+  }
 }
 
 // A GOJAM at the catch-up injection (restart group 6): while it orients (phase 5: scheduled again,

@@ -45,10 +45,7 @@ using namespace retrieval_truths;
 
 std::string scenario_file() { return std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/retrieval_fig9_13.yaml"; }
 
-Json fly(const std::vector<std::string>& sets = {}) {
-  bench::Scenario sc = bench::load_scenario(scenario_file(), sets);
-  return bench::run_scenario(sc, bench::RunOptions{}).summary;
-}
+Json fly(const std::vector<std::string>& sets = {}) { return fly_file(scenario_file(), sets); }
 
 // The LEM truth at t (it makes no maneuver): the test's RK4 from its state 1 s after Delta V1.
 V6 lem_at(const Json& burn, double t_s) {
