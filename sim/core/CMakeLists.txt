@@ -14,7 +14,7 @@ target_link_libraries(lgcb_config INTERFACE yaml-cpp)
 add_library(lgcb::config ALIAS lgcb_config)
 
 # The bus facade over LCM (sim/core/bus.hpp) and the lockstep component and node.
-add_library(lgcb_bus STATIC bus.cpp udpm_socket.cpp lockstep.cpp)
+add_library(lgcb_bus STATIC bus.cpp checked_decode.cpp udpm_socket.cpp lockstep.cpp)
 target_include_directories(lgcb_bus PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lgcb_bus PUBLIC lgcb::time lgcb::lcmtypes PRIVATE lgcb_warnings)
 add_library(lgcb::bus ALIAS lgcb_bus)

@@ -501,7 +501,7 @@ int Bus::receive(int timeout_ms) {
             return;
           }
           lgcb::frame_ack_t m;
-          if (!crc_ok || m.decode(d, 0, payload) < 0) {
+          if (!crc_ok || !checked_decode(m, d, payload)) {
             count_here(channel, crc_ok ? Fault::undecodable : Fault::corrupt);
             return;
           }
@@ -531,7 +531,7 @@ int Bus::receive(int timeout_ms) {
             count_here(channel, Fault::corrupt);
             return;
           }
-          if (m.decode(d, 0, payload) < 0 || m.n_messages < 0 || static_cast<std::uint32_t>(m.n_messages) != s.seq) {
+          if (!checked_decode(m, d, payload) || m.n_messages < 0 || static_cast<std::uint32_t>(m.n_messages) != s.seq) {
             count_here(channel, Fault::undecodable);
             return;
           }

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "sim/core/bus_faults.hpp"
+#include "sim/core/checked_decode.hpp"
 
 namespace bus {
 
@@ -132,17 +133,10 @@ class Bus {
           return;
         }
       }
-      // lcm-gen's C++ decode throws on some malformed messages instead of returning -1: a string
-      // of length 0 is assign(p, -1) (std::length_error), a negative or huge array count a
-      // resize that cannot be met (std::length_error, std::bad_alloc). Found by fuzz_decode on
-      // lgc_downlink_t's names. Undecodable either way; the message is dropped and counted, and
-      // the reused message is reset so what a bad count allocated is not kept.
-      bool decoded = false;
-      try {
-        decoded = t->msg.decode(data, 0, size) >= 0;
-      } catch (const std::length_error&) {
-      } catch (const std::bad_alloc&) {
-      }
+      // Undecodable (checked_decode.hpp: short, wrong type, a count its bytes cannot hold, what
+      // lcm-gen's decode throws on): dropped and counted, and the reused message reset so what a
+      // bad count allocated is not kept.
+      const bool decoded = checked_decode(t->msg, data, size);
       if (!decoded) {
         t->msg = M{};
         count_fault(ch, Fault::undecodable);

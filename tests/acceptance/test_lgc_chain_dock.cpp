@@ -128,7 +128,9 @@ void expect_like_the_harness(const nlohmann::ordered_json& s) {
   EXPECT_NEAR(t["truth_5nm_to_500ft_s"].get<double>(), h.duration_s() + orientation_shift_s + coast_shift_s, 10.0);
   const double schedule_fps[3] = {-100.0, -20.0, -5.0};
   for (std::size_t k = 0; k < p.size(); ++k) {
-    if (k < 3) EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], rdot_tol) << k;
+    if (k < 3) {
+      EXPECT_NEAR(p[k][7].get<double>(), schedule_fps[k], rdot_tol) << k;
+    }
     EXPECT_NEAR(p[k][0].get<double>() - t["truth_t_5nm_s"].get<double>(), h.periods[k].t_ignition_s - h.t_5nm_s, 10.0) << k;
   }
 }

@@ -85,7 +85,9 @@ TEST(LgcChainTwin, FlightNavigationAgainstItsDoubleTwinOverTheChain) {
       if (rt >= 100.0) continue;  // saturated (DELV not positive): no ratio to compare
       const double allow = rt * (e_cs * (2.0 + 2.0 * rt * rt) + (e_x + 1e-6) * (1.0 + rt * rt) / 2.0 + 1e-6);
       EXPECT_LE(std::abs(rf - rt), allow) << "ratio at " << d[0] << " s, seed " << seed;
-      if (std::abs(rt - 0.3) > allow) EXPECT_EQ(d[2].get<bool>(), d[4].get<bool>()) << "decision at " << d[0] << " s, seed " << seed;
+      if (std::abs(rt - 0.3) > allow) {
+        EXPECT_EQ(d[2].get<bool>(), d[4].get<bool>()) << "decision at " << d[0] << " s, seed " << seed;
+      }
       worst_ratio = std::max(worst_ratio, std::abs(rf - rt) / allow);
       worst_cs = std::max(worst_cs, e_cs);
     }

@@ -21,9 +21,11 @@ if(LGCB_NO_ALLOC_TESTS)
 endif()
 add_subdirectory(core)
 
-# The bus's framed (udpm) delivery and its fault counting, two buses in one process.
-add_executable(test_bus_faults test_bus_faults.cpp)
+# The bus's framed (udpm) delivery and its fault counting, two buses in one process; the checked
+# decode of every message read from bus bytes.
+add_executable(test_bus_faults test_bus_faults.cpp test_checked_decode.cpp)
 target_link_libraries(test_bus_faults PRIVATE lgcb::bus GTest::gtest_main lgcb_warnings)
+target_compile_definitions(test_bus_faults PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_bus_faults)
 
 # The LEM back-up G&N's geometry and cut-off (sim/backup_gn) and the truth's injection form.

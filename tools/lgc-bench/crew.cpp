@@ -100,7 +100,7 @@ void Crew::take_external(std::int64_t frame, bool crew_pro) {
     // Checked here as any subscriber checks a message; the key codes are the computer's to judge
     // (its adapter refuses a code no key sends, and counts it). Each message stays one message:
     // PRO's edges from outside are messages with no keys.
-    if (external_msg_.decode(payload.data(), 0, static_cast<int>(payload.size())) < 0 || external_msg_.n_keys < 0 ||
+    if (!bus::checked_decode(external_msg_, payload.data(), static_cast<int>(payload.size())) || external_msg_.n_keys < 0 ||
         external_msg_.n_keys > 16 || static_cast<std::size_t>(external_msg_.n_keys) > external_msg_.key.size()) {
       bus_.count_fault("LEM_DSKY_KEYS", bus::Fault::undecodable);
       continue;
