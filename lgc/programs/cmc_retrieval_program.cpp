@@ -67,6 +67,10 @@ Retrieval::Retrieval(Computer& c, Servicer& s, CmcMonitorProgram& mon, const Lgc
   // The terminal phase's passive vehicle is the LEM: the monitoring's estimate after its last
   // marks (CMRLEM, CMVLEM at CMTMARK) carried to PIPTIME by Kepler on the words.
   term_.set_target([this](const Erasable& m, const W::Time& t, W::OrbitPos& r, W::Vel& v) { return lem_at(m, t, r, v); });
+  // Its F / m from the CSM's mass as the CMC estimates it after the burns before it (RTMASS),
+  // not the configured mass at the retrieval's start: at 36,000 lb against 35,305 after Fig.
+  // 9.12's two 100 fps burns, the phase's second thrust period burned 1.3 fps too much.
+  term_.set_mass_source([this](const Erasable& m) { return get<A, 16, fx::dim::Kg>(m, *mass_); });
 }
 
 void Retrieval::start() {

@@ -12,7 +12,8 @@ struct TerminalExecConfig {
   rendezvous::terminal::TerminalConfig program;
   // The LEM mass at the start of the phase as the LGC believes it [lb]. 0: from the midcourse
   // corrections' PIPA-measured acceleration and the jets' rated thrust (m = n F / a), which needs
-  // at least one correction that burned a whole SERVICER period.
+  // at least one correction that burned a whole SERVICER period. The CMC's retrieval: the CSM's
+  // mass at the retrieval's start, the first value of RTMASS, which the phase reads instead.
   double mass_lb = 0.0;
   // Effector bit masks (sim/truth/rcs.hpp: jet 4q+3 of quads 0 and 1 thrusts -Z, jets 4q+0 thrust +X):
   // R-446's "two +Z axis jets" (exhaust along +Z, thrust -Z) and "four -X axis jets".
@@ -34,7 +35,7 @@ struct TerminalExecConfig {
   void visit(A& a) {
     a.field("enabled", enabled, "fly the terminal phase after the midcourse phase [-]");
     a.child("program", program);
-    a.field("mass_lb", mass_lb, "LEM mass at the start of the phase [lb]; 0 = from the measured RCS acceleration");
+    a.field("mass_lb", mass_lb, "LEM mass at the start of the phase [lb]; 0 = from the measured RCS acceleration (the CMC: the CSM mass at the retrieval's start, RTMASS's first value)");
     a.check(mass_lb >= 0.0, "must not be negative");
     a.field("jets_2z", jets_2z, "the two +Z axis jets (thrust -Z), effector bit mask [-]");
     a.check(jets_2z > 0 && jets_2z <= 0xFFFF, "must name at least one of the 16 jets");

@@ -101,7 +101,7 @@ class TerminalThrusting {
       const auto lead = fx::rescale<24>(lead_ * closing);                   // B25 -> B24 m
       if (range - lead > start_range_) return;
       p_.take_imu_counters(ctx);
-      const typename W::Mass m0 = mass(rcs);
+      const typename W::Mass m0 = mass(e, rcs);
       term_->begin(e, t, m0);
       if (twin_) twin_->begin(e, A::value(m0));
       ctx.phase_change(kGroupTerminal, kPhaseTerminal);
@@ -162,14 +162,21 @@ class TerminalThrusting {
   void set_target(TargetFn fn) { target_ = std::move(fn); }
   // Whether the coast between thrust points holds the braking attitude (default, P20) or not.
   void set_coast_attitude(bool on) { coast_attitude_ = on; }
+  // The active vehicle's mass at the phase's start read from the computer's own estimate, in
+  // place of the configured or measured one: the CMC's retrieval reads RTMASS, which the rocket
+  // equation has carried through the burns before the phase (cmc_retrieval_program.cpp).
+  using MassFn = std::function<typename rv::terminal::Words<A>::Mass(const Erasable&)>;
+  void set_mass_source(MassFn fn) { mass_source_ = std::move(fn); }
 
  private:
   // The LEM at 5 nm when nothing better is known (R-446 7.6.2: 4480 lb).
   static constexpr auto kDefaultMassLb = 4480.0;
 
-  // The LEM mass at 5 nm: configured, or from the midcourse burns' measured acceleration with the
-  // jets' rated thrust (m = n F / a), or R-446's 4480 lb.
-  typename rv::terminal::Words<A>::Mass mass(const RcsAccelerationOn<A>& rcs) const {
+  // The mass at 5 nm: the computer's own estimate where one is kept (set_mass_source), else
+  // configured, or from the midcourse burns' measured acceleration with the jets' rated thrust
+  // (m = n F / a), or R-446's 4480 lb.
+  typename rv::terminal::Words<A>::Mass mass(const Erasable& e, const RcsAccelerationOn<A>& rcs) const {
+    if (mass_source_) return mass_source_(e);
     const TerminalExecConfig& tc = cfg_.terminal;
     if (tc.mass_lb > 0) return A::template q<16, fx::dim::Kg>(tc.mass_lb * rv::terminal::kLbToKg);
     if (rcs.measured && rcs.accel > typename rv::terminal::Words<A>::Accel{}) return lo::detail::div<16>(rcs_thrust_, rcs.accel);
@@ -228,6 +235,7 @@ class TerminalThrusting {
   std::optional<TerminalTwin<A>> twin_;  // lem.lgc.rendezvous.twin: the bench's double twin
   TargetFn target_;                      // set_target: the passive vehicle other than the CSM ephemeris
   bool coast_attitude_ = true;           // set_coast_attitude
+  MassFn mass_source_;                   // set_mass_source: the computer's own mass estimate
   lo::Mu<A> mu_;
   typename A::template Q<17, fx::dim::Cs> lead_;
   typename A::template Q<24, fx::dim::M> start_range_;

@@ -2218,14 +2218,14 @@ disagreements:
     r446: "Sec. 9.3.2, CSM retrieval after a normal ascent: 'CSM terminal rendezvous maneuvers require approximately half the time (5 to 6 minutes) from 5 nm to 500 feet' (330 +/- 30 s)"
     units: "s"
     r446_value: 330.0
-    measured: 497.35
-    difference: +167.35  # measured - r446_value; the check: |ours - R-446| <= 30
+    measured: 479.14
+    difference: +149.14  # measured - r446_value; the check: |ours - R-446| <= 30
     band: 0.005
     noise: deterministic
     band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrieval.Deterministic); 1e-5 of the value, below one 10 ms frame"
-    run: "test_csm_retrieval CsmRetrieval.StandardAscentFig9_7; scenarios/r446/retrieval_standard_ascent.yaml, recorded at branch retrieval"
+    run: "test_csm_retrieval CsmRetrieval.StandardAscentFig9_7; scenarios/r446/retrieval_standard_ascent.yaml, recorded at branch retrieval; moved 2026-12-25 when the terminal phase took the CMC's mass estimate RTMASS (it had used the configured 36,000 lb)"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval on its words; the truth in double)"
-    cause: "R-446's own figures for this case do not add to 5-6 minutes: after the first thrust period the CSM closes at 80 fps from 5 nm (30,380 ft) to the second thrust point (the 7.2.4 schedule's 0.25 nm, 1519 ft, or 9.3.2's own 1000-1500 ft), 361-367 s of coast alone, and then at -5 fps over the last 500-1000 ft, 100-200 s: 7.8-9.4 min. Ours is that arithmetic (the test's second method, the schedule's own sum from the flown burns, 501.4 s against 497.4 s flown; coast at 78.7 fps 328 s, then 680 ft at 4.46 fps 152 s). R-446's 5-6 minutes matches the time from 5 nm to the second thrust period (ours 341.2 s, 5.7 min)."
+    cause: "R-446's own figures for this case do not add to 5-6 minutes: after the first thrust period the CSM closes at 80 fps from 5 nm (30,380 ft) to the second thrust point (the 7.2.4 schedule's 0.25 nm, 1519 ft, or 9.3.2's own 1000-1500 ft), 361-367 s of coast alone, and then at -5 fps over the last 500-1000 ft, 100-200 s: 7.8-9.4 min. Ours is that arithmetic (the test's second method, the schedule's own sum from the flown burns, 482.6 s against 479.1 s flown; coast at 78.9 fps 328.4 s, then 620 ft at 4.64 fps 133.6 s). R-446's 5-6 minutes matches the time from 5 nm to the second thrust period (ours 341.2 s, 5.7 min)."
     docs: "docs/csm-computer.md#csm-retrieval-after-a-normal-ascent-932"
   - id: sec9_3_2_fig9_9.dv1_fps
     r446: "Sec. 9.3.2, Fig. 9.9: 'An initial velocity correction of 220 fps was required to establish this trajectory' (the truth's SPS Delta V)"
@@ -2331,19 +2331,6 @@ disagreements:
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "D follows the transfer's arrival time along the LEM's orbit: ours arrives 500 s before the LEM's perilune, where the LEM is at 11.4 nm. The aim point's cause: Our 8.2 search (the CMC's, on its words, from its state at C after its own catch-up injection, 97.3 fps, 80 x 8.07 nm) finds its retrieval orbit in the mirror family at 161.9 deg (Delta V1 99.3, Delta V2 117.1, Delta V_T 216.4 fps), on the 4.6 nm perilune limit as R-446's; the above-180 deg family (340 -> 185 deg) finds none within the limits. Its T_A, 9980.6 s, is 500 s before the LEM's perilune (10478 s): D is on the LEM's rising branch. R-446's D at 8.37 nm is within about 5 deg of the LEM's 8.23 nm perilune, a transfer some 25-30 deg longer than ours. R-446 prints neither its point C nor its catch-up orbit's perilune (it says only that higher ones, above 8.3 nm, did not help), so which of the two moves its transfer is not resolved."
     docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
-  - id: sec9_3_3_1_fig9_12.rdot_500ft_fps
-    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
-    units: "fps"
-    r446_value: -5.0
-    measured: -3.433486286
-    difference: +1.56651  # measured - r446_value; the check: |ours - R-446| <= 1
-    band: 3.4e-05
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_12.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_12 CsmRetrievalFig9_12.CatchUpOrbitRetrieval; scenarios/r446/retrieval_fig9_12.yaml, recorded 2026-12-24 at branch catchup"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its catch-up injection and its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The second thrust period (70.2 fps, 3.74 s of SPS from -70.5 fps at 1309 ft) ends at -3.44 fps, 1.56 fps short of -5. Its cutoff is timed from F / m with the terminal phase's configured mass, csm.cmc.rendezvous.terminal.mass_lb 36,000 lb (terminal_thrusting.hpp), while the CMC's own estimate after the catch-up injection and Delta V1 (RTMASS, the rocket equation on its sensed Delta V) is 35,305 lb: F / m 2.0 % low, so 2 % of the ~65 fps the period removes along the line of sight, 1.3 fps, is burned too much. Fig. 9.11 (one 104.5 fps burn before its terminal phase, 1 %) ends at -4.41 fps by the same cause, inside the band. Not changed here: the terminal phase taking RTMASS would move the guarded figures of Figs. 9.9 and 9.11."
-    docs: "docs/csm-computer.md#fig-912-the-catch-up-orbit-9331"
   - id: sec9_3_3_1_fig9_12.start_c_minus_600s_found
     r446: "Sec. 9.3.3.1, Fig. 9.12: 'the CSM retrieval orbit could have been initiated prior to the perilune Point C within a time interval of 10 minutes and still have kept the total Delta V requirement below 455 fps' (1: the CMC's search finds a retrieval orbit with t1 600 s before C)"
     units: "-"
@@ -2361,27 +2348,14 @@ disagreements:
     r446: "Sec. 9.3.2, Fig. 9.9: 'The total Delta V requirement for the retrieval case of Fig. 9.9 was 350 fps' (the truth's SPS burns)"
     units: "fps"
     r446_value: 350.0
-    measured: 328.3266007
-    difference: -21.6734  # measured - r446_value; the check: |ours - R-446| <= 20
+    measured: 326.812777
+    difference: -23.1872  # measured - r446_value; the check: |ours - R-446| <= 20
     band: 0.0033
     noise: deterministic
     band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim; moved 2026-12-24 with burn.countdown_from_sensed (the second thrust period had been cut off at 47 fps)"
+    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim; moved 2026-12-24 with burn.countdown_from_sensed (the second thrust period had been cut off at 47 fps); moved 2026-12-25 when the terminal phase took the CMC's mass estimate RTMASS (it had used the configured 36,000 lb)"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "Delta V1 161.5 + terminal 166.9 fps (91.8 + 75.0): our minimum-Delta V_T transfer is 25 fps below R-446's 350 (see sec9_3_2_fig9_9.dv1_fps; at R-446's 297 deg our conics give 346 fps)."
-    docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
-  - id: sec9_3_2_fig9_9.rdot_500ft_fps
-    r446: "Sec. 9.3.2, Fig. 9.9: 'The terminal rendezvous would be performed by the technique presented in Section 7.6, with the modifications described for Fig. 9.8' (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
-    units: "fps"
-    r446_value: -5.0
-    measured: -3.479799714
-    difference: +1.5202  # measured - r446_value; the check: |ours - R-446| <= 1
-    band: 3.5e-05
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_9.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_9 CsmRetrievalFig9_9.AimPointRetrieval; scenarios/r446/retrieval_fig9_9.yaml, recorded 2026-12-24 at branch retrieval_aim; moved 2026-12-24 with burn.countdown_from_sensed (the second thrust period had been cut off at 47 fps)"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "The second thrust period (75.0 fps on the SPS, 3.98 s) ends at -3.5 fps, 1.5 fps short of 7.6.1's -5: its Delta-V-hat is solved at the call for an impulse and steered as delta_v (7.2.4.2: the IMU-measured Delta-V reached, the finite burn arriving early), with the SPS cutoff impulse's 0.5 fps sigma. Seeds 1-3: -3.48, -4.86, -3.81 fps; the first case (retrieval_standard_ascent.yaml) -4.51: a spread of about 1.4 fps about -4.2, wider than 7.6.1's +/- 1 about -5. (Before burn.countdown_from_sensed the period was cut off at 46.9 fps, -31 fps: its T_go at ignition, 3.99 s, was below freeze_s and the count-down ran from PIPTIME while the SPS lit 1.5 s later.)"
+    cause: "Delta V1 161.5 + terminal 165.3 fps: our minimum-Delta V_T transfer is 25 fps below R-446's 350 (see sec9_3_2_fig9_9.dv1_fps; at R-446's 297 deg our conics give 346 fps)."
     docs: "docs/csm-computer.md#csm-retrieval-by-the-csms-own-aim-point-932-fig-99"
   - id: sec9_3_2_fig9_9.c24.dv1_fps
     r446: "Sec. 9.3.2, Fig. 9.9, point C read as the 24 nm range (on our trajectory 460 s after B, not five minutes): 'An initial velocity correction of 220 fps'"
@@ -2465,27 +2439,14 @@ disagreements:
     r446: "Sec. 9.3.3.3, Fig. 9.13: 'the CSM achieved the terminal rendezvous at Points 4 and 5 ... at an altitude of 15.1 nm' (the LEM at the second terminal thrust period's ignition, the test's RK4)"
     units: "nm"
     r446_value: 15.1
-    measured: 14.58621082
-    difference: -0.5138  # measured - r446_value; the check: |ours - R-446| <= 0.3
+    measured: 14.59606866
+    difference: -0.5039  # measured - r446_value; the check: |ours - R-446| <= 0.3
     band: 0.00015
     noise: deterministic
     band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
+    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking; moved 2026-12-25 when the terminal phase took the CMC's mass estimate RTMASS (it had used the configured 36,000 lb)"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
     cause: "Point 4 (the first thrust period, at 5 nm) is at 15.14 nm, R-446's. Point 5 (the second, at the Fig. 9.8 schedule's 0.25 nm) comes 339 s later, the CSM closing at 80 fps: the LEM has gone 18 deg on (6.6 to 24.8 deg beyond the node, 8 to 26 deg past its apolune) and descended 0.56 nm. R-446's one altitude for both points cannot hold over that coast on this orbit (its slope there is 0.03 nm per deg)."
-    docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
-  - id: sec9_3_3_3_fig9_13.rdot_500ft_fps
-    r446: "Sec. 9.3.3.3 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
-    units: "fps"
-    r446_value: -5.0
-    measured: -3.70507883
-    difference: +1.2949  # measured - r446_value; the check: |ours - R-446| <= 1
-    band: 3.7e-05
-    noise: deterministic
-    band_why: "seeded (seed 1: the CSM RR's noise of R-446 9.2.3, the SPS cutoff impulse): the same code gives the same bytes (test CsmRetrievalFig9_13.Deterministic); 1e-5 of the value"
-    run: "test_csm_retrieval_fig9_13 CsmRetrievalFig9_13.ParkingOrbitRetrieval; scenarios/r446/retrieval_fig9_13.yaml, recorded 2026-12-24 at branch parking"
-    arithmetic: "flight (the CMC's cmc_monitor and cmc_retrieval with its aim-point search on its words; the truth in double; the test's own two-body RK4)"
-    cause: "As sec9_3_2_fig9_9.rdot_500ft_fps: the second thrust period (75.9 fps on the SPS, 4.0 s) ends at -3.74 fps, its Delta-V-hat solved at the call for an impulse and steered as delta_v, with the SPS cutoff impulse's 0.5 fps sigma; Figs. 9.9 and 9.11 end at -3.5 and -4.2 fps."
     docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
 reproduced:
   - id: fig8_6.t459.dv2_fps
@@ -3628,3 +3589,9 @@ reproduced:
     r446: "Sec. 9.3.3.1, Fig. 9.6 case 1a: 'In the case of equiperiod descent orbits, the CSM merely waits one period' (no CSM midcourse correction; the SPS's 10 fps minimum)"
   - id: sec9_3_3_1_fig9_6_case1a.rdot_500ft_fps
     r446: "Sec. 9.3.3.1, Fig. 9.6 case 1a: the CSM 'then performs a terminal rendezvous maneuver' (7.6 with Fig. 9.8's modifications: -5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+  - id: sec9_3_2_fig9_9.rdot_500ft_fps
+    r446: "Sec. 9.3.2, Fig. 9.9: 'The terminal rendezvous would be performed by the technique presented in Section 7.6, with the modifications described for Fig. 9.8' (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+  - id: sec9_3_3_1_fig9_12.rdot_500ft_fps
+    r446: "Sec. 9.3.3.1 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
+  - id: sec9_3_3_3_fig9_13.rdot_500ft_fps
+    r446: "Sec. 9.3.3.3 / 9.3.2: the terminal rendezvous by 7.6 with Fig. 9.8's modifications (-5 +/- 1 fps at 500 ft, 7.6.1; the truth at 500 ft)"
