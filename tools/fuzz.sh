@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The libFuzzer targets (tests/fuzz/), built with clang in build-fuzz/ (the main gcc build/ is
 # untouched), with ASan and UBSan on every library they reach.
-#   tools/fuzz.sh                      build, then each target for 10 s from its corpus (ctest -L fuzz; not yet in .ci/run: docs/reliability.md)
+#   tools/fuzz.sh                      build, then the smoke: each target for a fixed number of inputs from its corpus (ctest -L fuzz; .ci/run runs it)
 #   tools/fuzz.sh campaign SECONDS     build, then each target for SECONDS at nice 19, new inputs kept in build-fuzz/fuzz/
 # A crash leaves build-fuzz/fuzz/crash-TARGET-*: rerun one with build-fuzz/fuzz/fuzz_TARGET FILE.
 # See docs/reliability.md.

@@ -249,4 +249,35 @@ TEST(BadInput, NonUtf8TextRefusedAtLoad) {
   EXPECT_EQ(parse("name: \"Descartes \xc3\xa9\xe2\x80\x94\xf0\x9f\x8c\x95\"\n").name, "Descartes \xc3\xa9\xe2\x80\x94\xf0\x9f\x8c\x95");
 }
 
+// fuzz_scenario's smoke (seed 1, 2026-12-25): fig6_18 with its ascent case's phi_ff mutated from
+// 153.5 to 306.5 deg loaded, with the arrival time the case derived 6,522 s after ignition, while
+// P12 takes 60..5200 s; the resolved scenario it wrote did not load again. What a case derives is
+// now checked as a loaded value, the error naming the key and the case.
+TEST(BadInput, WhatACaseDerivesIsCheckedAsALoadedValue) {
+  const cfg::Error e = parse_error(read_text(scen("r446/fig6_18.yaml")), {"ascent_case.phi_ff_deg=306.5"});
+  EXPECT_EQ(e.key_path(), "lem.lgc.ascent.t_arrival_s");
+  EXPECT_EQ(e.reason(), "must lie 60..5200 s after t_ignition_nominal_s (guidance clock B19 cs) (the value ascent_case derived)");
+  expect_refused(std::string(LGCB_SOURCE_DIR) + "/tests/fuzz/corpus/scenario/regress-ascent-case-arrival-out-of-range.yaml",
+                 "lem.lgc.ascent.t_arrival_s: must lie 60..5200 s after");
+}
+
+// Every shipped scenario's resolved form (what a run writes beside its results, to rerun it)
+// loads again to the same scenario.
+TEST(BadInput, EveryResolvedScenarioLoadsAgainToItself) {
+  std::size_t n = 0;
+  for (const char* dir : {"", "r446"})
+    for (const auto& entry : fs::directory_iterator(scen(dir))) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() != ".yaml" || name == "fig5_7.yaml" || name == "fig5_8.yaml") continue;
+      SCOPED_TRACE(entry.path().string());
+      bench::Scenario sc = bench::load_scenario(entry.path().string(), {});
+      const std::string resolved = bench::dump_scenario(sc);
+      bench::Scenario again;
+      ASSERT_NO_THROW(again = bench::parse_scenario(resolved, "resolved.yaml"));
+      EXPECT_EQ(bench::dump_scenario(again), resolved);
+      ++n;
+    }
+  EXPECT_GE(n, 10u);
+}
+
 }  // namespace

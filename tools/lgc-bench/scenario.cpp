@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "radar_model/terrain_coverage.hpp"
+#include "sim/core/config_check.hpp"
 #include "sim/core/units.hpp"
 #include "sim/truth/moon.hpp"
 
@@ -115,6 +116,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
     sc.lem.lr.site.latitude_deg = sc.sim.lem.site.latitude_deg;
     sc.lem.lr.site.longitude_deg = sc.sim.lem.site.longitude_deg;
     sc.lem.lr.site.radius_m = sim::moon_profile(sc.sim.profile).radius_m + sc.sim.lem.site.altitude_ft * sim::units::kFtToM;
+  }
+  // What the cases derived (an arrival time, a site, an orbit) held to the checks of a loaded
+  // value (config_check.hpp), so that the resolved scenario loads again.
+  if (sc.ascent_case.enabled || sc.descent_case.enabled) {
+    try {
+      cfg::check(sc, file_name);
+    } catch (const cfg::Error& e) {
+      const char* which = sc.ascent_case.enabled ? "ascent_case" : "descent_case";
+      throw cfg::Error(file_name, e.key_path(), e.reason() + std::string(" (the value ") + which + " derived)");
+    }
   }
   // Cross-field checks that need the lunar profile (an orbit below the surface, ...).
   try {
