@@ -18,8 +18,11 @@ namespace bus {
 
 namespace {
 constexpr std::uint32_t kLc02 = 0x4c433032u;
+constexpr std::uint32_t kBundle = 0x4c474231u;  // "LGB1": the bench's bundle of LC02 messages
 constexpr int kBatch = 64;
 constexpr std::size_t kMaxDatagram = 65536;
+// A bundle stays well inside one loopback datagram (MTU 65,536) with its IP and UDP headers.
+constexpr std::size_t kMaxBundle = 60000;
 
 [[noreturn]] void fail(const std::string& what, const std::string& url) {
   throw Error("bus: " + what + " on '" + url + "': " + std::strerror(errno) +
@@ -54,6 +57,8 @@ UdpmSocket::UdpmSocket(const std::string& url) {
     const std::size_t amp = opts.find('&', pos);
     const std::string kv = opts.substr(pos, amp == std::string::npos ? std::string::npos : amp - pos);
     if (kv.rfind("ttl=", 0) == 0) ttl = std::atoi(kv.c_str() + 4);
+    if (kv == "bundle=1") bundle_ = true;
+    else if (kv.rfind("bundle=", 0) == 0 && kv != "bundle=0") throw Error("bus: '" + url + "': bundle must be 0 or 1");
     if (kv.rfind("spin_us=", 0) == 0) {
       const long us = std::strtol(kv.c_str() + 8, &end, 10);
       if (*end != '\0' || us < 0 || us > 100'000) throw Error("bus: '" + url + "': spin_us must be 0..100000");
@@ -121,6 +126,34 @@ void UdpmSocket::queue(const std::string& channel, const std::uint8_t* payload, 
 }
 
 void UdpmSocket::flush() {
+  if (!bundle_) {
+    send_all(out_, n_out_);
+  } else {
+    // The queued LC02 messages packed in order, as many to a datagram as fit: [u32 length][bytes].
+    std::size_t n_packed = 0;
+    for (std::size_t i = 0; i < n_out_; ++i) {
+      const auto& m = out_[i];
+      const bool fits = n_packed > 0 && packed_[n_packed - 1].size() + 4 + m.size() <= kMaxBundle;
+      if (!fits) {
+        if (n_packed == packed_.size()) packed_.emplace_back();
+        auto& b = packed_[n_packed++];
+        b.resize(4);
+        const std::uint32_t magic = htonl(kBundle);
+        std::memcpy(b.data(), &magic, 4);
+      }
+      auto& b = packed_[n_packed - 1];
+      const std::size_t at = b.size();
+      b.resize(at + 4 + m.size());
+      const std::uint32_t len = htonl(static_cast<std::uint32_t>(m.size()));
+      std::memcpy(b.data() + at, &len, 4);
+      std::memcpy(b.data() + at + 4, m.data(), m.size());
+    }
+    send_all(packed_, n_packed);
+  }
+  n_out_ = 0;
+}
+
+void UdpmSocket::send_all(std::vector<std::vector<std::uint8_t>>& datagrams, std::size_t count) {
   sockaddr_in to{};
   to.sin_family = AF_INET;
   to.sin_port = htons(port_);
@@ -128,11 +161,11 @@ void UdpmSocket::flush() {
   std::size_t sent = 0;
   mmsghdr msgs[kBatch];
   iovec iov[kBatch];
-  while (sent < n_out_) {
-    const std::size_t n = std::min<std::size_t>(kBatch, n_out_ - sent);
+  while (sent < count) {
+    const std::size_t n = std::min<std::size_t>(kBatch, count - sent);
     for (std::size_t i = 0; i < n; ++i) {
-      iov[i].iov_base = out_[sent + i].data();
-      iov[i].iov_len = out_[sent + i].size();
+      iov[i].iov_base = datagrams[sent + i].data();
+      iov[i].iov_len = datagrams[sent + i].size();
       std::memset(&msgs[i], 0, sizeof msgs[i]);
       msgs[i].msg_hdr.msg_name = &to;
       msgs[i].msg_hdr.msg_namelen = sizeof to;
@@ -151,7 +184,6 @@ void UdpmSocket::flush() {
     }
     sent += static_cast<std::size_t>(r);
   }
-  n_out_ = 0;
 }
 
 int UdpmSocket::receive(int timeout_ms,
@@ -192,22 +224,49 @@ int UdpmSocket::read_ready(const std::function<void(const char*, const std::uint
     for (int i = 0; i < r; ++i) {
       const std::uint8_t* d = in_[static_cast<std::size_t>(i)].data();
       const int n = static_cast<int>(msgs[i].msg_len);
-      if (n == 0) continue;  // a route probe
       std::uint32_t magic = 0;
-      if (n >= 8) std::memcpy(&magic, d, 4);
-      const void* nul = n > 8 ? std::memchr(d + 8, 0, static_cast<std::size_t>(n - 8)) : nullptr;
-      if (n < 9 || ntohl(magic) != kLc02 || (msgs[i].msg_hdr.msg_flags & MSG_TRUNC) || nul == nullptr) {
+      if (n >= 4) std::memcpy(&magic, d, 4);
+      if (n == 0) {  // a route probe
+        ++total;
+      } else if (msgs[i].msg_hdr.msg_flags & MSG_TRUNC) {
+        ++total;
         on_other();
-        continue;
+      } else if (ntohl(magic) != kBundle) {
+        total += read_lc02(d, n, on_message, on_other);
+      } else {
+        // A bundle: its records in order; a record that overruns the datagram ends it.
+        for (int at = 4; at < n;) {
+          std::uint32_t len = 0;
+          if (n - at >= 4) std::memcpy(&len, d + at, 4);
+          len = ntohl(len);
+          if (n - at < 4 || len > static_cast<std::uint32_t>(n - at - 4)) {
+            ++total;
+            on_other();
+            break;
+          }
+          total += read_lc02(d + at + 4, static_cast<int>(len), on_message, on_other);
+          at += 4 + static_cast<int>(len);
+        }
       }
-      const auto* ch_end = static_cast<const std::uint8_t*>(nul);
-      const char* ch = reinterpret_cast<const char*>(d + 8);
-      on_message(ch, ch_end + 1, static_cast<int>(d + n - (ch_end + 1)));
     }
-    total += r;
     if (r < kBatch) break;
   }
   return total;
+}
+
+int UdpmSocket::read_lc02(const std::uint8_t* d, int n, const std::function<void(const char*, const std::uint8_t*, int)>& on_message,
+                          const std::function<void()>& on_other) {
+  std::uint32_t magic = 0;
+  if (n >= 8) std::memcpy(&magic, d, 4);
+  const void* nul = n > 8 ? std::memchr(d + 8, 0, static_cast<std::size_t>(n - 8)) : nullptr;
+  if (n < 9 || ntohl(magic) != kLc02 || nul == nullptr) {
+    on_other();
+    return 1;
+  }
+  const auto* ch_end = static_cast<const std::uint8_t*>(nul);
+  const char* ch = reinterpret_cast<const char*>(d + 8);
+  on_message(ch, ch_end + 1, static_cast<int>(d + n - (ch_end + 1)));
+  return 1;
 }
 
 }  // namespace bus

@@ -23,7 +23,7 @@ add_subdirectory(core)
 
 # The bus's framed (udpm) delivery and its fault counting, two buses in one process; the checked
 # decode of every message read from bus bytes.
-add_executable(test_bus_faults test_bus_faults.cpp test_checked_decode.cpp)
+add_executable(test_bus_faults test_bus_faults.cpp test_checked_decode.cpp test_udpm_bundle.cpp)
 target_link_libraries(test_bus_faults PRIVATE lgcb::bus GTest::gtest_main lgcb_warnings)
 target_compile_definitions(test_bus_faults PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_bus_faults)

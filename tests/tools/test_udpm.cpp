@@ -113,6 +113,17 @@ TEST(Transports, Fig6_8SameSummaryOnAllThree) {
   same_on_three_transports(scen("r446/fig6_8.yaml") + " --set duration_s=200", "fig6_8", 7801);
 }
 
+// bundle=1 (sim/core/udpm_socket.hpp: a flush's messages in as few datagrams as fit) changes how
+// the bytes travel, not what arrives: the same run as memq, field for field.
+TEST(Transports, Fig6_8BundledUdpmIsTheMemqRun) {
+  const std::string args = scen("r446/fig6_8.yaml") + " --set duration_s=200";
+  const json m = run_ok(args, "fig6_8b_memq");
+  const json u = run_ok(args + " --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7803?ttl=0&bundle=1'", "fig6_8b_udpm");
+  const auto du = differing(m, u);
+  EXPECT_TRUE(du.empty()) << du.size() << " fields differ memq vs udpm bundle=1:\n" << join(du);
+  expect_clean_bus(u);
+}
+
 TEST(Transports, ChainSameSummaryOnAllThree) {
   same_on_three_transports(scen("r446/chain_fig7_34.yaml") + " --set duration_s=460", "chain", 7802);
 }
@@ -156,6 +167,12 @@ TEST_F(Faults, DropOnLemImuIsLostCounts) {
   EXPECT_EQ(counted(d, "LEM_IMU").value("lost", 0), 2) << d["bus"].dump();
   EXPECT_EQ(counted(d, "LEM_IMU").value("stale", 0), 2) << d["bus"].dump();
   EXPECT_EQ(d["lem_lgc"].dump(), s["lem_lgc"].dump());
+  // Bundled, the fault still takes one message out of its bundle: the same loss.
+  const json b = run_ok(kAscent + " --set 'bus.udpm_url=udpm://239.255.76.67:7817?ttl=0&bundle=1'" + fault("LEM_IMU", "drop"),
+                        "faults_drop_bundled");
+  EXPECT_EQ(counted(b, "LEM_IMU").value("lost", 0), 2) << b["bus"].dump();
+  EXPECT_EQ(b["lem_lgc"].dump(), s["lem_lgc"].dump());
+  EXPECT_EQ(b["vehicles"].dump(), s["vehicles"].dump());
 }
 
 // A duplicate is recognised by its (frame, publisher, sequence) and a reordered pair put back:

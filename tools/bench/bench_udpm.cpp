@@ -4,7 +4,9 @@
 // frame; and whether the two summaries agree field for field. Prints, never asserts
 // (docs/CONVENTIONS.md). Usage: bench_udpm [duration_s (0: the whole scenario)] [runs] [spin_us,...]
 // spin_us: the receive spin before a process sleeps in poll() (the URL's spin_us option; default
-// 0); several values are measured one after the other in the same sitting.
+// 0); several values are measured one after the other in the same sitting. Each is measured with
+// one LC02 datagram per message (the default, lcm-spy's format) and with bundle=1 (a flush's
+// messages packed into as few datagrams as fit, sim/core/udpm_socket.hpp).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,11 +25,13 @@ struct Best {
   std::string summary;
 };
 
-Best measure(const std::string& scenario, const std::string& transport, double duration_s, int runs, int spin_us = 0) {
+Best measure(const std::string& scenario, const std::string& transport, double duration_s, int runs, int spin_us = 0,
+             bool bundle = false) {
   Best b;
   for (int i = 0; i < runs; ++i) {
     std::vector<std::string> sets = {"bus.transport=" + transport, "log.enabled=false",
-                                     "bus.udpm_url=udpm://239.255.76.67:7890?ttl=0&spin_us=" + std::to_string(spin_us)};
+                                     "bus.udpm_url=udpm://239.255.76.67:7890?ttl=0&spin_us=" + std::to_string(spin_us) +
+                                         (bundle ? "&bundle=1" : "")};
     if (duration_s > 0) sets.push_back("duration_s=" + std::to_string(duration_s));
     bench::Scenario sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + scenario, sets);
     bench::RunOptions opt;
@@ -60,12 +64,14 @@ int main(int argc, char** argv) {
   }
   for (const char* scenario : {"fig6_8.yaml", "chain_fig7_34.yaml"}) {
     const Best m = measure(scenario, "memq", duration_s, runs);
-    for (int spin : spins) {
-      const Best u = measure(scenario, "udpm", duration_s, runs, spin);
-      std::printf("  %-19s memq %8.0fx real time (%6.2f us/frame) | udpm spin %4d us %6.0fx real time (%7.1f us/frame) | udpm/memq %.3f | summaries %s\n",
-                  scenario, m.sim_s / m.wall_s, 1e6 * m.wall_s / static_cast<double>(m.frames), spin, u.sim_s / u.wall_s,
-                  1e6 * u.wall_s / static_cast<double>(u.frames), (u.sim_s / u.wall_s) / (m.sim_s / m.wall_s),
-                  m.summary == u.summary ? "identical" : "DIFFER");
+    for (bool bundle : {false, true}) {
+      for (int spin : spins) {
+        const Best u = measure(scenario, "udpm", duration_s, runs, spin, bundle);
+        std::printf("  %-19s memq %8.0fx real time (%6.2f us/frame) | udpm bundle=%d spin %4d us %6.0fx real time (%7.1f us/frame) | udpm/memq %.3f | summaries %s\n",
+                    scenario, m.sim_s / m.wall_s, 1e6 * m.wall_s / static_cast<double>(m.frames), bundle ? 1 : 0, spin,
+                    u.sim_s / u.wall_s, 1e6 * u.wall_s / static_cast<double>(u.frames), (u.sim_s / u.wall_s) / (m.sim_s / m.wall_s),
+                    m.summary == u.summary ? "identical" : "DIFFER");
+      }
     }
   }
   return 0;
