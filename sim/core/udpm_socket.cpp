@@ -24,6 +24,12 @@ constexpr std::size_t kMaxDatagram = 65536;
 // A bundle stays well inside one loopback datagram (MTU 65,536) with its IP and UDP headers.
 constexpr std::size_t kMaxBundle = 60000;
 
+bool is_bundle(const std::vector<std::uint8_t>& d) {
+  std::uint32_t magic = 0;
+  std::memcpy(&magic, d.data(), 4);
+  return ntohl(magic) == kBundle;
+}
+
 [[noreturn]] void fail(const std::string& what, const std::string& url) {
   throw Error("bus: " + what + " on '" + url + "': " + std::strerror(errno) +
               " (for udpm on a host without network, run tools/setup.sh as root to add the multicast route on loopback)");
@@ -133,7 +139,13 @@ void UdpmSocket::flush() {
     std::size_t n_packed = 0;
     for (std::size_t i = 0; i < n_out_; ++i) {
       const auto& m = out_[i];
-      const bool fits = n_packed > 0 && packed_[n_packed - 1].size() + 4 + m.size() <= kMaxBundle;
+      if (8 + m.size() > kMaxBundle) {  // too large to share a datagram: sent as it is, in order
+        if (n_packed == packed_.size()) packed_.emplace_back();
+        packed_[n_packed++] = m;
+        continue;
+      }
+      const bool fits = n_packed > 0 && packed_[n_packed - 1].size() >= 4 && is_bundle(packed_[n_packed - 1]) &&
+                        packed_[n_packed - 1].size() + 4 + m.size() <= kMaxBundle;
       if (!fits) {
         if (n_packed == packed_.size()) packed_.emplace_back();
         auto& b = packed_[n_packed++];

@@ -5,10 +5,11 @@
 //   u32 magic "LC02", u32 sequence number, channel NUL, payload
 // (LCM's fragmented LC03 messages are never sent; a received one is not a bench message).
 // With the URL option bundle=1 what one flush sends is packed into as few datagrams as fit
-// (60,000 bytes each): u32 magic "LGB1", then per message u32 length and its LC02 bytes. On this
-// machine a udpm frame is bound by the kernel's work per datagram (each is delivered to every
-// process's socket), not by waiting: the chain's 17 datagrams a frame become 3. lcm-spy and liblcm
-// read only LC02 datagrams, so a run to be watched with lcm-spy keeps the default, bundle=0.
+// (60,000 bytes each; a message too large to share one goes alone, as LC02): u32 magic "LGB1",
+// then per message u32 length and its LC02 bytes. On this machine a udpm frame is bound by the
+// kernel's work per datagram (each is delivered to every process's socket), not by waiting: the
+// chain's 17 datagrams a frame become 3. lcm-spy and liblcm read only LC02 datagrams, so a run to
+// be watched with lcm-spy keeps the default, bundle=0.
 // liblcm's udpm provider costs two thread hand-offs and a pipe write per message; in a lockstep
 // where every frame is two or three process-to-process hops, that was most of a udpm run's time.
 #include <cstdint>

@@ -37,9 +37,12 @@ Received read_all(bus::UdpmSocket& s) {
   return r;
 }
 
-void send_three(bus::UdpmSocket& s) {
-  const std::string big(30000, 'x');  // two of these do not fit one bundle: a second datagram
-  for (const auto& [ch, body] : std::vector<std::pair<std::string, std::string>>{{"A", "one"}, {"B", big}, {"C", big}, {"D", "four"}})
+// Two of the 30,000-byte messages do not fit one bundle (a second datagram); the 62,000-byte one
+// fits none and goes as a plain LC02 datagram between them, in order.
+void send_messages(bus::UdpmSocket& s) {
+  const std::string big(30000, 'x'), huge(62000, 'y');
+  for (const auto& [ch, body] :
+       std::vector<std::pair<std::string, std::string>>{{"A", "one"}, {"B", big}, {"C", big}, {"H", huge}, {"D", "four"}})
     s.queue(ch, reinterpret_cast<const std::uint8_t*>(body.data()), static_cast<int>(body.size()));
   s.flush();
 }
@@ -49,13 +52,14 @@ TEST(UdpmBundle, BundledAndPlainDeliverTheSameMessagesInOrder) {
     SCOPED_TRACE(opts);
     bus::UdpmSocket rx(url(""));
     bus::UdpmSocket tx(url(opts));
-    send_three(tx);
+    send_messages(tx);
     const Received r = read_all(rx);
-    ASSERT_EQ(r.messages.size(), 4u);
+    ASSERT_EQ(r.messages.size(), 5u);
     EXPECT_EQ(r.messages[0], "A:one");
     EXPECT_EQ(r.messages[1], "B:" + std::string(30000, 'x'));
     EXPECT_EQ(r.messages[2], "C:" + std::string(30000, 'x'));
-    EXPECT_EQ(r.messages[3], "D:four");
+    EXPECT_EQ(r.messages[3], "H:" + std::string(62000, 'y'));
+    EXPECT_EQ(r.messages[4], "D:four");
     EXPECT_EQ(r.others, 0);
   }
 }
