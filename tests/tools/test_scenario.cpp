@@ -38,6 +38,24 @@ TEST(Scenario, ShowRoundTripsEveryField) {
   EXPECT_EQ(bench::dump_scenario(again), dumped);
 }
 
+// The URL the bus opens (BusConfig::url): an unpaced udpm run bundles unless its URL says; a
+// paced one, watched live with lcm-spy, sends LCM's one message a datagram; memq is memq.
+TEST(Scenario, UnpacedUdpmBundlesUnlessTheUrlSays) {
+  bench::BusConfig b;
+  b.transport = bench::Transport::udpm;
+  b.udpm_url = "udpm://239.255.76.67:7667?ttl=0";
+  EXPECT_EQ(b.url(0.0), "udpm://239.255.76.67:7667?ttl=0&bundle=1");
+  EXPECT_EQ(b.url(1.0), "udpm://239.255.76.67:7667?ttl=0");
+  b.udpm_url = "udpm://239.255.76.67:7667";
+  EXPECT_EQ(b.url(0.0), "udpm://239.255.76.67:7667?bundle=1");
+  b.udpm_url = "udpm://239.255.76.67:7667?ttl=0&bundle=0";
+  EXPECT_EQ(b.url(0.0), b.udpm_url);
+  b.udpm_url = "udpm://239.255.76.67:7667?bundle=1&ttl=0";
+  EXPECT_EQ(b.url(2.0), b.udpm_url);
+  b.transport = bench::Transport::memq;
+  EXPECT_EQ(b.url(0.0), "memq://");
+}
+
 TEST(Scenario, SetOverridesByPath) {
   bench::Scenario sc = parse("sim: {csm: {orbit: {altitude_nm: 60}}}\n",
                              {"sim.csm.orbit.altitude_nm=80.5", "duration_s=3", "sim.lem.initial=orbit"});

@@ -113,14 +113,15 @@ TEST(Transports, Fig6_8SameSummaryOnAllThree) {
   same_on_three_transports(scen("r446/fig6_8.yaml") + " --set duration_s=200", "fig6_8", 7801);
 }
 
-// bundle=1 (sim/core/udpm_socket.hpp: a flush's messages in as few datagrams as fit) changes how
-// the bytes travel, not what arrives: the same run as memq, field for field.
-TEST(Transports, Fig6_8BundledUdpmIsTheMemqRun) {
+// An unpaced run bundles by default (BusConfig::url); bundle=0 sends LCM's own format, one LC02
+// datagram a message, the one lcm-spy reads. How the bytes travel changes, not what arrives: the
+// same run as memq, field for field.
+TEST(Transports, Fig6_8UnbundledUdpmIsTheMemqRun) {
   const std::string args = scen("r446/fig6_8.yaml") + " --set duration_s=200";
   const json m = run_ok(args, "fig6_8b_memq");
-  const json u = run_ok(args + " --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7803?ttl=0&bundle=1'", "fig6_8b_udpm");
+  const json u = run_ok(args + " --transport udpm --set 'bus.udpm_url=udpm://239.255.76.67:7803?ttl=0&bundle=0'", "fig6_8b_udpm");
   const auto du = differing(m, u);
-  EXPECT_TRUE(du.empty()) << du.size() << " fields differ memq vs udpm bundle=1:\n" << join(du);
+  EXPECT_TRUE(du.empty()) << du.size() << " fields differ memq vs udpm bundle=0:\n" << join(du);
   expect_clean_bus(u);
 }
 
@@ -139,13 +140,17 @@ std::string fault(const std::string& channel, const std::string& kind, const std
 
 json counted(const json& s, const std::string& ch) { return s["bus"]["faults"].value(ch, json::object()); }
 
+// The faulted runs are held to the same run without faults, on memq (the transports give the same
+// summary, Transports.*). Each test makes its own: ctest runs the Faults tests in parallel
+// processes, which must not share an output folder or a udpm port.
 class Faults : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { clean_ = new json(run_ok(kAscent + " " + url(7811), "faults_clean")); }
-  static void TearDownTestSuite() { delete clean_; }
-  static json* clean_;
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    clean_ = run_ok(scen("r446/fig6_8.yaml") + " --set duration_s=40", "faults_clean_" + name);
+  }
+  json clean_;
 };
-json* Faults::clean_ = nullptr;
 
 // A lost PIPA message is lost counts: the LGC's navigation moves off the clean run's. LEM_IMU
 // goes from the truth's process (where the sensors run) to two readers, the LGC and the main
@@ -156,7 +161,7 @@ TEST_F(Faults, DropOnLemImuIsLostCounts) {
   EXPECT_EQ(s["bus"]["injected"]["LEM_IMU"]["drop"], 1);
   EXPECT_EQ(s["bus"]["steps_without_input"]["LEM_LGC"], 1);
   EXPECT_EQ(s["end_reason"], "duration");
-  EXPECT_NE(s["lem_lgc"].dump(), (*clean_)["lem_lgc"].dump());
+  EXPECT_NE(s["lem_lgc"].dump(), clean_["lem_lgc"].dump());
   // A corrupted or a delayed message is the same loss: bytes for bytes the same run.
   const json c = run_ok(kAscent + " " + url(7813) + fault("LEM_IMU", "corrupt"), "faults_corrupt");
   EXPECT_EQ(counted(c, "LEM_IMU").value("corrupt", 0), 2) << c["bus"].dump();
@@ -167,9 +172,10 @@ TEST_F(Faults, DropOnLemImuIsLostCounts) {
   EXPECT_EQ(counted(d, "LEM_IMU").value("lost", 0), 2) << d["bus"].dump();
   EXPECT_EQ(counted(d, "LEM_IMU").value("stale", 0), 2) << d["bus"].dump();
   EXPECT_EQ(d["lem_lgc"].dump(), s["lem_lgc"].dump());
-  // Bundled, the fault still takes one message out of its bundle: the same loss.
-  const json b = run_ok(kAscent + " --set 'bus.udpm_url=udpm://239.255.76.67:7817?ttl=0&bundle=1'" + fault("LEM_IMU", "drop"),
-                        "faults_drop_bundled");
+  // The runs above are bundled (unpaced): the fault takes one message out of its bundle. Sent
+  // one message a datagram (bundle=0), the same loss.
+  const json b = run_ok(kAscent + " --set 'bus.udpm_url=udpm://239.255.76.67:7817?ttl=0&bundle=0'" + fault("LEM_IMU", "drop"),
+                        "faults_drop_unbundled");
   EXPECT_EQ(counted(b, "LEM_IMU").value("lost", 0), 2) << b["bus"].dump();
   EXPECT_EQ(b["lem_lgc"].dump(), s["lem_lgc"].dump());
   EXPECT_EQ(b["vehicles"].dump(), s["vehicles"].dump());
@@ -187,8 +193,8 @@ TEST_F(Faults, DuplicateAndReorderCostNothing) {
   EXPECT_EQ(u["bus"]["dropped_total"], 200);  // the second copies
   EXPECT_EQ(r["bus"]["dropped_total"], 0);    // put back in order, nothing dropped
   for (const json* s : {&u, &r}) {
-    EXPECT_EQ((*s)["lem_lgc"].dump(), (*clean_)["lem_lgc"].dump());
-    EXPECT_EQ((*s)["vehicles"].dump(), (*clean_)["vehicles"].dump());
+    EXPECT_EQ((*s)["lem_lgc"].dump(), clean_["lem_lgc"].dump());
+    EXPECT_EQ((*s)["vehicles"].dump(), clean_["vehicles"].dump());
   }
 }
 
@@ -286,7 +292,9 @@ std::string read_text(const fs::path& p) {
 TEST(Isolation, LiveUrlRefusedAndStrangersDropped) {
   const std::string u = url(7821);
   fs::remove_all("iso_a");
-  const pid_t a = spawn_bench("run " + kAscent + " " + u + " --out iso_a --quiet", "iso_a.txt");
+  // Paced at 10x (4 s of wall time), so that it is still live when the second run starts and the
+  // strangers' datagrams come: unpaced, its 40 s take a third of a second.
+  const pid_t a = spawn_bench("run " + kAscent + " " + u + " --realtime 10 --out iso_a --quiet", "iso_a.txt");
   ASSERT_GT(wait_for_node(a, "lgc"), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const Result b = bench("run " + kAscent + " " + u + " --out iso_b --quiet");

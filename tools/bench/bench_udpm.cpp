@@ -5,8 +5,9 @@
 // (docs/CONVENTIONS.md). Usage: bench_udpm [duration_s (0: the whole scenario)] [runs] [spin_us,...]
 // spin_us: the receive spin before a process sleeps in poll() (the URL's spin_us option; default
 // 0); several values are measured one after the other in the same sitting. Each is measured with
-// one LC02 datagram per message (the default, lcm-spy's format) and with bundle=1 (a flush's
-// messages packed into as few datagrams as fit, sim/core/udpm_socket.hpp).
+// one LC02 datagram per message (bundle=0, lcm-spy's format, the default of a paced run) and with
+// bundle=1 (a flush's messages packed into as few datagrams as fit, sim/core/udpm_socket.hpp; the
+// default of an unpaced run, BusConfig::url).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +32,7 @@ Best measure(const std::string& scenario, const std::string& transport, double d
   for (int i = 0; i < runs; ++i) {
     std::vector<std::string> sets = {"bus.transport=" + transport, "log.enabled=false",
                                      "bus.udpm_url=udpm://239.255.76.67:7890?ttl=0&spin_us=" + std::to_string(spin_us) +
-                                         (bundle ? "&bundle=1" : "")};
+                                         (bundle ? "&bundle=1" : "&bundle=0")};
     if (duration_s > 0) sets.push_back("duration_s=" + std::to_string(duration_s));
     bench::Scenario sc = bench::load_scenario(std::string(LGCB_SOURCE_DIR) + "/scenarios/r446/" + scenario, sets);
     bench::RunOptions opt;

@@ -256,7 +256,7 @@ RunResult run_scenario(Scenario& sc, const RunOptions& opt) {
     throw cfg::Error(sc.name, "bus.faults", "faults are injected on the network between processes: needs bus.transport udpm");
   OutputDir out(opt.out_dir);
   const std::string resolved = dump_scenario(sc);
-  bus::Bus b(sc.bus.url());
+  bus::Bus b(sc.bus.url(sc.realtime));
   if (opt.on_bus) opt.on_bus(b);
   StopSignals stop_signals;
 
@@ -469,7 +469,7 @@ void run_node(const NodeArgs& args, Scenario& sc) {
   std::stringstream ss;
   ss << plan_in.rdbuf();
   const std::string plan = ss.str();
-  bus::Bus b(sc.bus.url());
+  bus::Bus b(sc.bus.url(sc.realtime));
   std::unique_ptr<sim::TruthComponent> truth;
   std::unique_ptr<lgc::LgcComponent> computer;
   std::vector<std::unique_ptr<sim::Component>> hardware;

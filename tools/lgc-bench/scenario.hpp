@@ -102,8 +102,15 @@ struct BusConfig {
     a.check(stall_timeout_ms >= 100 && stall_timeout_ms <= 3'600'000, "must be between 100 and 3600000");
     a.list("faults", faults);  // udpm: faults injected on chosen channels (drop, duplicate, delay, corrupt, reorder)
   }
-  std::string url() const {
-    if (transport == Transport::udpm) return udpm_url;
+  // The URL the bus opens. An unpaced udpm run whose URL names no bundle option packs a
+  // flush's messages into a few datagrams (bundle=1: 2.3x the speed, the 100x real
+  // time; docs/reliability.md). A paced run, the one watched live with lcm-spy, keeps LCM's
+  // one message a datagram. An explicit bundle=0 or bundle=1 in udpm_url wins.
+  std::string url(double realtime) const {
+    if (transport == Transport::udpm) {
+      if (realtime > 0.0 || udpm_url.find("bundle=") != std::string::npos) return udpm_url;
+      return udpm_url + (udpm_url.find('?') == std::string::npos ? "?" : "&") + "bundle=1";
+    }
     if (transport == Transport::lcm_memq) return "lcm-memq://";
     return "memq://";
   }
