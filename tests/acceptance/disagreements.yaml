@@ -1965,7 +1965,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value, far above a compiler's reordering (~1e-12), far below any model change"
     run: "test_backup_abort_fig9_3 BackupAbortFig9_3.AimPointAtR446FirstCorrectionTime; the injection and CSM states built in the test (profile r446), recorded at branch fig93"
     arithmetic: "double harness (lgc/targeting abort_aimpoint, reference instance; the injection coast by a Kepler in the test)"
-    cause: "H_A2 100.9 nm against 109: at R-446's own (t_phi1 1200 s, phi_2 311 deg) ours is 100.8 nm while Delta V1, H_P2 and Delta V_T agree (286.8 / 14.5 / 577.6 against 286 / 15 / 578); the rotated-velocity INCL reading gives 100.1. The in-plane row beside it (alpha_co 6, INCL 0) reproduces H_A2 (80.0 against 80). Not traced: no INCL reading tried gives 109 nm."
+    cause: "R-446 inconsistency shown: the row's own numbers imply H_A2 99.6-102.0 nm, not 109. tools/proto/fig9_4_ha2_geometry.py (two-body, independent of the bench; ctest fig9_4_ha2_geometry) takes the burn point from the row's H_P1 -84, H_A1 116 and phi_1 59 deg (100.3 nm) and the intercept on the CSM's 80 nm circle phi_2 311 deg on: with the printed H_P2 15 nm the only conic has H_A2 100.7 nm, 99.6-102.0 over every number's rounding interval. The same calculation gives every other row of Figs. 9.3-9.4 its printed H_A2 (Fig. 9.3 with its H_P1/H_P2 decimal misprints read). Ours, 100.9 nm at R-446's own (t_phi1 1200 s, phi_2 311 deg), with Delta V1, H_P2 and Delta V_T agreeing (286.8 / 14.5 / 577.6 against 286 / 15 / 578), is what R-446's row implies."
     docs: "docs/emergency-launch.md#figs-9394-the-first-correction-from-the-csm"
   - id: fig9_3.aco0_incl0.min_over_t1.t_phi1_s
     r446: "Fig. 9.3, alpha_co 0 deg, INCL 0 deg, t_phi1 against the least-Delta V_T t1"
@@ -2212,7 +2212,7 @@ disagreements:
     band_why: "seeded (seed 1: the RR's noise of R-446 9.2.3): the same code gives the same bytes (test BackupAbortFig9_3LoopRuns.Deterministic); 1e-5 of the value, far above a compiler's reordering, far below any model change"
     run: "test_backup_abort_fig9_3_loop Rows/BackupAbortFig9_3Loop.FirstCorrectionFromTheCsm; scenarios/r446/backup_abort_fig9_9.yaml with R-446's alpha_co, INCL, t_phi1 set, recorded at branch cmc93"
     arithmetic: "flight (the CMC's cmc_monitor and cmc_backup_targeting on its words; the truth and the back-up G&N in double)"
-    cause: "As the double harness (100.88 nm against 109, fig9_4.aco6_incl2.h_a2_nm: not traced; no INCL reading gives 109 nm); the loop gives the same to 0.02 nm."
+    cause: "R-446 inconsistency shown (see fig9_4.aco6_incl2.h_a2_nm, the double harness's entry: the row's own H_P1, H_A1, phi_1, H_P2 and phi_2 imply H_A2 99.6-102.0 nm, tools/proto/fig9_4_ha2_geometry.py); the loop gives the double harness's 100.88 nm to 0.02 nm."
     docs: "docs/emergency-launch.md#figs-9394-in-the-loop"
   - id: sec9_3_2.time_5nm_to_500ft_s
     r446: "Sec. 9.3.2, CSM retrieval after a normal ascent: 'CSM terminal rendezvous maneuvers require approximately half the time (5 to 6 minutes) from 5 nm to 500 feet' (330 +/- 30 s)"

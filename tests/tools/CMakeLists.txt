@@ -64,6 +64,13 @@ add_test(NAME descent_prototype_selftest
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/descent_proto.py --selftest)
 set_tests_properties(descent_prototype_selftest PROPERTIES PASS_REGULAR_EXPRESSION ": ok")
 
+# R-446 Fig. 9.4's alpha_co 6 / INCL 2 H_A2 (109 nm) against its own row (tools/proto/fig9_4_ha2_geometry.py,
+# two-body, independent of the bench): every other row of Figs. 9.3-9.4 implies its printed H_A2,
+# this one 99.6-102.0 nm (ours 100.9). The registry's cause for fig9_4.aco6_incl2.h_a2_nm rests on it.
+add_test(NAME fig9_4_ha2_geometry
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_4_ha2_geometry.py --check)
+set_tests_properties(fig9_4_ha2_geometry PROPERTIES PASS_REGULAR_EXPRESSION "H_A2 geometry: ok")
+
 # tools/lgc-mc on Dask (a LocalCluster of two workers; a dask scheduler with two workers):
 # montecarlo.json identical to the local pool's, gathered to the client and in a shared
 # directory, a failed run retried once then reported (skipped without dask.distributed).
