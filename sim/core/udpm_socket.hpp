@@ -8,8 +8,9 @@
 // (60,000 bytes each; a message too large to share one goes alone, as LC02): u32 magic "LGB1",
 // then per message u32 length and its LC02 bytes. On this machine a udpm frame is bound by the
 // kernel's work per datagram (each is delivered to every process's socket), not by waiting: the
-// chain's 17 datagrams a frame become 3. lcm-spy and liblcm read only LC02 datagrams, so a run to
-// be watched with lcm-spy keeps the default, bundle=0.
+// chain's 17 datagrams a frame become 3. lcm-spy and liblcm read only LC02 datagrams: the bench
+// asks for bundles on unpaced runs only (BusConfig::url in tools/lgc-bench/scenario.hpp); the
+// socket's own default is bundle=0.
 // liblcm's udpm provider costs two thread hand-offs and a pipe write per message; in a lockstep
 // where every frame is two or three process-to-process hops, that was most of a udpm run's time.
 #include <cstdint>
