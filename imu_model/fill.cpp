@@ -1,6 +1,8 @@
 #include "imu_model/fill.hpp"
 
 #include <stdexcept>
+
+#include "sim/core/bad_value.hpp"
 #include <string>
 
 namespace imu {
@@ -37,7 +39,7 @@ void fill(lgcb::aot_mark_t& m, const AotMark& mark, std::int64_t frame) {
 }
 
 ImuCommand from_msg(const lgcb::imu_cmd_t& m) {
-  if (m.mode < 0 || m.mode > 3) throw std::invalid_argument("imu_cmd_t: mode " + std::to_string(m.mode) + " is not 0..3");
+  if (m.mode < 0 || m.mode > 3) throw bus::BadValue("imu_cmd_t: mode " + std::to_string(m.mode) + " is not 0..3");
   ImuCommand c;
   c.mode = static_cast<Mode>(m.mode);
   for (int i = 0; i < 3; ++i) {

@@ -42,6 +42,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "sim/core/bad_value.hpp"
 #include "sim/core/bus_faults.hpp"
 #include "sim/core/checked_decode.hpp"
 
@@ -108,7 +109,8 @@ class Bus {
   // Subscribers of one type on one channel pattern share one decoded message: it is decoded
   // once per message, into an object reused across messages, so a fixed-size message costs no
   // allocation. A message that does not decode (wrong type or truncated) reaches no handler
-  // and is counted as undecodable on its channel.
+  // and is counted as undecodable on its channel; one a handler refuses (bus::BadValue, a value
+  // it cannot take) is dropped by that handler and counted as bad_value.
   template <class M>
   void subscribe(const std::string& channel_pattern, std::function<void(const M&)> handler) {
     const std::string key = channel_pattern + '\0' + M::getTypeName();
@@ -129,7 +131,7 @@ class Bus {
       if constexpr (queued_as_object<M>()) {
         if (delivering_ops_ == type_ops<M>()) {  // published as an M on memq: its own copy
           std::memcpy(static_cast<void*>(&t->msg), delivering_obj_, sizeof(M));
-          for (auto& h : t->handlers) h(t->msg);
+          hand_out(ch, *t);
           return;
         }
       }
@@ -142,7 +144,7 @@ class Bus {
         count_fault(ch, Fault::undecodable);
         return;
       }
-      for (auto& h : t->handlers) h(t->msg);
+      hand_out(ch, *t);
     }, ops);
   }
 
@@ -214,6 +216,20 @@ class Bus {
     M msg{};
     std::vector<std::function<void(const M&)>> handlers;
   };
+  // The decoded message to each handler of its type. A handler that throws BadValue has refused
+  // it (sim/core/bad_value.hpp): the others still get it, and the message counts once.
+  template <class M>
+  void hand_out(const std::string& ch, Typed<M>& t) {
+    bool refused = false;
+    for (auto& h : t.handlers) {
+      try {
+        h(t.msg);
+      } catch (const BadValue&) {
+        refused = true;
+      }
+    }
+    if (refused) count_fault(ch, Fault::bad_value);
+  }
   // A message type the memq queue can hold as its object (Bus::publish): copyable as bytes, and
   // starting with its int64 t_ns (the field message_time_ns reads from the encoded bytes).
   template <class M>

@@ -17,6 +17,7 @@
 //   duplicate     a second copy of a (frame, publisher, sequence) already held
 //   lost          the group's marker lists it, it never arrived (or arrived corrupt)
 //   reordered     arrived after a later message of its group (put back in order, not dropped)
+//   bad_value     decodes, but holds a value its reader refuses (bus::BadValue, bad_value.hpp)
 // Injected on the sending side of a udpm bus (summary.json `bus.injected`), from the scenario's
 // bus.faults: drop, duplicate, delay (by delay_frames), corrupt (flip one payload byte), reorder
 // (swap with the next message of the same step).
@@ -30,11 +31,11 @@
 
 namespace bus {
 
-enum class Fault : int { undecodable, foreign, corrupt, stale, out_of_range, duplicate, lost, reordered, kCount };
+enum class Fault : int { undecodable, foreign, corrupt, stale, out_of_range, duplicate, lost, reordered, bad_value, kCount };
 
 inline const char* fault_name(Fault f) {
   static constexpr const char* kNames[] = {"undecodable", "foreign",   "corrupt", "stale",
-                                           "out_of_range", "duplicate", "lost",    "reordered"};
+                                           "out_of_range", "duplicate", "lost",    "reordered", "bad_value"};
   return kNames[static_cast<int>(f)];
 }
 

@@ -20,6 +20,22 @@
 #include <string>
 #include <vector>
 
+#include "lgcb/aot_mark_request_t.hpp"
+#include "lgcb/aot_mark_t.hpp"
+#include "lgcb/dsky_keys_t.hpp"
+#include "lgcb/effector_cmd_t.hpp"
+#include "lgcb/frame_ack_t.hpp"
+#include "lgcb/imu_cmd_t.hpp"
+#include "lgcb/lgc_downlink_t.hpp"
+#include "lgcb/lr_cmd_t.hpp"
+#include "lgcb/lr_data_t.hpp"
+#include "lgcb/panel_t.hpp"
+#include "lgcb/rr_antenna_t.hpp"
+#include "lgcb/rr_cmd_t.hpp"
+#include "lgcb/rr_data_t.hpp"
+#include "lgcb/touchdown_t.hpp"
+#include "lgcb/uplink_words_t.hpp"
+#include "lgcb/voice_pad_t.hpp"
 #include "sim/core/bus.hpp"
 #include "tools/lgc-bench/run.hpp"
 #include "tools/lgc-bench/scenario.hpp"
@@ -34,6 +50,31 @@ const std::vector<std::string> kChannels = {
     "LEM_IMU",        "LEM_IMU_GIMBAL", "LEM_IMU_CMD",   "LEM_CDU",        "LEM_CDU_DRIVE", "LEM_CDU_ACTUATION",
     "LEM_RR_DATA",    "LEM_RR_CMD",     "LEM_RR_ANTENNA", "CSM_RR_DATA",   "CSM_RR_CMD",    "CSM_RR_ANTENNA",
     "LEM_LR_DATA",    "LEM_LR_CMD",     "LEM_AOT_MARK",  "LEM_AOT_REQUEST", "LEM_DOWNLINK",  "LEM_TOUCHDOWN",
+    // Appended (a seed's channel byte is an index here: the ones above keep theirs): the crew's
+    // and the ground's inputs to the LGC (bus_adapter.cpp), the voice pad and the CSM's downlink
+    // (summary.cpp, backup_gn.cpp).
+    "LEM_DSKY_KEYS",  "LEM_PANEL",      "LEM_UPLINK",    "LEM_VOICE_PAD",  "CSM_DOWNLINK",
+};
+
+// A message of the type each reader decodes, all fields zero: the seed of a channel the seeding
+// run does not send (no crew keys, no uplink, no touchdown in its first frames). Mutations then
+// start from a valid fingerprint and layout.
+template <class T>
+std::vector<std::uint8_t> zero_message() {
+  T m{};
+  std::vector<std::uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+const std::map<std::string, std::vector<std::uint8_t> (*)()> kReaderType = {
+    {"FRAME_ACK", zero_message<lgcb::frame_ack_t>},          {"CSM_EFFECTORS", zero_message<lgcb::effector_cmd_t>},
+    {"LEM_IMU_CMD", zero_message<lgcb::imu_cmd_t>},          {"CSM_RR_DATA", zero_message<lgcb::rr_data_t>},
+    {"CSM_RR_CMD", zero_message<lgcb::rr_cmd_t>},            {"CSM_RR_ANTENNA", zero_message<lgcb::rr_antenna_t>},
+    {"LEM_LR_DATA", zero_message<lgcb::lr_data_t>},          {"LEM_LR_CMD", zero_message<lgcb::lr_cmd_t>},
+    {"LEM_AOT_MARK", zero_message<lgcb::aot_mark_t>},        {"LEM_AOT_REQUEST", zero_message<lgcb::aot_mark_request_t>},
+    {"LEM_TOUCHDOWN", zero_message<lgcb::touchdown_t>},      {"LEM_DSKY_KEYS", zero_message<lgcb::dsky_keys_t>},
+    {"LEM_PANEL", zero_message<lgcb::panel_t>},              {"LEM_UPLINK", zero_message<lgcb::uplink_words_t>},
+    {"LEM_VOICE_PAD", zero_message<lgcb::voice_pad_t>},      {"CSM_DOWNLINK", zero_message<lgcb::lgc_downlink_t>},
 };
 
 // The chain's ascent case places the LEM on its launch site (sim.lem.site, whatever a --set
@@ -69,8 +110,9 @@ struct Record {
 }  // namespace
 
 // LGCB_FUZZ_MAKE_CORPUS=DIR: writes one seed per channel, the first message the run sends on it
-// (a record for the frame it was sent in), and lists the channels the run uses that kChannels
-// lacks. This is how tests/fuzz/corpus/decode was made.
+// (a record for the frame it was sent in) or, for a channel it does not send, kReaderType's zero
+// message after frame 1; and lists the channels the run uses that kChannels lacks. This is how
+// tests/fuzz/corpus/decode was made.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const char* dir = std::getenv("LGCB_FUZZ_MAKE_CORPUS");
   if (!dir) return 0;
@@ -89,6 +131,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   };
   ro.on_frame = [&](std::int64_t f) { frame = f + 1; };
   bench::run_scenario(sc, ro);
+  for (const auto& [ch, make] : kReaderType) {
+    if (first.count(ch)) continue;
+    const std::vector<std::uint8_t> m = make();
+    std::vector<std::uint8_t> rec = {1, 0, static_cast<std::uint8_t>(m.size() & 0xff), static_cast<std::uint8_t>(m.size() >> 8)};
+    rec.insert(rec.end(), m.begin(), m.end());
+    first[ch] = rec;
+  }
   for (auto& [ch, rec] : first) {
     const auto it = std::find(kChannels.begin(), kChannels.end(), ch);
     if (it == kChannels.end()) {

@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "imu_model/fill.hpp"
 #include "imu_model/imu.hpp"
+#include "sim/core/bad_value.hpp"
 #include "truth.hpp"
 
 using namespace imu_test;
@@ -111,4 +113,18 @@ TEST(ImuModes, GyroTorquingRotatesPlatformAtTorquingRate) {
                                    .toRotationMatrix();
   EXPECT_LT((u.output().q_sm_to_mci.toRotationMatrix() - want).norm(), 1e-12);
   EXPECT_NEAR(6400 * kGyroPulse * 180.0 / kPi * 3600.0, 3955.1, 0.1);  // arcsec
+}
+
+// A command of a mode the IMU does not have is refused as a bad value (the bus drops and counts
+// it, tests/sim/test_bus_faults.cpp), not an error that ends the run; modes 0..3 convert.
+TEST(ImuModes, CommandOfAnUnknownModeIsABadValue) {
+  lgcb::imu_cmd_t m{};
+  for (int mode : {0, 3}) {
+    m.mode = static_cast<std::int8_t>(mode);
+    EXPECT_EQ(static_cast<int>(imu::from_msg(m).mode), mode);
+  }
+  for (int mode : {-1, 4, 44}) {
+    m.mode = static_cast<std::int8_t>(mode);
+    EXPECT_THROW(imu::from_msg(m), bus::BadValue) << mode;
+  }
 }

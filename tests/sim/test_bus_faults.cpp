@@ -76,6 +76,43 @@ TEST(BusFaults, UndecodableIsCountedNotThrown) {
   EXPECT_EQ(m.faults().count("FRAME_CLOCK", bus::Fault::undecodable), 1);
 }
 
+// fuzz_decode (2026-12-25, tests/fuzz/corpus/decode/regress-imu-cmd-mode-out-of-range): an
+// imu_cmd_t of mode 44 decoded well, and the IMU's conversion threw std::invalid_argument out of
+// the bus: the run ended. A value a reader cannot take is its BadValue: that handler drops the
+// message, the others still get it, and it counts once as bad_value. On the object path (memq's
+// publish) and the bytes path (publish_raw, as a message from another process arrives) alike.
+// Any other exception out of a handler is a bench error and still ends the run.
+TEST(BusFaults, AValueItsReaderRefusesIsCountedNotThrown) {
+  bus::Bus m("memq://");
+  int refused_by_first = 0, seen_by_second = 0;
+  m.subscribe<lgcb::frame_clock_t>("FRAME_CLOCK", [&](const lgcb::frame_clock_t& c) {
+    if (c.frame_ns <= 0) {
+      ++refused_by_first;
+      throw bus::BadValue("frame_clock_t: frame_ns must be positive");
+    }
+  });
+  m.subscribe<lgcb::frame_clock_t>("FRAME_CLOCK", [&](const lgcb::frame_clock_t&) { ++seen_by_second; });
+  lgcb::frame_clock_t bad{};
+  bad.frame_ns = -1;
+  m.publish("FRAME_CLOCK", bad);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(bad.getEncodedSize()));
+  bad.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  m.publish_raw("FRAME_CLOCK", bytes.data(), static_cast<int>(bytes.size()));
+  lgcb::frame_clock_t good{};
+  good.frame_ns = 10'000'000;
+  m.publish("FRAME_CLOCK", good);
+  EXPECT_NO_THROW(m.deliver());
+  EXPECT_EQ(refused_by_first, 2);
+  EXPECT_EQ(seen_by_second, 3);
+  EXPECT_EQ(m.faults().count("FRAME_CLOCK", bus::Fault::bad_value), 2);
+  EXPECT_EQ(m.faults().count("FRAME_CLOCK", bus::Fault::undecodable), 0);
+
+  bus::Bus n("memq://");
+  n.subscribe<lgcb::frame_clock_t>("FRAME_CLOCK", [](const lgcb::frame_clock_t&) { throw std::logic_error("a bench error"); });
+  n.publish("FRAME_CLOCK", good);
+  EXPECT_THROW(n.deliver(), std::logic_error);
+}
+
 // fuzz_decode (tools/fuzz.sh, 2026-12-24): lcm-gen's C++ decode throws on some malformed
 // messages where it should return -1. A string of length 0 (LCM writes strlen + 1, so 0 is never
 // sent) is assign(p, -1): std::length_error out of the bus, and the run ended. A negative array
