@@ -1,9 +1,9 @@
 #include "imu_model/fill.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "sim/core/bad_value.hpp"
-#include <string>
 
 namespace imu {
 
