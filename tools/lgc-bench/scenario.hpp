@@ -103,8 +103,8 @@ struct BusConfig {
     a.list("faults", faults);  // udpm: faults injected on chosen channels (drop, duplicate, delay, corrupt, reorder)
   }
   // The URL the bus opens. An unpaced udpm run whose URL names no bundle option packs a
-  // flush's messages into a few datagrams (bundle=1: 2.3x the speed, the 100x real
-  // time; docs/reliability.md). A paced run, the one watched live with lcm-spy, keeps LCM's
+  // flush's messages into a few datagrams (bundle=1: on this machine 132x real time against
+  // 61x; docs/reliability.md). A paced run, the one watched live with lcm-spy, keeps LCM's
   // one message a datagram. An explicit bundle=0 or bundle=1 in udpm_url wins.
   std::string url(double realtime) const {
     if (transport == Transport::udpm) {
