@@ -106,11 +106,17 @@ const CduOutput& Cdu::update(const CduInput& in, sim::time_ns t) {
   drain(dt_s);
   out_.attitude_cmd_valid = att_enabled_;
   if (att_enabled_) {
-    imu::GimbalAngles g;
-    g.outer_rad = counts_to_rad(cmd_counts_[kCdux]);
-    g.inner_rad = counts_to_rad(cmd_counts_[kCduy]);
-    g.middle_rad = counts_to_rad(cmd_counts_[kCduz]);
-    out_.q_cmd_body_to_mci = (in.q_sm_to_mci * imu::q_body_to_sm_from_gimbals(g)).normalized();
+    const std::array<std::int64_t, 3> counts{cmd_counts_[kCdux], cmd_counts_[kCduy], cmd_counts_[kCduz]};
+    if (!q_cmd_valid_ || counts != q_cmd_counts_) {
+      imu::GimbalAngles g;
+      g.outer_rad = counts_to_rad(counts[0]);
+      g.inner_rad = counts_to_rad(counts[1]);
+      g.middle_rad = counts_to_rad(counts[2]);
+      q_cmd_body_to_sm_ = imu::q_body_to_sm_from_gimbals(g);
+      q_cmd_counts_ = counts;
+      q_cmd_valid_ = true;
+    }
+    out_.q_cmd_body_to_mci = (in.q_sm_to_mci * q_cmd_body_to_sm_).normalized();
   }
   out_.rr_designate_valid = rr_enabled_;
   if (rr_enabled_) {

@@ -96,6 +96,11 @@ class Cdu {
   std::array<double, kCounters> quota_{};        // drive
   std::array<double, kCounters> track_quota_{};  // maximum count rate
   std::array<std::int64_t, kCounters> cmd_counts_{};
+  // q_body_to_sm of the commanded gimbal angles, a pure function of the three commanded counts,
+  // which the drive changes only while it drains: recomputed only when one of them changed.
+  std::array<std::int64_t, 3> q_cmd_counts_{};
+  bool q_cmd_valid_ = false;
+  Eigen::Quaterniond q_cmd_body_to_sm_ = Eigen::Quaterniond::Identity();
   std::int64_t flood_done_ = 0;     // flood pulses emitted per RR counter so far
   std::int64_t flood_base_ = 0;     // flood_done_ when the fault last came on
   bool flood_was_on_ = false;
