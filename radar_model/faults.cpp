@@ -2,9 +2,8 @@
 
 namespace radar {
 
-ChannelFaults faults_at(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t) {
+ChannelFaults faults_in_windows(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t) {
   ChannelFaults out;
-  if (faults.empty()) return out;
   for (const auto& f : faults) {
     if (!f.active(t) || !f.hits(channel)) continue;
     switch (f.fault_kind()) {

@@ -69,6 +69,13 @@ struct ChannelFaults {
   double noise_factor = 1.0;
 };
 
-ChannelFaults faults_at(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t);
+// The faults in force on `channel` at t, from the windows of `faults` (faults.cpp).
+ChannelFaults faults_in_windows(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t);
+
+// The same; inline so that a radar without scheduled faults (the usual case, asked several
+// times a frame) pays no call.
+inline ChannelFaults faults_at(const std::vector<FaultWindow>& faults, FaultChannel channel, sim::time_ns t) {
+  return faults.empty() ? ChannelFaults{} : faults_in_windows(faults, channel, t);
+}
 
 }  // namespace radar

@@ -72,7 +72,8 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
 
   const Geometry g = geometry(own, target);
   const ChannelFaults angle_faults = faults_at(cfg_.faults, FaultChannel::angles, t);
-  const bool lock_fault = faults_at(cfg_.faults, FaultChannel::all, t).loss_of_lock;
+  const ChannelFaults all_faults = faults_at(cfg_.faults, FaultChannel::all, t);
+  const bool lock_fault = all_faults.loss_of_lock;
   const bool trackable = g.in_range && !g.masked && g.in_coverage && !lock_fault;
 
   // Tracking error runs all the time so its statistics do not depend on the lock history.
@@ -130,7 +131,7 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
   a.mode = cmd_.mode;
   a.antenna_mode = cmd_.antenna_mode;
   a.locked = locked_;
-  a.data_good = locked_ && !faults_at(cfg_.faults, FaultChannel::all, t).dropout;
+  a.data_good = locked_ && !all_faults.dropout;
   a.in_coverage = g.in_coverage;
   a.masked = g.masked;
   a.true_los = g.los;
