@@ -1,6 +1,7 @@
 #include "radar_model/rendezvous_radar.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "radar_model/radar_words.hpp"
@@ -13,6 +14,12 @@ constexpr double kDeg = kPi / 180.0;
 
 double quadrature(double frac, double value, double floor) {
   return std::sqrt(frac * frac * value * value + floor * floor);
+}
+
+// Bit-for-bit equality (0.0 and -0.0 differ: their sines do).
+bool same_bits(const GimbalAngles& a, const GimbalAngles& b) {
+  return std::bit_cast<std::uint64_t>(a.shaft_rad) == std::bit_cast<std::uint64_t>(b.shaft_rad) &&
+         std::bit_cast<std::uint64_t>(a.trunnion_rad) == std::bit_cast<std::uint64_t>(b.trunnion_rad);
 }
 }  // namespace
 
@@ -64,6 +71,15 @@ void RendezvousRadar::slew_toward(const GimbalAngles& target, double dt_s) {
   pointing_.trunnion_rad = step(pointing_.trunnion_rad, target.trunnion_rad);
 }
 
+const Eigen::Vector3d& RendezvousRadar::boresight() {
+  if (!boresight_valid_ || !same_bits(pointing_, boresight_pointing_)) {
+    boresight_nb_ = boresight_navbase(pointing_);
+    boresight_pointing_ = pointing_;
+    boresight_valid_ = true;
+  }
+  return boresight_nb_;
+}
+
 RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& target) {
   const sim::time_ns t = own.t_ns;
   const double dt = have_last_t_ ? std::max(0.0, sim::to_seconds(t - last_t_)) : 0.0;
@@ -109,7 +125,7 @@ RrOutput RendezvousRadar::update(const VehicleState& own, const VehicleState& ta
     }
   }
   // While locked the beam is on the target by construction: no need for the trigonometry.
-  const double off_boresight = locked_ ? 0.0 : angle_between(boresight_navbase(pointing_), g.los_nb);
+  const double off_boresight = locked_ ? 0.0 : angle_between(boresight(), g.los_nb);
 
   if (tracker_on && !locked_) {
     const bool in_beam = off_boresight <= 0.5 * cfg_.beam_width_deg * kDeg;

@@ -94,6 +94,7 @@ class RendezvousRadar {
   Geometry geometry(const VehicleState& own, const VehicleState& target) const;
   const GimbalLimits& limits() const { return cmd_.antenna_mode == 2 ? cfg_.mode2 : cfg_.mode1; }
   void slew_toward(const GimbalAngles& target, double dt_s);
+  const Eigen::Vector3d& boresight();
   RrReading read(const Geometry& g, sim::time_ns t);
 
   RrConfig cfg_;
@@ -101,6 +102,11 @@ class RendezvousRadar {
   sim::Rng rng_;
   RrCommand cmd_;
   GimbalAngles pointing_;
+  // boresight_navbase(pointing_) for the pointing it was last taken at: an antenna that holds
+  // its position (off, or auto-track waiting for lock) costs no sin/cos per frame.
+  GimbalAngles boresight_pointing_;
+  Eigen::Vector3d boresight_nb_ = Eigen::Vector3d::Zero();
+  bool boresight_valid_ = false;
   GimbalAngles bias_;
   GaussMarkov noise_shaft_, noise_trunnion_;
   SpiralSearch spiral_;
