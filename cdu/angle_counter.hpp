@@ -8,16 +8,25 @@
 // (the short way), at the CDU's maximum count rate if one is set, after which it reads the angle.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace cdu {
 
 inline constexpr std::int32_t kCountsPerRev = 32768;  // 2^15: 39.55 arcsec per count
 inline constexpr double kTwoPi = 6.283185307179586476925;
 
+// static_cast<std::int64_t>(std::floor(x)), by truncation and a step down for a negative
+// non-integer: a third of the instructions of the inlined SSE2 floor. Equal for every x whose
+// floor fits; where it does not (and for NaN) both are the truncating conversion's INT64_MIN.
+inline std::int64_t floor_to_int64(double x) {
+  std::int64_t k = static_cast<std::int64_t>(x);  // toward zero
+  if (x < static_cast<double>(k) && k != std::numeric_limits<std::int64_t>::min()) --k;
+  return k;
+}
+
 // Count code of an angle, 0 .. 2^15-1.
 inline std::int32_t count_code(double angle_rad) {
-  const double c = std::floor(angle_rad * (kCountsPerRev / kTwoPi));
-  const auto k = static_cast<std::int64_t>(c);
+  const std::int64_t k = floor_to_int64(angle_rad * (kCountsPerRev / kTwoPi));
   return static_cast<std::int32_t>(k & (kCountsPerRev - 1));
 }
 
