@@ -28,6 +28,15 @@ GimbalAngles gimbals_from_body_to_sm(const Eigen::Matrix3d& c) {
   return g;
 }
 
+namespace {
+// fmax(-1, fmin(1, x)) without the two libm calls: the same value for every x arithmetic can
+// give, NaN included (1). (Only a signalling NaN, which no arithmetic yields, would differ.)
+double clamp_unit(double x) {
+  if (!(x <= 1.0)) return 1.0;
+  return x < -1.0 ? -1.0 : x;
+}
+}  // namespace
+
 GimbalAngles gimbals_from_q_body_to_sm(const Eigen::Quaterniond& q) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const double c00 = 1.0 - 2.0 * (y * y + z * z);
@@ -36,7 +45,7 @@ GimbalAngles gimbals_from_q_body_to_sm(const Eigen::Quaterniond& q) {
   const double c12 = 2.0 * (y * z - w * x);
   const double c20 = 2.0 * (x * z - w * y);
   GimbalAngles g;
-  g.middle_rad = std::asin(std::fmax(-1.0, std::fmin(1.0, c10)));
+  g.middle_rad = std::asin(clamp_unit(c10));
   g.outer_rad = std::atan2(-c12, c11);
   g.inner_rad = std::atan2(-c20, c00);
   return g;
