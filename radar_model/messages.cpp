@@ -14,6 +14,15 @@ VehicleState from_truth(const lgcb::truth_state_t& m) {
   return s;
 }
 
+VehicleState from_truth_translation(const lgcb::truth_state_t& m) {
+  VehicleState s;
+  s.t_ns = m.t_ns;
+  s.r_mci_m = {m.r_mci_m[0], m.r_mci_m[1], m.r_mci_m[2]};
+  s.v_mci_mps = {m.v_mci_mps[0], m.v_mci_mps[1], m.v_mci_mps[2]};
+  s.phase = m.phase;
+  return s;
+}
+
 RrCommand from_msg(const lgcb::rr_cmd_t& m) {
   RrCommand c;
   c.mode = static_cast<RrMode>(m.mode);

@@ -13,6 +13,9 @@
 namespace radar {
 
 VehicleState from_truth(const lgcb::truth_state_t& m);
+// Time, position and velocity only (attitude identity, rates zero): what the RR uses of the
+// transponder's vehicle, without from_truth's quaternion normalisation.
+VehicleState from_truth_translation(const lgcb::truth_state_t& m);
 RrCommand from_msg(const lgcb::rr_cmd_t& m);
 lgcb::rr_cmd_t to_msg(const RrCommand& c, sim::time_ns t);
 lgcb::rr_data_t to_msg(const RrReading& r);

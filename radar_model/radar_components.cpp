@@ -31,7 +31,7 @@ void RrComponent::step(std::int64_t) {
     rr_.command(from_msg(*cmd_), cmd_->t_ns);
     cmd_.reset();
   }
-  const RrOutput o = rr_.update(from_truth(own_.msg()), from_truth(target_.msg()));
+  const RrOutput o = rr_.update(from_truth(own_.msg()), from_truth_translation(target_.msg()));
   bus_.publish(ch_antenna_, to_msg(o.antenna));
   if (o.reading) bus_.publish(ch_data_, to_msg(*o.reading));
 }

@@ -73,7 +73,8 @@ class RendezvousRadar {
 
   // Latches a command. A read_seq different from the last one requests a reading at t.
   void command(const RrCommand& cmd, sim::time_ns t);
-  // Advances the radar to own.t_ns (both states belong to that instant).
+  // Advances the radar to own.t_ns (both states belong to that instant). Of `target` only the
+  // position and velocity are used (the transponder's attitude does not matter).
   RrOutput update(const VehicleState& own, const VehicleState& target);
 
   const RrConfig& config() const { return cfg_; }
