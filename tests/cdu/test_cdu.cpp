@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "cdu/cdu.hpp"
 #include "imu_model/imu.hpp"
@@ -209,4 +211,16 @@ TEST(Cdu, MaxCountRateLagsAndCatchesUp) {
   // 20,000 counts at 64 per frame: caught up after 313 frames (the lag peaked at 13,600 counts,
   // under the half revolution the short-way count can follow); the 15-bit counter wrapped.
   EXPECT_EQ(mod_diff(sum, 36000), 0);
+}
+
+// count_code's floor_to_int64 is std::floor as an integer, at and on either side of whole
+// counts over more than a revolution each way, at +-0 and at the largest exactly held values.
+TEST(Cdu, FloorToInt64IsFloor) {
+  auto floor_ref = [](double x) { return static_cast<std::int64_t>(std::floor(x)); };
+  std::vector<double> xs{0.0, -0.0, 0x1p52, -0x1p52, 0x1p62, -0x1p62, 5e-324, -5e-324};
+  for (int k = -40000; k <= 40000; ++k) {
+    const double x = k;
+    xs.insert(xs.end(), {x, std::nextafter(x, 1e9), std::nextafter(x, -1e9), x + 0.5});
+  }
+  for (double x : xs) ASSERT_EQ(cdu::floor_to_int64(x), floor_ref(x)) << x;
 }

@@ -81,3 +81,17 @@ TEST(RrMasking, TwoOrbitersAtTheTangentCentralAngle) {
     EXPECT_EQ(moon_masks(p0, p1, R), d > 0) << d;
   }
 }
+
+// wrap_pi returns an angle already in (-pi, pi] untouched and is otherwise remainder's result:
+// the same bits as remainder(a, 2 pi) (+ 2 pi at -pi) at 0, at +-pi and either side of them.
+TEST(RrGeometry, WrapPiIsRemainderBitForBit) {
+  auto ref = [](double a) {
+    a = std::remainder(a, 2.0 * kPi);
+    return a <= -kPi ? a + 2.0 * kPi : a;
+  };
+  for (double c : {0.0, -0.0, kPi, -kPi, 2.0 * kPi, -2.0 * kPi, 3.0 * kPi, -3.0 * kPi, 1e-300, 100.0, -100.0})
+    for (double a : {c, std::nextafter(c, 1e9), std::nextafter(c, -1e9)}) {
+      EXPECT_EQ(std::signbit(wrap_pi(a)), std::signbit(ref(a))) << a;
+      EXPECT_EQ(wrap_pi(a), ref(a)) << a;
+    }
+}
