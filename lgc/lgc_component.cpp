@@ -117,7 +117,23 @@ void LgcComponent::publish_downlink(const lgcb::frame_clock_t& clock) {
   msg_.waitlist_tasks = t.waitlist_tasks;
   if (msg_.names.size() != list_.entries().size()) size_downlink_message();  // a program started by V37 added its words
   for (std::size_t i = 0; i < list_.entries().size(); ++i) msg_.values[i] = list_.value(computer_.erasable(), i);
-  bus_.publish(ch_downlink_, msg_);
+  // Subscribers of the downlink's type on memq get a copy of it, not a decoding of its bytes,
+  // when the two are the same (bus.hpp, publish_exact): the common case, which saves an encode
+  // and a decode of its hundred strings a message.
+  if (downlink_decodes_to_itself())
+    bus_.publish_exact(ch_downlink_, msg_);
+  else
+    bus_.publish(ch_downlink_, msg_);
+}
+
+// What LCM needs to give the message back from its bytes: each variable-length array as long as
+// its count, and strings without a NUL (LCM writes a string up to its first).
+bool LgcComponent::downlink_decodes_to_itself() const {
+  const auto n_alarms = static_cast<std::size_t>(msg_.n_new_alarms);
+  const auto n_values = static_cast<std::size_t>(msg_.n_values);
+  return names_hold_no_nul_ && msg_.n_new_alarms >= 0 && msg_.n_values >= 0 &&
+         msg_.new_alarm_codes.size() == n_alarms && msg_.new_alarm_t_ns.size() == n_alarms &&
+         msg_.names.size() == n_values && msg_.values.size() == n_values && msg_.units.size() == n_values;
 }
 
 // The downlink message's name and unit columns from the list (once at power-up, again when a
@@ -131,6 +147,9 @@ void LgcComponent::size_downlink_message() {
     msg_.names[i] = list_.entries()[i].name;
     msg_.units[i] = list_.entries()[i].unit;
   }
+  const auto no_nul = [](const std::string& s) { return s.find('\0') == std::string::npos; };
+  names_hold_no_nul_ = std::all_of(msg_.names.begin(), msg_.names.end(), no_nul) &&
+                       std::all_of(msg_.units.begin(), msg_.units.end(), no_nul);
 }
 
 }  // namespace lgc

@@ -55,6 +55,7 @@ class LgcComponent final : public sim::Component {
   void publish_downlink(const lgcb::frame_clock_t& clock);
   void apply_state_fault();
   void size_downlink_message();
+  bool downlink_decodes_to_itself() const;
 
   bus::Bus& bus_;
   LgcConfig cfg_;
@@ -71,6 +72,7 @@ class LgcComponent final : public sim::Component {
   std::size_t next_gojam_ = 0;  // index into cfg_.gojam_at_s
   bool state_fault_done_ = false;
   lgcb::lgc_downlink_t msg_{};
+  bool names_hold_no_nul_ = false;  // the name and unit strings LCM writes whole (size_downlink_message)
 };
 
 // The defaults (LgcConfig{}: SERVICER, a frame waits for FRAME_CLOCK, <V>_CDU and <V>_IMU).

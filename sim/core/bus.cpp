@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <deque>
 #include <cstring>
 #include <exception>
 #include <map>
@@ -31,34 +32,42 @@ struct Bus::Impl {
   struct Sub {
     std::regex pattern;
     RawHandler handler;
-    const TypeOps* ops = nullptr;  // a typed subscription's type (queued_as_object), else nullptr
+    TypedTarget typed;  // a typed subscription's type and handlers (ops nullptr: a raw one)
+  };
+  // A channel: its name and the subscriptions that read it, in subscription order. Held where
+  // they never move (a deque), so the queue, the name cache and deliver's handlers can point at
+  // them while handlers publish on new channels.
+  struct Channel {
+    std::string name;
+    std::vector<const Sub*> routes;
   };
   std::vector<std::uint8_t> encoded;  // a queued object's bytes, made at delivery
   struct Queued {
-    int channel_id;
-    std::size_t offset;
-    int size;
-    const TypeOps* ops = nullptr;  // publish<M> on memq: the object's type, the object at
-    std::size_t obj_offset = 0;    // obj_offset (no bytes queued) and its t_ns
-    std::int64_t t_ns = 0;
+    Channel* channel;
+    const TypeOps* ops;  // nullptr: bytes at offset; else an object of this type, at offset in
+    std::size_t offset;  // the bytes (publish) or held by copy (publish_exact)
+    const void* held;
+    int size;             // the bytes' size
+    std::int64_t t_ns;    // an object's t_ns
   };
   bool in_process = false;
-  std::vector<Sub> subs;
-  std::vector<std::string> channels;                       // channel id -> name
-  std::unordered_map<std::string, int> channel_ids;        // name -> id
-  std::vector<std::vector<int>> routes;                    // channel id -> subscription indices
-  // The queued messages' bytes, back to back. Appending is a memcpy into storage that only
-  // grows (vector::insert's general range path cost more than the copy itself).
+  std::vector<std::unique_ptr<Sub>> subs;
+  std::deque<Channel> channels;
+  std::unordered_map<std::string, Channel*> channel_ids;  // name -> channel
+  // The queued messages' bytes and objects, back to back, each at an offset aligned for an
+  // object. Appending is a memcpy into storage that only grows (vector::insert's general range
+  // path cost more than the copy itself).
   struct Bytes {
     std::vector<std::uint8_t> buf;
     std::size_t used = 0;
     std::size_t append(const void* p, std::size_t n) {
-      const std::size_t off = used;
-      if (off + n > buf.size()) buf.resize(std::max(2 * buf.size(), off + n));
+      const std::size_t off = (used + kObjectAlign - 1) & ~(kObjectAlign - 1);
+      if (off + n > buf.size()) grow(off + n);
       std::memcpy(buf.data() + off, p, n);
       used = off + n;
       return off;
     }
+    [[gnu::noinline]] void grow(std::size_t n) { buf.resize(std::max(2 * buf.size(), n)); }
     const std::uint8_t* data() const { return buf.data(); }
     void clear() { used = 0; }
     void swap(Bytes& o) {
@@ -66,19 +75,63 @@ struct Bus::Impl {
       std::swap(used, o.used);
     }
   };
+  // The queue's entries in storage that only grows: a push is a store and an increment.
+  struct Entries {
+    std::vector<Queued> items;
+    std::size_t n = 0;
+    Queued& push() {
+      if (n == items.size()) grow();
+      return items[n++];
+    }
+    [[gnu::noinline]] void grow() { items.resize(std::max<std::size_t>(256, 2 * items.size())); }
+    void swap(Entries& o) {
+      items.swap(o.items);
+      std::swap(n, o.n);
+    }
+  };
   Bytes queue_bytes, delivering_bytes;
-  std::vector<Queued> queue, delivering;
+  Entries queue, delivering;
 
-  // Channel ids by where the caller's name is: publishers name their channel with the same
-  // string every frame, so a hit costs a hash of the address, a length compare and a compare of
-  // the bytes against the interned name (never trusted on the address alone: a name on the
-  // stack, or one that changed, misses and goes to the table). Open addressing over a few
-  // slots; when a name's slots are all taken, its first slot is overwritten. Only speed depends
-  // on what is cached, never an id.
+  // Copies held for publish_exact: every one made (deleted with the bus) and those free for
+  // reuse, by type.
+  struct HeldCopy {
+    const TypeOps* ops;
+    void* obj;
+  };
+  std::vector<HeldCopy> copies, spare_copies;
+  ~Impl() {
+    for (const HeldCopy& c : copies) c.ops->destroy(c.obj);
+  }
+  const void* hold_copy(const void* obj, const TypeOps* ops) {
+    void* held = nullptr;
+    for (auto it = spare_copies.begin(); it != spare_copies.end(); ++it) {
+      if (it->ops != ops) continue;
+      held = it->obj;
+      spare_copies.erase(it);
+      break;
+    }
+    if (held == nullptr) {
+      held = ops->make();
+      copies.push_back({ops, held});
+    }
+    ops->copy(held, obj);
+    return held;
+  }
+  // A delivered message's held copy is free again (its handlers have returned).
+  void release(const Queued& m) {
+    if (m.held) spare_copies.push_back({m.ops, const_cast<void*>(m.held)});
+  }
+
+  // Channels by where the caller's name is: publishers name their channel with the same string
+  // every frame, so a hit costs a hash of the address, a length compare and a compare of the
+  // bytes against the interned name (never trusted on the address alone: a name on the stack,
+  // or one that changed, misses and goes to the table). Open addressing over a few slots; when
+  // a name's slots are all taken, its first slot is overwritten. Only speed depends on what is
+  // cached, never a channel.
   struct Cached {
     const char* where = nullptr;
     std::size_t size = 0;
-    int id = -1;
+    Channel* channel = nullptr;
   };
   static constexpr std::size_t kCacheBits = 10, kProbes = 8;
   std::array<Cached, std::size_t{1} << kCacheBits> cache{};
@@ -91,51 +144,63 @@ struct Bus::Impl {
       std::memcpy(&b1, b + n - 8, 8);
       return a0 == b0 && a1 == b1;
     }
+    if (n > 16 && n <= 24) {  // three
+      std::uint64_t a0, a1, a2, b0, b1, b2;
+      std::memcpy(&a0, a, 8);
+      std::memcpy(&b0, b, 8);
+      std::memcpy(&a1, a + 8, 8);
+      std::memcpy(&b1, b + 8, 8);
+      std::memcpy(&a2, a + n - 8, 8);
+      std::memcpy(&b2, b + n - 8, 8);
+      return a0 == b0 && a1 == b1 && a2 == b2;
+    }
     return std::memcmp(a, b, n) == 0;
   }
-  int channel_id(const std::string& name) {
+  Channel* channel_of(const std::string& name) {
     const std::uint64_t h = (reinterpret_cast<std::uintptr_t>(name.data()) ^ name.size()) * 0x9E3779B97F4A7C15ull;
     const std::size_t home = static_cast<std::size_t>(h >> (64 - kCacheBits));
     constexpr std::size_t mask = (std::size_t{1} << kCacheBits) - 1;
     for (std::size_t k = 0; k < kProbes; ++k) {
       Cached& c = cache[(home + k) & mask];
-      if (c.where == nullptr) {  // not cached: look it up and remember it here
-        c = {name.data(), name.size(), lookup_channel(name)};
-        return c.id;
-      }
       if (c.where == name.data() && c.size == name.size()) {
-        if (same_name(channels[static_cast<std::size_t>(c.id)].data(), name.data(), name.size())) return c.id;
-        c.id = lookup_channel(name);  // the string there now names another channel
-        return c.id;
+        if (same_name(c.channel->name.data(), name.data(), name.size())) return c.channel;
+        return cache_miss(c, name);  // the string there now names another channel
       }
+      if (c.where == nullptr) return cache_miss(c, name);
     }
-    Cached& c = cache[home];
-    c = {name.data(), name.size(), lookup_channel(name)};
-    return c.id;
+    return cache_miss(cache[home], name);
   }
-  int lookup_channel(const std::string& name) {
+  // Not cached here (or the string there now names another channel): look it up, remember it.
+  [[gnu::noinline]] Channel* cache_miss(Cached& c, const std::string& name) {
+    c = {name.data(), name.size(), lookup_channel(name)};
+    return c.channel;
+  }
+  Channel* lookup_channel(const std::string& name) {
     auto it = channel_ids.find(name);
     if (it != channel_ids.end()) return it->second;
-    const int id = static_cast<int>(channels.size());
-    channels.push_back(name);
-    channel_ids.emplace(name, id);
-    routes.emplace_back();
-    for (std::size_t s = 0; s < subs.size(); ++s)
-      if (std::regex_match(name, subs[s].pattern)) routes.back().push_back(static_cast<int>(s));
-    return id;
+    Channel& ch = channels.emplace_back();
+    ch.name = name;
+    channel_ids.emplace(name, &ch);
+    for (const auto& sub : subs)
+      if (std::regex_match(name, sub->pattern)) ch.routes.push_back(sub.get());
+    return &ch;
   }
   // Whether a subscriber here reads the channel: a process counts faults only on what it reads.
-  bool routed(const std::string& channel) { return !routes[static_cast<std::size_t>(channel_id(channel))].empty(); }
+  bool routed(const std::string& channel) { return !channel_of(channel)->routes.empty(); }
   void enqueue(const std::string& channel, const std::uint8_t* p, int size) {
-    const int id = channel_id(channel);
+    Channel* ch = channel_of(channel);
     const std::size_t off = queue_bytes.append(p, static_cast<std::size_t>(size));
-    queue.push_back({id, off, size});
+    queue.push() = {ch, nullptr, off, nullptr, size, 0};
   }
   void enqueue_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns, const TypeOps* ops) {
-    const int id = channel_id(channel);
-    // Read back with memcpy (bus.hpp's subscribe): no alignment needed.
+    Channel* ch = channel_of(channel);
     const std::size_t off = queue_bytes.append(obj, static_cast<std::size_t>(obj_size));
-    queue.push_back({id, 0, 0, ops, off, t_ns});
+    queue.push() = {ch, ops, off, nullptr, 0, t_ns};
+  }
+  void enqueue_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops) {
+    Channel* ch = channel_of(channel);
+    const void* held = hold_copy(obj, ops);
+    queue.push() = {ch, ops, 0, held, 0, t_ns};
   }
 
   // --- liblcm (lcm-memq://, file://) ---
@@ -209,8 +274,8 @@ Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
   if (url == kInProcess || url.rfind(kUdpm, 0) == 0) {
     impl_->in_process = url == kInProcess;
     typed_delivery_ = impl_->in_process;
-    impl_->queue.reserve(256);
-    impl_->delivering.reserve(256);
+    impl_->queue.grow();
+    impl_->delivering.grow();
     impl_->queue_bytes.buf.resize(1 << 16);
     impl_->delivering_bytes.buf.resize(1 << 16);
     if (!impl_->in_process) impl_->udpm = std::make_unique<UdpmSocket>(url);
@@ -231,7 +296,9 @@ void Bus::publish_object(const std::string& channel, const void* obj, int obj_si
   impl_->enqueue_object(channel, obj, obj_size, t_ns, ops);
 }
 
-bool Bus::in_process() const { return impl_->in_process; }
+void Bus::publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops) {
+  impl_->enqueue_copy(channel, obj, t_ns, ops);
+}
 bool Bus::framed() const { return impl_->udpm != nullptr; }
 
 void Bus::publish_raw(const std::string& channel, const void* data, int size) {
@@ -287,10 +354,10 @@ void Bus::publish_raw(const std::string& channel, const void* data, int size) {
 }
 
 void Bus::subscribe_raw(const std::string& channel_pattern, RawHandler handler) {
-  subscribe_tagged(channel_pattern, std::move(handler), nullptr);
+  subscribe_tagged(channel_pattern, std::move(handler), TypedTarget{});
 }
 
-void Bus::subscribe_tagged(const std::string& channel_pattern, RawHandler handler, const TypeOps* ops) {
+void Bus::subscribe_tagged(const std::string& channel_pattern, RawHandler handler, TypedTarget typed) {
   if (impl_->lcm) {
     impl_->lcm_subs.push_back(std::make_unique<Impl::LcmHandler>(Impl::LcmHandler{impl_.get(), std::move(handler)}));
     impl_->lcm->subscribeFunction(channel_pattern, &Impl::on_lcm, impl_->lcm_subs.back().get());
@@ -303,10 +370,10 @@ void Bus::subscribe_tagged(const std::string& channel_pattern, RawHandler handle
   } catch (const std::regex_error& e) {
     throw Error("bus: bad channel pattern '" + channel_pattern + "': " + e.what());
   }
-  const int s = static_cast<int>(q.subs.size());
-  q.subs.push_back({std::move(re), std::move(handler), ops});
-  for (std::size_t id = 0; id < q.channels.size(); ++id)
-    if (std::regex_match(q.channels[id], q.subs.back().pattern)) q.routes[id].push_back(s);
+  q.subs.push_back(std::make_unique<Impl::Sub>(Impl::Sub{std::move(re), std::move(handler), typed}));
+  const Impl::Sub* sub = q.subs.back().get();
+  for (Impl::Channel& ch : q.channels)
+    if (std::regex_match(ch.name, sub->pattern)) ch.routes.push_back(sub);
 }
 
 int Bus::deliver() {
@@ -322,14 +389,15 @@ int Bus::deliver() {
   int delivered = 0;
   // Handlers may publish while we deliver: they append to the (swapped-out) queue, which the
   // next pass delivers, so order stays first-published, first-delivered.
-  while (!q.queue.empty()) {
+  while (q.queue.n != 0) {
     q.delivering.swap(q.queue);
     q.delivering_bytes.swap(q.queue_bytes);
-    q.queue.clear();
+    q.queue.n = 0;
     q.queue_bytes.clear();
-    for (const auto& m : q.delivering) {
-      const std::string& ch = q.channels[static_cast<std::size_t>(m.channel_id)];
-      const void* obj = m.ops ? q.delivering_bytes.data() + m.obj_offset : nullptr;
+    for (std::size_t i = 0; i < q.delivering.n; ++i) {
+      const Impl::Queued& m = q.delivering.items[i];
+      const std::string& ch = m.channel->name;
+      const void* obj = !m.ops ? nullptr : m.held ? m.held : q.delivering_bytes.data() + m.offset;
       const std::uint8_t* data = m.ops ? nullptr : q.delivering_bytes.data() + m.offset;
       int size = m.size;
       ++delivered;
@@ -339,22 +407,23 @@ int Bus::deliver() {
         const std::int64_t t = m.ops ? m.t_ns : message_time_ns(data, m.size);
         if ((m.ops || m.size >= 16) && (t < 0 || t >= frame_end_ns_)) {
           count_fault(ch, Fault::out_of_range);
+          q.release(m);
           continue;
         }
       }
-      for (int s : q.routes[static_cast<std::size_t>(m.channel_id)]) {
-        const Impl::Sub& sub = q.subs[static_cast<std::size_t>(s)];
-        if (m.ops && !data && sub.ops != m.ops) {  // this subscriber reads bytes: make them once
+      for (const Impl::Sub* sub : m.channel->routes) {
+        if (obj && sub->typed.ops == m.ops) {  // a subscriber of the object's type: the object
+          sub->typed.hand_out(*this, *sub->typed.handlers, ch, obj);
+          continue;
+        }
+        if (obj && !data) {  // this subscriber reads bytes: make them once
           if (!m.ops->encode(obj, q.encoded)) throw Error("bus: encode failed on " + ch);
           data = q.encoded.data();
           size = static_cast<int>(q.encoded.size());
         }
-        delivering_ops_ = m.ops;  // set before each subscriber: one may have delivered meanwhile
-        delivering_obj_ = obj;
-        sub.handler(ch, data, size);
+        sub->handler(ch, data, size);
       }
-      delivering_ops_ = nullptr;
-      delivering_obj_ = nullptr;
+      q.release(m);
     }
   }
   return delivered;

@@ -79,7 +79,7 @@ class Bus {
 
   const std::string& url() const { return url_; }
   // True for memq:// (the bench's own queue): delivery is synchronous with deliver().
-  bool in_process() const;
+  bool in_process() const { return typed_delivery_; }
   // True for udpm://: the bus stamps what it sends and holds what it receives in frame groups.
   bool framed() const;
 
@@ -89,8 +89,8 @@ class Bus {
   void publish(const std::string& channel, const M& msg) {
     if constexpr (queued_as_object<M>()) {
       // memq: the message is queued as the object itself, and a subscriber of the same type gets
-      // a copy of it instead of decoding bytes: decode(encode(m)) is m field for field (LCM
-      // carries integers and IEEE doubles bit for bit). The bytes are made from the object, at
+      // it instead of decoding bytes: decode(encode(m)) is m field for field (LCM carries
+      // integers and IEEE doubles bit for bit). The bytes are made from the object, at
       // delivery, only for a subscriber that reads them (the log, any raw subscriber, one of
       // another type): the same bytes, in the same order, as encoding here would give.
       if (typed_delivery_) {
@@ -98,10 +98,23 @@ class Bus {
         return;
       }
     }
-    const int n = msg.getEncodedSize();
-    if (static_cast<int>(scratch_.size()) < n) scratch_.resize(static_cast<std::size_t>(n));
-    if (msg.encode(scratch_.data(), 0, n) != n) throw Error("bus: encode failed on " + channel);
-    publish_raw(channel, scratch_.data(), n);
+    publish_encoded(channel, msg);
+  }
+
+  // publish for a message with strings or variable-length arrays whose publisher knows that
+  // decoding its bytes gives it back field for field: every variable-length array exactly as
+  // long as its count, no string holding a NUL (LCM writes a string up to its first NUL). On
+  // memq the bus keeps a copy of it (a reused object: no allocation once warm) and subscribers
+  // of its type get that copy instead of decoding bytes; the bytes are made at delivery only
+  // for a subscriber that reads them, as for publish's fixed-size objects. Elsewhere: publish.
+  template <class M>
+  void publish_exact(const std::string& channel, const M& msg) {
+    static_assert(!queued_as_object<M>(), "a fixed-size message goes through publish");
+    if (typed_delivery_) {
+      publish_copy(channel, &msg, msg.t_ns, type_ops<M>());
+      return;
+    }
+    publish_encoded(channel, msg);
   }
 
   void subscribe_raw(const std::string& channel_pattern, RawHandler handler);
@@ -110,7 +123,9 @@ class Bus {
   // once per message, into an object reused across messages, so a fixed-size message costs no
   // allocation. A message that does not decode (wrong type or truncated) reaches no handler
   // and is counted as undecodable on its channel; one a handler refuses (bus::BadValue, a value
-  // it cannot take) is dropped by that handler and counted as bad_value.
+  // it cannot take) is dropped by that handler and counted as bad_value. A message queued as an
+  // object of the subscribers' type (publish, publish_exact on memq) is handed to them as it
+  // is queued, with no decoding and no copy.
   template <class M>
   void subscribe(const std::string& channel_pattern, std::function<void(const M&)> handler) {
     const std::string key = channel_pattern + '\0' + M::getTypeName();
@@ -125,16 +140,7 @@ class Bus {
     typed->handlers.push_back(std::move(handler));
     Typed<M>* t = typed.get();
     typed_.push_back(std::move(typed));
-    const TypeOps* ops = nullptr;
-    if constexpr (queued_as_object<M>()) ops = type_ops<M>();
     subscribe_tagged(channel_pattern, [this, t](const std::string& ch, const std::uint8_t* data, int size) {
-      if constexpr (queued_as_object<M>()) {
-        if (delivering_ops_ == type_ops<M>()) {  // published as an M on memq: its own copy
-          std::memcpy(static_cast<void*>(&t->msg), delivering_obj_, sizeof(M));
-          hand_out(ch, *t);
-          return;
-        }
-      }
       // Undecodable (checked_decode.hpp: short, wrong type, a count its bytes cannot hold, what
       // lcm-gen's decode throws on): dropped and counted, and the reused message reset so what a
       // bad count allocated is not kept.
@@ -144,8 +150,8 @@ class Bus {
         count_fault(ch, Fault::undecodable);
         return;
       }
-      hand_out(ch, *t);
-    }, ops);
+      hand_out(ch, t->handlers, t->msg);
+    }, TypedTarget{type_ops<M>(), t, &hand_out_object<M>});
   }
 
   // Delivers every message queued so far (and those published by handlers meanwhile).
@@ -213,17 +219,17 @@ class Bus {
   };
   template <class M>
   struct Typed final : TypedBase {
-    M msg{};
+    M msg{};  // the reused decoding of bytes
     std::vector<std::function<void(const M&)>> handlers;
   };
-  // The decoded message to each handler of its type. A handler that throws BadValue has refused
-  // it (sim/core/bad_value.hpp): the others still get it, and the message counts once.
+  // The message to each handler of its type. A handler that throws BadValue has refused it
+  // (sim/core/bad_value.hpp): the others still get it, and the message counts once.
   template <class M>
-  void hand_out(const std::string& ch, Typed<M>& t) {
+  void hand_out(const std::string& ch, const std::vector<std::function<void(const M&)>>& handlers, const M& msg) {
     bool refused = false;
-    for (auto& h : t.handlers) {
+    for (auto& h : handlers) {
       try {
-        h(t.msg);
+        h(msg);
       } catch (const BadValue&) {
         refused = true;
       }
@@ -240,37 +246,64 @@ class Bus {
     }
     return false;
   }
+  // Where a queued object's bytes start in the queue: every bench type's alignment is at most this.
+  static constexpr std::size_t kObjectAlign = 8;
+
  public:
   // What the queue needs to know of a queued object's type: its identity (the address of its
-  // TypeOps) and how to encode it.
+  // TypeOps), how to encode it, and, for a copy held by publish_exact, how to make, copy and
+  // delete one.
   struct TypeOps {
     bool (*encode)(const void* obj, std::vector<std::uint8_t>& out);
+    void* (*make)();
+    void (*copy)(void* to, const void* from);
+    void (*destroy)(void* obj);
   };
 
  private:
   template <class M>
   static bool encode_object(const void* obj, std::vector<std::uint8_t>& out) {
-    M m;
-    std::memcpy(static_cast<void*>(&m), obj, sizeof(M));
+    const M& m = *static_cast<const M*>(obj);
     const int n = m.getEncodedSize();
     out.resize(static_cast<std::size_t>(n));
     return m.encode(out.data(), 0, n) == n;
   }
   template <class M>
   static const TypeOps* type_ops() {
-    static const TypeOps ops{&encode_object<M>};
+    static const TypeOps ops{&encode_object<M>, [] { return static_cast<void*>(new M{}); },
+                             [](void* to, const void* from) { *static_cast<M*>(to) = *static_cast<const M*>(from); },
+                             [](void* obj) { delete static_cast<M*>(obj); }};
     return &ops;
   }
+  // A queued object of the subscribers' type to their handlers. A fixed-size one lies in the
+  // queue's bytes, put there by memcpy (which begins its lifetime, C++20 [intro.object]), at an
+  // offset aligned for it.
+  template <class M>
+  static void hand_out_object(Bus& bus, TypedBase& typed, const std::string& ch, const void* obj) {
+    static_assert(alignof(M) <= kObjectAlign);
+    bus.hand_out(ch, static_cast<Typed<M>&>(typed).handlers, *std::launder(static_cast<const M*>(obj)));
+  }
+  template <class M>
+  void publish_encoded(const std::string& channel, const M& msg) {
+    const int n = msg.getEncodedSize();
+    if (static_cast<int>(scratch_.size()) < n) scratch_.resize(static_cast<std::size_t>(n));
+    if (msg.encode(scratch_.data(), 0, n) != n) throw Error("bus: encode failed on " + channel);
+    publish_raw(channel, scratch_.data(), n);
+  }
   void publish_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns, const TypeOps* ops);
-  // subscribe_raw for a typed subscription (ops: its type when queued_as_object, else nullptr).
-  void subscribe_tagged(const std::string& channel_pattern, RawHandler handler, const TypeOps* ops);
+  void publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops);
+  // A typed subscription as the queue sees it: its type, its handlers, and how to hand them an
+  // object of that type.
+  struct TypedTarget {
+    const TypeOps* ops = nullptr;
+    TypedBase* handlers = nullptr;
+    void (*hand_out)(Bus& bus, TypedBase& handlers, const std::string& ch, const void* obj) = nullptr;
+  };
+  // subscribe_raw for a typed subscription: handler reads bytes, typed takes objects of its type.
+  void subscribe_tagged(const std::string& channel_pattern, RawHandler handler, TypedTarget typed);
   struct Impl;
   std::vector<std::unique_ptr<TypedBase>> typed_;
   bool typed_delivery_ = false;  // memq://
-  // While deliver() hands a message to a subscriber: the type and object it was queued as
-  // (nullptr: bytes only).
-  const TypeOps* delivering_ops_ = nullptr;
-  const void* delivering_obj_ = nullptr;
   std::string url_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::uint8_t> scratch_;
