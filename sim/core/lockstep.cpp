@@ -81,24 +81,26 @@ LockstepStats run_lockstep(bus::Bus& bus, std::vector<Component*> components, co
   pacer.start();
   std::int64_t done_frames = 0;  // frames every local component has finished
 
+  const bool in_process = bus.in_process();
   while (done_frames < opt.frames) {
     bool progressed = false;
+    std::int64_t min_next = opt.frames;
     for (std::size_t i = 0; i < components.size(); ++i) {
       Component* c = components[i];
-      // A component may run at most one frame ahead of the slowest local one, and frame k+1 of
-      // anything waits for the peers to finish frame k.
-      while (next[i] < opt.frames && next[i] <= done_frames && peers_done(next[i] - 1) &&
-             c->ready(next[i])) {
+      // A component may run at most one frame ahead of the slowest local one (so at most one
+      // step a pass: done_frames moves only after the pass), and frame k+1 of anything waits
+      // for the peers to finish frame k.
+      std::int64_t& k = next[i];
+      if (k < opt.frames && k <= done_frames && peers_done(k - 1) && c->ready(k)) {
         // One process, one queue: a message is delivered in the frame it was published in.
-        if (bus.in_process()) bus.set_frame(next[i], opt.frame_ns);
-        c->step(next[i]);
-        ++next[i];
+        if (in_process) bus.set_frame(k, opt.frame_ns);
+        c->step(k);
+        ++k;
         bus.deliver();
         progressed = true;
       }
+      min_next = std::min(min_next, k);
     }
-    std::int64_t min_next = opt.frames;
-    for (auto n : next) min_next = std::min(min_next, n);
     while (done_frames < min_next) {
       if (opt.publish_acks) {
         ack.frame = done_frames;
@@ -115,10 +117,10 @@ LockstepStats run_lockstep(bus::Bus& bus, std::vector<Component*> components, co
       }
     }
     if (progressed) {
-      if (!bus.in_process()) last_progress = clock::now();  // only a multi-process run can stall
+      if (!in_process) last_progress = clock::now();  // only a multi-process run can stall
       continue;
     }
-    if (bus.in_process()) {
+    if (in_process) {
       if (bus.deliver() > 0) continue;
       throw bus::Error("lockstep: no component can advance at frame " + std::to_string(done_frames) +
                        " (a component waits for an input nobody publishes)");
