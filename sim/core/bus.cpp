@@ -60,33 +60,43 @@ struct Bus::Impl {
   struct Bytes {
     std::vector<std::uint8_t> buf;
     std::size_t used = 0;
+    std::size_t capacity = 0;  // buf.size(), kept apart so an append reads no vector
     std::size_t append(const void* p, std::size_t n) {
       const std::size_t off = (used + kObjectAlign - 1) & ~(kObjectAlign - 1);
-      if (off + n > buf.size()) grow(off + n);
+      if (off + n > capacity) grow(off + n);
       std::memcpy(buf.data() + off, p, n);
       used = off + n;
       return off;
     }
-    [[gnu::noinline]] void grow(std::size_t n) { buf.resize(std::max(2 * buf.size(), n)); }
+    [[gnu::noinline]] void grow(std::size_t n) {
+      buf.resize(std::max(2 * buf.size(), n));
+      capacity = buf.size();
+    }
     const std::uint8_t* data() const { return buf.data(); }
     void clear() { used = 0; }
     void swap(Bytes& o) {
       buf.swap(o.buf);
       std::swap(used, o.used);
+      std::swap(capacity, o.capacity);
     }
   };
   // The queue's entries in storage that only grows: a push is a store and an increment.
   struct Entries {
     std::vector<Queued> items;
     std::size_t n = 0;
+    std::size_t capacity = 0;  // items.size()
     Queued& push() {
-      if (n == items.size()) grow();
+      if (n == capacity) grow();
       return items[n++];
     }
-    [[gnu::noinline]] void grow() { items.resize(std::max<std::size_t>(256, 2 * items.size())); }
+    [[gnu::noinline]] void grow() {
+      items.resize(std::max<std::size_t>(256, 2 * items.size()));
+      capacity = items.size();
+    }
     void swap(Entries& o) {
       items.swap(o.items);
       std::swap(n, o.n);
+      std::swap(capacity, o.capacity);
     }
   };
   Bytes queue_bytes, delivering_bytes;
@@ -156,9 +166,19 @@ struct Bus::Impl {
     }
     return std::memcmp(a, b, n) == 0;
   }
-  Channel* channel_of(const std::string& name) {
+  static std::size_t home_slot(const std::string& name) {
     const std::uint64_t h = (reinterpret_cast<std::uintptr_t>(name.data()) ^ name.size()) * 0x9E3779B97F4A7C15ull;
-    const std::size_t home = static_cast<std::size_t>(h >> (64 - kCacheBits));
+    return static_cast<std::size_t>(h >> (64 - kCacheBits));
+  }
+  // The usual case inline: the name is cached in its home slot.
+  Channel* channel_of(const std::string& name) {
+    const Cached& c = cache[home_slot(name)];
+    if (c.where == name.data() && c.size == name.size() && same_name(c.channel->name.data(), name.data(), name.size()))
+      return c.channel;
+    return probe(name);
+  }
+  [[gnu::noinline]] Channel* probe(const std::string& name) {
+    const std::size_t home = home_slot(name);
     constexpr std::size_t mask = (std::size_t{1} << kCacheBits) - 1;
     for (std::size_t k = 0; k < kProbes; ++k) {
       Cached& c = cache[(home + k) & mask];
@@ -171,7 +191,7 @@ struct Bus::Impl {
     return cache_miss(cache[home], name);
   }
   // Not cached here (or the string there now names another channel): look it up, remember it.
-  [[gnu::noinline]] Channel* cache_miss(Cached& c, const std::string& name) {
+  Channel* cache_miss(Cached& c, const std::string& name) {
     c = {name.data(), name.size(), lookup_channel(name)};
     return c.channel;
   }
@@ -276,8 +296,8 @@ Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
     typed_delivery_ = impl_->in_process;
     impl_->queue.grow();
     impl_->delivering.grow();
-    impl_->queue_bytes.buf.resize(1 << 16);
-    impl_->delivering_bytes.buf.resize(1 << 16);
+    impl_->queue_bytes.grow(1 << 16);
+    impl_->delivering_bytes.grow(1 << 16);
     if (!impl_->in_process) impl_->udpm = std::make_unique<UdpmSocket>(url);
     return;
   }
