@@ -154,6 +154,14 @@ struct Bus::Impl {
       std::memcpy(&b1, b + n - 8, 8);
       return a0 == b0 && a1 == b1;
     }
+    if (n >= 4 && n < 8) {  // two overlapping 4-byte words (LEM_CDU, LEM_IMU)
+      std::uint32_t a0, a1, b0, b1;
+      std::memcpy(&a0, a, 4);
+      std::memcpy(&b0, b, 4);
+      std::memcpy(&a1, a + n - 4, 4);
+      std::memcpy(&b1, b + n - 4, 4);
+      return a0 == b0 && a1 == b1;
+    }
     if (n > 16 && n <= 24) {  // three
       std::uint64_t a0, a1, a2, b0, b1, b2;
       std::memcpy(&a0, a, 8);
