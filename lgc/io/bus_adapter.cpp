@@ -121,17 +121,20 @@ bool BusAdapter::ready(std::int64_t frame) const {
 
 void BusAdapter::step(std::int64_t frame) {
   const lgcb::frame_clock_t& clock = clock_.msg();
-  // Pulses that ended at this frame's start are delivered now; each one steals an MCT.
+  // Pulses that ended at this frame's start are delivered now; each one steals an MCT. A count
+  // of zero (most of a coasting frame's) does nothing, so it is not passed on.
   if (cdu_.frame() == frame && cdu_applied_ != frame) {
     cdu_applied_ = frame;
+    const lgcb::cdu_pulses_t& m = cdu_.msg();
     for (int i = 0; i < 5; ++i) {
-      computer_.pulse(kCduOrder[i], cdu_.msg().plus_pulses[i]);
-      computer_.pulse(kCduOrder[i], -cdu_.msg().minus_pulses[i]);
+      if (m.plus_pulses[i] != 0) computer_.pulse(kCduOrder[i], m.plus_pulses[i]);
+      if (m.minus_pulses[i] != 0) computer_.pulse(kCduOrder[i], -m.minus_pulses[i]);
     }
   }
   if (imu_.frame() == frame && imu_applied_ != frame) {
     imu_applied_ = frame;
-    for (int i = 0; i < 3; ++i) computer_.pulse(kPipaOrder[i], imu_.msg().pipa_pulses[i]);
+    for (int i = 0; i < 3; ++i)
+      if (imu_.msg().pipa_pulses[i] != 0) computer_.pulse(kPipaOrder[i], imu_.msg().pipa_pulses[i]);
     Channels& ch = computer_.channels();
     ch.set_input(chan::kImuOperate, imu_.msg().mode == 3);
     ch.set_input(chan::kImuCage, imu_.msg().mode == 0);
