@@ -1,8 +1,8 @@
 // The whole chain's speed (issue 6, Speed): scenarios/r446/chain_fig7_34.yaml from lift-off to
 // the docking range (P12, P20 with its midcourse corrections and terminal phase, every model and
-// the LGC on, lockstep in one process), as simulated seconds per wall second against the 2000x
-// target, best of N runs, with the log on (the scenario's setting) and off. Prints, never asserts
-// (docs/CONVENTIONS.md). Usage: bench_chain [runs]
+// the LGC on, lockstep in one process), as simulated seconds per wall second against issue 6's
+// 2000x floor and issue 19's 4000x / 6000x targets, best of N runs, with the log on (the
+// scenario's setting) and off. Prints, never asserts (docs/CONVENTIONS.md). Usage: bench_chain [runs]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -48,14 +48,21 @@ Best measure(const std::vector<std::string>& sets, int runs) {
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-  constexpr double kTarget = 2000.0;
-  std::printf("chain_fig7_34 (lift-off to 500 ft), best of %d, target %.0fx real time\n", runs, kTarget);
-  for (const auto& [name, sets] : {std::pair<const char*, std::vector<std::string>>{"log on ", {}},
-                                   {"log off", {"log.enabled=false"}}}) {
-    const Best b = measure(sets, runs);
+  // Issue 6's floor for the chain, and issue 19's targets: 4000x with the log, 6000x without.
+  constexpr double kFloor = 2000.0;
+  std::printf("chain_fig7_34 (lift-off to 500 ft), best of %d; floor %.0fx, targets 4000x (log on) and 6000x (log off)\n",
+              runs, kFloor);
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+    double target;
+  };
+  for (const Case& c : {Case{"log on ", {}, 4000.0}, Case{"log off", {"log.enabled=false"}, 6000.0}}) {
+    const Best b = measure(c.sets, runs);
     const double ratio = b.sim_s / b.wall_s;
-    std::printf("  %s: %.0f s simulated in %.2f s wall: %.0fx real time, %.2f of the target (500 ft at %.1f s)\n", name,
-                b.sim_s, b.wall_s, ratio, ratio / kTarget, b.t_500ft_s);
+    std::printf("  %s: %.0f s simulated in %.2f s wall: %.0fx real time, %.2f of the floor, %.2f of the %.0fx target"
+                " (500 ft at %.1f s)\n",
+                c.name, b.sim_s, b.wall_s, ratio, ratio / kFloor, ratio / c.target, c.target, b.t_500ft_s);
   }
   return 0;
 }
