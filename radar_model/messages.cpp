@@ -1,6 +1,22 @@
 #include "radar_model/messages.hpp"
 
+#include <string>
+
+#include "sim/core/bad_value.hpp"
+
 namespace radar {
+
+namespace {
+
+// A command field that selects one of the radar's n settings: any other value is not a setting
+// the radar has, so the command is refused as a bad value (the bus drops and counts it).
+int setting(int value, int n, const char* what) {
+  if (value < 0 || value >= n)
+    throw bus::BadValue(std::string(what) + " " + std::to_string(value) + " is not 0.." + std::to_string(n - 1));
+  return value;
+}
+
+}  // namespace
 
 VehicleState from_truth(const lgcb::truth_state_t& m) {
   VehicleState s;
@@ -25,11 +41,11 @@ VehicleState from_truth_translation(const lgcb::truth_state_t& m) {
 
 RrCommand from_msg(const lgcb::rr_cmd_t& m) {
   RrCommand c;
-  c.mode = static_cast<RrMode>(m.mode);
+  c.mode = static_cast<RrMode>(setting(m.mode, 4, "rr_cmd_t: mode"));
   c.antenna_mode = m.antenna_mode == 2 ? 2 : 1;
   c.designate = {m.shaft_cmd_rad, m.trunnion_cmd_rad};
-  c.range_scale = static_cast<RangeScale>(m.range_scale);
-  c.read_quantity = static_cast<RrQuantity>(m.read_quantity);
+  c.range_scale = static_cast<RangeScale>(setting(m.range_scale, 3, "rr_cmd_t: range_scale"));
+  c.read_quantity = static_cast<RrQuantity>(setting(m.read_quantity, 3, "rr_cmd_t: read_quantity"));
   c.read_seq = m.read_seq;
   return c;
 }
@@ -84,7 +100,7 @@ LrCommand from_msg(const lgcb::lr_cmd_t& m) {
   LrCommand c;
   c.power_on = m.power_on;
   c.antenna_position = m.antenna_position == 1 ? 1 : 2;
-  c.read_quantity = static_cast<LrQuantity>(m.read_quantity);
+  c.read_quantity = static_cast<LrQuantity>(setting(m.read_quantity, 5, "lr_cmd_t: read_quantity"));
   c.read_seq = m.read_seq;
   return c;
 }

@@ -22,13 +22,14 @@ RrComponent::RrComponent(bus::Bus& b, const RrConfig& cfg, std::uint64_t seed, c
       own_(b, vehicle + "_TRUTH"),
       target_(b, target + "_TRUTH") {
   b.subscribe<lgcb::rr_cmd_t>(vehicle + "_RR_CMD", [this](const lgcb::rr_cmd_t& m) {
-    cmd_ = m;
+    cmd_ = from_msg(m);
+    cmd_t_ns_ = m.t_ns;
   });
 }
 
 void RrComponent::step(std::int64_t) {
   if (cmd_) {
-    rr_.command(from_msg(*cmd_), cmd_->t_ns);
+    rr_.command(*cmd_, cmd_t_ns_);
     cmd_.reset();
   }
   const RrOutput o = rr_.update(from_truth(own_.msg()), from_truth_translation(target_.msg()));
@@ -42,12 +43,15 @@ LrComponent::LrComponent(bus::Bus& b, const LrConfig& cfg, std::uint64_t seed, c
       ch_data_(vehicle + "_LR_DATA"),
       lr_(cfg, seed, lower(vehicle) + ".lr"),
       own_(b, vehicle + "_TRUTH") {
-  b.subscribe<lgcb::lr_cmd_t>(vehicle + "_LR_CMD", [this](const lgcb::lr_cmd_t& m) { cmd_ = m; });
+  b.subscribe<lgcb::lr_cmd_t>(vehicle + "_LR_CMD", [this](const lgcb::lr_cmd_t& m) {
+    cmd_ = from_msg(m);
+    cmd_t_ns_ = m.t_ns;
+  });
 }
 
 void LrComponent::step(std::int64_t) {
   if (cmd_) {
-    lr_.command(from_msg(*cmd_), cmd_->t_ns);
+    lr_.command(*cmd_, cmd_t_ns_);
     cmd_.reset();
   }
   const LrOutput o = lr_.update(from_truth(own_.msg()));

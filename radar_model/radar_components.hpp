@@ -33,7 +33,10 @@ class RrComponent final : public sim::Component {
   std::string name_, ch_antenna_, ch_data_;
   RendezvousRadar rr_;
   sim::Latest<lgcb::truth_state_t> own_, target_;
-  std::optional<lgcb::rr_cmd_t> cmd_;
+  // The last command of the frame, converted where it arrives: a value the radar cannot take is
+  // refused there, as a bad value the bus counts (sim/core/bad_value.hpp).
+  std::optional<RrCommand> cmd_;
+  sim::time_ns cmd_t_ns_ = 0;
 };
 
 class LrComponent final : public sim::Component {
@@ -49,7 +52,8 @@ class LrComponent final : public sim::Component {
   std::string name_, ch_data_;
   LandingRadar lr_;
   sim::Latest<lgcb::truth_state_t> own_;
-  std::optional<lgcb::lr_cmd_t> cmd_;
+  std::optional<LrCommand> cmd_;  // as the RR's
+  sim::time_ns cmd_t_ns_ = 0;
 };
 
 }  // namespace radar

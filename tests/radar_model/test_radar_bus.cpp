@@ -121,3 +121,56 @@ TEST(RadarOnBus, LandingRadarAnswersReadRequestsOnTheBus) {
   const double slant_ft = h / 0.9374036070 / 0.3048;  // Luminary HBEAMNB position 2, x component
   EXPECT_LE(std::abs(data[0].word * 1.079 - slant_ft), 1.079 / 2 + 1e-3);
 }
+
+// fuzz_decode's smoke (2026-12-25): an LEM_LR_CMD of read_quantity -90 was taken as a pending
+// reading, and LandingRadar::read indexed its last-reading table at -90. A command field outside
+// the radar's settings is refused where the command arrives (a bad value, dropped and counted by
+// the bus); the settings themselves convert.
+TEST(RadarCommands, ASettingTheRadarDoesNotHaveIsABadValue) {
+  lgcb::rr_cmd_t rr{};
+  for (int v : {0, 3}) {
+    rr.mode = static_cast<std::int8_t>(v);
+    EXPECT_EQ(static_cast<int>(from_msg(rr).mode), v);
+  }
+  for (int v : {-1, 4}) {
+    rr.mode = static_cast<std::int8_t>(v);
+    EXPECT_THROW(from_msg(rr), bus::BadValue) << "mode " << v;
+  }
+  rr.mode = 0;
+  for (int v : {-1, 3}) {
+    rr.range_scale = static_cast<std::int8_t>(v);
+    EXPECT_THROW(from_msg(rr), bus::BadValue) << "range_scale " << v;
+  }
+  rr.range_scale = 0;
+  for (int v : {-1, 3}) {
+    rr.read_quantity = static_cast<std::int8_t>(v);
+    EXPECT_THROW(from_msg(rr), bus::BadValue) << "rr read_quantity " << v;
+  }
+  lgcb::lr_cmd_t lr{};
+  for (int v : {0, 4}) {
+    lr.read_quantity = static_cast<std::int8_t>(v);
+    EXPECT_EQ(static_cast<int>(from_msg(lr).read_quantity), v);
+  }
+  for (int v : {-90, -1, 5}) {
+    lr.read_quantity = static_cast<std::int8_t>(v);
+    EXPECT_THROW(from_msg(lr), bus::BadValue) << "lr read_quantity " << v;
+  }
+}
+
+TEST(RadarCommands, ABadLandingRadarCommandIsCountedAndTheRunGoesOn) {
+  bus::Bus b("memq://");
+  const long long frames = 3;
+  sim::TruthComponent truth(b, sim::SimConfig{}, 21, sim::kDefaultFrameNs, frames, {});
+  LrConfig cfg;
+  cfg.terrain_file = std::string(LGCB_SOURCE_DIR) + "/scenarios/terrain/flat.obj";
+  LrComponent lr(b, cfg, 21);
+  truth.step(0);
+  b.deliver();
+  lgcb::lr_cmd_t bad{};
+  bad.power_on = true;
+  bad.read_quantity = -90;
+  b.publish("LEM_LR_CMD", bad);
+  EXPECT_NO_THROW(b.deliver());
+  EXPECT_EQ(b.faults().count("LEM_LR_CMD", bus::Fault::bad_value), 1);
+  EXPECT_NO_THROW(lr.step(0));
+}
