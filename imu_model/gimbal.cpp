@@ -51,13 +51,4 @@ GimbalAngles gimbals_from_q_body_to_sm(const Eigen::Quaterniond& q) {
   return g;
 }
 
-double wrap_pi(double a) {
-  constexpr double kPi = 3.14159265358979323846;
-  // Already in (-pi, pi]: remainder would return `a` exactly (its quotient rounds to 0, a tie
-  // at pi going to the even 0), so the common case skips the libm call.
-  if (a > -kPi && a <= kPi) return a;
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
 }  // namespace imu

@@ -17,6 +17,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/core/angles.hpp"
+
 namespace imu {
 
 struct GimbalAngles {
@@ -34,7 +36,6 @@ GimbalAngles gimbals_from_body_to_sm(const Eigen::Matrix3d& c_body_to_sm);
 // The same from a unit quaternion body -> SM (only the five matrix elements needed).
 GimbalAngles gimbals_from_q_body_to_sm(const Eigen::Quaterniond& q_body_to_sm);
 
-// Wraps an angle into (-pi, pi].
-double wrap_pi(double a);
+using sim::wrap_pi;  // (-pi, pi], sim/core/angles.hpp
 
 }  // namespace imu

@@ -5,14 +5,6 @@
 
 namespace radar {
 
-double wrap_pi(double a) {
-  // Already in (-pi, pi]: remainder would return `a` exactly (its quotient rounds to 0, a tie
-  // at pi going to the even 0), so the common case skips the libm call.
-  if (a > -kPi && a <= kPi) return a;
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
 Eigen::Vector3d boresight_navbase(const GimbalAngles& g) {
   const double ss = std::sin(g.shaft_rad), cs = std::cos(g.shaft_rad);
   const double st = std::sin(g.trunnion_rad), ct = std::cos(g.trunnion_rad);

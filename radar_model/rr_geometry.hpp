@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "radar_model/rr_config.hpp"
+#include "sim/core/angles.hpp"
 
 namespace radar {
 
@@ -27,6 +28,6 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 // The radius is capped at the smaller endpoint radius, so a vehicle resting on (or below) the
 // sphere sees exactly its geometric horizon: a target below it is masked.
 bool moon_masks(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius_m);
-double wrap_pi(double a);
+using sim::wrap_pi;  // (-pi, pi], sim/core/angles.hpp
 
 }  // namespace radar

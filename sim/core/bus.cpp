@@ -145,33 +145,23 @@ struct Bus::Impl {
   };
   static constexpr std::size_t kCacheBits = 10, kProbes = 8;
   std::array<Cached, std::size_t{1} << kCacheBits> cache{};
+  // The word of type W at byte `at` of a and of b, equal.
+  template <class W>
+  static bool same_word(const char* a, const char* b, std::size_t at) {
+    W x, y;
+    std::memcpy(&x, a + at, sizeof(W));
+    std::memcpy(&y, b + at, sizeof(W));
+    return x == y;
+  }
+  // Names of n bytes compared as overlapping words, first and last (and the middle one for
+  // 17..24 bytes): no call for a usual channel name.
   static bool same_name(const char* a, const char* b, std::size_t n) {
-    if (n >= 8 && n <= 16) {  // two overlapping 8-byte words: no call for a usual channel name
-      std::uint64_t a0, a1, b0, b1;
-      std::memcpy(&a0, a, 8);
-      std::memcpy(&b0, b, 8);
-      std::memcpy(&a1, a + n - 8, 8);
-      std::memcpy(&b1, b + n - 8, 8);
-      return a0 == b0 && a1 == b1;
-    }
-    if (n >= 4 && n < 8) {  // two overlapping 4-byte words (LEM_CDU, LEM_IMU)
-      std::uint32_t a0, a1, b0, b1;
-      std::memcpy(&a0, a, 4);
-      std::memcpy(&b0, b, 4);
-      std::memcpy(&a1, a + n - 4, 4);
-      std::memcpy(&b1, b + n - 4, 4);
-      return a0 == b0 && a1 == b1;
-    }
-    if (n > 16 && n <= 24) {  // three
-      std::uint64_t a0, a1, a2, b0, b1, b2;
-      std::memcpy(&a0, a, 8);
-      std::memcpy(&b0, b, 8);
-      std::memcpy(&a1, a + 8, 8);
-      std::memcpy(&b1, b + 8, 8);
-      std::memcpy(&a2, a + n - 8, 8);
-      std::memcpy(&b2, b + n - 8, 8);
-      return a0 == b0 && a1 == b1 && a2 == b2;
-    }
+    using W8 = std::uint64_t;
+    using W4 = std::uint32_t;
+    if (n >= 8 && n <= 16) return same_word<W8>(a, b, 0) && same_word<W8>(a, b, n - 8);
+    if (n >= 4 && n < 8) return same_word<W4>(a, b, 0) && same_word<W4>(a, b, n - 4);  // LEM_CDU, LEM_IMU
+    if (n > 16 && n <= 24)
+      return same_word<W8>(a, b, 0) && same_word<W8>(a, b, 8) && same_word<W8>(a, b, n - 8);
     return std::memcmp(a, b, n) == 0;
   }
   static std::size_t home_slot(const std::string& name) {

@@ -51,17 +51,3 @@ TEST(Gimbal, LockFlaggedAtConfiguredAngles) {
   }
 }
 
-// imu::wrap_pi as the radar's: an angle in (-pi, pi] comes back untouched, others as remainder
-// gives them (+ 2 pi at -pi), bit for bit, at 0, at +-pi and either side of them.
-TEST(Gimbal, WrapPiIsRemainderBitForBit) {
-  constexpr double kPiD = 3.14159265358979323846;
-  auto ref = [](double a) {
-    a = std::remainder(a, 2.0 * kPiD);
-    return a <= -kPiD ? a + 2.0 * kPiD : a;
-  };
-  for (double c : {0.0, -0.0, kPiD, -kPiD, 2.0 * kPiD, -2.0 * kPiD, 3.0 * kPiD, -3.0 * kPiD, 1e-300, 100.0, -100.0})
-    for (double a : {c, std::nextafter(c, 1e9), std::nextafter(c, -1e9)}) {
-      EXPECT_EQ(std::signbit(imu::wrap_pi(a)), std::signbit(ref(a))) << a;
-      EXPECT_EQ(imu::wrap_pi(a), ref(a)) << a;
-    }
-}

@@ -82,8 +82,9 @@ TEST(RrMasking, TwoOrbitersAtTheTangentCentralAngle) {
   }
 }
 
-// wrap_pi returns an angle already in (-pi, pi] untouched and is otherwise remainder's result:
-// the same bits as remainder(a, 2 pi) (+ 2 pi at -pi) at 0, at +-pi and either side of them.
+// wrap_pi (sim/core/angles.hpp, the IMU's and the radar's) returns an angle already in
+// (-pi, pi] untouched and is otherwise remainder's result: the same bits as remainder(a, 2 pi)
+// (+ 2 pi at -pi) at 0, at +-pi and either side of them.
 TEST(RrGeometry, WrapPiIsRemainderBitForBit) {
   auto ref = [](double a) {
     a = std::remainder(a, 2.0 * kPi);
