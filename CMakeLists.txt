@@ -28,7 +28,23 @@ add_library(lgcb_warnings INTERFACE)
 target_compile_options(lgcb_warnings INTERFACE -Wall -Wextra $<$<BOOL:${LGCB_WERROR}>:-Werror>)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
+# SUNDIALS: the -O2 build of Debian's own 6.4.1 source that tools/deps/sundials.sh makes (Debian's
+# package is compiled at -O0; the same source optimised gives the same bits, faster), else the
+# package. Both define SUNDIALS::cvode and SUNDIALS::arkode (here over the static archives).
+set(LGCB_SUNDIALS_PREFIX "${CMAKE_SOURCE_DIR}/.deps/sundials" CACHE PATH
+    "Install prefix of tools/deps/sundials.sh's SUNDIALS build (used when present)")
+set(lgcb_sundials_config "${LGCB_SUNDIALS_PREFIX}/lib/cmake/sundials")
+if(EXISTS "${lgcb_sundials_config}/SUNDIALSConfig.cmake")
+  set(SUNDIALS_DIR "${lgcb_sundials_config}" CACHE PATH "SUNDIALS' CMake package" FORCE)
+  find_package(SUNDIALS 6.4.1 EXACT REQUIRED COMPONENTS cvode arkode)
+  message(STATUS "SUNDIALS: the -O2 build in ${LGCB_SUNDIALS_PREFIX}")
+else()
+  if(SUNDIALS_DIR STREQUAL lgcb_sundials_config)
+    unset(SUNDIALS_DIR CACHE)
+  endif()
+  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode)
+  message(STATUS "SUNDIALS: Debian's package (-O0; tools/deps/sundials.sh builds a faster one)")
+endif()
 find_package(assimp 5 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

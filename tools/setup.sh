@@ -44,6 +44,10 @@ if ! "$venv/bin/python" -c "import distributed, sys; sys.exit(distributed.__vers
   "$venv/bin/pip" install -q --disable-pip-version-check "dask[distributed]==$dask_version"
 fi
 
+# SUNDIALS compiled with optimisation, from Debian's source (tools/deps/sundials.sh: why, and
+# why the results are the same).
+bash "$here/tools/deps/sundials.sh"
+
 # udpm on a host with no network needs a multicast route on loopback (root only).
 if [ "$(id -u)" -eq 0 ] && command -v ip >/dev/null; then
   ip link set lo up 2>/dev/null || true
