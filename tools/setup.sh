@@ -4,7 +4,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-debs=(build-essential cmake ninja-build pkg-config
+debs=(build-essential cmake ninja-build pkg-config curl patch
       libeigen3-dev libsundials-dev liblcm-dev liblcm-bin liblcm-java libassimp-dev libglib2.0-dev
       libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       openjdk-17-jdk-headless xvfb libjchart2d-java iproute2 python3-venv

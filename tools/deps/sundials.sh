@@ -10,8 +10,9 @@
 # byte-identical to those built against Debian's library (tools/same-outputs.sh, six scenarios).
 #
 # Debian's five patches touch only CMake files and Fortran tests, none of the C sources; the
-# .orig tarball alone is built. The library and its C headers come from one tree, so the bench
-# never mixes this build's headers with the package's.
+# .orig tarball is built with the bench's own patches (tools/deps/patches: each says why its
+# result is the same bits). The library and its C headers come from one tree, so the bench never
+# mixes this build's headers with the package's.
 #
 # On failure (no network) it says so and returns 0: CMakeLists.txt then uses Debian's package,
 # which gives the same results, slower.
@@ -22,7 +23,8 @@ version="6.4.1+dfsg1"
 tarball="sundials_${version}.orig.tar.xz"
 sha256="c61157f1d4be06c704bea40cb131eb63ba2dada161989071604d0a0959cdf04a"  # from the -3 .dsc
 url="${LGCB_DEBIAN_POOL:-http://deb.debian.org/debian}/pool/main/s/sundials/$tarball"
-stamp="$prefix/.built-$version-O2"
+patches=("$here"/tools/deps/patches/*.patch)
+stamp="$prefix/.built-$version-O2-$(cat "${patches[@]}" | sha256sum | cut -c1-12)"
 
 [ -f "$stamp" ] && exit 0
 
@@ -36,6 +38,9 @@ echo "$sha256  $work/$tarball" | sha256sum -c --quiet - || fail "$tarball does n
 tar -xf "$work/$tarball" -C "$work"
 src="$(find "$work" -mindepth 1 -maxdepth 1 -type d -name 'sundials-*' | head -1)"
 [ -n "$src" ] || fail "no source tree in $tarball"
+for p in "${patches[@]}"; do
+  patch -s -p1 -d "$src" <"$p" || fail "$(basename "$p") does not apply"
+done
 
 # Only what the truth uses: CVODE and ARKODE (each archive carries the serial N_Vector, the dense
 # linear solver and the nonlinear solvers), static and position-independent, double precision and
