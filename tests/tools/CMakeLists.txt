@@ -71,6 +71,14 @@ add_test(NAME fig9_4_ha2_geometry
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_4_ha2_geometry.py --check)
 set_tests_properties(fig9_4_ha2_geometry PROPERTIES PASS_REGULAR_EXPRESSION "H_A2 geometry: ok")
 
+# R-446 Fig. 9.3's alpha_co 6 / INCL 2 phi_2 (52 deg) and Delta V_T (563 fps) (tools/proto/fig9_3_incl_phi2.py,
+# two-body, independent of the bench): the row's printed Delta V1/Delta V2 do not fit its own geometry,
+# and its phi_2 is the least Delta V_T only of a search blind to the LEM's out-of-plane state, which
+# breaks Fig. 9.4's INCL row. The registry's causes for fig9_3.aco6_incl2.phi_2_deg / dvt_fps rest on it.
+add_test(NAME fig9_3_incl_phi2
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_3_incl_phi2.py --check)
+set_tests_properties(fig9_3_incl_phi2 PROPERTIES PASS_REGULAR_EXPRESSION "INCL phi_2: ok" TIMEOUT 300)
+
 # tools/lgc-mc on Dask (a LocalCluster of two workers; a dask scheduler with two workers):
 # montecarlo.json identical to the local pool's, gathered to the client and in a shared
 # directory, a failed run retried once then reported (skipped without dask.distributed).
