@@ -23,6 +23,15 @@ only (numpy), not from the bench's C++:
   consistent covariance study R-446's statistical figures are.
 
 Runs in well under a minute: .venv/bin/python tools/proto/fig7_40_lincov.py
+
+Issue 18, second pass (each flag prints its own study instead of the above; about 15 s each):
+  --last    Fig. 7.40 items 1-2, the last (25 nm) corrections: R-446, the bench and this study, the 95 %
+            range of a 200-run rms, the candidate causes (angle-bias estimation, the 25 nm time, the
+            10 mr pointing, the definition of the number), and the relation R-446's own equations impose
+            (the last correction is a function of the time of the correction before it alone);
+  --fig722  Fig. 7.22 row 1: the distribution of the LGC bench's statistic (a 100-run sum of rms);
+  --cases   Figs. 7.30/7.32 cases 1-14 as single runs (fixed errors, drawn noise: a linear Monte Carlo of
+            the same linear system), R-446's rank in each and the mean rank, independent or one shared draw.
 """
 import numpy as np
 
@@ -269,10 +278,29 @@ def meas_rows(geo, t):
 
 
 def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.3, tc_policy="project",
-        no_correction=False, t_end=None, trace=False):
+        no_correction=False, t_end=None, trace=False, t_final=None, delay_s=0.0, samples=0, rng=None,
+        x0_mean=None, bias_mean=None, angle_true_mr=None, forcing=None, noise_key=None):
     """schedule: 'svc' or a list of fixed times (min), then every 20 min after the last.
 
-    Returns a dict: corrections [(t_s, rms_fps, kind, range_nm)], total, filter quantities."""
+    Returns a dict: corrections [(t_s, rms_fps, kind, range_nm, sqrt(DELV) fps)], total, filter quantities.
+
+    Options added for issue 18 (--last, --fig722, --cases; all off by default, the default output
+    is unchanged):
+      t_final        time of the last (25 nm) correction instead of the nominal 25 nm time geo.t25;
+      delay_s        each midcourse correction flown delay_s after the mark that decided it (C* and
+                     the estimate extrapolated to then; the mark grid is unchanged);
+      samples        a linear Monte Carlo of the same linear system beside the covariance: that many
+                     runs of the truth [dr, dv, b] and the estimate, driven by drawn mark noise and
+                     pointing errors (out["dv"]: one 3 x samples array per correction, fps);
+      x0_mean, bias_mean   fixed (not drawn) injection errors (inertial SI, 6) and angle biases (rad, 2)
+                     added to every sample (a single-run case of Figs. 7.30/7.32);
+      angle_true_mr  the truth's angle noise when it differs from the filter's (cases 8, 14);
+      forcing        g(t): a deterministic 6-vector the truth's relative deviation carries beside
+                     Phi (the LEM-minus-CSM deviation of a mu error or a CSM ephemeris error,
+                     cases 10-12): between t1 and t2 the truth gains g(t2) - Phi g(t1);
+      noise_key      draw each mark's noise (per mark and measurement: range rate, beta, theta) and each
+                     correction's pointing from its own stream keyed by (noise_key, kind, index), so that
+                     sample i sees the same noise in every case (common random numbers across cases)."""
     n = 16
     C = np.zeros((n, n))
     C[:6, :6] = P0_true
@@ -283,17 +311,35 @@ def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.
     X = E0_filter.copy()
     T8 = slice(0, 8)
     S8 = slice(8, 16)
-    out = {"corr": [], "marks": []}
+    out = {"corr": [], "marks": [], "dv": []}
+    Z = None
+    if samples:
+        rng = np.random.default_rng(1) if rng is None else rng
+        Z = np.zeros((n, samples))
+        Lp = np.linalg.cholesky(P0_true + 1e-30 * np.eye(6)) if np.any(P0_true) else np.zeros((6, 6))
+        Z[:6] = Lp @ rng.standard_normal((6, samples))
+        Z[6:8] = st.bias_true * rng.standard_normal((2, samples))
+        if x0_mean is not None:
+            Z[:6] += np.asarray(x0_mean)[:, None]
+        if bias_mean is not None:
+            Z[6:8] += np.asarray(bias_mean)[:, None]
+    r_true = None if angle_true_mr is None else (angle_true_mr * MR)**2
+
+    def normals(shape, *key):
+        if noise_key is None:
+            return rng.standard_normal(shape)
+        return np.random.default_rng([noise_key, *key]).standard_normal(shape)
+    n_mark = 0
     if schedule != "svc":
         fixed = [m * 60.0 for m in schedule]
         while fixed[-1] + 1200.0 < geo.t25:
             fixed.append(fixed[-1] + 1200.0)
         fixed = [f for f in fixed if f < geo.t25]
     t = 0.0
-    t_stop = geo.t25 if t_end is None else t_end
+    t_stop = (geo.t25 if t_final is None else t_final) if t_end is None else t_end
 
     def propagate(t1, t2):
-        nonlocal C, E, X
+        nonlocal C, E, X, Z
         P6 = geo.phi0(t2) @ np.linalg.inv(geo.phi0(t1))
         P8 = np.eye(8)
         P8[:6, :6] = P6
@@ -303,9 +349,13 @@ def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.
         C = A @ C @ A.T
         E = P8 @ E @ P8.T
         X = P6 @ X @ P6.T
+        if Z is not None:
+            Z = A @ Z
+            if forcing is not None:
+                Z[:6] += (forcing(t2) - P6 @ forcing(t1))[:, None]
 
     def correct(tc, kind, project=False):
-        nonlocal C, X
+        nonlocal C, X, Z
         Cs = geo.cstar(tc, project)
         B6 = np.hstack([Cs, -np.eye(3)])
         B = np.zeros((3, 8))
@@ -327,22 +377,38 @@ def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.
         IJB[3:6, :] += B6
         X = IJB @ (X - E[:6, :6]) @ IJB.T + E[:6, :6]
         out["corr"].append((tc, rms / FT, kind, np.linalg.norm(geo.rel(tc)[0]) / NM, np.sqrt(max(delv_f, 0)) / FT))
+        if Z is not None:
+            dv = B @ Z[S8]
+            out["dv"].append(dv / FT)
+            Z = L @ Z
+            if st.point > 0:
+                w = normals(dv.shape, 2, len(out["dv"]))
+                m = np.linalg.norm(dv, axis=0)
+                u = dv / np.where(m > 0, m, 1.0)
+                err = st.point * m * (w - np.sum(w * u, axis=0) * u)
+                Z[3:6] += err
+                Z[11:14] += err
 
+    tm = 0.0  # the last mark's time: marks stay on the interval's grid whatever delay_s is
     while True:
-        tn = t + st.interval
+        tn = tm + st.interval
         if tn >= t_stop:
             propagate(t, t_stop)
             t = t_stop
             break
         propagate(t, tn)
-        t = tn
+        t = tm = tn
+        n_mark += 1
         Hr, Hb, Ht, rdot, _ = meas_rows(geo, t)
         rows = []
         if st.range_rate:
-            rows.append((Hr, (st.rr_pct / 100 * rdot)**2 + st.rr_floor**2))
+            rv = (st.rr_pct / 100 * rdot)**2 + st.rr_floor**2
+            rows.append((Hr, rv, rv, 0))
         if st.angles:
-            rows += [(Hb, (st.angle_mr * MR)**2), (Ht, (st.angle_mr * MR)**2)]
-        for H, Rv in rows:
+            ra = (st.angle_mr * MR)**2
+            rt = ra if r_true is None else r_true
+            rows += [(Hb, ra, rt, 1), (Ht, ra, rt, 2)]
+        for H, Rv, Rt, jrow in rows:
             s = H @ E @ H + Rv
             K = E @ H / s
             E = E - np.outer(K, H @ E)
@@ -350,7 +416,10 @@ def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.
             G[S8, T8] += np.outer(K, H)
             G[S8, S8] -= np.outer(K, H)
             C = G @ C @ G.T
-            C[S8, S8] += np.outer(K, K) * Rv
+            C[S8, S8] += np.outer(K, K) * Rt
+            if Z is not None:
+                Z = G @ Z
+                Z[S8] += np.outer(K, np.sqrt(Rt) * normals(Z.shape[1], 1, n_mark, jrow))
         Cs = geo.cstar(t)
         B6 = np.hstack([Cs, -np.eye(3)])
         delu = np.trace(B6 @ E[:6, :6] @ B6.T)
@@ -361,15 +430,23 @@ def run(geo, schedule, P0_true, E0_filter, st=Setting(), band_deg=20.0, ratio=0.
         ratio_now = np.sqrt(delu / delv) if delv > 0 else np.inf
         in_band = abs(geo.to_go_deg(t) - 180.0) < band_deg
         out["marks"].append((t, ratio_now, np.sqrt(max(delu, 0)) / FT, np.sqrt(max(delv, 0)) / FT, rms_now, in_band))
+        if trace:
+            out.setdefault("E_marks", []).append((t, E.copy()))
         if no_correction:
             continue
+        fire, kind, proj = False, None, False
         if schedule == "svc":
             if not in_band and delv > 0 and ratio_now < ratio:
-                correct(t, "svc")
+                fire, kind = True, "svc"
         else:
             if fixed and t >= fixed[0] - 1e-6:
                 fixed.pop(0)
-                correct(t, "tc", project=(in_band and tc_policy == "project"))
+                fire, kind, proj = True, "tc", (in_band and tc_policy == "project")
+        if fire:
+            if delay_s > 0:
+                propagate(t, t + delay_s)
+                t = t + delay_s
+            correct(t, kind, project=proj)
     # the last correction at 25 nm (or the state at t_end)
     Cs = geo.cstar(t)
     B = np.zeros((3, 8))
@@ -446,6 +523,349 @@ BENCH = {  # the bench's Monte Carlo (200 draws), docs/lgc-rendezvous.md "Result
 
 def row(res):
     return [c[1] for c in res["corr"]]
+
+
+# ---------------------------------------------------------------- issue 18, second pass (flags)
+# --last    Fig. 7.40 items 1-2: the last (25 nm) corrections against R-446's, and the candidate causes
+# --fig722  Fig. 7.22 row 1: the distribution of a 100-run "sum of per-correction rms" (the LGC bench's statistic)
+# --cases   Figs. 7.30/7.32 cases 1-2, 4-14: single runs (fixed errors) as distributions, R-446's rank in each
+BENCH_LAST = {  # tests/acceptance/disagreements.yaml "measured" (200 draws), or docs (reproduced rows)
+    ("item1", "svc"): (5.6, "reproduced"), ("item1", (5, 20)): (7.2, "reproduced"),
+    ("item1", (10, 25)): (4.558413002, "fig7_40.item1_TC_10_25.last_rms"),
+    ("item2", "svc"): (2.903197446, "fig7_40.item2_SVC.last_rms"),
+    ("item2", (5, 20)): (5.668891849, "fig7_40.item2_TC_5_20.last_rms"),
+    ("item2", (10, 25)): (3.316227756, "fig7_40.item2_TC_10_25.last_rms"),
+}
+LAST_ROWS = [("item1", "svc"), ("item1", (5, 20)), ("item1", (10, 25)),
+             ("item2", "svc"), ("item2", (5, 20)), ("item2", (10, 25))]
+
+
+def _label(sch):
+    return "SVC" if sch == "svc" else "TC " + "/".join(map(str, sch))
+
+
+def _r446_row(k, sch):
+    return R446[k][sch] if sch != "svc" else R446[k][sch][1]
+
+
+def _sched(sch):
+    return "svc" if sch == "svc" else list(sch)
+
+
+def rms_sampling(S_fps2, n_runs, reps=4000, rng=None):
+    """2.5 / 50 / 97.5 % of the rms of n_runs draws of a zero-mean Gaussian 3-vector of covariance S."""
+    rng = np.random.default_rng(11) if rng is None else rng
+    Lc = np.linalg.cholesky(S_fps2 + 1e-12 * np.eye(3))
+    x = rng.standard_normal((reps, n_runs, 3)) @ Lc.T
+    r = np.sqrt(np.mean(np.sum(x**2, axis=2), axis=1))
+    return np.percentile(r, [2.5, 50, 97.5])
+
+
+def info_curve(geo, st=Setting(), t_final=None):
+    """F(t) = tr B25 Phi(t25, t) E(t) Phi^T B25^T (fps^2) at each mark: what the aim-relevant uncertainty
+    at 25 nm would be if tracking stopped at t. By R-446's own equations (Figs. 7.11, 7.13: E is not
+    changed by a correction, X = (I + JB)(X' - E)(I + JB)^T + E, and B(t25) Phi(t25, t2) (I + J B(t2)) = 0
+    for a fixed-T_A retarget), sqrt(DELV) at 25 nm after a correction at t2 is sqrt(F(t2) - F(t25)) plus
+    the 10 mr pointing term: a function of t2 alone, whatever came before."""
+    P = to_inertial(fig7_27(), geo)
+    tf = geo.t25 if t_final is None else t_final
+    res = run(geo, "svc", P, P, st, no_correction=True, t_end=tf, trace=True)
+    Bf = np.hstack([geo.cstar(tf), -np.eye(3)])
+    Ef = res["E"][:6, :6]
+    F25 = np.trace(Bf @ Ef @ Bf.T) / FT**2
+    F = {}
+    for t, E in res["E_marks"]:
+        Ph = geo.phi0(tf) @ np.linalg.inv(geo.phi0(t))
+        M = Ph @ E[:6, :6] @ Ph.T
+        F[round(t)] = np.trace(Bf @ M @ Bf.T) / FT**2
+    return F, F25
+
+
+def last_study():
+    G = geometries()
+    P = {k: to_inertial(fig7_27(), G[k]) for k in ("item1", "item2")}
+    print("== (L1) Fig. 7.40 items 1-2, the last (25 nm) correction: R-446 | bench | this study ==")
+    print("   study: the consistent covariance study (Fig. 7.27 truth = filter, bias states, 10 mr pointing),")
+    print("   its 95 % range for an rms of 200 draws (the bench's statistic), and R-446's value against it")
+    base = {}
+    for k, sch in LAST_ROWS:
+        g = G[k]
+        r = run(g, _sched(sch), P[k], P[k])
+        base[(k, sch)] = r
+        lo, med, hi = rms_sampling(r["final_cov_fps2"], 200)
+        b, bid = BENCH_LAST[(k, sch)]
+        r446 = _r446_row(k, sch)[-1]
+        print(f"  {k} {_label(sch):9s} R-446 {r446:4.1f} | bench {b:6.3f} ({bid}) | study {r['corr'][-1][1]:5.2f} "
+              f"(sqrt DELV {r['corr'][-1][4]:5.2f}), 200-run rms 95 % [{lo:4.2f}, {hi:4.2f}]: bench "
+              f"{'inside' if lo <= b <= hi else 'OUTSIDE'}, R-446 {'inside' if lo <= r446 <= hi else 'OUTSIDE'}"
+              f" ({100 * (r446 / r['corr'][-1][1] - 1):+.0f} %); earlier {', '.join(f'{c[1]:.1f}' for c in r['corr'][:-1])}"
+              f" against R-446 {', '.join(map(str, _r446_row(k, sch)[:-1]))}")
+
+    print("\n== (L2) The last correction depends only on the time t2 of the correction before it ==")
+    print("   (R-446's own equations, see info_curve): the study's sqrt(F(t2) - F(t25)) against rows with other first")
+    print("   corrections, and the increments F(a) - F(b) (fps^2) R-446's rounded rows imply against the study's")
+    for k, t2s, pts in (("item1", (20, 23, 25), {20: 6.6, 23: 5.5, 25: 3.8}),
+                        ("item2", (20, 25, 26), {20: 4.7, 25: 2.4, 26: 2.5})):
+        g = G[k]
+        F, F25 = info_curve(g)
+        cells = []
+        for m in t2s:
+            alt = run(g, [5, m] if m != 5 else [5], P[k], P[k]) if m > 10 else None
+            alt2 = run(g, [10, m], P[k], P[k]) if m > 10 else None
+            cells.append(f"t2 {m} min: sqrt(F - F25) {np.sqrt(F[m * 60] - F25):4.2f}, TC 5/{m} last "
+                         f"{alt['corr'][-1][1]:4.2f}, TC 10/{m} last {alt2['corr'][-1][1]:4.2f}, R-446 {pts[m]}")
+        print(f"  {k} (25 nm at {g.t25:.0f} s): " + "; ".join(cells))
+        for a, b_ in zip(t2s[:-1], t2s[1:]):
+            ra_lo, ra_hi = pts[a] - 0.05, pts[a] + 0.05
+            rb_lo, rb_hi = pts[b_] - 0.05, pts[b_] + 0.05
+            print(f"     F({a} min) - F({b_} min): R-446 {pts[a]**2 - pts[b_]**2:6.2f} "
+                  f"[{ra_lo**2 - rb_hi**2:6.2f}, {ra_hi**2 - rb_lo**2:6.2f} with its rounding] | study "
+                  f"{F[a * 60] - F[b_ * 60]:6.2f}   (must be >= 0: tracking only adds information)")
+        m = t2s[-1]
+        print(f"     F({m} min) - F(25 nm): R-446 {pts[m]**2:6.2f} | study {F[m * 60] - F25:6.2f}")
+
+    print("\n== (L3) Candidate causes, each row's three corrections (R-446 | study under the candidate) ==")
+
+    def rows_under(label, **kw):
+        print(f"  {label}")
+        for k, sch in LAST_ROWS:
+            g = G[k]
+            st = kw.get("st", Setting())
+            extra = {kk: v for kk, v in kw.items() if kk not in ("st", "dt25")}
+            if "dt25" in kw:
+                extra["t_final"] = g.t25 + kw["dt25"]
+            r = run(g, _sched(sch), P[k], P[k], st, **extra)
+            print(f"     {k} {_label(sch):9s} R-446 {_r446_row(k, sch)} | {fmt(r)}")
+
+    rows_under("(a) angle biases: no bias states (biases zero, not estimated)", st=Setting(bias_prior_mr=1e-6))
+    for bp in (5.0, 2.0, 1.0):
+        rows_under(f"(a) angle biases: prior and actual {bp} mr (Fig. 7.27: 10 mr)", st=Setting(bias_prior_mr=bp))
+    rows_under("(a) angle biases: filter prior 10 mr, actual bias 5 mr (Fig. 7.27's 'actual' column)",
+               st=Setting(bias_true_mr=5.0))
+    rows_under("(b) the 25 nm point 15 s earlier (item 1: 2049 s, R-446's 2050)", dt25=-15.0)
+    print("  (b) how much earlier the last correction would have to come to give R-446's value:")
+    for k, sch in LAST_ROWS:
+        g = G[k]
+        target = _r446_row(k, sch)[-1]
+        a, b_ = -400.0, 0.0
+        f = lambda d: run(g, _sched(sch), P[k], P[k], t_final=g.t25 + d)["corr"][-1][1] - target
+        if f(a) > 0:
+            print(f"     {k} {_label(sch):9s}: more than 400 s")
+            continue
+        for _ in range(18):
+            mdl = 0.5 * (a + b_)
+            if f(mdl) > 0:
+                b_ = mdl
+            else:
+                a = mdl
+        d = 0.5 * (a + b_)
+        print(f"     {k} {_label(sch):9s}: {d:+6.0f} s (at {np.linalg.norm(g.rel(g.t25 + d)[0]) / NM:4.1f} nm)")
+    rows_under("(c) no pointing error (0 mr)", st=Setting(point_mr=0.0))
+    rows_under("(c) pointing error 20 mr", st=Setting(point_mr=20.0))
+    print("  (d) the definition of the last correction's number (study, 25 nm), R-446 in brackets:")
+    for k, sch in LAST_ROWS:
+        g = G[k]
+        r = base[(k, sch)]
+        S = r["final_cov_fps2"]
+        t = g.t25
+        Ph = g.phi0(g.TA) @ np.linalg.inv(g.phi0(t))
+        rl, vl = g.lem(g.TA)
+        rc, vc = g.csm(g.TA)
+        D = np.linalg.solve(Ph[:3, 3:], vc - vl)  # d(Delta V)/d(T_A) with the aim point moving with the CSM
+        Pp = np.eye(3) - np.outer(D, D) / (D @ D)
+        # the true required correction B x (truth, before the last correction), not the estimate
+        C = run(g, _sched(sch), P[k], P[k], t_end=t)["C"]
+        B = np.zeros((3, 8))
+        B[:, :6] = np.hstack([g.cstar(t), -np.eye(3)])
+        true_req = np.sqrt(np.trace(B @ C[:8, :8] @ B.T)) / FT
+        # the same algebra: B(t25) Phi(t25, t2) (I + J B(t2)) for the row's correction before 25 nm
+        t2 = r["corr"][-2][0]
+        B2 = np.hstack([g.cstar(t2), -np.eye(3)])
+        IJB = np.eye(6)
+        IJB[3:6, :] += B2
+        Bf = np.hstack([g.cstar(t), -np.eye(3)])
+        Pt = g.phi0(t) @ np.linalg.inv(g.phi0(t2))
+        null = np.abs(Bf @ Pt @ IJB).max() / np.abs(Bf @ Pt).max()
+        print(f"     {k} {_label(sch):9s} [{_r446_row(k, sch)[-1]}] rms {r['corr'][-1][1]:4.2f}; sqrt(DELV) "
+              f"{r['corr'][-1][4]:4.2f}; mean |dV| {mean_norm(S):4.2f}; free arrival time (the component "
+              f"along d dV / d T_A removed) {np.sqrt(np.trace(Pp @ S @ Pp)):4.2f}; the true required correction "
+              f"{true_req:4.2f}; |B25 Phi (I + J B2)| / |B25 Phi| {null:.1e}")
+    print("     the first corrections under 'mean |dV|' (R-446 prints rms for them, the study's rms match):")
+    for k, sch in LAST_ROWS[:1] + LAST_ROWS[3:4]:
+        g = G[k]
+        r = run(g, _sched(sch), P[k], P[k], samples=20000)
+        print(f"     {k} {_label(sch):9s} R-446 {_r446_row(k, sch)} | rms "
+              + ", ".join(f"{np.sqrt(np.mean(np.sum(d**2, axis=0))):.1f}" for d in r["dv"]) + " | mean |dV| "
+              + ", ".join(f"{np.mean(np.linalg.norm(d, axis=0)):.1f}" for d in r["dv"]))
+
+
+def fig722_study(reps=1000, n_runs=100):
+    G = geometries()
+    g = G["item1"]
+    P = to_inertial(fig7_27(), g)
+    print("== (F1) Fig. 7.22 row 1 (0.33 %, 1 mr, SVC; item 1 geometry) ==")
+    r0 = run(g, "svc", P, P)
+    r4 = run(g, "svc", P, P, delay_s=4.0)
+    print(f"  covariance study: {fmt(r0)}  (R-446 540 s 13.8, 1380 s 7.7, 2050 s 5.5; sum 27.0)")
+    print(f"  each correction flown 4 s after its mark (the LGC's decision in its own job): {fmt(r4)} "
+          f"(sum {r4['total']:.2f} against {r0['total']:.2f})")
+    r = run(g, "svc", P, P, samples=reps * n_runs, rng=np.random.default_rng(722))
+    dv = [d.reshape(3, reps, n_runs) for d in r["dv"]]
+    per = np.array([np.sqrt(np.mean(np.sum(d**2, axis=0), axis=1)) for d in dv])  # (n_corr, reps)
+    s = per.sum(axis=0)
+    q = np.percentile(s, [2.5, 50, 97.5])
+    print(f"  linear Monte Carlo, {reps} sets of {n_runs} runs: the sum of the per-correction rms of a set: "
+          f"median {q[1]:.2f}, 95 % [{q[0]:.2f}, {q[2]:.2f}] fps; per correction medians "
+          + ", ".join(f"{np.median(p):.2f} [{np.percentile(p, 2.5):.2f}, {np.percentile(p, 97.5):.2f}]" for p in per))
+    for lab, v in (("R-446's 27.0", 27.0), ("the LGC bench with the shadow decision 28.71", 28.71),
+                   ("the LGC bench now 29.22", 29.2155)):
+        print(f"    {lab}: {100 * np.mean(s < v):5.1f} % of the sets are below it")
+    # the registry's check fails when R-446's 27.0 is below the set's bootstrap interval; the bench's interval
+    # reached 2.04 fps below its sum (29.2155 - 27.1750): the sets whose sum exceeds 27.0 + 2.04
+    print(f"    sets whose sum exceeds 27.0 + 2.04 (R-446 below a bootstrap interval as wide as the bench's): "
+          f"{100 * np.mean(s > 29.04):.1f} %")
+    print(f"    the bench's per-correction rms 14.9 / 8.7 / 5.6 fps: at the "
+          + ", ".join(f"{100 * np.mean(p < v):.0f}" for p, v in zip(per, (14.9, 8.7, 5.6))) + " % points of the sets")
+
+
+R446_CASES = {  # Figs. 7.30 / 7.32: n, total Delta V (fps); the bench's median [95 %] and rank (LastTest log)
+    1: (3, 27.0, "27.9 [22.9, 36.8]", 0.41), 2: (3, 13.4, "11.3 [3.4, 24.1]", 0.72), 3: (3, 90.4, "118.0 [100.7, 139.3]", None),
+    4: (3, 30.6, "29.1 [23.2, 40.2]", 0.64), 5: (3, 78.0, "73.2 [66.8, 80.3]", 0.87), 6: (3, 80.0, "72.5 [65.0, 79.4]", 0.99),
+    7: (4, 60.6, "34.4 [23.3, 63.4]", 0.97), 8: (3, 43.7, "42.0 [27.5, 70.9]", 0.55), 9: (3, 28.3, "27.9 [23.0, 37.0]", 0.51),
+    10: (3, 32.0, "30.2 [25.0, 37.9]", 0.67), 11: (3, 51.3, "48.6 [42.9, 63.4]", 0.64), 12: (3, 54.8, "50.0 [44.5, 64.0]", 0.82),
+    13: (3, 53.4, "37.3 [30.0, 53.8]", 0.97), 14: (3, 96.1, "54.2 [34.5, 101.8]", 0.96),
+}
+
+
+def case_setup(geo, case):
+    """Fig. 7.27's standard run and the case's change (readings as in docs/lgc-rendezvous.md, 'Readings of the
+    case text': errors on the LEM's local axes at injection, all positive; actual bias 5 mr on both angles).
+    Z is the sign the bench reads from case 1's uncorrected miss (8.44 nm, R-446 8.4; the other sign gives
+    9.00, section (c) of the default output), here and on the CSM's axes (cases 11-12: 15.72 / 16.07 nm,
+    the bench's, R-446 16.1 / 16.4)."""
+    T = geo.local_axes()
+    T[:, 2] *= -1.0
+    x0 = np.concatenate([T @ (np.array([2580.0, 1810.0, 2730.0]) * FT), T @ (np.array([3.5, 6.5, 6.6]) * FT)])
+    P = to_inertial(fig7_27(), geo)
+    kw = dict(E0=P, x0=x0, bias=np.array([5.0, 5.0]) * MR, st=dict(bias_true_mr=0.0), angle_true=None, forcing=None)
+    if case == 2:
+        kw["x0"] = 0 * x0
+    if case == 3:
+        kw["bias"] = np.array([15.0, 15.0]) * MR
+        kw["st"]["bias_prior_mr"] = 1e-6
+    if case in (4, 6):
+        kw["bias"] = np.array([30.0, 30.0]) * MR
+    if case in (5, 6):
+        kw["x0"] = 3 * x0
+    if case == 7:
+        kw["E0"] = 10 * P
+    if case == 8:
+        kw["angle_true"] = 3.0
+    if case == 9:
+        kw["st"]["point_mr"] = 0.0
+    if case in (13, 14):
+        kw["st"].update(range_rate=False, bias_prior_mr=1.0)
+        kw["bias"] = np.array([1.0, 1.0]) * MR
+    if case == 14:
+        kw["angle_true"] = 3.0
+    if case in (10, 11, 12):
+        rc0, vc0 = geo.csm(0.0)
+        up = rc0 / np.linalg.norm(rc0)
+        z = np.cross(rc0, vc0)
+        z /= np.linalg.norm(z)
+        Tc = np.column_stack([np.cross(z, up), up, -z])
+        dc = np.zeros(6)
+        if case in (11, 12):  # the actual CSM minus the LGC's ephemeris at injection, CSM local axes
+            dc = np.concatenate([Tc @ (np.array([-8700.0, -790.0, -1750.0]) * FT), Tc @ (np.array([-0.7, -7.6, -2.9]) * FT)])
+        mu_t = MU * (0.999 if case in (10, 12) else 1.0)
+        cache = {}
+
+        def g_eff(t):
+            key = round(t, 6)
+            if key not in cache:
+                rl, vl = kepler(geo.r0, geo.v0, t, mu_t)
+                rl0, vl0 = kepler(geo.r0, geo.v0, t)
+                rcm, vcm = kepler(rc0 + dc[:3], vc0 + dc[3:], t, mu_t)
+                rcn, vcn = kepler(rc0, vc0, t)
+                # the LEM's deviation minus the CSM's: what the relative measurements see
+                cache[key] = np.concatenate([(rl - rl0) - (rcm - rcn), (vl - vl0) - (vcm - vcn)])
+            return cache[key]
+        kw["forcing"] = g_eff
+        kw["x0"] = x0 + g_eff(0.0)  # d(0) = x0 - dc(0)
+    return kw
+
+
+def cases_study(samples=4000):
+    G = geometries()
+    g = G["item1"]
+    print("== (C) Figs. 7.30/7.32 single runs: fixed injection errors and biases, drawn mark noise and pointing ==")
+    print("   a linear Monte Carlo of the study (the last correction at the nominal 25 nm time); total = sum |dV|")
+    print("   (every case draws sample i's mark noise and pointing from the same keyed streams: common random numbers)")
+    ranks, ranks_bench, tots = [], [], []
+    for case in range(1, 15):
+        kw = case_setup(g, case)
+        st = Setting(**kw["st"])
+        r = run(g, "svc", np.zeros((6, 6)), kw["E0"], st, samples=samples, rng=np.random.default_rng(730 + case),
+                x0_mean=kw["x0"], bias_mean=kw["bias"], angle_true_mr=kw["angle_true"], forcing=kw["forcing"],
+                noise_key=730)
+        tot = sum(np.linalg.norm(d, axis=0) for d in r["dv"])
+        n, r446, bench, rb = R446_CASES[case]
+        rank = np.mean(tot < r446)
+        q = np.percentile(tot, [2.5, 50, 97.5])
+        times = "/".join(f"{c[0]:.0f}" for c in r["corr"])
+        tag = "" if case != 3 else "  (not in the mean rank)"
+        print(f"  case {case:2d}: {len(r['corr'])} corrections ({times} s), total median {q[1]:5.1f} [{q[0]:5.1f}, "
+              f"{q[2]:5.1f}], mean {tot.mean():5.1f} | R-446 {n}, {r446:5.1f}: rank {rank:4.2f} | bench {bench}"
+              + (f", rank {rb:.2f}" if rb is not None else "") + tag)
+        if case != 3:
+            ranks.append(rank)
+            ranks_bench.append(rb)
+            tots.append(tot)
+    m = np.mean(ranks)
+    print(f"  mean rank of R-446's total over cases 1-2, 4-14: study {m:.3f}, bench {np.mean(ranks_bench):.3f} "
+          f"(0.5 +/- {1.96 / np.sqrt(12) / np.sqrt(len(ranks)):.3f} if R-446's runs were draws of these "
+          f"distributions); above the study's median in {sum(x > 0.5 for x in ranks)} of {len(ranks)}")
+    # the caveat: if R-446 flew every case with one noise draw, sample i of every case is that draw
+    tots = np.array(tots)
+    own = np.array([[np.mean(tc < tc[i]) for i in range(tots.shape[1])] for tc in tots])  # (case, sample)
+    mr = own.mean(axis=0)
+    q = np.percentile(mr, [2.5, 97.5])
+    print(f"  mean rank if R-446's 13 runs shared one noise draw (sample i of every case): 95 % [{q[0]:.3f}, {q[1]:.3f}]; "
+          f"{100 * np.mean(mr >= m):.1f} % of the draws reach the study's {m:.3f}, {100 * np.mean(mr >= 0.748):.1f} % the bench's 0.748")
+    sel = [i for i, c in enumerate([c for c in range(1, 15) if c != 3]) if c not in (7, 13, 14)]
+    ms = np.mean([ranks[i] for i in sel])
+    print(f"  without cases 7, 13, 14 (ranks {ranks[5]:.2f}, {ranks[11]:.2f}, {ranks[12]:.2f}): mean rank {ms:.3f} "
+          f"(0.5 +/- {1.96 / np.sqrt(12) / np.sqrt(len(sel)):.3f} for {len(sel)} cases)")
+    # linearity at 3 x the errors: the correction at 540 s with perfect knowledge, Newton shooting on conics
+    def shoot(r, v, t):
+        vv = v.copy()
+        for _ in range(30):
+            e = kepler(r, vv, g.TA - t)[0] - g.rA
+            if np.linalg.norm(e) < 1e-4:
+                break
+            vv = vv - np.linalg.solve(stm(r, vv, g.TA - t)[:3, 3:], e)
+        return vv
+    x1 = case_setup(g, 1)["x0"]
+    cells = []
+    for s_ in (1.0, 3.0):
+        rt, vt = kepler(g.r0 + s_ * x1[:3], g.v0 + s_ * x1[3:], 540.0)
+        lin = np.hstack([g.cstar(540.0), -np.eye(3)]) @ (g.phi0(540.0) @ (s_ * x1))
+        cells.append(f"x{s_:.0f}: nonlinear {np.linalg.norm(shoot(rt, vt, 540.0) - vt) / FT:.2f}, linear {np.linalg.norm(lin) / FT:.2f} fps")
+    print("  the 540 s correction with perfect knowledge of the case-1 errors: " + "; ".join(cells))
+    kw = case_setup(g, 7)
+    r = run(g, "svc", np.zeros((6, 6)), 10 * kw["E0"], Setting(**kw["st"]), samples=samples,
+            x0_mean=kw["x0"], bias_mean=kw["bias"], noise_key=730)
+    tot = sum(np.linalg.norm(d, axis=0) for d in r["dv"])
+    print(f"  case 7 read as sigmas x 10 ((E_LEM)_0 x 100): {len(r['corr'])} corrections "
+          f"({'/'.join(f'{c[0]:.0f}' for c in r['corr'])} s), total median {np.median(tot):.1f} "
+          f"[{np.percentile(tot, 2.5):.1f}, {np.percentile(tot, 97.5):.1f}], R-446 4 corrections, 60.6: rank {np.mean(tot < 60.6):.2f}")
+    print("  Fig. 7.24's statistical row for case 13's tracking (angles only, 1 mr; R-446 840, 1440, 2052 s: "
+          "17.7, 9.9, 6.7, sum 34.3):")
+    P = to_inertial(fig7_27(), g)
+    r = run(g, "svc", P, P, Setting(range_rate=False))
+    print(f"    study, Fig. 7.27's bias prior 10 mr: {fmt(r)}")
+    r = run(g, "svc", P, P, Setting(range_rate=False, bias_prior_mr=1.0))
+    print(f"    study, case 13's bias prior 1 mr: {fmt(r)}")
 
 
 def main():
@@ -629,4 +1049,10 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+    flags = [a for a in sys.argv[1:] if a.startswith("--")]
+    np.set_printoptions(precision=3, suppress=True, linewidth=140)
+    if not flags:
+        main()
+    for f in flags:
+        {"--last": last_study, "--fig722": fig722_study, "--cases": cases_study}[f]()
