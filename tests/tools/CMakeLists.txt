@@ -79,6 +79,14 @@ add_test(NAME fig9_3_incl_phi2
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_3_incl_phi2.py --check)
 set_tests_properties(fig9_3_incl_phi2 PROPERTIES PASS_REGULAR_EXPRESSION "INCL phi_2: ok" TIMEOUT 300)
 
+# R-446 Fig. 7.40 items 1-5 and Fig. 7.23 (tools/proto/fig7_40_lincov.py, an independent linear-covariance
+# study): it gives the bench's rows from Fig. 7.27's covariance, R-446's items 1-2 last corrections
+# outside its 200-run range, and D-2's tracking floor above R-446's late corrections. The registry's
+# causes for fig7_40.item1/2 last_rms and the D-8/D-2 entries rest on it.
+add_test(NAME fig7_40_lincov
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig7_40_lincov.py --check)
+set_tests_properties(fig7_40_lincov PROPERTIES PASS_REGULAR_EXPRESSION "fig7_40 lincov: ok" TIMEOUT 300)
+
 # tools/lgc-mc on Dask (a LocalCluster of two workers; a dask scheduler with two workers):
 # montecarlo.json identical to the local pool's, gathered to the client and in a shared
 # directory, a failed run retried once then reported (skipped without dask.distributed).

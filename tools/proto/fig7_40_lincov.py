@@ -1048,6 +1048,46 @@ def main():
             print(f"    {lab}, s = {s_} (almost no injection error): {fmt(r)}")
 
 
+def check():
+    """The claims the registry's causes rest on (ctest fig7_40_lincov): prints 'fig7_40 lincov: ok' or fails."""
+    G = geometries()
+    bad = []
+    # (1) The method: with Fig. 7.27's covariance (truth = filter) every correction of items 1-2 and of
+    # D-8's and D-2's SVC rows comes within 1.2 fps of the bench's 200-draw rms, an independent
+    # implementation (two-body conics, textbook Kalman filter) of the same R-446 statement. 1.2 fps is
+    # the sampling of a 200-draw rms of a 14-20 fps correction (its 95 % half-width, ~1.96 / sqrt(400),
+    # is 10 %: 1.4-2 fps); the largest difference found is 0.5 fps.
+    for k in ("item1", "item2", "D8", "D2"):
+        P = to_inertial(fig7_27(), G[k])
+        for sch, bench in BENCH[k].items():
+            if k in ("D8", "D2") and sch != "svc":
+                continue
+            study = row(run(G[k], _sched(sch), P, P))
+            if len(study) != len(bench) or max(abs(a - b) for a, b in zip(study, bench)) > 1.2:
+                bad.append(f"{k} {_label(sch)}: study {[round(x, 1) for x in study]} bench {bench}")
+    # (2) Items 1-2's last corrections: R-446's value outside the study's 95 % range of a 200-run rms, ours inside.
+    for k, sch in LAST_ROWS:
+        if BENCH_LAST[(k, sch)][1] == "reproduced":
+            continue
+        P = to_inertial(fig7_27(), G[k])
+        r = run(G[k], _sched(sch), P, P)
+        lo, _, hi = rms_sampling(r["final_cov_fps2"], 200)
+        b, r446 = BENCH_LAST[(k, sch)][0], _r446_row(k, sch)[-1]
+        if not (lo <= b <= hi) or lo <= r446 <= hi:
+            bad.append(f"{k} {_label(sch)} last: range [{lo:.2f}, {hi:.2f}] bench {b:.2f} R-446 {r446}")
+    # (3) D-2's tracking floor: with almost no injection error (0.05 x Fig. 7.27's sigmas) the 60-min
+    # and 25 nm corrections of TC 10/25/40/60 stay above R-446's 0.6 and 1.2 fps.
+    g = G["D2"]
+    P = to_inertial(fig7_27(0.05), g)
+    floor = row(run(g, [10, 25, 40, 60], P, P, Setting(bias_prior_mr=10.0)))
+    if not (floor[3] > 0.6 and floor[4] > 1.2):
+        bad.append(f"D-2 floor: {[round(x, 2) for x in floor]} against R-446's 0.6 and 1.2 fps")
+    for b in bad:
+        print("  FAILS:", b)
+    print("fig7_40 lincov: " + ("ok" if not bad else f"{len(bad)} claims do not hold"))
+    return not bad
+
+
 if __name__ == "__main__":
     import sys
     flags = [a for a in sys.argv[1:] if a.startswith("--")]
@@ -1055,4 +1095,6 @@ if __name__ == "__main__":
     if not flags:
         main()
     for f in flags:
+        if f == "--check":
+            sys.exit(0 if check() else 1)
         {"--last": last_study, "--fig722": fig722_study, "--cases": cases_study}[f]()
