@@ -3,10 +3,12 @@
 // time in (issue 19 item 1, docs/montecarlo.md "Speed of one run"): N_VLinearSum, N_VScale and
 // N_VLinearCombination on a serial vector.
 //
-// Why: Debian's SUNDIALS 6.4.1 is built without optimisation, so its serial kernels spill every
-// loop variable to the stack (about 25 instructions an element), and CVodeGetDky's interpolation
-// of each frame's state (q + 1 Nordsieck columns, up to 13) went through one N_VLinearSum per
-// column. These do the same IEEE operations on each element, in the same order, with the same
+// Why: CVodeGetDky's interpolation of each frame's state (q + 1 Nordsieck columns, up to 13) goes
+// through SUNDIALS' generic N_VLinearCombination, one N_VLinearSum per column with the partial sums
+// stored between them; here the columns are summed in registers. Against Debian's package, which
+// is built without optimisation (its kernels spill every loop variable to the stack, about 25
+// instructions an element), all three also stand in for the -O0 kernels; tools/deps/sundials.sh's
+// -O2 build is the default now. These do the same IEEE operations on each element, in the same order, with the same
 // special cases (a coefficient of +-1, a == b, a == -b, the output aliasing an input) as
 // nvector_serial's N_VLinearSum_Serial / N_VScale_Serial and the generic N_VLinearCombination
 // fallback (N_VScale of the first column, then N_VLinearSum of each next one into the sum), so

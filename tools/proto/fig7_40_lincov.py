@@ -33,6 +33,9 @@ Issue 18, second pass (each flag prints its own study instead of the above; abou
   --cases   Figs. 7.30/7.32 cases 1-14 as single runs (fixed errors, drawn noise: a linear Monte Carlo of
             the same linear system), R-446's rank in each and the mean rank, independent or one shared draw.
 """
+import os
+import sys
+
 import numpy as np
 
 FT = 0.3048
@@ -45,42 +48,10 @@ DEG = np.pi / 180.0
 
 
 # ---------------------------------------------------------------- two-body (universal variables)
-def stumpff(z):
-    if z > 1e-8:
-        s = np.sqrt(z)
-        return (1 - np.cos(s)) / z, (s - np.sin(s)) / s**3
-    if z < -1e-8:
-        s = np.sqrt(-z)
-        return (np.cosh(s) - 1) / -z, (np.sinh(s) - s) / s**3
-    return 0.5 - z / 24.0, 1.0 / 6.0 - z / 120.0
-
-
-def kepler(r0, v0, dt, mu=MU):
-    if dt == 0.0:
-        return r0.copy(), v0.copy()
-    r0n = np.linalg.norm(r0)
-    vr0 = r0 @ v0 / r0n
-    alpha = 2.0 / r0n - (v0 @ v0) / mu
-    sm = np.sqrt(mu)
-    chi = sm * abs(alpha) * dt
-    for _ in range(60):
-        z = alpha * chi * chi
-        C, S = stumpff(z)
-        F = r0n * vr0 / sm * chi * chi * C + (1 - alpha * r0n) * chi**3 * S + r0n * chi - sm * dt
-        dF = r0n * vr0 / sm * chi * (1 - z * S) + (1 - alpha * r0n) * chi * chi * C + r0n
-        d = F / dF
-        chi -= d
-        if abs(d) < 1e-11 * max(1.0, abs(chi)):
-            break
-    z = alpha * chi * chi
-    C, S = stumpff(z)
-    f = 1 - chi * chi / r0n * C
-    g = dt - chi**3 * S / sm
-    r = f * r0 + g * v0
-    rn = np.linalg.norm(r)
-    fd = sm / (rn * r0n) * (z * S - 1) * chi
-    gd = 1 - chi * chi / rn * C
-    return r, fd * r0 + gd * v0
+# The prototypes' one universal-variable Kepler (tools/proto/fig9_3_backup_abort.py; numpy, no bench
+# code), with mu as a parameter for the mu-error cases.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fig9_3_backup_abort import kepler  # noqa: E402
 
 
 def stm(r0, v0, dt):

@@ -62,14 +62,14 @@ def stumpff(z):
     return 0.5 - z / 24 + z * z / 720, 1 / 6 - z / 120 + z * z / 5040
 
 
-def kepler(r0, v0, dt):
-    """Universal-variable Kepler: state after dt (Newton on chi)."""
+def kepler(r0, v0, dt, mu=MU):
+    """Universal-variable Kepler: state after dt (Newton on chi), for gravitational parameter mu."""
     if dt == 0:
         return r0.copy(), v0.copy()
     rn = np.linalg.norm(r0)
     vr = np.dot(r0, v0) / rn
-    alpha = 2 / rn - np.dot(v0, v0) / MU
-    sm = math.sqrt(MU)
+    alpha = 2 / rn - np.dot(v0, v0) / mu
+    sm = math.sqrt(mu)
     chi = sm * abs(alpha) * dt if alpha > 0 else sm * dt / rn
     for _ in range(100):
         z = alpha * chi * chi
@@ -89,6 +89,19 @@ def kepler(r0, v0, dt):
     fd = sm / (r1n * rn) * (alpha * chi**3 * s - chi)
     gd = 1 - chi * chi / r1n * c
     return r, fd * r0 + gd * v0
+
+
+def golden_min(f, a, b, iterations=40):
+    """Golden-section search of f(x) = (value, payload) on [a, b]: (value, payload) at the middle
+    of the last interval."""
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(iterations):
+        c, d = b - g * (b - a), a + g * (b - a)
+        if f(c)[0] < f(d)[0]:
+            b = d
+        else:
+            a = c
+    return f(0.5 * (a + b))
 
 
 def transfer_angle(r1, r2, n):
@@ -268,7 +281,6 @@ def min_over_ta(case, t1, limit_nm=None, which="conic", phi_lo=5.0, phi_hi=355.0
     ta0 = best["ta"]
     step = math.radians(dphi) / W_CSM
     a, b = ta0 - step, ta0 + step
-    g = (math.sqrt(5) - 1) / 2
 
     def f(ta):
         tr = case.trial(t1, ta)
@@ -276,13 +288,7 @@ def min_over_ta(case, t1, limit_nm=None, which="conic", phi_lo=5.0, phi_hi=355.0
             return 1e9, None
         return tr["dVT"], tr
 
-    for _ in range(40):
-        c, d = b - g * (b - a), a + g * (b - a)
-        if f(c)[0] < f(d)[0]:
-            b = d
-        else:
-            a = c
-    v, tr = f(0.5 * (a + b))
+    v, tr = golden_min(f, a, b)
     if tr is not None and v < best["dVT"]:
         best = tr
     return best

@@ -219,20 +219,11 @@ def scan(rw, step=0.5):
 def refine(rw, best, key, step=0.5):
     """Golden section in t_A around best (the search's own value of key)."""
     h = math.radians(step) / fb.W_CSM
-    a, b = best[0]["ta"] - h, best[0]["ta"] + h
-    g = (math.sqrt(5) - 1) / 2
-
     def f(ta):
         x = rw.eval(ta)
         return (x[0][key], x) if x is not None and acceptable(x[0]) else (1e9, None)
 
-    for _ in range(40):
-        c, d = b - g * (b - a), a + g * (b - a)
-        if f(c)[0] < f(d)[0]:
-            b = d
-        else:
-            a = c
-    v, x = f(0.5 * (a + b))
+    v, x = fb.golden_min(f, best[0]["ta"] - h, best[0]["ta"] + h)
     return x if x is not None and v < best[0][key] else best
 
 
