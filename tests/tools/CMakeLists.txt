@@ -79,6 +79,24 @@ add_test(NAME fig9_3_incl_phi2
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_3_incl_phi2.py --check)
 set_tests_properties(fig9_3_incl_phi2 PROPERTIES PASS_REGULAR_EXPRESSION "INCL phi_2: ok" TIMEOUT 300)
 
+# R-446 Figs. 8.3-8.6, the 459 s abort (tools/proto/fig8_3_t459_causes.py, two-body, independent of the
+# bench): Fig. 8.3's 459 s row is the apolune-tangent optimum for a CSM lead of +7.0 deg, not for its
+# own Fig. 8.4 theta_f +8.04 (167.8 deg, 7.46 nm); Fig. 8.6's unstaged 36,650 ft is a +0.8 deg
+# injection whose perilune follows the aim point (ours 317 s later: 5,742 of the 12,431 ft). The
+# registry's causes for fig8_3.t459.phi_deg / h_per_nm and fig8_6.t459.h_per_nm rest on it.
+add_test(NAME fig8_3_t459_causes
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig8_3_t459_causes.py --check)
+set_tests_properties(fig8_3_t459_causes PROPERTIES PASS_REGULAR_EXPRESSION "fig8_3 t459 causes: ok" TIMEOUT 30)
+
+# R-446 Fig. 9.12 (tools/proto/fig9_12_early_start.py, two-body, independent of the bench): retrieval
+# orbits exist 10 minutes before C (228.8 deg, 232.7 fps), and at C the above-180 family holds R-446's
+# transfer (101 fps, 12.3 x 4.6 nm, D 8.3 nm); a walk from 340 deg timed from the LEM's apolune rate
+# ends on its first trial. The registry's causes for sec9_3_3_1_fig9_12.start_c_minus_600s_found,
+# d_altitude_nm and apolune_nm rest on it.
+add_test(NAME fig9_12_early_start
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig9_12_early_start.py --check)
+set_tests_properties(fig9_12_early_start PROPERTIES PASS_REGULAR_EXPRESSION "fig9_12 early start: ok" TIMEOUT 30)
+
 # R-446 Fig. 7.40 items 1-5 and Fig. 7.23 (tools/proto/fig7_40_lincov.py, an independent linear-covariance
 # study): it gives the bench's rows from Fig. 7.27's covariance, R-446's items 1-2 last corrections
 # outside its 200-run range, and D-2's tracking floor above R-446's late corrections. The registry's
