@@ -1094,7 +1094,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The altitude loss comes from the reorientation at the abort: the thrust turned from the braking attitude to the preselected 45 deg at 10 deg/s with the engine at full thrust, then the E guidance. R-446 does not tabulate its reorientation (attitude profile, hold time); the bench holds the preselected attitude for 12 s (R-446 8.3.2's '10 to 12 seconds'). Not explained yet: not chased."
+    cause: "An unstated choice and an R-446 inconsistency, quantified by tools/proto/fig8_4_abort_causes.py (point-mass abort burn with R-446 6.2 E guidance; it gives the bench's own 150 s abort 1,829 ft against the flown 1,882). (1) The reorientation: the bench holds the braking attitude 2.5 s after the abort (its latency to the turn; 417 ft: 1,412 ft without it), turns at 10 deg/s and holds 45 deg to abort + 22 s (29 ft against the configured 12 s); R-446 8.3.2 read literally (turn from the abort, E guidance on reaching 45 deg) gives 1,439 ft from the same state, and gives R-446's own equal-period 1,015 ft within 9 ft (1,006) from the bench's equal-period state. (2) The state: with that profile R-446's 850 ft together with its 154 s burn need v_h 3,746 fps and a sink of -99.8 fps at 150 s (the same fit gives theta_T - theta_1 = 7.00 deg, R-446 7.0, not fitted), where the bench flies 4,355 fps and -140.7 fps to meet R-446's R_1 132 nm, which needs >= 4,377 fps: R-446's abort rows and its landing rows at 150 s cannot both hold (see fig8_4.case2.t_t_s)."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_4.case2.t_t_s
     r446: "Fig. 8.4 case2, t_T, landing and abort time to injection"
@@ -1107,7 +1107,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; moved on 2026-12-24 when the abort's sampling moved onto READACCS and the abort job split in two steps (the abort's times by up to 0.5 s); re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
+    cause: "An R-446 inconsistency, shown by tools/proto/fig8_4_abort_causes.py (rocket equation, R-446's numbers, a point-mass abort burn that gives the bench's flown 121.6 s burn to 0.1 s). R-446's t_T 304 s is 154 s of its ascent engine from 8,835 lb: 2,189 fps (ours 1,701). From h_1 43,200 ft that burn needs v_h 3,746-3,844 fps at 150 s, and then covers 7.00-7.01 deg, R-446's theta_T - theta_1 = 7.0. But R-446's R_1 132 nm (theta_1 8.1 deg) at 150 s needs v_h >= 4,377 fps even braking at the most its >= 17,767 lb LEM (its own 548 s staging) gets from 10,500 lbf; from 4,377 fps the burn is 120.0 s. The bench fits R_1 (127.5 nm, 4,355 fps), so it burns 30 s less."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_4.case3.dh_ft
     r446: "Fig. 8.4 case3, Delta h, the altitude loss after the abort"
@@ -1120,7 +1120,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_4StagedAborts; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The altitude loss comes from the reorientation at the abort: the thrust turned from the braking attitude to the preselected 45 deg at 10 deg/s with the engine at full thrust, then the E guidance. R-446 does not tabulate its reorientation (attitude profile, hold time); the bench holds the preselected attitude for 12 s (R-446 8.3.2's '10 to 12 seconds'). Not explained yet: not chased."
+    cause: "As case 2 (tools/proto/fig8_4_abort_causes.py): the minimum comes ~35 s after the abort, in the E guidance, so Delta h also depends on its radial program (R-446 6.2.2: its p1, p2 not printed; the calculation gives the bench's 2,401 against the flown 2,457, the equal-period 4,612 against 5,062). With R-446 8.3.2's profile R-446's 4,000 ft and 285 s burn need v_h 1,598 fps and a sink of -196 fps at 300 s, the bench flies 2,018 fps and -143.4 fps (its equal-period LEM: 1,516 fps, -195.5 fps, and R-446's equal-period 4,207 ft). R-446's 150 s and 300 s sinks average 148 fps, near its rows' mean 155.5 fps, so its Hohmann abort rows describe an equal-period-like landing, not the one its R_1 rows (which the bench fits) describe."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_4.case3.theta_f_deg
     r446: "Fig. 8.4 case3, theta_f, the CSM ahead of the LEM at injection"
@@ -1159,7 +1159,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The abort burns about 30 s less than R-446's from 150 s (its Delta V smaller by ~500 fps at the same V_co: the LEM's state at the abort differs, its range 127.5 nm against R-446's 132 at 150 s: the early-range tension of docs/descent-guidance.md section 2). Not explained yet."
+    cause: "As fig8_4.case2.t_t_s (tools/proto/fig8_4_abort_causes.py): R-446's unstaged t_T 292 s is 142 s of the DPS; with the staged row's Delta V it needs 24,483 lb at 150 s, and full thrust from 150 to 354 s onto its 17,767 lb gives 24,884 lb, so R-446's abort rows describe a LEM at full thrust; from v_h 3,746 fps and 24,884 lb the calculation burns 145.0 s covering 6.57 deg (R-446 142 s, 6.5 deg); from the bench's 4,355 fps and 23,150 lb 108.2 s (flown 109.0). R-446's R_1 132 nm needs >= 4,377 fps: the two cannot both hold."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_5.t354.t_stage_s
     r446: "Fig. 8.5 t354, t_stage, the staging time"
@@ -1172,7 +1172,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The descent engine reaches 11,000 lb earlier than R-446's: the landing's propellant use to the abort differs (the bench's landing uses R-446's masses, docs/lgc-landing.md)."
+    cause: "An R-446 inconsistency and an unstated choice (tools/proto/fig8_4_abort_causes.py). R-446's 548 s and 603 s at 10,500 lbf (34.88 lb/s) mean 17,767 lb at 354 s and 16,023 lb at 459 s; its own abort rows agree (staged/unstaged Delta V 5,354/5,330 fps at 354 s, 5,965/5,912 at 459 s). But its landing rows theta_1(150) 8.1, theta_1(250) 11.6 deg and R_1(300) 205 nm need a mean braking of 6.97 m/s^2 over 150-300 s (5.69 at the worst rounding and R 1738 km), which 10,500 lbf gives only to a LEM under 18,097 lb; a LEM >= 17,767 lb at 300 s gets at most 5.17. R-446 prints no weight at ignition: the bench's 26,290 lb (ours, fitted to the landing rows) weighs 16,542 lb at 355 s, so it stages at 355 + 5,542 / 34.88 = 513.9 s (measured 513.87)."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_5.t459.t_stage_s
     r446: "Fig. 8.5 t459, t_stage, the staging time"
@@ -1185,7 +1185,7 @@ disagreements:
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
     run: "test_lgc_abort LgcAbort.Fig8_5StagingEffects; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24 at main 897dbbc + the abort change"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point, SERVICER from the IMU model's PIPA pulses)"
-    cause: "The descent engine reaches 11,000 lb earlier than R-446's: the landing's propellant use to the abort differs (the bench's landing uses R-446's masses, docs/lgc-landing.md)."
+    cause: "As fig8_5.t354.t_stage_s (tools/proto/fig8_4_abort_causes.py): R-446's 603 s means 16,023 lb at 459 s, consistent with its own abort rows (staged/unstaged 5,965/5,912 fps) but not with its landing rows' braking for any LEM that heavy. The bench's LEM, fitted to the landing rows from 26,290 lb at ignition (ours; R-446 prints none), weighs 14,099 lb at 460 s and stages at 460 + 3,099 / 34.88 = 548.9 s (measured 549)."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_2.row1.phi2.ref
     r446: "Fig. 8.2, phi_1 28.9 deg, abort trajectory central angle phi_2 (double)"

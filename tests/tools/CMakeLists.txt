@@ -87,6 +87,14 @@ add_test(NAME fig7_40_lincov
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig7_40_lincov.py --check)
 set_tests_properties(fig7_40_lincov PROPERTIES PASS_REGULAR_EXPRESSION "fig7_40 lincov: ok" TIMEOUT 300)
 
+# R-446 Figs. 8.4-8.5's aborts from the Hohmann landing (tools/proto/fig8_4_abort_causes.py, rocket
+# equation and an independent point-mass abort burn): R-446's abort rows (t_T, theta_T, t_stage, Delta h)
+# need a LEM at ~3,750 fps and ~24,900 lb at 150 s, its landing rows (R_1, theta_1) >= 4,377 fps and a
+# LEM its staging weights forbid. The registry's causes for fig8_4.case2/3 and fig8_5.t150/t354/t459 rest on it.
+add_test(NAME fig8_4_abort_causes
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/proto/fig8_4_abort_causes.py --check)
+set_tests_properties(fig8_4_abort_causes PROPERTIES PASS_REGULAR_EXPRESSION "fig8_4 abort causes: ok" TIMEOUT 300)
+
 # tools/lgc-mc on Dask (a LocalCluster of two workers; a dask scheduler with two workers):
 # montecarlo.json identical to the local pool's, gathered to the client and in a shared
 # directory, a failed run retried once then reported (skipped without dask.distributed).
