@@ -12,10 +12,13 @@ endif()
 # executables, and a CI machine ran out of disk linking them (stop 28). Line tables (-g1) keep
 # backtraces and profiles with file:line at an eighth of the size. GCC's -g level never changes
 # the generated code, so results are bit-identical either way. LGCB_FULL_DEBUG_INFO=ON for gdb.
+# -O3 rather than CMake's -O2: 4.3 % fewer instructions on the whole chain (callgrind, session 20),
+# and the same bytes out (tools/same-outputs.sh): without -ffast-math GCC never reassociates a
+# floating-point sum, so vectorising a loop cannot change a result.
 option(LGCB_FULL_DEBUG_INFO "RelWithDebInfo with full DWARF (-g) instead of line tables (-g1)" OFF)
 if(NOT LGCB_FULL_DEBUG_INFO)
-  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
-  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O3 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g1 -DNDEBUG")
 endif()
 
 option(LGCB_WERROR "Treat project warnings as errors" OFF)

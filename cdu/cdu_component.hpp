@@ -29,7 +29,8 @@ class CduComponent final : public sim::Component {
 
  private:
   bus::Bus& bus_;
-  std::string name_, ch_cdu_, ch_act_;
+  std::string name_;
+  bus::Channel ch_cdu_, ch_act_;
   bool require_rr_;
   Cdu cdu_;
   sim::Latest<lgcb::imu_gimbal_t> gimbal_;

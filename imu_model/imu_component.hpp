@@ -25,7 +25,8 @@ class ImuComponent final : public sim::Component {
 
  private:
   bus::Bus& bus_;
-  std::string name_, ch_imu_, ch_gimbal_;
+  std::string name_;
+  bus::Channel ch_imu_, ch_gimbal_;
   Imu imu_;
   sim::Latest<lgcb::truth_state_t> truth_;
   bool cmd_pending_ = false;

@@ -30,7 +30,8 @@ class RrComponent final : public sim::Component {
 
  private:
   bus::Bus& bus_;
-  std::string name_, ch_antenna_, ch_data_;
+  std::string name_;
+  bus::Channel ch_antenna_, ch_data_;
   RendezvousRadar rr_;
   sim::Latest<lgcb::truth_state_t> own_, target_;
   // The last command of the frame, converted where it arrives: a value the radar cannot take is
@@ -49,7 +50,8 @@ class LrComponent final : public sim::Component {
 
  private:
   bus::Bus& bus_;
-  std::string name_, ch_data_;
+  std::string name_;
+  bus::Channel ch_data_;
   LandingRadar lr_;
   sim::Latest<lgcb::truth_state_t> own_;
   std::optional<LrCommand> cmd_;  // as the RR's

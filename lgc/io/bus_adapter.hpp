@@ -170,7 +170,7 @@ class BusAdapter : public sim::Component {
   BusAdapterConfig cfg_;
   std::string name_;
   // The channels published every frame, named once (the bus remembers an id by its name's string).
-  std::string ch_uplink_tx_, ch_dsky_display_, ch_cdu_drive_, ch_effectors_, ch_rr_cmd_, ch_lr_cmd_;
+  bus::Channel ch_uplink_tx_, ch_dsky_display_, ch_cdu_drive_, ch_effectors_, ch_rr_cmd_, ch_lr_cmd_;
   sim::Latest<lgcb::frame_clock_t> clock_;
   sim::Latest<lgcb::cdu_pulses_t> cdu_;
   sim::Latest<lgcb::imu_pulses_t> imu_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <deque>
 #include <cstring>
 #include <exception>
@@ -62,9 +63,14 @@ struct Bus::Impl {
     std::size_t used = 0;
     std::size_t capacity = 0;  // buf.size(), kept apart so an append reads no vector
     std::size_t append(const void* p, std::size_t n) {
+      const std::size_t off = reserve(n);
+      std::memcpy(buf.data() + off, p, n);
+      return off;
+    }
+    // n bytes at the end, aligned for an object, for the caller to fill.
+    std::size_t reserve(std::size_t n) {
       const std::size_t off = (used + kObjectAlign - 1) & ~(kObjectAlign - 1);
       if (off + n > capacity) grow(off + n);
-      std::memcpy(buf.data() + off, p, n);
       used = off + n;
       return off;
     }
@@ -288,7 +294,11 @@ struct Bus::Impl {
   }
 };
 
-Bus::Bus(const std::string& url) : url_(url), impl_(std::make_unique<Impl>()) {
+namespace {
+std::atomic<std::uint64_t> next_bus_id{1};
+}
+
+Bus::Bus(const std::string& url) : id_(next_bus_id++), url_(url), impl_(std::make_unique<Impl>()) {
   if (url == kInProcess || url.rfind(kUdpm, 0) == 0) {
     impl_->in_process = url == kInProcess;
     typed_delivery_ = impl_->in_process;
@@ -312,6 +322,15 @@ Bus::~Bus() = default;
 void Bus::publish_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns,
                          const TypeOps* ops) {
   impl_->enqueue_object(channel, obj, obj_size, t_ns, ops);
+}
+
+void* Bus::queue_channel(const std::string& channel) { return impl_->channel_of(channel); }
+
+void* Bus::queue_object(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops) {
+  auto& q = *impl_;
+  const std::size_t off = q.queue_bytes.reserve(static_cast<std::size_t>(obj_size));
+  q.queue.push() = {static_cast<Impl::Channel*>(queue_channel), ops, off, nullptr, 0, t_ns};
+  return q.queue_bytes.buf.data() + off;
 }
 
 void Bus::publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops) {

@@ -70,6 +70,27 @@ struct Identity {
   std::uint16_t node = 0;
 };
 
+class Bus;
+
+// A channel a component publishes on every frame, named once. On memq:// publishing through it
+// finds the queue's channel by a compare of the bus's id instead of looking the name up each
+// time (the lookup was about a third of a publish). Anywhere else it is its name.
+class Channel {
+ public:
+  Channel() = default;
+  explicit Channel(std::string name) : name_(std::move(name)) {}
+  const std::string& name() const { return name_; }
+  operator const std::string&() const { return name_; }
+
+ private:
+  friend class Bus;
+  std::string name_;
+  // The memq queue's channel of the bus with this id (0: none yet). Filled at the first publish:
+  // a Channel made before its bus, or moved to another one, looks its name up again.
+  mutable std::uint64_t bus_id_ = 0;
+  mutable void* queued_ = nullptr;
+};
+
 class Bus {
  public:
   explicit Bus(const std::string& url = "memq://");
@@ -99,6 +120,23 @@ class Bus {
       }
     }
     publish_encoded(channel, msg);
+  }
+
+  // publish on a named-once channel: the same message, in the same order, as publish by name.
+  template <class M>
+  void publish(const Channel& channel, const M& msg) {
+    if constexpr (queued_as_object<M>()) {
+      if (typed_delivery_) {
+        if (channel.bus_id_ != id_) {
+          channel.queued_ = queue_channel(channel.name_);
+          channel.bus_id_ = id_;
+        }
+        // The copy at the call site, where the compiler knows its size.
+        std::memcpy(queue_object(channel.queued_, static_cast<int>(sizeof(M)), msg.t_ns, type_ops<M>()), &msg, sizeof(M));
+        return;
+      }
+    }
+    publish_encoded(channel.name_, msg);
   }
 
   // publish for a message with strings or variable-length arrays whose publisher knows that
@@ -291,6 +329,10 @@ class Bus {
     publish_raw(channel, scratch_.data(), n);
   }
   void publish_object(const std::string& channel, const void* obj, int obj_size, std::int64_t t_ns, const TypeOps* ops);
+  // The memq queue's channel of this name (Channel's cache), and where an object of obj_size
+  // bytes queued on it goes: the caller copies it there before anything else is published.
+  void* queue_channel(const std::string& channel);
+  void* queue_object(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops);
   void publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops);
   // A typed subscription as the queue sees it: its type, its handlers, and how to hand them an
   // object of that type.
@@ -304,6 +346,7 @@ class Bus {
   struct Impl;
   std::vector<std::unique_ptr<TypedBase>> typed_;
   bool typed_delivery_ = false;  // memq://
+  std::uint64_t id_;             // unique among the buses of the process (Channel's cache)
   std::string url_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::uint8_t> scratch_;

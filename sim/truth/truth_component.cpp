@@ -29,8 +29,7 @@ void TruthComponent::step(std::int64_t frame) {
   clock_.t_ns = t;
   clock_.frame = frame;
   clock_.last = frame + 1 == frames_;
-  static const std::string kFrameClock = "FRAME_CLOCK";
-  bus_.publish(kFrameClock, clock_);
+  bus_.publish(ch_clock_, clock_);
   // The landing before the truth of its frame: a monitor reading both sees the record first.
   if (sim_.has(Vehicle::lem) && sim_.touchdown_revision(Vehicle::lem) != touchdown_sent_) {
     const Touchdown& td = *sim_.touchdown(Vehicle::lem);
@@ -51,9 +50,7 @@ void TruthComponent::step(std::int64_t frame) {
     bus_.publish("LEM_TOUCHDOWN", m);
     touchdown_sent_ = sim_.touchdown_revision(Vehicle::lem);
   }
-  // The names as lasting strings: the bus remembers a channel's id by where its name is.
-  static const std::string kLemTruth = "LEM_TRUTH", kCsmTruth = "CSM_TRUTH";
-  for (const auto& [v, ch] : {std::pair{Vehicle::lem, &kLemTruth}, std::pair{Vehicle::csm, &kCsmTruth}}) {
+  for (const auto& [v, ch] : {std::pair{Vehicle::lem, &ch_lem_truth_}, std::pair{Vehicle::csm, &ch_csm_truth_}}) {
     if (!sim_.has(v)) continue;
     sim_.fill_truth(v, truth_);
     truth_.t_ns = t;

@@ -38,6 +38,7 @@ class TruthComponent final : public Component {
   std::vector<Commander> commanders_;
   lgcb::frame_clock_t clock_{};
   lgcb::truth_state_t truth_{};
+  bus::Channel ch_clock_{"FRAME_CLOCK"}, ch_lem_truth_{"LEM_TRUTH"}, ch_csm_truth_{"CSM_TRUTH"};
   bool impact_ = false;
   int touchdown_sent_ = 0;  // the landing record's revision last published
 };

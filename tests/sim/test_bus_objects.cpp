@@ -4,7 +4,8 @@
 // gets must be what decoding the encoded message gives, a raw subscriber must get exactly
 // msg.encode()'s bytes, in publication order, and liblcm's own memq (lcm-memq://, which always
 // goes through the bytes) must deliver the same. Also the channel-id cache: a name's string
-// changed in place (same address, other text) must still reach its own channel.
+// changed in place (same address, other text) must still reach its own channel; a named-once
+// channel (bus::Channel) must deliver what publishing by its name delivers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -158,6 +159,53 @@ TEST(BusObjects, ChannelNameRewrittenInPlaceReachesItsChannel) {
   b.deliver();
   EXPECT_EQ(got, (std::vector<std::string>{"CHANNEL_A1", "CHANNEL_A2", "CHAN_A", "CHANNEL_A1",
                                            "CHANNEL_A1_LONGER_THAN_SSO", "CHANNEL_A2"}));
+}
+
+// A named-once channel (bus::Channel) delivers what publishing by its name delivers: the same
+// bytes, in publication order among publications by name, raw and by other Channels; a Channel
+// made before its bus's subscribers, and one used on a second bus, still reach their channel.
+TEST(BusObjects, NamedOnceChannelIsItsName) {
+  auto run = [](bool named_once, const std::string& url) {
+    bus::Bus b(url);
+    const bus::Channel truth("LEM_TRUTH"), other("LEM_OTHER");
+    std::vector<std::vector<std::uint8_t>> raw;
+    std::vector<std::vector<std::uint8_t>> typed;
+    b.subscribe_raw("LEM_.*", [&](const std::string& ch, const std::uint8_t* d, int n) {
+      raw.emplace_back(ch.begin(), ch.end());
+      raw.emplace_back(d, d + n);
+    });
+    b.subscribe<lgcb::truth_state_t>("LEM_TRUTH", [&](const lgcb::truth_state_t& m) { typed.push_back(encoded(m)); });
+    const std::vector<std::uint8_t> junk = {1, 2, 3};
+    for (std::int64_t f = 0; f < 3; ++f) {
+      b.set_frame(f, kFrameNs);
+      if (named_once) b.publish(truth, awkward(f)); else b.publish("LEM_TRUTH", awkward(f));
+      b.publish_raw("LEM_TRUTH", junk.data(), static_cast<int>(junk.size()));
+      if (named_once) b.publish(other, awkward(f)); else b.publish("LEM_OTHER", awkward(f));
+      b.publish("LEM_TRUTH", awkward(f + 10));
+      b.deliver();
+    }
+    return std::pair{raw, typed};
+  };
+  for (const std::string url : {"memq://", "lcm-memq://"}) {
+    const auto by_name = run(false, url), named = run(true, url);
+    EXPECT_EQ(named.first.size(), 24u) << url;
+    EXPECT_EQ(named.second.size(), 6u) << url;
+    EXPECT_EQ(named, by_name) << url;
+  }
+  // One Channel on two buses in turn (its cache belongs to the first): each gets its message.
+  const bus::Channel clock("CLOCK");
+  int on_a = 0, on_b = 0;
+  bus::Bus a("memq://"), b("memq://");
+  a.subscribe<lgcb::frame_clock_t>("CLOCK", [&](const lgcb::frame_clock_t&) { ++on_a; });
+  b.subscribe<lgcb::frame_clock_t>("CLOCK", [&](const lgcb::frame_clock_t&) { ++on_b; });
+  lgcb::frame_clock_t c{};
+  a.publish(clock, c);
+  b.publish(clock, c);
+  a.publish(clock, c);
+  a.deliver();
+  b.deliver();
+  EXPECT_EQ(on_a, 2);
+  EXPECT_EQ(on_b, 1);
 }
 
 }  // namespace
