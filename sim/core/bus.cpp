@@ -328,9 +328,21 @@ void* Bus::queue_channel(const std::string& channel) { return impl_->channel_of(
 
 void* Bus::queue_object(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops) {
   auto& q = *impl_;
-  const std::size_t off = q.queue_bytes.reserve(static_cast<std::size_t>(obj_size));
-  q.queue.push() = {static_cast<Impl::Channel*>(queue_channel), ops, off, nullptr, 0, t_ns};
+  const auto n = static_cast<std::size_t>(obj_size);
+  // No call on the usual path, so it saves no registers: the storage grows in another function.
+  if (q.queue_bytes.used + kObjectAlign + n > q.queue_bytes.capacity || q.queue.n == q.queue.capacity)
+    return queue_object_after_growing(queue_channel, obj_size, t_ns, ops);
+  const std::size_t off = (q.queue_bytes.used + kObjectAlign - 1) & ~(kObjectAlign - 1);
+  q.queue_bytes.used = off + n;
+  q.queue.items[q.queue.n++] = {static_cast<Impl::Channel*>(queue_channel), ops, off, nullptr, 0, t_ns};
   return q.queue_bytes.buf.data() + off;
+}
+
+void* Bus::queue_object_after_growing(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops) {
+  auto& q = *impl_;
+  q.queue_bytes.grow(q.queue_bytes.used + kObjectAlign + static_cast<std::size_t>(obj_size));
+  if (q.queue.n == q.queue.capacity) q.queue.grow();
+  return queue_object(queue_channel, obj_size, t_ns, ops);
 }
 
 void Bus::publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops) {

@@ -333,6 +333,7 @@ class Bus {
   // bytes queued on it goes: the caller copies it there before anything else is published.
   void* queue_channel(const std::string& channel);
   void* queue_object(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops);
+  [[gnu::noinline]] void* queue_object_after_growing(void* queue_channel, int obj_size, std::int64_t t_ns, const TypeOps* ops);
   void publish_copy(const std::string& channel, const void* obj, std::int64_t t_ns, const TypeOps* ops);
   // A typed subscription as the queue sees it: its type, its handlers, and how to hand them an
   // object of that type.
