@@ -181,7 +181,9 @@ TEST(BusObjects, NamedOnceChannelIsItsName) {
       if (named_once) b.publish(truth, awkward(f)); else b.publish("LEM_TRUTH", awkward(f));
       b.publish_raw("LEM_TRUTH", junk.data(), static_cast<int>(junk.size()));
       if (named_once) b.publish(other, awkward(f)); else b.publish("LEM_OTHER", awkward(f));
-      b.publish("LEM_TRUTH", awkward(f + 10));
+      auto second = awkward(f);
+      second.mass_kg = 2.0;
+      b.publish("LEM_TRUTH", second);
       b.deliver();
     }
     return std::pair{raw, typed};
