@@ -47,13 +47,15 @@ void apsides(const std::array<double, 3>& r, const std::array<double, 3>& v, dou
 
 }  // namespace
 
+// The truths are kept only once the CMC has said it retrieves (enabled_): relative() reads them
+// only then, and each is its frame's (a copy of both every frame was 1 % of a chain run).
 void RetrievalReport::on_lem(const lgcb::truth_state_t& m) {
+  if (!enabled_) return;
   lem_ = m;
   relative(m.frame);
 }
 
 void RetrievalReport::on_csm(const lgcb::truth_state_t& m) {
-  csm_ = m;
   const double t = sim::to_seconds(m.t_ns);
   if (m.sps_on && !sps_on_) {
     Burn b;
@@ -64,6 +66,8 @@ void RetrievalReport::on_csm(const lgcb::truth_state_t& m) {
   }
   if (!m.sps_on && sps_on_ && !burns_.empty()) burns_.back().t_off_s = t;
   sps_on_ = m.sps_on;
+  if (!enabled_) return;
+  csm_ = m;
   relative(m.frame);
 }
 
