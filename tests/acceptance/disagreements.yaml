@@ -1435,17 +1435,17 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150_staged.phi_deg
-    r446: "Fig. 8.6, abort at 150 s (staged at the abort), phi, the powered and free-fall central angle"
-    units: "-"
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
+    units: "deg"
     r446_value: 265
-    measured: 276.2641001
-    difference: 11.2641001  # measured - r446_value; the check: check |ours - R-446| <= 5
-    band: 0.000276
+    measured: 270.3635764
+    difference: +5.363576  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000270
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150_staged.t_ff_s
     r446: "Fig. 8.6, abort at 150 s (staged at the abort), t, the free-fall time"
@@ -1474,17 +1474,17 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150.phi_deg
-    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
-    units: "-"
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
+    units: "deg"
     r446_value: 265.5
-    measured: 276.2641004
-    difference: 10.7641004  # measured - r446_value; the check: check |ours - R-446| <= 5
-    band: 0.000276
+    measured: 271.0194794
+    difference: +5.519479  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000271
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t150.t_ff_s
     r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), t, the free-fall time"
@@ -1513,17 +1513,30 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t250.phi_deg
-    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
-    units: "-"
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
+    units: "deg"
     r446_value: 260.4
+    measured: 271.7540648
+    difference: +11.35406  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000272
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t250.phi_t_deg
+    r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+    units: "deg"
+    r446_value: 268
     measured: 278.2995826
-    difference: 17.8995826  # measured - r446_value; the check: check |ours - R-446| <= 5
+    difference: +10.29958  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000278
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-25 at branch fix912 (a new check: our phi_deg, abort point to the CSM at t_A, was compared with R-446's phi before)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "Our t_A is 218 s later than R-446's (fig8_6.t250.t_a_s), and the CSM turns 0.0488 deg/s: 10.6 deg of the 10.3. The aim point's cause: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t250.t_ff_s
     r446: "Fig. 8.6, abort at 250 s (the descent stage used to 11,000 lb), t, the free-fall time"
@@ -1565,17 +1578,30 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.phi_deg
-    r446: "Fig. 8.6, abort at 354 s (staged at the abort), phi, the powered and free-fall central angle"
-    units: "-"
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
+    units: "deg"
     r446_value: 236.8
+    measured: 257.8087645
+    difference: +21.00876  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000258
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354_staged.phi_t_deg
+    r446: "Fig. 8.6, abort at 354 s (staged at the abort), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+    units: "deg"
+    r446_value: 246
     measured: 267.0575557
-    difference: 30.2575557  # measured - r446_value; the check: check |ours - R-446| <= 5
+    difference: +21.05756  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000267
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-25 at branch fix912 (a new check: our phi_deg, abort point to the CSM at t_A, was compared with R-446's phi before)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "Our t_A is 456 s later than R-446's (fig8_6.t354_staged.t_a_s), and the CSM turns 0.0488 deg/s: 22.3 deg of the 21.1. The aim point's cause: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354_staged.t_ff_s
     r446: "Fig. 8.6, abort at 354 s (staged at the abort), t, the free-fall time"
@@ -1617,17 +1643,30 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.phi_deg
-    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
-    units: "-"
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
+    units: "deg"
     r446_value: 238
+    measured: 258.3406976
+    difference: +20.3407  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000258
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t354.phi_t_deg
+    r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+    units: "deg"
+    r446_value: 246
     measured: 267.0575566
-    difference: 29.0575566  # measured - r446_value; the check: check |ours - R-446| <= 5
+    difference: +21.05756  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000267
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-24; re-recorded 2026-12-24 (the polynomial carried to the hover, 460 s)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-25 at branch fix912 (a new check: our phi_deg, abort point to the CSM at t_A, was compared with R-446's phi before)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "Our t_A is 456 s later than R-446's (fig8_6.t354.t_a_s), and the CSM turns 0.0488 deg/s: 22.3 deg of the 21.1. The aim point's cause: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t354.t_ff_s
     r446: "Fig. 8.6, abort at 354 s (the descent stage used to 11,000 lb), t, the free-fall time"
@@ -1747,17 +1786,30 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t459_staged.phi_deg
-    r446: "Fig. 8.6, abort at 459 s (staged at the abort), phi, the powered and free-fall central angle"
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
     units: "deg"
     r446_value: 206.9
+    measured: 222.9538893
+    difference: +16.05389  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000223
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459_staged.phi_t_deg
+    r446: "Fig. 8.6, abort at 459 s (staged at the abort), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+    units: "deg"
+    r446_value: 215
     measured: 231.339402
-    difference: 24.439402  # measured - r446_value; the check: check |ours - R-446| <= 5
+    difference: +16.3394  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000231
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-25 at branch fix912 (a new check: our phi_deg, abort point to the CSM at t_A, was compared with R-446's phi before)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "Our t_A is 317 s later than R-446's (fig8_6.t459_staged.t_a_s), and the CSM turns 0.0488 deg/s: 15.5 deg of the 16.3. The aim point's cause: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t459_staged.t_ff_s
     r446: "Fig. 8.6, abort at 459 s (staged at the abort), t, the free-fall time"
@@ -1799,17 +1851,30 @@ disagreements:
     cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t459.phi_deg
-    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), phi, the powered and free-fall central angle"
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), phi, the free-fall central angle (injection to the aim point; delta-phi is its unstaged-minus-staged difference)"
     units: "deg"
     r446_value: 206.2
+    measured: 221.6022063
+    difference: +15.40221  # measured - r446_value; the check: check |ours - R-446| <= 5
+    band: 0.000222
+    noise: deterministic
+    band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover); re-measured 2026-12-25 at branch fix912: compared with our phi_free_fall_deg (injection to the CSM at t_A), as R-446's phi is; before, with our phi_deg (abort point to the aim point, R-446's phi_T): no flown value moved"
+    arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
+    cause: "R-446's phi is the free fall's central angle, injection to the aim point: its delta-phi column is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), 'the free fall trajectory central angle ... compared'; its phi_T (the same in both rows of a pair) is the powered and free-fall angle, abort point to the aim point (fig8_6.*.phi_t_deg; docs/lgc-abort.md). Ours is the same angle: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    docs: "docs/lgc-abort.md#figures"
+  - id: fig8_6.t459.phi_t_deg
+    r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+    units: "deg"
+    r446_value: 215
     measured: 231.3394019
-    difference: 25.1394019  # measured - r446_value; the check: check |ours - R-446| <= 5
+    difference: +16.3394  # measured - r446_value; the check: check |ours - R-446| <= 5
     band: 0.000231
     noise: deterministic
     band_why: "no random draw: the same code gives the same bytes; 1e-6 of the value"
-    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_459*.yaml; recorded 2026-12-24 (the polynomial carried to the hover)"
+    run: "test_lgc_abort LgcAbort.Fig8_6PrecomputedAimPointTrajectories; scenarios/r446/abort_hohmann_*.yaml; recorded 2026-12-25 at branch fix912 (a new check: our phi_deg, abort point to the CSM at t_A, was compared with R-446's phi before)"
     arithmetic: "flight (P63 and P70/P71 on the LGC's fixed point)"
-    cause: "Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
+    cause: "Our t_A is 317 s later than R-446's (fig8_6.t459.t_a_s), and the CSM turns 0.0488 deg/s: 15.5 deg of the 16.3. The aim point's cause: Fig. 8.6's t_A is R-446's polynomial's output; ours is tools/proto/abort_polynomial.py's cubic for the bench's own landing, carried to the hover (460 s; worst residual 100 s), with R-446 8.3.2's own estimate of the injection (the same time and central angle as the landing to the abort point): later than R-446's by 92 s (150 s), 218 s (250 s), 456 s (354 s) and 317 s (459 s), and the free fall and central angle with it. R-446 does not say how it estimated its injections. Independently (the conic of tools/proto/abort_polynomial.py, not the LGC's code): from R-446's own Fig. 8.5 injections (t_T, theta_f) the horizontal rendezvous meets the CSM 75, 88, 216 and 25 s later than R-446's t_A (150*, 250*, 354*, 459*), so R-446's aim points are not those conics either; from our flown injections 51, 293 and 88 s (150*, 354*, 459*). Not explained further."
     docs: "docs/lgc-abort.md#figures"
   - id: fig8_6.t459.t_ff_s
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), t, the free-fall time"
@@ -2449,6 +2514,10 @@ disagreements:
     cause: "Point 4 (the first thrust period, at 5 nm) is at 15.14 nm, R-446's. Point 5 (the second, at the Fig. 9.8 schedule's 0.25 nm) comes 339 s later, the CSM closing at 80 fps: the LEM has gone 18 deg on (6.6 to 24.8 deg beyond the node, 8 to 26 deg past its apolune) and descended 0.56 nm. R-446's one altitude for both points cannot hold over that coast on this orbit (its slope there is 0.03 nm per deg)."
     docs: "docs/csm-computer.md#fig-913-the-lem-in-a-low-parking-orbit-2-deg-out-of-plane-9333"
 reproduced:
+  - id: fig8_6.t150.phi_t_deg
+    r446: "Fig. 8.6, abort at 150 s (the descent stage used to 11,000 lb), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
+  - id: fig8_6.t150_staged.phi_t_deg
+    r446: "Fig. 8.6, abort at 150 s (staged at the abort), phi_T, the powered and free-fall central angle (abort point to the aim point; the same in both rows of a pair)"
   - id: fig8_6.t459.dv2_fps
     r446: "Fig. 8.6, abort at 459 s (the descent stage used to 11,000 lb), Delta V2, the terminal rendezvous Delta V"
   - id: fig8_6.t459.v1_fps

@@ -8,8 +8,7 @@
 // altitude loss depends on the reorientation R-446 does not tabulate; a tenth of the landing's
 // altitude change over 150 s).
 //
-// Not here: Fig. 8.6's free-fall columns (printed, not judged: the polynomial is ours), Fig. 8.3
-// (the aim point search in flight).
+// Not here: Fig. 8.3 (the aim point search in flight).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,17 +89,23 @@ TEST(LgcAbort, Fig8_12EqualPeriodAborts) {
 }
 
 // R-446 Fig. 8.6 (the precomputed aim point's trajectories, staged and not): t_A (the polynomial's
-// output, from TIG), phi (the powered and free-fall central angle, abort point to the aim point),
-// t (the free fall), V1, Delta V2 and the perilune. Tolerances: V1 and Delta V2 +-15 fps, phi +-5 deg,
-// the perilune +-1 nm (issue 15's for Figs. 8.2/8.3); t_A and t +-60 s (chosen as about the cubic's
-// worst residual, 50 s, when it ended at 440 s; kept now that it reaches the hover with 100 s;
-// R-446 does not say how well its polynomial fitted). The polynomial is
-// carried to the hover (460 s; tools/proto/abort_polynomial.py, docs/lgc-abort.md), so the 459 s
-// aborts fly to an aim point too.
+// output, from TIG), phi_T, phi, t (the free fall), V1, Delta V2 and the perilune. R-446's columns
+// (8.3.2's text and the table's own arithmetic): phi_T, the same in both rows of a pair (ditto
+// marks), is "the central angle of the powered and free fall trajectory", from the abort point to
+// the aim point (our `phi_deg`); phi is the free fall's central angle, injection to the aim point
+// (our `phi_free_fall_deg`): its delta-phi column, "the free fall trajectory central angle ...
+// compared", is the unstaged row's phi less the staged row's (0.5, 1.9, 1.2, -0.7), positive "in
+// all cases except that of the hover condition", as its delta-t is the same difference of t
+// (12, 50, 48; 82 against 78 at 354 s). Tolerances: V1 and Delta V2 +-15 fps, phi and phi_T +-5
+// deg, the perilune +-1 nm (issue 15's for Figs. 8.2/8.3); t_A and t +-60 s (chosen as about the
+// cubic's worst residual, 50 s, when it ended at 440 s; kept now that it reaches the hover with 100
+// s; R-446 does not say how well its polynomial fitted). The polynomial is carried to the hover
+// (460 s; tools/proto/abort_polynomial.py, docs/lgc-abort.md), so the 459 s aborts fly to an aim
+// point too.
 struct Fig86 {
   const char* file;
   const char* id;
-  double t_a_s, phi_deg, t_ff_s, v1_fps, dv2_fps, h_per_ft;
+  double t_a_s, phi_t_deg, phi_deg, t_ff_s, v1_fps, dv2_fps, h_per_ft;
 };
 
 void judge86(const Fig86& r) {
@@ -113,20 +118,21 @@ void judge86(const Fig86& r) {
               r.h_per_ft * sim::units::kFtToM / sim::units::kNmToM, 1.0);
   ASSERT_TRUE(a.contains("t_arrival_s")) << r.file;
   r446::check(id + ".t_a_s", a["t_arrival_s"], r.t_a_s, 60.0);
-  r446::check(id + ".phi_deg", a["phi_deg"], r.phi_deg, 5.0);
+  r446::check(id + ".phi_t_deg", a["phi_deg"], r.phi_t_deg, 5.0);           // abort point to the aim point
+  r446::check(id + ".phi_deg", a["phi_free_fall_deg"], r.phi_deg, 5.0);     // injection to the aim point
   r446::check(id + ".t_ff_s", a["free_fall_s"], r.t_ff_s, 60.0);
   r446::check(id + ".dv2_fps", a["delta_v2_fps"], r.dv2_fps, 15.0);
 }
 
 TEST(LgcAbort, Fig8_6PrecomputedAimPointTrajectories) {
-  judge86({"abort_hohmann_150.yaml", "fig8_6.t150_staged", 5917, 265, 5613, 5676, 384, 49650});
-  judge86({"abort_hohmann_150_unstaged.yaml", "fig8_6.t150", 5917, 265.5, 5625, 5677, 384, 49750});
-  judge86({"abort_hohmann_250_unstaged.yaml", "fig8_6.t250", 5906, 260.4, 5462, 5663, 355, 49600});
-  judge86({"abort_hohmann_354.yaml", "fig8_6.t354_staged", 5480, 236.8, 4802, 5618, 246, 48670});
+  judge86({"abort_hohmann_150.yaml", "fig8_6.t150_staged", 5917, 272, 265, 5613, 5676, 384, 49650});
+  judge86({"abort_hohmann_150_unstaged.yaml", "fig8_6.t150", 5917, 272, 265.5, 5625, 5677, 384, 49750});
+  judge86({"abort_hohmann_250_unstaged.yaml", "fig8_6.t250", 5906, 268, 260.4, 5462, 5663, 355, 49600});
+  judge86({"abort_hohmann_354.yaml", "fig8_6.t354_staged", 5480, 246, 236.8, 4802, 5618, 246, 48670});
   // R-446 prints phi "2380" for this row: 238.0 (between the staged 236.8 and the delta phi 1.2).
-  judge86({"abort_hohmann_354_unstaged.yaml", "fig8_6.t354", 5480, 238.0, 4880, 5628, 275, 45350});
-  judge86({"abort_hohmann_459.yaml", "fig8_6.t459_staged", 4897, 206.9, 4088, 5589, 145, 48920});
-  judge86({"abort_hohmann_459_unstaged.yaml", "fig8_6.t459", 4897, 206.2, 4136, 5596, 187, 36650});
+  judge86({"abort_hohmann_354_unstaged.yaml", "fig8_6.t354", 5480, 246, 238.0, 4880, 5628, 275, 45350});
+  judge86({"abort_hohmann_459.yaml", "fig8_6.t459_staged", 4897, 215, 206.9, 4088, 5589, 145, 48920});
+  judge86({"abort_hohmann_459_unstaged.yaml", "fig8_6.t459", 4897, 215, 206.2, 4136, 5596, 187, 36650});
 }
 
 // An abort after touchdown is refused with the program alarm: that is a launch (P12).
