@@ -60,6 +60,12 @@ target_link_libraries(bench_rendezvous_montecarlo PRIVATE lgcb::runner lgcb_warn
 target_compile_definitions(bench_rendezvous_montecarlo PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ---- end bench_rendezvous_montecarlo ----
 
+# ---- bench_montecarlo: the 1000-run chain campaign against issue 19's 5 minutes on 2 cores ----
+add_executable(bench_montecarlo bench_montecarlo.cpp)
+target_link_libraries(bench_montecarlo PRIVATE lgcb::runner lgcb_warnings)
+target_compile_definitions(bench_montecarlo PRIVATE LGCB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- end bench_montecarlo ----
+
 # ---- bench_udpm: udpm (three processes) beside memq, Fig. 6.8 and the chain (issue 12, item 9) ----
 if(TARGET lgc-bench)
   add_executable(bench_udpm bench_udpm.cpp)
