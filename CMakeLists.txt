@@ -29,6 +29,13 @@ option(LGCB_NO_ALLOC_TESTS "Build the tests that count heap allocations (off und
 # Project code is warning-free under these; generated and third-party headers are SYSTEM.
 add_library(lgcb_warnings INTERFACE)
 target_compile_options(lgcb_warnings INTERFACE -Wall -Wextra $<$<BOOL:${LGCB_WERROR}>:-Werror>)
+# GCC 12 at -O3 warns inside libstdc++'s std::string, where it inlines a concatenation
+# (-Wrestrict, GCC PR 105651) or a default-constructed string member's destructor
+# (-Wmaybe-uninitialized, e.g. RrConfig{}'s preset in the radar tests, named or temporary alike):
+# false positives in a system header. Clang's builds (tools/sanitize.sh, tools/fuzz.sh) keep both.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(lgcb_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # SUNDIALS: the -O2 build of Debian's own 6.4.1 source that tools/deps/sundials.sh makes (Debian's
