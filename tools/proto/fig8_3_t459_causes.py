@@ -36,6 +36,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from fig9_3_backup_abort import MU, R_MOON, NM, FT, lambert, apsides, golden_min  # noqa: E402
+from i0_reading import solve  # noqa: E402
 
 Z = np.array([0.0, 0.0, 1.0])
 R_CSM = R_MOON + 80 * NM
@@ -136,16 +137,7 @@ def tangent(hp_nm):
 
 def tangent_solve(key, value):
     """The tangent-family member whose `key` equals value (bisection on hp over 3..8.22 nm)."""
-    lo, hi = 3.0, 8.22
-    f = lambda h: tangent(h)[key] - value  # noqa: E731
-    sign_lo = f(lo) < 0
-    for _ in range(80):
-        mid = 0.5 * (lo + hi)
-        if (f(mid) < 0) == sign_lo:
-            lo = mid
-        else:
-            hi = mid
-    return tangent(0.5 * (lo + hi))
+    return tangent(solve(lambda h: tangent(h)[key], 3.0, 8.22, value, it=80))
 
 
 # ---------------------------------------------------------------- Part 3: Fig. 8.6's conics
